@@ -1,0 +1,16 @@
+/* Single-precision instantiation of estimators.template.c. */
+#include "aoa_internal.h"
+
+#define T float
+#define SFX(name) name##_f32
+#define LIT(x) x##f
+#define SQRT sqrtf
+#define SINCOS aoa_sincos_f32
+#define RCOND_MIN AOA_RCOND_MIN_F32
+#define AZ_LIMIT AOA_AZ_LIMIT_F32
+#define HALF_PI 1.57079637f /* pi/2 rounded to float (up) */
+#define NAN_T AOA_NAN_F32
+#define STATE aoa_state_f32
+#define CIS_RESULT aoa_cis_result_f32
+
+#include "estimators.template.c"

@@ -1,0 +1,16 @@
+/* Double-precision instantiation of estimators.template.c. */
+#include "aoa_internal.h"
+
+#define T double
+#define SFX(name) name##_f64
+#define LIT(x) x
+#define SQRT sqrt
+#define SINCOS aoa_sincos_f64
+#define RCOND_MIN AOA_RCOND_MIN_F64
+#define AZ_LIMIT AOA_AZ_LIMIT_F64
+#define HALF_PI 1.5707963267948966 /* pi/2 rounded to double (down) */
+#define NAN_T AOA_NAN_F64
+#define STATE aoa_state_f64
+#define CIS_RESULT aoa_cis_result_f64
+
+#include "estimators.template.c"

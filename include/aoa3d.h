@@ -1,0 +1,326 @@
+/**
+ * @file aoa3d.h
+ * @brief 3-D angle-of-arrival (AOA) localisation from multi-UAV bearings.
+ *
+ * aoa3d locates one radio emitter from the azimuth/elevation bearings that
+ * M UAVs at known positions measure.  It implements the geometric-centre
+ * estimators of Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
+ * AOA-Cross Geometric Center Localization Methods via Multi-UAV network":
+ *
+ *  - **MSD-LS**: the point with the least sum of squared distances to the 2M
+ *    bearing planes (a 3x3 linear least-squares problem, closed form);
+ *  - **CIS**: the centre of the "inscribed sphere" of those planes, found by
+ *    a fixed number K of fixed-point iterations, together with the sphere
+ *    radius r and two estimates of the angle-noise variance.
+ *
+ * Design promises (what a flight-controller integrator can rely on):
+ *  - C99, no heap, no recursion, no VLAs, no libc beyond `sqrt`/`sqrtf`.
+ *    All memory is owned by the caller; the only per-UAV storage is
+ *    `aoa_state_f32` / `aoa_state_f64`, sized by ::AOA_MAX_UAVS.
+ *  - Every loop is bounded by the UAV count m or the iteration count K, so the
+ *    worst-case time is known; CIS has no convergence test on purpose.
+ *  - **Bit-identical results on every IEEE-754 target** (x86-64, Cortex-M4F
+ *    hardware single precision, soft-float double): the library brings its
+ *    own sine/cosine (aoa_sincos_f32(), aoa_sincos_f64()), uses only
+ *    `+ - * /` and correctly rounded `sqrt` in a fixed order, and must be
+ *    compiled with `-ffp-contract=off` and never with `-ffast-math`.
+ *    The NumPy reference `pyaoa.reference` reproduces the same bits.
+ *  - Every function returns an ::aoa_status; on any error every output value
+ *    that the caller passed a buffer for is set to NaN (so a caller that
+ *    ignores the status still cannot use a stale position), and a state
+ *    object is left exactly as it was.
+ *
+ * Conventions
+ * -----------
+ *  - Positions are in any length unit (metres, say), in a right-handed
+ *    Cartesian frame with z up (ENU works).  `pos[m][3]` = {x, y, z}.
+ *  - Angles are in radians.  Azimuth is measured in the horizontal plane from
+ *    the +x axis toward +y; elevation from the horizontal plane, positive up.
+ *  - The bearing may point either from the source to the UAV (the paper's
+ *    `angle1`/`angle2`: az = atan2(y_m - y_0, x_m - x_0)) or from the UAV to
+ *    the source (az + pi, -el): both give the same two planes, so the same
+ *    estimate up to the rounding of az + pi.
+ *  - Accepted ranges: |az| <= 2 pi (::AOA_AZ_LIMIT), |el| <= pi/2 (the pi/2
+ *    of the working precision).  Outside: ::AOA_ERR_RANGE.
+ *
+ * Both precisions are in one build; a firmware link with
+ * `-ffunction-sections -fdata-sections -Wl,--gc-sections` keeps only the
+ * functions it calls.
+ *
+ * Example (firmware, float, measurements arriving one UAV at a time):
+ * @code
+ *   #include "aoa3d.h"
+ *
+ *   static aoa_state_f32 est;              // static: no heap, no big stack
+ *
+ *   void on_new_fix(void) {
+ *       aoa_reset_f32(&est);
+ *   }
+ *   void on_bearing(const float uav_pos[3], float az, float el) {
+ *       if (aoa_add_f32(&est, uav_pos, az, el) != AOA_OK) { ... }
+ *   }
+ *   void locate(void) {
+ *       float p[3];
+ *       aoa_cis_result_f32 cis;
+ *       if (aoa_solve_msd_f32(&est, p) == AOA_OK) { use(p); }
+ *       if (aoa_solve_cis_f32(&est, 3u, NULL, &cis) == AOA_OK) {
+ *           use(cis.position); use(cis.sigma2);
+ *       }
+ *   }
+ * @endcode
+ *
+ * One-shot form, for arrays you already hold:
+ * @code
+ *   float p[3];
+ *   aoa_status st = aoa_msd_ls_f32(pos, az, el, m, p);
+ * @endcode
+ */
+#ifndef AOA3D_H
+#define AOA3D_H
+
+#include <stddef.h>
+
+#define AOA3D_VERSION_MAJOR 0
+#define AOA3D_VERSION_MINOR 1
+#define AOA3D_VERSION_PATCH 0
+#define AOA3D_VERSION_STRING "0.1.0"
+
+/**
+ * Capacity of a state object: the most UAVs one estimate can use.
+ * A compile-time constant so that the state is a plain struct the caller
+ * declares `static`.  The library and every file that includes this header
+ * must see the same value: the meson build passes `-DAOA_MAX_UAVS=N` (option
+ * `max_uavs`) to both, through the exported dependency.
+ * Memory per state: 10 * AOA_MAX_UAVS numbers of the precision, plus 16.
+ */
+#ifndef AOA_MAX_UAVS
+#define AOA_MAX_UAVS 256
+#endif
+
+/** Fewest UAVs for a unique fix: two non-collinear bearings give 4 planes. */
+#define AOA_MIN_UAVS 2
+
+/** Largest CIS iteration count accepted (bounds the worst-case time). */
+#define AOA_MAX_ITERATIONS 1000u
+
+/**
+ * Geometry is rejected as ill-conditioned (::AOA_ERR_ILL_CONDITIONED) when
+ * the Frobenius-norm reciprocal condition number of the 3x3 normal matrix,
+ * |det N| / (||N||_F ||N^-1 * det N||_F), is below this value.  At the
+ * limit, rounding alone moves the solution by about 1e-5 * 6e-8 ... i.e.
+ * cond * eps: 0.6 % (float) or 2e-6 relative (double) of the scene size.
+ */
+#define AOA_RCOND_MIN_F32 1e-5f
+#define AOA_RCOND_MIN_F64 1e-10
+
+/** Largest accepted |azimuth|, radians (2 pi). */
+#define AOA_AZ_LIMIT_F32 6.28318548f
+#define AOA_AZ_LIMIT_F64 6.283185307179586
+
+#if AOA_MAX_UAVS < AOA_MIN_UAVS || AOA_MAX_UAVS > 65536
+#error "AOA_MAX_UAVS must be in [2, 65536]"
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * Status of every call: 0 on success, negative on error.
+ * After an error, outputs hold NaN and states are unchanged.
+ */
+typedef enum aoa_status {
+    AOA_OK = 0,                   /**< success; outputs are finite */
+    AOA_ERR_NULL = -1,            /**< a required pointer is NULL */
+    AOA_ERR_TOO_FEW = -2,         /**< fewer than ::AOA_MIN_UAVS UAVs */
+    AOA_ERR_TOO_MANY = -3,        /**< more than ::AOA_MAX_UAVS UAVs */
+    AOA_ERR_NONFINITE = -4,       /**< NaN or infinity in an input */
+    AOA_ERR_RANGE = -5,           /**< |az| > 2 pi or |el| > pi/2 */
+    AOA_ERR_ILL_CONDITIONED = -6, /**< planes do not fix a point (UAVs
+                                       collinear with the source, all at one
+                                       point, ...): rcond < AOA_RCOND_MIN */
+    AOA_ERR_ITERATIONS = -7,      /**< K > ::AOA_MAX_ITERATIONS */
+    AOA_ERR_OVERFLOW = -8         /**< a result overflowed (coordinates too
+                                       large for the precision) */
+} aoa_status;
+
+/** Short name of a status ("AOA_OK", "AOA_ERR_NULL", ...); never NULL. */
+const char *aoa_status_name(int status);
+
+/**
+ * Estimation state: the UAVs added so far.  Caller-owned; declare it
+ * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 64 bytes).
+ * Fields are private: use the functions below.
+ *
+ * Positions are stored relative to the first UAV added (`origin`), which
+ * keeps the plane offsets b small and the 3x3 solve accurate even for large
+ * absolute coordinates.
+ */
+typedef struct aoa_state_f32 {
+    size_t m;                     /**< UAVs added */
+    float origin[3];              /**< first UAV's position */
+    float nrm[6];                 /**< normal matrix N: xx xy xz yy yz zz */
+    float rhs[3];                 /**< right-hand side A^T b */
+    float rel[AOA_MAX_UAVS][3];   /**< UAV position minus origin */
+    float az_n[AOA_MAX_UAVS][2];  /**< azimuth-plane normal (x, y) */
+    float az_b[AOA_MAX_UAVS];     /**< azimuth-plane offset */
+    float el_n[AOA_MAX_UAVS][3];  /**< elevation-plane normal */
+    float el_b[AOA_MAX_UAVS];     /**< elevation-plane offset */
+} aoa_state_f32;
+
+/** Double-precision twin of ::aoa_state_f32. */
+typedef struct aoa_state_f64 {
+    size_t m;
+    double origin[3];
+    double nrm[6];
+    double rhs[3];
+    double rel[AOA_MAX_UAVS][3];
+    double az_n[AOA_MAX_UAVS][2];
+    double az_b[AOA_MAX_UAVS];
+    double el_n[AOA_MAX_UAVS][3];
+    double el_b[AOA_MAX_UAVS];
+} aoa_state_f64;
+
+/** What CIS returns. */
+typedef struct aoa_cis_result_f32 {
+    float position[3];  /**< estimate u_K, length unit of the input */
+    float radius;       /**< mean distance of u_K to the 2M planes */
+    float sigma2_paper; /**< the paper's noise estimate (eq. `sigma2`, as
+                             printed), rad^2: 4 M^2 r^2 / sum d^2
+                             (cos^2 el + 1) at u_K.  Inconsistent: about
+                             M times too large (see docs/NOISE.md) */
+    float sigma2;       /**< consistent estimate of the angle-noise
+                             variance (sigma_az = sigma_el assumed), rad^2,
+                             from the MSD-LS residuals v:
+                             (pi/2) (S_v / D1_v)^2 * 2M / (2M - 3), with
+                             S_v = sum of |residual| over the 2M planes and
+                             D1_v = sum d_m (|cos el_m| + 1) */
+} aoa_cis_result_f32;
+
+/** Double-precision twin of ::aoa_cis_result_f32. */
+typedef struct aoa_cis_result_f64 {
+    double position[3];
+    double radius;
+    double sigma2_paper;
+    double sigma2;
+} aoa_cis_result_f64;
+
+/* ------------------------------------------------------------------ */
+/* Incremental API: reset, add one UAV at a time, solve.              */
+/* ------------------------------------------------------------------ */
+
+/**
+ * Empty a state.
+ * @param[out] s  state to clear (not NULL)
+ * @return ::AOA_OK, or ::AOA_ERR_NULL.
+ */
+aoa_status aoa_reset_f32(aoa_state_f32 *s);
+aoa_status aoa_reset_f64(aoa_state_f64 *s);
+
+/**
+ * Add one UAV's bearing.  Costs one sincos pair per angle and 17 multiply-
+ * adds; the normal equations are updated at once, so the solves below cost
+ * O(1) (MSD-LS) or O(K m) (CIS).
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z} (not NULL, finite)
+ * @param[in] az     azimuth, rad, |az| <= 2 pi
+ * @param[in] el     elevation, rad, |el| <= pi/2
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE,
+ *         ::AOA_ERR_TOO_MANY (state full), ::AOA_ERR_OVERFLOW (position
+ *         minus origin overflows).  On error the state is unchanged.
+ */
+aoa_status aoa_add_f32(aoa_state_f32 *s, const float pos[3], float az,
+                       float el);
+aoa_status aoa_add_f64(aoa_state_f64 *s, const double pos[3], double az,
+                       double el);
+
+/**
+ * MSD-LS estimate from the UAVs in a state.
+ * @param[in] s     state (not NULL)
+ * @param[out] out  position {x, y, z} (not NULL); NaN on error
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.
+ */
+aoa_status aoa_solve_msd_f32(const aoa_state_f32 *s, float out[3]);
+aoa_status aoa_solve_msd_f64(const aoa_state_f64 *s, double out[3]);
+
+/**
+ * CIS estimate: K fixed-point iterations
+ *   r_{k+1} = (1/2M) sum_j |a_j . u_k - b_j|,
+ *   u_{k+1} = N^-1 (A^T b + r_{k+1} sum_j a_j sign(a_j . u_k - b_j)),
+ * with N^-1 formed once; then the radius and noise estimates at u_K.
+ * K = 0 returns the start point (MSD-LS when init is NULL, bit for bit).
+ * @param[in] s      state (not NULL)
+ * @param[in] iterations  K, 0 .. ::AOA_MAX_ITERATIONS
+ * @param[in] init   start point {x, y, z}, or NULL for MSD-LS
+ * @param[out] out   result (not NULL); all NaN on error
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ITERATIONS, ::AOA_ERR_NONFINITE (init),
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.
+ */
+aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
+                             const float init[3], aoa_cis_result_f32 *out);
+aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
+                             const double init[3], aoa_cis_result_f64 *out);
+
+/* ------------------------------------------------------------------ */
+/* One-shot API over arrays (what the Python wrapper calls).          */
+/* ------------------------------------------------------------------ */
+
+/**
+ * MSD-LS over arrays.  Needs no state: the normal equations are summed on
+ * the fly.  Same bits as reset + add each UAV + aoa_solve_msd.
+ * @param[in] pos  m UAV positions
+ * @param[in] az   m azimuths, rad
+ * @param[in] el   m elevations, rad
+ * @param[in] m    UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out position; NaN on error
+ * @return as aoa_add_f32() and aoa_solve_msd_f32(); the first failing UAV
+ *         decides an input error.
+ */
+aoa_status aoa_msd_ls_f32(const float pos[][3], const float az[],
+                          const float el[], size_t m, float out[3]);
+aoa_status aoa_msd_ls_f64(const double pos[][3], const double az[],
+                          const double el[], size_t m, double out[3]);
+
+/**
+ * CIS over arrays.  `work` is scratch the caller owns (declare it static on
+ * a microcontroller); its previous contents do not matter.
+ * @param[in] pos, az, el, m  as aoa_msd_ls_f32()
+ * @param[in] iterations      K
+ * @param[in] init            start point or NULL (MSD-LS)
+ * @param[out] work           scratch state (not NULL)
+ * @param[out] out            result; NaN on error
+ */
+aoa_status aoa_cis_f32(const float pos[][3], const float az[],
+                       const float el[], size_t m, unsigned iterations,
+                       const float init[3], aoa_state_f32 *work,
+                       aoa_cis_result_f32 *out);
+aoa_status aoa_cis_f64(const double pos[][3], const double az[],
+                       const double el[], size_t m, unsigned iterations,
+                       const double init[3], aoa_state_f64 *work,
+                       aoa_cis_result_f64 *out);
+
+/* ------------------------------------------------------------------ */
+/* Portable sine and cosine (exposed for tests and for reuse).        */
+/* ------------------------------------------------------------------ */
+
+/**
+ * sin and cos of x, identical bits on every IEEE-754 target.
+ * Cody-Waite reduction by pi/4 and Cephes minimax polynomials.
+ * Accuracy (measured by tests/c/test_sincos.c against long double):
+ * see README; within 1 ulp (float) / 2 ulp (double) for |x| <= 2 pi.
+ * Valid for |x| <= 8192 (float) / 1e6 (double); beyond, reduction loses
+ * accuracy (the estimators only pass |x| <= 2 pi).
+ * @param[in] x     angle, rad
+ * @param[out] s    sin x (not NULL)
+ * @param[out] c    cos x (not NULL)
+ */
+void aoa_sincos_f32(float x, float *s, float *c);
+void aoa_sincos_f64(double x, double *s, double *c);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* AOA3D_H */

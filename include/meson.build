@@ -1,0 +1,2 @@
+aoa3d_inc = include_directories('.')
+install_headers('aoa3d.h')

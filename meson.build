@@ -1,0 +1,40 @@
+project('aoa3d', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>=1.1.0',
+  default_options: [
+    'c_std=c99',
+    'warning_level=3',
+    'buildtype=release',
+    'b_ndebug=if-release',
+  ],
+)
+
+cc = meson.get_compiler('c')
+
+# Bit-exactness: no fused multiply-add on one target and not another, and
+# never -ffast-math.  -fno-math-errno only lets sqrt inline to one
+# instruction (errno is never read); it changes no value.
+fp_args = cc.get_supported_arguments(['-ffp-contract=off', '-fno-math-errno'])
+
+# The strict set the core and its tests build with (warnings are errors).
+strict_args = cc.get_supported_arguments([
+  '-Wconversion', '-Wdouble-promotion', '-Wshadow', '-Wstrict-prototypes',
+  '-Wmissing-prototypes', '-Wcast-qual', '-Wvla',
+])
+
+# Let a firmware link drop what it does not call.
+section_args = cc.get_supported_arguments(['-ffunction-sections', '-fdata-sections'])
+
+max_uavs_arg = '-DAOA_MAX_UAVS=@0@'.format(get_option('max_uavs'))
+
+subdir('include')
+subdir('csrc')
+
+if get_option('tests') and not meson.is_cross_build()
+  subdir('tests')
+endif
+
+if get_option('python')
+  subdir('pyaoa')
+endif

@@ -1,0 +1,134 @@
+"""Argument normalisation shared by the extension wrapper and the NumPy
+reference, so that both accept exactly the same inputs.
+
+Rules (the public contract, documented in the README):
+
+* ``positions`` has shape ``(..., M, 3)``; ``azimuth`` and ``elevation``
+  ``(..., M)``; an optional ``init`` ``(..., 3)``.  The leading ``...``
+  dimensions are a batch and broadcast NumPy-style against each other.
+* dtype: if every float input is float32 (or float16) the float32 core runs;
+  otherwise float64.  Integers and bools are converted to float64.  Complex,
+  object, string and long double inputs raise ``TypeError``.
+* Any layout is accepted (non-contiguous, read-only): inputs are copied into
+  contiguous arrays of the working dtype, never modified.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """Inputs flattened to a C-contiguous batch of N cases."""
+
+    pos: np.ndarray  # (N, M, 3)
+    az: np.ndarray  # (N, M)
+    el: np.ndarray  # (N, M)
+    init: Optional[np.ndarray]  # (N, 3) or None
+    batch_shape: tuple
+    dtype: np.dtype
+
+    @property
+    def n(self) -> int:
+        return self.pos.shape[0]
+
+    @property
+    def m(self) -> int:
+        return self.pos.shape[1]
+
+
+def _as_real_array(name: str, x) -> np.ndarray:
+    a = np.asarray(x)
+    k = a.dtype.kind
+    if k in "biu":
+        return a.astype(np.float64)
+    if k != "f" or a.dtype == np.longdouble and np.longdouble != np.float64:
+        raise TypeError(
+            f"{name}: unsupported dtype {a.dtype}; use float32 or float64 "
+            "(integers are converted to float64)"
+        )
+    if a.dtype == np.float16:
+        return a.astype(np.float32)
+    return a
+
+
+def working_dtype(*arrays: np.ndarray) -> np.dtype:
+    """float32 if every array is float32, else float64."""
+    if all(a.dtype == np.float32 for a in arrays):
+        return np.dtype(np.float32)
+    return np.dtype(np.float64)
+
+
+def prepare(positions, azimuth, elevation, init=None) -> Prepared:
+    """Validate shapes and dtypes, broadcast the batch, return contiguous
+    working arrays.  Raises ``ValueError`` (shapes) or ``TypeError`` (dtypes)."""
+    pos = _as_real_array("positions", positions)
+    az = _as_real_array("azimuth", azimuth)
+    el = _as_real_array("elevation", elevation)
+    ini = None if init is None else _as_real_array("init", init)
+
+    if pos.ndim < 2 or pos.shape[-1] != 3:
+        raise ValueError(
+            f"positions must have shape (..., M, 3), got {pos.shape}"
+        )
+    if az.ndim < 1 or el.ndim < 1:
+        raise ValueError("azimuth and elevation must have shape (..., M)")
+    m = pos.shape[-2]
+    if az.shape[-1] != m or el.shape[-1] != m:
+        raise ValueError(
+            f"mismatched UAV count: positions has M={m}, azimuth "
+            f"{az.shape[-1]}, elevation {el.shape[-1]}"
+        )
+    if ini is not None and (ini.ndim < 1 or ini.shape[-1] != 3):
+        raise ValueError(f"init must have shape (..., 3), got {ini.shape}")
+
+    shapes = [pos.shape[:-2], az.shape[:-1], el.shape[:-1]]
+    if ini is not None:
+        shapes.append(ini.shape[:-1])
+    try:
+        batch = np.broadcast_shapes(*shapes)
+    except ValueError:
+        raise ValueError(
+            "batch dimensions do not broadcast: positions "
+            f"{pos.shape}, azimuth {az.shape}, elevation {el.shape}"
+            + ("" if ini is None else f", init {ini.shape}")
+        ) from None
+
+    dt = working_dtype(*([pos, az, el] + ([] if ini is None else [ini])))
+    n = int(np.prod(batch, dtype=np.int64))
+
+    def flat(a, tail):
+        b = np.broadcast_to(a.astype(dt, copy=False), batch + tail)
+        return np.ascontiguousarray(b.reshape((n,) + tail))
+
+    return Prepared(
+        pos=flat(pos, (m, 3)),
+        az=flat(az, (m,)),
+        el=flat(el, (m,)),
+        init=None if ini is None else flat(ini, (3,)),
+        batch_shape=tuple(batch),
+        dtype=dt,
+    )
+
+
+def check_iterations(iterations, limit: int) -> int:
+    """An iteration count must be an integer; the range check is the core's
+    (so that an out-of-range count gives AOA_ERR_ITERATIONS per case)."""
+    if isinstance(iterations, (bool, np.bool_)) or not isinstance(
+        iterations, (int, np.integer)
+    ):
+        raise TypeError(f"iterations must be an int, got {iterations!r}")
+    it = int(iterations)
+    if it < 0:
+        raise ValueError(f"iterations must be >= 0, got {it}")
+    return it
+
+
+def check_on_error(on_error: str) -> str:
+    if on_error not in ("raise", "nan"):
+        raise ValueError(f"on_error must be 'raise' or 'nan', got {on_error!r}")
+    return on_error

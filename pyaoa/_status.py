@@ -1,0 +1,81 @@
+"""Status codes of the C core (``aoa_status`` in ``include/aoa3d.h``) and the
+exception that carries them.  Pure Python: the reference uses it too."""
+
+from __future__ import annotations
+
+import numpy as np
+
+OK = 0
+ERR_NULL = -1
+ERR_TOO_FEW = -2
+ERR_TOO_MANY = -3
+ERR_NONFINITE = -4
+ERR_RANGE = -5
+ERR_ILL_CONDITIONED = -6
+ERR_ITERATIONS = -7
+ERR_OVERFLOW = -8
+
+#: code -> name, as ``aoa_status_name`` spells it
+STATUS_NAMES = {
+    OK: "AOA_OK",
+    ERR_NULL: "AOA_ERR_NULL",
+    ERR_TOO_FEW: "AOA_ERR_TOO_FEW",
+    ERR_TOO_MANY: "AOA_ERR_TOO_MANY",
+    ERR_NONFINITE: "AOA_ERR_NONFINITE",
+    ERR_RANGE: "AOA_ERR_RANGE",
+    ERR_ILL_CONDITIONED: "AOA_ERR_ILL_CONDITIONED",
+    ERR_ITERATIONS: "AOA_ERR_ITERATIONS",
+    ERR_OVERFLOW: "AOA_ERR_OVERFLOW",
+}
+
+_MEANING = {
+    ERR_NULL: "a required array is missing",
+    ERR_TOO_FEW: "fewer than 2 UAVs",
+    ERR_TOO_MANY: "more UAVs than the core's capacity (pyaoa.MAX_UAVS)",
+    ERR_NONFINITE: "NaN or infinity in an input",
+    ERR_RANGE: "azimuth beyond +-2 pi or elevation beyond +-pi/2",
+    ERR_ILL_CONDITIONED: "the bearings do not fix a point (collinear or "
+    "coincident UAVs, ...)",
+    ERR_ITERATIONS: "iteration count out of range",
+    ERR_OVERFLOW: "a result overflowed (coordinates too large for the dtype)",
+}
+
+
+def status_name(code: int) -> str:
+    """Name of a status code, e.g. ``status_name(-6) == 'AOA_ERR_ILL_CONDITIONED'``."""
+    return STATUS_NAMES.get(int(code), "AOA_ERR_UNKNOWN")
+
+
+class AOAError(ValueError):
+    """An estimate failed.
+
+    Attributes
+    ----------
+    status : int
+        The C status code (negative).
+    name : str
+        Its name, e.g. ``'AOA_ERR_ILL_CONDITIONED'``.
+    index : tuple of int or None
+        Batch index of the first failing case (``None`` for a single case).
+    """
+
+    def __init__(self, status: int, index=None, detail: str = ""):
+        self.status = int(status)
+        self.name = status_name(status)
+        self.index = index
+        where = "" if index is None or index == () else f" at batch index {index}"
+        msg = f"{self.name}{where}: {_MEANING.get(self.status, 'unknown error')}"
+        if detail:
+            msg += f" ({detail})"
+        super().__init__(msg)
+
+
+def raise_on_error(status: np.ndarray) -> None:
+    """Raise :class:`AOAError` for the first non-zero entry of ``status``."""
+    status = np.asarray(status)
+    bad = np.flatnonzero(status.reshape(-1) != OK)
+    if bad.size:
+        flat = int(bad[0])
+        index = np.unravel_index(flat, status.shape) if status.ndim else ()
+        index = tuple(int(i) for i in index)
+        raise AOAError(int(status.reshape(-1)[flat]), index if status.ndim else None)

@@ -1,0 +1,94 @@
+"""Cramer-Rao lower bound for 3-D AOA localisation, derived from the model.
+
+The paper's printed bound (label `CRLB`) has typos (the variances multiply
+where they should divide and some entries carry cos^2 phi twice), so it is
+not used. Instead, with independent Gaussian noise on theta_m and phi_m,
+
+    J(u_0) = sum_m  g_theta,m g_theta,m^T / sigma_az^2
+                  + g_phi,m   g_phi,m^T   / sigma_el^2,
+
+where g are the gradients of theta_m and phi_m with respect to u_0. With
+(dx, dy, dz) = u_m - u_0, rho_m = hypot(dx, dy) and d_m = ||u_m - u_0||:
+
+    g_theta = [ dy, -dx, 0 ] / rho^2          = a_theta / (d cos phi)
+    g_phi   = [ dz dx / rho, dz dy / rho, -rho ] / d^2 = a_phi / d
+
+(a_theta, a_phi are the paper's unit plane normals `a_thetai`, `a_phii`).
+The bound on any unbiased estimator's covariance is J^-1 and its trace bounds
+the MSE.
+"""
+
+import numpy as np
+
+__all__ = ["angles_jacobian", "fisher_information", "crlb", "crlb_trace"]
+
+
+def angles_jacobian(positions, source):
+    """Analytic Jacobian of (theta_m, phi_m) with respect to the source.
+
+    Parameters
+    ----------
+    positions : array_like, shape (..., M, 3)
+    source : array_like, shape (..., 3)
+
+    Returns
+    -------
+    ndarray, shape (..., M, 2, 3)
+        ``[..., m, 0, :]`` is d theta_m / d u_0 and ``[..., m, 1, :]`` is
+        d phi_m / d u_0. Undefined (inf/nan) for a UAV directly above or
+        below the source (rho = 0), where the azimuth itself is undefined.
+    """
+    positions = np.asarray(positions, dtype=np.float64)
+    source = np.asarray(source, dtype=np.float64)
+    delta = positions - source[..., None, :]
+    dx, dy, dz = delta[..., 0], delta[..., 1], delta[..., 2]
+    rho2 = dx * dx + dy * dy
+    rho = np.sqrt(rho2)
+    d2 = rho2 + dz * dz
+
+    jac = np.empty(delta.shape[:-1] + (2, 3))
+    # Moving the source by +du moves the relative vector by -du, hence signs.
+    jac[..., 0, 0] = dy / rho2
+    jac[..., 0, 1] = -dx / rho2
+    jac[..., 0, 2] = 0.0
+    jac[..., 1, 0] = dz * dx / (rho * d2)
+    jac[..., 1, 1] = dz * dy / (rho * d2)
+    jac[..., 1, 2] = -rho / d2
+    return jac
+
+
+def fisher_information(positions, source, sigma_az, sigma_el):
+    """Fisher information of the source position from M bearing pairs.
+
+    Parameters
+    ----------
+    positions : array_like, shape (..., M, 3)
+    source : array_like, shape (..., 3)
+    sigma_az, sigma_el : float or array_like
+        Noise standard deviations (radians), broadcastable to (..., M).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    jac = angles_jacobian(positions, source)
+    w_az = 1.0 / np.square(np.asarray(sigma_az, dtype=np.float64))
+    w_el = 1.0 / np.square(np.asarray(sigma_el, dtype=np.float64))
+    w_az = np.broadcast_to(w_az, jac.shape[:-2])
+    w_el = np.broadcast_to(w_el, jac.shape[:-2])
+    g_az, g_el = jac[..., 0, :], jac[..., 1, :]
+    return (np.einsum("...mi,...mj,...m->...ij", g_az, g_az, w_az)
+            + np.einsum("...mi,...mj,...m->...ij", g_el, g_el, w_el))
+
+
+def crlb(positions, source, sigma_az, sigma_el):
+    """CRLB on the covariance of an unbiased source-position estimate.
+
+    Returns ``inv(fisher_information(...))``, shape (..., 3, 3).
+    """
+    return np.linalg.inv(fisher_information(positions, source, sigma_az, sigma_el))
+
+
+def crlb_trace(positions, source, sigma_az, sigma_el):
+    """Bound on the MSE E||u_hat - u_0||^2: trace of the CRLB, shape (...,)."""
+    return np.trace(crlb(positions, source, sigma_az, sigma_el), axis1=-2, axis2=-1)
