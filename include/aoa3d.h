@@ -307,14 +307,16 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
 
 /**
  * sin and cos of x, identical bits on every IEEE-754 target.
- * Cody-Waite reduction by pi/4 and Cephes minimax polynomials.
- * Accuracy (measured by tests/c/test_sincos.c against long double):
- * see README; within 1 ulp (float) / 2 ulp (double) for |x| <= 2 pi.
- * Valid for |x| <= 8192 (float) / 1e6 (double); beyond, reduction loses
- * accuracy (the estimators only pass |x| <= 2 pi).
+ * Cody-Waite reduction by pi/4 carried in two words, Cephes minimax
+ * polynomials, an exactly formed 1 - t^2/2 for the cosine.
+ * Accuracy for |x| <= 2 pi, measured by tests/c/test_sincos.c against
+ * double (for float) and long double (for double) references: below 1 ulp
+ * in both precisions (figures in the README).
+ * sin(+-0) = +-0.  NaN, infinities and |x| > 2048 (float) / 524288
+ * (double) give NaN: beyond those the reduction would lose its exactness.
  * @param[in] x     angle, rad
- * @param[out] s    sin x (not NULL)
- * @param[out] c    cos x (not NULL)
+ * @param[out] s    sin x (NULL: nothing is written)
+ * @param[out] c    cos x (NULL: nothing is written)
  */
 void aoa_sincos_f32(float x, float *s, float *c);
 void aoa_sincos_f64(double x, double *s, double *c);

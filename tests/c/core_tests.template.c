@@ -1,0 +1,485 @@
+/*
+ * Unit tests of the estimators, written once for both precisions.
+ * test_core.c includes this file twice, with T, SFX(name), LIT(x), TOL and
+ * the type names defined (as the core itself does).
+ *
+ * Every output buffer sits in a struct followed by guard words, checked
+ * after each call: a write past an output fails the test.
+ */
+
+#define GUARD_WORD 0xA5A5A5A5u
+
+typedef struct {
+    T v[3];
+    uint32_t guard[4];
+} SFX(out3);
+
+typedef struct {
+    CIS_RESULT r;
+    uint32_t guard[4];
+} SFX(outcis);
+
+static void SFX(arm3)(SFX(out3) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
+    for (k = 0; k < 3; ++k) o->v[k] = LIT(12345.0);
+}
+
+static int SFX(guard3_ok)(const SFX(out3) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) {
+        if (o->guard[k] != GUARD_WORD) return 0;
+    }
+    return 1;
+}
+
+static void SFX(armcis)(SFX(outcis) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
+    memset(&o->r, 0, sizeof o->r);
+}
+
+static int SFX(guardcis_ok)(const SFX(outcis) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) {
+        if (o->guard[k] != GUARD_WORD) return 0;
+    }
+    return 1;
+}
+
+static int SFX(all_nan3)(const T v[3])
+{
+    return v[0] != v[0] && v[1] != v[1] && v[2] != v[2];
+}
+
+static int SFX(cis_all_nan)(const CIS_RESULT *r)
+{
+    return SFX(all_nan3)(r->position) && r->radius != r->radius &&
+           r->sigma2_paper != r->sigma2_paper && r->sigma2 != r->sigma2;
+}
+
+/* A scene: m UAVs and noiseless bearings toward the source (computed in
+ * long double, then rounded to T). */
+typedef struct {
+    size_t m;
+    T pos[MAXM][3];
+    T az[MAXM];
+    T el[MAXM];
+    double src[3];
+    double scale; /* largest UAV-source distance: sets the tolerance */
+} SFX(scene);
+
+/* Bearing of the source from each UAV (reverse = 0), or of each UAV from
+ * the source (reverse = 1): both conventions must give the same planes. */
+static void SFX(bearings)(SFX(scene) *s, int reverse)
+{
+    size_t i;
+    s->scale = 0.0;
+    for (i = 0; i < s->m; ++i) {
+        long double dx = (long double)s->src[0] - (long double)s->pos[i][0];
+        long double dy = (long double)s->src[1] - (long double)s->pos[i][1];
+        long double dz = (long double)s->src[2] - (long double)s->pos[i][2];
+        long double h = sqrtl(dx * dx + dy * dy);
+        long double d = sqrtl(dx * dx + dy * dy + dz * dz);
+        if (reverse) {
+            dx = -dx;
+            dy = -dy;
+            dz = -dz;
+        }
+        s->az[i] = (T)atan2l(dy, dx);
+        s->el[i] = (T)atan2l(dz, h);
+        if ((double)d > s->scale) s->scale = (double)d;
+    }
+}
+
+/* UAVs uniform in a cube of side `side` centred on c; source at src. */
+static void SFX(cube_scene)(SFX(scene) *s, size_t m, double side,
+                            const double c[3], const double src[3])
+{
+    size_t i;
+    int k;
+    s->m = m;
+    for (k = 0; k < 3; ++k) s->src[k] = src[k];
+    for (i = 0; i < m; ++i) {
+        for (k = 0; k < 3; ++k) {
+            s->pos[i][k] = (T)(c[k] + side * (check_uniform() - 0.5));
+        }
+    }
+    SFX(bearings)(s, 0);
+}
+
+static double SFX(err)(const T p[3], const double src[3])
+{
+    double e = 0.0;
+    int k;
+    for (k = 0; k < 3; ++k) {
+        double d = (double)p[k] - src[k];
+        e += d * d;
+    }
+    return sqrt(e);
+}
+
+/* Noiseless bearings recover the source: MSD-LS, CIS with K = 5, the
+ * incremental API; to TOL times the scene scale (rounding of the inputs
+ * and of the solve, amplified by the geometry's conditioning). */
+static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
+{
+    static STATE st;
+    SFX(out3) o;
+    SFX(outcis) c;
+    size_t i;
+    aoa_status r;
+
+    SFX(arm3)(&o);
+    r = SFX(aoa_msd_ls)((const T(*)[3])s->pos, s->az, s->el, s->m, o.v);
+    CHECK_MSG(r == AOA_OK, "%s: msd status %d", name, (int)r);
+    CHECK_MSG(SFX(err)(o.v, s->src) <= tol * s->scale,
+              "%s: msd error %g > %g", name, SFX(err)(o.v, s->src),
+              tol * s->scale);
+    CHECK(SFX(guard3_ok)(&o));
+
+    SFX(armcis)(&c);
+    r = SFX(aoa_cis)((const T(*)[3])s->pos, s->az, s->el, s->m, 5u, NULL, &st,
+                     &c.r);
+    CHECK_MSG(r == AOA_OK, "%s: cis status %d", name, (int)r);
+    CHECK_MSG(SFX(err)(c.r.position, s->src) <= tol * s->scale,
+              "%s: cis error %g", name, SFX(err)(c.r.position, s->src));
+    CHECK(SFX(guardcis_ok)(&c));
+    CHECK(c.r.radius >= LIT(0.0) && c.r.sigma2 >= LIT(0.0));
+
+    /* Incremental API: the same bits as the one-shot form. */
+    {
+        SFX(out3) o2;
+        SFX(arm3)(&o2);
+        CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+        for (i = 0; i < s->m; ++i) {
+            CHECK(SFX(aoa_add)(&st, s->pos[i], s->az[i], s->el[i]) == AOA_OK);
+        }
+        CHECK(SFX(aoa_solve_msd)(&st, o2.v) == AOA_OK);
+        CHECK_MSG(memcmp(o.v, o2.v, sizeof o.v) == 0, "%s: incremental msd",
+                  name);
+        CHECK(SFX(guard3_ok)(&o2));
+    }
+}
+
+static void SFX(test_geometries)(void)
+{
+    static SFX(scene) s;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    int trial;
+
+    /* The paper's scene: M = 20 in a 50-cube around the source. */
+    for (trial = 0; trial < 50; ++trial) {
+        const double src[3] = {0.0, 0.0, 0.0};
+        SFX(cube_scene)(&s, 20, 50.0, zero, src);
+        SFX(test_recovery)("paper cube", &s, TOL);
+    }
+    /* Every M from the minimum to 32, source off-centre. */
+    for (trial = 2; trial <= 32; ++trial) {
+        const double src[3] = {7.0, -3.0, 11.0};
+        SFX(cube_scene)(&s, (size_t)trial, 50.0, zero, src);
+        SFX(test_recovery)("M sweep", &s, TOL);
+    }
+    /* Far-away source: 2 km from a 50-cube (ill-conditioned along the
+     * bearing: tolerance grows with (range / baseline)). */
+    for (trial = 0; trial < 20; ++trial) {
+        const double src[3] = {2000.0, 300.0, 100.0};
+        SFX(cube_scene)(&s, 8, 50.0, zero, src);
+        SFX(test_recovery)("far source", &s, TOL * 2000.0);
+    }
+    /* Large absolute coordinates (UTM-like): the core centres on UAV 0. */
+    for (trial = 0; trial < 20; ++trial) {
+        const double c[3] = {4.0e5, 5.6e6, 300.0};
+        const double src[3] = {4.0e5 + 10.0, 5.6e6 - 5.0, 290.0};
+        SFX(cube_scene)(&s, 10, 100.0, c, src);
+        /* the inputs themselves are rounded to T at 5.6e6 */
+        SFX(test_recovery)("large offset", &s, TOL * 1.0e5);
+    }
+    /* Nearly degenerate: UAVs close to a line that misses the source by
+     * 20 % of the line's length. */
+    for (trial = 0; trial < 20; ++trial) {
+        size_t i;
+        s.m = 6;
+        s.src[0] = 10.0;
+        s.src[1] = 20.0;
+        s.src[2] = 5.0;
+        for (i = 0; i < s.m; ++i) {
+            double t = (double)i * 20.0;
+            s.pos[i][0] = (T)(t + 0.5 * (check_uniform() - 0.5));
+            s.pos[i][1] = (T)(0.5 * (check_uniform() - 0.5));
+            s.pos[i][2] = (T)(0.5 * (check_uniform() - 0.5));
+        }
+        SFX(bearings)(&s, 0);
+        SFX(test_recovery)("near line", &s, TOL * 100.0);
+    }
+}
+
+/* Bearings toward the source or away from it: the same planes, so the same
+ * estimate up to the rounding of az + pi and -el. */
+static void SFX(test_bearing_direction)(void)
+{
+    static SFX(scene) s;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const double src[3] = {3.0, -4.0, 2.0};
+    T a[3], b[3];
+    int k;
+    SFX(cube_scene)(&s, 12, 50.0, zero, src);
+    CHECK(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m, a) ==
+          AOA_OK);
+    SFX(bearings)(&s, 1);
+    CHECK(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m, b) ==
+          AOA_OK);
+    for (k = 0; k < 3; ++k) {
+        CHECK_MSG(fabs((double)a[k] - (double)b[k]) <= TOL * s.scale,
+                  "direction: %g vs %g", (double)a[k], (double)b[k]);
+    }
+}
+
+/* CIS with K = 0 is MSD-LS exactly; K = 0 with init returns init. */
+static void SFX(test_cis_k0)(void)
+{
+    static SFX(scene) s;
+    static STATE st;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const double src[3] = {1.0, 2.0, 3.0};
+    SFX(out3) o;
+    SFX(outcis) c;
+    int trial;
+    for (trial = 0; trial < 20; ++trial) {
+        size_t i;
+        SFX(cube_scene)(&s, 4u + (size_t)trial, 50.0, zero, src);
+        for (i = 0; i < s.m; ++i) { /* noisy: the LS point is not exact */
+            s.az[i] = s.az[i] + (T)(0.02 * (check_uniform() - 0.5));
+            s.el[i] = s.el[i] + (T)(0.02 * (check_uniform() - 0.5));
+        }
+        SFX(arm3)(&o);
+        SFX(armcis)(&c);
+        CHECK(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m, o.v) ==
+              AOA_OK);
+        CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 0u, NULL,
+                           &st, &c.r) == AOA_OK);
+        CHECK(memcmp(o.v, c.r.position, sizeof o.v) == 0);
+        CHECK(SFX(guard3_ok)(&o) && SFX(guardcis_ok)(&c));
+    }
+}
+
+/* Every status code, and what the outputs hold after it. */
+static void SFX(test_statuses)(void)
+{
+    static SFX(scene) s;
+    static STATE st, before;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const double src[3] = {0.0, 0.0, 0.0};
+    T p0[3] = {LIT(0.0), LIT(0.0), LIT(0.0)};
+    SFX(out3) o;
+    SFX(outcis) c;
+    size_t i;
+
+    SFX(cube_scene)(&s, 8, 50.0, zero, src);
+
+#define EXPECT_MSD(expr, code)                                             \
+    do {                                                                   \
+        SFX(arm3)(&o);                                                     \
+        CHECK_MSG((expr) == (code), "%s", #expr);                          \
+        CHECK(SFX(all_nan3)(o.v) && SFX(guard3_ok)(&o));                   \
+    } while (0)
+#define EXPECT_CIS(expr, code)                                             \
+    do {                                                                   \
+        SFX(armcis)(&c);                                                   \
+        CHECK_MSG((expr) == (code), "%s", #expr);                          \
+        CHECK(SFX(cis_all_nan)(&c.r) && SFX(guardcis_ok)(&c));             \
+    } while (0)
+
+    /* AOA_ERR_NULL: each pointer. */
+    EXPECT_MSD(SFX(aoa_msd_ls)(NULL, s.az, s.el, s.m, o.v), AOA_ERR_NULL);
+    EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, NULL, s.el, s.m, o.v),
+               AOA_ERR_NULL);
+    EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, NULL, s.m, o.v),
+               AOA_ERR_NULL);
+    CHECK(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m, NULL) ==
+          AOA_ERR_NULL);
+    EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 1u, NULL,
+                            NULL, &c.r),
+               AOA_ERR_NULL);
+    CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 1u, NULL, &st,
+                       NULL) == AOA_ERR_NULL);
+    CHECK(SFX(aoa_reset)(NULL) == AOA_ERR_NULL);
+    CHECK(SFX(aoa_add)(NULL, p0, LIT(0.0), LIT(0.0)) == AOA_ERR_NULL);
+    CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+    CHECK(SFX(aoa_add)(&st, NULL, LIT(0.0), LIT(0.0)) == AOA_ERR_NULL);
+    EXPECT_MSD(SFX(aoa_solve_msd)(NULL, o.v), AOA_ERR_NULL);
+    EXPECT_CIS(SFX(aoa_solve_cis)(NULL, 1u, NULL, &c.r), AOA_ERR_NULL);
+
+    /* AOA_ERR_TOO_FEW: M = 0 and M = 1. */
+    EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, 0, o.v),
+               AOA_ERR_TOO_FEW);
+    EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, 1, o.v),
+               AOA_ERR_TOO_FEW);
+    EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, 1, 1u, NULL, &st,
+                            &c.r),
+               AOA_ERR_TOO_FEW);
+    CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+    EXPECT_MSD(SFX(aoa_solve_msd)(&st, o.v), AOA_ERR_TOO_FEW);
+    EXPECT_CIS(SFX(aoa_solve_cis)(&st, 1u, NULL, &c.r), AOA_ERR_TOO_FEW);
+
+    /* AOA_ERR_TOO_MANY: one-shot beyond the capacity, and a full state. */
+    EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el,
+                               (size_t)AOA_MAX_UAVS + 1u, o.v),
+               AOA_ERR_TOO_MANY);
+    EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el,
+                            (size_t)AOA_MAX_UAVS + 1u, 1u, NULL, &st, &c.r),
+               AOA_ERR_TOO_MANY);
+    CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+    for (i = 0; i < (size_t)AOA_MAX_UAVS; ++i) {
+        CHECK(SFX(aoa_add)(&st, s.pos[i % s.m], s.az[i % s.m],
+                           s.el[i % s.m]) == AOA_OK);
+    }
+    memcpy(&before, &st, sizeof st);
+    CHECK(SFX(aoa_add)(&st, s.pos[0], s.az[0], s.el[0]) == AOA_ERR_TOO_MANY);
+    CHECK(memcmp(&before, &st, sizeof st) == 0);
+
+    /* AOA_ERR_NONFINITE and AOA_ERR_RANGE: the state is unchanged. */
+    CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+    CHECK(SFX(aoa_add)(&st, s.pos[0], s.az[0], s.el[0]) == AOA_OK);
+    memcpy(&before, &st, sizeof st);
+    {
+        T bad[3];
+        const T nan = (T)NAN, inf = (T)INFINITY;
+        int k;
+        for (k = 0; k < 3; ++k) {
+            memcpy(bad, s.pos[1], sizeof bad);
+            bad[k] = nan;
+            CHECK(SFX(aoa_add)(&st, bad, s.az[1], s.el[1]) ==
+                  AOA_ERR_NONFINITE);
+            bad[k] = -inf;
+            CHECK(SFX(aoa_add)(&st, bad, s.az[1], s.el[1]) ==
+                  AOA_ERR_NONFINITE);
+        }
+        CHECK(SFX(aoa_add)(&st, s.pos[1], nan, s.el[1]) == AOA_ERR_NONFINITE);
+        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], inf) == AOA_ERR_NONFINITE);
+        CHECK(SFX(aoa_add)(&st, s.pos[1], LIT(6.3), s.el[1]) == AOA_ERR_RANGE);
+        CHECK(SFX(aoa_add)(&st, s.pos[1], LIT(-6.3), s.el[1]) ==
+              AOA_ERR_RANGE);
+        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(1.571)) ==
+              AOA_ERR_RANGE);
+        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(-1.571)) ==
+              AOA_ERR_RANGE);
+        CHECK(memcmp(&before, &st, sizeof st) == 0);
+        /* the limits themselves are accepted */
+        CHECK(SFX(aoa_add)(&st, s.pos[1], AZ_LIMIT, HALF_PI) == AOA_OK);
+        CHECK(SFX(aoa_add)(&st, s.pos[2], -AZ_LIMIT, -HALF_PI) == AOA_OK);
+
+        /* one-shot: a NaN in the third UAV */
+        s.el[2] = nan;
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m,
+                                   o.v),
+                   AOA_ERR_NONFINITE);
+        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 2u,
+                                NULL, &st, &c.r),
+                   AOA_ERR_NONFINITE);
+        SFX(bearings)(&s, 0);
+        s.az[3] = LIT(7.0);
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m,
+                                   o.v),
+                   AOA_ERR_RANGE);
+        SFX(bearings)(&s, 0);
+
+        /* CIS: a non-finite initial value */
+        {
+            T init[3] = {LIT(0.0), nan, LIT(0.0)};
+            EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 2u,
+                                    init, &st, &c.r),
+                       AOA_ERR_NONFINITE);
+        }
+    }
+
+    /* AOA_ERR_ITERATIONS */
+    EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m,
+                            AOA_MAX_ITERATIONS + 1u, NULL, &st, &c.r),
+               AOA_ERR_ITERATIONS);
+    SFX(armcis)(&c);
+    CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m,
+                       AOA_MAX_ITERATIONS, NULL, &st, &c.r) == AOA_OK);
+
+    /* AOA_ERR_ILL_CONDITIONED: all UAVs at one point; UAVs on a line
+     * through the source; two UAVs (the minimum) collinear with it. */
+    {
+        static SFX(scene) d;
+        d.m = 5;
+        d.src[0] = 10.0;
+        d.src[1] = 10.0;
+        d.src[2] = 10.0;
+        for (i = 0; i < d.m; ++i) {
+            d.pos[i][0] = LIT(1.0);
+            d.pos[i][1] = LIT(2.0);
+            d.pos[i][2] = LIT(3.0);
+        }
+        SFX(bearings)(&d, 0);
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m,
+                                   o.v),
+                   AOA_ERR_ILL_CONDITIONED);
+        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])d.pos, d.az, d.el, d.m, 3u,
+                                NULL, &st, &c.r),
+                   AOA_ERR_ILL_CONDITIONED);
+        for (i = 0; i < d.m; ++i) { /* on the line through the source */
+            d.pos[i][0] = (T)(10.0 - 4.0 * (double)(i + 1u));
+            d.pos[i][1] = (T)(10.0 - 4.0 * (double)(i + 1u));
+            d.pos[i][2] = (T)(10.0 - 2.0 * (double)(i + 1u));
+        }
+        SFX(bearings)(&d, 0);
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m,
+                                   o.v),
+                   AOA_ERR_ILL_CONDITIONED);
+    }
+
+    /* AOA_ERR_OVERFLOW: coordinates whose differences overflow, and (CIS)
+     * squared distances beyond the type. */
+    {
+        static SFX(scene) d;
+        const T big = BIG;
+        d.m = 4;
+        for (i = 0; i < d.m; ++i) {
+            d.pos[i][0] = (i & 1u) ? big : -big;
+            d.pos[i][1] = (i & 2u) ? big : -big;
+            d.pos[i][2] = (T)(i == 3u ? big : -big);
+            d.az[i] = LIT(0.3) * (T)i;
+            d.el[i] = LIT(0.2);
+        }
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m,
+                                   o.v),
+                   AOA_ERR_OVERFLOW);
+        CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+        CHECK(SFX(aoa_add)(&st, d.pos[0], d.az[0], d.el[0]) == AOA_OK);
+        memcpy(&before, &st, sizeof st);
+        CHECK(SFX(aoa_add)(&st, d.pos[1], d.az[1], d.el[1]) ==
+              AOA_ERR_OVERFLOW);
+        CHECK(memcmp(&before, &st, sizeof st) == 0);
+    }
+    {
+        /* The paper scene scaled to HUGE: MSD-LS still works (no squares),
+         * CIS reports overflow of its squared distances. */
+        static SFX(scene) d;
+        const double huge = (double)HUGE_SCALE;
+        SFX(cube_scene)(&d, 8, 2.0 * huge, zero, src);
+        SFX(arm3)(&o);
+        CHECK(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m, o.v) ==
+              AOA_OK);
+        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
+                                NULL, &st, &c.r),
+                   AOA_ERR_OVERFLOW);
+    }
+#undef EXPECT_MSD
+#undef EXPECT_CIS
+}
+
+static void SFX(run_all)(void)
+{
+    SFX(test_geometries)();
+    SFX(test_bearing_direction)();
+    SFX(test_cis_k0)();
+    SFX(test_statuses)();
+}

@@ -1,0 +1,62 @@
+/* C unit tests of the estimators, both precisions (meson test: core). */
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "aoa3d.h"
+#include "check.h"
+
+#define MAXM AOA_MAX_UAVS
+
+/* float32 */
+#define T float
+#define SFX(name) name##_f32
+#define LIT(x) x##f
+#define TOL 2e-5
+#define STATE aoa_state_f32
+#define CIS_RESULT aoa_cis_result_f32
+#define AZ_LIMIT AOA_AZ_LIMIT_F32
+#define HALF_PI 1.57079637f
+#define BIG 3.0e38f
+#define HUGE_SCALE 1.0e30f
+#include "core_tests.template.c"
+#undef T
+#undef SFX
+#undef LIT
+#undef TOL
+#undef STATE
+#undef CIS_RESULT
+#undef AZ_LIMIT
+#undef HALF_PI
+#undef BIG
+#undef HUGE_SCALE
+
+/* float64 */
+#define T double
+#define SFX(name) name##_f64
+#define LIT(x) x
+#define TOL 1e-12
+#define STATE aoa_state_f64
+#define CIS_RESULT aoa_cis_result_f64
+#define AZ_LIMIT AOA_AZ_LIMIT_F64
+#define HALF_PI 1.5707963267948966
+#define BIG 1.7e308
+#define HUGE_SCALE 1.0e300
+#include "core_tests.template.c"
+
+static void test_status_names(void)
+{
+    CHECK(strcmp(aoa_status_name(AOA_OK), "AOA_OK") == 0);
+    CHECK(strcmp(aoa_status_name(AOA_ERR_ILL_CONDITIONED),
+                 "AOA_ERR_ILL_CONDITIONED") == 0);
+    CHECK(strcmp(aoa_status_name(AOA_ERR_OVERFLOW), "AOA_ERR_OVERFLOW") == 0);
+    CHECK(strcmp(aoa_status_name(-99), "AOA_ERR_UNKNOWN") == 0);
+}
+
+int main(void)
+{
+    run_all_f32();
+    run_all_f64();
+    test_status_names();
+    return check_report("test_core");
+}

@@ -1,0 +1,22 @@
+# C tests, run by `meson test` (no Python, no third-party C library).
+test_inc = include_directories('c')
+test_args = fp_args + strict_args + [max_uavs_arg]
+
+test_core = executable('test_core', 'c/test_core.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('core', test_core, suite: 'c')
+
+test_sincos = executable('test_sincos', 'c/test_sincos.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('sincos', test_sincos, suite: 'c', timeout: 120)
+
+# The core may call nothing outside an allow-list (no malloc, printf, ...).
+nm = find_program('nm', required: false)
+if nm.found()
+  py = find_program('python3')
+  test('symbols', py,
+    args: [files('c/check_symbols.py'), nm.full_path(), aoa3d_lib.full_path()],
+    depends: aoa3d_lib, suite: 'c')
+endif
