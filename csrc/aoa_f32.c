@@ -1,4 +1,4 @@
-/* Single-precision instantiation of estimators.template.c. */
+/* Single-precision instantiation of the estimator templates. */
 #include "aoa_internal.h"
 
 #define T float
@@ -12,5 +12,8 @@
 #define NAN_T AOA_NAN_F32
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
+#define WLS_RESULT aoa_wls_result_f32
+#define MIN_COS2 AOA_WLS_MIN_COS2_F32
 
 #include "estimators.template.c"
+#include "wls.template.c"

@@ -13,6 +13,8 @@ const char *aoa_status_name(int status)
     case AOA_ERR_ILL_CONDITIONED: return "AOA_ERR_ILL_CONDITIONED";
     case AOA_ERR_ITERATIONS: return "AOA_ERR_ITERATIONS";
     case AOA_ERR_OVERFLOW: return "AOA_ERR_OVERFLOW";
+    case AOA_ERR_DEGENERATE: return "AOA_ERR_DEGENERATE";
+    case AOA_ERR_SIGMA: return "AOA_ERR_SIGMA";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

@@ -113,6 +113,19 @@
 #define AOA_RCOND_MIN_F32 1e-5f
 #define AOA_RCOND_MIN_F64 1e-10
 
+/** Largest MSD-WLS reweighting pass count accepted. */
+#define AOA_MAX_PASSES 100u
+
+/**
+ * MSD-WLS caps the weight of an azimuth plane at 1 / AOA_WLS_MIN_COS2
+ * times that of the elevation plane of the same UAV: a UAV (almost)
+ * straight above or below the estimate has a horizontal range near 0, and
+ * its azimuth plane, whose orientation is then pure noise, must not get an
+ * unbounded weight.  Equivalent to |cos el| >= 0.01.
+ */
+#define AOA_WLS_MIN_COS2_F32 1e-4f
+#define AOA_WLS_MIN_COS2_F64 1e-4
+
 /** Largest accepted |azimuth|, radians (2 pi). */
 #define AOA_AZ_LIMIT_F32 6.28318548f
 #define AOA_AZ_LIMIT_F64 6.283185307179586
@@ -140,8 +153,12 @@ typedef enum aoa_status {
                                        collinear with the source, all at one
                                        point, ...): rcond < AOA_RCOND_MIN */
     AOA_ERR_ITERATIONS = -7,      /**< K > ::AOA_MAX_ITERATIONS */
-    AOA_ERR_OVERFLOW = -8         /**< a result overflowed (coordinates too
+    AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates too
                                        large for the precision) */
+    AOA_ERR_DEGENERATE = -9,      /**< MSD-WLS: an estimate coincides with a
+                                       UAV, so its weight is infinite */
+    AOA_ERR_SIGMA = -10           /**< MSD-WLS: a given noise sigma is not a
+                                       finite positive number */
 } aoa_status;
 
 /** Short name of a status ("AOA_OK", "AOA_ERR_NULL", ...); never NULL. */
@@ -205,6 +222,27 @@ typedef struct aoa_cis_result_f64 {
     double sigma2;
 } aoa_cis_result_f64;
 
+/**
+ * What MSD-WLS returns: the position and its estimated covariance, ready
+ * for a Kalman filter's measurement update.
+ */
+typedef struct aoa_wls_result_f32 {
+    float position[3];   /**< estimate after P reweighting passes */
+    float covariance[6]; /**< position covariance, length unit^2, upper
+                              triangle: xx xy xz yy yz zz */
+    float sigma2;        /**< sigma NULL: estimated angle-noise variance,
+                              rad^2 (weighted residuals / (2M - 3));
+                              sigma given: the same ratio with the given
+                              variances, ~1 when they are right */
+} aoa_wls_result_f32;
+
+/** Double-precision twin of ::aoa_wls_result_f32. */
+typedef struct aoa_wls_result_f64 {
+    double position[3];
+    double covariance[6];
+    double sigma2;
+} aoa_wls_result_f64;
+
 /* ------------------------------------------------------------------ */
 /* Incremental API: reset, add one UAV at a time, solve.              */
 /* ------------------------------------------------------------------ */
@@ -263,6 +301,36 @@ aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
 aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
                              const double init[3], aoa_cis_result_f64 *out);
 
+/**
+ * MSD-WLS estimate: MSD-LS reweighted by the planes' expected error.
+ * A bearing error n moves a plane by about n times the range: the
+ * horizontal range h for the azimuth plane, the 3-D range d for the
+ * elevation plane.  Each pass weights the planes by 1 / (sigma_az^2 h^2)
+ * and 1 / (sigma_el^2 d^2), ranges taken from the previous estimate
+ * (MSD-LS for the first pass), and solves the weighted 3x3 normal
+ * equations in closed form.  P = 0 returns MSD-LS (bit for bit) with its
+ * covariance; P = 1 or 2 reaches the Cramer-Rao bound at low noise
+ * (docs/REPRODUCTION.md).
+ *
+ * Covariance = s2 * N_w^-1, N_w the weighted normal matrix of the last
+ * pass (weights from estimate P-1, or from MSD-LS when P = 0) and
+ * s2 = sum_j w_j e_j^2 / (2M - 3) over the residuals e_j at the returned
+ * position (sigma NULL), or s2 = 1 with the given sigmas.
+ * @param[in] s       state (not NULL)
+ * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
+ * @param[in] sigma   {sigma_az, sigma_el} in rad, or NULL: unknown and
+ *                    equal (estimated from the residuals)
+ * @param[out] out    result (not NULL); all NaN on error
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV), ::AOA_ERR_OVERFLOW.
+ */
+aoa_status aoa_solve_wls_f32(const aoa_state_f32 *s, unsigned passes,
+                             const float sigma[2], aoa_wls_result_f32 *out);
+aoa_status aoa_solve_wls_f64(const aoa_state_f64 *s, unsigned passes,
+                             const double sigma[2], aoa_wls_result_f64 *out);
+
 /* ------------------------------------------------------------------ */
 /* One-shot API over arrays (what the Python wrapper calls).          */
 /* ------------------------------------------------------------------ */
@@ -300,6 +368,22 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
                        const double el[], size_t m, unsigned iterations,
                        const double init[3], aoa_state_f64 *work,
                        aoa_cis_result_f64 *out);
+
+/**
+ * MSD-WLS over arrays: reset + add + aoa_solve_wls_f32().
+ * @param[in] pos, az, el, m  as aoa_msd_ls_f32()
+ * @param[in] passes, sigma   as aoa_solve_wls_f32()
+ * @param[out] work           scratch state (not NULL)
+ * @param[out] out            result; NaN on error
+ */
+aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
+                           const float el[], size_t m, unsigned passes,
+                           const float sigma[2], aoa_state_f32 *work,
+                           aoa_wls_result_f32 *out);
+aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
+                           const double el[], size_t m, unsigned passes,
+                           const double sigma[2], aoa_state_f64 *work,
+                           aoa_wls_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

@@ -51,6 +51,38 @@ static int SFX(guardcis_ok)(const SFX(outcis) *o)
     return 1;
 }
 
+typedef struct {
+    WLS_RESULT r;
+    uint32_t guard[4];
+} SFX(outwls);
+
+static void SFX(armwls)(SFX(outwls) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
+    memset(&o->r, 0, sizeof o->r);
+}
+
+static int SFX(guardwls_ok)(const SFX(outwls) *o)
+{
+    int k;
+    for (k = 0; k < 4; ++k) {
+        if (o->guard[k] != GUARD_WORD) return 0;
+    }
+    return 1;
+}
+
+static int SFX(wls_all_nan)(const WLS_RESULT *r)
+{
+    int k;
+    for (k = 0; k < 6; ++k) {
+        if (r->covariance[k] == r->covariance[k]) return 0;
+    }
+    return r->position[0] != r->position[0] &&
+           r->position[1] != r->position[1] &&
+           r->position[2] != r->position[2] && r->sigma2 != r->sigma2;
+}
+
 static int SFX(all_nan3)(const T v[3])
 {
     return v[0] != v[0] && v[1] != v[1] && v[2] != v[2];
@@ -150,6 +182,28 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
               "%s: cis error %g", name, SFX(err)(c.r.position, s->src));
     CHECK(SFX(guardcis_ok)(&c));
     CHECK(c.r.radius >= LIT(0.0) && c.r.sigma2 >= LIT(0.0));
+
+    {
+        SFX(outwls) w;
+        unsigned passes;
+        for (passes = 0; passes <= 2u; ++passes) {
+            SFX(armwls)(&w);
+            r = SFX(aoa_msd_wls)((const T(*)[3])s->pos, s->az, s->el, s->m,
+                                 passes, NULL, &st, &w.r);
+            CHECK_MSG(r == AOA_OK, "%s: wls status %d", name, (int)r);
+            CHECK_MSG(SFX(err)(w.r.position, s->src) <= tol * s->scale,
+                      "%s: wls P=%u error %g", name, passes,
+                      SFX(err)(w.r.position, s->src));
+            CHECK(SFX(guardwls_ok)(&w));
+            /* a covariance: positive diagonal */
+            CHECK(w.r.covariance[0] >= LIT(0.0) &&
+                  w.r.covariance[3] >= LIT(0.0) &&
+                  w.r.covariance[5] >= LIT(0.0));
+            if (passes == 0u) { /* P = 0 is MSD-LS, bit for bit */
+                CHECK(memcmp(w.r.position, o.v, sizeof o.v) == 0);
+            }
+        }
+    }
 
     /* Incremental API: the same bits as the one-shot form. */
     {
@@ -476,8 +530,91 @@ static void SFX(test_statuses)(void)
 #undef EXPECT_CIS
 }
 
+/* MSD-WLS: its own statuses, the weight cap, the covariance's scale. */
+static void SFX(test_wls)(void)
+{
+    static SFX(scene) sc;
+    static STATE st, edited;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const double src[3] = {5.0, 8.0, -3.0};
+    SFX(outwls) w;
+    SFX(out3) o;
+    size_t i;
+    int k;
+
+#define EXPECT_WLS(expr, code)                                             \
+    do {                                                                   \
+        SFX(armwls)(&w);                                                   \
+        CHECK_MSG((expr) == (code), "%s", #expr);                          \
+        CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));             \
+    } while (0)
+
+    SFX(cube_scene)(&sc, 10, 50.0, zero, src);
+    for (k = 0; k < 3; ++k) sc.pos[0][k] = LIT(0.0); /* origin = UAV 0 */
+    SFX(bearings)(&sc, 0);
+    for (i = 0; i < sc.m; ++i) { /* noisy, so residuals are not zero */
+        sc.az[i] = sc.az[i] + (T)(0.01 * (check_uniform() - 0.5));
+        sc.el[i] = sc.el[i] + (T)(0.01 * (check_uniform() - 0.5));
+    }
+    CHECK(SFX(aoa_reset)(&st) == AOA_OK);
+    for (i = 0; i < sc.m; ++i) {
+        CHECK(SFX(aoa_add)(&st, sc.pos[i], sc.az[i], sc.el[i]) == AOA_OK);
+    }
+
+    EXPECT_WLS(SFX(aoa_solve_wls)(NULL, 1u, NULL, &w.r), AOA_ERR_NULL);
+    CHECK(SFX(aoa_solve_wls)(&st, 1u, NULL, NULL) == AOA_ERR_NULL);
+    EXPECT_WLS(SFX(aoa_msd_wls)((const T(*)[3])sc.pos, sc.az, sc.el, sc.m,
+                                1u, NULL, NULL, &w.r),
+               AOA_ERR_NULL);
+    EXPECT_WLS(SFX(aoa_msd_wls)((const T(*)[3])sc.pos, sc.az, sc.el, 1, 1u,
+                                NULL, &edited, &w.r),
+               AOA_ERR_TOO_FEW);
+    EXPECT_WLS(SFX(aoa_solve_wls)(&st, AOA_MAX_PASSES + 1u, NULL, &w.r),
+               AOA_ERR_ITERATIONS);
+    {
+        const T bad[5][2] = {{LIT(0.0), LIT(0.01)},
+                             {LIT(0.01), LIT(-1.0)},
+                             {(T)NAN, LIT(0.01)},
+                             {LIT(0.01), (T)INFINITY},
+                             {TINY_SIGMA, LIT(0.01)}};
+        for (k = 0; k < 5; ++k) {
+            EXPECT_WLS(SFX(aoa_solve_wls)(&st, 1u, bad[k], &w.r),
+                       AOA_ERR_SIGMA);
+        }
+    }
+    /* Known sigmas: NEES-style scale.  With the true sigma the reported
+     * variance ratio is of order 1 and the covariance finite. */
+    {
+        const T sig[2] = {LIT(0.003), LIT(0.003)};
+        SFX(armwls)(&w);
+        CHECK(SFX(aoa_solve_wls)(&st, 2u, sig, &w.r) == AOA_OK);
+        CHECK(w.r.sigma2 > LIT(0.05) && w.r.sigma2 < LIT(20.0));
+        CHECK(SFX(guardwls_ok)(&w));
+    }
+
+    /* AOA_ERR_DEGENERATE: the estimate exactly on a UAV.  White-box: the
+     * MSD-LS point is computed, then UAV 3's stored position moved onto it
+     * (UAV 0 is at the origin, so world and relative coordinates agree). */
+    SFX(arm3)(&o);
+    CHECK(SFX(aoa_solve_msd)(&st, o.v) == AOA_OK);
+    memcpy(&edited, &st, sizeof st);
+    for (k = 0; k < 3; ++k) edited.rel[3][k] = o.v[k];
+    EXPECT_WLS(SFX(aoa_solve_wls)(&edited, 1u, NULL, &w.r),
+               AOA_ERR_DEGENERATE);
+    EXPECT_WLS(SFX(aoa_solve_wls)(&edited, 0u, NULL, &w.r),
+               AOA_ERR_DEGENERATE);
+    /* A UAV straight above the estimate: the azimuth weight is capped and
+     * the solve succeeds with a finite answer. */
+    edited.rel[3][2] = o.v[2] + LIT(20.0);
+    SFX(armwls)(&w);
+    CHECK(SFX(aoa_solve_wls)(&edited, 1u, NULL, &w.r) == AOA_OK);
+    CHECK(w.r.position[0] == w.r.position[0] && SFX(guardwls_ok)(&w));
+#undef EXPECT_WLS
+}
+
 static void SFX(run_all)(void)
 {
+    SFX(test_wls)();
     SFX(test_geometries)();
     SFX(test_bearing_direction)();
     SFX(test_cis_k0)();

@@ -15,6 +15,8 @@
 #define TOL 2e-5
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
+#define WLS_RESULT aoa_wls_result_f32
+#define TINY_SIGMA 1e-30f
 #define AZ_LIMIT AOA_AZ_LIMIT_F32
 #define HALF_PI 1.57079637f
 #define BIG 3.0e38f
@@ -26,6 +28,8 @@
 #undef TOL
 #undef STATE
 #undef CIS_RESULT
+#undef WLS_RESULT
+#undef TINY_SIGMA
 #undef AZ_LIMIT
 #undef HALF_PI
 #undef BIG
@@ -38,6 +42,8 @@
 #define TOL 1e-12
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
+#define WLS_RESULT aoa_wls_result_f64
+#define TINY_SIGMA 1e-200
 #define AZ_LIMIT AOA_AZ_LIMIT_F64
 #define HALF_PI 1.5707963267948966
 #define BIG 1.7e308
@@ -50,6 +56,9 @@ static void test_status_names(void)
     CHECK(strcmp(aoa_status_name(AOA_ERR_ILL_CONDITIONED),
                  "AOA_ERR_ILL_CONDITIONED") == 0);
     CHECK(strcmp(aoa_status_name(AOA_ERR_OVERFLOW), "AOA_ERR_OVERFLOW") == 0);
+    CHECK(strcmp(aoa_status_name(AOA_ERR_DEGENERATE), "AOA_ERR_DEGENERATE") ==
+          0);
+    CHECK(strcmp(aoa_status_name(AOA_ERR_SIGMA), "AOA_ERR_SIGMA") == 0);
     CHECK(strcmp(aoa_status_name(-99), "AOA_ERR_UNKNOWN") == 0);
 }
 

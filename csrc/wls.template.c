@@ -1,0 +1,289 @@
+/*
+ * MSD-WLS: MSD-LS reweighted by each plane's expected error, written once
+ * for both precisions.  Included by aoa_f32.c / aoa_f64.c after
+ * estimators.template.c, whose static helpers it uses; needs MIN_COS2 and
+ * WLS_RESULT defined too.
+ *
+ * Why it works: a bearing error n moves a plane through UAV m by about
+ * n * (range), so the plane distances have variances sigma_az^2 h_m^2
+ * (azimuth plane, h = horizontal range) and sigma_el^2 d_m^2 (elevation
+ * plane, d = 3-D range).  Weighting by their inverses makes the 3x3 normal
+ * equations the Gauss-Markov (BLUE) solution of the linearised problem,
+ * whose covariance is the inverse weighted normal matrix: to first order
+ * the Cramer-Rao bound.  Ranges come from the previous estimate.
+ *
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it).
+ */
+
+/* Squared error scales of UAV i's two planes seen from u (relative):
+ * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  Returns 0 when u is on
+ * the UAV (d = 0): its weight would be infinite. */
+static int SFX(plane_scales)(const STATE *s, size_t i, const T u[3], T va,
+                             T ve, T *qa, T *qe)
+{
+    const T dx = u[0] - s->rel[i][0];
+    const T dy = u[1] - s->rel[i][1];
+    const T dz = u[2] - s->rel[i][2];
+    T h2 = dx * dx + dy * dy;
+    const T d2 = h2 + dz * dz;
+    const T floor2 = MIN_COS2 * d2;
+    if (!(d2 > LIT(0.0))) {
+        return 0;
+    }
+    if (h2 < floor2) {
+        h2 = floor2; /* straight above/below: cap the azimuth weight */
+    }
+    *qa = va * h2;
+    *qe = ve * d2;
+    return 1;
+}
+
+/*
+ * Weighted normal equations with weights from point u:
+ *   N_w = sum_j w_j a_j a_j^T,  r_w = sum_j w_j a_j b_j,  w_j = rho2 / q_j,
+ * where rho2 = qe of UAV 0 keeps N_w of order m whatever the scene's scale
+ * (the covariance is rescaled by rho2 at the end).
+ */
+static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
+                                       T ve, T *rho2, T nrm[6], T rhs[3])
+{
+    size_t i;
+    int k;
+    T qa, qe;
+    for (k = 0; k < 6; ++k) nrm[k] = LIT(0.0);
+    for (k = 0; k < 3; ++k) rhs[k] = LIT(0.0);
+    if (!SFX(plane_scales)(s, 0, u, va, ve, &qa, &qe)) {
+        return AOA_ERR_DEGENERATE;
+    }
+    *rho2 = qe;
+    for (i = 0; i < s->m; ++i) {
+        const T *a = s->az_n[i];
+        const T *e = s->el_n[i];
+        T wa, we, a0, a1, e0, e1, e2;
+        if (!SFX(plane_scales)(s, i, u, va, ve, &qa, &qe)) {
+            return AOA_ERR_DEGENERATE;
+        }
+        wa = *rho2 / qa;
+        we = *rho2 / qe;
+        a0 = wa * a[0];
+        a1 = wa * a[1];
+        e0 = we * e[0];
+        e1 = we * e[1];
+        e2 = we * e[2];
+        nrm[0] = nrm[0] + a0 * a[0];
+        nrm[1] = nrm[1] + a0 * a[1];
+        nrm[3] = nrm[3] + a1 * a[1];
+        rhs[0] = rhs[0] + a0 * s->az_b[i];
+        rhs[1] = rhs[1] + a1 * s->az_b[i];
+        nrm[0] = nrm[0] + e0 * e[0];
+        nrm[1] = nrm[1] + e0 * e[1];
+        nrm[2] = nrm[2] + e0 * e[2];
+        nrm[3] = nrm[3] + e1 * e[1];
+        nrm[4] = nrm[4] + e1 * e[2];
+        nrm[5] = nrm[5] + e2 * e[2];
+        rhs[0] = rhs[0] + e0 * s->el_b[i];
+        rhs[1] = rhs[1] + e1 * s->el_b[i];
+        rhs[2] = rhs[2] + e2 * s->el_b[i];
+    }
+    return AOA_OK;
+}
+
+/* sum_j e_j^2 / q_j: residuals at x, scales from the weighting point u. */
+static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3], T va,
+                           T ve)
+{
+    T sum = LIT(0.0), qa = LIT(1.0), qe = LIT(1.0);
+    size_t i;
+    for (i = 0; i < s->m; ++i) {
+        const T *a = s->az_n[i];
+        const T *e = s->el_n[i];
+        const T ea = (a[0] * x[0] + a[1] * x[1]) - s->az_b[i];
+        const T ee = ((e[0] * x[0] + e[1] * x[1]) + e[2] * x[2]) - s->el_b[i];
+        (void)SFX(plane_scales)(s, i, u, va, ve, &qa, &qe); /* d > 0 here */
+        sum = sum + (ea * ea) / qa;
+        sum = sum + (ee * ee) / qe;
+    }
+    return sum;
+}
+
+/* Unpack a symmetric 3x3 stored as 6 into a full row-major 3x3. */
+static void SFX(sym_full)(const T s6[6], T f[9])
+{
+    f[0] = s6[0]; f[1] = s6[1]; f[2] = s6[2];
+    f[3] = s6[1]; f[4] = s6[3]; f[5] = s6[4];
+    f[6] = s6[2]; f[7] = s6[4]; f[8] = s6[5];
+}
+
+/*
+ * P = 0 keeps the MSD-LS position, whose covariance is not N^-1 but the
+ * sandwich N^-1 (sum_j (q_j / rho2) a_j a_j^T) N^-1: unweighted normal
+ * equations, planes of unequal error.  Written to cov6 (upper triangle),
+ * still to be scaled like the weighted case.
+ */
+static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
+                                   const T u[3], T va, T ve, T rho2,
+                                   T cov6[6])
+{
+    T mq[6] = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0)};
+    T fi[9], fm[9], t[9];
+    T qa, qe;
+    size_t i;
+    int r, c;
+    for (i = 0; i < s->m; ++i) {
+        const T *a = s->az_n[i];
+        const T *e = s->el_n[i];
+        T ga, ge;
+        if (!SFX(plane_scales)(s, i, u, va, ve, &qa, &qe)) {
+            return AOA_ERR_DEGENERATE;
+        }
+        ga = qa / rho2;
+        ge = qe / rho2;
+        mq[0] = mq[0] + (ga * a[0]) * a[0];
+        mq[1] = mq[1] + (ga * a[0]) * a[1];
+        mq[3] = mq[3] + (ga * a[1]) * a[1];
+        mq[0] = mq[0] + (ge * e[0]) * e[0];
+        mq[1] = mq[1] + (ge * e[0]) * e[1];
+        mq[2] = mq[2] + (ge * e[0]) * e[2];
+        mq[3] = mq[3] + (ge * e[1]) * e[1];
+        mq[4] = mq[4] + (ge * e[1]) * e[2];
+        mq[5] = mq[5] + (ge * e[2]) * e[2];
+    }
+    SFX(sym_full)(inv, fi);
+    SFX(sym_full)(mq, fm);
+    for (r = 0; r < 3; ++r) { /* t = inv * mq */
+        for (c = 0; c < 3; ++c) {
+            t[3 * r + c] = (fi[3 * r] * fm[c] + fi[3 * r + 1] * fm[3 + c]) +
+                           fi[3 * r + 2] * fm[6 + c];
+        }
+    }
+    for (r = 0; r < 3; ++r) { /* cov = t * inv, upper triangle */
+        for (c = r; c < 3; ++c) {
+            cov6[r == 0 ? c : (r == 1 ? 2 + c : 5)] =
+                (t[3 * r] * fi[c] + t[3 * r + 1] * fi[3 + c]) +
+                t[3 * r + 2] * fi[6 + c];
+        }
+    }
+    return AOA_OK;
+}
+
+static void SFX(wls_nan)(WLS_RESULT *out)
+{
+    int k;
+    if (out != NULL) {
+        SFX(nan3)(out->position);
+        for (k = 0; k < 6; ++k) out->covariance[k] = NAN_T;
+        out->sigma2 = NAN_T;
+    }
+}
+
+/* Validate the optional sigmas; va, ve = their squares (1 if unknown). */
+static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
+{
+    *va = LIT(1.0);
+    *ve = LIT(1.0);
+    if (sigma == NULL) {
+        return AOA_OK;
+    }
+    if (!SFX(finite)(sigma[0]) || !SFX(finite)(sigma[1]) ||
+        !(sigma[0] > LIT(0.0)) || !(sigma[1] > LIT(0.0))) {
+        return AOA_ERR_SIGMA;
+    }
+    *va = sigma[0] * sigma[0];
+    *ve = sigma[1] * sigma[1];
+    if (!(*va > LIT(0.0)) || !(*ve > LIT(0.0)) || !SFX(finite)(*va) ||
+        !SFX(finite)(*ve)) {
+        return AOA_ERR_SIGMA; /* squares underflow or overflow */
+    }
+    return AOA_OK;
+}
+
+/* The passes proper, once the inputs are checked. */
+static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
+                               T va, T ve, WLS_RESULT *out)
+{
+    T inv[6], u[3], uw[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2, f;
+    const unsigned builds = passes > 0u ? passes : 1u;
+    unsigned p;
+    int k;
+    aoa_status st = SFX(invert)(s->nrm, inv);
+    if (st != AOA_OK) {
+        return st;
+    }
+    SFX(symv)(inv, s->rhs, u); /* MSD-LS: the first weighting point */
+    for (p = 0; p < builds; ++p) {
+        for (k = 0; k < 3; ++k) uw[k] = u[k];
+        st = SFX(weighted_normal)(s, uw, va, ve, &rho2, nw, rw);
+        if (st == AOA_OK) {
+            st = SFX(invert)(nw, iw);
+        }
+        if (st != AOA_OK) {
+            return st;
+        }
+        if (p < passes) {
+            SFX(symv)(iw, rw, u);
+        }
+    }
+    if (passes == 0u) { /* the covariance of the MSD-LS point itself */
+        st = SFX(ls_sandwich)(s, inv, uw, va, ve, rho2, iw);
+        if (st != AOA_OK) {
+            return st;
+        }
+    }
+    s2 = SFX(weighted_rss)(s, uw, u, va, ve) /
+         ((T)(2u * s->m) - LIT(3.0));
+    out->sigma2 = s2;
+    f = known ? rho2 : s2 * rho2;
+    for (k = 0; k < 6; ++k) {
+        out->covariance[k] = f * iw[k];
+        if (!SFX(finite)(out->covariance[k])) {
+            return AOA_ERR_OVERFLOW;
+        }
+    }
+    if (!SFX(finite)(s2)) {
+        return AOA_ERR_OVERFLOW;
+    }
+    return SFX(to_world)(s->origin, u, out->position);
+}
+
+aoa_status SFX(aoa_solve_wls)(const STATE *s, unsigned passes,
+                              const T sigma[2], WLS_RESULT *out)
+{
+    T va, ve;
+    aoa_status st;
+    if (s == NULL || out == NULL) {
+        SFX(wls_nan)(out);
+        return AOA_ERR_NULL;
+    }
+    st = s->m < AOA_MIN_UAVS     ? AOA_ERR_TOO_FEW
+         : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
+         : SFX(wls_variances)(sigma, &va, &ve);
+    if (st == AOA_OK) {
+        st = SFX(wls_run)(s, passes, sigma != NULL, va, ve, out);
+    }
+    if (st != AOA_OK) {
+        SFX(wls_nan)(out);
+    }
+    return st;
+}
+
+aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
+                            size_t m, unsigned passes, const T sigma[2],
+                            STATE *work, WLS_RESULT *out)
+{
+    size_t i;
+    aoa_status st = SFX(check_arrays)(pos, az, el, m);
+    if (st == AOA_OK && (work == NULL || out == NULL)) {
+        st = AOA_ERR_NULL;
+    }
+    if (st == AOA_OK) {
+        st = SFX(aoa_reset)(work);
+    }
+    for (i = 0; st == AOA_OK && i < m; ++i) {
+        st = SFX(aoa_add)(work, pos[i], az[i], el[i]);
+    }
+    if (st != AOA_OK) {
+        SFX(wls_nan)(out);
+        return st;
+    }
+    return SFX(aoa_solve_wls)(work, passes, sigma, out);
+}
