@@ -150,8 +150,10 @@ typedef enum aoa_status {
     AOA_ERR_NONFINITE = -4,       /**< NaN or infinity in an input */
     AOA_ERR_RANGE = -5,           /**< |az| > 2 pi or |el| > pi/2 */
     AOA_ERR_ILL_CONDITIONED = -6, /**< planes do not fix a point (UAVs
-                                       collinear with the source, all at one
-                                       point, ...): rcond < AOA_RCOND_MIN */
+                                       collinear with the source, identical
+                                       bearings, a far source seen from a
+                                       short baseline...): rcond <
+                                       AOA_RCOND_MIN */
     AOA_ERR_ITERATIONS = -7,      /**< K > ::AOA_MAX_ITERATIONS */
     AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates too
                                        large for the precision) */

@@ -132,3 +132,46 @@ def check_on_error(on_error: str) -> str:
     if on_error not in ("raise", "nan"):
         raise ValueError(f"on_error must be 'raise' or 'nan', got {on_error!r}")
     return on_error
+
+
+def prepare_sigma(pre: Prepared, sigma):
+    """Normalise MSD-WLS's optional ``sigma`` against a prepared batch.
+
+    ``sigma`` is None, a scalar (both sigmas equal) or an array of shape
+    ``(..., 2)`` = (sigma_az, sigma_el) in radians that broadcasts with the
+    batch (it may add batch dimensions).  Returns ``(pre, sig)`` with ``sig``
+    None or a contiguous ``(N, 2)`` array of the working dtype; ``pre`` is
+    re-broadcast when sigma widened the batch.  The values are checked by the
+    core (AOA_ERR_SIGMA per case), not here.
+    """
+    if sigma is None:
+        return pre, None
+    s = np.asarray(sigma)
+    if s.dtype.kind not in "iuf" or (
+        s.dtype == np.longdouble and np.longdouble != np.float64
+    ):
+        raise TypeError(f"sigma: unsupported dtype {s.dtype}")
+    if s.ndim == 0:
+        s = np.broadcast_to(s, (2,))
+    if s.shape[-1] != 2:
+        raise ValueError(f"sigma must be a scalar or have shape (..., 2), "
+                         f"got {s.shape}")
+    try:
+        batch = np.broadcast_shapes(pre.batch_shape, s.shape[:-1])
+    except ValueError:
+        raise ValueError(
+            f"sigma {s.shape} does not broadcast with the batch "
+            f"{pre.batch_shape}") from None
+    if batch != pre.batch_shape:  # sigma adds batch dimensions
+        pre = prepare(
+            np.broadcast_to(pre.pos.reshape(pre.batch_shape + (pre.m, 3)),
+                            batch + (pre.m, 3)),
+            np.broadcast_to(pre.az.reshape(pre.batch_shape + (pre.m,)),
+                            batch + (pre.m,)),
+            np.broadcast_to(pre.el.reshape(pre.batch_shape + (pre.m,)),
+                            batch + (pre.m,)),
+        )
+    sig = np.ascontiguousarray(
+        np.broadcast_to(s.astype(pre.dtype, copy=False), batch + (2,))
+        .reshape(pre.n, 2))
+    return pre, sig

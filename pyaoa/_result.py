@@ -57,3 +57,31 @@ class CISResult:
     def ok(self) -> np.ndarray:
         """Boolean mask of the cases that succeeded."""
         return self.status == 0
+
+
+@dataclass(frozen=True)
+class WLSResult:
+    """Result of :func:`pyaoa.msd_wls`.
+
+    Attributes
+    ----------
+    position : ndarray, shape (..., 3)
+        MSD-WLS estimate after the requested reweighting passes; NaN on error.
+    status : ndarray of int32, shape (...)
+    covariance : ndarray, shape (..., 3, 3)
+        Estimated covariance of ``position`` (length unit squared), symmetric;
+        usable as the measurement covariance of a Kalman filter update.
+    sigma2 : ndarray, shape (...)
+        With ``sigma=None``: estimated angle-noise variance, rad^2.  With given
+        sigmas: the normalised residual variance (about 1 when they are right).
+    """
+
+    position: np.ndarray
+    status: np.ndarray
+    covariance: np.ndarray
+    sigma2: np.ndarray
+
+    @property
+    def ok(self) -> np.ndarray:
+        """Boolean mask of the cases that succeeded."""
+        return self.status == 0

@@ -14,6 +14,8 @@ ERR_RANGE = -5
 ERR_ILL_CONDITIONED = -6
 ERR_ITERATIONS = -7
 ERR_OVERFLOW = -8
+ERR_DEGENERATE = -9
+ERR_SIGMA = -10
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {
@@ -26,6 +28,8 @@ STATUS_NAMES = {
     ERR_ILL_CONDITIONED: "AOA_ERR_ILL_CONDITIONED",
     ERR_ITERATIONS: "AOA_ERR_ITERATIONS",
     ERR_OVERFLOW: "AOA_ERR_OVERFLOW",
+    ERR_DEGENERATE: "AOA_ERR_DEGENERATE",
+    ERR_SIGMA: "AOA_ERR_SIGMA",
 }
 
 _MEANING = {
@@ -34,10 +38,12 @@ _MEANING = {
     ERR_TOO_MANY: "more UAVs than the core's capacity (pyaoa.MAX_UAVS)",
     ERR_NONFINITE: "NaN or infinity in an input",
     ERR_RANGE: "azimuth beyond +-2 pi or elevation beyond +-pi/2",
-    ERR_ILL_CONDITIONED: "the bearings do not fix a point (collinear or "
-    "coincident UAVs, ...)",
+    ERR_ILL_CONDITIONED: "the bearings do not fix a point (UAVs collinear "
+    "with the source, identical bearings, ...)",
     ERR_ITERATIONS: "iteration count out of range",
     ERR_OVERFLOW: "a result overflowed (coordinates too large for the dtype)",
+    ERR_DEGENERATE: "an estimate coincides with a UAV (infinite weight)",
+    ERR_SIGMA: "a given noise sigma is not a finite positive number",
 }
 
 

@@ -239,7 +239,6 @@ def _bias_reduced(pos, az, el, est, cov, kappa, tol):
     the 4x4 problem is well conditioned (the eigenproblem is equivariant
     under this affine change, so the estimate is unchanged).
     """
-    m = az.shape[-1]
     rel = pos - est[:, None, :]
     scale = np.sqrt(np.mean(np.sum(rel ** 2, axis=-1), axis=-1))  # (B,)
     p = rel / scale[:, None, None]
@@ -292,7 +291,13 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     its norm (in a frame centred on the WLS estimate and scaled by the RMS
     UAV range, i.e. the correction would exceed ~1/fallback_tol geometry
     sizes) or is non-finite, the WLS estimate is returned and the case is
-    flagged in ``fallback``.
+    flagged in ``fallback``. A second guard (ours, not in Wang & Ho) also
+    falls back when the correction u_BR - u_WLS has squared Mahalanobis
+    length above ``outlier_chi2`` under the WLS covariance estimated from the
+    residuals: the bias correction is O(sigma^2), the WLS error O(sigma).
+    Measured at M = 20: 0-1 fallbacks per 1500 cases at -30 dB, ~3% at
+    -10 dB, and most cases at 0 dB (sigma = 1 rad, where the first-order
+    model behind both the weights and Omega no longer holds).
 
     Parameters
     ----------
@@ -302,7 +307,10 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
         Noise standard deviations. Only their ratio is used (weights and
         Omega scale together); default equal.
     fallback_tol : float
-        Threshold of the guard described above.
+        Threshold of the last-entry guard described above.
+    outlier_chi2 : float
+        Threshold of the Mahalanobis guard (chi-square, 3 dof: 25 is far
+        beyond its 99.99% point, 21.1).
 
     Returns
     -------
@@ -324,9 +332,11 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     # Second guard (ours): the bias correction is O(sigma^2) while the WLS
     # error is O(sigma), so a correction far outside the WLS error ellipsoid
     # is the eigenvector locking onto a wrong direction, not a bias fix.
+    # Compared without dividing by s2 so that noiseless data (s2 = 0) pass;
+    # 1e-20 ~ a relative correction of 1e-10, i.e. round-off.
     delta = u - wls
-    maha = np.einsum("bi,bij,bj->b", delta, np.linalg.inv(inv_normal), delta) / s2
-    ok &= maha <= outlier_chi2
+    maha_s2 = np.einsum("bi,bij,bj->b", delta, np.linalg.inv(inv_normal), delta)
+    ok &= maha_s2 <= outlier_chi2 * s2 + 1e-20
     u = np.where(ok[:, None], u, wls)
     return BRPLEResult(u.reshape(batch + (3,)), (~ok).reshape(batch))
 

@@ -20,3 +20,11 @@ if nm.found()
     args: [files('c/check_symbols.py'), nm.full_path(), aoa3d_lib.full_path()],
     depends: aoa3d_lib, suite: 'c')
 endif
+
+# Golden vectors (tests/golden/*.txt, from pyaoa.reference): bit-exact
+# through the one-shot and the incremental API.
+test_golden = executable('test_golden', 'c/test_golden.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('golden', test_golden, suite: 'c',
+  args: [meson.current_source_dir() / 'golden'])

@@ -459,7 +459,8 @@ static void SFX(test_statuses)(void)
     CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m,
                        AOA_MAX_ITERATIONS, NULL, &st, &c.r) == AOA_OK);
 
-    /* AOA_ERR_ILL_CONDITIONED: all UAVs at one point; UAVs on a line
+    /* AOA_ERR_ILL_CONDITIONED: all UAVs at one point, so one bearing (with
+     * different bearings the planes meet at that point: a valid fix); UAVs on a line
      * through the source; two UAVs (the minimum) collinear with it. */
     {
         static SFX(scene) d;

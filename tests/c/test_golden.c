@@ -9,6 +9,9 @@
  * Usage: test_golden GOLDEN_DIR [FILE.txt ...]
  * (default files: msd_ls_f32.txt msd_ls_f64.txt cis_f32.txt cis_f64.txt).
  * Prints each failing case ID, then "test_golden: N passed, M failed".
+ * Cases of estimators this program does not know (later additions such as
+ * msd_wls) and cases with more UAVs than this build's AOA_MAX_UAVS are
+ * skipped with a note; a malformed file or case counts as a failure.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -250,6 +253,12 @@ static void finish_case(const golden_case *c)
     const int known = strcmp(c->estimator, "msd_ls") == 0 ||
                       strcmp(c->estimator, "cis") == 0;
     case_failed = 0;
+    if (!known) { /* a newer estimator (msd_wls, ...): not checked here */
+        printf("skip %s: estimator '%s' is not checked by this program\n",
+               c->id, c->estimator);
+        ++n_skipped;
+        return;
+    }
     if (c->m > AOA_MAX_UAVS) {
         printf("skip %s: m = %lu exceeds AOA_MAX_UAVS = %d of this build\n",
                c->id, c->m, AOA_MAX_UAVS);
@@ -264,8 +273,8 @@ static void finish_case(const golden_case *c)
         fail(c, "parse", "no status line");
     } else if (c->has_init != c->have_init) {
         fail(c, "parse", "has_init does not match the init line");
-    } else if (!known || !(f32 || f64)) {
-        fail(c, "parse", "unknown estimator or precision");
+    } else if (!(f32 || f64)) {
+        fail(c, "parse", "unknown precision");
     } else if (f32) {
         run_f32(c);
     } else {
@@ -388,8 +397,8 @@ int main(int argc, char **argv)
         errors += read_file(path);
     }
     if (n_skipped > 0) {
-        printf("test_golden: %d cases skipped (more UAVs than this build)\n",
-               n_skipped);
+        printf("test_golden: %d cases skipped (unknown estimator, or more "
+               "UAVs than this build)\n", n_skipped);
     }
     if (errors > 0 || n_passed + n_failed == 0) {
         /* a file that cannot be read or parsed counts as one failure */

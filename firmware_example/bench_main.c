@@ -1,0 +1,189 @@
+/*
+ * Instruction-count bench for QEMU (mps2-an386) with the TCG plugin
+ * qemu_plugin/insn_count.c.
+ *
+ * Every measured call sits between bench_begin() and bench_end(), two
+ * never-inlined marker functions.  The plugin counts the instructions the
+ * CPU executes from the entry of bench_begin to the entry of bench_end
+ * (a "window") and, inside a window, how many fall into each core
+ * function's address range.  This program prints one "window <label>"
+ * line per window, in the same order, so report.py can pair them; the
+ * "empty" window (nothing between the markers) is the fixed overhead that
+ * report.py subtracts.
+ *
+ * It also paints the stack before each window and reports the deepest
+ * word the call touched ("stack" = measured depth in bytes below the
+ * caller's SP), a cross-check of the static -fstack-usage analysis.
+ *
+ * Scenes are built on the target: the emitter at E, UAV i at range r_i in
+ * direction (az_i, el_i) from it, the reported bearing (az_i, el_i) plus
+ * ~0.005 rad of pseudo-random noise.
+ */
+#include "aoa3d.h"
+#include "platform.h"
+
+/* Markers.  noipa: no inlining, cloning or identical-code folding, so each
+ * has its own entry address, and calls are not moved across them. */
+__attribute__((noipa)) void bench_begin(void);
+__attribute__((noipa)) void bench_end(void);
+void bench_begin(void) { __asm__ volatile("nop" ::: "memory"); }
+void bench_end(void) { __asm__ volatile("nop\n\tnop" ::: "memory"); }
+
+static const unsigned m_list[] = {4u, 8u, 20u, 32u};
+static const unsigned k_list[] = {1u, 3u, 5u};
+
+static float pos[AOA_MAX_UAVS][3], az[AOA_MAX_UAVS], el[AOA_MAX_UAVS];
+static aoa_state_f32 state, work;
+/* The same scene in double, for the soft-float comparison (M = 20). */
+static double pos64[AOA_MAX_UAVS][3], az64[AOA_MAX_UAVS], el64[AOA_MAX_UAVS];
+static aoa_state_f64 work64;
+static uint32_t lcg = 12345u;
+static int n_bad;
+
+static float frand(void) /* [0, 1) */
+{
+    lcg = lcg * 1664525u + 1013904223u;
+    return (float)(lcg >> 8) * (1.0f / 16777216.0f);
+}
+
+static void make_scene(unsigned m)
+{
+    static const float e[3] = {250.0f, -120.0f, 15.0f};
+    unsigned i;
+    for (i = 0; i < m; ++i) {
+        const float a = -3.14159265f + 6.28318531f * ((float)i + frand()) / (float)m;
+        const float b = 0.05f + 0.4f * frand();
+        const float r = 300.0f + 700.0f * frand();
+        float sa, ca, sb, cb;
+        aoa_sincos_f32(a, &sa, &ca);
+        aoa_sincos_f32(b, &sb, &cb);
+        pos[i][0] = e[0] + r * cb * ca;
+        pos[i][1] = e[1] + r * cb * sa;
+        pos[i][2] = e[2] + r * sb;
+        az[i] = a + 0.01f * (frand() - 0.5f);
+        el[i] = b + 0.01f * (frand() - 0.5f);
+    }
+}
+
+/* --- stack painting --------------------------------------------------- */
+extern uint32_t __stack_limit[];
+#define PAINT 0xA5A5A5A5u
+static uintptr_t sp_at_call;
+
+static inline uintptr_t current_sp(void)
+{
+    uintptr_t sp;
+    __asm__ volatile("mov %0, sp" : "=r"(sp));
+    return sp;
+}
+
+/* Inlined into run_window's caller level: writes through a volatile
+ * pointer (no memset call whose own frame would sit in the painted area). */
+static inline void paint_stack(void)
+{
+    volatile uint32_t *p = __stack_limit;
+    sp_at_call = current_sp();
+    while ((uintptr_t)p < sp_at_call) {
+        *p++ = PAINT;
+    }
+}
+
+static inline uint32_t stack_used(void)
+{
+    const uint32_t *p = __stack_limit;
+    while (*p == PAINT) {
+        ++p;
+    }
+    return (uint32_t)(sp_at_call - (uintptr_t)p);
+}
+
+static void label(const char *what, unsigned m, unsigned k, int st,
+                  uint32_t stack)
+{
+    plat_puts("window ");
+    plat_puts(what);
+    plat_puts(" m=");
+    print_uint(m);
+    plat_puts(" k=");
+    print_uint(k);
+    plat_puts(" stack=");
+    print_uint(stack);
+    plat_putc('\n');
+    if (st != AOA_OK) {
+        plat_puts("  unexpected status ");
+        plat_puts(aoa_status_name(st));
+        plat_putc('\n');
+        ++n_bad;
+    }
+}
+
+/* The bearing callback, m times, after a reset (what a flight controller
+ * does per localisation round). */
+static int reset_and_add(unsigned m)
+{
+    unsigned i;
+    int st = aoa_reset_f32(&state);
+    for (i = 0; i < m; ++i) {
+        st |= aoa_add_f32(&state, pos[i], az[i], el[i]);
+    }
+    return st;
+}
+
+/* One measured call.  stack_used() runs before label(), whose own frame
+ * would overwrite the paint. */
+#define WINDOW(what, m, k, call)                                            \
+    do {                                                                    \
+        int st_;                                                            \
+        uint32_t used_;                                                     \
+        paint_stack();                                                      \
+        bench_begin();                                                      \
+        st_ = (call);                                                       \
+        bench_end();                                                        \
+        used_ = stack_used();                                               \
+        label(what, m, k, st_, used_);                                      \
+    } while (0)
+
+int main(void)
+{
+    float out[3];
+    double out64[3];
+    aoa_cis_result_f32 res;
+    aoa_cis_result_f64 res64;
+    unsigned mi, ki, i, k;
+
+    WINDOW("empty", 0u, 0u, AOA_OK);
+
+    for (mi = 0; mi < sizeof m_list / sizeof m_list[0]; ++mi) {
+        const unsigned m = m_list[mi];
+        make_scene(m);
+        WINDOW("msd_oneshot", m, 0u,
+               aoa_msd_ls_f32((const float(*)[3])pos, az, el, m, out));
+        WINDOW("reset_add", m, 0u, reset_and_add(m));
+        WINDOW("solve_msd", m, 0u, aoa_solve_msd_f32(&state, out));
+        for (ki = 0; ki < sizeof k_list / sizeof k_list[0]; ++ki) {
+            const unsigned k = k_list[ki];
+            WINDOW("solve_cis", m, k,
+                   aoa_solve_cis_f32(&state, k, NULL, &res));
+            WINDOW("cis_oneshot", m, k,
+                   aoa_cis_f32((const float(*)[3])pos, az, el, m, k, NULL,
+                               &work, &res));
+        }
+        if (m == 20u) { /* float64 (soft-float) at one size, for scale */
+            for (i = 0; i < m; ++i) {
+                for (k = 0; k < 3u; ++k) {
+                    pos64[i][k] = (double)pos[i][k];
+                }
+                az64[i] = (double)az[i];
+                el64[i] = (double)el[i];
+            }
+            WINDOW("msd_oneshot_f64", m, 0u,
+                   aoa_msd_ls_f64((const double(*)[3])pos64, az64, el64, m,
+                                  out64));
+            WINDOW("cis_oneshot_f64", m, 3u,
+                   aoa_cis_f64((const double(*)[3])pos64, az64, el64, m, 3u,
+                               NULL, &work64, &res64));
+        }
+    }
+    plat_puts(n_bad ? "bench: FAILED\n" : "bench: done\n");
+    return n_bad ? 1 : 0;
+}

@@ -1,0 +1,250 @@
+/*
+ * insn_count: a QEMU TCG plugin that counts executed guest instructions
+ * between two marker addresses, exactly.
+ *
+ *   qemu-system-arm ... -plugin ./insn_count.so,begin=0xdc,end=0xe0,\
+ *       ranges=ranges.txt,out=counts.txt
+ *
+ * begin, end  entry addresses of the bench's bench_begin()/bench_end()
+ * ranges      optional file, one "name lo hi" (hex, [lo, hi)) a line: the
+ *             instructions of each window are also split by these ranges
+ *             (function address ranges from nm)
+ * out         where to write one line per window:
+ *               window <n> insns <total> <name>=<count> ... other=<count>
+ *
+ * Method: every instruction gets an inline "counter += 1" (and, if it
+ * lies in a range, "range counter += 1") at translation time; the
+ * instructions at begin and end also get a callback that takes a snapshot.
+ * A window is the counter difference between the entry of bench_begin and
+ * the entry of bench_end.  Inline ops run for each executed instruction,
+ * so the counts do not depend on translation-block boundaries or chaining:
+ * the same program gives the same counts to the instruction, run after run.
+ *
+ * Why the declarations below are written by hand: Debian's qemu-system-arm
+ * package does not ship qemu-plugin.h (no qemu-dev package), but the binary
+ * exports the plugin API (nm -D /usr/bin/qemu-system-arm | grep
+ * qemu_plugin_).  What follows is the subset of QEMU 7.2's
+ * include/qemu/qemu-plugin.h (plugin API version 1) this file uses, with the
+ * same types and signatures; QEMU checks qemu_plugin_version at load time.
+ */
+#include <inttypes.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- from QEMU 7.2 include/qemu/qemu-plugin.h (API version 1) ---- */
+#define QEMU_PLUGIN_EXPORT __attribute__((visibility("default")))
+#define QEMU_PLUGIN_VERSION 1
+
+typedef uint64_t qemu_plugin_id_t;
+
+typedef struct qemu_info_t {
+    const char *target_name;
+    struct {
+        int min;
+        int cur;
+    } version;
+    bool system_emulation;
+    union {
+        struct {
+            int smp_vcpus;
+            int max_vcpus;
+        } system;
+    };
+} qemu_info_t;
+
+struct qemu_plugin_tb;
+struct qemu_plugin_insn;
+
+enum qemu_plugin_cb_flags {
+    QEMU_PLUGIN_CB_NO_REGS,
+    QEMU_PLUGIN_CB_R_REGS,
+    QEMU_PLUGIN_CB_RW_REGS,
+};
+
+enum qemu_plugin_op {
+    QEMU_PLUGIN_INLINE_ADD_U64,
+};
+
+typedef void (*qemu_plugin_udata_cb_t)(qemu_plugin_id_t id, void *userdata);
+typedef void (*qemu_plugin_vcpu_udata_cb_t)(unsigned int vcpu_index,
+                                            void *userdata);
+typedef void (*qemu_plugin_vcpu_tb_trans_cb_t)(qemu_plugin_id_t id,
+                                               struct qemu_plugin_tb *tb);
+
+void qemu_plugin_register_vcpu_tb_trans_cb(qemu_plugin_id_t id,
+                                           qemu_plugin_vcpu_tb_trans_cb_t cb);
+void qemu_plugin_register_vcpu_insn_exec_cb(struct qemu_plugin_insn *insn,
+                                            qemu_plugin_vcpu_udata_cb_t cb,
+                                            enum qemu_plugin_cb_flags flags,
+                                            void *userdata);
+void qemu_plugin_register_vcpu_insn_exec_inline(struct qemu_plugin_insn *insn,
+                                                enum qemu_plugin_op op,
+                                                void *ptr, uint64_t imm);
+size_t qemu_plugin_tb_n_insns(const struct qemu_plugin_tb *tb);
+struct qemu_plugin_insn *qemu_plugin_tb_get_insn(const struct qemu_plugin_tb *tb,
+                                                 size_t idx);
+uint64_t qemu_plugin_insn_vaddr(const struct qemu_plugin_insn *insn);
+void qemu_plugin_register_atexit_cb(qemu_plugin_id_t id,
+                                    qemu_plugin_udata_cb_t cb, void *userdata);
+void qemu_plugin_outs(const char *string);
+/* ---- end of the API subset ---- */
+
+QEMU_PLUGIN_EXPORT int qemu_plugin_version = QEMU_PLUGIN_VERSION;
+
+#define MAX_RANGES 64
+
+static uint64_t begin_addr = UINT64_MAX, end_addr = UINT64_MAX;
+static struct {
+    char name[64];
+    uint64_t lo, hi;
+} ranges[MAX_RANGES];
+static int n_ranges;
+static FILE *out;
+
+/* Counters: [0] all instructions, [1 + r] those in range r.  One vCPU
+ * (mps2 has one), so plain inline adds are exact. */
+static uint64_t counter[1 + MAX_RANGES];
+static uint64_t snap[1 + MAX_RANGES];
+static bool in_window;
+static unsigned n_windows, n_errors;
+
+static void on_begin(unsigned int vcpu, void *udata)
+{
+    (void)vcpu;
+    (void)udata;
+    if (in_window) {
+        ++n_errors; /* nested begin: the bench is wrong */
+    }
+    memcpy(snap, counter, sizeof counter);
+    in_window = true;
+}
+
+static void on_end(unsigned int vcpu, void *udata)
+{
+    uint64_t inr = 0;
+    int r;
+    (void)vcpu;
+    (void)udata;
+    if (!in_window) {
+        ++n_errors;
+        return;
+    }
+    in_window = false;
+    fprintf(out, "window %u insns %" PRIu64, n_windows++, counter[0] - snap[0]);
+    for (r = 0; r < n_ranges; ++r) {
+        const uint64_t d = counter[1 + r] - snap[1 + r];
+        inr += d;
+        if (d != 0) {
+            fprintf(out, " %s=%" PRIu64, ranges[r].name, d);
+        }
+    }
+    fprintf(out, " other=%" PRIu64 "\n", counter[0] - snap[0] - inr);
+}
+
+static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
+{
+    const size_t n = qemu_plugin_tb_n_insns(tb);
+    size_t i;
+    int r;
+    (void)id;
+    for (i = 0; i < n; ++i) {
+        struct qemu_plugin_insn *insn = qemu_plugin_tb_get_insn(tb, i);
+        const uint64_t pc = qemu_plugin_insn_vaddr(insn);
+        if (pc == begin_addr) {
+            qemu_plugin_register_vcpu_insn_exec_cb(
+                insn, on_begin, QEMU_PLUGIN_CB_NO_REGS, NULL);
+        } else if (pc == end_addr) {
+            qemu_plugin_register_vcpu_insn_exec_cb(
+                insn, on_end, QEMU_PLUGIN_CB_NO_REGS, NULL);
+        }
+        qemu_plugin_register_vcpu_insn_exec_inline(
+            insn, QEMU_PLUGIN_INLINE_ADD_U64, &counter[0], 1);
+        for (r = 0; r < n_ranges; ++r) {
+            if (pc >= ranges[r].lo && pc < ranges[r].hi) {
+                qemu_plugin_register_vcpu_insn_exec_inline(
+                    insn, QEMU_PLUGIN_INLINE_ADD_U64, &counter[1 + r], 1);
+                break;
+            }
+        }
+    }
+}
+
+static void at_exit(qemu_plugin_id_t id, void *udata)
+{
+    char msg[128];
+    (void)id;
+    (void)udata;
+    fprintf(out, "done windows %u errors %u total %" PRIu64 "\n", n_windows,
+            n_errors + (in_window ? 1u : 0u), counter[0]);
+    fflush(out);
+    if (out != stdout && out != stderr) {
+        fclose(out);
+    }
+    snprintf(msg, sizeof msg, "insn_count: %u windows\n", n_windows);
+    qemu_plugin_outs(msg); /* visible with -d plugin */
+}
+
+static int load_ranges(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char name[64];
+    unsigned long long lo, hi;
+    if (f == NULL) {
+        fprintf(stderr, "insn_count: cannot open %s\n", path);
+        return -1;
+    }
+    while (n_ranges < MAX_RANGES &&
+           fscanf(f, "%63s %llx %llx", name, &lo, &hi) == 3) {
+        snprintf(ranges[n_ranges].name, sizeof ranges[n_ranges].name, "%s",
+                 name);
+        ranges[n_ranges].lo = lo;
+        ranges[n_ranges].hi = hi;
+        ++n_ranges;
+    }
+    fclose(f);
+    return 0;
+}
+
+QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id,
+                                           const qemu_info_t *info, int argc,
+                                           char **argv)
+{
+    int i;
+    out = stderr;
+    if (info->system_emulation && info->system.max_vcpus > 1) {
+        fprintf(stderr, "insn_count: one vCPU only\n");
+        return -1;
+    }
+    for (i = 0; i < argc; ++i) {
+        const char *a = argv[i];
+        if (strncmp(a, "begin=", 6) == 0) {
+            begin_addr = strtoull(a + 6, NULL, 0) & ~1ull; /* Thumb bit */
+        } else if (strncmp(a, "end=", 4) == 0) {
+            end_addr = strtoull(a + 4, NULL, 0) & ~1ull;
+        } else if (strncmp(a, "ranges=", 7) == 0) {
+            if (load_ranges(a + 7) != 0) {
+                return -1;
+            }
+        } else if (strncmp(a, "out=", 4) == 0) {
+            out = fopen(a + 4, "w");
+            if (out == NULL) {
+                fprintf(stderr, "insn_count: cannot write %s\n", a + 4);
+                return -1;
+            }
+        } else {
+            fprintf(stderr, "insn_count: unknown argument %s\n", a);
+            return -1;
+        }
+    }
+    if (begin_addr == UINT64_MAX || end_addr == UINT64_MAX) {
+        fprintf(stderr, "insn_count: need begin= and end=\n");
+        return -1;
+    }
+    qemu_plugin_register_vcpu_tb_trans_cb(id, tb_trans);
+    qemu_plugin_register_atexit_cb(id, at_exit, NULL);
+    return 0;
+}

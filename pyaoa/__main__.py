@@ -1,0 +1,8 @@
+"""``python -m pyaoa COMMAND ...``: see :mod:`pyaoa.cli` (subcommand registry)."""
+
+import sys
+
+from .cli import main
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+# Cython declarations of the C core, mirroring include/aoa3d.h.
+# Every function is nogil: the core touches no Python object and no global
+# state, so batch loops run with the GIL released.
+
+cdef extern from "aoa3d.h" nogil:
+    # Compile-time constants (AOA_MAX_UAVS comes from -DAOA_MAX_UAVS, which
+    # aoa3d_dep passes to this extension exactly as to the core library).
+    enum: AOA_MAX_UAVS
+    enum: AOA_MIN_UAVS
+    const unsigned AOA_MAX_ITERATIONS
+    const unsigned AOA_MAX_PASSES
+    const char *AOA3D_VERSION_STRING
+
+    ctypedef enum aoa_status:
+        AOA_OK
+        AOA_ERR_NULL
+        AOA_ERR_TOO_FEW
+        AOA_ERR_TOO_MANY
+        AOA_ERR_NONFINITE
+        AOA_ERR_RANGE
+        AOA_ERR_ILL_CONDITIONED
+        AOA_ERR_ITERATIONS
+        AOA_ERR_OVERFLOW
+        AOA_ERR_DEGENERATE
+        AOA_ERR_SIGMA
+
+    const char *aoa_status_name(int status)
+
+    # Opaque to Python: the fields are private (only the size matters,
+    # for malloc).
+    ctypedef struct aoa_state_f32:
+        pass
+    ctypedef struct aoa_state_f64:
+        pass
+
+    ctypedef struct aoa_cis_result_f32:
+        float position[3]
+        float radius
+        float sigma2_paper
+        float sigma2
+
+    ctypedef struct aoa_cis_result_f64:
+        double position[3]
+        double radius
+        double sigma2_paper
+        double sigma2
+
+    ctypedef struct aoa_wls_result_f32:
+        float position[3]
+        float covariance[6]
+        float sigma2
+
+    ctypedef struct aoa_wls_result_f64:
+        double position[3]
+        double covariance[6]
+        double sigma2
+
+    # Incremental API
+    aoa_status aoa_reset_f32(aoa_state_f32 *s)
+    aoa_status aoa_reset_f64(aoa_state_f64 *s)
+    aoa_status aoa_add_f32(aoa_state_f32 *s, const float *pos, float az,
+                           float el)
+    aoa_status aoa_add_f64(aoa_state_f64 *s, const double *pos, double az,
+                           double el)
+    aoa_status aoa_solve_msd_f32(const aoa_state_f32 *s, float *out)
+    aoa_status aoa_solve_msd_f64(const aoa_state_f64 *s, double *out)
+    aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
+                                 const float *init, aoa_cis_result_f32 *out)
+    aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
+                                 const double *init, aoa_cis_result_f64 *out)
+    aoa_status aoa_solve_wls_f32(const aoa_state_f32 *s, unsigned passes,
+                                 const float *sigma, aoa_wls_result_f32 *out)
+    aoa_status aoa_solve_wls_f64(const aoa_state_f64 *s, unsigned passes,
+                                 const double *sigma, aoa_wls_result_f64 *out)
+
+    # One-shot API over arrays: `pos` is `const T pos[][3]` in C.
+    aoa_status aoa_msd_ls_f32(const float (*pos)[3], const float *az,
+                              const float *el, size_t m, float *out)
+    aoa_status aoa_msd_ls_f64(const double (*pos)[3], const double *az,
+                              const double *el, size_t m, double *out)
+    aoa_status aoa_cis_f32(const float (*pos)[3], const float *az,
+                           const float *el, size_t m, unsigned iterations,
+                           const float *init, aoa_state_f32 *work,
+                           aoa_cis_result_f32 *out)
+    aoa_status aoa_cis_f64(const double (*pos)[3], const double *az,
+                           const double *el, size_t m, unsigned iterations,
+                           const double *init, aoa_state_f64 *work,
+                           aoa_cis_result_f64 *out)
+    aoa_status aoa_msd_wls_f32(const float (*pos)[3], const float *az,
+                               const float *el, size_t m, unsigned passes,
+                               const float *sigma, aoa_state_f32 *work,
+                               aoa_wls_result_f32 *out)
+    aoa_status aoa_msd_wls_f64(const double (*pos)[3], const double *az,
+                               const double *el, size_t m, unsigned passes,
+                               const double *sigma, aoa_state_f64 *work,
+                               aoa_wls_result_f64 *out)
+
+    # Portable sine and cosine
+    void aoa_sincos_f32(float x, float *s, float *c)
+    void aoa_sincos_f64(double x, double *s, double *c)
