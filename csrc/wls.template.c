@@ -201,7 +201,7 @@ static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
 static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
                                T va, T ve, WLS_RESULT *out)
 {
-    T inv[6], u[3], uw[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2, f;
+    T inv[6], u[3], uw[3], ur[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2, f;
     const unsigned builds = passes > 0u ? passes : 1u;
     unsigned p;
     int k;
@@ -223,13 +223,20 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
             SFX(symv)(iw, rw, u);
         }
     }
-    if (passes == 0u) { /* the covariance of the MSD-LS point itself */
+    /* sigma^2 from the weighted residuals at the weighted solution: for
+     * P >= 1 that is u itself; for P = 0 the weighted step is solved only
+     * for this (u stays MSD-LS), since residuals at the unweighted point
+     * would overstate sigma^2. */
+    for (k = 0; k < 3; ++k) ur[k] = u[k];
+    if (passes == 0u) {
+        SFX(symv)(iw, rw, ur);
+        /* the covariance of the MSD-LS point itself */
         st = SFX(ls_sandwich)(s, inv, uw, va, ve, rho2, iw);
         if (st != AOA_OK) {
             return st;
         }
     }
-    s2 = SFX(weighted_rss)(s, uw, u, va, ve) /
+    s2 = SFX(weighted_rss)(s, uw, ur, va, ve) /
          ((T)(2u * s->m) - LIT(3.0));
     out->sigma2 = s2;
     f = known ? rho2 : s2 * rho2;

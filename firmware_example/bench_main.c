@@ -18,6 +18,9 @@
  * Scenes are built on the target: the emitter at E, UAV i at range r_i in
  * direction (az_i, el_i) from it, the reported bearing (az_i, el_i) plus
  * ~0.005 rad of pseudo-random noise.
+ *
+ * MSD-WLS windows ("wls_oneshot", "solve_wls"; k= is the pass count P)
+ * use sigma = NULL (unknown, estimated): the default use.
  */
 #include "aoa3d.h"
 #include "platform.h"
@@ -31,6 +34,7 @@ void bench_end(void) { __asm__ volatile("nop\n\tnop" ::: "memory"); }
 
 static const unsigned m_list[] = {4u, 8u, 20u, 32u};
 static const unsigned k_list[] = {1u, 3u, 5u};
+static const unsigned p_list[] = {0u, 1u, 2u}; /* MSD-WLS passes */
 
 static float pos[AOA_MAX_UAVS][3], az[AOA_MAX_UAVS], el[AOA_MAX_UAVS];
 static aoa_state_f32 state, work;
@@ -149,6 +153,8 @@ int main(void)
     double out64[3];
     aoa_cis_result_f32 res;
     aoa_cis_result_f64 res64;
+    aoa_wls_result_f32 wres;
+    aoa_wls_result_f64 wres64;
     unsigned mi, ki, i, k;
 
     WINDOW("empty", 0u, 0u, AOA_OK);
@@ -168,6 +174,14 @@ int main(void)
                    aoa_cis_f32((const float(*)[3])pos, az, el, m, k, NULL,
                                &work, &res));
         }
+        for (ki = 0; ki < sizeof p_list / sizeof p_list[0]; ++ki) {
+            const unsigned p = p_list[ki];
+            WINDOW("solve_wls", m, p,
+                   aoa_solve_wls_f32(&state, p, NULL, &wres));
+            WINDOW("wls_oneshot", m, p,
+                   aoa_msd_wls_f32((const float(*)[3])pos, az, el, m, p, NULL,
+                                   &work, &wres));
+        }
         if (m == 20u) { /* float64 (soft-float) at one size, for scale */
             for (i = 0; i < m; ++i) {
                 for (k = 0; k < 3u; ++k) {
@@ -182,6 +196,9 @@ int main(void)
             WINDOW("cis_oneshot_f64", m, 3u,
                    aoa_cis_f64((const double(*)[3])pos64, az64, el64, m, 3u,
                                NULL, &work64, &res64));
+            WINDOW("wls_oneshot_f64", m, 1u,
+                   aoa_msd_wls_f64((const double(*)[3])pos64, az64, el64, m,
+                                   1u, NULL, &work64, &wres64));
         }
     }
     plat_puts(n_bad ? "bench: FAILED\n" : "bench: done\n");

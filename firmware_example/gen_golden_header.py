@@ -10,22 +10,32 @@ through the core on the target and compares bit for bit.
 Input format (line based, '#' starts a comment):
     case <id> <estimator> <precision> <m> <iterations> <has_init>
     uav <x> <y> <z> <az> <el>          (m lines)
-    init <x> <y> <z>                   (only when has_init is 1)
+    init <x> <y> <z>                   (cis: only when has_init is 1)
+    sigma <sigma_az> <sigma_el>        (msd_wls: only when has_init is 1)
     status <int>
     position <x> <y> <z>
     radius <v> / sigma2_paper <v> / sigma2 <v>   (cis only)
+    covariance <xx> <xy> <xz> <yy> <yz> <zz> / sigma2 <v>   (msd_wls only)
     end
+For msd_wls the last two case fields are <passes> <has_sigma>.
 Values are 0x + 8 (f32) or 16 (f64) hex digits.  Estimators other than
-msd_ls and cis (e.g. msd_wls with its covariance line) are skipped with a
-note; so are cases with more UAVs than the image's AOA_MAX_UAVS.
+msd_ls, cis and msd_wls are skipped with a note; so are cases with more
+UAVs than the image's AOA_MAX_UAVS.
 """
 import argparse
 import os
 import sys
 
-KNOWN = ("msd_ls", "cis")
+KNOWN = ("msd_ls", "cis", "msd_wls")
 DIGITS = {"f32": 8, "f64": 16}
 CIS_SCALARS = ("radius", "sigma2_paper", "sigma2")
+ESTIMATOR_ENUM = {"msd_ls": "GOLDEN_MSD_LS", "cis": "GOLDEN_CIS",
+                  "msd_wls": "GOLDEN_MSD_WLS"}
+# values per keyed line, and the estimators that may have it
+LINES = {"uav": (5, KNOWN), "init": (3, ("msd_ls", "cis")),
+         "sigma": (2, ("msd_wls",)), "position": (3, KNOWN),
+         "radius": (1, ("cis",)), "sigma2_paper": (1, ("cis",)),
+         "sigma2": (1, ("cis", "msd_wls")), "covariance": (6, ("msd_wls",))}
 
 
 class FormatError(Exception):
@@ -74,8 +84,8 @@ def parse_file(path):
             prec = case["precision"]
             if key == "status":
                 case["status"] = int(args[0])
-            elif key in ("uav", "init", "position") or key in CIS_SCALARS:
-                want = {"uav": 5, "init": 3, "position": 3}.get(key, 1)
+            elif key in LINES and case["estimator"] in LINES[key][1]:
+                want = LINES[key][0]
                 if len(args) != want:
                     raise FormatError(f"{where}: {key} needs {want} values")
                 vals = [parse_value(a, prec, where) for a in args]
@@ -93,9 +103,12 @@ def check_case(c):
     w = f"{c['where']} ({c['id']})"
     if len(c["uav"]) != c["m"]:
         raise FormatError(f"{w}: m = {c['m']} but {len(c['uav'])} uav lines")
-    if c["has_init"] not in (0, 1) or (c["has_init"] == 1) != ("init" in c):
-        raise FormatError(f"{w}: has_init and init line disagree")
-    need = ["status", "position"] + (list(CIS_SCALARS) if c["estimator"] == "cis" else [])
+    opt = "sigma" if c["estimator"] == "msd_wls" else "init"
+    if c["has_init"] not in (0, 1) or (c["has_init"] == 1) != (opt in c):
+        raise FormatError(f"{w}: has_init/has_sigma and {opt} line disagree")
+    need = ["status", "position"] + {"cis": list(CIS_SCALARS),
+                                     "msd_wls": ["covariance", "sigma2"]}.get(
+                                         c["estimator"], [])
     for k in need:
         if k not in c:
             raise FormatError(f"{w}: missing {k!r}")
@@ -117,20 +130,25 @@ def emit(cases, prec, out):
         first = len(uav_rows)
         uav_rows.extend(c["uav"])
         init = c.get("init", [0, 0, 0])
-        nan = 0  # unused fields of msd_ls cases
-        scal = [c[k][0] for k in CIS_SCALARS] if c["estimator"] == "cis" else [nan] * 3
-        est = "GOLDEN_MSD_LS" if c["estimator"] == "msd_ls" else "GOLDEN_CIS"
+        unused = 0  # fields another estimator's cases do not have
+        scal = [c[k][0] if k in c else unused for k in CIS_SCALARS]
+        sigma = c.get("sigma", [unused] * 2)
+        cov = c.get("covariance", [unused] * 6)
+        est = ESTIMATOR_ENUM[c["estimator"]]
         rows.append(
             f"    {{{c_string(c['id'])}, {est}, {c['has_init']}u, {c['m']}u, "
             f"{c['iterations']}u, {first}u, {c['status']},\n"
             f"     {{{', '.join(h(v) for v in init)}}},\n"
             f"     {{{', '.join(h(v) for v in c['position'])}}},\n"
-            f"     {', '.join(h(v) for v in scal)}}},"
+            f"     {', '.join(h(v) for v in scal)},\n"
+            f"     {{{', '.join(h(v) for v in sigma)}}},\n"
+            f"     {{{', '.join(h(v) for v in cov)}}}}},"
         )
     if not uav_rows:
         uav_rows = [[0] * 5]  # C has no empty arrays; never read
     if not rows:
-        rows = ['    {"", GOLDEN_MSD_LS, 0u, 0u, 0u, 0u, 0, {0}, {0}, 0, 0, 0},']
+        rows = ['    {"", GOLDEN_MSD_LS, 0u, 0u, 0u, 0u, 0, {0}, {0}, 0, 0, 0, '
+                '{0}, {0}},']
     out.append(f"static const uint{bits}_t golden_uav_{prec}[][5] = {{")
     out.extend("    {" + ", ".join(h(v) for v in r) + "}," for r in uav_rows)
     out.append("};\n")
@@ -181,7 +199,13 @@ def main(argv=None):
         f"#define GOLDEN_MAX_M {a.max_m}u",
         f"#define GOLDEN_FILES {len(files)}u",
         f"#define GOLDEN_SKIPPED_M {skipped_m}u        /* cases with m > GOLDEN_MAX_M */",
-        f"#define GOLDEN_SKIPPED_ESTIMATOR {skipped_est}u /* unknown estimators */\n",
+        f"#define GOLDEN_SKIPPED_ESTIMATOR {skipped_est}u /* unknown estimators */",
+    ]
+    for est in KNOWN:
+        n = sum(1 for p in kept for c in kept[p] if c["estimator"] == est)
+        out.append(f"#define GOLDEN_N_{est.upper()} {n}u /* f32 + f64 cases */")
+    out += [
+        "",
     ]
     for prec in ("f32", "f64"):
         emit(kept[prec], prec, out)
@@ -199,9 +223,13 @@ def main(argv=None):
             f.write(text)
     for n in notes:
         print(f"gen_golden_header: note: {n}", file=sys.stderr)
+    per_est = ", ".join(
+        f"{sum(1 for p in kept for c in kept[p] if c['estimator'] == e)} {e}"
+        for e in KNOWN)
     print(f"gen_golden_header: {len(files)} file(s), {len(kept['f32'])} f32 + "
-          f"{len(kept['f64'])} f64 cases embedded, {skipped_m} with m > {a.max_m} "
-          f"and {skipped_est} of unknown estimators skipped", file=sys.stderr)
+          f"{len(kept['f64'])} f64 cases embedded ({per_est}), {skipped_m} with "
+          f"m > {a.max_m} and {skipped_est} of unknown estimators skipped",
+          file=sys.stderr)
     return 0
 
 

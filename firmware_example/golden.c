@@ -5,6 +5,11 @@
  * (libgcc), and every output's bit pattern and the status must equal the
  * reference's.  Cases that succeed are also run through the incremental
  * API (reset, add per UAV, solve), which must give the same bits.
+ * MSD-WLS cases (position, covariance xx xy xz yy yz zz, sigma2) run
+ * through aoa_msd_wls_* with a static work state, then, error cases too,
+ * through reset + add per UAV + aoa_solve_wls_* (errors such as P > 100,
+ * a bad sigma or a degenerate estimate come from the solve; an input
+ * error from the first failing add).
  *
  * Prints each mismatching case ID, then "golden: N passed, M failed".
  * Exit status: 0 all passed; 1 any mismatch; 2 no case embedded.
@@ -127,6 +132,111 @@ static int run_f32(const golden_case_f32 *c)
     return ok;
 }
 
+/* MSD-WLS, float32: one-shot with st32 as the work state, then the
+ * incremental API on st32 again (reset first). */
+static int run_wls_f32(const golden_case_f32 *c)
+{
+    const uint32_t(*u)[5] = &golden_uav_f32[c->uav];
+    float sigma[2];
+    const float *sp = c->has_init ? sigma : NULL;
+    aoa_wls_result_f32 r;
+    int st, ok = 1, k, pass;
+    unsigned i;
+
+    for (i = 0; i < c->m; ++i) {
+        for (k = 0; k < 3; ++k) {
+            pos32[i][k] = f32_from_bits(u[i][k]);
+        }
+        az32[i] = f32_from_bits(u[i][3]);
+        el32[i] = f32_from_bits(u[i][4]);
+    }
+    sigma[0] = f32_from_bits(c->sigma[0]);
+    sigma[1] = f32_from_bits(c->sigma[1]);
+    for (pass = 0; pass < 2; ++pass) {
+        const char *what_st = pass ? "incremental status" : "status";
+        if (pass == 0) {
+            st = aoa_msd_wls_f32((const float(*)[3])pos32, az32, el32, c->m,
+                                 c->iterations, sp, &st32, &r);
+        } else {
+            st = aoa_reset_f32(&st32);
+            for (i = 0; st == AOA_OK && i < c->m; ++i) {
+                st = aoa_add_f32(&st32, pos32[i], az32[i], el32[i]);
+            }
+            if (st != AOA_OK) { /* the first failing UAV decides */
+                CMP(ok, c->id, "f32", "incremental add status", st,
+                    c->status, 0);
+                break;
+            }
+            st = aoa_solve_wls_f32(&st32, c->iterations, sp, &r);
+        }
+        CMP(ok, c->id, "f32", what_st, st, c->status, 0);
+        for (k = 0; k < 3; ++k) {
+            CMP(ok, c->id, "f32", pass ? "incremental position" : "position",
+                f32_bits(r.position[k]), c->position[k], 32);
+        }
+        for (k = 0; k < 6; ++k) {
+            CMP(ok, c->id, "f32",
+                pass ? "incremental covariance" : "covariance",
+                f32_bits(r.covariance[k]), c->covariance[k], 32);
+        }
+        CMP(ok, c->id, "f32", pass ? "incremental sigma2" : "sigma2",
+            f32_bits(r.sigma2), c->sigma2, 32);
+    }
+    return ok;
+}
+
+/* The same for double: identical code, soft-float on this core. */
+static int run_wls_f64(const golden_case_f64 *c)
+{
+    const uint64_t(*u)[5] = &golden_uav_f64[c->uav];
+    double sigma[2];
+    const double *sp = c->has_init ? sigma : NULL;
+    aoa_wls_result_f64 r;
+    int st, ok = 1, k, pass;
+    unsigned i;
+
+    for (i = 0; i < c->m; ++i) {
+        for (k = 0; k < 3; ++k) {
+            pos64[i][k] = f64_from_bits(u[i][k]);
+        }
+        az64[i] = f64_from_bits(u[i][3]);
+        el64[i] = f64_from_bits(u[i][4]);
+    }
+    sigma[0] = f64_from_bits(c->sigma[0]);
+    sigma[1] = f64_from_bits(c->sigma[1]);
+    for (pass = 0; pass < 2; ++pass) {
+        const char *what_st = pass ? "incremental status" : "status";
+        if (pass == 0) {
+            st = aoa_msd_wls_f64((const double(*)[3])pos64, az64, el64, c->m,
+                                 c->iterations, sp, &st64, &r);
+        } else {
+            st = aoa_reset_f64(&st64);
+            for (i = 0; st == AOA_OK && i < c->m; ++i) {
+                st = aoa_add_f64(&st64, pos64[i], az64[i], el64[i]);
+            }
+            if (st != AOA_OK) {
+                CMP(ok, c->id, "f64", "incremental add status", st,
+                    c->status, 0);
+                break;
+            }
+            st = aoa_solve_wls_f64(&st64, c->iterations, sp, &r);
+        }
+        CMP(ok, c->id, "f64", what_st, st, c->status, 0);
+        for (k = 0; k < 3; ++k) {
+            CMP(ok, c->id, "f64", pass ? "incremental position" : "position",
+                f64_bits(r.position[k]), c->position[k], 64);
+        }
+        for (k = 0; k < 6; ++k) {
+            CMP(ok, c->id, "f64",
+                pass ? "incremental covariance" : "covariance",
+                f64_bits(r.covariance[k]), c->covariance[k], 64);
+        }
+        CMP(ok, c->id, "f64", pass ? "incremental sigma2" : "sigma2",
+            f64_bits(r.sigma2), c->sigma2, 64);
+    }
+    return ok;
+}
+
 /* The same for double: identical code, soft-float on this core. */
 static int run_f64(const golden_case_f64 *c)
 {
@@ -198,7 +308,13 @@ int main(void)
     print_uint(GOLDEN_N_F32);
     plat_puts(" f32 + ");
     print_uint(GOLDEN_N_F64);
-    plat_puts(" f64 cases from ");
+    plat_puts(" f64 cases (");
+    print_uint(GOLDEN_N_MSD_LS);
+    plat_puts(" msd_ls, ");
+    print_uint(GOLDEN_N_CIS);
+    plat_puts(" cis, ");
+    print_uint(GOLDEN_N_MSD_WLS);
+    plat_puts(" msd_wls) from ");
     print_uint(GOLDEN_FILES);
     plat_puts(" file(s); skipped ");
     print_uint(GOLDEN_SKIPPED_M);
@@ -209,16 +325,18 @@ int main(void)
     plat_puts(" of unknown estimators\n");
 
     for (i = 0; i < GOLDEN_N_F32; ++i) {
+        const golden_case_f32 *c = &golden_cases_f32[i];
         first_diff = 1;
-        if (run_f32(&golden_cases_f32[i])) {
+        if (c->estimator == GOLDEN_MSD_WLS ? run_wls_f32(c) : run_f32(c)) {
             ++n_passed;
         } else {
             ++n_failed;
         }
     }
     for (i = 0; i < GOLDEN_N_F64; ++i) {
+        const golden_case_f64 *c = &golden_cases_f64[i];
         first_diff = 1;
-        if (run_f64(&golden_cases_f64[i])) {
+        if (c->estimator == GOLDEN_MSD_WLS ? run_wls_f64(c) : run_f64(c)) {
             ++n_passed;
         } else {
             ++n_failed;

@@ -4,10 +4,12 @@
 
 #include <stdint.h>
 
-enum { GOLDEN_MSD_LS = 0, GOLDEN_CIS = 1 };
+enum { GOLDEN_MSD_LS = 0, GOLDEN_CIS = 1, GOLDEN_MSD_WLS = 2 };
 
 /* One case; every float is its IEEE bit pattern.  uav indexes the first of
- * the case's m rows {x, y, z, az, el} in golden_uav_f32 / _f64. */
+ * the case's m rows {x, y, z, az, el} in golden_uav_f32 / _f64.
+ * msd_wls: iterations = P, has_init = has_sigma (sigma[] is the sigma
+ * argument when 1, NULL when 0), covariance = xx xy xz yy yz zz, sigma2. */
 typedef struct {
     const char *id;
     uint8_t estimator;
@@ -18,7 +20,10 @@ typedef struct {
     int32_t status;
     uint32_t init[3];
     uint32_t position[3];
-    uint32_t radius, sigma2_paper, sigma2; /* cis only */
+    uint32_t radius, sigma2_paper; /* cis only */
+    uint32_t sigma2;               /* cis, msd_wls */
+    uint32_t sigma[2];             /* msd_wls input */
+    uint32_t covariance[6];        /* msd_wls */
 } golden_case_f32;
 
 typedef struct {
@@ -31,7 +36,10 @@ typedef struct {
     int32_t status;
     uint64_t init[3];
     uint64_t position[3];
-    uint64_t radius, sigma2_paper, sigma2;
+    uint64_t radius, sigma2_paper;
+    uint64_t sigma2;
+    uint64_t sigma[2];
+    uint64_t covariance[6];
 } golden_case_f64;
 
 #endif /* GOLDEN_H */

@@ -11,7 +11,18 @@ Builds the cross project (build/firmware, like run_qemu.sh), then measures
       frames over the call graph of the linked image; objdump bl/b targets);
   (d) instructions executed per call, counted exactly under QEMU with the
       TCG plugin qemu_plugin/insn_count.c (run twice, must be identical);
+  (e) MSD-WLS (float32): instructions of aoa_msd_wls_f32 (one-shot) and
+      aoa_solve_wls_f32 (filled state) for P = 0, 1, 2, sigma NULL, code
+      bytes and stack of the WLS functions, and the cost ratio
+      MSD-WLS P=1 / MSD-LS at M = 20 (target <= 2);
 writes firmware_example/footprint.json and prints markdown tables.
+
+    python3 firmware_example/report.py --readme
+
+also rewrites the "Measured" section of firmware_example/README.md (between
+its BEGIN/END report.py markers) from the same figures, with the golden
+image's summary lines from a QEMU run: the README's numbers are never typed
+by hand.
 
 Environment: FW_BUILD_DIR (default <repo>/build/firmware).
 """
@@ -32,8 +43,10 @@ QEMU = ["qemu-system-arm", "-M", "mps2-an386", "-nographic", "-monitor", "none",
         "-serial", "none", "-semihosting-config", "enable=on,target=native"]
 M_LIST = [4, 8, 20, 32]
 K_LIST = [1, 3, 5]
+P_LIST = [0, 1, 2]  # MSD-WLS passes in the bench
 TARGETS = {"msd_insns_m20": 3000, "cis_k3_insns_m20": 5000,
-           "core_code_bytes": 4096, "stack_bytes": 256}
+           "core_code_bytes": 4096, "stack_bytes": 256,
+           "wls_p1_over_msd_m20": 2.0}
 HEAP_SYMBOLS = {"malloc", "_malloc_r", "free", "_free_r", "calloc", "_calloc_r",
                 "realloc", "_realloc_r", "_sbrk", "_sbrk_r", "__malloc_av_"}
 
@@ -163,6 +176,10 @@ def entry_groups(prec):
     }
 
 
+def wls_entries(prec):
+    return [f"aoa_msd_wls_{prec}", f"aoa_solve_wls_{prec}"]
+
+
 def reachable(roots, calls, tails):
     seen, todo = set(), list(roots)
     while todo:
@@ -214,6 +231,26 @@ def code_sizes(sizes, spans_of, core, calls, tails):
                 hi = top
         for k in ("msd_ls", "cis", "shared"):
             tot.setdefault(k, 0)
+        # MSD-WLS, kept apart so that the MSD-LS / CIS / shared split above
+        # means what it meant before WLS existed: "wls_only" = core
+        # functions reached from no MSD-LS, CIS or add/reset entry point;
+        # "wls_image" = every core function a firmware calling only
+        # aoa_msd_wls_P / aoa_solve_wls_P (+ add/reset) links.
+        w_reach = reachable(wls_entries(prec) + groups["incremental"], calls, tails)
+        old = reach["msd_ls"] | reach["cis"] | reach["incremental"]
+        w_all = {n: sizes[n] for n in sorted(w_reach) if n in sizes and n in core}
+        w_only = {n: s for n, s in w_all.items() if n not in old}
+        w_rt = {n: sizes[n] for n in sorted(w_reach) if n in sizes and n not in core}
+
+        def span_bytes(names):
+            spans = sorted(spans_of[n] for n in names)
+            total, top_ = 0, -1
+            for lo, top in spans:
+                if top > top_:
+                    total += top - max(lo, top_)
+                    top_ = top
+            return total
+
         res[prec] = {
             "functions": {k: dict(v) for k, v in fns.items()},
             "runtime_functions": runtime,
@@ -223,6 +260,19 @@ def code_sizes(sizes, spans_of, core, calls, tails):
                 "cis_image": tot["cis"] + tot["shared"],
                 "both": tot["msd_ls"] + tot["cis"] + tot["shared"],
                 "runtime": rt,
+            },
+            "msd_wls": {
+                "functions_wls_only": w_only,
+                "functions_wls_image": w_all,
+                "runtime_functions": w_rt,
+                "bytes": {
+                    "wls_only": sum(w_only.values()),
+                    "wls_image": sum(w_all.values()),
+                    "all_three": tot["msd_ls"] + tot["cis"] + tot["shared"]
+                                 + sum(w_only.values()),
+                    "runtime_wls_image": span_bytes(w_rt),
+                    "runtime_all_three": span_bytes(set(runtime) | set(w_rt)),
+                },
             },
         }
     res["common"] = {"aoa_status_name": sizes.get("aoa_status_name", 0)}
@@ -247,11 +297,11 @@ def stack_depths(frames, prologue, calls, tails, roots, core_names):
             if f not in core_names:
                 est.add(f)
         best, chain = fr, [f]
-        for c in calls.get(f, ()):
+        for c in sorted(calls.get(f, ())):  # sorted: the same path every run
             d, ch = depth(c, path + (f,))
             if fr + d > best:
                 best, chain = fr + d, [f] + ch
-        for c in tails.get(f, ()):
+        for c in sorted(tails.get(f, ())):
             d, ch = depth(c, path + (f,))
             if d > best:
                 best, chain = d, [f + " (tail)"] + ch
@@ -289,6 +339,9 @@ def category(fn):
         return "solve 3x3"
     if base in ("cis_step", "cis_finish", "abs_residuals", "dist2", "sign"):
         return "cis loops"
+    if base in ("plane_scales", "weighted_normal", "weighted_rss", "sym_full",
+                "ls_sandwich", "wls_nan", "wls_variances", "wls_run"):
+        return "wls passes"
     if base.startswith("aoa_"):
         return "entry body"
     if fn == "other":
@@ -346,7 +399,18 @@ def section_sizes(path):
     return out
 
 
-def main():
+def golden_run():
+    """Run the golden image under QEMU; its 'golden:' lines and exit status."""
+    p = subprocess.run(QEMU + ["-kernel", elf("aoa3d_golden")], capture_output=True,
+                       text=True, timeout=300)
+    lines = [l for l in (p.stdout + p.stderr).splitlines() if l.startswith("golden:")]
+    return {"lines": lines, "exit_status": p.returncode}
+
+
+def main(argv=None):
+    args = sys.argv[1:] if argv is None else argv
+    if any(a not in ("--readme",) for a in args):
+        sys.exit("usage: report.py [--readme]")
     build()
     core = core_symbols()
     sizes, addr, allsyms, spans_of = {}, {}, {}, {}
@@ -398,7 +462,8 @@ def main():
 
     # (c) stack
     roots = [f"aoa_{e}_{p}" for p in ("f32", "f64")
-             for e in ("msd_ls", "solve_msd", "cis", "solve_cis", "add", "reset", "sincos")]
+             for e in ("msd_ls", "solve_msd", "cis", "solve_cis", "msd_wls", "solve_wls",
+                       "add", "reset", "sincos")]
     roots = [r for r in roots if r in sizes]
     stack, estimated = stack_depths(frames, prologue, calls, tails, roots, core)
     stack_est = {}
@@ -408,6 +473,9 @@ def main():
                 continue
             ents = ents + [f"aoa_add_{prec}", f"aoa_reset_{prec}"]
             stack_est[f"{est}_{prec}"] = max(stack[e]["bytes"] for e in ents if e in stack)
+        ents = wls_entries(prec) + [f"aoa_add_{prec}", f"aoa_reset_{prec}"]
+        if any(e in stack for e in ents):
+            stack_est[f"msd_wls_{prec}"] = max(stack[e]["bytes"] for e in ents if e in stack)
 
     # (d) instructions: plugin, ranges = every core function in the bench
     plugin = os.path.join(BUILD, "insn_count.so")
@@ -448,10 +516,19 @@ def main():
             "msd_incremental_total": add["insns"] + sol["insns"],
             "solve_cis": {k: get("solve_cis", m, k)["insns"] for k in K_LIST},
             "cis_oneshot": {k: get("cis_oneshot", m, k)["insns"] for k in K_LIST},
+            "wls_oneshot": {p: get("wls_oneshot", m, p)["insns"] for p in P_LIST},
+            "solve_wls": {p: get("solve_wls", m, p)["insns"] for p in P_LIST},
+            "wls_incremental_total": {p: add["insns"] + get("solve_wls", m, p)["insns"]
+                                      for p in P_LIST},
+            "solve_wls_split_p1": split(get("solve_wls", m, 1)["by_fn"]),
+            "wls_oneshot_split_p1": split(get("wls_oneshot", m, 1)["by_fn"]),
             "stack_measured": {"msd_oneshot": one["stack"], "reset_add": add["stack"],
                                "solve_msd": sol["stack"],
                                "solve_cis": max(get("solve_cis", m, k)["stack"] for k in K_LIST),
-                               "cis_oneshot": max(get("cis_oneshot", m, k)["stack"] for k in K_LIST)},
+                               "cis_oneshot": max(get("cis_oneshot", m, k)["stack"] for k in K_LIST),
+                               "solve_wls": max(get("solve_wls", m, p)["stack"] for p in P_LIST),
+                               "wls_oneshot": max(get("wls_oneshot", m, p)["stack"]
+                                                  for p in P_LIST)},
         }
         insns[m] = row
     f64 = {w["what"]: {"m": w["m"], "k": w["k"], "insns": w["insns"], "stack": w["stack"],
@@ -459,6 +536,19 @@ def main():
            for w in win if w["what"].endswith("_f64")}
 
     m20 = insns[20]
+    # MSD-WLS P=1 against MSD-LS at M = 20, float32 (target <= 2x)
+    wls_ratio = {
+        "m": 20, "passes": 1,
+        "one_shot": {"msd_wls": m20["wls_oneshot"][1], "msd_ls": m20["msd_oneshot"],
+                     "ratio": round(m20["wls_oneshot"][1] / m20["msd_oneshot"], 3)},
+        "solve_only": {"msd_wls": m20["solve_wls"][1], "msd_ls": m20["solve_msd"],
+                       "ratio": round(m20["solve_wls"][1] / m20["solve_msd"], 3)},
+        "add_plus_solve": {"msd_wls": m20["wls_incremental_total"][1],
+                           "msd_ls": m20["msd_incremental_total"],
+                           "ratio": round(m20["wls_incremental_total"][1]
+                                          / m20["msd_incremental_total"], 3)},
+        "target": TARGETS["wls_p1_over_msd_m20"],
+    }
     targets = {
         "MSD-LS M=20 f32 one-shot insns (incl. sincos)": (m20["msd_oneshot"], TARGETS["msd_insns_m20"]),
         "MSD-LS M=20 f32 add+solve insns (incl. sincos)": (m20["msd_incremental_total"], TARGETS["msd_insns_m20"]),
@@ -471,6 +561,11 @@ def main():
         "core code f64, both estimators, without runtime (bytes)": (code["f64"]["bytes"]["both"], TARGETS["core_code_bytes"]),
         "worst-case stack f32, static (bytes)": (max(stack_est["msd_ls_f32"], stack_est["cis_f32"]), TARGETS["stack_bytes"]),
         "worst-case stack f64, static (bytes)": (max(stack_est["msd_ls_f64"], stack_est["cis_f64"]), TARGETS["stack_bytes"]),
+        "MSD-WLS P=1 / MSD-LS, M=20 f32, one-shot (ratio of insns)": (
+            wls_ratio["one_shot"]["ratio"], TARGETS["wls_p1_over_msd_m20"]),
+        "MSD-WLS P=1 / MSD-LS, M=20 f32, solve only (ratio of insns)": (
+            wls_ratio["solve_only"]["ratio"], TARGETS["wls_p1_over_msd_m20"]),
+        "MSD-WLS worst-case stack f32, static (bytes)": (stack_est["msd_wls_f32"], TARGETS["stack_bytes"]),
     }
     result = {
         "toolchain": run(["arm-none-eabi-gcc", "--version"]).splitlines()[0],
@@ -486,13 +581,27 @@ def main():
                   "core_indirect_calls": core_ind},
         "instructions_f32": {str(m): v for m, v in insns.items()},
         "instructions_f64_m20": f64,
+        "msd_wls": {
+            "note": "float32, sigma NULL; 'solve' = aoa_solve_wls_f32 on a filled state, "
+                    "'one_shot' = aoa_msd_wls_f32 incl. reset + M adds; keys are P",
+            "instructions_f32": {str(m): {"one_shot": v["wls_oneshot"], "solve": v["solve_wls"],
+                                          "add_plus_solve": v["wls_incremental_total"]}
+                                 for m, v in insns.items()},
+            "code_bytes": {p: code[p]["msd_wls"]["bytes"] for p in ("f32", "f64")},
+            "stack_bytes": {e: stack[e]["bytes"] for p in ("f32", "f64")
+                            for e in wls_entries(p) if e in stack},
+            "ratio_p1_over_msd_ls_m20": wls_ratio,
+        },
         "bench_window_overhead": overhead,
         "targets": {k: {"measured": v, "target": t, "met": v <= t} for k, (v, t) in targets.items()},
+        "golden_run": golden_run(),
     }
     with open(os.path.join(HERE, "footprint.json"), "w", encoding="utf-8") as f:
         json.dump(result, f, indent=2, sort_keys=False)
         f.write("\n")
     print_markdown(result)
+    if "--readme" in args:
+        update_readme(result)
     return 0
 
 
@@ -574,6 +683,7 @@ def print_markdown(r):
             for k, v in r["instructions_f64_m20"].items()))
     p(f"\n(Counts exclude the {r['bench_window_overhead']}-instruction marker overhead; "
       "two runs gave identical counts.)\n")
+    print_wls(r)
     p("## Targets\n")
     p("| target | measured | limit | met |")
     p("|---|---:|---:|:---:|")
@@ -582,6 +692,204 @@ def print_markdown(r):
     p("| no heap (malloc not linked) | " + ("none" if not r["heap_symbols_linked"] else
                                           ",".join(r["heap_symbols_linked"])) +
       f" | - | {'yes' if not r['heap_symbols_linked'] else 'NO'} |")
+
+
+def print_wls(r):
+    p = print
+    w = r["msd_wls"]
+    p("## (e) MSD-WLS, float32 (sigma NULL)\n")
+    p("Instructions per call: `aoa_solve_wls_f32` on a filled state (\"solve\"), "
+      "`aoa_msd_wls_f32` incl. reset + M adds (\"one-shot\"):\n")
+    p("| M | solve P=0 | P=1 | P=2 | one-shot P=0 | P=1 | P=2 | add+solve P=1 | "
+      "MSD-LS one-shot | solve_msd |")
+    p("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for m, v in r["instructions_f32"].items():
+        p(f"| {m} | " + " | ".join(str(v["solve_wls"][k]) for k in P_LIST) + " | " +
+          " | ".join(str(v["wls_oneshot"][k]) for k in P_LIST) +
+          f" | {v['wls_incremental_total'][1]} | {v['msd_oneshot']} | {v['solve_msd']} |")
+    q = w["ratio_p1_over_msd_ls_m20"]
+    p(f"\n**Ratio MSD-WLS P=1 / MSD-LS at M={q['m']}** (target <= {q['target']:g}x): "
+      f"one-shot {q['one_shot']['msd_wls']} / {q['one_shot']['msd_ls']} = "
+      f"**{q['one_shot']['ratio']:.2f}x**; solve only {q['solve_only']['msd_wls']} / "
+      f"{q['solve_only']['msd_ls']} = **{q['solve_only']['ratio']:.2f}x**; add+solve "
+      f"{q['add_plus_solve']['msd_wls']} / {q['add_plus_solve']['msd_ls']} = "
+      f"{q['add_plus_solve']['ratio']:.2f}x.")
+    v = r["instructions_f32"]["20"]
+    p("solve_wls P=1, M=20 by function: " + ", ".join(
+        f"{k} {n}" for k, n in v["solve_wls_split_p1"].items()))
+    c = r["code_bytes"]
+    p("\n| precision | WLS-only code | WLS image (+add/reset/sincos/3x3) | "
+      "all three estimators | + runtime (WLS image) |")
+    p("|---|---:|---:|---:|---:|")
+    for prec in ("f32", "f64"):
+        b = c[prec]["msd_wls"]["bytes"]
+        p(f"| {prec} | {b['wls_only']} | {b['wls_image']} | {b['all_three']} | "
+          f"{b['runtime_wls_image']} |")
+    for prec in ("f32", "f64"):
+        fns = c[prec]["msd_wls"]["functions_wls_only"]
+        p(f"- {prec} WLS-only: " + ", ".join(
+            f"{n} {s}" for n, s in sorted(fns.items(), key=lambda x: -x[1])))
+    s = r["stack"]["per_entry"]
+    p("\nStack (static): " + ", ".join(f"{e} {b} B" for e, b in w["stack_bytes"].items()) +
+      "; measured (painted, f32, M=32): " + ", ".join(
+          f"{k} {r['instructions_f32']['32']['stack_measured'][k]} B"
+          for k in ("solve_wls", "wls_oneshot")))
+    p("Deepest paths: " + "; ".join(
+        f"{e}: {' > '.join(s[e]['path'])}" for e in w["stack_bytes"]) + "\n")
+
+
+README = os.path.join(HERE, "README.md")
+README_BEGIN = "<!-- BEGIN measured: generated by `python3 firmware_example/report.py --readme`; do not edit -->"
+README_END = "<!-- END measured -->"
+
+
+def readme_section(r):
+    """The README's "Measured" section, every figure from the report."""
+    L = []
+    a = L.append
+    gcc = re.search(r"\(\d+:([^)-]+)", r["toolchain"])
+    qv = re.search(r"version ([\d.]+)", r["qemu"])
+    a(f"## Measured (gcc {gcc.group(1) if gcc else r['toolchain']}, QEMU "
+      f"{qv.group(1) if qv else r['qemu']}, AOA_MAX_UAVS = 32)\n")
+    g = r["golden_run"]
+    a("Golden run: " + " / ".join(f"`{l}`" for l in g["lines"]) +
+      f" (QEMU exit status {g['exit_status']}).\n")
+    c = r["code_bytes"]
+    a("**(a) Core code bytes** (.text incl. literal pools, after --gc-sections):\n")
+    a("| precision | MSD-LS only | CIS only | shared | MSD-LS image | CIS image | both | "
+      "+ runtime (libgcc/libm) |")
+    a("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for prec in ("f32", "f64"):
+        b = c[prec]["bytes"]
+        a(f"| {prec} | {b['msd_ls']} | {b['cis']} | {b['shared']} | {b['msd_ls_image']} | "
+          f"{b['cis_image']} | {b['both']} | {b['runtime']} |")
+    fc = r["static_ram"]["images"]["aoa3d_example"]["core_from_map"].get("text+rodata", 0)
+    f32 = c["f32"]["functions"]
+
+    def names(d):
+        return ", ".join(f"{re.sub(r'^aoa_|_f32$', '', n)} {v}"
+                         for n, v in sorted(d.items(), key=lambda x: -x[1]))
+    a(f"\nplus `aoa_status_name` {c['common']['aoa_status_name']} bytes (+ its strings). "
+      f"The flight-controller image (`aoa3d_example`: incremental f32 MSD-LS + CIS + "
+      f"status names) holds {fc} bytes of core .text+.rodata (linker map). f32 "
+      f"functions: {names(f32.get('shared', {}))}; {names(f32.get('msd_ls', {}))}; "
+      f"{names(f32.get('cis', {}))} (static helpers inlined into their callers have no "
+      "symbol of their own). MSD-WLS: see (e).\n")
+    ram = r["static_ram"]
+    obj = ram["objects"]
+    ex = ram["images"]["aoa3d_example"]
+    a(f"**(b) Static RAM:** `aoa_state_f32` = {obj.get('aoa3d_golden:st32')} B, "
+      f"`aoa_state_f64` = {obj.get('aoa3d_golden:st64')} B (at 32 UAVs). The core itself "
+      f"has {ram['core_own_data_bss']} B of .data/.bss and links no heap "
+      f"({'no malloc/free/_sbrk in any image' if not r['heap_symbols_linked'] else 'LINKED: ' + ', '.join(r['heap_symbols_linked'])}). "
+      f"Images: `aoa3d_example` .data {ex['data']}, .bss {ex['bss']} (= the state); the "
+      f"f64 images also get {ram['images']['aoa3d_golden']['data']}-"
+      f"{ram['images']['aoa3d_bench']['data']} B .data of newlib (errno via `sqrt`).\n")
+    pe = r["stack"]["per_entry"]
+    meas = r["instructions_f32"]["32"]["stack_measured"]
+    a("**(c) Worst-case stack** (static bound: .su frames over the linked call graph; "
+      "\"painted\" = the bench's measurement, f32, largest over its windows):\n")
+    a("| entry point | f32 | f32 painted | f64 (incl. libgcc soft-float) |")
+    a("|---|---:|---:|---:|")
+    for label, ents, mk in (("aoa_msd_ls", ["msd_ls"], "msd_oneshot"),
+                            ("aoa_solve_msd", ["solve_msd"], "solve_msd"),
+                            ("aoa_cis / aoa_solve_cis", ["cis", "solve_cis"], "cis_oneshot"),
+                            ("aoa_msd_wls / aoa_solve_wls", ["msd_wls", "solve_wls"], "wls_oneshot"),
+                            ("aoa_add", ["add"], "reset_add"),
+                            ("aoa_reset", ["reset"], None)):
+        v32 = max(pe[f"aoa_{e}_f32"]["bytes"] for e in ents)
+        v64 = max(pe[f"aoa_{e}_f64"]["bytes"] for e in ents)
+        a(f"| {label} | {v32} | {meas[mk] if mk else '-'} | {v64} |")
+    ins = r["instructions_f32"]
+    a("\n**(d) Executed instructions per call, float32:**\n")
+    a("| M | MSD-LS one-shot | reset + M adds | solve_msd | add+solve | CIS solve K=1 | K=3 | "
+      "K=5 | CIS one-shot K=1 | K=3 | K=5 |")
+    a("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for m, v in ins.items():
+        a(f"| {m} | {v['msd_oneshot']} | {v['reset_plus_adds']} | {v['solve_msd']} | "
+          f"{v['msd_incremental_total']} | " +
+          " | ".join(str(v["solve_cis"][k]) for k in K_LIST) + " | " +
+          " | ".join(str(v["cis_oneshot"][k]) for k in K_LIST) + " |")
+    v = ins["20"]
+    sp = v["msd_oneshot_split"]
+    ov = r["bench_window_overhead"]
+    it = (v["solve_cis"][5] - v["solve_cis"][1]) / (4 * 20)
+    rest = (v["solve_cis"][1] - it * 20) / 20
+    a(f"\n(\"CIS solve\" = `aoa_solve_cis_f32` on a filled state; \"one-shot\" includes "
+      f"the M adds.) MSD-LS split at M = 20, one-shot: sincos {sp.get('sincos', 0)} "
+      f"({v['sincos_per_call']:.1f} per call, 2 per UAV), checks + plane normals/offsets "
+      f"(`make_uav`) {sp.get('checks+planes', 0)}, accumulation {sp.get('accumulate', 0)}, "
+      f"3x3 inverse + product {sp.get('solve 3x3', 0)}, entry body {sp.get('entry body', 0)}, "
+      f"call {sp.get('caller/loop', 0) - ov}. Per UAV that is "
+      f"~{(v['msd_oneshot'] - sp.get('solve 3x3', 0)) / 20:.0f} instructions, "
+      f"{100 * sp.get('sincos', 0) / (v['msd_oneshot'] - sp.get('solve 3x3', 0)):.0f} % "
+      f"of it sincos. An `aoa_add_f32` costs {v['add_per_uav']:.0f} instructions per UAV; "
+      f"`aoa_solve_msd_f32` is {v['solve_msd']}, independent of M. CIS iterations cost "
+      f"~{it:.0f} instructions per UAV each; the rest of `aoa_solve_cis_f32` ~{rest:.0f} "
+      "per UAV.")
+    f64 = r["instructions_f64_m20"]
+    if f64:
+        a("float64 (soft-float) at M = 20, for scale: " + ", ".join(
+            f"{k.replace('_oneshot_f64', '')} one-shot" + (f" K={x['k']}" if k.startswith("cis")
+                                                          else f" P={x['k']}" if k.startswith("wls")
+                                                          else "") + f" {x['insns']:,}"
+            for k, x in f64.items()) + " instructions.")
+    w = r["msd_wls"]
+    q = w["ratio_p1_over_msd_ls_m20"]
+    a("\n**(e) MSD-WLS, float32** (sigma NULL; \"solve\" = `aoa_solve_wls_f32` on a filled "
+      "state, \"one-shot\" = `aoa_msd_wls_f32` incl. reset + M adds):\n")
+    a("| M | solve P=0 | P=1 | P=2 | one-shot P=0 | P=1 | P=2 | add+solve P=1 |")
+    a("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for m, x in ins.items():
+        a(f"| {m} | " + " | ".join(str(x["solve_wls"][k]) for k in P_LIST) + " | " +
+          " | ".join(str(x["wls_oneshot"][k]) for k in P_LIST) +
+          f" | {x['wls_incremental_total'][1]} |")
+    a(f"\nRatio MSD-WLS P=1 / MSD-LS at M = {q['m']}: one-shot "
+      f"{q['one_shot']['msd_wls']} / {q['one_shot']['msd_ls']} = **{q['one_shot']['ratio']:.2f}x**; "
+      f"solve only {q['solve_only']['msd_wls']} / {q['solve_only']['msd_ls']} = "
+      f"**{q['solve_only']['ratio']:.2f}x**; add + solve {q['add_plus_solve']['msd_wls']} / "
+      f"{q['add_plus_solve']['msd_ls']} = {q['add_plus_solve']['ratio']:.2f}x (target <= "
+      f"{q['target']:g}x). `aoa_solve_msd` only solves the 3x3 system the adds accumulated, "
+      "while every WLS pass re-weights all 2M planes at the new estimate, so the solve-only "
+      "cost is O(M) per pass. P = 0 costs more than P = 1: it adds the O(M) sandwich "
+      "covariance of the unweighted MSD-LS point.\n")
+    a("| precision | WLS-only code | WLS image (+ add/reset, sincos, 3x3) | all three "
+      "estimators | + runtime (WLS image) | stack msd_wls / solve_wls |")
+    a("|---|---:|---:|---:|---:|---:|")
+    for prec in ("f32", "f64"):
+        b = c[prec]["msd_wls"]["bytes"]
+        a(f"| {prec} | {b['wls_only']} | {b['wls_image']} | {b['all_three']} | "
+          f"{b['runtime_wls_image']} | {pe[f'aoa_msd_wls_{prec}']['bytes']} / "
+          f"{pe[f'aoa_solve_wls_{prec}']['bytes']} |")
+    a("\nWLS-only functions: " + "; ".join(
+        f"{prec} " + ", ".join(f"{n} {sz}" for n, sz in sorted(
+            c[prec]["msd_wls"]["functions_wls_only"].items(), key=lambda x: -x[1]))
+        for prec in ("f32", "f64")) + ".\n")
+    a("**Targets:**\n")
+    a("| target | measured | limit | met |")
+    a("|---|---:|---:|:---:|")
+    for k, t in r["targets"].items():
+        a(f"| {k} | {t['measured']} | {t['target']} | {'yes' if t['met'] else 'no'} |")
+    a("| no heap | " + ("none linked" if not r["heap_symbols_linked"] else
+                        ", ".join(r["heap_symbols_linked"])) +
+      f" | - | {'yes' if not r['heap_symbols_linked'] else 'no'} |")
+    a("\nCounts are instructions, not cycles: on a real M4F the FP ops take about "
+      "1 cycle, loads 2, `vdiv`/`vsqrt` 14, and flash wait states add more.")
+    return "\n".join(L) + "\n"
+
+
+def update_readme(r):
+    text = open(README, encoding="utf-8").read()
+    if README_BEGIN not in text or README_END not in text:
+        sys.exit(f"report.py: {README} has no BEGIN/END measured markers")
+    head, rest = text.split(README_BEGIN, 1)
+    _, tail = rest.split(README_END, 1)
+    new = head + README_BEGIN + "\n" + readme_section(r) + README_END + tail
+    if new != text:
+        with open(README, "w", encoding="utf-8") as f:
+            f.write(new)
+    print(f"report.py: {os.path.relpath(README, ROOT)} "
+          f"{'updated' if new != text else 'unchanged'}", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -316,8 +316,11 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  *
  * Covariance = s2 * N_w^-1, N_w the weighted normal matrix of the last
  * pass (weights from estimate P-1, or from MSD-LS when P = 0) and
- * s2 = sum_j w_j e_j^2 / (2M - 3) over the residuals e_j at the returned
- * position (sigma NULL), or s2 = 1 with the given sigmas.
+ * s2 = sum_j w_j e_j^2 / (2M - 3) over the residuals e_j at the weighted
+ * solution (the returned position when P >= 1; for P = 0 the weighted step
+ * from MSD-LS) when sigma is NULL, or s2 = 1 with the given sigmas.  For
+ * P = 0 the covariance is the sandwich N^-1 A^T W^-1 A N^-1 of the
+ * unweighted fit.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
  * @param[in] sigma   {sigma_az, sigma_el} in rad, or NULL: unknown and

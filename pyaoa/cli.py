@@ -29,7 +29,6 @@ import argparse
 import csv
 import importlib
 import math
-import pkgutil
 import sys
 from dataclasses import dataclass
 from typing import Callable, Dict, List, Optional
@@ -74,11 +73,16 @@ def add_subcommand(name: str, help: str,
     _REGISTRY[name] = _Subcommand(name, help, setup_fn, run_fn)
 
 
+# Modules that register more subcommands when imported; listed explicitly so
+# that what the CLI offers is visible here, and imported only when the
+# parser is built (``locate`` does not pay for them).
+_SUBCOMMAND_MODULES = ("reproduce",)
+
+
 def _load_plugins() -> None:
-    pkg = importlib.import_module(__package__ or "pyaoa")
-    for info in pkgutil.iter_modules(pkg.__path__):
-        if info.name.startswith("cli_"):
-            importlib.import_module(f"{pkg.__name__}.{info.name}")
+    pkg = __package__ or "pyaoa"
+    for name in _SUBCOMMAND_MODULES:
+        importlib.import_module(f"{pkg}.{name}")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -89,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="pyaoa",
         description="3-D emitter localisation from multi-UAV "
-        "azimuth/elevation bearings (MSD-LS and CIS).",
+        "azimuth/elevation bearings (MSD-LS, CIS, MSD-WLS).",
     )
     parser.add_argument("--version", action="version",
                         version=f"pyaoa {__version__}")
@@ -231,6 +235,8 @@ def _setup_locate(p: argparse.ArgumentParser) -> None:
                    help="angles in the file are in degrees (default radians)")
     p.add_argument("--iterations", "-k", type=_nonneg_int, default=3,
                    metavar="K", help="CIS iterations (default 3)")
+    p.add_argument("--passes", "-p", type=_nonneg_int, default=1,
+                   metavar="P", help="MSD-WLS reweighting passes (default 1)")
     p.add_argument("--dtype", choices=("float32", "float64"),
                    default="float64", help="working precision (default "
                    "float64)")
@@ -243,7 +249,7 @@ def _fmt(v: float, width: int = 14) -> str:
 def _run_locate(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from ._api import cis, msd_ls
+    from ._api import cis, msd_ls, msd_wls
     from ._status import AOAError
 
     pos, az, el = read_measurements(args.file)
@@ -260,16 +266,24 @@ def _run_locate(args: argparse.Namespace) -> int:
         c = cis(pos, az, el, iterations=args.iterations)
     except AOAError as e:
         raise CLIError(f"CIS: {e}", EXIT_ESTIMATION) from None
+    try:
+        w = msd_wls(pos, az, el, passes=args.passes)
+    except AOAError as e:
+        raise CLIError(f"MSD-WLS: {e}", EXIT_ESTIMATION) from None
 
     unit = "degrees" if args.degrees else "radians"
     out = [
         f"{args.file}: {pos.shape[0]} UAVs, angles in {unit}, {dt.name}",
         "",
-        f"{'estimator':<12}{'x':>14}{'y':>14}{'z':>14}",
+        f"{'estimator':<16}{'x':>14}{'y':>14}{'z':>14}",
     ]
-    for label, p in (("MSD-LS", m.position), (f"CIS (K={args.iterations})",
-                                              c.position)):
-        out.append(f"{label:<12}" + "".join(_fmt(float(v)) for v in p))
+    for label, p in (("MSD-LS", m.position),
+                     (f"CIS (K={args.iterations})", c.position),
+                     (f"MSD-WLS (P={args.passes})", w.position)):
+        out.append(f"{label:<16}" + "".join(_fmt(float(v)) for v in p))
+    sd = np.sqrt(np.clip(np.diag(w.covariance), 0, None))
+    out.append(f"{'  1-sigma':<16}" + "".join(_fmt(float(v)) for v in sd)
+               + "   (MSD-WLS covariance)")
     out += [
         "",
         f"CIS radius r = {float(c.radius):.6g} (mean distance to the "
@@ -277,8 +291,9 @@ def _run_locate(args: argparse.Namespace) -> int:
         "",
         f"{'noise estimate':<26}{'sigma^2 (rad^2)':>16}{'sigma (deg)':>13}",
     ]
-    for label, s2 in (("sigma2 (consistent)", c.sigma2),
-                      ("sigma2_paper (paper eq.)", c.sigma2_paper)):
+    for label, s2 in (("CIS sigma2 (consistent)", c.sigma2),
+                      ("CIS sigma2_paper (paper)", c.sigma2_paper),
+                      ("MSD-WLS sigma2", w.sigma2)):
         s2 = float(s2)
         sd = math.degrees(math.sqrt(s2)) if s2 >= 0 else float("nan")
         out.append(f"{label:<26}{s2:>16.6g}{sd:>13.4f}")
@@ -287,4 +302,4 @@ def _run_locate(args: argparse.Namespace) -> int:
 
 
 add_subcommand("locate", "locate one emitter from a CSV of UAV bearings "
-               "(MSD-LS and CIS)", _setup_locate, _run_locate)
+               "(MSD-LS, CIS and MSD-WLS)", _setup_locate, _run_locate)

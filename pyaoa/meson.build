@@ -46,6 +46,8 @@ py.install_sources(
     'scenario.py',
     'crlb.py',
     'baselines.py',
+    'experiments.py',
+    'reproduce.py',
     version_py,
   ],
   subdir: 'pyaoa',

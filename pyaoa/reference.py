@@ -743,11 +743,13 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
                                   st.ERR_ILL_CONDITIONED, status)
                 if k < n_pass:
                     u = _symv(iw, rw)
+            ur = u
             if n_pass == 0:
+                ur = _symv(iw, rw)  # the weighted solution, for sigma^2 only
                 iw, ok = _ls_sandwich(p, s, inv, uw, va, ve, rho2)
                 status = np.where((status == st.OK) & ~ok, st.ERR_DEGENERATE,
                                   status)
-            s2 = _weighted_rss(p, s, uw, u, va, ve) / (p.t(2 * s.m) - p.THREE)
+            s2 = _weighted_rss(p, s, uw, ur, va, ve) / (p.t(2 * s.m) - p.THREE)
             f = rho2 if sig is not None else s2 * rho2
             c6 = tuple(f * ck for ck in iw)
             ok = np.ones(n, bool)

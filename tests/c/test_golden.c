@@ -2,16 +2,23 @@
  * Golden vectors: the C core must reproduce, bit for bit, the results that
  * pyaoa.reference wrote into the .txt files of tests/golden (format:
  * tests/golden/README.md).  Every case runs twice, through the one-shot functions
- * (aoa_msd_ls_*, aoa_cis_*) and through the incremental API (aoa_reset_*,
- * aoa_add_* per UAV, aoa_solve_msd_* / aoa_solve_cis_*); the status and
- * every output must match exactly.
+ * (aoa_msd_ls_*, aoa_cis_*, aoa_msd_wls_* with a static work state) and
+ * through the incremental API (aoa_reset_*, aoa_add_* per UAV, then
+ * aoa_solve_msd_* / aoa_solve_cis_* / aoa_solve_wls_*); the status and
+ * every output (msd_wls: position, the 6 covariance values xx xy xz yy yz
+ * zz, sigma2) must match exactly.
  *
  * Usage: test_golden GOLDEN_DIR [FILE.txt ...]
- * (default files: msd_ls_f32.txt msd_ls_f64.txt cis_f32.txt cis_f64.txt).
+ * (default files: msd_ls_f32.txt msd_ls_f64.txt cis_f32.txt cis_f64.txt
+ * msd_wls_f32.txt msd_wls_f64.txt).
  * Prints each failing case ID, then "test_golden: N passed, M failed".
- * Cases of estimators this program does not know (later additions such as
- * msd_wls) and cases with more UAVs than this build's AOA_MAX_UAVS are
- * skipped with a note; a malformed file or case counts as a failure.
+ * Cases of estimators this program does not know (later additions) and
+ * cases with more UAVs than this build's AOA_MAX_UAVS are skipped with a
+ * note; a malformed file or case counts as a failure.
+ *
+ * The case line's last two fields are <iterations> <has_init> for cis and
+ * msd_ls, <passes> <has_sigma> for msd_wls, whose optional input line is
+ * "sigma <sigma_az> <sigma_el>" (passed as the sigma[2] argument).
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -35,11 +42,13 @@ typedef struct {
     char estimator[32];
     char precision[8];
     unsigned long m;
-    unsigned long iterations;
-    int has_init;
+    unsigned long iterations; /* K (cis), P (msd_wls) */
+    int has_init;             /* init line (cis), sigma line (msd_wls) */
     unsigned long n_uav; /* uav lines read */
     int have_init;
     uint64_t init[3];
+    int have_sigma;
+    uint64_t sigma[2];
     int have_status;
     int status;
     int n_keys;
@@ -246,14 +255,76 @@ static void expect_bits(const golden_case *c, const char *api,
 DEFINE_RUN(float, uint32_t, f32)
 DEFINE_RUN(double, uint64_t, f64)
 
+/* MSD-WLS: one-shot aoa_msd_wls_* (static work state), then reset + add +
+ * aoa_solve_wls_*; status, position, covariance and sigma2 bit for bit. */
+#define DEFINE_RUN_WLS(T, SFX)                                                \
+    static void expect_wls_##SFX(const golden_case *c, const char *api,       \
+                                 const aoa_wls_result_##SFX *r)               \
+    {                                                                         \
+        uint64_t got[6];                                                      \
+        int k;                                                                \
+        for (k = 0; k < 3; ++k) {                                             \
+            got[k] = SFX##_bits(r->position[k]);                              \
+        }                                                                     \
+        expect_bits(c, api, "position", 3, got);                              \
+        for (k = 0; k < 6; ++k) {                                             \
+            got[k] = SFX##_bits(r->covariance[k]);                            \
+        }                                                                     \
+        expect_bits(c, api, "covariance", 6, got);                            \
+        got[0] = SFX##_bits(r->sigma2);                                       \
+        expect_bits(c, api, "sigma2", 1, got);                                \
+    }                                                                         \
+    static void run_wls_##SFX(const golden_case *c)                           \
+    {                                                                         \
+        static T pos[AOA_MAX_UAVS][3], az[AOA_MAX_UAVS], el[AOA_MAX_UAVS];    \
+        static aoa_state_##SFX work, state;                                   \
+        T sigma[2];                                                           \
+        const T *sig = c->has_init ? sigma : NULL;                            \
+        aoa_wls_result_##SFX r;                                               \
+        unsigned long i;                                                      \
+        int st;                                                               \
+        for (i = 0; i < c->m; ++i) {                                          \
+            pos[i][0] = SFX##_from(uav_bits[i][0]);                           \
+            pos[i][1] = SFX##_from(uav_bits[i][1]);                           \
+            pos[i][2] = SFX##_from(uav_bits[i][2]);                           \
+            az[i] = SFX##_from(uav_bits[i][3]);                               \
+            el[i] = SFX##_from(uav_bits[i][4]);                               \
+        }                                                                     \
+        sigma[0] = SFX##_from(c->sigma[0]);                                   \
+        sigma[1] = SFX##_from(c->sigma[1]);                                   \
+        /* one-shot; the work state holds garbage from the previous case */  \
+        memset(&r, 0x5a, sizeof r);                                           \
+        st = aoa_msd_wls_##SFX((const T(*)[3])pos, az, el, (size_t)c->m,      \
+                               (unsigned)c->iterations, sig, &work, &r);      \
+        expect_status(c, "wls one-shot", st);                                 \
+        expect_wls_##SFX(c, "wls one-shot", &r);                              \
+        /* incremental: reset, add each UAV, solve */                         \
+        st = aoa_reset_##SFX(&state);                                         \
+        for (i = 0; st == AOA_OK && i < c->m; ++i) {                          \
+            st = aoa_add_##SFX(&state, pos[i], az[i], el[i]);                 \
+        }                                                                     \
+        if (st != AOA_OK) { /* the first failing UAV decides */               \
+            expect_status(c, "wls incremental add", st);                      \
+            return;                                                           \
+        }                                                                     \
+        memset(&r, 0xa5, sizeof r);                                           \
+        st = aoa_solve_wls_##SFX(&state, (unsigned)c->iterations, sig, &r);   \
+        expect_status(c, "wls incremental", st);                              \
+        expect_wls_##SFX(c, "wls incremental", &r);                           \
+    }
+
+DEFINE_RUN_WLS(float, f32)
+DEFINE_RUN_WLS(double, f64)
+
 static void finish_case(const golden_case *c)
 {
     const int f32 = strcmp(c->precision, "f32") == 0;
     const int f64 = strcmp(c->precision, "f64") == 0;
+    const int wls = strcmp(c->estimator, "msd_wls") == 0;
     const int known = strcmp(c->estimator, "msd_ls") == 0 ||
-                      strcmp(c->estimator, "cis") == 0;
+                      strcmp(c->estimator, "cis") == 0 || wls;
     case_failed = 0;
-    if (!known) { /* a newer estimator (msd_wls, ...): not checked here */
+    if (!known) { /* a newer estimator: not checked here */
         printf("skip %s: estimator '%s' is not checked by this program\n",
                c->id, c->estimator);
         ++n_skipped;
@@ -271,10 +342,18 @@ static void finish_case(const golden_case *c)
         fail(c, "parse", "number of uav lines differs from m");
     } else if (!c->have_status) {
         fail(c, "parse", "no status line");
-    } else if (c->has_init != c->have_init) {
+    } else if (!wls && c->has_init != c->have_init) {
         fail(c, "parse", "has_init does not match the init line");
+    } else if (wls && c->has_init != c->have_sigma) {
+        fail(c, "parse", "has_sigma does not match the sigma line");
     } else if (!(f32 || f64)) {
         fail(c, "parse", "unknown precision");
+    } else if (wls) {
+        if (f32) {
+            run_wls_f32(c);
+        } else {
+            run_wls_f64(c);
+        }
     } else if (f32) {
         run_f32(c);
     } else {
@@ -337,6 +416,7 @@ static int read_file(const char *path)
             c.bad_format |= !c.have_status;
         } else {
             uint64_t v[MAX_VALUES];
+            const int wls = strcmp(c.estimator, "msd_wls") == 0;
             int n = parse_hex_values(line + off, hex_width(&c), v, MAX_VALUES);
             if (n < 0) {
                 printf("  %s:%d: malformed values\n", path, lineno);
@@ -349,9 +429,15 @@ static int read_file(const char *path)
                 }
                 ++c.n_uav;
             } else if (strcmp(key, "init") == 0) {
-                c.bad_format |= n != 3;
+                /* cis input; an init line in an msd_wls case is an error */
+                c.bad_format |= n != 3 || wls;
                 c.have_init = 1;
                 memcpy(c.init, v, sizeof c.init);
+            } else if (strcmp(key, "sigma") == 0) {
+                /* msd_wls input {sigma_az, sigma_el} */
+                c.bad_format |= n != 2 || !wls;
+                c.have_sigma = 1;
+                memcpy(c.sigma, v, sizeof c.sigma);
             } else if (c.n_keys < MAX_KEYS) { /* an output, kept by name */
                 keyed *k = &c.out[c.n_keys++];
                 strcpy(k->key, key);
@@ -372,10 +458,11 @@ static int read_file(const char *path)
 
 int main(int argc, char **argv)
 {
-    static const char *const defaults[] = {"msd_ls_f32.txt", "msd_ls_f64.txt",
-                                           "cis_f32.txt", "cis_f64.txt"};
+    static const char *const defaults[] = {
+        "msd_ls_f32.txt", "msd_ls_f64.txt", "cis_f32.txt",
+        "cis_f64.txt",    "msd_wls_f32.txt", "msd_wls_f64.txt"};
     const char *const *names = defaults;
-    int n_names = 4, i, errors = 0;
+    int n_names = (int)(sizeof defaults / sizeof defaults[0]), i, errors = 0;
     if (argc < 2) {
         fprintf(stderr, "usage: %s GOLDEN_DIR [FILE.txt ...]\n", argv[0]);
         return 2;

@@ -7,11 +7,14 @@
  *
  *   test_sincos               strided scan + dense windows (CI, ~2 s)
  *   test_sincos --exhaustive  every float in [0, 2 pi] (about a minute)
+ *   AOA_SINCOS_QUICK=1 test_sincos   ~100x fewer samples, same checks (for
+ *                             valgrind: tests/sanitize.sh sets it)
  *
  * Prints the max errors; fails above 1 ulp (float) or 2 ulp (double).
  */
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "aoa3d.h"
@@ -74,10 +77,11 @@ static uint32_t f32_bits(float f)
     return b;
 }
 
-static void scan32(int exhaustive)
+static void scan32(int exhaustive, int quick)
 {
     const uint32_t hi = f32_bits(AOA_AZ_LIMIT_F32);
-    const uint32_t step = exhaustive ? 1u : 37u;
+    const uint32_t step = exhaustive ? 1u : quick ? 3701u : 37u;
+    const uint32_t win = quick ? 1024u : 65536u;
     uint32_t b;
     int k;
     for (b = 0; b <= hi; b += step) {
@@ -87,32 +91,35 @@ static void scan32(int exhaustive)
     /* every float within 2^16 ulps of k pi/4, where reduction matters */
     for (k = 1; k <= 8; ++k) {
         const uint32_t mid = f32_bits((float)(k * 0.78539816339744830962));
-        for (b = mid - 65536u; b <= mid + 65536u && b <= hi; ++b) {
+        for (b = mid - win; b <= mid + win && b <= hi; ++b) {
             measure32(f32_from_bits(b));
         }
     }
 }
 
-static void scan64(void)
+static void scan64(int quick)
 {
+    const int n = quick ? 40000 : 4000000;
+    const int nsmall = quick ? 2000 : 200000;
+    const int nwin = quick ? 1000 : 100000;
     int i, k;
-    for (i = 0; i < 4000000; ++i) {
+    for (i = 0; i < n; ++i) {
         double x = 6.283185307179586 * check_uniform();
         measure64(x);
         if ((i & 63) == 0) measure64(-x);
     }
-    for (i = 0; i < 200000; ++i) { /* small arguments, all binades */
+    for (i = 0; i < nsmall; ++i) { /* small arguments, all binades */
         measure64(ldexp(check_uniform() + 0.5, -(i % 1000)));
     }
     for (k = 1; k <= 8; ++k) {
         double mid = (double)k * 0.78539816339744830962;
         double x = mid;
-        for (i = 0; i < 100000; ++i) {
+        for (i = 0; i < nwin; ++i) {
             measure64(x);
             x = nextafter(x, 10.0);
         }
         x = mid;
-        for (i = 0; i < 100000; ++i) {
+        for (i = 0; i < nwin; ++i) {
             x = nextafter(x, 0.0);
             measure64(x);
         }
@@ -146,15 +153,21 @@ static void test_special(void)
 int main(int argc, char **argv)
 {
     const int exhaustive = argc > 1 && strcmp(argv[1], "--exhaustive") == 0;
+    const char *q = getenv("AOA_SINCOS_QUICK");
+    const int quick = !exhaustive && q != NULL && q[0] != '\0' &&
+                      strcmp(q, "0") != 0;
     test_special();
-    scan32(exhaustive);
-    scan64();
+    scan32(exhaustive, quick);
+    scan64(quick);
     printf("float32 |x| <= 2pi%s: max error sin %.3f ulp (x = %.9g), "
            "cos %.3f ulp (x = %.9g)\n",
-           exhaustive ? " (exhaustive)" : " (strided 1/37 + windows)",
+           exhaustive ? " (exhaustive)"
+           : quick    ? " (quick: strided 1/3701 + windows)"
+                      : " (strided 1/37 + windows)",
            max_sin32, (double)worst_sin32, max_cos32, (double)worst_cos32);
-    printf("float64 |x| <= 2pi (4.2e6 samples + windows): max error sin "
+    printf("float64 |x| <= 2pi (%s samples + windows): max error sin "
            "%.3f ulp (x = %.17g), cos %.3f ulp (x = %.17g)\n",
+           quick ? "quick: 4.2e4" : "4.2e6",
            max_sin64, worst_sin64, max_cos64, worst_cos64);
     CHECK(max_sin32 <= 1.0 && max_cos32 <= 1.0);
     CHECK(max_sin64 <= 2.0 && max_cos64 <= 2.0);

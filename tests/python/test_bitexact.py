@@ -1,13 +1,18 @@
 """The C core (through the extension) and the NumPy reference give the SAME
-BITS: positions, radius, both noise estimates, and the status, for float32
-and float64, over >= 100,000 random cases per estimator and precision, plus
-sincos on ~10^6 angles and the special values.
+BITS: positions, radius, both noise estimates, MSD-WLS covariance and
+sigma2, and the status, for float32 and float64, over >= 100,000 random
+cases per estimator and precision, plus sincos on ~10^6 angles and the
+special values.
 
 The cases mix the paper's cube geometry, far-away sources, nearly collinear
 UAVs, huge coordinates (overflow paths), M from 2 to 256, angle noise
 sigma^2 of -40, -20 and 0 dB, K from 0 to 10 (and 1000, 1001), with and
 without ``init``, and a sprinkling of invalid inputs.  Cases are grouped by
-(M, K, init) into batches so that each call is vectorised.
+(M, K, init) into batches so that each call is vectorised.  MSD-WLS gets
+the same geometry mix with P = 0 .. 3 (and 100, 101), sigma None, a scalar,
+or per-case (N, 2) arrays with invalid values (0, negative, NaN, infinite,
+squares that underflow or overflow: AOA_ERR_SIGMA), and degenerate scenes
+(UAVs at one point: the MSD-LS estimate is on a UAV, AOA_ERR_DEGENERATE).
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ UINT = {np.dtype(np.float32): np.uint32, np.dtype(np.float64): np.uint64}
 HALF_PI = {np.float32: np.float32(1.57079637), np.float64: 1.5707963267948966}
 AZ_LIMIT = {np.float32: np.float32(6.28318548), np.float64: 6.283185307179586}
 CIS_FIELDS = ("position", "radius", "sigma2_paper", "sigma2")
+WLS_FIELDS = ("position", "covariance", "sigma2")
 
 # (M, number of cases) per precision: mostly small M (fast), some large.
 PLAN = (
@@ -181,9 +187,10 @@ def _sprinkle(rng, pos, az, el, init, dtype):
 # comparison
 
 
-def _describe(i, pos, az, el, init, k_iter, got, ref, fields):
+def _describe(i, pos, az, el, init, k_iter, got, ref, fields, sigma=None,
+              name="K"):
     lines = [f"first mismatching case: batch index {i}, M={az.shape[1]}, "
-             f"K={k_iter}, dtype={az.dtype}",
+             f"{name}={k_iter}, dtype={az.dtype}",
              f"  status: extension {int(got.status[i])}, reference {int(ref.status[i])}"]
     for f in fields:
         a, b = getattr(got, f)[i], getattr(ref, f)[i]
@@ -194,6 +201,10 @@ def _describe(i, pos, az, el, init, k_iter, got, ref, fields):
     lines.append(f"  elevation = {_hex(el[i])}")
     if init is not None:
         lines.append(f"  init      = {_hex(init[i])}")
+    if sigma is not None:
+        sig = np.asarray(sigma)
+        sig = sig if sig.ndim < 2 else sig[i]
+        lines.append(f"  sigma     = {_hex(sig)}  (dtype {sig.dtype})")
     return "\n".join(lines)
 
 
@@ -264,6 +275,98 @@ def test_bitexact_random(dtype):
     assert statuses >= {0, -2, -3, -4, -5, -6, -7, -8}, sorted(statuses)
 
 
+# ----------------------------------------------------------------------
+# MSD-WLS
+
+
+def _wls_sigma(rng, n, dtype, mode):
+    """sigma for n cases: None, a Python scalar, or a per-case (n, 2) array of
+    `dtype` (log-uniform 1e-4 .. 1 rad) with ~6 % invalid entries."""
+    if mode == 0:
+        return None
+    if mode == 1:
+        return float(10.0 ** rng.uniform(-4.0, 0.0))
+    sig = 10.0 ** rng.uniform(-4.0, 0.0, (n, 2))
+    top = 38.0 if dtype == np.float32 else 308.0
+    bad = [0.0, -0.0, -0.01, -np.inf, np.inf, np.nan,
+           10.0 ** (-top / 2 - 2),   # finite, positive, square underflows
+           10.0 ** (top / 2 + 1),    # finite, square overflows
+           10.0 ** (-top / 2 + 1),   # tiny but valid
+           np.finfo(dtype).smallest_subnormal]
+    hit = rng.random((n, 2)) < 0.03
+    sig = np.where(hit, rng.choice(bad, size=(n, 2)), sig)
+    return sig.astype(dtype)
+
+
+def _degenerate(rng, n, m, dtype):
+    """UAVs all at one point (m = 2: both): every plane passes through it, so
+    the MSD-LS estimate is that point, on the UAVs (AOA_ERR_DEGENERATE)."""
+    pos, az, el, _ = _make_cases(rng, n, m, dtype, False)
+    pos[:] = pos[:, :1]
+    return pos, az, el
+
+
+def _wls_batches(dtype):
+    """Yield (pos, az, el, passes, sigma) over the plan, deterministically."""
+    rng = np.random.default_rng(20240612 + (0 if dtype == np.float32 else 1))
+    for m, n in PLAN:
+        for b in range(SUB_BATCHES):
+            passes = int(rng.integers(0, 4))
+            with np.errstate(all="ignore"):
+                pos, az, el, _ = _make_cases(rng, n // SUB_BATCHES, m, dtype,
+                                             False)
+            yield pos, az, el, passes, _wls_sigma(rng, az.shape[0], dtype,
+                                                  (b + m) % 3)
+    with np.errstate(all="ignore"):
+        # the pass limit (100 valid, 101 AOA_ERR_ITERATIONS), with errors of
+        # every kind mixed in (the first failing check decides)
+        for n, m, passes, mode in ((200, 4, 100, 2), (400, 3, 101, 2),
+                                   (200, 8, 101, 0), (100, 2, 101, 1)):
+            pos, az, el, _ = _make_cases(rng, n, m, dtype, False)
+            yield pos, az, el, passes, _wls_sigma(rng, n, dtype, mode)
+        # degenerate scenes, every pass count and sigma kind
+        for m in (2, 2, 2, 3, 4):
+            for passes in (0, 1, 2, 3):
+                pos, az, el = _degenerate(rng, 50, m, dtype)
+                yield pos, az, el, passes, _wls_sigma(rng, 50, dtype,
+                                                      passes % 3)
+        # the capacity limits
+        for n, m in ((40, 1), (20, reference.MAX_UAVS + 1)):
+            pos, az, el, _ = _make_cases(rng, n, m, dtype, False)
+            yield pos, az, el, 1, _wls_sigma(rng, n, dtype, 2)
+
+
+@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
+def test_bitexact_wls_random(dtype):
+    n_cases, n_ok = 0, 0
+    statuses = set()
+    seen_p, seen_sigma = set(), set()
+    for pos, az, el, passes, sigma in _wls_batches(dtype):
+        got = pyaoa.msd_wls(pos, az, el, passes, sigma, on_error="nan")
+        ref = reference.msd_wls(pos, az, el, passes, sigma, on_error="nan")
+        assert np.asarray(got.covariance).shape == az.shape[:1] + (3, 3)
+        bad = _mismatch(got, ref, WLS_FIELDS)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            pytest.fail(f"msd_wls: {int(bad.sum())} of {bad.size} cases "
+                        "differ\n"
+                        + _describe(i, pos, az, el, None, passes, got, ref,
+                                    WLS_FIELDS, sigma=sigma, name="P"))
+        n_cases += bad.size
+        n_ok += int(np.count_nonzero(ref.status == 0))
+        statuses.update(np.unique(ref.status).tolist())
+        seen_p.add(passes)
+        seen_sigma.add("none" if sigma is None else
+                       "scalar" if np.ndim(sigma) == 0 else "array")
+    assert n_cases >= 100_000, n_cases
+    assert n_ok >= 50_000, n_ok  # most cases reach the passes proper
+    assert seen_p >= {0, 1, 2, 3, 100, 101}, sorted(seen_p)
+    assert seen_sigma == {"none", "scalar", "array"}, seen_sigma
+    # OK, DEGENERATE, SIGMA and ITERATIONS must all occur (and the others)
+    assert statuses >= {0, -9, -10, -7}, sorted(statuses)
+    assert statuses >= {-2, -3, -4, -5, -6, -8}, sorted(statuses)
+
+
 @pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
 def test_bitexact_raise(dtype):
     """on_error='raise' raises the same AOAError for the first failing case."""
@@ -276,7 +379,8 @@ def test_bitexact_raise(dtype):
     pos = pos.astype(dtype)
     az[3, 1] = np.nan
     pos[4] = pos[4, 0]
-    for fn, args in ((pyaoa.msd_ls, ()), (pyaoa.cis, (3,))):
+    for fn, args in ((pyaoa.msd_ls, ()), (pyaoa.cis, (3,)),
+                     (pyaoa.msd_wls, (1,)), (pyaoa.msd_wls, (2, 0.01))):
         with pytest.raises(AOAError) as e1:
             fn(pos, az, el, *args)
         with pytest.raises(AOAError) as e2:

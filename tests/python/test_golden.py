@@ -2,6 +2,11 @@
 from pyaoa.reference): the installed extension and the NumPy reference must
 both reproduce every case bit for bit, status included.  The C test
 tests/c/test_golden.c checks the same files against the C core directly.
+
+For ``msd_wls`` cases the case line's last two fields are <passes>
+<has_sigma>, the optional ``sigma`` line is the (sigma_az, sigma_el)
+argument, and the outputs are position, covariance (the upper triangle
+xx xy xz yy yz zz of the result's 3x3 matrix) and sigma2.
 """
 
 from __future__ import annotations
@@ -15,13 +20,19 @@ pyaoa = pytest.importorskip("pyaoa", exc_type=ModuleNotFoundError)
 from pyaoa import reference  # noqa: E402
 
 GOLDEN = Path(__file__).resolve().parents[1] / "golden"
-FILES = ["msd_ls_f32.txt", "msd_ls_f64.txt", "cis_f32.txt", "cis_f64.txt"]
+FILES = ["msd_ls_f32.txt", "msd_ls_f64.txt", "cis_f32.txt", "cis_f64.txt",
+         "msd_wls_f32.txt", "msd_wls_f64.txt"]
 HEADER = "# aoa3d golden vectors v1 - "
 DTYPE = {"f32": np.float32, "f64": np.float64}
 UINT = {"f32": np.uint32, "f64": np.uint64}
 DIGITS = {"f32": 8, "f64": 16}
 OUTPUTS = {"msd_ls": ("position",),
-           "cis": ("position", "radius", "sigma2_paper", "sigma2")}
+           "cis": ("position", "radius", "sigma2_paper", "sigma2"),
+           "msd_wls": ("position", "covariance", "sigma2")}
+# the optional input line that the case line's last field announces
+OPTIONAL_INPUT = {"msd_ls": "init", "cis": "init", "msd_wls": "sigma"}
+# covariance (..., 3, 3) -> upper triangle xx xy xz yy yz zz
+UPPER = (np.array([0, 0, 0, 1, 1, 2]), np.array([0, 1, 2, 1, 2, 2]))
 
 
 def parse(path: Path):
@@ -48,7 +59,11 @@ def parse(path: Path):
         assert case is not None, f"{where}: {key!r} outside a case"
         if key == "end":
             assert len(case["uav"]) == case["m"], f"{where}: uav line count"
-            assert ("init" in case) == bool(case["has_init"]), f"{where}: init"
+            opt = OPTIONAL_INPUT.get(case["estimator"], "init")
+            assert (opt in case) == bool(case["has_init"]), f"{where}: {opt}"
+            if case["estimator"] == "msd_wls":
+                assert "init" not in case, f"{where}: init line in msd_wls"
+                assert len(case.get("sigma", [0, 0])) == 2, f"{where}: sigma"
             cases.append(case)
             case = None
         elif key == "status":
@@ -77,15 +92,19 @@ def inputs(case):
     u = _values(case["uav"], prec).reshape(case["m"], 5)
     pos, az, el = (np.ascontiguousarray(u[:, :3]), np.ascontiguousarray(u[:, 3]),
                    np.ascontiguousarray(u[:, 4]))
-    init = _values(case["init"], prec) if case["has_init"] else None
-    return pos[None], az[None], el[None], None if init is None else init[None]
+    opt = OPTIONAL_INPUT[case["estimator"]]
+    extra = _values(case[opt], prec) if case["has_init"] else None
+    return pos[None], az[None], el[None], None if extra is None else extra[None]
 
 
 def run(module, case):
-    pos, az, el, init = inputs(case)
+    pos, az, el, extra = inputs(case)
     if case["estimator"] == "msd_ls":
         return module.msd_ls(pos, az, el, on_error="nan")
-    return module.cis(pos, az, el, case["iterations"], init, on_error="nan")
+    if case["estimator"] == "msd_wls":  # extra: sigma (1, 2) or None
+        return module.msd_wls(pos, az, el, case["iterations"], extra,
+                              on_error="nan")
+    return module.cis(pos, az, el, case["iterations"], extra, on_error="nan")
 
 
 def mismatches(result, case):
@@ -96,7 +115,16 @@ def mismatches(result, case):
     if status != case["status"]:
         out.append(f"status {status}, expected {case['status']}")
     for key in OUTPUTS[case["estimator"]]:
-        got = np.ascontiguousarray(np.asarray(getattr(result, key))).reshape(-1)
+        got = np.asarray(getattr(result, key))
+        if key == "covariance":  # (1, 3, 3) -> the 6 stored values
+            assert got.shape[-2:] == (3, 3), f"covariance shape {got.shape}"
+            full = np.ascontiguousarray(got)
+            if got.dtype == DTYPE[prec]:
+                b = full.view(UINT[prec])
+                if not np.array_equal(b, np.swapaxes(b, -1, -2)):
+                    out.append("covariance: not bit-symmetric")
+            got = got[..., UPPER[0], UPPER[1]]
+        got = np.ascontiguousarray(got).reshape(-1)
         if got.dtype != DTYPE[prec]:
             out.append(f"{key}: dtype {got.dtype}")
             continue

@@ -1,0 +1,247 @@
+"""Tests of the experiments (pyaoa.experiments) and ``pyaoa reproduce``.
+
+Small trial counts; every statistical assertion states its margin in units
+of the Monte Carlo standard error measured in the same run, and the trial
+count is chosen so that the margin can resolve the tolerance.
+"""
+
+import csv
+import math
+import os
+import re
+import subprocess
+import sys
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+import pyaoa
+from pyaoa import experiments as E
+from pyaoa import reproduce as R
+from pyaoa.scenario import paper_scenario
+
+STATS = {"n", "n_fail", "mse", "mse_db", "mse_se_db", "median_db", "p99_db"}
+
+
+def _cols(rows):
+    return set().union(*(r.keys() for r in rows))
+
+
+# --------------------------------------------------------------------------
+# helpers
+
+def test_error_stats_counts_failures():
+    st = E.error_stats([1.0, 2.0, np.nan, np.inf, 3.0])
+    assert st["n"] == 3 and st["n_fail"] == 2
+    assert st["mse"] == pytest.approx(2.0)
+    assert st["mse_db"] == pytest.approx(10 * math.log10(2.0))
+    assert st["median_db"] == pytest.approx(10 * math.log10(2.0))
+
+
+def test_paired_difference_and_its_error():
+    rng = np.random.default_rng(0)
+    a = rng.chisquare(3, 4000)
+    d, se = E.paired_db_diff(2.0 * a, a)  # exactly 3.01 dB, no spread
+    assert d == pytest.approx(10 * math.log10(2.0))
+    assert se == pytest.approx(0.0, abs=1e-12)
+    d, se = E.paired_db_diff(a, rng.chisquare(3, 4000))
+    assert abs(d) <= 4 * se and 0 < se < 0.3
+
+
+def test_chi2_and_f_helpers():
+    assert E.chi2_3_quantile(0.95) == pytest.approx(E.CHI2_3_Q95, rel=1e-9)
+    assert float(E.chi2_3_cdf(E.CHI2_3_Q95)) == pytest.approx(0.95, abs=1e-12)
+    # reference values from scipy.stats.f.sf (F(3, d2) -> chi2(3)/3)
+    assert E.f_tail(E.CHI2_3_Q95 / 3, 3, 37) == pytest.approx(0.0662846807, abs=1e-8)
+    assert E.f_tail(E.CHI2_3_Q95 / 3, 3, 1000) == pytest.approx(0.0505970252, abs=1e-8)
+    assert E.f_tail(1.0, 3, 10) == pytest.approx(0.4323372030, abs=1e-8)
+    mean, frac = E.nees_reference(20, estimated=True)
+    assert mean == pytest.approx(3 * 37 / 35) and 0.05 < frac < 0.08
+    assert E.nees_reference(20, estimated=False) == (3.0, 0.05)
+
+
+def test_run_methods_counts_failures_never_drops():
+    scen = paper_scenario(6, m=8, sigma2_db=-30, rng=3)
+    az = scen.azimuth.copy()
+    az[2, 0] = np.nan  # one broken trial: the core must report it
+    scen = replace(scen, azimuth=az)
+    runs = E.run_methods(scen, ["MSD-LS", "CIS K=3", "MSD-WLS P=1", "MLE"])
+    for name in ("MSD-LS", "CIS K=3", "MSD-WLS P=1"):
+        sq = runs[name]["sq"]
+        assert sq.shape == (6,)
+        assert np.isnan(sq[2]) and np.isfinite(np.delete(sq, 2)).all(), name
+        st = E.error_stats(sq)
+        assert (st["n"], st["n_fail"]) == (5, 1), name
+
+
+def test_msd_wls_is_the_public_function():
+    scen = paper_scenario(4, m=10, sigma2_db=-30, rng=1)
+    a = E.msd_wls(scen.positions, scen.azimuth, scen.elevation, passes=1)
+    b = pyaoa.msd_wls(scen.positions, scen.azimuth, scen.elevation, passes=1,
+                      on_error="nan")
+    np.testing.assert_array_equal(a.position, b.position)
+    np.testing.assert_array_equal(a.covariance, b.covariance)
+
+
+# --------------------------------------------------------------------------
+# each experiment: tiny run, documented columns
+
+def test_fig3_columns():
+    r = E.fig3(trials=30, sigma2_db=(-30.0, -10.0))
+    assert len(r["rows"]) == 2 * len(E.DEFAULT_METHODS)
+    assert {"sigma2_db", *E.ROW_COLUMNS} <= _cols(r["rows"])
+    assert {(s, m) for s in (-30.0, -10.0) for m in E.DEFAULT_METHODS} == set(r["errors"])
+    assert all(v.shape == (30,) for v in r["errors"].values())
+    assert {"sigma2_db", "clipped_trials", "ls_mse_db_clipped",
+            "ls_mse_db_unclipped"} <= _cols(r["clip"])
+    for row in r["rows"]:
+        assert row["n"] + row["n_fail"] == 30
+
+
+def test_fig4_columns():
+    r = E.fig4(trials=20, m_values=(4, 10), methods=("CRLB", "MSD-LS", "MLE"))
+    assert len(r["rows"]) == 6
+    assert {"m", *E.ROW_COLUMNS} <= _cols(r["rows"])
+
+
+def test_fig5_columns_and_summary():
+    r = E.fig5(trials=40, sigma2_db=(-20.0,), iterations=4)
+    assert {"sigma2_db", "init", "k", "trials", *STATS} <= _cols(r["rows"])
+    assert len(r["rows"]) == 3 * 5  # random, ls, conv-ls x K = 0..4
+    s = r["summary"][0]
+    for k in ("slope_initial_db", "slope_initial_se_db", "slope_mean_db",
+              "random_gap_db", "converged_fraction", "ls_k_within_0p1",
+              "ls_k0_db", "ls_klast_db", "ls_gain_db", "convls_k_within_0p1",
+              "n_fail"):
+        assert k in s
+    # K = 0 from the MSD-LS start is MSD-LS, bit for bit
+    scen = paper_scenario(40, m=20, sigma2_db=-20.0, rng=E._rng(1, "fig5", 0))
+    m = pyaoa.msd_ls(scen.positions, scen.azimuth, scen.elevation)
+    want = E.error_stats(np.sum((m.position - scen.source) ** 2, -1))["mse_db"]
+    assert s["ls_k0_db"] == want
+
+
+def test_noise_columns():
+    r = E.noise(trials=30, sigma2_db=(-20.0,), m_values=(10,))
+    assert {"sweep", "sigma2_db", "m", "estimator", "trials", "n", "n_fail",
+            "mean_ratio", "mean_ratio_se", "median_ratio",
+            "std_ratio"} <= _cols(r["rows"])
+    assert len(r["rows"]) == 6
+    assert {r_["estimator"] for r_ in r["rows"]} == {
+        "CIS sigma2_paper", "CIS sigma2", "MSD-WLS sigma2"}
+
+
+def test_wls_columns():
+    r = E.wls(trials=30, sigma2_db=(-30.0,), passes=(1,))
+    assert len(r["rows"]) == 2  # estimated and true sigma
+    assert {"sigma2_db", "passes", "sigma_mode", "crlb_db", "gap_db",
+            "gap_se_db", "trace_db", "trace_ratio", "nees_mean", "nees_se",
+            "nees_median", "nees_frac_q95", "nees_ref_mean",
+            *STATS} <= _cols(r["rows"])
+    assert len(r["hist"]) == 2 * (len(E.NEES_PROBS) + 1)
+    for mode in ("estimated", "true"):
+        h = [x for x in r["hist"] if x["sigma_mode"] == mode]
+        assert sum(x["count"] for x in h) == 30
+        assert sum(x["expected"] for x in h) == pytest.approx(1.0)
+
+
+def test_timing_columns():
+    r = E.timing(trials=20, repeats=1, methods=("MSD-LS", "MSD-WLS P=1"))
+    assert [x["method"] for x in r["rows"]] == ["MSD-LS", "MSD-WLS P=1"]
+    assert all(x["seconds_per_1000"] > 0 for x in r["rows"])
+
+
+# --------------------------------------------------------------------------
+# statistical checks with honest margins
+
+def test_consistent_noise_estimators_within_10_percent():
+    """Mean ratio to the truth within +-10 % at sigma^2 <= -20 dB: the whole
+    3-SE interval must lie inside, so a lucky seed cannot pass it."""
+    r = E.noise(trials=1000, sigma2_db=(-30.0, -20.0), m_values=(), seed=7)
+    for row in r["rows"]:
+        if row["estimator"] == "CIS sigma2_paper":
+            # the paper's formula: far off (about M times too large)
+            assert row["mean_ratio"] - 3 * row["mean_ratio_se"] > 5
+            continue
+        assert row["n_fail"] == 0
+        assert 3 * row["mean_ratio_se"] < 0.05  # resolves the tolerance
+        assert abs(row["mean_ratio"] - 1) + 3 * row["mean_ratio_se"] <= 0.10, row
+
+
+def test_msd_wls_near_crlb_at_minus_30_db():
+    """MSD-WLS (P=1) MSE within 0.5 dB of the CRLB at -30 dB.  1000 trials
+    make 3 SE of the paired gap smaller than the 0.5 dB tolerance."""
+    r = E.wls(trials=1000, sigma2_db=(-30.0,), passes=(1,), seed=11)
+    row = [x for x in r["rows"] if x["sigma_mode"] == "true"][0]
+    assert row["n_fail"] == 0
+    assert 3 * row["gap_se_db"] < 0.5
+    assert abs(row["gap_db"]) <= 0.5, row
+    # and its covariance is calibrated to within the Monte Carlo spread
+    assert abs(row["nees_mean"] - 3) <= 4 * row["nees_se"] + 0.3, row
+
+
+def test_claims_table_from_small_run():
+    res = R.run_experiments(["fig3", "fig5", "noise"], trials=60, seed=2)
+    claims = R.evaluate_claims(res)
+    assert [c["claim"] for c in claims] == [f"C{i}" for i in range(1, 8)]
+    for c in claims:
+        assert c["verdict"] in ("holds", "partly", "does not hold")
+        assert c["measured"] and c["criterion"] and c["statement"]
+    part = R.evaluate_claims({"fig5": res["fig5"], "_seconds": {}})
+    assert [c["verdict"] for c in part][:4] == ["not measured"] * 4
+
+
+# --------------------------------------------------------------------------
+# outputs and the command line
+
+def test_default_out_dir(tmp_path):
+    assert R.default_out_dir(tmp_path) == tmp_path / "aoa-reproduction"
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "pyproject.toml").write_text("")
+    assert R.default_out_dir(tmp_path) == tmp_path / "docs"
+
+
+def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
+    res = R.run_experiments(["noise"], trials=20, seed=1)
+    monkeypatch.setattr(R, "_mpl", lambda: None)
+    meta = {"command": "pyaoa reproduce", "seed": 1, "trials": 20,
+            "quick": True, "figures": ["noise"], "date": "today",
+            "machine": "test", "versions": {}, "wall": 0.0}
+    out = R.write_outputs(res, tmp_path, meta)
+    assert out["figures"] is None
+    assert not (tmp_path / "figures").exists()
+    # a partial run writes its own report, never over the full one
+    assert out["markdown"] == tmp_path / "REPRODUCTION-noise.md"
+    assert not (tmp_path / "REPRODUCTION.md").exists()
+    md = out["markdown"].read_text()
+    assert "not drawn" in md and "matplotlib" in md
+    assert (tmp_path / "data" / "noise.csv").is_file()
+
+
+def test_cli_quick(tmp_path):
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "pyaoa", "reproduce", "--quick",
+                        "--out", str(out)], capture_output=True, text=True,
+                       cwd=tmp_path, timeout=120, env=dict(os.environ))
+    assert p.returncode == 0, p.stderr
+    assert "fig3" in p.stderr and "done" in p.stderr  # progress on stderr
+    for name in ("fig3.csv", "fig3_clipping.csv", "fig4.csv", "fig5.csv",
+                 "fig5_summary.csv", "noise.csv", "wls.csv",
+                 "wls_nees_hist.csv", "timing.csv", "claims.csv"):
+        f = out / "data" / name
+        assert f.is_file(), name
+        with open(f, newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        assert rows, name
+    md = (out / "REPRODUCTION.md").read_text()
+    claim_rows = [ln for ln in md.splitlines() if re.match(r"^\| C[1-7] \|", ln)]
+    assert [ln.split("|")[1].strip() for ln in claim_rows] == \
+        [f"C{i}" for i in range(1, 8)]
+    assert "pyaoa reproduce" in md and "--quick" in md
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        assert "not drawn" in md
+    else:
+        assert (out / "figures" / "fig3.png").is_file()
