@@ -325,8 +325,8 @@ static void SFX(abs_residuals)(const STATE *s, size_t i, const T u[3], T *sum)
  * The least-squares point is used because CIS pulls the residuals toward
  * equal distances, which biases a moment estimate (docs/NOISE.md).
  */
-static int SFX(cis_finish)(const STATE *s, const T u[3], const T v[3],
-                           CIS_RESULT *out)
+static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
+                                  const T v[3], CIS_RESULT *out)
 {
     T su = LIT(0.0), sv = LIT(0.0), d1 = LIT(0.0), d2 = LIT(0.0);
     T q, twom;
@@ -343,8 +343,16 @@ static int SFX(cis_finish)(const STATE *s, const T u[3], const T v[3],
     out->sigma2_paper = (su * su) / d2;
     q = sv / d1;
     out->sigma2 = ((HALF_PI * q) * q) * (twom / (twom - LIT(3.0)));
-    /* An infinite range sum would make both estimates a finite, wrong 0. */
-    return SFX(finite)(d1) && SFX(finite)(d2);
+    /* An infinite range sum would make both estimates a finite, wrong 0;
+     * a zero one (every UAV at the estimate, or squares that underflow)
+     * leaves them undefined. */
+    if (!SFX(finite)(d1) || !SFX(finite)(d2)) {
+        return AOA_ERR_OVERFLOW;
+    }
+    if (!(d1 > LIT(0.0)) || !(d2 > LIT(0.0))) {
+        return AOA_ERR_DEGENERATE;
+    }
+    return AOA_OK;
 }
 
 static void SFX(cis_nan)(CIS_RESULT *out)
@@ -362,8 +370,7 @@ aoa_status SFX(aoa_solve_cis)(const STATE *s, unsigned iterations,
 {
     T inv[6], u[3], ls[3];
     unsigned k;
-    int ranges_ok;
-    aoa_status st;
+    aoa_status st, ranges;
     if (s == NULL || out == NULL) {
         SFX(cis_nan)(out);
         return AOA_ERR_NULL;
@@ -390,10 +397,13 @@ aoa_status SFX(aoa_solve_cis)(const STATE *s, unsigned iterations,
     for (k = 0; k < iterations; ++k) {
         SFX(cis_step)(s, inv, u);
     }
-    ranges_ok = SFX(cis_finish)(s, u, ls, out);
+    ranges = SFX(cis_finish)(s, u, ls, out);
     st = SFX(to_world)(s->origin, u, out->position);
+    if (st == AOA_OK) {
+        st = ranges;
+    }
     if (st == AOA_OK &&
-        (!ranges_ok || !SFX(finite)(out->radius) || !SFX(finite)(out->sigma2_paper) ||
+        (!SFX(finite)(out->radius) || !SFX(finite)(out->sigma2_paper) ||
          !SFX(finite)(out->sigma2))) {
         st = AOA_ERR_OVERFLOW; /* squared distances beyond the type */
     }

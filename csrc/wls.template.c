@@ -16,10 +16,11 @@
  */
 
 /* Squared error scales of UAV i's two planes seen from u (relative):
- * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  Returns 0 when u is on
- * the UAV (d = 0): its weight would be infinite. */
-static int SFX(plane_scales)(const STATE *s, size_t i, const T u[3], T va,
-                             T ve, T *qa, T *qe)
+ * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  AOA_ERR_DEGENERATE when
+ * u is on the UAV (d^2 = 0, or squares below the type's range): its weight
+ * would be infinite; AOA_ERR_OVERFLOW when d^2 is beyond the type. */
+static aoa_status SFX(plane_scales)(const STATE *s, size_t i, const T u[3],
+                                    T va, T ve, T *qa, T *qe)
 {
     const T dx = u[0] - s->rel[i][0];
     const T dy = u[1] - s->rel[i][1];
@@ -27,15 +28,18 @@ static int SFX(plane_scales)(const STATE *s, size_t i, const T u[3], T va,
     T h2 = dx * dx + dy * dy;
     const T d2 = h2 + dz * dz;
     const T floor2 = MIN_COS2 * d2;
+    if (!SFX(finite)(d2)) {
+        return AOA_ERR_OVERFLOW;
+    }
     if (!(d2 > LIT(0.0))) {
-        return 0;
+        return AOA_ERR_DEGENERATE;
     }
     if (h2 < floor2) {
         h2 = floor2; /* straight above/below: cap the azimuth weight */
     }
     *qa = va * h2;
     *qe = ve * d2;
-    return 1;
+    return AOA_OK;
 }
 
 /*
@@ -50,18 +54,21 @@ static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
     size_t i;
     int k;
     T qa, qe;
+    aoa_status st;
     for (k = 0; k < 6; ++k) nrm[k] = LIT(0.0);
     for (k = 0; k < 3; ++k) rhs[k] = LIT(0.0);
-    if (!SFX(plane_scales)(s, 0, u, va, ve, &qa, &qe)) {
-        return AOA_ERR_DEGENERATE;
+    st = SFX(plane_scales)(s, 0, u, va, ve, &qa, &qe);
+    if (st != AOA_OK) {
+        return st;
     }
     *rho2 = qe;
     for (i = 0; i < s->m; ++i) {
         const T *a = s->az_n[i];
         const T *e = s->el_n[i];
         T wa, we, a0, a1, e0, e1, e2;
-        if (!SFX(plane_scales)(s, i, u, va, ve, &qa, &qe)) {
-            return AOA_ERR_DEGENERATE;
+        st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
+        if (st != AOA_OK) {
+            return st;
         }
         wa = *rho2 / qa;
         we = *rho2 / qe;
@@ -99,7 +106,7 @@ static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3], T va,
         const T *e = s->el_n[i];
         const T ea = (a[0] * x[0] + a[1] * x[1]) - s->az_b[i];
         const T ee = ((e[0] * x[0] + e[1] * x[1]) + e[2] * x[2]) - s->el_b[i];
-        (void)SFX(plane_scales)(s, i, u, va, ve, &qa, &qe); /* d > 0 here */
+        (void)SFX(plane_scales)(s, i, u, va, ve, &qa, &qe); /* ok here */
         sum = sum + (ea * ea) / qa;
         sum = sum + (ee * ee) / qe;
     }
@@ -133,8 +140,9 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
         const T *a = s->az_n[i];
         const T *e = s->el_n[i];
         T ga, ge;
-        if (!SFX(plane_scales)(s, i, u, va, ve, &qa, &qe)) {
-            return AOA_ERR_DEGENERATE;
+        const aoa_status st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
+        if (st != AOA_OK) {
+            return st;
         }
         ga = qa / rho2;
         ge = qe / rho2;

@@ -157,8 +157,12 @@ typedef enum aoa_status {
     AOA_ERR_ITERATIONS = -7,      /**< K > ::AOA_MAX_ITERATIONS */
     AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates too
                                        large for the precision) */
-    AOA_ERR_DEGENERATE = -9,      /**< MSD-WLS: an estimate coincides with a
-                                       UAV, so its weight is infinite */
+    AOA_ERR_DEGENERATE = -9,      /**< an estimate coincides with a UAV
+                                       (its squared range is 0 in the
+                                       type): MSD-WLS's weight would be
+                                       infinite; CIS's noise estimates,
+                                       when every UAV is at the estimate,
+                                       undefined */
     AOA_ERR_SIGMA = -10           /**< MSD-WLS: a given noise sigma is not a
                                        finite positive number */
 } aoa_status;
@@ -296,7 +300,8 @@ aoa_status aoa_solve_msd_f64(const aoa_state_f64 *s, double out[3]);
  * @param[out] out   result (not NULL); all NaN on error
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS, ::AOA_ERR_NONFINITE (init),
- *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW,
+ *         ::AOA_ERR_DEGENERATE (all range sums 0: every UAV at u_K).
  */
 aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
                              const float init[3], aoa_cis_result_f32 *out);

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from ._args import check_iterations, check_on_error, prepare, prepare_sigma
+from ._args import check_count, check_on_error, prepare, prepare_sigma
 from ._result import CISResult, MSDResult, WLSResult
 from ._status import raise_on_error
 
@@ -128,7 +128,7 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
     (True, True)
     """
     on_error = check_on_error(on_error)
-    it = check_iterations(iterations, _core.MAX_ITERATIONS)
+    it = check_count(iterations)
     p = prepare(positions, azimuth, elevation, init)
     fn = _core.cis_f32 if p.dtype == np.float32 else _core.cis_f64
     position, status, radius, sigma2_paper, sigma2 = fn(
@@ -148,16 +148,6 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
 
 # upper triangle xx xy xz yy yz zz -> symmetric 3x3
 _SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
-
-
-def _check_passes(passes) -> int:
-    if isinstance(passes, (bool, np.bool_)) or not isinstance(
-        passes, (int, np.integer)
-    ):
-        raise TypeError(f"passes must be an int, got {passes!r}")
-    if int(passes) < 0:
-        raise ValueError(f"passes must be >= 0, got {int(passes)}")
-    return int(passes)
 
 
 def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
@@ -206,7 +196,7 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
         ``passes``.
     """
     on_error = check_on_error(on_error)
-    npass = _check_passes(passes)
+    npass = check_count(passes, "passes")
     p = prepare(positions, azimuth, elevation)
     p, sig = prepare_sigma(p, sigma)
     fn = _core.msd_wls_f32 if p.dtype == np.float32 else _core.msd_wls_f64

@@ -115,17 +115,18 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
     )
 
 
-def check_iterations(iterations, limit: int) -> int:
-    """An iteration count must be an integer; the range check is the core's
-    (so that an out-of-range count gives AOA_ERR_ITERATIONS per case)."""
-    if isinstance(iterations, (bool, np.bool_)) or not isinstance(
-        iterations, (int, np.integer)
+def check_count(value, name: str = "iterations") -> int:
+    """A CIS iteration count or an MSD-WLS pass count must be a
+    non-negative int; the upper limit is the core's check (so that an
+    out-of-range count gives AOA_ERR_ITERATIONS per case)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(
+        value, (int, np.integer)
     ):
-        raise TypeError(f"iterations must be an int, got {iterations!r}")
-    it = int(iterations)
-    if it < 0:
-        raise ValueError(f"iterations must be >= 0, got {it}")
-    return it
+        raise TypeError(f"{name} must be an int, got {value!r}")
+    n = int(value)
+    if n < 0:
+        raise ValueError(f"{name} must be >= 0, got {n}")
+    return n
 
 
 def check_on_error(on_error: str) -> str:

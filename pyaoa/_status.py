@@ -42,7 +42,8 @@ _MEANING = {
     "with the source, identical bearings, ...)",
     ERR_ITERATIONS: "iteration count out of range",
     ERR_OVERFLOW: "a result overflowed (coordinates too large for the dtype)",
-    ERR_DEGENERATE: "an estimate coincides with a UAV (infinite weight)",
+    ERR_DEGENERATE: "an estimate coincides with a UAV (MSD-WLS weight "
+    "infinite, or CIS noise estimate undefined)",
     ERR_SIGMA: "a given noise sigma is not a finite positive number",
 }
 

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _status as st
-from ._args import check_iterations, check_on_error, prepare, prepare_sigma
+from ._args import check_count, check_on_error, prepare, prepare_sigma
 from ._result import CISResult, MSDResult, WLSResult
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
@@ -446,8 +446,11 @@ def _cis_finish(p: _Prec, s: _Planes, u, v):
     q = sv / d1
     sigma2 = ((p.HALF_PI * q) * q) * (twom / (twom - p.THREE))
     _check_dtypes(p, su, sv, d1, d2, radius, sigma2_paper, sigma2)
-    ranges_ok = _finite(d1) & _finite(d2)
-    return radius, sigma2_paper, sigma2, ranges_ok
+    # C: OVERFLOW for an infinite range sum, DEGENERATE for a zero one
+    ranges = np.where(~(_finite(d1) & _finite(d2)), st.ERR_OVERFLOW,
+                      np.where(~((d1 > p.ZERO) & (d2 > p.ZERO)),
+                               st.ERR_DEGENERATE, st.OK))
+    return radius, sigma2_paper, sigma2, ranges
 
 
 # ----------------------------------------------------------------------
@@ -517,7 +520,7 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
     Other parameters as :func:`msd_ls`.
     """
     check_on_error(on_error)
-    k_iter = check_iterations(iterations, MAX_ITERATIONS)
+    k_iter = check_count(iterations, "iterations")
     pre = prepare(positions, azimuth, elevation, init)
     n = pre.n
     with np.errstate(all="ignore"):
@@ -546,9 +549,11 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
                 u = ls
             for _ in range(k_iter):
                 u = _cis_step(p, s, inv, u)
-            r, sp_, sg, ranges_ok = _cis_finish(p, s, u, ls)
+            r, sp_, sg, ranges = _cis_finish(p, s, u, ls)
             out, ok = _to_world(s, u)
-            ok &= ranges_ok & _finite(r) & _finite(sp_) & _finite(sg)
+            status = np.where((status == st.OK) & ~ok, st.ERR_OVERFLOW, status)
+            status = np.where(status == st.OK, ranges, status)
+            ok = _finite(r) & _finite(sp_) & _finite(sg)
             status = np.where((status == st.OK) & ~ok, st.ERR_OVERFLOW, status)
             good = status == st.OK
             for k in range(3):
@@ -568,25 +573,35 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
 
 
 def _plane_scales(p: _Prec, s: _Planes, u, va, ve):
-    """C plane_scales for every UAV: (qa, qe, ok), (M, N) arrays; ok False
-    where the point is on the UAV (d^2 not > 0)."""
+    """C plane_scales for every UAV: (qa, qe, code), (M, N) arrays; code is
+    OVERFLOW where d^2 is not finite, DEGENERATE where it is not > 0."""
     dx = u[0] - s.r0
     dy = u[1] - s.r1
     dz = u[2] - s.r2
     h2 = dx * dx + dy * dy
     d2 = h2 + dz * dz
     floor2 = p.MIN_COS2 * d2
-    ok = d2 > p.ZERO
+    code = np.where(~_finite(d2), st.ERR_OVERFLOW,
+                    np.where(~(d2 > p.ZERO), st.ERR_DEGENERATE, st.OK))
     h2 = np.where(h2 < floor2, floor2, h2)
-    return va * h2, ve * d2, ok
+    return va * h2, ve * d2, code
+
+
+def _first_code(code):
+    """Per case, the code of the first UAV (index order) that has one: the C
+    loops return at the first failing UAV."""
+    bad = code != st.OK
+    first = bad.argmax(axis=0)
+    return np.where(bad.any(axis=0), code[first, np.arange(code.shape[1])],
+                    st.OK)
 
 
 def _weighted_normal(p: _Prec, s: _Planes, u, va, ve):
     """C weighted_normal: (rho2, nrm6, rhs3, ok)."""
-    qa, qe, ok_i = _plane_scales(p, s, u, va, ve)
-    # C returns DEGENERATE at the first UAV whose d^2 is not > 0; the
-    # outputs are then discarded, so "any" is the same status.
-    ok = ok_i.all(axis=0)
+    qa, qe, code_i = _plane_scales(p, s, u, va, ve)
+    # C returns at the first failing UAV (UAV 0 is checked first, for
+    # rho2, then all in order: the same first one).
+    code = _first_code(code_i)
     rho2 = qe[0]
     wa = rho2 / qa
     we = rho2 / qe
@@ -628,7 +643,7 @@ def _weighted_normal(p: _Prec, s: _Planes, u, va, ve):
         r1 = r1 + t_er1[i]
         r2 = r2 + t_er2[i]
     _check_dtypes(p, rho2, n0, n1, n2, n3, n4, n5, r0, r1, r2)
-    return rho2, (n0, n1, n2, n3, n4, n5), (r0, r1, r2), ok
+    return rho2, (n0, n1, n2, n3, n4, n5), (r0, r1, r2), code
 
 
 def _weighted_rss(p: _Prec, s: _Planes, u, x, va, ve):
@@ -650,8 +665,8 @@ def _sym_full(s6):
 
 
 def _ls_sandwich(p: _Prec, s: _Planes, inv, u, va, ve, rho2):
-    """C ls_sandwich: N^-1 (sum (q/rho2) a a^T) N^-1, upper triangle; ok."""
-    qa, qe, ok_i = _plane_scales(p, s, u, va, ve)
+    """C ls_sandwich: N^-1 (sum (q/rho2) a a^T) N^-1, upper triangle; code."""
+    qa, qe, code_i = _plane_scales(p, s, u, va, ve)
     ga = qa / rho2
     ge = qe / rho2
     t = [
@@ -684,7 +699,7 @@ def _ls_sandwich(p: _Prec, s: _Planes, inv, u, va, ve, rho2):
             idx = c if r == 0 else (2 + c if r == 1 else 5)
             cov[idx] = ((tt[3 * r] * fi[c] + tt[3 * r + 1] * fi[3 + c])
                         + tt[3 * r + 2] * fi[6 + c])
-    return tuple(cov), ok_i.all(axis=0)
+    return tuple(cov), _first_code(code_i)
 
 
 def _wls_variances(p: _Prec, sigma):
@@ -712,7 +727,7 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
     Other parameters as :func:`msd_ls`.
     """
     check_on_error(on_error)
-    n_pass = check_iterations(passes, MAX_PASSES)
+    n_pass = check_count(passes, "passes")
     pre = prepare(positions, azimuth, elevation)
     pre, sig = prepare_sigma(pre, sigma)
     n = pre.n
@@ -735,9 +750,8 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
             builds = n_pass if n_pass > 0 else 1
             for k in range(builds):
                 uw = u
-                rho2, nw, rw, ok = _weighted_normal(p, s, uw, va, ve)
-                status = np.where((status == st.OK) & ~ok, st.ERR_DEGENERATE,
-                                  status)
+                rho2, nw, rw, code = _weighted_normal(p, s, uw, va, ve)
+                status = np.where(status == st.OK, code, status)
                 iw, ok = _invert(p, nw)
                 status = np.where((status == st.OK) & ~ok,
                                   st.ERR_ILL_CONDITIONED, status)
@@ -746,9 +760,8 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
             ur = u
             if n_pass == 0:
                 ur = _symv(iw, rw)  # the weighted solution, for sigma^2 only
-                iw, ok = _ls_sandwich(p, s, inv, uw, va, ve, rho2)
-                status = np.where((status == st.OK) & ~ok, st.ERR_DEGENERATE,
-                                  status)
+                iw, code = _ls_sandwich(p, s, inv, uw, va, ve, rho2)
+                status = np.where(status == st.OK, code, status)
             s2 = _weighted_rss(p, s, uw, ur, va, ve) / (p.t(2 * s.m) - p.THREE)
             f = rho2 if sig is not None else s2 * rho2
             c6 = tuple(f * ck for ck in iw)

@@ -526,6 +526,40 @@ static void SFX(test_statuses)(void)
         EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
                                 NULL, &st, &c.r),
                    AOA_ERR_OVERFLOW);
+        {
+            SFX(outwls) w;
+            SFX(armwls)(&w);
+            CHECK(SFX(aoa_msd_wls)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
+                                   NULL, &st, &w.r) == AOA_ERR_OVERFLOW);
+            CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));
+        }
+    }
+    {
+        /* All UAVs at one point with different bearings: the planes meet
+         * there, a valid MSD-LS fix; but the estimate is on every UAV, so
+         * CIS's noise estimates and MSD-WLS's weights are undefined. */
+        static SFX(scene) d;
+        SFX(outwls) w;
+        d.m = 5;
+        for (i = 0; i < d.m; ++i) {
+            d.pos[i][0] = LIT(30.0);
+            d.pos[i][1] = LIT(40.0);
+            d.pos[i][2] = LIT(50.0);
+            d.az[i] = LIT(-1.0) + (T)i;
+            d.el[i] = LIT(0.3) - LIT(0.2) * (T)i;
+        }
+        SFX(arm3)(&o);
+        CHECK(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m, o.v) ==
+              AOA_OK);
+        CHECK(o.v[0] == LIT(30.0) && o.v[1] == LIT(40.0) &&
+              o.v[2] == LIT(50.0));
+        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])d.pos, d.az, d.el, d.m, 0u,
+                                NULL, &st, &c.r),
+                   AOA_ERR_DEGENERATE);
+        SFX(armwls)(&w);
+        CHECK(SFX(aoa_msd_wls)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
+                               NULL, &st, &w.r) == AOA_ERR_DEGENERATE);
+        CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));
     }
 #undef EXPECT_MSD
 #undef EXPECT_CIS

@@ -1,0 +1,1024 @@
+"""Bad inputs: one table, one parametrised test.
+
+``TABLE`` (below) lists every kind of bad or borderline input, what the C
+core returns for it (its ``aoa_status``) and what the Python API does.
+``test_bad_input`` runs every row for every estimator it applies to
+(``msd_ls``, ``cis``, ``msd_wls``), for float32 and float64, against the
+compiled extension AND the NumPy reference ``pyaoa.reference``:
+
+* rows with a C status: with ``on_error="nan"`` the failing case has that
+  ``.status`` and NaN in every output (position, radius, noise estimates,
+  covariance), the other cases of the batch succeed with finite outputs;
+  with ``on_error="raise"`` an ``AOAError`` (a ``ValueError``) with that
+  ``.status``/``.name`` whose message names the status and the batch index;
+  extension and reference give the same statuses and the same bits;
+* Python-only rows: the exception (type and message) or the conversion,
+  identical in the extension wrapper and the reference.
+
+The README's bad-input table is generated from ``TABLE``::
+
+    python tests/python/test_bad_inputs.py --table     # markdown on stdout
+
+(``docs/BAD_INPUTS.md`` holds its output).  Run the tests from outside the
+repository, against the installed package::
+
+    cd /tmp && python -m pytest /work/main/tests/python/test_bad_inputs.py -q -p no:cacheprovider
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+import numpy as np
+
+# Pure Python: importable without the extension (for --table).
+from pyaoa._status import (
+    ERR_DEGENERATE,
+    ERR_ILL_CONDITIONED,
+    ERR_ITERATIONS,
+    ERR_NONFINITE,
+    ERR_OVERFLOW,
+    ERR_RANGE,
+    ERR_SIGMA,
+    ERR_TOO_FEW,
+    ERR_TOO_MANY,
+    OK,
+    STATUS_NAMES,
+)
+
+EST = ("msd_ls", "cis", "msd_wls")
+LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS"}
+
+
+@dataclass(frozen=True)
+class Row:
+    """One row of the bad-input table.
+
+    ``c_status``: an int (the same status for every estimator of the row),
+    a dict estimator -> int, or None for rows decided in Python before the
+    core runs.  ``estimators``: the estimators the row applies to.  The test
+    asserts exactly these statuses; the markdown is generated from them.
+    """
+
+    id: str
+    bad_input: str
+    c_status: object
+    python: str
+    estimators: tuple = EST
+    note: str = ""  # appended to the C status cell
+
+
+_RAISES = "`AOAError` (`ValueError`) naming `{name}` and the batch index"
+
+TABLE = [
+    # ------------------------------------------------------------ UAV count
+    Row("m0", "M = 0 UAVs (positions `(..., 0, 3)`)", ERR_TOO_FEW,
+        _RAISES.format(name="AOA_ERR_TOO_FEW") + " (every case fails)"),
+    Row("m1", "M = 1 UAV", ERR_TOO_FEW,
+        _RAISES.format(name="AOA_ERR_TOO_FEW") + " (every case fails)"),
+    Row("too_many", "M = `pyaoa.MAX_UAVS + 1` (257 in the default build)",
+        ERR_TOO_MANY,
+        _RAISES.format(name="AOA_ERR_TOO_MANY") + " (every case fails)"),
+    # ------------------------------------------------------------ non-finite
+    Row("nonfinite_position", "NaN, +inf or -inf in a UAV coordinate (x, y or z)",
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+    Row("nonfinite_azimuth", "NaN, +inf or -inf in an azimuth",
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+    Row("nonfinite_elevation", "NaN, +inf or -inf in an elevation",
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+    # ------------------------------------------------------------ ranges
+    Row("azimuth_range",
+        "azimuth beyond +-2 pi: the next float after +-`AOA_AZ_LIMIT` of the "
+        "dtype, and +-7",
+        ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
+    Row("azimuth_limit",
+        "azimuth exactly +-`AOA_AZ_LIMIT` (2 pi rounded to the dtype) for a "
+        "bearing along +x", OK, "no error",
+        note=" (accepted; the estimate is the source within rounding)"),
+    Row("elevation_range",
+        "elevation beyond +-pi/2: the next float after +-pi/2 of the dtype, "
+        "and +-2",
+        ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
+    Row("elevation_limit",
+        "elevation exactly +pi/2 and -pi/2 of the dtype (float32: "
+        "1.57079637 > pi/2) for UAVs straight above and below the source",
+        OK, "no error",
+        note=" (accepted; finite, the source within rounding)"),
+    # ------------------------------------------------------------ geometry
+    Row("one_point_same_bearing",
+        "all UAVs at one point with the same bearing", ERR_ILL_CONDITIONED,
+        _RAISES.format(name="AOA_ERR_ILL_CONDITIONED")),
+    Row("one_point_different_bearings",
+        "all UAVs at one point with different bearings (the planes meet at "
+        "that point only)",
+        {"msd_ls": OK, "cis": ERR_DEGENERATE, "msd_wls": ERR_DEGENERATE},
+        "MSD-LS: no error, position == the point (exactly); CIS, MSD-WLS: "
+        "`AOAError` naming the status and the batch index",
+        note=" (CIS: the estimate is at every UAV, its noise estimates are "
+        "0/0; MSD-WLS: the estimate lies on the UAVs, infinite weight)"),
+    Row("collinear",
+        "UAVs on one line through the source (all bearings along it)",
+        ERR_ILL_CONDITIONED, _RAISES.format(name="AOA_ERR_ILL_CONDITIONED")),
+    Row("source_at_uav",
+        "the source exactly at one UAV (noiseless bearings from the others, "
+        "that UAV's own bearing arbitrary), for each of the 5 UAVs",
+        {"msd_ls": OK, "cis": OK, "msd_wls": ERR_ILL_CONDITIONED},
+        "MSD-LS, CIS: no error, the source within rounding (both planes of "
+        "that UAV pass through it whatever its bearing); MSD-WLS: "
+        "`AOAError` naming `AOA_ERR_ILL_CONDITIONED` and the batch index",
+        note=" (MSD-WLS: the MSD-LS start is within rounding of that UAV, "
+        "whose two planes then get a weight ~1/rounding^2 and swamp the "
+        "others: rank 2. `AOA_ERR_DEGENERATE` if the start lands on the UAV "
+        "exactly)"),
+    Row("uav_above_source",
+        "a UAV straight above the source: elevation pi/2 exactly (float32: "
+        "pi/2 rounded), azimuth arbitrary (0, 1, -2.5)", OK, "no error",
+        note=" (finite, the source within rounding; MSD-WLS caps that UAV's "
+        "azimuth-plane weight at 1e4 x its elevation-plane weight instead "
+        "of 1/0, which costs conditioning: noiseless float32 error up to "
+        "~3 cm in a 100 m scene, 2e-11 m in float64, vs 2e-5 / 1e-14 for "
+        "MSD-LS)"),
+    Row("huge_coordinates",
+        "coordinates ~1e30 (float32) / ~1e300 (float64), UAVs ~1e30 / "
+        "~1e300 apart: squared ranges overflow",
+        {"msd_ls": OK, "cis": ERR_OVERFLOW, "msd_wls": ERR_OVERFLOW},
+        "MSD-LS: no error (the source within rounding); CIS, MSD-WLS: "
+        "`AOAError` naming the status and the batch index",
+        note=" (MSD-LS needs no squared range; CIS and MSD-WLS do)"),
+    Row("tiny_coordinates",
+        "coordinates ~1e-30 (float32) / ~1e-300 (float64), a scene that "
+        "small: squared ranges underflow to 0 (from ~1e-26 / ~1e-170)",
+        {"msd_ls": OK, "cis": ERR_DEGENERATE, "msd_wls": ERR_DEGENERATE},
+        "MSD-LS: no error (the source within rounding); CIS, MSD-WLS: "
+        "`AOAError` naming the status and the batch index",
+        note=" (squared ranges of 0 in the type: as if the estimate were on "
+        "every UAV)"),
+    # ------------------------------------------------------------ options
+    Row("count_above_limit",
+        "CIS K = 1001 (`MAX_ITERATIONS + 1`), MSD-WLS P = 101 "
+        "(`MAX_PASSES + 1`)",
+        ERR_ITERATIONS,
+        _RAISES.format(name="AOA_ERR_ITERATIONS") + " (every case fails)",
+        estimators=("cis", "msd_wls")),
+    Row("count_bad_type",
+        "K or P negative (-1, `np.int64(-1)`) or not an integer (1.5, 3.0, "
+        "\"3\", True, None)",
+        None, "negative: `ValueError`; not an int (bool included): "
+        "`TypeError`, before the core runs",
+        estimators=("cis", "msd_wls")),
+    Row("cis_init_nonfinite",
+        "CIS start point `init` with NaN, +inf or -inf", ERR_NONFINITE,
+        _RAISES.format(name="AOA_ERR_NONFINITE"), estimators=("cis",)),
+    Row("sigma_invalid",
+        "MSD-WLS `sigma` 0, negative, NaN, +-inf (either component, or a "
+        "scalar); 1e-30 in float32 and 1e-200 in float64 (square underflows "
+        "to 0)",
+        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA"),
+        estimators=("msd_wls",)),
+    Row("first_fault_decides",
+        "two faults in one case: the first failing UAV decides (UAV 0 RANGE "
+        "before UAV 1 NaN), and input errors come before K/P, `init` and "
+        "`sigma` errors",
+        {"msd_ls": ERR_RANGE, "cis": ERR_RANGE, "msd_wls": ERR_RANGE},
+        _RAISES.format(name="AOA_ERR_RANGE")),
+    # ------------------------------------------------------------ Python only
+    Row("positions_shape",
+        "positions of shape `(M, 2)`, `(M, 4)`, `(3,)`, `(M,)` or a scalar",
+        None, "`ValueError`: positions must have shape (..., M, 3), got ..."),
+    Row("angles_shape", "azimuth or elevation a scalar (0-d)", None,
+        "`ValueError`: azimuth and elevation must have shape (..., M)"),
+    Row("mismatched_m",
+        "M differs between positions and azimuth or elevation (5 vs 4 or 6)",
+        None, "`ValueError`: mismatched UAV count ..."),
+    Row("batch_not_broadcast",
+        "batch shapes that do not broadcast: positions `(3, 5, 3)` with "
+        "angles `(2, 5)`; CIS `init` `(4, 3)`; MSD-WLS `sigma` `(3, 2)` "
+        "with a batch `(2,)`; also a last axis of the wrong length: `init` "
+        "`(2,)`, `sigma` `(3,)`",
+        None, "`ValueError` naming the shapes"),
+    Row("non_contiguous_read_only",
+        "strided views, Fortran order, read-only arrays (also `init`, "
+        "`sigma`)",
+        OK, "accepted: the same bits as contiguous copies; inputs never "
+        "modified", note=" (inputs copied to C order first)"),
+    Row("unsupported_dtype",
+        "complex64/complex128, object, str (and long double where it is "
+        "wider than double) positions, azimuth, elevation, `init` or "
+        "`sigma`",
+        None, "`TypeError` (unsupported dtype), before the core runs"),
+    Row("converted_dtype",
+        "integer or bool arrays; float16 arrays; a mix",
+        OK, "converted: int and bool -> float64 (so int positions with "
+        "float32 angles run float64); float16 -> float32 (all-float16/float32 "
+        "input runs float32); same bits as converting by hand",
+        note=" (of the converted input)"),
+    Row("empty_batch",
+        "an empty batch: positions `(0, M, 3)` (or `(3, 0, M, 3)`)",
+        None, "no error (with \"raise\" too): empty results of shape "
+        "`batch + (3,)` etc., int32 status of shape `batch`",
+        note="— (no case reaches the core)"),
+    Row("one_case_fails",
+        "a batch of 5 where only case 3 fails (NaN azimuth)",
+        {"msd_ls": ERR_NONFINITE, "cis": ERR_NONFINITE,
+         "msd_wls": ERR_NONFINITE},
+        "\"raise\": `AOAError` naming `AOA_ERR_NONFINITE` and index `(3,)`; "
+        "\"nan\": only case 3 is NaN, the others have the bits they have "
+        "alone",
+        note=" for case 3 only"),
+]
+
+# ----------------------------------------------------------------------
+# markdown
+
+
+def _status_cell(row: Row) -> str:
+    if row.c_status is None:
+        return row.note or "— (rejected in Python; the core is not called)"
+    if isinstance(row.c_status, int):
+        codes = {e: row.c_status for e in row.estimators}
+    else:
+        codes = dict(row.c_status)
+    groups: dict = {}
+    for e in row.estimators:
+        groups.setdefault(codes[e], []).append(LABEL[e])
+    if len(groups) == 1:
+        (code,) = groups
+        txt = f"`{STATUS_NAMES[code]}`"
+        if len(row.estimators) < len(EST):
+            txt = ", ".join(groups[code]) + ": " + txt
+    else:
+        txt = "; ".join(", ".join(v) + f": `{STATUS_NAMES[k]}`"
+                        for k, v in groups.items())
+    return txt + row.note
+
+
+def markdown_table() -> str:
+    lines = ["| bad input | C status | Python |", "|---|---|---|"]
+    for row in TABLE:
+        cells = (row.bad_input, _status_cell(row), row.python)
+        lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells)
+                     + " |")
+    return "\n".join(lines) + "\n"
+
+
+DOC_COMMAND = "python tests/python/test_bad_inputs.py --doc > docs/BAD_INPUTS.md"
+
+
+def markdown_doc() -> str:
+    """docs/BAD_INPUTS.md: the table with a header saying how it is made."""
+    return (
+        "# Bad inputs: what the C core and the Python API do\n\n"
+        "Generated, do not edit: `" + DOC_COMMAND + "` (from the repository "
+        "root) writes this file; `python tests/python/test_bad_inputs.py "
+        "--table` prints the table alone, as the README shows it.\n\n"
+        "Every row is asserted by `tests/python/test_bad_inputs.py::"
+        "test_bad_input` for each estimator it applies to (MSD-LS, CIS, "
+        "MSD-WLS), in float32 and float64, against the compiled extension "
+        "and the NumPy reference `pyaoa.reference` (same status, same bits, "
+        "same exception type).  A C status other than `AOA_OK` means: with "
+        "`on_error=\"nan\"` that `.status` and NaN in every output of the "
+        "case; with `on_error=\"raise\"` (the default) the exception in the "
+        "Python column.\n\n"
+        + markdown_table()
+        + f"\n{len(TABLE)} rows.\n"
+    )
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--table"]:
+        sys.stdout.write(markdown_table())
+        sys.stderr.write(f"{len(TABLE)} rows\n")
+        sys.exit(0)
+    if sys.argv[1:] == ["--doc"]:
+        sys.stdout.write(markdown_doc())
+        sys.exit(0)
+    sys.exit(f"usage: {sys.argv[0]} --table | --doc  (print the bad-input "
+             "table / docs/BAD_INPUTS.md as markdown); run the tests with "
+             "pytest")
+
+
+# ======================================================================
+# the tests
+
+import pytest  # noqa: E402
+
+import pyaoa  # noqa: E402
+from pyaoa import AOAError, reference  # noqa: E402
+
+DTYPES = (np.float32, np.float64)
+IMPLS = (("extension", pyaoa), ("reference", reference))
+FIELDS = {
+    "msd_ls": ("position",),
+    "cis": ("position", "radius", "sigma2_paper", "sigma2"),
+    "msd_wls": ("position", "covariance", "sigma2"),
+}
+HALF_PI = {np.float32: np.float32(1.57079637), np.float64: np.float64(np.pi / 2)}
+AZ_LIMIT = {np.float32: np.float32(6.28318548),
+            np.float64: np.float64(6.283185307179586)}
+# position tolerance of a noiseless fix in the 100-m scene below
+TOL = {np.float32: 2e-3, np.float64: 1e-9}
+
+SRC = np.array([12.0, -7.0, 3.0])
+# five UAVs 100-150 m from the source, above it: well conditioned
+GOOD = SRC + np.array([[100.0, 0, 50], [0, 100, 60], [-100, 0, 80],
+                       [0, -100, 40], [70, 70, 30]])
+
+
+def bearings(pos, src=SRC):
+    """Exact bearings from the source to each UAV (float64)."""
+    d = np.asarray(pos, np.float64) - np.asarray(src, np.float64)
+    az = np.arctan2(d[..., 1], d[..., 0])
+    el = np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1]))
+    return az, el
+
+
+def cast(dt, *xs):
+    with np.errstate(over="ignore"):
+        return tuple(np.asarray(x, dtype=dt) for x in xs)
+
+
+def good(dt):
+    return cast(dt, GOOD, *bearings(GOOD))
+
+
+def pair(dt, pos, az, el):
+    """A batch of two cases: the good scene (index 0) and the given one
+    (index 1), of dtype dt."""
+    gp, ga, ge = good(dt)
+    p, a, e = cast(dt, pos, az, el)
+    return np.stack([gp, p]), np.stack([ga, a]), np.stack([ge, e])
+
+
+def same_bits(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+@dataclass
+class Case:
+    """Inputs of one call; ``bad`` = flat batch indices that get the row's
+    status (None: every case); ``check`` = extra assertions on a result
+    (called for both implementations)."""
+
+    pos: np.ndarray
+    az: np.ndarray
+    el: np.ndarray
+    kw: dict
+    bad: Optional[tuple] = (1,)
+    check: Optional[Callable] = None
+    what: str = ""
+
+
+CASES: dict = {}   # row id -> builder(est, dt) -> list of Case
+CHECKS: dict = {}  # row id -> check(est, dt): rows decided in Python
+
+
+def case(row_id):
+    def deco(f):
+        CASES[row_id] = f
+        return f
+    return deco
+
+
+def check(row_id):
+    def deco(f):
+        CHECKS[row_id] = f
+        return f
+    return deco
+
+
+def default_kw(est, dt):
+    return {"cis": {"iterations": 3}, "msd_wls": {"passes": 1}}.get(est, {})
+
+
+def near_source(src=SRC, tol=None):
+    def f(res, dt, idx):
+        t = TOL[dt] if tol is None else tol[dt]
+        np.testing.assert_allclose(res.position[idx], src, rtol=0, atol=t)
+    return f
+
+
+# ---------------------------------------------------------------- builders
+
+@case("m0")
+def _(est, dt):
+    return [Case(np.zeros((2, 0, 3), dt), np.zeros((2, 0), dt),
+                 np.zeros((2, 0), dt), default_kw(est, dt), bad=None)]
+
+
+@case("m1")
+def _(est, dt):
+    p, a, e = pair(dt, GOOD, *bearings(GOOD))
+    return [Case(p[:, :1], a[:, :1], e[:, :1], default_kw(est, dt), bad=None)]
+
+
+@case("too_many")
+def _(est, dt):
+    m = max(pyaoa.MAX_UAVS, reference.MAX_UAVS) + 1
+    t = np.arange(m) * 2.399963  # golden-angle spiral around the source
+    u = np.stack([np.cos(t), np.sin(t), 0.3 + (np.arange(m) % 7) / 7], -1)
+    pos = SRC + 100 * u
+    p, a, e = cast(dt, pos, *bearings(pos))
+    return [Case(np.stack([p, p]), np.stack([a, a]), np.stack([e, e]),
+                 default_kw(est, dt), bad=None)]
+
+
+def _nonfinite(est, dt, which):
+    out = []
+    for v in (np.nan, np.inf, -np.inf):
+        for uav in (0, 3):
+            pos = GOOD.copy()
+            az, el = bearings(GOOD)
+            if which == "position":
+                for k in range(3):
+                    p2 = pos.copy()
+                    p2[uav, k] = v
+                    out.append(Case(*pair(dt, p2, az, el), default_kw(est, dt),
+                                    what=f"pos[{uav}, {k}] = {v}"))
+                continue
+            (az if which == "azimuth" else el)[uav] = v
+            out.append(Case(*pair(dt, pos, az, el), default_kw(est, dt),
+                            what=f"{which}[{uav}] = {v}"))
+    return out
+
+
+for _w in ("position", "azimuth", "elevation"):
+    case(f"nonfinite_{_w}")(lambda est, dt, _w=_w: _nonfinite(est, dt, _w))
+
+
+@case("azimuth_range")
+def _(est, dt):
+    out = []
+    lim = AZ_LIMIT[dt]
+    for v in (np.nextafter(lim, dt(10)), np.nextafter(-lim, dt(-10)),
+              dt(7.0), dt(-7.0)):
+        az, el = bearings(GOOD)
+        az[2] = v
+        out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
+                        what=f"az = {v!r}"))
+    return out
+
+
+@case("azimuth_limit")
+def _(est, dt):
+    out = []
+    for s in (1, -1):
+        az, el = bearings(GOOD)
+        assert az[0] == 0.0  # UAV 0 is along +x from the source
+        p, a, e = pair(dt, GOOD, az, el)
+        a[1, 0] = s * AZ_LIMIT[dt]
+        out.append(Case(p, a, e, default_kw(est, dt), check=near_source(),
+                        what=f"az = {s} * AZ_LIMIT"))
+    return out
+
+
+@case("elevation_range")
+def _(est, dt):
+    out = []
+    h = HALF_PI[dt]
+    for v in (np.nextafter(h, dt(10)), np.nextafter(-h, dt(-10)),
+              dt(2.0), dt(-2.0)):
+        az, el = bearings(GOOD)
+        el[1] = v
+        out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
+                        what=f"el = {v!r}"))
+    return out
+
+
+@case("elevation_limit")
+def _(est, dt):
+    pos = GOOD.copy()
+    pos[1] = SRC + [0.0, 0.0, 100.0]  # straight above
+    pos[3] = SRC + [0.0, 0.0, -80.0]  # straight below
+    p, a, e = pair(dt, pos, *bearings(pos))
+    e[1, 1] = HALF_PI[dt]
+    e[1, 3] = -HALF_PI[dt]
+    return [Case(p, a, e, default_kw(est, dt), check=near_source())]
+
+
+@case("one_point_same_bearing")
+def _(est, dt):
+    pos = np.tile(SRC + [30.0, 40.0, 50.0], (5, 1))
+    return [Case(*pair(dt, pos, np.full(5, 0.3), np.full(5, 0.2)),
+                 default_kw(est, dt))]
+
+
+@case("one_point_different_bearings")
+def _(est, dt):
+    point = SRC + [30.0, 40.0, 50.0]
+    pos = np.tile(point, (5, 1))
+    az = np.array([0.1, 1.0, 2.0, -1.0, 3.0])
+    el = np.array([0.2, -0.3, 0.5, 0.1, -0.7])
+
+    def exact(res, dt_, idx):
+        assert same_bits(res.position[idx], point.astype(dt_))
+
+    kws = [default_kw(est, dt)]
+    if est == "cis":
+        kws.append({"iterations": 0})  # even K = 0: the noise estimates
+    if est == "msd_wls":
+        kws.append({"passes": 0})
+    return [Case(*pair(dt, pos, az, el), kw,
+                 check=exact if est == "msd_ls" else None, what=str(kw))
+            for kw in kws]
+
+
+@case("collinear")
+def _(est, dt):
+    t = np.array([50.0, 120.0, 200.0, 310.0, 420.0])
+    pos = SRC + t[:, None] * np.array([0.6, 0.0, 0.8])
+    return [Case(*pair(dt, pos, *bearings(pos)), default_kw(est, dt))]
+
+
+@case("source_at_uav")
+def _(est, dt):
+    out = []
+    for k in range(5):
+        pos = GOOD.copy()
+        pos[k] = SRC
+        az, el = bearings(pos)
+        az[k], el[k] = 0.7, -0.2  # arbitrary: its planes contain the source
+        out.append(Case(*pair(dt, pos, az, el), default_kw(est, dt),
+                        check=near_source(), what=f"source at UAV {k}"))
+    return out
+
+
+@case("uav_above_source")
+def _(est, dt):
+    out = []
+    pos = GOOD.copy()
+    pos[2] = SRC + [0.0, 0.0, 120.0]
+    az, el = bearings(pos)
+    assert el[2] == np.pi / 2
+    for a2 in (0.0, 1.0, -2.5):
+        az[2] = a2
+        kws = [default_kw(est, dt)]
+        if est == "msd_wls":
+            kws += [{"passes": 3}, {"passes": 2, "sigma": [1e-3, 2e-3]}]
+        # MSD-WLS: the capped weight (1e4 x) of that UAV's azimuth plane
+        # costs up to ~1e4 in conditioning: float32 noiseless error up to
+        # ~3 cm in this 100-m scene (2e-11 m in float64), vs 2e-5 for MSD-LS
+        tol = ({np.float32: 100.0 * 1e4 * 1e-7, np.float64: 1e-9}
+               if est == "msd_wls" else None)
+        for kw in kws:
+            out.append(Case(*pair(dt, pos, az, el), kw,
+                            check=near_source(tol=tol),
+                            what=f"az = {a2}, {kw}"))
+    return out
+
+
+@case("huge_coordinates")
+def _(est, dt):
+    scale = {np.float32: 1e30, np.float64: 1e300}[dt] / 100.0
+    pos = GOOD * scale  # coordinates up to ~1.1e30 / 1.1e300
+    az, el = bearings(GOOD)  # scale-free
+    src = SRC * scale
+    if dt == np.float32:  # really near the float limit, but finite
+        assert np.isfinite(pos.astype(np.float32)).all()
+    tol = {np.float32: 1e-4 * 1e30, np.float64: 1e-10 * 1e300}
+    return [Case(*pair(dt, pos, az, el), default_kw(est, dt),
+                 check=near_source(src, tol))]
+
+
+@case("tiny_coordinates")
+def _(est, dt):
+    scale = {np.float32: 1e-30, np.float64: 1e-300}[dt] / 100.0
+    pos = GOOD * scale  # coordinates ~1e-30 / 1e-300, normal numbers
+    az, el = bearings(GOOD)
+    tol = {np.float32: 1e-4 * 1e-30, np.float64: 1e-10 * 1e-300}
+    return [Case(*pair(dt, pos, az, el), default_kw(est, dt),
+                 check=near_source(SRC * scale, tol))]
+
+
+@case("count_above_limit")
+def _(est, dt):
+    kw = ({"iterations": pyaoa.MAX_ITERATIONS + 1} if est == "cis"
+          else {"passes": pyaoa.MAX_PASSES + 1})
+    assert (pyaoa.MAX_ITERATIONS, pyaoa.MAX_PASSES) == (1000, 100)
+    return [Case(*pair(dt, GOOD, *bearings(GOOD)), kw, bad=None)]
+
+
+@case("cis_init_nonfinite")
+def _(est, dt):
+    out = []
+    for v in (np.nan, np.inf, -np.inf):
+        for k in range(3):
+            init = np.tile(SRC, (2, 1)).astype(dt)
+            init[1, k] = v
+            out.append(Case(*pair(dt, GOOD, *bearings(GOOD)),
+                            {"iterations": 3, "init": init},
+                            what=f"init[{k}] = {v}"))
+    return out
+
+
+@case("sigma_invalid")
+def _(est, dt):
+    tiny = {np.float32: 1e-30, np.float64: 1e-200}[dt]
+    out = []
+    for v in (0.0, -0.0, -1e-3, np.nan, np.inf, -np.inf, tiny):
+        for comp in (0, 1, None):
+            sig = np.full((2, 2), 1e-3, dt)
+            if comp is None:
+                sig[1] = v
+            else:
+                sig[1, comp] = v
+            out.append(Case(*pair(dt, GOOD, *bearings(GOOD)),
+                            {"passes": 1, "sigma": sig},
+                            what=f"sigma[{comp}] = {v}"))
+    # a scalar sigma: every case
+    for v in (0.0, -1.0, np.nan, np.inf):
+        out.append(Case(*pair(dt, GOOD, *bearings(GOOD)),
+                        {"passes": 1, "sigma": v}, bad=None,
+                        what=f"sigma = {v}"))
+    return out
+
+
+@case("first_fault_decides")
+def _(est, dt):
+    az, el = bearings(GOOD)
+    az[0] = 7.0      # UAV 0: RANGE
+    el[1] = np.nan   # UAV 1: NONFINITE
+    out = [Case(*pair(dt, GOOD, az, el), default_kw(est, dt), what="UAVs")]
+    az, el = bearings(GOOD)
+    el[4] = -2.0  # RANGE ...
+    if est == "cis":  # ... before K, before init
+        init = np.tile(SRC, (2, 1)).astype(dt)
+        init[1, 0] = np.nan
+        out.append(Case(*pair(dt, GOOD, az, el),
+                        {"iterations": 3, "init": init}, what="init"))
+        p2, a2, e2 = cast(dt, *(np.stack([x, x]) for x in (GOOD, az, el)))
+        out.append(Case(p2, a2, e2, {"iterations": 1001}, bad=None, what="K"))
+    if est == "msd_wls":  # ... before P, before sigma
+        sig = np.array([[1e-3, 1e-3], [0.0, 1e-3]], dt)
+        out.append(Case(*pair(dt, GOOD, az, el), {"sigma": sig},
+                        what="sigma"))
+        p2, a2, e2 = cast(dt, *(np.stack([x, x]) for x in (GOOD, az, el)))
+        out.append(Case(p2, a2, e2, {"passes": 101}, bad=None, what="P"))
+    return out
+
+
+@case("one_case_fails")
+def _(est, dt):
+    rng = np.random.default_rng(3)
+    pos = np.broadcast_to(GOOD, (5, 5, 3))
+    az, el = bearings(pos)
+    az = az + rng.normal(0, 1e-3, az.shape)
+    el = el + rng.normal(0, 1e-3, el.shape)
+    az[3, 2] = np.nan
+    p, a, e = cast(dt, pos, az, el)
+
+    def alone(res, dt_, idx):
+        fn = getattr(pyaoa, est)
+        for i in (0, 1, 2, 4):
+            one = fn(p[i], a[i], e[i], **default_kw(est, dt_))
+            for f in FIELDS[est]:
+                assert same_bits(getattr(one, f), getattr(res, f)[i]), (i, f)
+
+    return [Case(p, a, e, default_kw(est, dt), bad=(3,), check=alone)]
+
+
+# ---------------------------------------------------------------- harness
+
+def run_status_case(row: Row, est: str, dt, c: Case):
+    want = row.c_status if isinstance(row.c_status, int) else row.c_status[est]
+    name = STATUS_NAMES[want]
+    n = c.az.shape[0]
+    bad = np.zeros(n, bool)
+    bad[list(range(n)) if c.bad is None else list(c.bad)] = True
+    expect = np.where(bad, want, OK).astype(np.int32)
+    got = {}
+    for impl_name, impl in IMPLS:
+        where = f"{impl_name} {est} {np.dtype(dt).name} {c.what}"
+        fn = getattr(impl, est)
+        with np.errstate(all="ignore"):
+            r = fn(c.pos, c.az, c.el, **c.kw, on_error="nan")
+        got[impl_name] = r
+        assert r.status.dtype == np.int32 and r.status.shape == (n,), where
+        assert np.array_equal(r.status, expect), (
+            f"{where}: status {[STATUS_NAMES.get(int(s), s) for s in r.status]}"
+            f", expected {[STATUS_NAMES[int(s)] for s in expect]}")
+        for f in FIELDS[est]:
+            v = getattr(r, f)
+            assert v.dtype == dt, (where, f, v.dtype)
+            fail = expect != OK
+            assert np.isnan(v[fail]).all(), f"{where}: {f} not NaN on error"
+            assert np.isfinite(v[~fail]).all(), (
+                f"{where}: {f} not finite on success: {v[~fail]}")
+        if c.check is not None and want == OK:
+            for i in np.flatnonzero(bad):
+                c.check(r, dt, i)
+        # on_error="raise"
+        if want == OK:
+            with np.errstate(all="ignore"):
+                r2 = fn(c.pos, c.az, c.el, **c.kw)
+            for f in FIELDS[est] + ("status",):
+                assert same_bits(getattr(r2, f), getattr(r, f)), (where, f)
+        else:
+            first = (int(np.flatnonzero(bad)[0]),)
+            with pytest.raises(AOAError) as ei, np.errstate(all="ignore"):
+                fn(c.pos, c.az, c.el, **c.kw, on_error="raise")
+            e = ei.value
+            assert isinstance(e, ValueError)
+            assert e.status == want and e.name == name, where
+            assert e.index == first, (where, e.index)
+            msg = str(e)
+            assert name in msg and f"batch index {first}" in msg, (where, msg)
+            # a single case (no batch): the same status, no index
+            i = first[0]
+            kw1 = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim == 2 else v)
+                   for k, v in c.kw.items()}
+            with pytest.raises(AOAError) as ei1, np.errstate(all="ignore"):
+                fn(c.pos[i], c.az[i], c.el[i], **kw1)
+            assert ei1.value.status == want and ei1.value.index is None
+            assert "batch index" not in str(ei1.value)
+    # the extension and the reference: the same status and the same bits
+    a, b = got["extension"], got["reference"]
+    for f in FIELDS[est] + ("status",):
+        assert same_bits(getattr(a, f), getattr(b, f)), (
+            f"{est} {np.dtype(dt).name} {c.what}: {f} differs: "
+            f"{getattr(a, f)} vs {getattr(b, f)}")
+
+
+def both_raise(exc, call, match=None, same_message=True):
+    """``call(impl)`` raises ``exc`` (exactly that type, not a subclass such
+    as AOAError) for both implementations, with the same message."""
+    msgs = []
+    for impl_name, impl in IMPLS:
+        with pytest.raises(exc, match=match) as ei:
+            call(impl)
+        assert type(ei.value) is exc, (impl_name, type(ei.value))
+        msgs.append(str(ei.value))
+    if same_message:
+        assert msgs[0] == msgs[1], msgs
+    return msgs[0]
+
+
+def call(est, pos, az, el, **kw):
+    """A function impl -> result for both_raise."""
+    def f(impl):
+        return getattr(impl, est)(pos, az, el, **kw)
+    return f
+
+
+# ---------------------------------------------------------------- Python-only checks
+
+def re_shape(shape):
+    return re.escape(str(tuple(shape)))
+
+
+@check("count_bad_type")
+def _(est, dt):
+    p, a, e = good(dt)
+    key = "iterations" if est == "cis" else "passes"
+    # pyaoa.reference.msd_wls checks P with the CIS helper, so its message
+    # says "iterations" where the extension wrapper says "passes": same
+    # exception type, different wording (reported; not asserted)
+    same = est == "cis"
+    for v in (-1, np.int64(-1), -(2 ** 70)):
+        both_raise(ValueError, call(est, p, a, e, **{key: v}), match=">= 0",
+                   same_message=same)
+    for v in (1.5, 3.0, "3", True, np.bool_(False), None, np.float64(2.0)):
+        both_raise(TypeError, call(est, p, a, e, **{key: v}), match="an int",
+                   same_message=same)
+    # the valid integer types
+    for v in (2, np.uint8(2), np.int64(2)):
+        assert getattr(pyaoa, est)(p, a, e, **{key: v}).ok
+
+
+@check("positions_shape")
+def _(est, dt):
+    p, a, e = good(dt)
+    for bad in (p[:, :2], np.concatenate([p, p[:, :1]], 1), p[0], p[:, 0],
+                np.asarray(1.0, dt)):
+        both_raise(ValueError, call(est, bad, a, e),
+                   match=r"positions must have shape \(\.\.\., M, 3\), got "
+                   + re_shape(np.shape(bad)))
+
+
+@check("angles_shape")
+def _(est, dt):
+    p, a, e = good(dt)
+    for aa, ee in ((a[0], e), (a, e[0])):
+        both_raise(ValueError, call(est, p, aa, ee),
+                   match="azimuth and elevation must have shape")
+
+
+@check("mismatched_m")
+def _(est, dt):
+    p, a, e = good(dt)
+    a6 = np.append(a, a[:1])
+    for aa, ee in ((a[:4], e), (a, e[:4]), (a6, e), (a[:4], e[:4])):
+        msg = both_raise(ValueError, call(est, p, aa, ee),
+                         match="mismatched UAV count: positions has M=5")
+        assert f"azimuth {aa.shape[-1]}, elevation {ee.shape[-1]}" in msg
+
+
+@check("batch_not_broadcast")
+def _(est, dt):
+    p, a, e = good(dt)
+    p3 = np.broadcast_to(p, (3, 5, 3))
+    a2, e2 = np.broadcast_to(a, (2, 5)), np.broadcast_to(e, (2, 5))
+    msg = both_raise(ValueError, call(est, p3, a2, e2), match="do not broadcast")
+    assert "(3, 5, 3)" in msg and "(2, 5)" in msg, msg
+    # a broadcastable batch is fine: (3, 1, 5, 3) with (2, 5) -> (3, 2)
+    r = getattr(pyaoa, est)(p3[:, None], a2, e2)
+    assert r.status.shape == (3, 2) and r.ok.all()
+    if est == "cis":
+        msg = both_raise(ValueError, call(est, p, a2, e2,
+                                          init=np.zeros((4, 3), dt)),
+                         match="do not broadcast")
+        assert "init (4, 3)" in msg and "(2, 5)" in msg, msg
+        both_raise(ValueError, call(est, p, a2, e2, init=np.zeros(2, dt)),
+                   match=r"init must have shape \(\.\.\., 3\), got \(2,\)")
+    if est == "msd_wls":
+        msg = both_raise(ValueError, call(est, p, a2, e2,
+                                          sigma=np.full((3, 2), 1e-3)),
+                         match="does not broadcast")
+        assert "sigma (3, 2)" in msg and "batch (2,)" in msg, msg
+        both_raise(ValueError, call(est, p, a2, e2, sigma=[1e-3] * 3),
+                   match=r"sigma must be a scalar or have shape \(\.\.\., 2\)")
+
+
+@check("non_contiguous_read_only")
+def _(est, dt):
+    rng = np.random.default_rng(5)
+    pos = GOOD + rng.normal(0, 5, (4, 5, 3))
+    az, el = bearings(pos)
+    az = az + rng.normal(0, 1e-3, az.shape)
+    pos, az, el = cast(dt, pos, az, el)
+    kw = default_kw(est, dt)
+    extra = {}
+    if est == "cis":
+        extra["init"] = (SRC + rng.normal(0, 1, (4, 3))).astype(dt)
+    if est == "msd_wls":
+        extra["sigma"] = rng.uniform(1e-3, 2e-3, (4, 2)).astype(dt)
+    for impl_name, impl in IMPLS:
+        fn = getattr(impl, est)
+        want = fn(pos, az, el, **kw, **extra)
+        # strided views of bigger arrays, Fortran order
+        big_p = np.zeros((8, 5, 6), dt)
+        big_p[::2, :, ::2] = pos
+        big_a = np.zeros((4, 15), dt)
+        big_a[:, ::3] = az
+        v_p, v_a, f_e = big_p[::2, :, ::2], big_a[:, ::3], np.asfortranarray(el)
+        assert not (v_p.flags.c_contiguous or v_a.flags.c_contiguous
+                    or f_e.flags.c_contiguous)
+        views = {k: np.asfortranarray(v) for k, v in extra.items()}
+        # read-only copies
+        ro = [x.copy() for x in (pos, az, el)]
+        ro_x = {k: v.copy() for k, v in extra.items()}
+        for x in ro + list(ro_x.values()):
+            x.flags.writeable = False
+        before = [x.copy() for x in ro]
+        for args, ex in (((v_p, v_a, f_e), views), (tuple(ro), ro_x),
+                         ((v_p[:, ::-1][:, ::-1], ro[1], f_e), ro_x)):
+            got = fn(*args, **kw, **ex)
+            for f in FIELDS[est] + ("status",):
+                assert same_bits(getattr(got, f), getattr(want, f)), (
+                    impl_name, f)
+        for x, y in zip(ro, before):
+            assert same_bits(x, y)  # never modified
+        assert same_bits(big_p[::2, :, ::2], pos)
+
+
+@check("unsupported_dtype")
+def _(est, dt):
+    p, a, e = good(dt)
+    bads = [np.complex64, np.complex128, object, "U8"]
+    if np.finfo(np.longdouble).nmant > np.finfo(np.float64).nmant:
+        bads.append(np.longdouble)
+
+    def conv(x, t):
+        return x.astype(str).astype(t) if t == "U8" else x.astype(t)
+
+    for t in bads:
+        for k in range(3):
+            args = [p, a, e]
+            args[k] = conv(args[k], t)
+            both_raise(TypeError, call(est, *args), match="unsupported dtype")
+        if est == "cis":
+            both_raise(TypeError, call(est, p, a, e, init=conv(SRC, t)),
+                       match="init: unsupported dtype")
+        if est == "msd_wls":
+            both_raise(TypeError,
+                       call(est, p, a, e, sigma=conv(np.array([1e-3, 1e-3]), t)),
+                       match="sigma: unsupported dtype")
+
+
+@check("converted_dtype")
+def _(est, dt):
+    ipos = np.round(GOOD).astype(np.int64)
+    az, el = bearings(ipos)
+    kw = default_kw(est, dt)
+    cases = [
+        # (inputs, the same inputs converted by hand, working dtype)
+        ((ipos, az, el), (ipos.astype(np.float64), az, el), np.float64),
+        ((ipos.astype(np.int32), az.astype(np.float32), el.astype(np.float32)),
+         (ipos.astype(np.float64), az.astype(np.float32), el.astype(np.float32)),
+         np.float64),
+        ((ipos.astype(np.float16), az.astype(np.float16), el.astype(np.float16)),
+         (ipos.astype(np.float16).astype(np.float32),
+          az.astype(np.float16).astype(np.float32),
+          el.astype(np.float16).astype(np.float32)), np.float32),
+        ((ipos.astype(np.float32), az.astype(np.float16), el.astype(np.float32)),
+         (ipos.astype(np.float32), az.astype(np.float16).astype(np.float32),
+          el.astype(np.float32)), np.float32),
+        ((ipos.astype(np.float16), az.astype(np.float16), el),
+         (ipos.astype(np.float16).astype(np.float64),
+          az.astype(np.float16).astype(np.float64), el), np.float64),
+        # bool (0/1) angles: converted like integers (a valid geometry here)
+        ((ipos, np.zeros(5, bool), el), (ipos.astype(np.float64), np.zeros(5), el),
+         np.float64),
+    ]
+    if dt == np.float32:  # the float32 half of the list
+        cases = [c for c in cases if c[2] == np.float32]
+    else:
+        cases = [c for c in cases if c[2] == np.float64]
+    for impl_name, impl in IMPLS:
+        fn = getattr(impl, est)
+        for raw, conv, wdt in cases:
+            with np.errstate(all="ignore"):
+                r1 = fn(*raw, **kw, on_error="nan")
+                r2 = fn(*conv, **kw, on_error="nan")
+            for f in FIELDS[est] + ("status",):
+                v = getattr(r1, f)
+                if f != "status":
+                    assert v.dtype == wdt, (impl_name, f, v.dtype)
+                assert same_bits(v, getattr(r2, f)), (impl_name, f)
+        # integer inputs really succeed (a real geometry)
+        assert fn(ipos, az, el, **kw).ok
+
+
+@check("empty_batch")
+def _(est, dt):
+    for batch in ((0,), (3, 0)):
+        pos = np.zeros(batch + (5, 3), dt)
+        ang = np.zeros(batch + (5,), dt)
+        extra = {}
+        if est == "cis":
+            extra["init"] = np.zeros(batch + (3,), dt)
+        if est == "msd_wls":
+            extra["sigma"] = np.ones(batch + (2,), dt)
+        shapes = {"position": batch + (3,), "status": batch,
+                  "radius": batch, "sigma2_paper": batch, "sigma2": batch,
+                  "covariance": batch + (3, 3)}
+        outs = []
+        for impl_name, impl in IMPLS:
+            fn = getattr(impl, est)
+            for on_error in ("raise", "nan"):
+                for ex in ({}, extra):
+                    r = fn(pos, ang, ang, **ex, on_error=on_error)
+                    assert r.status.dtype == np.int32
+                    for f in FIELDS[est] + ("status",):
+                        v = getattr(r, f)
+                        assert v.shape == shapes[f], (impl_name, f, v.shape)
+                        if f != "status":
+                            assert v.dtype == dt
+                    outs.append(r)
+        # also the TOO_FEW / TOO_MANY M checks are per case: nothing to fail
+        r = getattr(pyaoa, est)(np.zeros((0, 1, 3), dt), np.zeros((0, 1), dt),
+                                np.zeros((0, 1), dt))
+        assert r.status.shape == (0,)
+
+
+# ---------------------------------------------------------------- the test
+
+PARAMS = [
+    pytest.param(row, est, dt, id=f"{row.id}-{est}-{np.dtype(dt).name}")
+    for row in TABLE for est in row.estimators for dt in DTYPES
+]
+
+
+def test_every_row_has_exactly_one_check():
+    ids = [r.id for r in TABLE]
+    assert len(ids) == len(set(ids))
+    for r in TABLE:
+        assert (r.id in CASES) != (r.id in CHECKS), r.id
+        if r.id in CASES:  # run_status_case asserts a C status
+            assert r.c_status is not None, r.id
+    assert set(CASES) | set(CHECKS) == set(ids)
+    assert markdown_table().count("\n") == len(TABLE) + 2
+
+
+def test_doc_is_up_to_date():
+    from pathlib import Path
+
+    doc = Path(__file__).resolve().parents[2] / "docs" / "BAD_INPUTS.md"
+    if not doc.is_file():
+        pytest.skip(f"{doc} not found (not a source checkout)")
+    assert doc.read_text(encoding="utf-8") == markdown_doc(), (
+        f"docs/BAD_INPUTS.md is stale: run {DOC_COMMAND}")
+
+
+@pytest.mark.parametrize("row,est,dtype", PARAMS)
+def test_bad_input(row, est, dtype):
+    if row.id in CHECKS:
+        CHECKS[row.id](est, dtype)
+        return
+    cases = CASES[row.id](est, dtype)
+    assert cases
+    for c in cases:
+        run_status_case(row, est, dtype, c)
