@@ -35,6 +35,11 @@ if get_option('tests') and not meson.is_cross_build()
   subdir('tests')
 endif
 
+# The C benchmark program (python -m pyaoa bench runs it from a checkout).
+if not meson.is_subproject() and not meson.is_cross_build() and not get_option('python')
+  subdir('bench')
+endif
+
 if get_option('python')
   subdir('pyaoa')
 endif

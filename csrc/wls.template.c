@@ -257,6 +257,12 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     if (!SFX(finite)(s2)) {
         return AOA_ERR_OVERFLOW;
     }
+    /* A variance below 0 is rounding winning over a nearly singular
+     * geometry: a Kalman filter must never receive it. */
+    if (out->covariance[0] < LIT(0.0) || out->covariance[3] < LIT(0.0) ||
+        out->covariance[5] < LIT(0.0)) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
     return SFX(to_world)(s->origin, u, out->position);
 }
 

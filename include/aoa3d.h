@@ -333,7 +333,8 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  * @param[out] out    result (not NULL); all NaN on error
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
- *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_DEGENERATE (an estimate on
+ *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
+ *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
  *         a UAV), ::AOA_ERR_OVERFLOW.
  */
 aoa_status aoa_solve_wls_f32(const aoa_state_f32 *s, unsigned passes,
@@ -406,11 +407,12 @@ aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
  * Accuracy for |x| <= 2 pi, measured by tests/c/test_sincos.c against
  * double (for float) and long double (for double) references: below 1 ulp
  * in both precisions (figures in the README).
- * sin(+-0) = +-0.  NaN, infinities and |x| > 2048 (float) / 524288
- * (double) give NaN: beyond those the reduction would lose its exactness.
+ * sin(+-0) = +-0.  For 2 pi < |x| <= 2048 (float) / 524288 (double) the
+ * results are still deterministic but less accurate (measured up to about
+ * 6 ulp float, 2.5 ulp double); NaN, infinities and larger |x| give NaN.
  * @param[in] x     angle, rad
- * @param[out] s    sin x (NULL: nothing is written)
- * @param[out] c    cos x (NULL: nothing is written)
+ * @param[out] s    sin x; if s or c is NULL, nothing is written
+ * @param[out] c    cos x
  */
 void aoa_sincos_f32(float x, float *s, float *c);
 void aoa_sincos_f64(double x, double *s, double *c);

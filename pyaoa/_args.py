@@ -15,22 +15,29 @@ Rules (the public contract, documented in the README):
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
 from typing import Optional
 
 import numpy as np
 
 
-@dataclass(frozen=True)
 class Prepared:
-    """Inputs flattened to a C-contiguous batch of N cases."""
+    """Inputs flattened to a C-contiguous batch of N cases.
 
-    pos: np.ndarray  # (N, M, 3)
-    az: np.ndarray  # (N, M)
-    el: np.ndarray  # (N, M)
-    init: Optional[np.ndarray]  # (N, 3) or None
-    batch_shape: tuple
-    dtype: np.dtype
+    ``pos (N, M, 3)``, ``az``/``el (N, M)``, ``init (N, 3)`` or None,
+    ``batch_shape`` (the caller's leading dimensions), ``dtype``.
+    (A plain slotted class: a single-case call pays for its construction.)
+    """
+
+    __slots__ = ("pos", "az", "el", "init", "batch_shape", "dtype")
+
+    def __init__(self, pos, az, el, init, batch_shape, dtype):
+        self.pos = pos
+        self.az = az
+        self.el = el
+        self.init = init
+        self.batch_shape = batch_shape
+        self.dtype = dtype
 
     @property
     def n(self) -> int:
@@ -39,6 +46,33 @@ class Prepared:
     @property
     def m(self) -> int:
         return self.pos.shape[1]
+
+
+_NATIVE = (np.dtype(np.float32), np.dtype(np.float64))
+
+
+def _prepare_fast(pos, az, el):
+    """The common case in few operations: three C-contiguous ndarrays of one
+    native float dtype and equal batch shapes, which need no conversion,
+    broadcasting or copy.  Returns None when the general path is needed
+    (which gives the same result, only slower)."""
+    if not (type(pos) is np.ndarray and type(az) is np.ndarray
+            and type(el) is np.ndarray):
+        return None
+    dt = pos.dtype
+    if dt not in _NATIVE or az.dtype != dt or el.dtype != dt:
+        return None
+    sh = pos.shape
+    if (len(sh) < 2 or sh[-1] != 3 or az.shape != sh[:-1]
+            or el.shape != sh[:-1] or not (pos.flags.c_contiguous
+                                           and az.flags.c_contiguous
+                                           and el.flags.c_contiguous)):
+        return None
+    batch = sh[:-2]
+    n = math.prod(batch)
+    m = sh[-2]
+    return Prepared(pos.reshape((n, m, 3)), az.reshape((n, m)),
+                    el.reshape((n, m)), None, batch, dt)
 
 
 def _as_real_array(name: str, x) -> np.ndarray:
@@ -66,6 +100,10 @@ def working_dtype(*arrays: np.ndarray) -> np.dtype:
 def prepare(positions, azimuth, elevation, init=None) -> Prepared:
     """Validate shapes and dtypes, broadcast the batch, return contiguous
     working arrays.  Raises ``ValueError`` (shapes) or ``TypeError`` (dtypes)."""
+    if init is None:
+        fast = _prepare_fast(positions, azimuth, elevation)
+        if fast is not None:
+            return fast
     pos = _as_real_array("positions", positions)
     az = _as_real_array("azimuth", azimuth)
     el = _as_real_array("elevation", elevation)
@@ -90,7 +128,10 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
     if ini is not None:
         shapes.append(ini.shape[:-1])
     try:
-        batch = np.broadcast_shapes(*shapes)
+        # equal shapes (the common case) need no broadcasting: skipping it
+        # is most of a single-case call's overhead
+        batch = (shapes[0] if all(sh == shapes[0] for sh in shapes)
+                 else np.broadcast_shapes(*shapes))
     except ValueError:
         raise ValueError(
             "batch dimensions do not broadcast: positions "
@@ -99,11 +140,13 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
         ) from None
 
     dt = working_dtype(*([pos, az, el] + ([] if ini is None else [ini])))
-    n = int(np.prod(batch, dtype=np.int64))
+    n = math.prod(batch)
 
     def flat(a, tail):
-        b = np.broadcast_to(a.astype(dt, copy=False), batch + tail)
-        return np.ascontiguousarray(b.reshape((n,) + tail))
+        a = a.astype(dt, copy=False)
+        if a.shape != batch + tail:
+            a = np.broadcast_to(a, batch + tail)
+        return np.ascontiguousarray(a.reshape((n,) + tail))
 
     return Prepared(
         pos=flat(pos, (m, 3)),

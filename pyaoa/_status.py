@@ -80,6 +80,8 @@ class AOAError(ValueError):
 def raise_on_error(status: np.ndarray) -> None:
     """Raise :class:`AOAError` for the first non-zero entry of ``status``."""
     status = np.asarray(status)
+    if not status.any():  # the common case, cheaply
+        return
     bad = np.flatnonzero(status.reshape(-1) != OK)
     if bad.size:
         flat = int(bad[0])

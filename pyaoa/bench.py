@@ -28,8 +28,11 @@ How the figures are taken
 -------------------------
 * Best of several timed passes (``time.perf_counter``); a pass lasts at
   least ~10 ms (many calls for small batches) and passes are repeated until
-  ``min_time`` seconds or ``max_reps`` passes (at least 3; 2 when one pass
-  takes over a second).  A warm-up call precedes the timing.
+  ``min_time`` seconds (0.25 s; 1 s for the big batch of pyaoa, 1.5 s for
+  that of the C core, whose figures the targets use) or ``max_reps``
+  passes (at least 3; 2 when one pass takes over a second).  A warm-up
+  call precedes the timing.  Best-of filters out most of the time stolen
+  by other processes; on a loaded machine, compare rows of one run only.
 * Small batches rotate through the input: each call gets the next 1 or 100
   cases, never the same case twice in a row, so that neither the caches nor
   the branch predictor flatter the figure (``bench_core`` does the same).
@@ -92,6 +95,7 @@ class Config:
     big: Dict[int, int]            # M -> largest batch
     small: Tuple[int, ...] = (1, 100)
     min_time: float = 0.25         # s of timed passes per measurement
+    big_min_time: float = 1.0      # the same, big batch of pyaoa / C core
     max_reps: int = 15
     budget: float = 1.5            # s per pass for slow vectorised methods
     headline_m: int = 20           # M whose slow methods get headline_budget
@@ -110,7 +114,7 @@ def default_config() -> Config:
 def quick_config() -> Config:
     ms = (4, 20, 64)
     return Config(ms=ms, big={m: 1000 for m in ms}, min_time=0.01,
-                  max_reps=3, budget=0.05, headline_budget=0.05,
+                  big_min_time=0.01, max_reps=3, budget=0.05, headline_budget=0.05,
                   loop_time=0.01, loop_min_cases=3, c_min_time=0.005,
                   quick=True)
 
@@ -278,11 +282,12 @@ def _write_input(path: Path, pos, az, el) -> None:
         np.ascontiguousarray(el, dtype=np.float64).tofile(f)
 
 
-def _run_core_bench(exe: Path, infile: Path, batches, cfg: Config):
+def _run_core_bench(exe: Path, infile: Path, batches, min_time: float,
+                    max_reps: int):
     cmd = [str(exe), "--batch", ",".join(str(b) for b in batches),
            "--iterations", str(K_CIS), "--passes", str(P_WLS),
-           "--min-time", repr(cfg.c_min_time),
-           "--max-reps", str(max(cfg.max_reps, 3)), str(infile)]
+           "--min-time", repr(min_time), "--max-reps", str(max_reps),
+           str(infile)]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
     if r.returncode != 0:
         raise RuntimeError(f"bench_core failed ({r.returncode}): "
@@ -294,7 +299,8 @@ def _run_core_bench(exe: Path, infile: Path, batches, cfg: Config):
             out.append(dict(method=f[1], dtype=f[2], m=int(f[3]),
                             batch=int(f[4]), reps=int(f[5]),
                             best_ns=float(f[6]), median_ns=float(f[7]),
-                            checksum=int(f[8], 16), nfail=int(f[9])))
+                            checksum=int(f[8], 16), nfail=int(f[9]),
+                            cpu_ns=float(f[10]) if len(f) > 10 else None))
     return out
 
 
@@ -310,16 +316,22 @@ def bit_checksum(position) -> int:
 # timing
 
 def _best_of(run_pass: Callable[[], object], solves: int, cfg: Config,
-             warmup: bool = True):
-    """(best s/solve, median s/solve, passes)."""
+             warmup: bool = True, min_time: Optional[float] = None):
+    """(best s/solve, median s/solve, passes, best CPU s/solve).  The CPU
+    time (time.process_time) excludes what other processes took: wall >>
+    CPU flags a measurement disturbed by a loaded machine."""
+    min_time = cfg.min_time if min_time is None else min_time
     if warmup:
         run_pass()
     times: List[float] = []
+    cpu = float("inf")
     total = 0.0
     while True:
+        c0 = time.process_time()
         t0 = time.perf_counter()
         run_pass()
         t = time.perf_counter() - t0
+        cpu = min(cpu, time.process_time() - c0)
         times.append(t)
         total += t
         if len(times) >= cfg.max_reps:
@@ -327,10 +339,11 @@ def _best_of(run_pass: Callable[[], object], solves: int, cfg: Config,
         need = 2 if times[0] > SLOW_PASS else 3
         if cfg.quick:
             need = 1 if times[0] > 0.05 else 2
-        if len(times) >= need and total >= cfg.min_time:
+        if len(times) >= need and total >= min_time:
             break
     times.sort()
-    return times[0] / solves, times[len(times) // 2] / solves, len(times)
+    return (times[0] / solves, times[len(times) // 2] / solves, len(times),
+            cpu / solves)
 
 
 def _small_batch_pass(fn, data, n: int, nbig: int):
@@ -402,7 +415,7 @@ def _pyaoa_methods(on_error: Dict[str, str]) -> List[Method]:
 
 
 def _other_methods(on_error: Dict[str, str], have_scipy: bool) -> List[Method]:
-    from . import baselines, reference
+    from . import reference
 
     out = []
     for dt in ("float32", "float64"):
@@ -472,6 +485,12 @@ class Record:
     same_bits: Optional[bool] = None
     nfail: int = 0
     note: str = ""
+    cpu_ns: Optional[float] = None  # best pass in process CPU time
+
+    @property
+    def contended(self) -> bool:
+        """Wall time > 1.1 x CPU time: other processes took the CPU."""
+        return self.cpu_ns is not None and self.best_ns > 1.1 * self.cpu_ns
 
     @property
     def rate(self) -> float:
@@ -499,8 +518,8 @@ class Results:
 
     def to_json(self) -> dict:
         d = asdict(self)
-        d["records"] = [dict(asdict(r), solves_per_s=r.rate)
-                        for r in self.records]
+        d["records"] = [dict(asdict(r), solves_per_s=r.rate,
+                             contended=r.contended) for r in self.records]
         return d
 
 
@@ -525,9 +544,10 @@ def _measure_batch_method(meth: Method, data, nbig: int, m: int,
     recs = []
     for n in cfg.small:
         run, solves = _small_batch_pass(meth.batch_fn, data, n, nbig)
-        best, med, reps = _best_of(run, solves, cfg, warmup=False)
+        best, med, reps, cpu = _best_of(run, solves, cfg, warmup=False)
         recs.append(Record(m, meth.key, meth.label, meth.group, meth.dtype,
-                           meth.twin, n, n, best * 1e9, med * 1e9, reps))
+                           meth.twin, n, n, best * 1e9, med * 1e9, reps,
+                           cpu_ns=cpu * 1e9))
     pos, az, el = data
     budget = cfg.headline_budget if m == cfg.headline_m else cfg.budget
     n_eff = nbig
@@ -543,12 +563,13 @@ def _measure_batch_method(meth: Method, data, nbig: int, m: int,
     def run_big():
         box["u"] = meth.batch_fn(pos[:n_eff], az[:n_eff], el[:n_eff])
 
-    best, med, reps = _best_of(run_big, n_eff, cfg,
-                               warmup=not meth.slow and n_eff * 1e-6 < 1)
+    best, med, reps, cpu = _best_of(
+        run_big, n_eff, cfg, warmup=not meth.slow,
+        min_time=cfg.min_time if meth.slow else cfg.big_min_time)
     outputs[meth.key] = box["u"]
     recs.append(Record(m, meth.key, meth.label, meth.group, meth.dtype,
                        meth.twin, nbig, n_eff, best * 1e9, med * 1e9, reps,
-                       extrapolated=n_eff < nbig))
+                       extrapolated=n_eff < nbig, cpu_ns=cpu * 1e9))
     return recs
 
 
@@ -566,13 +587,13 @@ def _measure_loop_method(meth: Method, data, nbig: int, m: int, cfg: Config,
         box["u"] = np.array([meth.case_fn(pos[i], az[i], el[i])
                              for i in range(n_loop)])
 
-    best, med, reps = _best_of(run, n_loop, cfg, warmup=False)
+    best, med, reps, cpu = _best_of(run, n_loop, cfg, warmup=False)
     outputs[meth.key] = box["u"]
     recs = []
     for n in tuple(cfg.small) + (nbig,):
         recs.append(Record(m, meth.key, meth.label, meth.group, meth.dtype,
                            meth.twin, n, n_loop, best * 1e9, med * 1e9, reps,
-                           extrapolated=n > n_loop,
+                           extrapolated=n > n_loop, cpu_ns=cpu * 1e9,
                            note=f"per-case loop over {n_loop} cases"))
     return recs
 
@@ -670,8 +691,10 @@ def run_benchmark(cfg: Config, src: Optional[str] = None,
                 infile = tmp / f"input_m{m}.bin"
                 _write_input(infile, *data)
                 try:
-                    core = _run_core_bench(exe, infile,
-                                           tuple(cfg.small) + (nbig,), cfg)
+                    core = _run_core_bench(exe, infile, cfg.small,
+                                           cfg.c_min_time, 25)
+                    core += _run_core_bench(exe, infile, (nbig,),
+                                            1.5 * cfg.big_min_time, 25)
                 except (RuntimeError, OSError, subprocess.SubprocessError) as e:
                     res.notes.append(f"M={m}: C core failed: {e}")
                     core = []
@@ -690,7 +713,7 @@ def run_benchmark(cfg: Config, src: Optional[str] = None,
                         twin, c["batch"], c["batch"], c["best_ns"],
                         c["median_ns"], c["reps"],
                         same_bits=bit_checksum(u) == c["checksum"],
-                        nfail=c["nfail"]))
+                        nfail=c["nfail"], cpu_ns=c["cpu_ns"]))
 
             for meth in _other_methods(on_error, have_scipy):
                 _log(f"M={m}: {meth.label} {meth.dtype}", verbose)
@@ -721,11 +744,13 @@ def run_benchmark(cfg: Config, src: Optional[str] = None,
                         np.ascontiguousarray(tw).view(np.uint8)))
             if "scipy.least_squares" in outputs and u_mle is not None:
                 us = outputs["scipy.least_squares"]
-                dev = float(np.max(np.linalg.norm(us - u_mle[:len(us)], axis=-1)))
+                dev = np.linalg.norm(us - u_mle[:len(us)], axis=-1)
+                far = int(np.count_nonzero(dev > 1e-3))
                 res.notes.append(
                     f"M={m}: SciPy least_squares vs baselines.mle on the same "
-                    f"{len(us)} cases: largest distance between the two "
-                    f"estimates {dev:.2e} (same minimum)")
+                    f"{len(us)} cases: distance between the two estimates "
+                    f"median {np.median(dev):.1e}, largest {dev.max():.1e}; "
+                    f"{far} case(s) above 1e-3 (cube side 50)")
             for r in res.records:  # the C core: same bits, same MSE
                 if r.m == m and r.group == "core" and r.same_bits:
                     tw = res.find(m, r.twin, r.batch)
@@ -890,7 +915,10 @@ def render_markdown(res: Results) -> str:
                "MLE's MSE on the same cases.  `bits`: outputs identical to "
                "pyaoa's.  † per-case loop timed on the cases given in "
                "`timed`, per-solve time extrapolated (shown in every batch "
-               "column); ‡ timed on the first `timed` cases of the big batch.")
+               "column); ‡ timed on the first `timed` cases of the big batch; § wall "
+               "time of the best pass more than 1.1 x its CPU time: other "
+               "processes took the CPU, the figure is pessimistic (CPU times "
+               "in the JSON output).")
     out.append("")
     for m in cfg["ms"]:
         nbig = cfg["big"][str(m)] if str(m) in cfg["big"] else cfg["big"][m]
@@ -925,6 +953,8 @@ def render_markdown(res: Results) -> str:
                     mark = " †"
                 elif r.extrapolated:
                     mark = " ‡"
+                if r.contended:
+                    mark += " §"
                 row += [_fmt_rate(r.rate) + mark,
                         _fmt_ratio(r.best_ns / tw.best_ns) if tw else "-"]
             big = next((x for x in recs if x.key == k and x.batch == nbig), None)

@@ -3,7 +3,7 @@
 Subcommands live in a registry, so that a new one can be added from its own
 module with one line::
 
-    # pyaoa/cli_reproduce.py
+    # pyaoa/mycommand.py
     from .cli import add_subcommand
 
     def setup(parser):            # add arguments to the subparser
@@ -14,8 +14,8 @@ module with one line::
 
     add_subcommand("reproduce", "reproduce the paper's figures", setup, run)
 
-Every module of the package named ``cli_*.py`` is imported when the parser
-is built (it must also be listed in ``pyaoa/meson.build`` to be installed).
+and its name added to ``_SUBCOMMAND_MODULES`` below (imported when the
+parser is built) and to the install list in ``pyaoa/meson.build``.
 
 Errors: a subcommand raises :class:`CLIError` (or :class:`pyaoa.AOAError`);
 :func:`main` prints exactly one line ``pyaoa: error: ...`` to stderr and
@@ -76,7 +76,7 @@ def add_subcommand(name: str, help: str,
 # Modules that register more subcommands when imported; listed explicitly so
 # that what the CLI offers is visible here, and imported only when the
 # parser is built (``locate`` does not pay for them).
-_SUBCOMMAND_MODULES = ("reproduce",)
+_SUBCOMMAND_MODULES = ("reproduce", "cli_bench")
 
 
 def _load_plugins() -> None:

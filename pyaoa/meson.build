@@ -48,6 +48,8 @@ py.install_sources(
     'baselines.py',
     'experiments.py',
     'reproduce.py',
+    'bench.py',
+    'cli_bench.py',
     version_py,
   ],
   subdir: 'pyaoa',

@@ -769,8 +769,11 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
             for ck in c6:
                 ok &= _finite(ck)
             ok &= _finite(s2)
-            out, ok_w = _to_world(s, u)
-            ok &= ok_w
+            status = np.where((status == st.OK) & ~ok, st.ERR_OVERFLOW, status)
+            neg = (c6[0] < p.ZERO) | (c6[3] < p.ZERO) | (c6[5] < p.ZERO)
+            status = np.where((status == st.OK) & neg, st.ERR_ILL_CONDITIONED,
+                              status)
+            out, ok = _to_world(s, u)
             status = np.where((status == st.OK) & ~ok, st.ERR_OVERFLOW, status)
             good = status == st.OK
             for k in range(3):

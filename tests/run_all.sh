@@ -8,6 +8,10 @@
 #  3. The Cortex-M4F firmware example under QEMU, checked against the golden
 #     vectors (skipped with a message if the ARM toolchain or QEMU is
 #     missing, except under CI=true where that is a failure).
+#  4. Hardening: cppcheck + clang-tidy on the core, the C tests under
+#     ASan+UBSan and under valgrind, a bounded libFuzzer run of every entry
+#     point (each skipped with a message if its tool is missing, except
+#     under CI=true).
 #
 # Build trees go to build/ (delete it for a from-scratch run).
 set -euo pipefail
@@ -36,5 +40,8 @@ cd "$ROOT"
 
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
+
+step "Hardening: static analysis, sanitizers + valgrind, bounded fuzzing"
+bash tests/hardening.sh
 
 step "all tests passed"

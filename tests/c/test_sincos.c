@@ -142,7 +142,7 @@ static void test_special(void)
     CHECK(s != s && c != c);
     aoa_sincos_f64(-0.0, &sd, &cd);
     CHECK(sd == 0.0 && cd == 1.0 && signbit(sd));
-    aoa_sincos_f64(-INFINITY, &sd, &cd);
+    aoa_sincos_f64(-(double)INFINITY, &sd, &cd);
     CHECK(sd != sd && cd != cd);
     aoa_sincos_f64(1.0e9, &sd, &cd);
     CHECK(sd != sd && cd != cd);

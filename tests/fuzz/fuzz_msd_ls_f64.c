@@ -1,0 +1,7 @@
+/* libFuzzer target: aoa_msd_ls_f64 (one-shot MSD-LS).
+ * The harness is tests/fuzz/fuzz.template.c; this file only selects the
+ * entry point and the precision. */
+#define FUZZ_PRECISION 64
+#define FUZZ_NAME "msd_ls_f64"
+#define FUZZ_TARGET_MSD_LS
+#include "fuzz.template.c"

@@ -1,0 +1,7 @@
+/* libFuzzer target: aoa_sincos_f64.
+ * The harness is tests/fuzz/fuzz.template.c; this file only selects the
+ * entry point and the precision. */
+#define FUZZ_PRECISION 64
+#define FUZZ_NAME "sincos_f64"
+#define FUZZ_TARGET_SINCOS
+#include "fuzz.template.c"
