@@ -44,11 +44,8 @@ void SFX(aoa_sincos)(T x, T *s, T *c)
         return;
     }
     j = (unsigned)(ax * FOPI);
+    j = (j + 1u) & ~1u; /* up to even; y exact, as j < 2^24 */
     y = (T)j;
-    if (j & 1u) {
-        j += 1u;
-        y = y + LIT(1.0);
-    }
     j &= 7u;
 
     t1 = ax - y * P1;              /* exact */
