@@ -18,9 +18,12 @@
 /* Squared error scales of UAV i's two planes seen from u (relative):
  * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  AOA_ERR_DEGENERATE when
  * u is on the UAV (d^2 = 0, or squares below the type's range): its weight
- * would be infinite; AOA_ERR_OVERFLOW when d^2 is beyond the type. */
-static aoa_status SFX(plane_scales)(const STATE *s, size_t i, const T u[3],
-                                    T va, T ve, T *qa, T *qe)
+ * would be infinite; AOA_ERR_OVERFLOW when d^2 is beyond the type.
+ * (inline: called per UAV in every pass; out of line it costs ~35 Cortex-M4
+ * instructions a call.) */
+static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
+                                           const T u[3], T va, T ve, T *qa,
+                                           T *qe)
 {
     const T dx = u[0] - s->rel[i][0];
     const T dy = u[1] - s->rel[i][1];
