@@ -116,13 +116,8 @@ static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3], T va,
     return sum;
 }
 
-/* Unpack a symmetric 3x3 stored as 6 into a full row-major 3x3. */
-static void SFX(sym_full)(const T s6[6], T f[9])
-{
-    f[0] = s6[0]; f[1] = s6[1]; f[2] = s6[2];
-    f[3] = s6[1]; f[4] = s6[3]; f[5] = s6[4];
-    f[6] = s6[2]; f[7] = s6[4]; f[8] = s6[5];
-}
+/* Element (r, c) of a symmetric 3x3 stored as 6 is s6[SYM9[3 r + c]]. */
+static const unsigned char SFX(sym9)[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
 
 /*
  * P = 0 keeps the MSD-LS position, whose covariance is not N^-1 but the
@@ -135,7 +130,8 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
                                    T cov6[6])
 {
     T mq[6] = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0)};
-    T fi[9], fm[9], t[9];
+    const unsigned char *x = SFX(sym9);
+    T t[9];
     T qa, qe;
     size_t i;
     int r, c;
@@ -159,19 +155,20 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
         mq[4] = mq[4] + (ge * e[1]) * e[2];
         mq[5] = mq[5] + (ge * e[2]) * e[2];
     }
-    SFX(sym_full)(inv, fi);
-    SFX(sym_full)(mq, fm);
+    /* Full 3x3 products through the index table (no unpacked copies: the
+     * stack of this path is what the firmware's worst case is made of). */
     for (r = 0; r < 3; ++r) { /* t = inv * mq */
         for (c = 0; c < 3; ++c) {
-            t[3 * r + c] = (fi[3 * r] * fm[c] + fi[3 * r + 1] * fm[3 + c]) +
-                           fi[3 * r + 2] * fm[6 + c];
+            t[3 * r + c] = (inv[x[3 * r]] * mq[x[c]] +
+                            inv[x[3 * r + 1]] * mq[x[3 + c]]) +
+                           inv[x[3 * r + 2]] * mq[x[6 + c]];
         }
     }
     for (r = 0; r < 3; ++r) { /* cov = t * inv, upper triangle */
         for (c = r; c < 3; ++c) {
             cov6[r == 0 ? c : (r == 1 ? 2 + c : 5)] =
-                (t[3 * r] * fi[c] + t[3 * r + 1] * fi[3 + c]) +
-                t[3 * r + 2] * fi[6 + c];
+                (t[3 * r] * inv[x[c]] + t[3 * r + 1] * inv[x[3 + c]]) +
+                t[3 * r + 2] * inv[x[6 + c]];
         }
     }
     return AOA_OK;
