@@ -456,9 +456,11 @@ aoa_status SFX(aoa_msd_ls)(const T pos[][3], const T az[], const T el[],
     return SFX(msd_core)(pos[0], nrm, rhs, out);
 }
 
-aoa_status SFX(aoa_cis)(const T pos[][3], const T az[], const T el[],
-                        size_t m, unsigned iterations, const T init[3],
-                        STATE *work, CIS_RESULT *out)
+/* The one-shot forms that need a state: check the arrays, then reset and
+ * add every UAV (the first failing one decides the status). */
+static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
+                                  const T *el, size_t m, STATE *work,
+                                  const void *out)
 {
     size_t i;
     aoa_status st = SFX(check_arrays)(pos, az, el, m);
@@ -471,6 +473,14 @@ aoa_status SFX(aoa_cis)(const T pos[][3], const T az[], const T el[],
     for (i = 0; st == AOA_OK && i < m; ++i) {
         st = SFX(aoa_add)(work, pos[i], az[i], el[i]);
     }
+    return st;
+}
+
+aoa_status SFX(aoa_cis)(const T pos[][3], const T az[], const T el[],
+                        size_t m, unsigned iterations, const T init[3],
+                        STATE *work, CIS_RESULT *out)
+{
+    const aoa_status st = SFX(fill_state)(pos, az, el, m, work, out);
     if (st != AOA_OK) {
         SFX(cis_nan)(out);
         return st;

@@ -291,17 +291,7 @@ aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
                             size_t m, unsigned passes, const T sigma[2],
                             STATE *work, WLS_RESULT *out)
 {
-    size_t i;
-    aoa_status st = SFX(check_arrays)(pos, az, el, m);
-    if (st == AOA_OK && (work == NULL || out == NULL)) {
-        st = AOA_ERR_NULL;
-    }
-    if (st == AOA_OK) {
-        st = SFX(aoa_reset)(work);
-    }
-    for (i = 0; st == AOA_OK && i < m; ++i) {
-        st = SFX(aoa_add)(work, pos[i], az[i], el[i]);
-    }
+    const aoa_status st = SFX(fill_state)(pos, az, el, m, work, out);
     if (st != AOA_OK) {
         SFX(wls_nan)(out);
         return st;

@@ -72,7 +72,7 @@ def msd_ls(positions, azimuth, elevation, *, on_error="raise") -> MSDResult:
     """
     on_error = check_on_error(on_error)
     p = prepare(positions, azimuth, elevation)
-    fn = _core.msd_ls_f32 if p.dtype == np.float32 else _core.msd_ls_f64
+    fn = _core.msd_ls
     position, status = fn(p.pos, p.az, p.el)
     position = position.reshape(p.batch_shape + (3,))
     status = status.reshape(p.batch_shape)
@@ -130,7 +130,7 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
     on_error = check_on_error(on_error)
     it = check_count(iterations)
     p = prepare(positions, azimuth, elevation, init)
-    fn = _core.cis_f32 if p.dtype == np.float32 else _core.cis_f64
+    fn = _core.cis
     position, status, radius, sigma2_paper, sigma2 = fn(
         p.pos, p.az, p.el, it, p.init
     )
@@ -199,7 +199,7 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
     npass = check_count(passes, "passes")
     p = prepare(positions, azimuth, elevation)
     p, sig = prepare_sigma(p, sigma)
-    fn = _core.msd_wls_f32 if p.dtype == np.float32 else _core.msd_wls_f64
+    fn = _core.msd_wls
     position, status, cov6, sigma2 = fn(p.pos, p.az, p.el, npass, sig)
     b = p.batch_shape
     status = status.reshape(b)

@@ -56,50 +56,50 @@ cdef unsigned _clamp_iterations(iterations) except? 0:
     return _clamp_count(iterations, AOA_MAX_ITERATIONS, "iterations")
 
 
+# One implementation per estimator for both precisions: ``real`` is a fused
+# type, Cython compiles each function twice and dispatches on the arrays'
+# dtype; ``if real is float`` picks the core's _f32 or _f64 entry point at
+# compile time.
+ctypedef fused real:
+    float
+    double
+
+
+cdef inline object _np_dtype(real *tag):
+    return np.float32 if real is float else np.float64
+
+
 # ---------------------------------------------------------------- MSD-LS
 
-def msd_ls_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
-               const float[:, ::1] el):
-    """MSD-LS over N cases, float32.  Returns (position (N,3), status (N,))."""
+def msd_ls(const real[:, :, ::1] pos, const real[:, ::1] az,
+           const real[:, ::1] el):
+    """MSD-LS over N cases.  Returns (position (N,3), status (N,))."""
     cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
     _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
                   el.shape[0], el.shape[1])
-    out_a = np.empty((n, 3), dtype=np.float32)
+    dt = _np_dtype(<real *>NULL)
+    out_a = np.empty((n, 3), dtype=dt)
     st_a = np.empty((n,), dtype=np.int32)
-    cdef float[:, ::1] out = out_a
+    cdef real[:, ::1] out = out_a
     cdef int[::1] st = st_a
     with nogil:
         for i in range(n):
-            st[i] = <int>aoa_msd_ls_f32(<const vec3_f32 *>&pos[i, 0, 0],
-                                        &az[i, 0], &el[i, 0], <size_t>m,
-                                        &out[i, 0])
-    return out_a, st_a
-
-
-def msd_ls_f64(const double[:, :, ::1] pos, const double[:, ::1] az,
-               const double[:, ::1] el):
-    """MSD-LS over N cases, float64.  Returns (position (N,3), status (N,))."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    out_a = np.empty((n, 3), dtype=np.float64)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef double[:, ::1] out = out_a
-    cdef int[::1] st = st_a
-    with nogil:
-        for i in range(n):
-            st[i] = <int>aoa_msd_ls_f64(<const vec3_f64 *>&pos[i, 0, 0],
-                                        &az[i, 0], &el[i, 0], <size_t>m,
-                                        &out[i, 0])
+            if real is float:
+                st[i] = <int>aoa_msd_ls_f32(<const vec3_f32 *>&pos[i, 0, 0],
+                                            &az[i, 0], &el[i, 0], <size_t>m,
+                                            &out[i, 0])
+            else:
+                st[i] = <int>aoa_msd_ls_f64(<const vec3_f64 *>&pos[i, 0, 0],
+                                            &az[i, 0], &el[i, 0], <size_t>m,
+                                            &out[i, 0])
     return out_a, st_a
 
 
 # ---------------------------------------------------------------- CIS
 
-def cis_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
-            const float[:, ::1] el, iterations,
-            const float[:, ::1] init=None):
-    """CIS over N cases, float32.  ``init`` is (N, 3) or None (MSD-LS start).
+def cis(const real[:, :, ::1] pos, const real[:, ::1] az,
+        const real[:, ::1] el, iterations, const real[:, ::1] init=None):
+    """CIS over N cases.  ``init`` is (N, 3) or None (MSD-LS start).
     Returns (position (N,3), status (N,), radius, sigma2_paper, sigma2)."""
     cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
     _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
@@ -108,17 +108,20 @@ def cis_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
     if has_init and (init.shape[0] != n or init.shape[1] != 3):
         raise ValueError("init must have shape (N, 3)")
     cdef unsigned k = _clamp_iterations(iterations)
-    out_a = np.empty((n, 3), dtype=np.float32)
-    r_a = np.empty((n,), dtype=np.float32)
-    sp_a = np.empty((n,), dtype=np.float32)
-    s2_a = np.empty((n,), dtype=np.float32)
+    dt = _np_dtype(<real *>NULL)
+    out_a = np.empty((n, 3), dtype=dt)
+    r_a = np.empty((n,), dtype=dt)
+    sp_a = np.empty((n,), dtype=dt)
+    s2_a = np.empty((n,), dtype=dt)
     st_a = np.empty((n,), dtype=np.int32)
-    cdef float[:, ::1] out = out_a
-    cdef float[::1] r = r_a, sp = sp_a, s2 = s2_a
+    cdef real[:, ::1] out = out_a
+    cdef real[::1] r = r_a, sp = sp_a, s2 = s2_a
     cdef int[::1] st = st_a
-    cdef aoa_cis_result_f32 res
-    cdef const float *ini = NULL
-    cdef aoa_state_f32 *work = <aoa_state_f32 *>malloc(sizeof(aoa_state_f32))
+    cdef aoa_cis_result_f32 res32
+    cdef aoa_cis_result_f64 res64
+    cdef const real *ini = NULL
+    cdef void *work = malloc(sizeof(aoa_state_f32) if real is float
+                             else sizeof(aoa_state_f64))
     if work == NULL:
         raise MemoryError()
     try:
@@ -126,59 +129,26 @@ def cis_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
             for i in range(n):
                 if has_init:
                     ini = &init[i, 0]
-                st[i] = <int>aoa_cis_f32(<const vec3_f32 *>&pos[i, 0, 0],
-                                         &az[i, 0], &el[i, 0], <size_t>m, k,
-                                         ini, work, &res)
-                out[i, 0] = res.position[0]
-                out[i, 1] = res.position[1]
-                out[i, 2] = res.position[2]
-                r[i] = res.radius
-                sp[i] = res.sigma2_paper
-                s2[i] = res.sigma2
-    finally:
-        free(work)
-    return out_a, st_a, r_a, sp_a, s2_a
-
-
-def cis_f64(const double[:, :, ::1] pos, const double[:, ::1] az,
-            const double[:, ::1] el, iterations,
-            const double[:, ::1] init=None):
-    """CIS over N cases, float64.  ``init`` is (N, 3) or None (MSD-LS start).
-    Returns (position (N,3), status (N,), radius, sigma2_paper, sigma2)."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    cdef bint has_init = init is not None
-    if has_init and (init.shape[0] != n or init.shape[1] != 3):
-        raise ValueError("init must have shape (N, 3)")
-    cdef unsigned k = _clamp_iterations(iterations)
-    out_a = np.empty((n, 3), dtype=np.float64)
-    r_a = np.empty((n,), dtype=np.float64)
-    sp_a = np.empty((n,), dtype=np.float64)
-    s2_a = np.empty((n,), dtype=np.float64)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef double[:, ::1] out = out_a
-    cdef double[::1] r = r_a, sp = sp_a, s2 = s2_a
-    cdef int[::1] st = st_a
-    cdef aoa_cis_result_f64 res
-    cdef const double *ini = NULL
-    cdef aoa_state_f64 *work = <aoa_state_f64 *>malloc(sizeof(aoa_state_f64))
-    if work == NULL:
-        raise MemoryError()
-    try:
-        with nogil:
-            for i in range(n):
-                if has_init:
-                    ini = &init[i, 0]
-                st[i] = <int>aoa_cis_f64(<const vec3_f64 *>&pos[i, 0, 0],
-                                         &az[i, 0], &el[i, 0], <size_t>m, k,
-                                         ini, work, &res)
-                out[i, 0] = res.position[0]
-                out[i, 1] = res.position[1]
-                out[i, 2] = res.position[2]
-                r[i] = res.radius
-                sp[i] = res.sigma2_paper
-                s2[i] = res.sigma2
+                if real is float:
+                    st[i] = <int>aoa_cis_f32(
+                        <const vec3_f32 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
+                        <size_t>m, k, ini, <aoa_state_f32 *>work, &res32)
+                    out[i, 0] = res32.position[0]
+                    out[i, 1] = res32.position[1]
+                    out[i, 2] = res32.position[2]
+                    r[i] = res32.radius
+                    sp[i] = res32.sigma2_paper
+                    s2[i] = res32.sigma2
+                else:
+                    st[i] = <int>aoa_cis_f64(
+                        <const vec3_f64 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
+                        <size_t>m, k, ini, <aoa_state_f64 *>work, &res64)
+                    out[i, 0] = res64.position[0]
+                    out[i, 1] = res64.position[1]
+                    out[i, 2] = res64.position[2]
+                    r[i] = res64.radius
+                    sp[i] = res64.sigma2_paper
+                    s2[i] = res64.sigma2
     finally:
         free(work)
     return out_a, st_a, r_a, sp_a, s2_a
@@ -186,13 +156,11 @@ def cis_f64(const double[:, :, ::1] pos, const double[:, ::1] az,
 
 # ---------------------------------------------------------------- MSD-WLS
 
-def msd_wls_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
-                const float[:, ::1] el, passes,
-                const float[:, ::1] sigma=None):
-    """MSD-WLS over N cases, float32.  ``sigma`` is (N, 2) {sigma_az,
-    sigma_el} in rad, or None (unknown, equal).  Returns (position (N,3),
-    status (N,), covariance (N,6) upper triangle xx xy xz yy yz zz,
-    sigma2 (N,))."""
+def msd_wls(const real[:, :, ::1] pos, const real[:, ::1] az,
+            const real[:, ::1] el, passes, const real[:, ::1] sigma=None):
+    """MSD-WLS over N cases.  ``sigma`` is (N, 2) {sigma_az, sigma_el} in
+    rad, or None (unknown, equal).  Returns (position (N,3), status (N,),
+    covariance (N,6) upper triangle xx xy xz yy yz zz, sigma2 (N,))."""
     cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
     _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
                   el.shape[0], el.shape[1])
@@ -200,17 +168,20 @@ def msd_wls_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
     if has_sigma and (sigma.shape[0] != n or sigma.shape[1] != 2):
         raise ValueError("sigma must have shape (N, 2)")
     cdef unsigned p = _clamp_count(passes, AOA_MAX_PASSES, "passes")
-    out_a = np.empty((n, 3), dtype=np.float32)
-    cov_a = np.empty((n, 6), dtype=np.float32)
-    s2_a = np.empty((n,), dtype=np.float32)
+    dt = _np_dtype(<real *>NULL)
+    out_a = np.empty((n, 3), dtype=dt)
+    cov_a = np.empty((n, 6), dtype=dt)
+    s2_a = np.empty((n,), dtype=dt)
     st_a = np.empty((n,), dtype=np.int32)
-    cdef float[:, ::1] out = out_a, cov = cov_a
-    cdef float[::1] s2 = s2_a
+    cdef real[:, ::1] out = out_a, cov = cov_a
+    cdef real[::1] s2 = s2_a
     cdef int[::1] st = st_a
-    cdef aoa_wls_result_f32 res
-    cdef const float *sg = NULL
+    cdef aoa_wls_result_f32 res32
+    cdef aoa_wls_result_f64 res64
+    cdef const real *sg = NULL
     cdef int j
-    cdef aoa_state_f32 *work = <aoa_state_f32 *>malloc(sizeof(aoa_state_f32))
+    cdef void *work = malloc(sizeof(aoa_state_f32) if real is float
+                             else sizeof(aoa_state_f64))
     if work == NULL:
         raise MemoryError()
     try:
@@ -218,56 +189,24 @@ def msd_wls_f32(const float[:, :, ::1] pos, const float[:, ::1] az,
             for i in range(n):
                 if has_sigma:
                     sg = &sigma[i, 0]
-                st[i] = <int>aoa_msd_wls_f32(<const vec3_f32 *>&pos[i, 0, 0],
-                                             &az[i, 0], &el[i, 0], <size_t>m,
-                                             p, sg, work, &res)
-                for j in range(3):
-                    out[i, j] = res.position[j]
-                for j in range(6):
-                    cov[i, j] = res.covariance[j]
-                s2[i] = res.sigma2
-    finally:
-        free(work)
-    return out_a, st_a, cov_a, s2_a
-
-
-def msd_wls_f64(const double[:, :, ::1] pos, const double[:, ::1] az,
-                const double[:, ::1] el, passes,
-                const double[:, ::1] sigma=None):
-    """MSD-WLS over N cases, float64.  As :func:`msd_wls_f32`."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    cdef bint has_sigma = sigma is not None
-    if has_sigma and (sigma.shape[0] != n or sigma.shape[1] != 2):
-        raise ValueError("sigma must have shape (N, 2)")
-    cdef unsigned p = _clamp_count(passes, AOA_MAX_PASSES, "passes")
-    out_a = np.empty((n, 3), dtype=np.float64)
-    cov_a = np.empty((n, 6), dtype=np.float64)
-    s2_a = np.empty((n,), dtype=np.float64)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef double[:, ::1] out = out_a, cov = cov_a
-    cdef double[::1] s2 = s2_a
-    cdef int[::1] st = st_a
-    cdef aoa_wls_result_f64 res
-    cdef const double *sg = NULL
-    cdef int j
-    cdef aoa_state_f64 *work = <aoa_state_f64 *>malloc(sizeof(aoa_state_f64))
-    if work == NULL:
-        raise MemoryError()
-    try:
-        with nogil:
-            for i in range(n):
-                if has_sigma:
-                    sg = &sigma[i, 0]
-                st[i] = <int>aoa_msd_wls_f64(<const vec3_f64 *>&pos[i, 0, 0],
-                                             &az[i, 0], &el[i, 0], <size_t>m,
-                                             p, sg, work, &res)
-                for j in range(3):
-                    out[i, j] = res.position[j]
-                for j in range(6):
-                    cov[i, j] = res.covariance[j]
-                s2[i] = res.sigma2
+                if real is float:
+                    st[i] = <int>aoa_msd_wls_f32(
+                        <const vec3_f32 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
+                        <size_t>m, p, sg, <aoa_state_f32 *>work, &res32)
+                    for j in range(3):
+                        out[i, j] = res32.position[j]
+                    for j in range(6):
+                        cov[i, j] = res32.covariance[j]
+                    s2[i] = res32.sigma2
+                else:
+                    st[i] = <int>aoa_msd_wls_f64(
+                        <const vec3_f64 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
+                        <size_t>m, p, sg, <aoa_state_f64 *>work, &res64)
+                    for j in range(3):
+                        out[i, j] = res64.position[j]
+                    for j in range(6):
+                        cov[i, j] = res64.covariance[j]
+                    s2[i] = res64.sigma2
     finally:
         free(work)
     return out_a, st_a, cov_a, s2_a
@@ -292,38 +231,27 @@ def sincos(x):
     scalars for a scalar input).
     """
     a = np.asarray(x)
-    if a.dtype == np.float32:
-        return _sincos_f32(a)
-    if a.dtype == np.float64 or a.dtype.kind in "biu":
-        return _sincos_f64(a.astype(np.float64, copy=False))
-    raise TypeError(f"sincos: unsupported dtype {a.dtype}; use float32 or float64")
-
-
-def _sincos_f32(a):
+    if a.dtype.kind in "biu":
+        a = a.astype(np.float64)
+    elif a.dtype != np.float32 and a.dtype != np.float64:
+        raise TypeError(f"sincos: unsupported dtype {a.dtype}; use float32 or float64")
     shape = a.shape
-    cdef const float[::1] xv = np.ascontiguousarray(a).reshape(-1)
-    cdef Py_ssize_t n = xv.shape[0], i
-    s_a = np.empty((n,), dtype=np.float32)
-    c_a = np.empty((n,), dtype=np.float32)
-    cdef float[::1] s = s_a, c = c_a
-    with nogil:
-        for i in range(n):
-            aoa_sincos_f32(xv[i], &s[i], &c[i])
+    s_a, c_a = _sincos_flat(np.ascontiguousarray(a).reshape(-1))
     s_a = s_a.reshape(shape)
     c_a = c_a.reshape(shape)
     return (s_a[()], c_a[()]) if shape == () else (s_a, c_a)
 
 
-def _sincos_f64(a):
-    shape = a.shape
-    cdef const double[::1] xv = np.ascontiguousarray(a).reshape(-1)
+def _sincos_flat(const real[::1] xv):
     cdef Py_ssize_t n = xv.shape[0], i
-    s_a = np.empty((n,), dtype=np.float64)
-    c_a = np.empty((n,), dtype=np.float64)
-    cdef double[::1] s = s_a, c = c_a
+    dt = _np_dtype(<real *>NULL)
+    s_a = np.empty((n,), dtype=dt)
+    c_a = np.empty((n,), dtype=dt)
+    cdef real[::1] s = s_a, c = c_a
     with nogil:
         for i in range(n):
-            aoa_sincos_f64(xv[i], &s[i], &c[i])
-    s_a = s_a.reshape(shape)
-    c_a = c_a.reshape(shape)
-    return (s_a[()], c_a[()]) if shape == () else (s_a, c_a)
+            if real is float:
+                aoa_sincos_f32(xv[i], &s[i], &c[i])
+            else:
+                aoa_sincos_f64(xv[i], &s[i], &c[i])
+    return s_a, c_a
