@@ -453,7 +453,7 @@ def main(argv=None):
                               "bss": sec.get(".bss", 0), "stack_reserved": sec.get(".stack", 0),
                               "core_from_map": map_core_bytes(os.path.join(BUILD, img + ".map"))}
         for a, s, t, n in allsyms[img]:
-            if t in "bBdD" and n in ("estimator", "st32", "st64", "state", "work", "work64"):
+            if t in "bBdD" and n in ("estimator", "work_f32", "work_f64", "state", "work", "work64"):
                 ram["objects"][f"{img}:{n}"] = s
     core_static = sum(s for img in IMAGES for a, s, t, n in allsyms[img]
                       if t in "bBdD" and n in core)
@@ -778,8 +778,8 @@ def readme_section(r):
     ram = r["static_ram"]
     obj = ram["objects"]
     ex = ram["images"]["aoa3d_example"]
-    a(f"**(b) Static RAM:** `aoa_state_f32` = {obj.get('aoa3d_golden:st32')} B, "
-      f"`aoa_state_f64` = {obj.get('aoa3d_golden:st64')} B (at 32 UAVs). The core itself "
+    a(f"**(b) Static RAM:** `aoa_state_f32` = {obj.get('aoa3d_golden:work_f32')} B, "
+      f"`aoa_state_f64` = {obj.get('aoa3d_golden:work_f64')} B (at 32 UAVs). The core itself "
       f"has {ram['core_own_data_bss']} B of .data/.bss and links no heap "
       f"({'no malloc/free/_sbrk in any image' if not r['heap_symbols_linked'] else 'LINKED: ' + ', '.join(r['heap_symbols_linked'])}). "
       f"Images: `aoa3d_example` .data {ex['data']}, .bss {ex['bss']} (= the state); the "
