@@ -263,6 +263,17 @@ static T SFX(sign)(T e)
     return (T)(e > LIT(0.0)) - (T)(e < LIT(0.0));
 }
 
+/* Signed distances of u to UAV i's azimuth and elevation planes:
+ * a . u - b, the one residual formula every estimator uses. */
+static inline void SFX(residuals)(const STATE *s, size_t i, const T u[3],
+                                  T *ea, T *ee)
+{
+    const T *a = s->az_n[i];
+    const T *e = s->el_n[i];
+    *ea = (a[0] * u[0] + a[1] * u[1]) - s->az_b[i];
+    *ee = ((e[0] * u[0] + e[1] * u[1]) + e[2] * u[2]) - s->el_b[i];
+}
+
 /* One CIS step: r = mean |a.u - b| over the 2m planes, and
  * u <- N^-1 (rhs + r * sum a sign(a.u - b)). */
 static void SFX(cis_step)(const STATE *s, const T inv[6], T u[3])
@@ -272,10 +283,10 @@ static void SFX(cis_step)(const STATE *s, const T inv[6], T u[3])
     for (i = 0; i < s->m; ++i) {
         const T *a = s->az_n[i];
         const T *e = s->el_n[i];
-        const T ea = (a[0] * u[0] + a[1] * u[1]) - s->az_b[i];
-        const T ee = ((e[0] * u[0] + e[1] * u[1]) + e[2] * u[2]) - s->el_b[i];
-        const T sa = SFX(sign)(ea);
-        const T se = SFX(sign)(ee);
+        T ea, ee, sa, se;
+        SFX(residuals)(s, i, u, &ea, &ee);
+        sa = SFX(sign)(ea);
+        se = SFX(sign)(ee);
         sum = sum + SFX(absval)(ea);
         g[0] = g[0] + a[0] * sa;
         g[1] = g[1] + a[1] * sa;
@@ -303,10 +314,8 @@ static T SFX(dist2)(const STATE *s, size_t i, const T u[3])
 /* sum_j |a_j . u - b_j| over UAV i's two planes, added to *sum. */
 static void SFX(abs_residuals)(const STATE *s, size_t i, const T u[3], T *sum)
 {
-    const T *a = s->az_n[i];
-    const T *e = s->el_n[i];
-    const T ea = (a[0] * u[0] + a[1] * u[1]) - s->az_b[i];
-    const T ee = ((e[0] * u[0] + e[1] * u[1]) + e[2] * u[2]) - s->el_b[i];
+    T ea, ee;
+    SFX(residuals)(s, i, u, &ea, &ee);
     *sum = *sum + SFX(absval)(ea);
     *sum = *sum + SFX(absval)(ee);
 }

@@ -105,10 +105,8 @@ static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3], T va,
     T sum = LIT(0.0), qa = LIT(1.0), qe = LIT(1.0);
     size_t i;
     for (i = 0; i < s->m; ++i) {
-        const T *a = s->az_n[i];
-        const T *e = s->el_n[i];
-        const T ea = (a[0] * x[0] + a[1] * x[1]) - s->az_b[i];
-        const T ee = ((e[0] * x[0] + e[1] * x[1]) + e[2] * x[2]) - s->el_b[i];
+        T ea, ee;
+        SFX(residuals)(s, i, x, &ea, &ee);
         (void)SFX(plane_scales)(s, i, u, va, ve, &qa, &qe); /* ok here */
         sum = sum + (ea * ea) / qa;
         sum = sum + (ee * ee) / qe;

@@ -376,10 +376,17 @@ def _to_world(s: _Planes, rel):
 # CIS
 
 
+def _residuals(s: _Planes, u):
+    """C residuals: signed distances a . u - b to every azimuth and
+    elevation plane, (M, N) each."""
+    ea = (s.a0 * u[0] + s.a1 * u[1]) - s.ab
+    ee = ((s.e0 * u[0] + s.e1 * u[1]) + s.e2 * u[2]) - s.eb
+    return ea, ee
+
+
 def _cis_step(p: _Prec, s: _Planes, inv, u):
     """One fixed-point step (C cis_step)."""
-    ea = (s.a0 * u[0] + s.a1 * u[1]) - s.ab  # (M, N)
-    ee = ((s.e0 * u[0] + s.e1 * u[1]) + s.e2 * u[2]) - s.eb
+    ea, ee = _residuals(s, u)  # (M, N)
     sa = _sign(p, ea)
     se = _sign(p, ee)
     aea = _absval(ea)
@@ -409,8 +416,7 @@ def _cis_step(p: _Prec, s: _Planes, inv, u):
 
 
 def _abs_residuals(s: _Planes, u):
-    ea = (s.a0 * u[0] + s.a1 * u[1]) - s.ab
-    ee = ((s.e0 * u[0] + s.e1 * u[1]) + s.e2 * u[2]) - s.eb
+    ea, ee = _residuals(s, u)
     return _absval(ea), _absval(ee)
 
 
@@ -648,8 +654,7 @@ def _weighted_normal(p: _Prec, s: _Planes, u, va, ve):
 
 def _weighted_rss(p: _Prec, s: _Planes, u, x, va, ve):
     """C weighted_rss: sum_j e_j^2 / q_j, residuals at x, scales from u."""
-    ea = (s.a0 * x[0] + s.a1 * x[1]) - s.ab
-    ee = ((s.e0 * x[0] + s.e1 * x[1]) + s.e2 * x[2]) - s.eb
+    ea, ee = _residuals(s, x)
     qa, qe, _ = _plane_scales(p, s, u, va, ve)
     ta = (ea * ea) / qa
     te = (ee * ee) / qe
