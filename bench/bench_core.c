@@ -201,7 +201,7 @@ static void solve_range(enum method meth, int f32, size_t start, size_t n)
                     g_iterations, NULL, &g_work32, &res);
                 memcpy(out, res.position, sizeof res.position);
             } else {
-                aoa_wls_result_f32 res;
+                aoa_msd_wls_result_f32 res;
                 g_status[i] = (int)aoa_msd_wls_f32(
                     (const vec3_f32 *)&g_pos32[o], &g_az32[o], &g_el32[o], m,
                     g_passes, NULL, &g_work32, &res);
@@ -220,7 +220,7 @@ static void solve_range(enum method meth, int f32, size_t start, size_t n)
                     g_iterations, NULL, &g_work64, &res);
                 memcpy(out, res.position, sizeof res.position);
             } else {
-                aoa_wls_result_f64 res;
+                aoa_msd_wls_result_f64 res;
                 g_status[i] = (int)aoa_msd_wls_f64(
                     (const vec3_f64 *)&g_pos64[o], &g_az64[o], &g_el64[o], m,
                     g_passes, NULL, &g_work64, &res);

@@ -12,7 +12,7 @@
 #define NAN_T AOA_NAN_F32
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
-#define WLS_RESULT aoa_wls_result_f32
+#define WLS_RESULT aoa_msd_wls_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
 
 #include "estimators.template.c"

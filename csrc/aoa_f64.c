@@ -12,7 +12,7 @@
 #define NAN_T AOA_NAN_F64
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
-#define WLS_RESULT aoa_wls_result_f64
+#define WLS_RESULT aoa_msd_wls_result_f64
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
 
 #include "estimators.template.c"

@@ -243,7 +243,7 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     return AOA_OK;
 }
 
-aoa_status SFX(aoa_solve_msd)(const STATE *s, T out[3])
+aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
 {
     if (s == NULL || out == NULL) {
         SFX(nan3)(out);

@@ -264,7 +264,7 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     return SFX(to_world)(s->origin, u, out->position);
 }
 
-aoa_status SFX(aoa_solve_wls)(const STATE *s, unsigned passes,
+aoa_status SFX(aoa_solve_msd_wls)(const STATE *s, unsigned passes,
                               const T sigma[2], WLS_RESULT *out)
 {
     T va, ve;
@@ -294,5 +294,5 @@ aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
         SFX(wls_nan)(out);
         return st;
     }
-    return SFX(aoa_solve_wls)(work, passes, sigma, out);
+    return SFX(aoa_solve_msd_wls)(work, passes, sigma, out);
 }

@@ -19,7 +19,7 @@
  * direction (az_i, el_i) from it, the reported bearing (az_i, el_i) plus
  * ~0.005 rad of pseudo-random noise.
  *
- * MSD-WLS windows ("wls_oneshot", "solve_wls"; k= is the pass count P)
+ * MSD-WLS windows ("wls_oneshot", "solve_msd_wls"; k= is the pass count P)
  * use sigma = NULL (unknown, estimated): the default use.
  */
 #include "aoa3d.h"
@@ -153,8 +153,8 @@ int main(void)
     double out64[3];
     aoa_cis_result_f32 res;
     aoa_cis_result_f64 res64;
-    aoa_wls_result_f32 wres;
-    aoa_wls_result_f64 wres64;
+    aoa_msd_wls_result_f32 wres;
+    aoa_msd_wls_result_f64 wres64;
     unsigned mi, ki, i, k;
 
     WINDOW("empty", 0u, 0u, AOA_OK);
@@ -165,7 +165,7 @@ int main(void)
         WINDOW("msd_oneshot", m, 0u,
                aoa_msd_ls_f32((const float(*)[3])pos, az, el, m, out));
         WINDOW("reset_add", m, 0u, reset_and_add(m));
-        WINDOW("solve_msd", m, 0u, aoa_solve_msd_f32(&state, out));
+        WINDOW("solve_msd_ls", m, 0u, aoa_solve_msd_ls_f32(&state, out));
         for (ki = 0; ki < sizeof k_list / sizeof k_list[0]; ++ki) {
             const unsigned k = k_list[ki];
             WINDOW("solve_cis", m, k,
@@ -176,8 +176,8 @@ int main(void)
         }
         for (ki = 0; ki < sizeof p_list / sizeof p_list[0]; ++ki) {
             const unsigned p = p_list[ki];
-            WINDOW("solve_wls", m, p,
-                   aoa_solve_wls_f32(&state, p, NULL, &wres));
+            WINDOW("solve_msd_wls", m, p,
+                   aoa_solve_msd_wls_f32(&state, p, NULL, &wres));
             WINDOW("wls_oneshot", m, p,
                    aoa_msd_wls_f32((const float(*)[3])pos, az, el, m, p, NULL,
                                    &work, &wres));

@@ -7,7 +7,7 @@
  * API (reset, add per UAV, solve), which must give the same bits.
  * MSD-WLS cases (position, covariance xx xy xz yy yz zz, sigma2) run
  * through aoa_msd_wls_* with a static work state, then, error cases too,
- * through reset + add per UAV + aoa_solve_wls_* (errors such as P > 100,
+ * through reset + add per UAV + aoa_solve_msd_wls_* (errors such as P > 100,
  * a bad sigma or a degenerate estimate come from the solve; an input
  * error from the first failing add).
  *

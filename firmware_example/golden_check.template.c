@@ -42,7 +42,7 @@ static int SFX(run)(const SFX(golden_case) *c)
             for (i = 0; i < c->m; ++i) {
                 SFX(aoa_add)(&SFX(work), SFX(pos)[i], SFX(az)[i], SFX(el)[i]);
             }
-            st = SFX(aoa_solve_msd)(&SFX(work), pos);
+            st = SFX(aoa_solve_msd_ls)(&SFX(work), pos);
             CMP(ok, c->id, PREC, "incremental status", st, c->status, 0);
             for (k = 0; k < 3; ++k) {
                 CMP(ok, c->id, PREC, "incremental position",
@@ -80,7 +80,7 @@ static int SFX(run_wls)(const SFX(golden_case) *c)
     const UBITS(*u)[5] = &SFX(golden_uav)[c->uav];
     T sigma[2];
     const T *sp = c->has_init ? sigma : NULL;
-    SFX(aoa_wls_result) r;
+    SFX(aoa_msd_wls_result) r;
     int st, ok = 1, k, pass;
     unsigned i;
 
@@ -108,7 +108,7 @@ static int SFX(run_wls)(const SFX(golden_case) *c)
                     c->status, 0);
                 break;
             }
-            st = SFX(aoa_solve_wls)(&SFX(work), c->iterations, sp, &r);
+            st = SFX(aoa_solve_msd_wls)(&SFX(work), c->iterations, sp, &r);
         }
         CMP(ok, c->id, PREC, what_st, st, c->status, 0);
         for (k = 0; k < 3; ++k) {

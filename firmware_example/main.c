@@ -88,7 +88,7 @@ int main(void)
         on_bearing(&recorded_round[i]);
     }
 
-    st_msd = aoa_solve_msd_f32(&estimator, p_msd);
+    st_msd = aoa_solve_msd_ls_f32(&estimator, p_msd);
     report_status("MSD-LS", st_msd);
     if (st_msd == AOA_OK) {
         print_vec("  position", p_msd);

@@ -12,7 +12,7 @@ Builds the cross project (build/firmware, like run_qemu.sh), then measures
   (d) instructions executed per call, counted exactly under QEMU with the
       TCG plugin qemu_plugin/insn_count.c (run twice, must be identical);
   (e) MSD-WLS (float32): instructions of aoa_msd_wls_f32 (one-shot) and
-      aoa_solve_wls_f32 (filled state) for P = 0, 1, 2, sigma NULL, code
+      aoa_solve_msd_wls_f32 (filled state) for P = 0, 1, 2, sigma NULL, code
       bytes and stack of the WLS functions, and the cost ratio
       MSD-WLS P=1 / MSD-LS at M = 20 (target <= 2);
 writes firmware_example/footprint.json and prints markdown tables.
@@ -170,14 +170,14 @@ def su_frames():
 
 def entry_groups(prec):
     return {
-        "msd_ls": [f"aoa_msd_ls_{prec}", f"aoa_solve_msd_{prec}"],
+        "msd_ls": [f"aoa_msd_ls_{prec}", f"aoa_solve_msd_ls_{prec}"],
         "cis": [f"aoa_cis_{prec}", f"aoa_solve_cis_{prec}"],
         "incremental": [f"aoa_reset_{prec}", f"aoa_add_{prec}"],
     }
 
 
 def wls_entries(prec):
-    return [f"aoa_msd_wls_{prec}", f"aoa_solve_wls_{prec}"]
+    return [f"aoa_msd_wls_{prec}", f"aoa_solve_msd_wls_{prec}"]
 
 
 def reachable(roots, calls, tails):
@@ -195,7 +195,7 @@ def code_sizes(sizes, spans_of, core, calls, tails):
     """Attribute every linked core function (and the runtime it pulls in).
 
     A function reached only from the MSD-LS entry points (aoa_msd_ls_P,
-    aoa_solve_msd_P) counts as msd_ls, only from CIS's (aoa_cis_P,
+    aoa_solve_msd_ls_P) counts as msd_ls, only from CIS's (aoa_cis_P,
     aoa_solve_cis_P) as cis; the rest (sincos, add/reset, which both
     estimators' incremental use needs, and helpers both reach) as shared.
     Static helpers that -O2 inlined have no symbol: their bytes are in the
@@ -235,7 +235,7 @@ def code_sizes(sizes, spans_of, core, calls, tails):
         # means what it meant before WLS existed: "wls_only" = core
         # functions reached from no MSD-LS, CIS or add/reset entry point;
         # "wls_image" = every core function a firmware calling only
-        # aoa_msd_wls_P / aoa_solve_wls_P (+ add/reset) links.
+        # aoa_msd_wls_P / aoa_solve_msd_wls_P (+ add/reset) links.
         w_reach = reachable(wls_entries(prec) + groups["incremental"], calls, tails)
         old = reach["msd_ls"] | reach["cis"] | reach["incremental"]
         w_all = {n: sizes[n] for n in sorted(w_reach) if n in sizes and n in core}
@@ -462,7 +462,7 @@ def main(argv=None):
 
     # (c) stack
     roots = [f"aoa_{e}_{p}" for p in ("f32", "f64")
-             for e in ("msd_ls", "solve_msd", "cis", "solve_cis", "msd_wls", "solve_wls",
+             for e in ("msd_ls", "solve_msd_ls", "cis", "solve_cis", "msd_wls", "solve_msd_wls",
                        "add", "reset", "sincos")]
     roots = [r for r in roots if r in sizes]
     stack, estimated = stack_depths(frames, prologue, calls, tails, roots, core)
@@ -501,7 +501,7 @@ def main(argv=None):
     for m in M_LIST:
         one = get("msd_oneshot", m)
         add = get("reset_add", m)
-        sol = get("solve_msd", m)
+        sol = get("solve_msd_ls", m)
         sc = one["by_fn"].get("aoa_sincos_f32", 0)
         row = {
             "msd_oneshot": one["insns"],
@@ -510,23 +510,23 @@ def main(argv=None):
             "reset_plus_adds": add["insns"],
             "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_reset_f32", 0)) / m,
             "add_split": split(add["by_fn"]),
-            "solve_msd_split": split(sol["by_fn"]),
+            "solve_msd_ls_split": split(sol["by_fn"]),
             "solve_cis_split_k3": split(get("solve_cis", m, 3)["by_fn"]),
-            "solve_msd": sol["insns"],
+            "solve_msd_ls": sol["insns"],
             "msd_incremental_total": add["insns"] + sol["insns"],
             "solve_cis": {k: get("solve_cis", m, k)["insns"] for k in K_LIST},
             "cis_oneshot": {k: get("cis_oneshot", m, k)["insns"] for k in K_LIST},
             "wls_oneshot": {p: get("wls_oneshot", m, p)["insns"] for p in P_LIST},
-            "solve_wls": {p: get("solve_wls", m, p)["insns"] for p in P_LIST},
-            "wls_incremental_total": {p: add["insns"] + get("solve_wls", m, p)["insns"]
+            "solve_msd_wls": {p: get("solve_msd_wls", m, p)["insns"] for p in P_LIST},
+            "wls_incremental_total": {p: add["insns"] + get("solve_msd_wls", m, p)["insns"]
                                       for p in P_LIST},
-            "solve_wls_split_p1": split(get("solve_wls", m, 1)["by_fn"]),
+            "solve_msd_wls_split_p1": split(get("solve_msd_wls", m, 1)["by_fn"]),
             "wls_oneshot_split_p1": split(get("wls_oneshot", m, 1)["by_fn"]),
             "stack_measured": {"msd_oneshot": one["stack"], "reset_add": add["stack"],
-                               "solve_msd": sol["stack"],
+                               "solve_msd_ls": sol["stack"],
                                "solve_cis": max(get("solve_cis", m, k)["stack"] for k in K_LIST),
                                "cis_oneshot": max(get("cis_oneshot", m, k)["stack"] for k in K_LIST),
-                               "solve_wls": max(get("solve_wls", m, p)["stack"] for p in P_LIST),
+                               "solve_msd_wls": max(get("solve_msd_wls", m, p)["stack"] for p in P_LIST),
                                "wls_oneshot": max(get("wls_oneshot", m, p)["stack"]
                                                   for p in P_LIST)},
         }
@@ -541,8 +541,8 @@ def main(argv=None):
         "m": 20, "passes": 1,
         "one_shot": {"msd_wls": m20["wls_oneshot"][1], "msd_ls": m20["msd_oneshot"],
                      "ratio": round(m20["wls_oneshot"][1] / m20["msd_oneshot"], 3)},
-        "solve_only": {"msd_wls": m20["solve_wls"][1], "msd_ls": m20["solve_msd"],
-                       "ratio": round(m20["solve_wls"][1] / m20["solve_msd"], 3)},
+        "solve_only": {"msd_wls": m20["solve_msd_wls"][1], "msd_ls": m20["solve_msd_ls"],
+                       "ratio": round(m20["solve_msd_wls"][1] / m20["solve_msd_ls"], 3)},
         "add_plus_solve": {"msd_wls": m20["wls_incremental_total"][1],
                            "msd_ls": m20["msd_incremental_total"],
                            "ratio": round(m20["wls_incremental_total"][1]
@@ -582,9 +582,9 @@ def main(argv=None):
         "instructions_f32": {str(m): v for m, v in insns.items()},
         "instructions_f64_m20": f64,
         "msd_wls": {
-            "note": "float32, sigma NULL; 'solve' = aoa_solve_wls_f32 on a filled state, "
+            "note": "float32, sigma NULL; 'solve' = aoa_solve_msd_wls_f32 on a filled state, "
                     "'one_shot' = aoa_msd_wls_f32 incl. reset + M adds; keys are P",
-            "instructions_f32": {str(m): {"one_shot": v["wls_oneshot"], "solve": v["solve_wls"],
+            "instructions_f32": {str(m): {"one_shot": v["wls_oneshot"], "solve": v["solve_msd_wls"],
                                           "add_plus_solve": v["wls_incremental_total"]}
                                  for m, v in insns.items()},
             "code_bytes": {p: code[p]["msd_wls"]["bytes"] for p in ("f32", "f64")},
@@ -631,7 +631,7 @@ def print_markdown(r):
     for img, v in ram["images"].items():
         p(f"| {img} | {v['text']} | {v['data']} | {v['bss']} | {v['stack_reserved']} | "
           f"{v['core_from_map'].get('text+rodata', 0)} |")
-    p("\naoa3d_example = the flight-controller use (f32: reset/add, solve_msd, solve_cis, "
+    p("\naoa3d_example = the flight-controller use (f32: reset/add, solve_msd_ls, solve_cis, "
       "status names); aoa3d_golden = both precisions, all entry points, the golden tables; "
       ".data in golden/bench is newlib's errno/impure data pulled in by the f64 sqrt().")
     p("\nState objects: " + ", ".join(f"{k} {v} B" for k, v in ram["objects"].items()))
@@ -650,11 +650,11 @@ def print_markdown(r):
           "in the body: " +
           ", ".join(s["frames_from_disassembly"]))
     p("\n## (d) Instructions executed per call, float32 (exact, QEMU TCG plugin)\n")
-    p("| M | MSD-LS one-shot | reset + M adds | solve_msd | add+solve | CIS solve K=1 | K=3 | K=5 | "
+    p("| M | MSD-LS one-shot | reset + M adds | solve_msd_ls | add+solve | CIS solve K=1 | K=3 | K=5 | "
       "CIS one-shot K=1 | K=3 | K=5 |")
     p("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m, v in r["instructions_f32"].items():
-        p(f"| {m} | {v['msd_oneshot']} | {v['reset_plus_adds']} | {v['solve_msd']} | "
+        p(f"| {m} | {v['msd_oneshot']} | {v['reset_plus_adds']} | {v['solve_msd_ls']} | "
           f"{v['msd_incremental_total']} | " +
           " | ".join(str(v["solve_cis"][k]) for k in K_LIST) + " | " +
           " | ".join(str(v["cis_oneshot"][k]) for k in K_LIST) + " |")
@@ -666,7 +666,7 @@ def print_markdown(r):
     for m, v in r["instructions_f32"].items():
         for form, sp, tot in (("one-shot", v["msd_oneshot_split"], v["msd_oneshot"]),
                               ("reset+adds", v["add_split"], v["reset_plus_adds"]),
-                              ("solve_msd", v["solve_msd_split"], v["solve_msd"])):
+                              ("solve_msd_ls", v["solve_msd_ls_split"], v["solve_msd_ls"])):
             cells = [str(sp.get(c, 0) - (r["bench_window_overhead"] if c == "caller/loop" else 0))
                      for c in cats]
             p(f"| {m} | {form} | " + " | ".join(cells) + f" | {tot} |")
@@ -698,15 +698,15 @@ def print_wls(r):
     p = print
     w = r["msd_wls"]
     p("## (e) MSD-WLS, float32 (sigma NULL)\n")
-    p("Instructions per call: `aoa_solve_wls_f32` on a filled state (\"solve\"), "
+    p("Instructions per call: `aoa_solve_msd_wls_f32` on a filled state (\"solve\"), "
       "`aoa_msd_wls_f32` incl. reset + M adds (\"one-shot\"):\n")
     p("| M | solve P=0 | P=1 | P=2 | one-shot P=0 | P=1 | P=2 | add+solve P=1 | "
-      "MSD-LS one-shot | solve_msd |")
+      "MSD-LS one-shot | solve_msd_ls |")
     p("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m, v in r["instructions_f32"].items():
-        p(f"| {m} | " + " | ".join(str(v["solve_wls"][k]) for k in P_LIST) + " | " +
+        p(f"| {m} | " + " | ".join(str(v["solve_msd_wls"][k]) for k in P_LIST) + " | " +
           " | ".join(str(v["wls_oneshot"][k]) for k in P_LIST) +
-          f" | {v['wls_incremental_total'][1]} | {v['msd_oneshot']} | {v['solve_msd']} |")
+          f" | {v['wls_incremental_total'][1]} | {v['msd_oneshot']} | {v['solve_msd_ls']} |")
     q = w["ratio_p1_over_msd_ls_m20"]
     p(f"\n**Ratio MSD-WLS P=1 / MSD-LS at M={q['m']}** (target <= {q['target']:g}x): "
       f"one-shot {q['one_shot']['msd_wls']} / {q['one_shot']['msd_ls']} = "
@@ -715,8 +715,8 @@ def print_wls(r):
       f"{q['add_plus_solve']['msd_wls']} / {q['add_plus_solve']['msd_ls']} = "
       f"{q['add_plus_solve']['ratio']:.2f}x.")
     v = r["instructions_f32"]["20"]
-    p("solve_wls P=1, M=20 by function: " + ", ".join(
-        f"{k} {n}" for k, n in v["solve_wls_split_p1"].items()))
+    p("solve_msd_wls P=1, M=20 by function: " + ", ".join(
+        f"{k} {n}" for k, n in v["solve_msd_wls_split_p1"].items()))
     c = r["code_bytes"]
     p("\n| precision | WLS-only code | WLS image (+add/reset/sincos/3x3) | "
       "all three estimators | + runtime (WLS image) |")
@@ -733,7 +733,7 @@ def print_wls(r):
     p("\nStack (static): " + ", ".join(f"{e} {b} B" for e, b in w["stack_bytes"].items()) +
       "; measured (painted, f32, M=32): " + ", ".join(
           f"{k} {r['instructions_f32']['32']['stack_measured'][k]} B"
-          for k in ("solve_wls", "wls_oneshot")))
+          for k in ("solve_msd_wls", "wls_oneshot")))
     p("Deepest paths: " + "; ".join(
         f"{e}: {' > '.join(s[e]['path'])}" for e in w["stack_bytes"]) + "\n")
 
@@ -792,9 +792,9 @@ def readme_section(r):
     a("| entry point | f32 | f32 painted | f64 (incl. libgcc soft-float) |")
     a("|---|---:|---:|---:|")
     for label, ents, mk in (("aoa_msd_ls", ["msd_ls"], "msd_oneshot"),
-                            ("aoa_solve_msd", ["solve_msd"], "solve_msd"),
+                            ("aoa_solve_msd_ls", ["solve_msd_ls"], "solve_msd_ls"),
                             ("aoa_cis / aoa_solve_cis", ["cis", "solve_cis"], "cis_oneshot"),
-                            ("aoa_msd_wls / aoa_solve_wls", ["msd_wls", "solve_wls"], "wls_oneshot"),
+                            ("aoa_msd_wls / aoa_solve_msd_wls", ["msd_wls", "solve_msd_wls"], "wls_oneshot"),
                             ("aoa_add", ["add"], "reset_add"),
                             ("aoa_reset", ["reset"], None)):
         v32 = max(pe[f"aoa_{e}_f32"]["bytes"] for e in ents)
@@ -802,11 +802,11 @@ def readme_section(r):
         a(f"| {label} | {v32} | {meas[mk] if mk else '-'} | {v64} |")
     ins = r["instructions_f32"]
     a("\n**(d) Executed instructions per call, float32:**\n")
-    a("| M | MSD-LS one-shot | reset + M adds | solve_msd | add+solve | CIS solve K=1 | K=3 | "
+    a("| M | MSD-LS one-shot | reset + M adds | solve_msd_ls | add+solve | CIS solve K=1 | K=3 | "
       "K=5 | CIS one-shot K=1 | K=3 | K=5 |")
     a("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m, v in ins.items():
-        a(f"| {m} | {v['msd_oneshot']} | {v['reset_plus_adds']} | {v['solve_msd']} | "
+        a(f"| {m} | {v['msd_oneshot']} | {v['reset_plus_adds']} | {v['solve_msd_ls']} | "
           f"{v['msd_incremental_total']} | " +
           " | ".join(str(v["solve_cis"][k]) for k in K_LIST) + " | " +
           " | ".join(str(v["cis_oneshot"][k]) for k in K_LIST) + " |")
@@ -824,7 +824,7 @@ def readme_section(r):
       f"~{(v['msd_oneshot'] - sp.get('solve 3x3', 0)) / 20:.0f} instructions, "
       f"{100 * sp.get('sincos', 0) / (v['msd_oneshot'] - sp.get('solve 3x3', 0)):.0f} % "
       f"of it sincos. An `aoa_add_f32` costs {v['add_per_uav']:.0f} instructions per UAV; "
-      f"`aoa_solve_msd_f32` is {v['solve_msd']}, independent of M. CIS iterations cost "
+      f"`aoa_solve_msd_ls_f32` is {v['solve_msd_ls']}, independent of M. CIS iterations cost "
       f"~{it:.0f} instructions per UAV each; the rest of `aoa_solve_cis_f32` ~{rest:.0f} "
       "per UAV.")
     f64 = r["instructions_f64_m20"]
@@ -836,12 +836,12 @@ def readme_section(r):
             for k, x in f64.items()) + " instructions.")
     w = r["msd_wls"]
     q = w["ratio_p1_over_msd_ls_m20"]
-    a("\n**(e) MSD-WLS, float32** (sigma NULL; \"solve\" = `aoa_solve_wls_f32` on a filled "
+    a("\n**(e) MSD-WLS, float32** (sigma NULL; \"solve\" = `aoa_solve_msd_wls_f32` on a filled "
       "state, \"one-shot\" = `aoa_msd_wls_f32` incl. reset + M adds):\n")
     a("| M | solve P=0 | P=1 | P=2 | one-shot P=0 | P=1 | P=2 | add+solve P=1 |")
     a("|---:|---:|---:|---:|---:|---:|---:|---:|")
     for m, x in ins.items():
-        a(f"| {m} | " + " | ".join(str(x["solve_wls"][k]) for k in P_LIST) + " | " +
+        a(f"| {m} | " + " | ".join(str(x["solve_msd_wls"][k]) for k in P_LIST) + " | " +
           " | ".join(str(x["wls_oneshot"][k]) for k in P_LIST) +
           f" | {x['wls_incremental_total'][1]} |")
     a(f"\nRatio MSD-WLS P=1 / MSD-LS at M = {q['m']}: one-shot "
@@ -849,18 +849,18 @@ def readme_section(r):
       f"solve only {q['solve_only']['msd_wls']} / {q['solve_only']['msd_ls']} = "
       f"**{q['solve_only']['ratio']:.2f}x**; add + solve {q['add_plus_solve']['msd_wls']} / "
       f"{q['add_plus_solve']['msd_ls']} = {q['add_plus_solve']['ratio']:.2f}x (target <= "
-      f"{q['target']:g}x). `aoa_solve_msd` only solves the 3x3 system the adds accumulated, "
+      f"{q['target']:g}x). `aoa_solve_msd_ls` only solves the 3x3 system the adds accumulated, "
       "while every WLS pass re-weights all 2M planes at the new estimate, so the solve-only "
       "cost is O(M) per pass. P = 0 costs more than P = 1: it adds the O(M) sandwich "
       "covariance of the unweighted MSD-LS point.\n")
     a("| precision | WLS-only code | WLS image (+ add/reset, sincos, 3x3) | all three "
-      "estimators | + runtime (WLS image) | stack msd_wls / solve_wls |")
+      "estimators | + runtime (WLS image) | stack msd_wls / solve_msd_wls |")
     a("|---|---:|---:|---:|---:|---:|")
     for prec in ("f32", "f64"):
         b = c[prec]["msd_wls"]["bytes"]
         a(f"| {prec} | {b['wls_only']} | {b['wls_image']} | {b['all_three']} | "
           f"{b['runtime_wls_image']} | {pe[f'aoa_msd_wls_{prec}']['bytes']} / "
-          f"{pe[f'aoa_solve_wls_{prec}']['bytes']} |")
+          f"{pe[f'aoa_solve_msd_wls_{prec}']['bytes']} |")
     a("\nWLS-only functions: " + "; ".join(
         f"{prec} " + ", ".join(f"{n} {sz}" for n, sz in sorted(
             c[prec]["msd_wls"]["functions_wls_only"].items(), key=lambda x: -x[1]))

@@ -62,7 +62,7 @@
  *   void locate(void) {
  *       float p[3];
  *       aoa_cis_result_f32 cis;
- *       if (aoa_solve_msd_f32(&est, p) == AOA_OK) { use(p); }
+ *       if (aoa_solve_msd_ls_f32(&est, p) == AOA_OK) { use(p); }
  *       if (aoa_solve_cis_f32(&est, 3u, NULL, &cis) == AOA_OK) {
  *           use(cis.position); use(cis.sigma2);
  *       }
@@ -232,7 +232,7 @@ typedef struct aoa_cis_result_f64 {
  * What MSD-WLS returns: the position and its estimated covariance, ready
  * for a Kalman filter's measurement update.
  */
-typedef struct aoa_wls_result_f32 {
+typedef struct aoa_msd_wls_result_f32 {
     float position[3];   /**< estimate after P reweighting passes */
     float covariance[6]; /**< position covariance, length unit^2, upper
                               triangle: xx xy xz yy yz zz */
@@ -240,14 +240,14 @@ typedef struct aoa_wls_result_f32 {
                               rad^2 (weighted residuals / (2M - 3));
                               sigma given: the same ratio with the given
                               variances, ~1 when they are right */
-} aoa_wls_result_f32;
+} aoa_msd_wls_result_f32;
 
-/** Double-precision twin of ::aoa_wls_result_f32. */
-typedef struct aoa_wls_result_f64 {
+/** Double-precision twin of ::aoa_msd_wls_result_f32. */
+typedef struct aoa_msd_wls_result_f64 {
     double position[3];
     double covariance[6];
     double sigma2;
-} aoa_wls_result_f64;
+} aoa_msd_wls_result_f64;
 
 /* ------------------------------------------------------------------ */
 /* Incremental API: reset, add one UAV at a time, solve.              */
@@ -285,8 +285,8 @@ aoa_status aoa_add_f64(aoa_state_f64 *s, const double pos[3], double az,
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.
  */
-aoa_status aoa_solve_msd_f32(const aoa_state_f32 *s, float out[3]);
-aoa_status aoa_solve_msd_f64(const aoa_state_f64 *s, double out[3]);
+aoa_status aoa_solve_msd_ls_f32(const aoa_state_f32 *s, float out[3]);
+aoa_status aoa_solve_msd_ls_f64(const aoa_state_f64 *s, double out[3]);
 
 /**
  * CIS estimate: K fixed-point iterations
@@ -337,10 +337,10 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
  *         a UAV), ::AOA_ERR_OVERFLOW.
  */
-aoa_status aoa_solve_wls_f32(const aoa_state_f32 *s, unsigned passes,
-                             const float sigma[2], aoa_wls_result_f32 *out);
-aoa_status aoa_solve_wls_f64(const aoa_state_f64 *s, unsigned passes,
-                             const double sigma[2], aoa_wls_result_f64 *out);
+aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
+                             const float sigma[2], aoa_msd_wls_result_f32 *out);
+aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
+                             const double sigma[2], aoa_msd_wls_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* One-shot API over arrays (what the Python wrapper calls).          */
@@ -348,13 +348,13 @@ aoa_status aoa_solve_wls_f64(const aoa_state_f64 *s, unsigned passes,
 
 /**
  * MSD-LS over arrays.  Needs no state: the normal equations are summed on
- * the fly.  Same bits as reset + add each UAV + aoa_solve_msd.
+ * the fly.  Same bits as reset + add each UAV + aoa_solve_msd_ls.
  * @param[in] pos  m UAV positions
  * @param[in] az   m azimuths, rad
  * @param[in] el   m elevations, rad
  * @param[in] m    UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[out] out position; NaN on error
- * @return as aoa_add_f32() and aoa_solve_msd_f32(); the first failing UAV
+ * @return as aoa_add_f32() and aoa_solve_msd_ls_f32(); the first failing UAV
  *         decides an input error.
  */
 aoa_status aoa_msd_ls_f32(const float pos[][3], const float az[],
@@ -381,20 +381,20 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
                        aoa_cis_result_f64 *out);
 
 /**
- * MSD-WLS over arrays: reset + add + aoa_solve_wls_f32().
+ * MSD-WLS over arrays: reset + add + aoa_solve_msd_wls_f32().
  * @param[in] pos, az, el, m  as aoa_msd_ls_f32()
- * @param[in] passes, sigma   as aoa_solve_wls_f32()
+ * @param[in] passes, sigma   as aoa_solve_msd_wls_f32()
  * @param[out] work           scratch state (not NULL)
  * @param[out] out            result; NaN on error
  */
 aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
                            const float el[], size_t m, unsigned passes,
                            const float sigma[2], aoa_state_f32 *work,
-                           aoa_wls_result_f32 *out);
+                           aoa_msd_wls_result_f32 *out);
 aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
                            const double el[], size_t m, unsigned passes,
                            const double sigma[2], aoa_state_f64 *work,
-                           aoa_wls_result_f64 *out);
+                           aoa_msd_wls_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

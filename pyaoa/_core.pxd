@@ -45,12 +45,12 @@ cdef extern from "aoa3d.h" nogil:
         double sigma2_paper
         double sigma2
 
-    ctypedef struct aoa_wls_result_f32:
+    ctypedef struct aoa_msd_wls_result_f32:
         float position[3]
         float covariance[6]
         float sigma2
 
-    ctypedef struct aoa_wls_result_f64:
+    ctypedef struct aoa_msd_wls_result_f64:
         double position[3]
         double covariance[6]
         double sigma2
@@ -62,16 +62,16 @@ cdef extern from "aoa3d.h" nogil:
                            float el)
     aoa_status aoa_add_f64(aoa_state_f64 *s, const double *pos, double az,
                            double el)
-    aoa_status aoa_solve_msd_f32(const aoa_state_f32 *s, float *out)
-    aoa_status aoa_solve_msd_f64(const aoa_state_f64 *s, double *out)
+    aoa_status aoa_solve_msd_ls_f32(const aoa_state_f32 *s, float *out)
+    aoa_status aoa_solve_msd_ls_f64(const aoa_state_f64 *s, double *out)
     aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
                                  const float *init, aoa_cis_result_f32 *out)
     aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
                                  const double *init, aoa_cis_result_f64 *out)
-    aoa_status aoa_solve_wls_f32(const aoa_state_f32 *s, unsigned passes,
-                                 const float *sigma, aoa_wls_result_f32 *out)
-    aoa_status aoa_solve_wls_f64(const aoa_state_f64 *s, unsigned passes,
-                                 const double *sigma, aoa_wls_result_f64 *out)
+    aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
+                                 const float *sigma, aoa_msd_wls_result_f32 *out)
+    aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
+                                 const double *sigma, aoa_msd_wls_result_f64 *out)
 
     # One-shot API over arrays: `pos` is `const T pos[][3]` in C.
     aoa_status aoa_msd_ls_f32(const float (*pos)[3], const float *az,
@@ -89,11 +89,11 @@ cdef extern from "aoa3d.h" nogil:
     aoa_status aoa_msd_wls_f32(const float (*pos)[3], const float *az,
                                const float *el, size_t m, unsigned passes,
                                const float *sigma, aoa_state_f32 *work,
-                               aoa_wls_result_f32 *out)
+                               aoa_msd_wls_result_f32 *out)
     aoa_status aoa_msd_wls_f64(const double (*pos)[3], const double *az,
                                const double *el, size_t m, unsigned passes,
                                const double *sigma, aoa_state_f64 *work,
-                               aoa_wls_result_f64 *out)
+                               aoa_msd_wls_result_f64 *out)
 
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)

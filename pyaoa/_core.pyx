@@ -176,8 +176,8 @@ def msd_wls(const real[:, :, ::1] pos, const real[:, ::1] az,
     cdef real[:, ::1] out = out_a, cov = cov_a
     cdef real[::1] s2 = s2_a
     cdef int[::1] st = st_a
-    cdef aoa_wls_result_f32 res32
-    cdef aoa_wls_result_f64 res64
+    cdef aoa_msd_wls_result_f32 res32
+    cdef aoa_msd_wls_result_f64 res64
     cdef const real *sg = NULL
     cdef int j
     cdef void *work = malloc(sizeof(aoa_state_f32) if real is float

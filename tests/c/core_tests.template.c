@@ -213,7 +213,7 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
         for (i = 0; i < s->m; ++i) {
             CHECK(SFX(aoa_add)(&st, s->pos[i], s->az[i], s->el[i]) == AOA_OK);
         }
-        CHECK(SFX(aoa_solve_msd)(&st, o2.v) == AOA_OK);
+        CHECK(SFX(aoa_solve_msd_ls)(&st, o2.v) == AOA_OK);
         CHECK_MSG(memcmp(o.v, o2.v, sizeof o.v) == 0, "%s: incremental msd",
                   name);
         CHECK(SFX(guard3_ok)(&o2));
@@ -365,7 +365,7 @@ static void SFX(test_statuses)(void)
     CHECK(SFX(aoa_add)(NULL, p0, LIT(0.0), LIT(0.0)) == AOA_ERR_NULL);
     CHECK(SFX(aoa_reset)(&st) == AOA_OK);
     CHECK(SFX(aoa_add)(&st, NULL, LIT(0.0), LIT(0.0)) == AOA_ERR_NULL);
-    EXPECT_MSD(SFX(aoa_solve_msd)(NULL, o.v), AOA_ERR_NULL);
+    EXPECT_MSD(SFX(aoa_solve_msd_ls)(NULL, o.v), AOA_ERR_NULL);
     EXPECT_CIS(SFX(aoa_solve_cis)(NULL, 1u, NULL, &c.r), AOA_ERR_NULL);
 
     /* AOA_ERR_TOO_FEW: M = 0 and M = 1. */
@@ -377,7 +377,7 @@ static void SFX(test_statuses)(void)
                             &c.r),
                AOA_ERR_TOO_FEW);
     CHECK(SFX(aoa_reset)(&st) == AOA_OK);
-    EXPECT_MSD(SFX(aoa_solve_msd)(&st, o.v), AOA_ERR_TOO_FEW);
+    EXPECT_MSD(SFX(aoa_solve_msd_ls)(&st, o.v), AOA_ERR_TOO_FEW);
     EXPECT_CIS(SFX(aoa_solve_cis)(&st, 1u, NULL, &c.r), AOA_ERR_TOO_FEW);
 
     /* AOA_ERR_TOO_MANY: one-shot beyond the capacity, and a full state. */
@@ -596,15 +596,15 @@ static void SFX(test_wls)(void)
         CHECK(SFX(aoa_add)(&st, sc.pos[i], sc.az[i], sc.el[i]) == AOA_OK);
     }
 
-    EXPECT_WLS(SFX(aoa_solve_wls)(NULL, 1u, NULL, &w.r), AOA_ERR_NULL);
-    CHECK(SFX(aoa_solve_wls)(&st, 1u, NULL, NULL) == AOA_ERR_NULL);
+    EXPECT_WLS(SFX(aoa_solve_msd_wls)(NULL, 1u, NULL, &w.r), AOA_ERR_NULL);
+    CHECK(SFX(aoa_solve_msd_wls)(&st, 1u, NULL, NULL) == AOA_ERR_NULL);
     EXPECT_WLS(SFX(aoa_msd_wls)((const T(*)[3])sc.pos, sc.az, sc.el, sc.m,
                                 1u, NULL, NULL, &w.r),
                AOA_ERR_NULL);
     EXPECT_WLS(SFX(aoa_msd_wls)((const T(*)[3])sc.pos, sc.az, sc.el, 1, 1u,
                                 NULL, &edited, &w.r),
                AOA_ERR_TOO_FEW);
-    EXPECT_WLS(SFX(aoa_solve_wls)(&st, AOA_MAX_PASSES + 1u, NULL, &w.r),
+    EXPECT_WLS(SFX(aoa_solve_msd_wls)(&st, AOA_MAX_PASSES + 1u, NULL, &w.r),
                AOA_ERR_ITERATIONS);
     {
         const T bad[5][2] = {{LIT(0.0), LIT(0.01)},
@@ -613,7 +613,7 @@ static void SFX(test_wls)(void)
                              {LIT(0.01), (T)INFINITY},
                              {TINY_SIGMA, LIT(0.01)}};
         for (k = 0; k < 5; ++k) {
-            EXPECT_WLS(SFX(aoa_solve_wls)(&st, 1u, bad[k], &w.r),
+            EXPECT_WLS(SFX(aoa_solve_msd_wls)(&st, 1u, bad[k], &w.r),
                        AOA_ERR_SIGMA);
         }
     }
@@ -622,7 +622,7 @@ static void SFX(test_wls)(void)
     {
         const T sig[2] = {LIT(0.003), LIT(0.003)};
         SFX(armwls)(&w);
-        CHECK(SFX(aoa_solve_wls)(&st, 2u, sig, &w.r) == AOA_OK);
+        CHECK(SFX(aoa_solve_msd_wls)(&st, 2u, sig, &w.r) == AOA_OK);
         CHECK(w.r.sigma2 > LIT(0.05) && w.r.sigma2 < LIT(20.0));
         CHECK(SFX(guardwls_ok)(&w));
     }
@@ -631,18 +631,18 @@ static void SFX(test_wls)(void)
      * MSD-LS point is computed, then UAV 3's stored position moved onto it
      * (UAV 0 is at the origin, so world and relative coordinates agree). */
     SFX(arm3)(&o);
-    CHECK(SFX(aoa_solve_msd)(&st, o.v) == AOA_OK);
+    CHECK(SFX(aoa_solve_msd_ls)(&st, o.v) == AOA_OK);
     memcpy(&edited, &st, sizeof st);
     for (k = 0; k < 3; ++k) edited.rel[3][k] = o.v[k];
-    EXPECT_WLS(SFX(aoa_solve_wls)(&edited, 1u, NULL, &w.r),
+    EXPECT_WLS(SFX(aoa_solve_msd_wls)(&edited, 1u, NULL, &w.r),
                AOA_ERR_DEGENERATE);
-    EXPECT_WLS(SFX(aoa_solve_wls)(&edited, 0u, NULL, &w.r),
+    EXPECT_WLS(SFX(aoa_solve_msd_wls)(&edited, 0u, NULL, &w.r),
                AOA_ERR_DEGENERATE);
     /* A UAV straight above the estimate: the azimuth weight is capped and
      * the solve succeeds with a finite answer. */
     edited.rel[3][2] = o.v[2] + LIT(20.0);
     SFX(armwls)(&w);
-    CHECK(SFX(aoa_solve_wls)(&edited, 1u, NULL, &w.r) == AOA_OK);
+    CHECK(SFX(aoa_solve_msd_wls)(&edited, 1u, NULL, &w.r) == AOA_OK);
     CHECK(w.r.position[0] == w.r.position[0] && SFX(guardwls_ok)(&w));
 #undef EXPECT_WLS
 }

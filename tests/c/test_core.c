@@ -15,7 +15,7 @@
 #define TOL 2e-5
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
-#define WLS_RESULT aoa_wls_result_f32
+#define WLS_RESULT aoa_msd_wls_result_f32
 #define TINY_SIGMA 1e-30f
 #define AZ_LIMIT AOA_AZ_LIMIT_F32
 #define HALF_PI 1.57079637f
@@ -42,7 +42,7 @@
 #define TOL 1e-12
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
-#define WLS_RESULT aoa_wls_result_f64
+#define WLS_RESULT aoa_msd_wls_result_f64
 #define TINY_SIGMA 1e-200
 #define AZ_LIMIT AOA_AZ_LIMIT_F64
 #define HALF_PI 1.5707963267948966

@@ -4,7 +4,7 @@
  * tests/golden/README.md).  Every case runs twice, through the one-shot functions
  * (aoa_msd_ls_*, aoa_cis_*, aoa_msd_wls_* with a static work state) and
  * through the incremental API (aoa_reset_*, aoa_add_* per UAV, then
- * aoa_solve_msd_* / aoa_solve_cis_* / aoa_solve_wls_*); the status and
+ * aoa_solve_msd_ls_* / aoa_solve_cis_* / aoa_solve_msd_wls_*); the status and
  * every output (msd_wls: position, the 6 covariance values xx xy xz yy yz
  * zz, sigma2) must match exactly.
  *
@@ -234,7 +234,7 @@ static void expect_bits(const golden_case *c, const char *api,
             st = aoa_solve_cis_##SFX(&state, (unsigned)c->iterations, ini,    \
                                      &r);                                     \
         } else {                                                              \
-            st = aoa_solve_msd_##SFX(&state, out);                            \
+            st = aoa_solve_msd_ls_##SFX(&state, out);                            \
             memcpy(r.position, out, sizeof out);                              \
         }                                                                     \
         expect_status(c, "incremental", st);                                  \
@@ -256,10 +256,10 @@ DEFINE_RUN(float, uint32_t, f32)
 DEFINE_RUN(double, uint64_t, f64)
 
 /* MSD-WLS: one-shot aoa_msd_wls_* (static work state), then reset + add +
- * aoa_solve_wls_*; status, position, covariance and sigma2 bit for bit. */
+ * aoa_solve_msd_wls_*; status, position, covariance and sigma2 bit for bit. */
 #define DEFINE_RUN_WLS(T, SFX)                                                \
     static void expect_wls_##SFX(const golden_case *c, const char *api,       \
-                                 const aoa_wls_result_##SFX *r)               \
+                                 const aoa_msd_wls_result_##SFX *r)               \
     {                                                                         \
         uint64_t got[6];                                                      \
         int k;                                                                \
@@ -280,7 +280,7 @@ DEFINE_RUN(double, uint64_t, f64)
         static aoa_state_##SFX work, state;                                   \
         T sigma[2];                                                           \
         const T *sig = c->has_init ? sigma : NULL;                            \
-        aoa_wls_result_##SFX r;                                               \
+        aoa_msd_wls_result_##SFX r;                                               \
         unsigned long i;                                                      \
         int st;                                                               \
         for (i = 0; i < c->m; ++i) {                                          \
@@ -308,7 +308,7 @@ DEFINE_RUN(double, uint64_t, f64)
             return;                                                           \
         }                                                                     \
         memset(&r, 0xa5, sizeof r);                                           \
-        st = aoa_solve_wls_##SFX(&state, (unsigned)c->iterations, sig, &r);   \
+        st = aoa_solve_msd_wls_##SFX(&state, (unsigned)c->iterations, sig, &r);   \
         expect_status(c, "wls incremental", st);                              \
         expect_wls_##SFX(c, "wls incremental", &r);                           \
     }

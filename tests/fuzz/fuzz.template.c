@@ -25,7 +25,7 @@
  *  - AOA_OK carries only finite outputs (position, radius, sigma2_paper,
  *    sigma2, covariance), radius and the sigma2 estimates are >= 0;
  *  - on error every output the caller gave a buffer for is NaN;
- *  - the documented bit identities: msd_ls == reset + add... + solve_msd,
+ *  - the documented bit identities: msd_ls == reset + add... + solve_msd_ls,
  *    one-shot cis / msd_wls == the same incremental sequence, CIS with
  *    K = 0 and init NULL == MSD-LS, MSD-WLS with P = 0 == MSD-LS;
  *  - sincos: NaN beyond the limit, finite in [-1, 1] within it, exact
@@ -80,7 +80,7 @@
 #define T_FMT "%.9g"
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
-#define WLS_RESULT aoa_wls_result_f32
+#define WLS_RESULT aoa_msd_wls_result_f32
 #define REF_REAL double
 #define REF_SIN(x) sin(x)
 #define REF_COS(x) cos(x)
@@ -101,7 +101,7 @@
 #define T_FMT "%.17g"
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
-#define WLS_RESULT aoa_wls_result_f64
+#define WLS_RESULT aoa_msd_wls_result_f64
 #define REF_REAL long double
 #define REF_SIN(x) sinl(x)
 #define REF_COS(x) cosl(x)
@@ -975,15 +975,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 #if defined(FUZZ_TARGET_MSD_LS)
         ref = (T *)fz_galloc(3u * sizeof(T));
         fz_arm(ref, 3u);
-        if (st2 == AOA_OK) st2 = SFX(aoa_solve_msd)(fz_work2, ref);
+        if (st2 == AOA_OK) st2 = SFX(aoa_solve_msd_ls)(fz_work2, ref);
         if (st2 != st) {
-            fz_fail("aoa_msd_ls gave %s, reset + add + solve_msd gave %s "
+            fz_fail("aoa_msd_ls gave %s, reset + add + solve_msd_ls gave %s "
                     "(documented: same result)", aoa_status_name(st),
                     aoa_status_name(st2));
         }
         if (st == AOA_OK) {
             fz_same_bits(out, ref, 3u * sizeof(T),
-                         "aoa_msd_ls vs reset + add + aoa_solve_msd");
+                         "aoa_msd_ls vs reset + add + aoa_solve_msd_ls");
         }
         fz_gfree(ref);
 #elif defined(FUZZ_TARGET_CIS)
@@ -1010,14 +1010,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
 #else
         ref = (WLS_RESULT *)fz_galloc(sizeof *ref);
-        if (st2 == AOA_OK) st2 = SFX(aoa_solve_wls)(fz_work2, passes, sigma, ref);
+        if (st2 == AOA_OK) st2 = SFX(aoa_solve_msd_wls)(fz_work2, passes, sigma, ref);
         if (st2 != st) {
-            fz_fail("aoa_msd_wls gave %s, reset + add + solve_wls gave %s",
+            fz_fail("aoa_msd_wls gave %s, reset + add + solve_msd_wls gave %s",
                     aoa_status_name(st), aoa_status_name(st2));
         }
         if (st == AOA_OK) {
             fz_same_bits(out, ref, sizeof *ref,
-                         "aoa_msd_wls vs reset + add + aoa_solve_wls");
+                         "aoa_msd_wls vs reset + add + aoa_solve_msd_wls");
         }
         fz_gfree(ref);
         if (passes == 0u && st == AOA_OK) {
@@ -1053,7 +1053,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 /*
  * A sequence of operations on one state: reset, add (one UAV: raw, mixed or
  * from a plausible scene), bulk add (a whole scene, up to past the
- * capacity), solve_msd / solve_cis / solve_wls with bytes-chosen K, passes,
+ * capacity), solve_msd_ls / solve_cis / solve_msd_wls with bytes-chosen K, passes,
  * init and sigma, and the NULL-pointer forms.  A shadow copy of the UAVs
  * accepted since the last reset lets every solve be compared with the
  * one-shot form over the same arrays (documented: the same bits).
@@ -1166,27 +1166,27 @@ static void fz_do_msd(STATE *s, int null_state, int null_out)
     expected = (null_state || null_out) ? AOA_ERR_NULL
                : s->m < AOA_MIN_UAVS    ? AOA_ERR_TOO_FEW
                                         : FZ_SOLVE;
-    st = SFX(aoa_solve_msd)(null_state ? NULL : s, null_out ? NULL : out);
-    VLOG("  solve_msd (m %lu)%s%s -> %s\n", (unsigned long)s->m,
+    st = SFX(aoa_solve_msd_ls)(null_state ? NULL : s, null_out ? NULL : out);
+    VLOG("  solve_msd_ls (m %lu)%s%s -> %s\n", (unsigned long)s->m,
          null_state ? " s=NULL" : "", null_out ? " out=NULL" : "",
          aoa_status_name(st));
-    fz_check_status(st, SET_MSD, "aoa_solve_msd");
-    fz_check_expected(st, expected, SET_MSD_SOLVE, "aoa_solve_msd");
-    fz_gcheck(out, 3u * sizeof(T), "solve_msd out");
+    fz_check_status(st, SET_MSD, "aoa_solve_msd_ls");
+    fz_check_expected(st, expected, SET_MSD_SOLVE, "aoa_solve_msd_ls");
+    fz_gcheck(out, 3u * sizeof(T), "solve_msd_ls out");
     fz_gcheck(s, sizeof *s, "state");
-    fz_state_unchanged(s, "aoa_solve_msd");
-    if (!null_out) fz_check_values(out, 3, st, "aoa_solve_msd: position");
+    fz_state_unchanged(s, "aoa_solve_msd_ls");
+    if (!null_out) fz_check_values(out, 3, st, "aoa_solve_msd_ls: position");
     if (!null_state && !null_out && s->m <= AOA_MAX_UAVS) {
         fz_oneshot_prepare(&c);
         fz_arm(ref, 3u);
         st2 = SFX(aoa_msd_ls)((const T(*)[3])c.pos, c.az, c.el, c.m, ref);
         if (st2 != st) {
-            fz_fail("aoa_solve_msd gave %s, aoa_msd_ls over the same UAVs "
+            fz_fail("aoa_solve_msd_ls gave %s, aoa_msd_ls over the same UAVs "
                     "%s", aoa_status_name(st), aoa_status_name(st2));
         }
         if (st == AOA_OK) {
             fz_same_bits(out, ref, 3u * sizeof(T),
-                         "aoa_solve_msd vs aoa_msd_ls");
+                         "aoa_solve_msd_ls vs aoa_msd_ls");
         }
         fz_scene_free(&c);
     }
@@ -1263,30 +1263,30 @@ static void fz_do_wls(STATE *s, fz_src *src, int mode, int null_state,
                : s->m < AOA_MIN_UAVS    ? AOA_ERR_TOO_FEW
                : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
                                          : fz_expect_sigma(sigma);
-    st = SFX(aoa_solve_wls)(null_state ? NULL : s, passes, sigma,
+    st = SFX(aoa_solve_msd_wls)(null_state ? NULL : s, passes, sigma,
                             null_out ? NULL : out);
-    VLOG("  solve_wls (m %lu) P %u%s%s -> %s\n", (unsigned long)s->m, passes,
+    VLOG("  solve_msd_wls (m %lu) P %u%s%s -> %s\n", (unsigned long)s->m, passes,
          null_state ? " s=NULL" : "", null_out ? " out=NULL" : "",
          aoa_status_name(st));
     if (fz_verbose) fz_dump_vec("    sigma", sigma, 2);
-    fz_check_status(st, SET_WLS, "aoa_solve_wls");
-    fz_check_expected(st, expected, SET_WLS_SOLVE, "aoa_solve_wls");
-    fz_gcheck(out, sizeof *out, "solve_wls out");
+    fz_check_status(st, SET_WLS, "aoa_solve_msd_wls");
+    fz_check_expected(st, expected, SET_WLS_SOLVE, "aoa_solve_msd_wls");
+    fz_gcheck(out, sizeof *out, "solve_msd_wls out");
     fz_gcheck(s, sizeof *s, "state");
-    fz_state_unchanged(s, "aoa_solve_wls");
-    if (!null_out) fz_check_wls(out, st, "aoa_solve_wls");
+    fz_state_unchanged(s, "aoa_solve_msd_wls");
+    if (!null_out) fz_check_wls(out, st, "aoa_solve_msd_wls");
     if (!null_state && !null_out && s->m >= AOA_MIN_UAVS) {
         fz_oneshot_prepare(&c);
         fz_dirty(fz_work2, src);
         st2 = SFX(aoa_msd_wls)((const T(*)[3])c.pos, c.az, c.el, c.m, passes,
                                sigma, fz_work2, ref);
         if (st2 != st) {
-            fz_fail("aoa_solve_wls gave %s, aoa_msd_wls over the same UAVs "
+            fz_fail("aoa_solve_msd_wls gave %s, aoa_msd_wls over the same UAVs "
                     "%s", aoa_status_name(st), aoa_status_name(st2));
         }
         if (st == AOA_OK) {
             fz_same_bits(out, ref, sizeof *ref,
-                         "aoa_solve_wls vs aoa_msd_wls");
+                         "aoa_solve_msd_wls vs aoa_msd_wls");
         }
         fz_gcheck(fz_work2, sizeof(STATE), "aoa_msd_wls work");
         fz_scene_free(&c);
