@@ -1,0 +1,104 @@
+"""Each estimator described once: the table the generic parts read.
+
+One :class:`Estimator` entry per estimator says what a call takes and what it
+returns.  The result classes, the Python front ends, the golden-vector
+reader and writer and the study's report categories read this table instead
+of spelling the field list out again; a new estimator adds one entry here
+(and its C template, its reference function and its tests).
+
+Shapes are per case (the batch dimensions come in front): ``(3,)`` for a
+position, ``(3, 3)`` for a covariance, ``()`` for a scalar.  ``golden_width``
+is how many values the field has on its line of a golden file (a covariance
+is stored as its upper triangle: 6 values).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Dict, Optional, Tuple
+
+
+@dataclass(frozen=True)
+class Field:
+    """One output of an estimator."""
+
+    name: str
+    shape: Tuple[int, ...]
+    doc: str
+
+    @property
+    def golden_width(self) -> int:
+        """Values on this field's golden line (upper triangle for 3x3)."""
+        if self.shape == (3, 3):
+            return 6
+        n = 1
+        for d in self.shape:
+            n *= d
+        return n
+
+
+@dataclass(frozen=True)
+class Count:
+    """The estimator's integer count option (K iterations, P passes)."""
+
+    name: str          # Python keyword: "iterations", "passes"
+    default: int
+    limit_name: str    # the C macro bounding it: AOA_MAX_ITERATIONS, ...
+
+
+@dataclass(frozen=True)
+class Extra:
+    """An optional per-case input vector (CIS start point, WLS sigmas)."""
+
+    name: str          # Python keyword and golden line keyword
+    width: int         # values per case
+
+
+@dataclass(frozen=True)
+class Estimator:
+    """Everything generic code needs to know about one estimator."""
+
+    name: str                      # "msd_ls": Python function, C stem, golden tag
+    title: str                     # "MSD-LS": for people
+    result_class: str              # name of the result dataclass
+    fields: Tuple[Field, ...]      # outputs besides status, in golden order
+    count: Optional[Count] = None
+    extra: Optional[Extra] = None
+
+    @property
+    def field_names(self) -> Tuple[str, ...]:
+        return tuple(f.name for f in self.fields)
+
+
+_POSITION = Field("position", (3,), "estimated source position; NaN where status != 0")
+
+ESTIMATORS: Dict[str, Estimator] = {
+    e.name: e
+    for e in (
+        Estimator(
+            name="msd_ls", title="MSD-LS", result_class="MSDResult",
+            fields=(_POSITION,),
+        ),
+        Estimator(
+            name="cis", title="CIS", result_class="CISResult",
+            fields=(
+                _POSITION,
+                Field("radius", (), "mean distance of the estimate to the 2M planes (the paper's r)"),
+                Field("sigma2_paper", (), "the paper's noise-variance estimate as printed, rad^2 (about M times too large)"),
+                Field("sigma2", (), "consistent angle-noise variance estimate, rad^2"),
+            ),
+            count=Count("iterations", 3, "AOA_MAX_ITERATIONS"),
+            extra=Extra("init", 3),
+        ),
+        Estimator(
+            name="msd_wls", title="MSD-WLS", result_class="WLSResult",
+            fields=(
+                _POSITION,
+                Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric"),
+                Field("sigma2", (), "estimated angle-noise variance, rad^2 (normalised residual variance when sigma is given)"),
+            ),
+            count=Count("passes", 1, "AOA_MAX_PASSES"),
+            extra=Extra("sigma", 2),
+        ),
+    )
+}
