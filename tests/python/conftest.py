@@ -8,11 +8,21 @@ Run them from outside the repository, e.g.::
     cd /tmp && python -m pytest /work/main/tests/python -q -p no:cacheprovider
 """
 
+import os
+import sys
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+
+# The study and the benchmark harness are not part of the wheel: they run
+# from the checkout.  Put their folders on sys.path for the tests, and tell
+# subprocesses (``python -m pyaoa reproduce`` / ``bench``) where it is.
+for _sub in ("study", "bench"):
+    if str(REPO / _sub) not in sys.path:
+        sys.path.insert(0, str(REPO / _sub))
+os.environ["AOA3D_CHECKOUT"] = str(REPO)
 
 
 def _check_installed():

@@ -71,7 +71,7 @@ def test_status_name_matches_python_table():
 def test_lazy_submodules():
     import pyaoa.reference  # noqa: F401  (must import, pure NumPy)
 
-    assert pyaoa.scenario.__name__ == "pyaoa.scenario"
+    assert pyaoa.reference.__name__ == "pyaoa.reference"
     with pytest.raises(AttributeError):
         pyaoa.no_such_thing
 

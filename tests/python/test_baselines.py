@@ -1,11 +1,11 @@
-"""Tests of pyaoa.scenario, pyaoa.crlb and pyaoa.baselines (NumPy reference code)."""
+"""Tests of pyaoa_study.scenario, .crlb and .baselines (NumPy reference code)."""
 
 import numpy as np
 import pytest
 
-from pyaoa.baselines import _msd_ls, br_ple, conventional_ls, mle
-from pyaoa.crlb import angles_jacobian, crlb, crlb_trace, fisher_information
-from pyaoa.scenario import paper_scenario, true_angles, wrap_angle
+from pyaoa_study.baselines import _msd_ls, br_ple, conventional_ls, mle
+from pyaoa_study.crlb import angles_jacobian, crlb, crlb_trace, fisher_information
+from pyaoa_study.scenario import paper_scenario, true_angles, wrap_angle
 
 
 def _mse(est, source):

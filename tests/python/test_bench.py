@@ -16,7 +16,7 @@ import pytest
 import pyaoa
 import pyaoa.cli_bench  # noqa: F401  (registers the subcommand)
 from pyaoa import bench, cli
-from pyaoa.scenario import paper_scenario
+from pyaoa_study.scenario import paper_scenario
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -90,7 +90,7 @@ def test_user_baselines_agree_with_pyaoa():
 
 def test_scipy_mle_agrees_with_gauss_newton():
     pytest.importorskip("scipy")
-    from pyaoa.baselines import mle
+    from pyaoa_study.baselines import mle
 
     sc = paper_scenario(5, m=8, rng=4)
     p, a, e = sc.positions, sc.azimuth, sc.elevation

@@ -1,4 +1,5 @@
-"""Tests of the experiments (pyaoa.experiments) and ``pyaoa reproduce``.
+"""Tests of the study (pyaoa_study: experiments, claims, report) and of
+``pyaoa reproduce``.
 
 Small trial counts; every statistical assertion states its margin in units
 of the Monte Carlo standard error measured in the same run, and the trial
@@ -17,9 +18,15 @@ import numpy as np
 import pytest
 
 import pyaoa
-from pyaoa import experiments as E
-from pyaoa import reproduce as R
-from pyaoa.scenario import paper_scenario
+from pyaoa_study import claims as CL
+from pyaoa_study import cli as CLI
+from pyaoa_study import experiments as E
+from pyaoa_study import figures as FIG
+from pyaoa_study import methods as MT
+from pyaoa_study import report as REP
+from pyaoa_study import reproduce as R
+from pyaoa_study import stats as S
+from pyaoa_study.scenario import paper_scenario
 
 STATS = {"n", "n_fail", "mse", "mse_db", "mse_se_db", "median_db", "p99_db"}
 
@@ -32,7 +39,7 @@ def _cols(rows):
 # helpers
 
 def test_error_stats_counts_failures():
-    st = E.error_stats([1.0, 2.0, np.nan, np.inf, 3.0])
+    st = S.error_stats([1.0, 2.0, np.nan, np.inf, 3.0])
     assert st["n"] == 3 and st["n_fail"] == 2
     assert st["mse"] == pytest.approx(2.0)
     assert st["mse_db"] == pytest.approx(10 * math.log10(2.0))
@@ -42,23 +49,23 @@ def test_error_stats_counts_failures():
 def test_paired_difference_and_its_error():
     rng = np.random.default_rng(0)
     a = rng.chisquare(3, 4000)
-    d, se = E.paired_db_diff(2.0 * a, a)  # exactly 3.01 dB, no spread
+    d, se = S.paired_db_diff(2.0 * a, a)  # exactly 3.01 dB, no spread
     assert d == pytest.approx(10 * math.log10(2.0))
     assert se == pytest.approx(0.0, abs=1e-12)
-    d, se = E.paired_db_diff(a, rng.chisquare(3, 4000))
+    d, se = S.paired_db_diff(a, rng.chisquare(3, 4000))
     assert abs(d) <= 4 * se and 0 < se < 0.3
 
 
 def test_chi2_and_f_helpers():
-    assert E.chi2_3_quantile(0.95) == pytest.approx(E.CHI2_3_Q95, rel=1e-9)
-    assert float(E.chi2_3_cdf(E.CHI2_3_Q95)) == pytest.approx(0.95, abs=1e-12)
+    assert S.chi2_3_quantile(0.95) == pytest.approx(S.CHI2_3_Q95, rel=1e-9)
+    assert float(S.chi2_3_cdf(S.CHI2_3_Q95)) == pytest.approx(0.95, abs=1e-12)
     # reference values from scipy.stats.f.sf (F(3, d2) -> chi2(3)/3)
-    assert E.f_tail(E.CHI2_3_Q95 / 3, 3, 37) == pytest.approx(0.0662846807, abs=1e-8)
-    assert E.f_tail(E.CHI2_3_Q95 / 3, 3, 1000) == pytest.approx(0.0505970252, abs=1e-8)
-    assert E.f_tail(1.0, 3, 10) == pytest.approx(0.4323372030, abs=1e-8)
-    mean, frac = E.nees_reference(20, estimated=True)
+    assert S.f_tail(S.CHI2_3_Q95 / 3, 3, 37) == pytest.approx(0.0662846807, abs=1e-8)
+    assert S.f_tail(S.CHI2_3_Q95 / 3, 3, 1000) == pytest.approx(0.0505970252, abs=1e-8)
+    assert S.f_tail(1.0, 3, 10) == pytest.approx(0.4323372030, abs=1e-8)
+    mean, frac = S.nees_reference(20, estimated=True)
     assert mean == pytest.approx(3 * 37 / 35) and 0.05 < frac < 0.08
-    assert E.nees_reference(20, estimated=False) == (3.0, 0.05)
+    assert S.nees_reference(20, estimated=False) == (3.0, 0.05)
 
 
 def test_run_methods_counts_failures_never_drops():
@@ -66,22 +73,27 @@ def test_run_methods_counts_failures_never_drops():
     az = scen.azimuth.copy()
     az[2, 0] = np.nan  # one broken trial: the core must report it
     scen = replace(scen, azimuth=az)
-    runs = E.run_methods(scen, ["MSD-LS", "CIS K=3", "MSD-WLS P=1", "MLE"])
+    runs = MT.run_methods(scen, ["MSD-LS", "CIS K=3", "MSD-WLS P=1", "MLE"])
     for name in ("MSD-LS", "CIS K=3", "MSD-WLS P=1"):
         sq = runs[name]["sq"]
         assert sq.shape == (6,)
         assert np.isnan(sq[2]) and np.isfinite(np.delete(sq, 2)).all(), name
-        st = E.error_stats(sq)
+        st = S.error_stats(sq)
         assert (st["n"], st["n_fail"]) == (5, 1), name
 
 
-def test_msd_wls_is_the_public_function():
+def test_core_methods_are_the_public_functions():
     scen = paper_scenario(4, m=10, sigma2_db=-30, rng=1)
-    a = E.msd_wls(scen.positions, scen.azimuth, scen.elevation, passes=1)
+    pos, flagged = MT.method_fn("MSD-WLS P=1")(scen)
     b = pyaoa.msd_wls(scen.positions, scen.azimuth, scen.elevation, passes=1,
                       on_error="nan")
-    np.testing.assert_array_equal(a.position, b.position)
-    np.testing.assert_array_equal(a.covariance, b.covariance)
+    np.testing.assert_array_equal(pos, b.position)
+    assert flagged == 0
+    pos, _ = MT.method_fn("CIS K=3")(scen)
+    c = pyaoa.cis(scen.positions, scen.azimuth, scen.elevation, iterations=3)
+    np.testing.assert_array_equal(pos, c.position)
+    with pytest.raises(ValueError, match="unknown method"):
+        MT.method_fn("CIS")
 
 
 # --------------------------------------------------------------------------
@@ -118,7 +130,7 @@ def test_fig5_columns_and_summary():
     # K = 0 from the MSD-LS start is MSD-LS, bit for bit
     scen = paper_scenario(40, m=20, sigma2_db=-20.0, rng=E._rng(1, "fig5", 0))
     m = pyaoa.msd_ls(scen.positions, scen.azimuth, scen.elevation)
-    want = E.error_stats(np.sum((m.position - scen.source) ** 2, -1))["mse_db"]
+    want = S.error_stats(np.sum((m.position - scen.source) ** 2, -1))["mse_db"]
     assert s["ls_k0_db"] == want
 
 
@@ -183,12 +195,12 @@ def test_msd_wls_near_crlb_at_minus_30_db():
 
 def test_claims_table_from_small_run():
     res = R.run_experiments(["fig3", "fig5", "noise"], trials=60, seed=2)
-    claims = R.evaluate_claims(res)
+    claims = CL.evaluate_claims(res)
     assert [c["claim"] for c in claims] == [f"C{i}" for i in range(1, 8)]
     for c in claims:
         assert c["verdict"] in ("holds", "partly", "does not hold")
         assert c["measured"] and c["criterion"] and c["statement"]
-    part = R.evaluate_claims({"fig5": res["fig5"], "_seconds": {}})
+    part = CL.evaluate_claims({"fig5": res["fig5"], "_seconds": {}})
     assert [c["verdict"] for c in part][:4] == ["not measured"] * 4
 
 
@@ -204,7 +216,7 @@ def test_default_out_dir(tmp_path):
 
 def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
     res = R.run_experiments(["noise"], trials=20, seed=1)
-    monkeypatch.setattr(R, "_mpl", lambda: None)
+    monkeypatch.setattr(FIG, "_mpl", lambda: None)
     meta = {"command": "pyaoa reproduce", "seed": 1, "trials": 20,
             "quick": True, "figures": ["noise"], "date": "today",
             "machine": "test", "versions": {}, "wall": 0.0}
@@ -219,13 +231,10 @@ def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
     assert (tmp_path / "data" / "noise.csv").is_file()
 
 
-def test_cli_quick(tmp_path):
-    out = tmp_path / "out"
-    p = subprocess.run([sys.executable, "-m", "pyaoa", "reproduce", "--quick",
-                        "--out", str(out)], capture_output=True, text=True,
-                       cwd=tmp_path, timeout=120, env=dict(os.environ))
-    assert p.returncode == 0, p.stderr
-    assert "fig3" in p.stderr and "done" in p.stderr  # progress on stderr
+def _check_quick_outputs(out, stderr):
+    """What a --quick run leaves behind: every CSV, the report with its
+    seven claims, progress on stderr, figures when matplotlib is there."""
+    assert "fig3" in stderr and "done" in stderr  # progress on stderr
     for name in ("fig3.csv", "fig3_clipping.csv", "fig4.csv", "fig5.csv",
                  "fig5_summary.csv", "noise.csv", "wls.csv",
                  "wls_nees_hist.csv", "timing.csv", "claims.csv"):
@@ -239,9 +248,59 @@ def test_cli_quick(tmp_path):
     assert [ln.split("|")[1].strip() for ln in claim_rows] == \
         [f"C{i}" for i in range(1, 8)]
     assert "pyaoa reproduce" in md and "--quick" in md
+    # every placeholder filled, every block marker consumed
+    assert "$" not in md and "<!--" not in md
+    for heading in ("## How it was produced", "## Claims",
+                    "## Fig. 3: MSE vs noise level", "## Fig. 4:",
+                    "## Fig. 5: CIS convergence", "## Noise-level estimate",
+                    "## MSD-WLS: efficiency", "## Timing (same run)",
+                    "## Recommendation per use case",
+                    "## Failures and flagged cases"):
+        assert heading in md, heading
     try:
         import matplotlib  # noqa: F401
     except ImportError:
         assert "not drawn" in md
     else:
         assert (out / "figures" / "fig3.png").is_file()
+        assert "![Fig. 3](figures/fig3.png)" in md
+
+
+def test_main_quick_in_process(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert CLI.main(["--quick", "--trials", "40", "--out", str(out)]) == 0
+    cap = capsys.readouterr()
+    assert [ln.split(":")[0] for ln in cap.out.splitlines()] == \
+        [f"C{i}" for i in range(1, 8)]
+    _check_quick_outputs(out, cap.err)
+
+
+def test_main_options(capsys):
+    assert CLI.main(["--help"]) == 0
+    assert "--trials" in capsys.readouterr().out
+    assert CLI.main(["--trials", "1"]) == 2
+    assert "must be >= 2" in capsys.readouterr().err
+    assert CLI.main(["--figure", "fig9"]) == 2
+
+
+def test_template_blocks():
+    text = "a\n<!-- if x -->\nb\n<!-- if not y -->\nc\n<!-- endif -->\n<!-- endif -->\nd"
+    assert REP.strip_blocks(text, {"x": True, "y": False}) == "a\nb\nc\nd"
+    assert REP.strip_blocks(text, {"x": True, "y": True}) == "a\nb\nd"
+    assert REP.strip_blocks(text, {"x": False, "y": False}) == "a\nd"
+    with pytest.raises(KeyError, match="y"):
+        REP.strip_blocks(text, {"x": True})
+    # inside a dropped block, the names need no facts
+    assert REP.strip_blocks(text, {"x": False}) == "a\nd"
+    with pytest.raises(ValueError, match="not closed"):
+        REP.strip_blocks("<!-- if x -->\nb", {"x": True})
+
+
+def test_cli_quick(tmp_path):
+    """``python -m pyaoa reproduce`` (pyaoa's CLI loading this package)."""
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "pyaoa", "reproduce", "--quick",
+                        "--out", str(out)], capture_output=True, text=True,
+                       cwd=tmp_path, timeout=120, env=dict(os.environ))
+    assert p.returncode == 0, p.stderr
+    _check_quick_outputs(out, p.stderr)

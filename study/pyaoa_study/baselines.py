@@ -2,7 +2,7 @@
 
 All functions take ``positions`` (..., M, 3), ``azimuth`` and ``elevation``
 (..., M) in radians, with the project's convention (bearing from the source to
-the UAV, see :mod:`pyaoa.scenario`), and are vectorised over the leading batch
+the UAV, see :mod:`pyaoa_study.scenario`), and are vectorised over the leading batch
 dimensions: no Python loop runs over cases, only over iterations.
 
 The estimators are those the paper (Shi et al.) compares against in Fig. 3
@@ -104,8 +104,9 @@ def conventional_ls(positions, azimuth, elevation):
                                                    + tan(ph) sin(th) y_m - z_m
 
     The paper attributes its LS baseline to Badriasl & Dogancay (2014) without
-    giving equations; this tan-form is our most literal reading (NOTES point
-    5). Its rows are not normalised, so planes with theta near +-pi/2 or large
+    giving its equations; the paper's own plane equations `plane1`/`plane2`,
+    solved by ordinary LS without normalising the rows, are the most literal
+    reading, and that is what this function does. Its rows are not normalised, so planes with theta near +-pi/2 or large
     |phi| get enormous weight: that is why it is worse than MSD-LS, which
     solves the same planes with unit normals. An elevation of exactly
     +-pi/2 (e.g. clipped by ``paper_scenario``) gives tan(ph) ~ 1.6e16 and
@@ -322,7 +323,8 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     Y. Wang and K. C. Ho, "An asymptotically efficient estimator in
     closed-form for 3-D AOA localization using a sensor network", IEEE Trans.
     Wireless Commun., 14(12), 2015. The stages above are our reconstruction
-    from that description (the Shi et al. paper only cites it, NOTES point 6).
+    from that description (Shi et al. cite it for BR-PLE but print none of
+    its equations).
     """
     pos, az, el, batch = _as_batch(positions, azimuth, elevation)
     kappa = _sigma_ratio2(sigma_az, sigma_el)
@@ -380,6 +382,34 @@ def _gn_step(pos, az, el, u, w_az, w_el):
     return np.where(np.isfinite(step), step, 0.0)
 
 
+def _angle_weights(sigma, batch, n, m):
+    """Per-angle weights 1/sigma^2 as (n, m); ones when sigma is None."""
+    if sigma is None:
+        return np.ones((n, m))
+    w = 1.0 / np.square(np.asarray(sigma, dtype=np.float64))
+    return np.broadcast_to(w, batch + (m,)).reshape(n, m)
+
+
+def _halve_steps(args, ws, u, cost, step, max_halvings):
+    """Step halving: shrink each case's Gauss-Newton step until the cost does
+    not increase (at most ``max_halvings`` times).  Returns the step factors,
+    the candidates, their costs and the cases still worse than ``cost``."""
+    alpha = np.ones(u.shape[0])
+    cand = u + step
+    cand_cost = _cost(*args, cand, *ws)
+    worse = ~(cand_cost <= cost)
+    for _h in range(int(max_halvings)):
+        if not worse.any():
+            break
+        alpha[worse] *= 0.5
+        sub = np.flatnonzero(worse)
+        cand[sub] = u[sub] + alpha[sub, None] * step[sub]
+        cand_cost[sub] = _cost(*(a[sub] for a in args), cand[sub],
+                               *(w[sub] for w in ws))
+        worse[sub] = ~(cand_cost[sub] <= cost[sub])
+    return alpha, cand, cand_cost, worse
+
+
 def mle(positions, azimuth, elevation, sigma_az=None, sigma_el=None, init=None,
         max_iter=50, tol=1e-10, max_halvings=30):
     """Maximum-likelihood estimate by Gauss-Newton on the angle residuals.
@@ -422,10 +452,8 @@ def mle(positions, azimuth, elevation, sigma_az=None, sigma_el=None, init=None,
     """
     pos, az, el, batch = _as_batch(positions, azimuth, elevation)
     n, m = az.shape
-    w_az = np.ones((n, m)) if sigma_az is None else np.broadcast_to(
-        1.0 / np.square(np.asarray(sigma_az, dtype=np.float64)), batch + (m,)).reshape(n, m)
-    w_el = np.ones((n, m)) if sigma_el is None else np.broadcast_to(
-        1.0 / np.square(np.asarray(sigma_el, dtype=np.float64)), batch + (m,)).reshape(n, m)
+    w_az = _angle_weights(sigma_az, batch, n, m)
+    w_el = _angle_weights(sigma_el, batch, n, m)
     if init is None:
         u = _msd_ls_flat(pos, az, el)
     else:
@@ -442,19 +470,8 @@ def mle(positions, azimuth, elevation, sigma_az=None, sigma_el=None, init=None,
         args = (pos[idx], az[idx], el[idx])
         ws = (w_az[idx], w_el[idx])
         step = _gn_step(*args, u[idx], *ws)
-        alpha = np.ones(idx.size)
-        cand = u[idx] + step
-        cand_cost = _cost(*args, cand, *ws)
-        worse = ~(cand_cost <= cost[idx])
-        for _h in range(int(max_halvings)):
-            if not worse.any():
-                break
-            alpha[worse] *= 0.5
-            sub = np.flatnonzero(worse)
-            cand[sub] = u[idx[sub]] + alpha[sub, None] * step[sub]
-            cand_cost[sub] = _cost(pos[idx[sub]], az[idx[sub]], el[idx[sub]],
-                                   cand[sub], w_az[idx[sub]], w_el[idx[sub]])
-            worse[sub] = ~(cand_cost[sub] <= cost[idx[sub]])
+        alpha, cand, cand_cost, worse = _halve_steps(
+            args, ws, u[idx], cost[idx], step, max_halvings)
         take = ~worse
         u[idx[take]] = cand[take]
         cost[idx[take]] = cand_cost[take]

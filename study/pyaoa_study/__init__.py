@@ -1,0 +1,28 @@
+"""pyaoa_study: the paper study of aoa3d, a client of the ``pyaoa`` library.
+
+Reruns the simulations of Shi, Li, Wu, Yan and Shu, "Low-Complexity
+Three-Dimensional AOA-Cross Geometric Center Localization Methods via
+Multi-UAV network" (Section V: Figs. 3-5, the noise-level estimate), adds
+the evidence for MSD-WLS, decides the paper's claims C1-C7 from the
+measurements, and writes ``docs/REPRODUCTION.md``.  It uses only the public
+API of ``pyaoa`` (``msd_ls``, ``cis``, ``msd_wls``, the status codes).
+
+Modules, by what they hold:
+
+* :mod:`~pyaoa_study.scenario`: the paper's Monte Carlo geometry and noise;
+* :mod:`~pyaoa_study.crlb`: the Cramer-Rao bound from the measurement model;
+* :mod:`~pyaoa_study.baselines`: conventional LS, BR-PLE and the MLE
+  (NumPy), the methods the paper compares against;
+* :mod:`~pyaoa_study.methods`: every estimator by its table name;
+* :mod:`~pyaoa_study.stats`: errors in dB, standard errors, NEES references;
+* :mod:`~pyaoa_study.experiments`: one function per experiment, plain data;
+* :mod:`~pyaoa_study.claims`: criteria and verdicts of C1-C7;
+* :mod:`~pyaoa_study.figures`: the PNG figures (matplotlib, optional);
+* :mod:`~pyaoa_study.report`: the facts of REPRODUCTION.md, rendered from
+  ``docs/templates/REPRODUCTION.md.in``;
+* :mod:`~pyaoa_study.reproduce`: run, then write CSVs, figures, report;
+* :mod:`~pyaoa_study.cli`: the ``reproduce`` subcommand, ``main(argv)``.
+
+Run from a checkout with ``<repo>/study`` on ``sys.path`` (``python -m
+pyaoa reproduce`` does that), or ``python -m pyaoa_study``.
+"""

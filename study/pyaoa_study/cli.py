@@ -1,0 +1,157 @@
+"""The ``reproduce`` subcommand: ``python -m pyaoa reproduce [options]``.
+
+:func:`main` takes the arguments after the subcommand's name, parses them
+(argparse; ``--help`` included) and runs the study: progress on stderr, one
+line per claim verdict on stdout, and the outputs of
+:func:`pyaoa_study.reproduce.write_outputs`.  It returns the exit code: 0
+done, 1 the study could not run (one line ``pyaoa: error: ...`` on
+stderr, never a traceback), 2 bad options (argparse's message), 130
+interrupted.  ``python -m pyaoa_study`` runs it too.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import sys
+import time
+from pathlib import Path
+from typing import List, Optional
+
+from .experiments import DEFAULT_TRIALS
+from .reproduce import FIGURES, default_out_dir, machine, versions, write_outputs
+
+__all__ = ["QUICK_TRIALS", "build_parser", "main"]
+
+#: trials per point with ``--quick`` (unless ``--trials`` is given)
+QUICK_TRIALS = 300
+
+HELP = ("rerun the paper's simulations (Figs. 3-5, noise estimate, MSD-WLS "
+        "evidence) and write CSVs, figures and REPRODUCTION.md with the "
+        "claims table")
+
+
+class StudyError(Exception):
+    """The study cannot run: reported as one line, exit code 1."""
+
+
+def _int_from(lowest: int):
+    """argparse type: an integer >= ``lowest``."""
+    def parse(s: str) -> int:
+        try:
+            v = int(s)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {s!r}") from None
+        if v < lowest:
+            raise argparse.ArgumentTypeError(f"must be >= {lowest}, got {v}")
+        return v
+    return parse
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The subcommand's options, on ``p``."""
+    p.add_argument("--trials", type=_int_from(2), default=None, metavar="N",
+                   help=f"Monte Carlo trials per point (default "
+                   f"{DEFAULT_TRIALS}, the paper's; {QUICK_TRIALS} with "
+                   "--quick)")
+    p.add_argument("--figure", choices=FIGURES + ("all",), default="all",
+                   help="which experiment to run (default all)")
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help="output directory (default: docs when run from the "
+                   "repository root, else ./aoa-reproduction)")
+    p.add_argument("--seed", type=int, default=1, metavar="S",
+                   help="base seed of every experiment's generators "
+                   "(default 1)")
+    p.add_argument("--quick", action="store_true",
+                   help=f"small run ({QUICK_TRIALS} trials per point) to "
+                   "check the pipeline; not for conclusions")
+
+
+def build_parser(prog: str = "pyaoa reproduce") -> argparse.ArgumentParser:
+    """The argparse parser of the subcommand."""
+    p = argparse.ArgumentParser(prog=prog, description=HELP)
+    add_arguments(p)
+    return p
+
+
+def _check_core() -> None:
+    import pyaoa
+
+    try:
+        pyaoa.msd_ls  # noqa: B018 -- raises ImportError without the extension
+    except ImportError as e:
+        raise StudyError(f"{e}") from None
+
+
+def _command(args: argparse.Namespace) -> str:
+    """The command line that reproduces this run, for the report."""
+    cmd = ["python -m pyaoa", "reproduce"]
+    if args.trials is not None:
+        cmd += ["--trials", str(args.trials)]
+    if args.figure != "all":
+        cmd += ["--figure", args.figure]
+    if args.out:
+        cmd += ["--out", args.out]
+    if args.seed != 1:
+        cmd += ["--seed", str(args.seed)]
+    if args.quick:
+        cmd += ["--quick"]
+    return " ".join(cmd)
+
+
+def _progress_printer(t0: float):
+    def progress(msg: str) -> None:
+        print(f"[{time.perf_counter() - t0:7.1f} s] {msg}", file=sys.stderr,
+              flush=True)
+    return progress
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the study as ``args`` (from :func:`build_parser`) say."""
+    from .reproduce import run_experiments
+
+    _check_core()
+    t0 = time.perf_counter()
+    progress = _progress_printer(t0)
+    trials = args.trials if args.trials is not None else (
+        QUICK_TRIALS if args.quick else DEFAULT_TRIALS)
+    names = list(FIGURES) if args.figure == "all" else [args.figure]
+    out = Path(args.out) if args.out else default_out_dir()
+    progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
+             f"seed {args.seed}; output {out}")
+    res = run_experiments(names, trials, args.seed, progress)
+    meta = {"command": _command(args), "seed": args.seed, "trials": trials,
+            "quick": bool(args.quick), "figures": names,
+            "date": datetime.datetime.now(datetime.timezone.utc)
+            .strftime("%Y-%m-%d %H:%M UTC"),
+            "machine": machine(), "versions": versions(),
+            "wall": time.perf_counter() - t0}
+    written = write_outputs(res, out, meta, progress)
+    for c in written["claims"]:
+        print(f"{c['claim']}: {c['verdict']}")
+    progress(f"done in {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+def _fail(message, code: int) -> int:
+    """Report ``message`` as one line on stderr; returns ``code``."""
+    line = " ".join(str(message).split())
+    print(f"pyaoa: error: {line}", file=sys.stderr)
+    return code
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """``pyaoa reproduce`` with ``argv`` (default ``sys.argv[1:]``): the
+    arguments after the subcommand's name.  Returns the exit code."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as e:  # --help (0) or a bad option (2)
+        return e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
+    try:
+        return run(args)
+    except StudyError as e:
+        return _fail(e, 1)
+    except KeyboardInterrupt:
+        return _fail("interrupted", 130)
+    except Exception as e:  # never a traceback
+        return _fail(f"internal error: {type(e).__name__}: {e}", 1)
