@@ -59,7 +59,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", metavar="DIR", default=None,
                    help="output directory (default: docs when run from the "
                    "repository root, else ./aoa-reproduction)")
-    p.add_argument("--seed", type=int, default=1, metavar="S",
+    p.add_argument("--seed", type=_int_from(0), default=1, metavar="S",
                    help="base seed of every experiment's generators "
                    "(default 1)")
     p.add_argument("--quick", action="store_true",
@@ -117,6 +117,8 @@ def run(args: argparse.Namespace) -> int:
         QUICK_TRIALS if args.quick else DEFAULT_TRIALS)
     names = list(FIGURES) if args.figure == "all" else [args.figure]
     out = Path(args.out) if args.out else default_out_dir()
+    if out.exists() and not out.is_dir():  # say so before minutes of work
+        raise StudyError(f"--out {out}: exists and is not a directory")
     progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
              f"seed {args.seed}; output {out}")
     res = run_experiments(names, trials, args.seed, progress)

@@ -281,6 +281,17 @@ def test_main_options(capsys):
     assert CLI.main(["--trials", "1"]) == 2
     assert "must be >= 2" in capsys.readouterr().err
     assert CLI.main(["--figure", "fig9"]) == 2
+    assert CLI.main(["--seed", "-1"]) == 2
+    assert "must be >= 0" in capsys.readouterr().err
+
+
+def test_main_out_is_a_file_fails_before_the_work(tmp_path, capsys):
+    f = tmp_path / "a_file"
+    f.write_text("")
+    assert CLI.main(["--quick", "--out", str(f)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("pyaoa: error: --out") and "not a directory" in err
+    assert "fig3" not in err  # no experiment ran
 
 
 def test_template_blocks():
