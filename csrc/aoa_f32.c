@@ -1,4 +1,6 @@
-/* Single-precision instantiation of the estimator templates. */
+/* Single-precision instantiation of the estimator templates: defines their
+ * parameters, includes each estimator (each includes the helpers it
+ * uses, in any order), then undefines the parameters. */
 #include "aoa_internal.h"
 
 #define T float
@@ -15,5 +17,8 @@
 #define WLS_RESULT aoa_msd_wls_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
 
-#include "estimators.template.c"
-#include "wls.template.c"
+#include "msd_ls.template.c"
+#include "cis.template.c"
+#include "msd_wls.template.c"
+
+#include "params_undef.h"

@@ -30,19 +30,7 @@
 #define POLY_COS(z)                                                          \
     ((2.443315711809948e-5f * (z) - 1.388731625493765e-3f) * (z) +           \
      4.166664568298827e-2f)
-#include "sincos.template.c"
-#undef T
-#undef SFX
-#undef LIT
-#undef NAN_T
-#undef SINCOS_LIMIT
-#undef FOPI
-#undef SPLIT
-#undef P1
-#undef P2
-#undef REDUCE_TAIL
-#undef POLY_SIN
-#undef POLY_COS
+#include "sincos.template.c" /* undefines the parameters above */
 
 /* ---- double --------------------------------------------------------- */
 #define T double

@@ -20,7 +20,16 @@
  *  4. Swap and negate by octant and by the sign of x.
  * Plain + - * / in the order written: compile with -ffp-contract=off.
  * pyaoa/reference.py mirrors this file operation for operation.
+ *
+ * Includes no other template.  Undefines every parameter at its end, so
+ * sincos.c can define the next precision's.
  */
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
+    !defined(SINCOS_LIMIT) || !defined(FOPI) || !defined(SPLIT) ||         \
+    !defined(P1) || !defined(P2) || !defined(REDUCE_TAIL) ||               \
+    !defined(POLY_SIN) || !defined(POLY_COS)
+#error "sincos.template.c needs T, SFX, LIT, NAN_T, SINCOS_LIMIT, FOPI, SPLIT, P1, P2, REDUCE_TAIL, POLY_SIN and POLY_COS"
+#endif
 
 void SFX(aoa_sincos)(T x, T *s, T *c)
 {
@@ -85,3 +94,16 @@ void SFX(aoa_sincos)(T x, T *s, T *c)
     *s = neg ? -so : so;
     *c = co;
 }
+
+#undef T
+#undef SFX
+#undef LIT
+#undef NAN_T
+#undef SINCOS_LIMIT
+#undef FOPI
+#undef SPLIT
+#undef P1
+#undef P2
+#undef REDUCE_TAIL
+#undef POLY_SIN
+#undef POLY_COS

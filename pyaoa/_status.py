@@ -5,47 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-OK = 0
-ERR_NULL = -1
-ERR_TOO_FEW = -2
-ERR_TOO_MANY = -3
-ERR_NONFINITE = -4
-ERR_RANGE = -5
-ERR_ILL_CONDITIONED = -6
-ERR_ITERATIONS = -7
-ERR_OVERFLOW = -8
-ERR_DEGENERATE = -9
-ERR_SIGMA = -10
-
-#: code -> name, as ``aoa_status_name`` spells it
-STATUS_NAMES = {
-    OK: "AOA_OK",
-    ERR_NULL: "AOA_ERR_NULL",
-    ERR_TOO_FEW: "AOA_ERR_TOO_FEW",
-    ERR_TOO_MANY: "AOA_ERR_TOO_MANY",
-    ERR_NONFINITE: "AOA_ERR_NONFINITE",
-    ERR_RANGE: "AOA_ERR_RANGE",
-    ERR_ILL_CONDITIONED: "AOA_ERR_ILL_CONDITIONED",
-    ERR_ITERATIONS: "AOA_ERR_ITERATIONS",
-    ERR_OVERFLOW: "AOA_ERR_OVERFLOW",
-    ERR_DEGENERATE: "AOA_ERR_DEGENERATE",
-    ERR_SIGMA: "AOA_ERR_SIGMA",
-}
-
-_MEANING = {
-    ERR_NULL: "a required array is missing",
-    ERR_TOO_FEW: "fewer than 2 UAVs",
-    ERR_TOO_MANY: "more UAVs than the core's capacity (pyaoa.MAX_UAVS)",
-    ERR_NONFINITE: "NaN or infinity in an input",
-    ERR_RANGE: "azimuth beyond +-2 pi or elevation beyond +-pi/2",
-    ERR_ILL_CONDITIONED: "the bearings do not fix a point (UAVs collinear "
-    "with the source, identical bearings, ...)",
-    ERR_ITERATIONS: "iteration count out of range",
-    ERR_OVERFLOW: "a result overflowed (coordinates too large for the dtype)",
-    ERR_DEGENERATE: "an estimate coincides with a UAV (MSD-WLS weight "
-    "infinite, or CIS noise estimate undefined)",
-    ERR_SIGMA: "a given noise sigma is not a finite positive number",
-}
+# OK, ERR_*, STATUS_NAMES: generated from include/aoa3d.h (csrc/gen_status.py)
+from ._status_table import *  # noqa: F401,F403
+from ._status_table import STATUS_MEANINGS as _MEANING, STATUS_NAMES
 
 
 def status_name(code: int) -> str:

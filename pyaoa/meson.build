@@ -42,6 +42,7 @@ py.install_sources(
     '_estimators.py',
     '_result.py',
     '_status.py',
+    '_status_table.py',
     'cli.py',
     'reference.py',
     'scenario.py',

@@ -21,6 +21,11 @@ if nm.found()
     depends: aoa3d_lib, suite: 'c')
 endif
 
+# The status table's generated copies (csrc/status.c,
+# pyaoa/_status_table.py) and the .pxd enum agree with include/aoa3d.h.
+test('status_table', find_program('python3'),
+  args: [files('../csrc/gen_status.py'), '--check'], suite: 'c')
+
 # Golden vectors (tests/golden/*.txt, from pyaoa.reference): bit-exact
 # through the one-shot and the incremental API.
 test_golden = executable('test_golden', 'c/test_golden.c',

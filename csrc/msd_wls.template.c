@@ -1,8 +1,11 @@
 /*
  * MSD-WLS: MSD-LS reweighted by each plane's expected error, written once
- * for both precisions.  Included by aoa_f32.c / aoa_f64.c after
- * estimators.template.c, whose static helpers it uses; needs MIN_COS2 and
- * WLS_RESULT defined too.
+ * for both precisions: from a state and one-shot.
+ *
+ * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
+ * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
+ * NAN_T, STATE, WLS_RESULT, MIN_COS2 from the instantiating file (and what
+ * those two need).  Defines no macro of its own.
  *
  * Why it works: a bearing error n moves a plane through UAV m by about
  * n * (range), so the plane distances have variances sigma_az^2 h_m^2
@@ -12,8 +15,16 @@
  * whose covariance is the inverse weighted normal matrix: to first order
  * the Cramer-Rao bound.  Ranges come from the previous estimate.
  *
- * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it).
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it;
+ * see planes.template.c).
  */
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
+    !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2)
+#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT and MIN_COS2"
+#endif
+
+#include "planes.template.c"
+#include "state.template.c"
 
 /* Squared error scales of UAV i's two planes seen from u (relative):
  * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  AOA_ERR_DEGENERATE when
@@ -45,6 +56,17 @@ static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
     return AOA_OK;
 }
 
+/* la = wa a, le = we e: UAV i's plane normals times their weights. */
+static inline void SFX(scale_normals)(const STATE *s, size_t i, T wa, T we,
+                                      T la[2], T le[3])
+{
+    la[0] = wa * s->az_n[i][0];
+    la[1] = wa * s->az_n[i][1];
+    le[0] = we * s->el_n[i][0];
+    le[1] = we * s->el_n[i][1];
+    le[2] = we * s->el_n[i][2];
+}
+
 /*
  * Weighted normal equations with weights from point u:
  *   N_w = sum_j w_j a_j a_j^T,  r_w = sum_j w_j a_j b_j,  w_j = rho2 / q_j,
@@ -66,34 +88,14 @@ static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
     }
     *rho2 = qe;
     for (i = 0; i < s->m; ++i) {
-        const T *a = s->az_n[i];
-        const T *e = s->el_n[i];
-        T wa, we, a0, a1, e0, e1, e2;
+        T la[2], le[3];
         st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
         if (st != AOA_OK) {
             return st;
         }
-        wa = *rho2 / qa;
-        we = *rho2 / qe;
-        a0 = wa * a[0];
-        a1 = wa * a[1];
-        e0 = we * e[0];
-        e1 = we * e[1];
-        e2 = we * e[2];
-        nrm[0] = nrm[0] + a0 * a[0];
-        nrm[1] = nrm[1] + a0 * a[1];
-        nrm[3] = nrm[3] + a1 * a[1];
-        rhs[0] = rhs[0] + a0 * s->az_b[i];
-        rhs[1] = rhs[1] + a1 * s->az_b[i];
-        nrm[0] = nrm[0] + e0 * e[0];
-        nrm[1] = nrm[1] + e0 * e[1];
-        nrm[2] = nrm[2] + e0 * e[2];
-        nrm[3] = nrm[3] + e1 * e[1];
-        nrm[4] = nrm[4] + e1 * e[2];
-        nrm[5] = nrm[5] + e2 * e[2];
-        rhs[0] = rhs[0] + e0 * s->el_b[i];
-        rhs[1] = rhs[1] + e1 * s->el_b[i];
-        rhs[2] = rhs[2] + e2 * s->el_b[i];
+        SFX(scale_normals)(s, i, *rho2 / qa, *rho2 / qe, la, le);
+        SFX(add_planes)(nrm, rhs, la, s->az_n[i], s->az_b[i], le, s->el_n[i],
+                        s->el_b[i]);
     }
     return AOA_OK;
 }
@@ -134,24 +136,14 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
     size_t i;
     int r, c;
     for (i = 0; i < s->m; ++i) {
-        const T *a = s->az_n[i];
-        const T *e = s->el_n[i];
-        T ga, ge;
+        T la[2], le[3];
         const aoa_status st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
         if (st != AOA_OK) {
             return st;
         }
-        ga = qa / rho2;
-        ge = qe / rho2;
-        mq[0] = mq[0] + (ga * a[0]) * a[0];
-        mq[1] = mq[1] + (ga * a[0]) * a[1];
-        mq[3] = mq[3] + (ga * a[1]) * a[1];
-        mq[0] = mq[0] + (ge * e[0]) * e[0];
-        mq[1] = mq[1] + (ge * e[0]) * e[1];
-        mq[2] = mq[2] + (ge * e[0]) * e[2];
-        mq[3] = mq[3] + (ge * e[1]) * e[1];
-        mq[4] = mq[4] + (ge * e[1]) * e[2];
-        mq[5] = mq[5] + (ge * e[2]) * e[2];
+        SFX(scale_normals)(s, i, qa / rho2, qe / rho2, la, le);
+        SFX(add_planes)(mq, NULL, la, s->az_n[i], LIT(0.0), le, s->el_n[i],
+                        LIT(0.0));
     }
     /* Full 3x3 products through the index table (no unpacked copies: the
      * stack of this path is what the firmware's worst case is made of). */
@@ -172,7 +164,8 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
     return AOA_OK;
 }
 
-static void SFX(wls_nan)(WLS_RESULT *out)
+/* NaN-fill every output (when out is not NULL) and return st. */
+static aoa_status SFX(wls_fail)(WLS_RESULT *out, aoa_status st)
 {
     int k;
     if (out != NULL) {
@@ -180,6 +173,7 @@ static void SFX(wls_nan)(WLS_RESULT *out)
         for (k = 0; k < 6; ++k) out->covariance[k] = NAN_T;
         out->sigma2 = NAN_T;
     }
+    return st;
 }
 
 /* Validate the optional sigmas; va, ve = their squares (1 if unknown). */
@@ -264,35 +258,38 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     return SFX(to_world)(s->origin, u, out->position);
 }
 
-aoa_status SFX(aoa_solve_msd_wls)(const STATE *s, unsigned passes,
-                              const T sigma[2], WLS_RESULT *out)
+/* MSD-WLS from a state, after the caller's own checks gave st (AOA_OK:
+ * go on).  The one failure path of both entry points: on any error every
+ * output is NaN. */
+static aoa_status SFX(wls_solve)(aoa_status st, const STATE *s,
+                                 unsigned passes, const T sigma[2],
+                                 WLS_RESULT *out)
 {
-    T va, ve;
-    aoa_status st;
-    if (s == NULL || out == NULL) {
-        SFX(wls_nan)(out);
-        return AOA_ERR_NULL;
+    T va = LIT(1.0), ve = LIT(1.0);
+    if (st == AOA_OK && (s == NULL || out == NULL)) {
+        st = AOA_ERR_NULL;
     }
-    st = s->m < AOA_MIN_UAVS     ? AOA_ERR_TOO_FEW
-         : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-         : SFX(wls_variances)(sigma, &va, &ve);
+    if (st == AOA_OK) {
+        st = s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
+             : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
+             : SFX(wls_variances)(sigma, &va, &ve);
+    }
     if (st == AOA_OK) {
         st = SFX(wls_run)(s, passes, sigma != NULL, va, ve, out);
     }
-    if (st != AOA_OK) {
-        SFX(wls_nan)(out);
-    }
-    return st;
+    return st == AOA_OK ? st : SFX(wls_fail)(out, st);
+}
+
+aoa_status SFX(aoa_solve_msd_wls)(const STATE *s, unsigned passes,
+                                  const T sigma[2], WLS_RESULT *out)
+{
+    return SFX(wls_solve)(AOA_OK, s, passes, sigma, out);
 }
 
 aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
                             size_t m, unsigned passes, const T sigma[2],
                             STATE *work, WLS_RESULT *out)
 {
-    const aoa_status st = SFX(fill_state)(pos, az, el, m, work, out);
-    if (st != AOA_OK) {
-        SFX(wls_nan)(out);
-        return st;
-    }
-    return SFX(aoa_solve_msd_wls)(work, passes, sigma, out);
+    return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
+                          passes, sigma, out);
 }
