@@ -43,6 +43,16 @@
  *  - Accepted ranges: |az| <= 2 pi (::AOA_AZ_LIMIT), |el| <= pi/2 (the pi/2
  *    of the working precision).  Outside: ::AOA_ERR_RANGE.
  *
+ * Naming scheme (every function exists as `_f32` and `_f64`; `<p>` below):
+ *  - one-shot over arrays:        `aoa_<estimator>_<p>`  (aoa_msd_ls_f32,
+ *    aoa_cis_f32, aoa_msd_wls_f32);
+ *  - from a state:                `aoa_solve_<estimator>_<p>`;
+ *  - state operations:            `aoa_reset_<p>`, `aoa_add_<p>`;
+ *  - result types:                `aoa_<estimator>_result_<p>`;
+ *  - reserved for direction-vector input (not yet provided):
+ *    `aoa_<estimator>_dir_<p>`, `aoa_add_dir_<p>`.
+ * `<estimator>` is msd_ls, cis or msd_wls, always written whole.
+ *
  * Both precisions are in one build; a firmware link with
  * `-ffunction-sections -fdata-sections -Wl,--gc-sections` keeps only the
  * functions it calls.
@@ -107,8 +117,9 @@
  * Geometry is rejected as ill-conditioned (::AOA_ERR_ILL_CONDITIONED) when
  * the Frobenius-norm reciprocal condition number of the 3x3 normal matrix,
  * |det N| / (||N||_F ||N^-1 * det N||_F), is below this value.  At the
- * limit, rounding alone moves the solution by about 1e-5 * 6e-8 ... i.e.
- * cond * eps: 0.6 % (float) or 2e-6 relative (double) of the scene size.
+ * limit, rounding alone moves the solution by about cond * u relative to
+ * the scene size (cond = 1 / rcond, u the unit roundoff):
+ * 1e5 * 6e-8 = 0.6 % in float, 1e10 * 1.1e-16 = 1.1e-6 in double.
  */
 #define AOA_RCOND_MIN_F32 1e-5f
 #define AOA_RCOND_MIN_F64 1e-10
@@ -141,33 +152,52 @@ extern "C" {
 /**
  * Status of every call: 0 on success, negative on error.
  * After an error, outputs hold NaN and states are unchanged.
+ *
+ * THIS ENUM IS THE ONE STATUS TABLE.  csrc/gen_status.py reads it (each
+ * entry `NAME = code,` with its trailing doc comment, whose text is also
+ * the Python exception's message, so it is written for both audiences),
+ * writes csrc/status.c and pyaoa/_status_table.py, and checks the enum of
+ * pyaoa/_core.pxd.  After editing it, run `python3 csrc/gen_status.py`
+ * (the tests run it with --check).
  */
 typedef enum aoa_status {
     AOA_OK = 0,                   /**< success; outputs are finite */
-    AOA_ERR_NULL = -1,            /**< a required pointer is NULL */
-    AOA_ERR_TOO_FEW = -2,         /**< fewer than ::AOA_MIN_UAVS UAVs */
-    AOA_ERR_TOO_MANY = -3,        /**< more than ::AOA_MAX_UAVS UAVs */
+    AOA_ERR_NULL = -1,            /**< a required pointer (Python: array)
+                                       is NULL or missing */
+    AOA_ERR_TOO_FEW = -2,         /**< fewer than 2 UAVs
+                                       (::AOA_MIN_UAVS) */
+    AOA_ERR_TOO_MANY = -3,        /**< more UAVs than the capacity
+                                       ::AOA_MAX_UAVS (Python:
+                                       pyaoa.MAX_UAVS) */
     AOA_ERR_NONFINITE = -4,       /**< NaN or infinity in an input */
-    AOA_ERR_RANGE = -5,           /**< |az| > 2 pi or |el| > pi/2 */
-    AOA_ERR_ILL_CONDITIONED = -6, /**< planes do not fix a point (UAVs
-                                       collinear with the source, identical
-                                       bearings, a far source seen from a
-                                       short baseline...): rcond <
-                                       AOA_RCOND_MIN */
-    AOA_ERR_ITERATIONS = -7,      /**< K > ::AOA_MAX_ITERATIONS */
-    AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates too
-                                       large for the precision) */
+    AOA_ERR_RANGE = -5,           /**< azimuth beyond +-2 pi or elevation
+                                       beyond +-pi/2 */
+    AOA_ERR_ILL_CONDITIONED = -6, /**< the bearings do not fix a point
+                                       (UAVs collinear with the source,
+                                       identical bearings, a far source
+                                       seen from a short baseline, ...):
+                                       rcond < AOA_RCOND_MIN */
+    AOA_ERR_ITERATIONS = -7,      /**< iteration count out of range (CIS
+                                       K > ::AOA_MAX_ITERATIONS, MSD-WLS
+                                       P > ::AOA_MAX_PASSES) */
+    AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates
+                                       too large for the precision) */
     AOA_ERR_DEGENERATE = -9,      /**< an estimate coincides with a UAV
                                        (its squared range is 0 in the
                                        type): MSD-WLS's weight would be
-                                       infinite; CIS's noise estimates,
-                                       when every UAV is at the estimate,
+                                       infinite, or CIS's noise estimates
                                        undefined */
-    AOA_ERR_SIGMA = -10           /**< MSD-WLS: a given noise sigma is not a
-                                       finite positive number */
+    AOA_ERR_SIGMA = -10           /**< a given noise sigma is not a finite
+                                       positive number (MSD-WLS) */
 } aoa_status;
 
-/** Short name of a status ("AOA_OK", "AOA_ERR_NULL", ...); never NULL. */
+/**
+ * Name of a status, for logs.
+ * @param[in] status  an ::aoa_status value (any int accepted)
+ * @return "AOA_OK", "AOA_ERR_NULL", ... as spelt in the enum;
+ *         "AOA_ERR_UNKNOWN" for any other value.  Never NULL; a static
+ *         string the caller must not free.
+ */
 const char *aoa_status_name(int status);
 
 /**
@@ -254,69 +284,124 @@ typedef struct aoa_msd_wls_result_f64 {
 /* ------------------------------------------------------------------ */
 
 /**
- * Empty a state.
+ * Empty a state (float).
  * @param[out] s  state to clear (not NULL)
- * @return ::AOA_OK, or ::AOA_ERR_NULL.
+ * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
  */
 aoa_status aoa_reset_f32(aoa_state_f32 *s);
+
+/**
+ * Empty a state (double).  Double-precision twin of the _f32 function
+ * above.
+ * @param[out] s  state to clear (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
+ */
 aoa_status aoa_reset_f64(aoa_state_f64 *s);
 
 /**
- * Add one UAV's bearing.  Costs one sincos pair per angle and 17 multiply-
- * adds; the normal equations are updated at once, so the solves below cost
- * O(1) (MSD-LS) or O(K m) (CIS).
+ * Add one UAV's bearing to a state (float).  Costs one sincos pair per
+ * angle and 17 multiply-adds; the normal equations are updated at once, so
+ * the solves below cost O(1) (MSD-LS) or O(K m) (CIS, MSD-WLS).
  * @param[in,out] s  state (not NULL)
- * @param[in] pos    UAV position {x, y, z} (not NULL, finite)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
  * @param[in] az     azimuth, rad, |az| <= 2 pi
  * @param[in] el     elevation, rad, |el| <= pi/2
- * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE,
- *         ::AOA_ERR_TOO_MANY (state full), ::AOA_ERR_OVERFLOW (position
- *         minus origin overflows).  On error the state is unchanged.
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE, ::AOA_ERR_OVERFLOW
+ *         (position minus origin overflows).  On error the state is
+ *         unchanged.
  */
 aoa_status aoa_add_f32(aoa_state_f32 *s, const float pos[3], float az,
                        float el);
+
+/**
+ * Add one UAV's bearing to a state (double).  Double-precision twin of the
+ * _f32 function above: same checks and costs as aoa_add_f32().
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
+ * @param[in] az     azimuth, rad, |az| <= 2 pi
+ * @param[in] el     elevation, rad, |el| <= pi/2
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE, ::AOA_ERR_OVERFLOW
+ *         (position minus origin overflows).  On error the state is
+ *         unchanged.
+ */
 aoa_status aoa_add_f64(aoa_state_f64 *s, const double pos[3], double az,
                        double el);
 
 /**
- * MSD-LS estimate from the UAVs in a state.
+ * MSD-LS estimate from the UAVs in a state (float).  O(1): one 3x3 solve of
+ * the normal equations aoa_add_f32() accumulated.
  * @param[in] s     state (not NULL)
- * @param[out] out  position {x, y, z} (not NULL); NaN on error
+ * @param[out] out  position {x, y, z}, length unit (not NULL)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
- *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an error
+ *         out (if not NULL) is NaN; the state is never written.
  */
 aoa_status aoa_solve_msd_ls_f32(const aoa_state_f32 *s, float out[3]);
+
+/**
+ * MSD-LS estimate from the UAVs in a state (double).  Double-precision twin
+ * of the _f32 function above.  O(1): one 3x3 solve of the normal equations
+ * aoa_add_f64() accumulated.
+ * @param[in] s     state (not NULL)
+ * @param[out] out  position {x, y, z}, length unit (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an error
+ *         out (if not NULL) is NaN; the state is never written.
+ */
 aoa_status aoa_solve_msd_ls_f64(const aoa_state_f64 *s, double out[3]);
 
 /**
- * CIS estimate: K fixed-point iterations
+ * CIS estimate from a state (float): K fixed-point iterations
  *   r_{k+1} = (1/2M) sum_j |a_j . u_k - b_j|,
  *   u_{k+1} = N^-1 (A^T b + r_{k+1} sum_j a_j sign(a_j . u_k - b_j)),
  * with N^-1 formed once; then the radius and noise estimates at u_K.
  * K = 0 returns the start point (MSD-LS when init is NULL, bit for bit).
- * @param[in] s      state (not NULL)
+ * @param[in] s           state (not NULL)
  * @param[in] iterations  K, 0 .. ::AOA_MAX_ITERATIONS
- * @param[in] init   start point {x, y, z}, or NULL for MSD-LS
- * @param[out] out   result (not NULL); all NaN on error
+ * @param[in] init        start point {x, y, z}, length unit, finite; or
+ *                        NULL for MSD-LS
+ * @param[out] out        result (not NULL): position and radius (length
+ *                        unit), sigma2_paper and sigma2 (rad^2)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS, ::AOA_ERR_NONFINITE (init),
  *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW,
  *         ::AOA_ERR_DEGENERATE (all range sums 0: every UAV at u_K).
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
  */
 aoa_status aoa_solve_cis_f32(const aoa_state_f32 *s, unsigned iterations,
                              const float init[3], aoa_cis_result_f32 *out);
+
+/**
+ * CIS estimate from a state (double).  Double-precision twin of the _f32
+ * function above.
+ * @param[in] s           state (not NULL)
+ * @param[in] iterations  K, 0 .. ::AOA_MAX_ITERATIONS
+ * @param[in] init        start point {x, y, z}, length unit, finite; or
+ *                        NULL for MSD-LS
+ * @param[out] out        result (not NULL): position and radius (length
+ *                        unit), sigma2_paper and sigma2 (rad^2)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ITERATIONS, ::AOA_ERR_NONFINITE (init),
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW,
+ *         ::AOA_ERR_DEGENERATE (all range sums 0: every UAV at u_K).
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
+ */
 aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
                              const double init[3], aoa_cis_result_f64 *out);
 
 /**
- * MSD-WLS estimate: MSD-LS reweighted by the planes' expected error.
- * A bearing error n moves a plane by about n times the range: the
- * horizontal range h for the azimuth plane, the 3-D range d for the
- * elevation plane.  Each pass weights the planes by 1 / (sigma_az^2 h^2)
- * and 1 / (sigma_el^2 d^2), ranges taken from the previous estimate
- * (MSD-LS for the first pass), and solves the weighted 3x3 normal
- * equations in closed form.  P = 0 returns MSD-LS (bit for bit) with its
- * covariance; P = 1 or 2 reaches the Cramer-Rao bound at low noise
+ * MSD-WLS estimate from a state (float): MSD-LS reweighted by the planes'
+ * expected error.  A bearing error n moves a plane by about n times the
+ * range: the horizontal range h for the azimuth plane, the 3-D range d for
+ * the elevation plane.  Each pass weights the planes by 1 / (sigma_az^2
+ * h^2) and 1 / (sigma_el^2 d^2), ranges taken from the previous estimate
+ * (MSD-LS for the first pass), and solves the weighted 3x3 normal equations
+ * in closed form.  P = 0 returns MSD-LS (bit for bit) with its covariance;
+ * P = 1 or 2 reaches the Cramer-Rao bound at low noise
  * (docs/REPRODUCTION.md).
  *
  * Covariance = s2 * N_w^-1, N_w the weighted normal matrix of the last
@@ -328,69 +413,168 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  * unweighted fit.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
- * @param[in] sigma   {sigma_az, sigma_el} in rad, or NULL: unknown and
- *                    equal (estimated from the residuals)
- * @param[out] out    result (not NULL); all NaN on error
+ * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
+ *                    unknown and equal (estimated from the residuals)
+ * @param[out] out    result (not NULL): position (length unit), covariance
+ *                    (length unit^2), sigma2 (rad^2; a ratio ~1 when sigma
+ *                    is given)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
  *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
  *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV), ::AOA_ERR_OVERFLOW.
+ *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
+ *         (if not NULL) is NaN; the state is never written.
  */
 aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
-                             const float sigma[2], aoa_msd_wls_result_f32 *out);
+                                 const float sigma[2],
+                                 aoa_msd_wls_result_f32 *out);
+
+/**
+ * MSD-WLS estimate from a state (double).  Double-precision twin of the
+ * _f32 function above.
+ * @param[in] s       state (not NULL)
+ * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
+ * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
+ *                    unknown and equal (estimated from the residuals)
+ * @param[out] out    result (not NULL): position (length unit), covariance
+ *                    (length unit^2), sigma2 (rad^2; a ratio ~1 when sigma
+ *                    is given)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
+ *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
+ *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
+ *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
+ *         (if not NULL) is NaN; the state is never written.
+ */
 aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
-                             const double sigma[2], aoa_msd_wls_result_f64 *out);
+                                 const double sigma[2],
+                                 aoa_msd_wls_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* One-shot API over arrays (what the Python wrapper calls).          */
 /* ------------------------------------------------------------------ */
 
 /**
- * MSD-LS over arrays.  Needs no state: the normal equations are summed on
- * the fly.  Same bits as reset + add each UAV + aoa_solve_msd_ls.
- * @param[in] pos  m UAV positions
- * @param[in] az   m azimuths, rad
- * @param[in] el   m elevations, rad
- * @param[in] m    UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
- * @param[out] out position; NaN on error
- * @return as aoa_add_f32() and aoa_solve_msd_ls_f32(); the first failing UAV
- *         decides an input error.
+ * MSD-LS over arrays (float).  Needs no state: the normal
+ * equations are summed on the fly.  Same bits as reset + add each UAV +
+ * aoa_solve_msd_ls_f32().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
+ *         (checked in that order), then the first failing UAV's
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE or ::AOA_ERR_OVERFLOW, then
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an error out
+ *         (if not NULL) is NaN.
  */
 aoa_status aoa_msd_ls_f32(const float pos[][3], const float az[],
                           const float el[], size_t m, float out[3]);
+
+/**
+ * MSD-LS over arrays (double).  Double-precision twin of the _f32 function
+ * above.  Needs no state: the normal equations are summed on the fly.  Same
+ * bits as reset + add each UAV + aoa_solve_msd_ls_f64().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
+ *         (checked in that order), then the first failing UAV's
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE or ::AOA_ERR_OVERFLOW, then
+ *         ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an error out
+ *         (if not NULL) is NaN.
+ */
 aoa_status aoa_msd_ls_f64(const double pos[][3], const double az[],
                           const double el[], size_t m, double out[3]);
 
 /**
- * CIS over arrays.  `work` is scratch the caller owns (declare it static on
- * a microcontroller); its previous contents do not matter.
- * @param[in] pos, az, el, m  as aoa_msd_ls_f32()
- * @param[in] iterations      K
- * @param[in] init            start point or NULL (MSD-LS)
- * @param[out] work           scratch state (not NULL)
- * @param[out] out            result; NaN on error
+ * CIS over arrays (float): reset + add each UAV +
+ * aoa_solve_cis_f32(), into `work`, scratch the caller owns (declare it
+ * static on a microcontroller; its previous contents do not matter).
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f32()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f32()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f32()
+ * @return as aoa_msd_ls_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_cis_f32().  After an error
+ *         every field of out (if not NULL) is NaN.
  */
 aoa_status aoa_cis_f32(const float pos[][3], const float az[],
                        const float el[], size_t m, unsigned iterations,
                        const float init[3], aoa_state_f32 *work,
                        aoa_cis_result_f32 *out);
+
+/**
+ * CIS over arrays (double).  Double-precision twin of the _f32 function
+ * above: reset + add each UAV + aoa_solve_cis_f64(), into `work`, scratch
+ * the caller owns (declare it static on a microcontroller; its previous
+ * contents do not matter).
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f64()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f64()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f64()
+ * @return as aoa_msd_ls_f64() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_cis_f64().  After an error
+ *         every field of out (if not NULL) is NaN.
+ */
 aoa_status aoa_cis_f64(const double pos[][3], const double az[],
                        const double el[], size_t m, unsigned iterations,
                        const double init[3], aoa_state_f64 *work,
                        aoa_cis_result_f64 *out);
 
 /**
- * MSD-WLS over arrays: reset + add + aoa_solve_msd_wls_f32().
- * @param[in] pos, az, el, m  as aoa_msd_ls_f32()
- * @param[in] passes, sigma   as aoa_solve_msd_wls_f32()
- * @param[out] work           scratch state (not NULL)
- * @param[out] out            result; NaN on error
+ * MSD-WLS over arrays (float): reset + add each UAV +
+ * aoa_solve_msd_wls_f32(), into `work`, scratch the caller owns.
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f32()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f32()
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_msd_ls_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f32().  After an
+ *         error every field of out (if not NULL) is NaN.
  */
 aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
                            const float el[], size_t m, unsigned passes,
                            const float sigma[2], aoa_state_f32 *work,
                            aoa_msd_wls_result_f32 *out);
+
+/**
+ * MSD-WLS over arrays (double).  Double-precision twin of the _f32 function
+ * above: reset + add each UAV + aoa_solve_msd_wls_f64(), into `work`,
+ * scratch the caller owns.
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f64()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f64()
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f64()
+ * @return as aoa_msd_ls_f64() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f64().  After an
+ *         error every field of out (if not NULL) is NaN.
+ */
 aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
                            const double el[], size_t m, unsigned passes,
                            const double sigma[2], aoa_state_f64 *work,
@@ -401,20 +585,31 @@ aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
 /* ------------------------------------------------------------------ */
 
 /**
- * sin and cos of x, identical bits on every IEEE-754 target.
+ * sin and cos of x (float), identical bits on every IEEE-754 target.
  * Cody-Waite reduction by pi/4 carried in two words, Cephes minimax
  * polynomials, an exactly formed 1 - t^2/2 for the cosine.
- * Accuracy for |x| <= 2 pi, measured by tests/c/test_sincos.c against
- * double (for float) and long double (for double) references: below 1 ulp
- * in both precisions (figures in the README).
- * sin(+-0) = +-0.  For 2 pi < |x| <= 2048 (float) / 524288 (double) the
- * results are still deterministic but less accurate (measured up to about
- * 6 ulp float, 2.5 ulp double); NaN, infinities and larger |x| give NaN.
- * @param[in] x     angle, rad
- * @param[out] s    sin x; if s or c is NULL, nothing is written
- * @param[out] c    cos x
+ * Accuracy for |x| <= 2 pi, measured by tests/c/test_sincos.c against a
+ * double reference: below 1 ulp (figures in the README).  sin(+-0) = +-0.
+ * For 2 pi < |x| <= 2048 the results are still deterministic but less
+ * accurate (measured up to about 6 ulp).
+ * No status: if s or c is NULL nothing is written; NaN, infinities and
+ * |x| > 2048 give NaN in both.
+ * @param[in] x   angle, rad
+ * @param[out] s  sin x
+ * @param[out] c  cos x
  */
 void aoa_sincos_f32(float x, float *s, float *c);
+
+/**
+ * sin and cos of x (double).  Double-precision twin of the _f32 function
+ * above: the same scheme, measured against a long double reference: below 1
+ * ulp for |x| <= 2 pi; deterministic but less accurate (up to about 2.5
+ * ulp) for 2 pi < |x| <= 524288.  No status: if s or c is NULL nothing is
+ * written; NaN, infinities and |x| > 524288 give NaN in both.
+ * @param[in] x   angle, rad
+ * @param[out] s  sin x
+ * @param[out] c  cos x
+ */
 void aoa_sincos_f64(double x, double *s, double *c);
 
 #ifdef __cplusplus

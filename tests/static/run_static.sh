@@ -33,8 +33,8 @@ if command -v cppcheck >/dev/null 2>&1; then
   if cppcheck --enable=warning,style,performance,portability --std=c99 \
       --error-exitcode=1 --inline-suppr -Iinclude --quiet \
       --suppressions-list=tests/static/cppcheck.supp \
-      -i csrc/estimators.template.c -i csrc/wls.template.c \
-      -i csrc/sincos.template.c csrc/; then
+      $(for t in csrc/*.template.c; do printf -- '-i %s ' "$t"; done) \
+      csrc/; then
     echo "cppcheck: clean"
   else
     echo "cppcheck: FINDINGS (above)"
