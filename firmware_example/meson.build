@@ -41,22 +41,24 @@ aoa3d_proj = subproject('aoa3d', default_options: [
 ])
 aoa3d_dep = aoa3d_proj.get_variable('aoa3d_dep')
 
-# Golden vectors -> C header, regenerated on every build (cheap; the file
-# is rewritten only when its content changes).  The directory is scanned
-# by the script, so golden files added later are picked up.
+# Golden vectors -> C header for the one C runner (tests/golden/golden_run.c,
+# also the host test's), regenerated on every build (cheap; the file is
+# rewritten only when its content changes).  The directory is scanned by
+# the script, so golden files added later are picked up.
 python = find_program('python3')
+golden_src = meson.current_source_dir() / '..' / 'tests' / 'golden'
 golden_dir = get_option('golden_dir')
 if golden_dir == ''
-  golden_dir = meson.current_source_dir() / '..' / 'tests' / 'golden'
+  golden_dir = golden_src
 endif
 golden_h = custom_target('golden_data.h',
   output: 'golden_data.h',
-  command: [python, files('gen_golden_header.py'),
+  command: [python, golden_src / 'gen_c_header.py',
             '--max-m', max_uavs.to_string(), '--dir', golden_dir,
             '-o', '@OUTPUT@'],
-  depend_files: files('gen_golden_header.py'),
   build_always_stale: true,
 )
+golden_inc = include_directories('../tests/golden')
 
 common_src = files('print.c')
 
@@ -90,7 +92,8 @@ foreach name, src : {
     kw = {}
   endif
   images += {name: executable(name, src, common_src, platform_src,
-                              dependencies: aoa3d_dep, kwargs: kw)}
+                              dependencies: aoa3d_dep,
+                              include_directories: golden_inc, kwargs: kw)}
 endforeach
 fw_main = images['aoa3d_example']
 fw_golden = images['aoa3d_golden']

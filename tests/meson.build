@@ -22,9 +22,20 @@ if nm.found()
 endif
 
 # Golden vectors (tests/golden/*.txt, from pyaoa.reference): bit-exact
-# through the one-shot and the incremental API.
-test_golden = executable('test_golden', 'c/test_golden.c',
-  dependencies: aoa3d_dep, include_directories: test_inc,
+# through the one-shot and the incremental API, run by the one C runner
+# (tests/golden/golden_run.c, also the firmware's) on the cases that
+# gen_c_header.py embeds at build time.
+# The directory is scanned by the script (a golden file added later is
+# picked up); the header is rewritten only when its content changes.
+golden_h = custom_target('golden_data.h',
+  output: 'golden_data.h',
+  command: [find_program('python3'), files('golden/gen_c_header.py'),
+            '--max-m', get_option('max_uavs').to_string(),
+            '--dir', meson.current_source_dir() / 'golden', '-o', '@OUTPUT@'],
+  depend_files: files('golden/golden_format.py', '../pyaoa/_estimators.py'),
+  build_always_stale: true,
+)
+test_golden = executable('test_golden', 'c/test_golden.c', golden_h,
+  dependencies: aoa3d_dep, include_directories: [test_inc, include_directories('golden')],
   c_args: test_args, override_options: ['werror=true'])
-test('golden', test_golden, suite: 'c',
-  args: [meson.current_source_dir() / 'golden'])
+test('golden', test_golden, suite: 'c')

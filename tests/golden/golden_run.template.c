@@ -1,0 +1,161 @@
+/*
+ * The golden check of one precision, written once and included twice by
+ * golden_run.c (the way the core instantiates its own templates).  Needs
+ * T, SFX(name) (name##_f32 / _f64), UBITS (uint32_t / uint64_t) and PREC
+ * ("f32" / "f64"); golden_run.c's golden_compare() and golden_fail().
+ *
+ * The C side of the estimator table: one adapter SFX(call_<name>) per
+ * estimator of GOLDEN_ESTIMATORS (generated from pyaoa/_estimators.py).
+ * It makes the one-shot call (solved == NULL) or the solve on a state
+ * filled by reset + add (solved != NULL) and writes the outputs in golden
+ * order.  A new estimator adds its adapter here; the build fails until it
+ * does.
+ */
+#ifndef SFX
+#error "golden_run.template.c: define T, SFX, UBITS and PREC before including"
+#endif
+
+/* The inputs of the case under test, unpacked from bits (static: no big
+ * stack frames, as on a flight controller). */
+typedef struct {
+    const T (*pos)[3];
+    const T *az, *el;
+    size_t m;
+    unsigned count;
+    const T *extra; /* NULL when the case has no extra line */
+} SFX(golden_in);
+
+static T SFX(pos)[AOA_MAX_UAVS][3], SFX(az)[AOA_MAX_UAVS], SFX(el)[AOA_MAX_UAVS];
+static T SFX(extra)[GOLDEN_MAX_EXTRA];
+/* one-shot work state (garbage from the previous case) and solve state */
+static SFX(aoa_state) SFX(work), SFX(state);
+
+static T SFX(from_bits)(UBITS b)
+{
+    T x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+static uint64_t SFX(to_bits)(T x)
+{
+    UBITS b;
+    memcpy(&b, &x, sizeof b);
+    return (uint64_t)b;
+}
+
+static aoa_status SFX(call_msd_ls)(const SFX(golden_in) *in,
+                                   SFX(aoa_state) *solved, T *out)
+{
+    return solved != NULL ? SFX(aoa_solve_msd_ls)(solved, out)
+                          : SFX(aoa_msd_ls)(in->pos, in->az, in->el, in->m, out);
+}
+
+static aoa_status SFX(call_cis)(const SFX(golden_in) *in,
+                                SFX(aoa_state) *solved, T *out)
+{
+    SFX(aoa_cis_result) r;
+    aoa_status st;
+    memset(&r, 0x5a, sizeof r); /* an output the core leaves unset shows */
+    st = solved != NULL
+             ? SFX(aoa_solve_cis)(solved, in->count, in->extra, &r)
+             : SFX(aoa_cis)(in->pos, in->az, in->el, in->m, in->count,
+                            in->extra, &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    out[3] = r.radius;
+    out[4] = r.sigma2_paper;
+    out[5] = r.sigma2;
+    return st;
+}
+
+static aoa_status SFX(call_msd_wls)(const SFX(golden_in) *in,
+                                    SFX(aoa_state) *solved, T *out)
+{
+    SFX(aoa_msd_wls_result) r;
+    aoa_status st;
+    memset(&r, 0x5a, sizeof r);
+    st = solved != NULL
+             ? SFX(aoa_solve_msd_wls)(solved, in->count, in->extra, &r)
+             : SFX(aoa_msd_wls)(in->pos, in->az, in->el, in->m, in->count,
+                                in->extra, &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    memcpy(out + 3, r.covariance, sizeof r.covariance);
+    out[9] = r.sigma2;
+    return st;
+}
+
+typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
+                                       SFX(aoa_state) *, T *);
+#define GOLDEN_CALL_ENTRY(name) SFX(call_##name),
+static const SFX(golden_call) SFX(golden_calls)[GOLDEN_N_ESTIMATORS] = {
+    GOLDEN_ESTIMATORS(GOLDEN_CALL_ENTRY)};
+#undef GOLDEN_CALL_ENTRY
+
+/* Status and every output value of one call against the case. */
+static int SFX(check)(const golden_case *c, const char *api, aoa_status st,
+                      const T *out)
+{
+    const UBITS *val = &SFX(golden_val)[c->out];
+    uint64_t got[GOLDEN_MAX_OUT], want[GOLDEN_MAX_OUT];
+    unsigned k;
+    for (k = 0; k < golden_estimators[c->estimator].n_out; ++k) {
+        got[k] = SFX(to_bits)(out[k]);
+        want[k] = (uint64_t)val[k];
+    }
+    return golden_compare(c, PREC, api, (int)st, got, want);
+}
+
+/* One case through the one-shot call, then through reset + add per UAV +
+ * solve (the first failing add decides the status).  1 if all matched. */
+static int SFX(run_case)(const golden_case *c)
+{
+    const UBITS(*u)[5] = &SFX(golden_uav)[c->uav];
+    const SFX(golden_call) call = SFX(golden_calls)[c->estimator];
+    SFX(golden_in) in;
+    T out[GOLDEN_MAX_OUT];
+    aoa_status st;
+    unsigned i, k;
+    int ok;
+
+    for (i = 0; i < c->m; ++i) {
+        for (k = 0; k < 3; ++k) {
+            SFX(pos)[i][k] = SFX(from_bits)(u[i][k]);
+        }
+        SFX(az)[i] = SFX(from_bits)(u[i][3]);
+        SFX(el)[i] = SFX(from_bits)(u[i][4]);
+    }
+    for (k = 0; c->has_extra && k < golden_estimators[c->estimator].n_extra;
+         ++k) {
+        SFX(extra)[k] = SFX(from_bits)(SFX(golden_val)[c->extra + k]);
+    }
+    in.pos = (const T(*)[3])SFX(pos);
+    in.az = SFX(az);
+    in.el = SFX(el);
+    in.m = c->m;
+    in.count = (unsigned)c->count;
+    in.extra = c->has_extra ? SFX(extra) : NULL;
+
+    ok = SFX(check)(c, "one-shot", call(&in, NULL, out), out);
+    st = SFX(aoa_reset)(&SFX(state));
+    for (i = 0; st == AOA_OK && i < c->m; ++i) {
+        st = SFX(aoa_add)(&SFX(state), SFX(pos)[i], SFX(az)[i], SFX(el)[i]);
+    }
+    if (st != AOA_OK) {
+        return golden_compare(c, PREC, "incremental add", (int)st, NULL,
+                              NULL) && ok;
+    }
+    return SFX(check)(c, "incremental", call(&in, &SFX(state), out), out) && ok;
+}
+
+static void SFX(run_all)(const golden_case *cases, unsigned n)
+{
+    unsigned i;
+    for (i = 0; i < n; ++i) {
+        golden_count(SFX(run_case)(&cases[i]));
+    }
+}
+
+#undef T
+#undef SFX
+#undef UBITS
+#undef PREC
