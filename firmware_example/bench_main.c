@@ -147,6 +147,15 @@ static int reset_and_add(unsigned m)
         label(what, m, k, st_, used_);                                      \
     } while (0)
 
+/* The solve on the filled state and the one-shot form, one window each,
+ * for every count n (K, P) of a list. */
+#define PER_COUNT(list, solve_label, solve_call, oneshot_label, oneshot_call) \
+    for (ki = 0; ki < sizeof list / sizeof list[0]; ++ki) {                   \
+        const unsigned n = list[ki];                                          \
+        WINDOW(solve_label, m, n, solve_call);                                \
+        WINDOW(oneshot_label, m, n, oneshot_call);                            \
+    }
+
 int main(void)
 {
     float out[3];
@@ -166,22 +175,14 @@ int main(void)
                aoa_msd_ls_f32((const float(*)[3])pos, az, el, m, out));
         WINDOW("reset_add", m, 0u, reset_and_add(m));
         WINDOW("solve_msd_ls", m, 0u, aoa_solve_msd_ls_f32(&state, out));
-        for (ki = 0; ki < sizeof k_list / sizeof k_list[0]; ++ki) {
-            const unsigned k = k_list[ki];
-            WINDOW("solve_cis", m, k,
-                   aoa_solve_cis_f32(&state, k, NULL, &res));
-            WINDOW("cis_oneshot", m, k,
-                   aoa_cis_f32((const float(*)[3])pos, az, el, m, k, NULL,
-                               &work, &res));
-        }
-        for (ki = 0; ki < sizeof p_list / sizeof p_list[0]; ++ki) {
-            const unsigned p = p_list[ki];
-            WINDOW("solve_msd_wls", m, p,
-                   aoa_solve_msd_wls_f32(&state, p, NULL, &wres));
-            WINDOW("wls_oneshot", m, p,
-                   aoa_msd_wls_f32((const float(*)[3])pos, az, el, m, p, NULL,
-                                   &work, &wres));
-        }
+        PER_COUNT(k_list, "solve_cis",
+                  aoa_solve_cis_f32(&state, n, NULL, &res), "cis_oneshot",
+                  aoa_cis_f32((const float(*)[3])pos, az, el, m, n, NULL,
+                              &work, &res));
+        PER_COUNT(p_list, "solve_msd_wls",
+                  aoa_solve_msd_wls_f32(&state, n, NULL, &wres), "wls_oneshot",
+                  aoa_msd_wls_f32((const float(*)[3])pos, az, el, m, n, NULL,
+                                  &work, &wres));
         if (m == 20u) { /* float64 (soft-float) at one size, for scale */
             for (i = 0; i < m; ++i) {
                 for (k = 0; k < 3u; ++k) {

@@ -1155,145 +1155,220 @@ static int fz_oneshot_prepare(fz_scene *c)
     return 0;
 }
 
-static void fz_do_msd(STATE *s, int null_state, int null_out)
+/* The status the inputs decide for a solve, in the documented check
+ * order: NULL pointers, too few UAVs, a count past its limit, then what
+ * the optional input decides (rest: FZ_SOLVE, any solve status). */
+static int fz_expect_solve(const STATE *s, int null_state, int null_out,
+                           unsigned count, unsigned limit, int by_extra)
+{
+    return (null_state || null_out) ? AOA_ERR_NULL
+           : s->m < AOA_MIN_UAVS    ? AOA_ERR_TOO_FEW
+           : count > limit          ? AOA_ERR_ITERATIONS
+                                    : by_extra;
+}
+
+/* " s=NULL", " out=NULL", both or "" for the log. */
+static const char *fz_nulls(int null_state, int null_out)
+{
+    return null_state ? (null_out ? " s=NULL out=NULL" : " s=NULL")
+                      : (null_out ? " out=NULL" : "");
+}
+
+/* What the checks after a solve need to know of the entry point. */
+typedef struct {
+    const char *fn, *oneshot; /* "aoa_solve_cis", and its one-shot form */
+    uint32_t set, solve_set;  /* its documented statuses; of the solve */
+    const char *extra;        /* the optional input's name, or NULL */
+    int n_extra;
+    size_t min_m; /* fewest UAVs for which the one-shot is compared */
+    int work;     /* the one-shot form takes a work state */
+} fz_solve_desc;
+
+static const fz_solve_desc fz_msd_desc = {
+    "aoa_solve_msd_ls", "aoa_msd_ls", SET_MSD, SET_MSD_SOLVE, NULL, 0, 0u, 0};
+static const fz_solve_desc fz_cis_desc = {
+    "aoa_solve_cis", "aoa_cis", SET_CIS, SET_CIS_SOLVE, "    init", 3,
+    AOA_MIN_UAVS, 1};
+static const fz_solve_desc fz_wls_desc = {
+    "aoa_solve_msd_wls", "aoa_msd_wls", SET_WLS, SET_WLS_SOLVE, "    sigma", 2,
+    AOA_MIN_UAVS, 1};
+
+/* The checks every solve gets: its status within its documented set and
+ * the one the inputs decide, guard bytes intact, the state unchanged
+ * (count: " K 3" etc. for the log). */
+static void fz_solve_checks(const fz_solve_desc *d, const STATE *s, int st,
+                            int expected, const char *count, const T *extra,
+                            const void *out, size_t out_size)
+{
+    VLOG("  %s (m %lu)%s -> %s\n", d->fn, (unsigned long)s->m, count,
+         aoa_status_name(st));
+    if (fz_verbose && d->extra != NULL) {
+        fz_dump_vec(d->extra, extra, d->n_extra);
+    }
+    fz_check_status(st, d->set, d->fn);
+    fz_check_expected(st, expected, d->solve_set, d->fn);
+    fz_gcheck(out, out_size, d->fn);
+    fz_gcheck(s, sizeof *s, "state");
+    fz_state_unchanged(s, d->fn);
+}
+
+/* Whether the one-shot comparison applies; if so the scene c holds the
+ * accepted UAVs and the work state is dirtied. */
+static int fz_oneshot_due(const fz_solve_desc *d, const STATE *s,
+                          int null_state, int null_out, fz_scene *c,
+                          fz_src *src)
+{
+    if (null_state || null_out || s->m < d->min_m || s->m > AOA_MAX_UAVS) {
+        return 0;
+    }
+    fz_oneshot_prepare(c);
+    if (d->work) {
+        fz_dirty(fz_work2, src);
+    }
+    return 1;
+}
+
+/* Documented identity: the one-shot form over the same UAVs (status st2,
+ * result ref) gives the solve's status, and on success its bits. */
+static void fz_oneshot_done(const fz_solve_desc *d, int st, int st2,
+                            const void *out, const void *ref, size_t size,
+                            fz_scene *c)
+{
+    char what[96];
+    if (st2 != st) {
+        fz_fail("%s gave %s, %s over the same UAVs %s", d->fn,
+                aoa_status_name(st), d->oneshot, aoa_status_name(st2));
+    }
+    if (st == AOA_OK) {
+        snprintf(what, sizeof what, "%s vs %s", d->fn, d->oneshot);
+        fz_same_bits(out, ref, size, what);
+    }
+    if (d->work) {
+        fz_gcheck(fz_work2, sizeof(STATE), "one-shot work");
+    }
+    fz_scene_free(c);
+}
+
+static void fz_do_msd(STATE *s, fz_src *src, int null_state, int null_out)
 {
     T *out = (T *)fz_galloc(3u * sizeof(T));
     T *ref = (T *)fz_galloc(3u * sizeof(T));
     fz_scene c;
-    int st, st2, expected;
+    int st, expected;
     fz_arm(out, 3u);
     fz_snapshot(s);
-    expected = (null_state || null_out) ? AOA_ERR_NULL
-               : s->m < AOA_MIN_UAVS    ? AOA_ERR_TOO_FEW
-                                        : FZ_SOLVE;
+    expected = fz_expect_solve(s, null_state, null_out, 0u, 0u, FZ_SOLVE);
     st = SFX(aoa_solve_msd_ls)(null_state ? NULL : s, null_out ? NULL : out);
-    VLOG("  solve_msd_ls (m %lu)%s%s -> %s\n", (unsigned long)s->m,
-         null_state ? " s=NULL" : "", null_out ? " out=NULL" : "",
-         aoa_status_name(st));
-    fz_check_status(st, SET_MSD, "aoa_solve_msd_ls");
-    fz_check_expected(st, expected, SET_MSD_SOLVE, "aoa_solve_msd_ls");
-    fz_gcheck(out, 3u * sizeof(T), "solve_msd_ls out");
-    fz_gcheck(s, sizeof *s, "state");
-    fz_state_unchanged(s, "aoa_solve_msd_ls");
+    fz_solve_checks(&fz_msd_desc, s, st, expected, fz_nulls(null_state, null_out),
+                    NULL, out, 3u * sizeof(T));
     if (!null_out) fz_check_values(out, 3, st, "aoa_solve_msd_ls: position");
-    if (!null_state && !null_out && s->m <= AOA_MAX_UAVS) {
-        fz_oneshot_prepare(&c);
+    if (fz_oneshot_due(&fz_msd_desc, s, null_state, null_out, &c, src)) {
         fz_arm(ref, 3u);
-        st2 = SFX(aoa_msd_ls)((const T(*)[3])c.pos, c.az, c.el, c.m, ref);
-        if (st2 != st) {
-            fz_fail("aoa_solve_msd_ls gave %s, aoa_msd_ls over the same UAVs "
-                    "%s", aoa_status_name(st), aoa_status_name(st2));
-        }
-        if (st == AOA_OK) {
-            fz_same_bits(out, ref, 3u * sizeof(T),
-                         "aoa_solve_msd_ls vs aoa_msd_ls");
-        }
-        fz_scene_free(&c);
+        fz_oneshot_done(&fz_msd_desc, st,
+                        SFX(aoa_msd_ls)((const T(*)[3])c.pos, c.az, c.el,
+                                        c.m, ref),
+                        out, ref, 3u * sizeof(T), &c);
     }
     fz_gfree(out);
     fz_gfree(ref);
 }
 
-static void fz_do_cis(STATE *s, fz_src *src, int mode, int null_state,
-                      int null_out)
+/* CIS and MSD-WLS solves: one body, these adapters for what differs. */
+typedef struct {
+    const fz_solve_desc *d;
+    unsigned limit;    /* AOA_MAX_ITERATIONS, AOA_MAX_PASSES */
+    const char *tag;   /* " K", " P" for the log */
+    int n_extra;       /* optional input: init (3), sigma (2) */
+    double scale;      /* its raw scale for fz_opt_vec */
+    size_t size;       /* result struct */
+    int (*expect_extra)(const T *extra);
+    void (*arm)(void *out);
+    int (*solve)(STATE *s, unsigned count, const T *extra, void *out);
+    int (*oneshot)(const fz_scene *c, unsigned count, const T *extra,
+                   void *out);
+    void (*check)(const void *out, int st, const char *fn);
+} fz_ext_solver;
+
+static void fz_cis_arm(void *out)
 {
-    const unsigned iters = fz_iterations(src, AOA_MAX_ITERATIONS);
-    T *init = fz_opt_vec(src, mode, 3, 1000.0);
-    CIS_RESULT *out = (CIS_RESULT *)fz_galloc(sizeof *out);
-    CIS_RESULT *ref = (CIS_RESULT *)fz_galloc(sizeof *ref);
-    fz_scene c;
-    int st, st2, expected;
-    if (init != NULL && mode >= FZ_SCENE && s->m > 0u) {
-        int k; /* a start near the UAVs: meaningful iterations */
-        for (k = 0; k < 3; ++k) init[k] = init[k] / (T)100.0 + s->origin[k];
-    }
-    fz_arm(out->position, 3u);
-    fz_arm(&out->radius, 3u);
-    fz_snapshot(s);
-    expected = (null_state || null_out)    ? AOA_ERR_NULL
-               : s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
-               : iters > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
-                                            : fz_expect_init(init);
-    st = SFX(aoa_solve_cis)(null_state ? NULL : s, iters, init,
-                            null_out ? NULL : out);
-    VLOG("  solve_cis (m %lu) K %u%s%s -> %s\n", (unsigned long)s->m, iters,
-         null_state ? " s=NULL" : "", null_out ? " out=NULL" : "",
-         aoa_status_name(st));
-    if (fz_verbose) fz_dump_vec("    init", init, 3);
-    fz_check_status(st, SET_CIS, "aoa_solve_cis");
-    fz_check_expected(st, expected, SET_CIS_SOLVE, "aoa_solve_cis");
-    fz_gcheck(out, sizeof *out, "solve_cis out");
-    fz_gcheck(s, sizeof *s, "state");
-    fz_state_unchanged(s, "aoa_solve_cis");
-    if (!null_out) fz_check_cis(out, st, "aoa_solve_cis");
-    if (!null_state && !null_out && s->m >= AOA_MIN_UAVS) {
-        fz_oneshot_prepare(&c);
-        fz_dirty(fz_work2, src);
-        st2 = SFX(aoa_cis)((const T(*)[3])c.pos, c.az, c.el, c.m, iters, init,
-                           fz_work2, ref);
-        if (st2 != st) {
-            fz_fail("aoa_solve_cis gave %s, aoa_cis over the same UAVs %s",
-                    aoa_status_name(st), aoa_status_name(st2));
-        }
-        if (st == AOA_OK) {
-            fz_same_bits(out, ref, sizeof *ref, "aoa_solve_cis vs aoa_cis");
-        }
-        fz_gcheck(fz_work2, sizeof(STATE), "aoa_cis work");
-        fz_scene_free(&c);
-    }
-    fz_gfree(out);
-    fz_gfree(ref);
-    free(init);
+    CIS_RESULT *r = (CIS_RESULT *)out;
+    fz_arm(r->position, 3u);
+    fz_arm(&r->radius, 3u);
+}
+static int fz_cis_solve(STATE *s, unsigned k, const T *init, void *out)
+{
+    return SFX(aoa_solve_cis)(s, k, init, (CIS_RESULT *)out);
+}
+static int fz_cis_oneshot(const fz_scene *c, unsigned k, const T *init,
+                          void *out)
+{
+    return SFX(aoa_cis)((const T(*)[3])c->pos, c->az, c->el, c->m, k, init,
+                        fz_work2, (CIS_RESULT *)out);
+}
+static void fz_cis_check(const void *out, int st, const char *fn)
+{
+    fz_check_cis((const CIS_RESULT *)out, st, fn);
+}
+static void fz_wls_arm(void *out)
+{
+    WLS_RESULT *r = (WLS_RESULT *)out;
+    fz_arm(r->position, 3u);
+    fz_arm(r->covariance, 6u);
+    fz_arm(&r->sigma2, 1u);
+}
+static int fz_wls_solve(STATE *s, unsigned p, const T *sigma, void *out)
+{
+    return SFX(aoa_solve_msd_wls)(s, p, sigma, (WLS_RESULT *)out);
+}
+static int fz_wls_oneshot(const fz_scene *c, unsigned p, const T *sigma,
+                          void *out)
+{
+    return SFX(aoa_msd_wls)((const T(*)[3])c->pos, c->az, c->el, c->m, p,
+                            sigma, fz_work2, (WLS_RESULT *)out);
+}
+static void fz_wls_check(const void *out, int st, const char *fn)
+{
+    fz_check_wls((const WLS_RESULT *)out, st, fn);
 }
 
-static void fz_do_wls(STATE *s, fz_src *src, int mode, int null_state,
-                      int null_out)
+static const fz_ext_solver fz_cis_solver = {
+    &fz_cis_desc, AOA_MAX_ITERATIONS, " K", 3, 1000.0, sizeof(CIS_RESULT),
+    fz_expect_init, fz_cis_arm, fz_cis_solve, fz_cis_oneshot, fz_cis_check};
+static const fz_ext_solver fz_wls_solver = {
+    &fz_wls_desc, AOA_MAX_PASSES, " P", 2, 0.01, sizeof(WLS_RESULT),
+    fz_expect_sigma, fz_wls_arm, fz_wls_solve, fz_wls_oneshot, fz_wls_check};
+
+static void fz_do_ext(const fz_ext_solver *v, STATE *s, fz_src *src, int mode,
+                      int null_state, int null_out)
 {
-    const unsigned passes = fz_iterations(src, AOA_MAX_PASSES);
-    T *sigma = fz_opt_vec(src, mode, 2, 0.01);
-    WLS_RESULT *out = (WLS_RESULT *)fz_galloc(sizeof *out);
-    WLS_RESULT *ref = (WLS_RESULT *)fz_galloc(sizeof *ref);
+    const unsigned count = fz_iterations(src, v->limit);
+    T *extra = fz_opt_vec(src, mode, v->n_extra, v->scale);
+    void *out = fz_galloc(v->size);
+    void *ref = fz_galloc(v->size);
     fz_scene c;
-    int st, st2, expected;
-    fz_arm(out->position, 3u);
-    fz_arm(out->covariance, 6u);
-    fz_arm(&out->sigma2, 1u);
+    char log[64];
+    int st, expected;
+    if (v == &fz_cis_solver && extra != NULL && mode >= FZ_SCENE &&
+        s->m > 0u) {
+        int k; /* a CIS start near the UAVs: meaningful iterations */
+        for (k = 0; k < 3; ++k) extra[k] = extra[k] / (T)100.0 + s->origin[k];
+    }
+    v->arm(out);
     fz_snapshot(s);
-    expected = (null_state || null_out) ? AOA_ERR_NULL
-               : s->m < AOA_MIN_UAVS    ? AOA_ERR_TOO_FEW
-               : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-                                         : fz_expect_sigma(sigma);
-    st = SFX(aoa_solve_msd_wls)(null_state ? NULL : s, passes, sigma,
-                            null_out ? NULL : out);
-    VLOG("  solve_msd_wls (m %lu) P %u%s%s -> %s\n", (unsigned long)s->m, passes,
-         null_state ? " s=NULL" : "", null_out ? " out=NULL" : "",
-         aoa_status_name(st));
-    if (fz_verbose) fz_dump_vec("    sigma", sigma, 2);
-    fz_check_status(st, SET_WLS, "aoa_solve_msd_wls");
-    fz_check_expected(st, expected, SET_WLS_SOLVE, "aoa_solve_msd_wls");
-    fz_gcheck(out, sizeof *out, "solve_msd_wls out");
-    fz_gcheck(s, sizeof *s, "state");
-    fz_state_unchanged(s, "aoa_solve_msd_wls");
-    if (!null_out) fz_check_wls(out, st, "aoa_solve_msd_wls");
-    if (!null_state && !null_out && s->m >= AOA_MIN_UAVS) {
-        fz_oneshot_prepare(&c);
-        fz_dirty(fz_work2, src);
-        st2 = SFX(aoa_msd_wls)((const T(*)[3])c.pos, c.az, c.el, c.m, passes,
-                               sigma, fz_work2, ref);
-        if (st2 != st) {
-            fz_fail("aoa_solve_msd_wls gave %s, aoa_msd_wls over the same UAVs "
-                    "%s", aoa_status_name(st), aoa_status_name(st2));
-        }
-        if (st == AOA_OK) {
-            fz_same_bits(out, ref, sizeof *ref,
-                         "aoa_solve_msd_wls vs aoa_msd_wls");
-        }
-        fz_gcheck(fz_work2, sizeof(STATE), "aoa_msd_wls work");
-        fz_scene_free(&c);
+    expected = fz_expect_solve(s, null_state, null_out, count, v->limit,
+                               v->expect_extra(extra));
+    st = v->solve(null_state ? NULL : s, count, extra, null_out ? NULL : out);
+    snprintf(log, sizeof log, "%s %u%s", v->tag, count,
+             fz_nulls(null_state, null_out));
+    fz_solve_checks(v->d, s, st, expected, log, extra, out, v->size);
+    if (!null_out) v->check(out, st, v->d->fn);
+    if (fz_oneshot_due(v->d, s, null_state, null_out, &c, src)) {
+        fz_oneshot_done(v->d, st, v->oneshot(&c, count, extra, ref), out, ref,
+                        v->size, &c);
     }
     fz_gfree(out);
     fz_gfree(ref);
-    free(sigma);
+    free(extra);
 }
 
 /* The next UAV of this input: from its scene (SCENE modes: one source for
@@ -1365,25 +1440,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             break;
         }
         case 8: case 9: case 10:
-            fz_do_msd(s, null_a, null_b);
+            fz_do_msd(s, &src, null_a, null_b);
             break;
         case 11: case 12:
-            fz_do_cis(s, &src, mode, null_a, null_b);
+            fz_do_ext(&fz_cis_solver, s, &src, mode, null_a, null_b);
             break;
         case 13: case 14:
-            fz_do_wls(s, &src, mode, null_a, null_b);
+            fz_do_ext(&fz_wls_solver, s, &src, mode, null_a, null_b);
             break;
         default: /* all three solves on the same state */
-            fz_do_msd(s, 0, 0);
-            fz_do_cis(s, &src, mode, 0, 0);
-            fz_do_wls(s, &src, mode, 0, 0);
+            fz_do_msd(s, &src, 0, 0);
+            fz_do_ext(&fz_cis_solver, s, &src, mode, 0, 0);
+            fz_do_ext(&fz_wls_solver, s, &src, mode, 0, 0);
             break;
         }
     }
     /* always finish with every solve, so each input reaches them */
-    fz_do_msd(s, 0, 0);
-    fz_do_cis(s, &src, mode, 0, 0);
-    fz_do_wls(s, &src, mode, 0, 0);
+    fz_do_msd(s, &src, 0, 0);
+    fz_do_ext(&fz_cis_solver, s, &src, mode, 0, 0);
+    fz_do_ext(&fz_wls_solver, s, &src, mode, 0, 0);
     return 0;
 }
 
