@@ -1,0 +1,333 @@
+"""Analysis of the measurements: code attribution, stack depths, instruction
+tables and the budgets' verdicts.
+
+Input: a :class:`report_measure.Link` and the bench windows; output: plain
+dicts of figures (the facts that footprint.json holds and the renderer
+formats).  The estimators and budgets come from report_entries.py.
+"""
+
+import re
+from collections import defaultdict
+
+from report_entries import BUDGET_M, BUDGETS, COMPARISONS, ENTRIES, ENTRY, INCREMENTAL, \
+    M_LIST, PRECISIONS, Code, Insns, Ratio, Stack
+
+
+def present_entries(core):
+    """The estimators whose float32 one-shot entry point the core defines."""
+    return [e for e in ENTRIES if e.oneshot("f32") in core]
+
+
+def reachable(roots, calls, tails):
+    seen, todo = set(), list(roots)
+    while todo:
+        f = todo.pop()
+        if f in seen:
+            continue
+        seen.add(f)
+        todo += list(calls.get(f, ())) + list(tails.get(f, ()))
+    return seen
+
+
+def span_bytes(spans, names):
+    """Bytes of the union of the names' address ranges (libgcc has aliases
+    and overlapping symbols: __aeabi_dmul = __muldf3, dsub runs into adddf3)."""
+    total, hi = 0, -1
+    for lo, top in sorted(spans[n] for n in names):
+        if top > hi:
+            total += top - max(lo, hi)
+            hi = top
+    return total
+
+
+# ------------------------------------------------------------------ code --
+
+def _incremental(prec):
+    return [f"aoa_{x}_{prec}" for x in INCREMENTAL]
+
+
+def _base_split(link, base, prec):
+    """Split the functions the base estimators (MSD-LS, CIS) and add/reset
+    reach: a function reached from one base estimator only (not from
+    add/reset) is that estimator's, the rest shared.  Static helpers that
+    -O2 inlined have no symbol: their bytes are in the caller."""
+    reach = {e.name: reachable(e.symbols(prec), link.calls, link.tails) for e in base}
+    inc = reachable(_incremental(prec), link.calls, link.tails)
+    fns = {e.name: {} for e in base}
+    fns["shared"] = {}
+    runtime = {}
+    for name in sorted(set().union(inc, *reach.values())):
+        if name not in link.sizes:
+            continue
+        if name not in link.core:
+            runtime[name] = link.sizes[name]
+            continue
+        owners = [n for n, r in reach.items() if name in r]
+        group = owners[0] if len(owners) == 1 and name not in inc else "shared"
+        fns[group][name] = link.sizes[name]
+    return fns, runtime
+
+
+def _image(link, entries, prec):
+    """(core functions, runtime functions) a firmware calling only these
+    estimators (and add/reset) links."""
+    roots = _incremental(prec) + [s for e in entries for s in e.symbols(prec)]
+    reach = reachable(roots, link.calls, link.tails)
+    core = {n: link.sizes[n] for n in sorted(reach) if n in link.sizes and n in link.core}
+    rt = {n: link.sizes[n] for n in sorted(reach) if n in link.sizes and n not in link.core}
+    return core, rt
+
+
+def _apart(link, entry, prec, base_fns):
+    """An estimator outside the MSD-LS/CIS split: the functions it adds to
+    what MSD-LS + CIS + add/reset link ("only"), and its whole image."""
+    image, rt = _image(link, [entry], prec)
+    only = {n: s for n, s in image.items() if n not in base_fns}
+    return {"functions_only": only, "functions_image": image, "runtime_functions": rt,
+            "bytes": {"only": sum(only.values()), "image": sum(image.values()),
+                      "runtime_image": span_bytes(link.spans, rt)}}
+
+
+def code_sizes(link, present):
+    """Core code bytes per estimator and precision (nm sizes after
+    --gc-sections), and the images of estimator sets the budgets use."""
+    res = {}
+    base = [e for e in present if e.base]
+    for prec in PRECISIONS:
+        fns, runtime = _base_split(link, base, prec)
+        tot = {g: sum(v.values()) for g, v in fns.items()}
+        b = dict(tot)
+        for e in base:
+            b[f"{e.name}_image"] = tot[e.name] + tot["shared"]
+        b["+".join(e.name for e in base)] = sum(tot.values())
+        b["runtime"] = span_bytes(link.spans, runtime)
+        base_fns = {n for v in fns.values() for n in v}
+        apart = {e.name: _apart(link, e, prec, base_fns) for e in present if not e.base}
+        every, every_rt = _image(link, present, prec)
+        res[prec] = {"functions": fns, "runtime_functions": runtime, "bytes": b,
+                     "estimators": apart,
+                     "all_estimators": {"bytes": sum(every.values()),
+                                        "runtime": span_bytes(link.spans, every_rt)}}
+    res["common"] = {"aoa_status_name": link.sizes.get("aoa_status_name", 0)}
+    return res
+
+
+# ----------------------------------------------------------------- stack --
+
+def stack_depths(link, roots):
+    """Worst-case depth: frame + deepest bl callee; a tail branch (b.w)
+    reuses the caller's frame.  No recursion in the core: a cycle is an
+    error.  Returns ({root: {bytes, path}}, functions whose frame came
+    from the disassembly because they have no .su)."""
+    memo, est = {}, set()
+
+    def depth(f, path=()):
+        if f in path:
+            raise RuntimeError("recursion: " + " -> ".join(path + (f,)))
+        if f in memo:
+            return memo[f]
+        if f in link.frames:
+            fr = link.frames[f]
+        else:
+            fr = link.prologue.get(f, 0)
+            if f not in link.core:
+                est.add(f)
+        best, chain = fr, [f]
+        for c in sorted(link.calls.get(f, ())):  # sorted: the same path every run
+            d, ch = depth(c, path + (f,))
+            if fr + d > best:
+                best, chain = fr + d, [f] + ch
+        for c in sorted(link.tails.get(f, ())):
+            d, ch = depth(c, path + (f,))
+            if d > best:
+                best, chain = d, [f + " (tail)"] + ch
+        memo[f] = (best, chain)
+        return memo[f]
+
+    out = {r: {"bytes": depth(r)[0], "path": depth(r)[1]} for r in roots}
+    return out, sorted(est)
+
+
+def stack_facts(link, present):
+    roots = [s for p in PRECISIONS
+             for s in [x for e in present for x in e.symbols(p)]
+             + [f"aoa_{x}_{p}" for x in ("add", "reset", "sincos")]]
+    per_entry, estimated = stack_depths(link, [r for r in roots if r in link.sizes])
+    per_est = {}
+    for p in PRECISIONS:
+        for e in present:
+            ents = [s for s in list(e.symbols(p)) + _incremental(p) if s in per_entry]
+            per_est[f"{e.name}_{p}"] = max(per_entry[s]["bytes"] for s in ents)
+    return {"per_entry": per_entry, "per_estimator": per_est,
+            "frames_from_disassembly": estimated,
+            "dynamic_frames": sorted(link.dynamic & set(link.core)),
+            "core_indirect_calls": sorted(f for f in link.indirect if f in link.core)}
+
+
+# ---------------------------------------------------------- instructions --
+
+_CATEGORY = {
+    "aoa_sincos": "sincos", "make_uav": "checks+planes", "accumulate": "accumulate",
+    **{b: "solve 3x3" for b in ("invert", "symv", "to_world", "msd_core", "frob2", "nan3")},
+    **{b: "cis loops" for b in ("cis_solve", "cis_step", "cis_finish", "abs_residuals",
+                                "dist2", "sign")},
+    **{b: "wls passes" for b in ("wls_solve", "plane_scales", "weighted_normal",
+                                 "weighted_rss", "sym_full", "ls_sandwich", "wls_nan",
+                                 "wls_variances", "wls_run")},
+}
+
+
+def category(fn, core):
+    """Where an instruction of a window ran: a named part of the core, an
+    entry point's own body, another core function, the runtime (libgcc,
+    libm), or the caller (the bench: call, loop)."""
+    base = re.sub(r"_f(32|64)$", "", fn)
+    if base in _CATEGORY:
+        return _CATEGORY[base]
+    if fn == "other":
+        return "caller/loop"
+    if fn not in core:
+        return "runtime"
+    return "entry body" if base.startswith("aoa_") else "other core"
+
+
+def split(by_fn, core):
+    out = defaultdict(int)
+    for fn, n in by_fn.items():
+        out[category(fn, core)] += n
+    return dict(out)
+
+
+class Windows:
+    """The bench windows by (label, m, k)."""
+
+    def __init__(self, win):
+        self.win = {(w["what"], w["m"], w["k"]): w for w in win}
+
+    def get(self, what, m, k=0):
+        return self.win.get((what, m, k))
+
+    def labels(self):
+        return {w[0] for w in self.win}
+
+
+def _per_count(entry, fn):
+    """fn(k) for every count of the entry: a plain value for an estimator
+    without a count, else {str(k): value}."""
+    if not entry.count:
+        return fn(entry.counts[0])
+    return {str(k): fn(k) for k in entry.counts}
+
+
+def entry_row(entry, m, wins, add, core):
+    """One estimator's instructions at M = m, or None without its windows."""
+    one = {k: wins.get(entry.oneshot_window, m, k) for k in entry.counts}
+    if any(w is None for w in one.values()):
+        return None
+    row = {"one_shot": _per_count(entry, lambda k: one[k]["insns"]),
+           "one_shot_split": split(one[entry.split_count]["by_fn"], core)}
+    if entry.count:
+        row["split_at"] = entry.split_count
+    sol = {k: wins.get(entry.solve_window, m, k) for k in entry.counts}
+    if entry.solve_window and all(w is not None for w in sol.values()):
+        row["solve"] = _per_count(entry, lambda k: sol[k]["insns"])
+        row["add_plus_solve"] = _per_count(entry, lambda k: add["insns"] + sol[k]["insns"])
+        row["solve_split"] = split(sol[entry.split_count]["by_fn"], core)
+    return row
+
+
+def instruction_row(m, wins, present, core):
+    """Every figure of one M: the incremental adds, each estimator's
+    windows, sincos per call, the painted stack of every window label."""
+    add = wins.get("reset_add", m)
+    row = {"reset_plus_adds": add["insns"],
+           "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_reset_f32", 0)) / m,
+           "add_split": split(add["by_fn"], core)}
+    msd = wins.get(ENTRY["msd_ls"].oneshot_window, m)
+    if msd is not None:
+        row["sincos_per_call"] = msd["by_fn"].get("aoa_sincos_f32", 0) / (2 * m)
+    for e in present:
+        r = entry_row(e, m, wins, add, core)
+        if r is not None:
+            row[e.name] = r
+    row["stack_measured"] = {
+        lab: max(w["stack"] for (what, mm, _), w in wins.win.items() if what == lab and mm == m)
+        for lab in sorted(wins.labels(), key=_label_order)
+        if lab != "empty" and not lab.endswith("_f64")
+        and any(what == lab and mm == m for (what, mm, _) in wins.win)}
+    return row
+
+
+def _label_order(lab):
+    order = ["reset_add"] + [x for e in ENTRIES for x in (e.oneshot_window, e.solve_window) if x]
+    return (order.index(lab) if lab in order else len(order), lab)
+
+
+def instruction_facts(win, present, core):
+    wins = Windows(win)
+    f32 = {str(m): instruction_row(m, wins, present, core) for m in M_LIST}
+    f64 = {w["what"]: {"m": w["m"], "k": w["k"], "insns": w["insns"], "stack": w["stack"],
+                       "by_fn": w["by_fn"]}
+           for w in win if w["what"].endswith("_f64")}
+    return f32, f64
+
+
+# --------------------------------------------------------------- budgets --
+
+def _insns(facts, q):
+    """(value, None) or (None, why not)."""
+    e = ENTRY[q.entry]
+    row = facts["instructions_f32"][str(BUDGET_M)].get(q.entry)
+    if row is None:
+        return None, f"no bench window '{e.oneshot_window}' at M={BUDGET_M}"
+    if q.form not in row:
+        return None, f"no bench window '{e.solve_window}' at M={BUDGET_M}"
+    v = row[q.form]
+    return (v[str(q.count)] if e.count else v), None
+
+
+def measure(facts, q):
+    """(measured, detail or note) of one budget's measure, from the facts."""
+    if isinstance(q, Insns):
+        return _insns(facts, q)
+    if isinstance(q, Ratio):
+        (a, why_a), (b, why_b) = _insns(facts, q.num), _insns(facts, q.den)
+        if a is None or b is None:
+            return None, why_a or why_b
+        return round(a / b, 3), f"{a} / {b}"
+    if isinstance(q, Code):
+        if q.source == "map":
+            return facts["static_ram"]["images"]["aoa3d_example"]["core_from_map"].get(
+                "text+rodata", 0), "aoa3d_example"
+        v = facts["code_bytes"][q.prec]["bytes"]["+".join(q.entries)]
+        return v + (facts["code_bytes"]["common"]["aoa_status_name"] if q.status_name else 0), None
+    if isinstance(q, Stack):
+        per = facts["stack"]["per_estimator"]
+        return max(per[f"{e}_{q.prec}"] for e in q.entries), None
+    raise TypeError(f"unknown measure {q!r}")
+
+
+def verdict(budget, facts, present):
+    """{measured, target, met[, detail | note]}: an estimator that is not
+    built is measured null and not met, never skipped."""
+    out = {"measured": None, "target": budget.limit, "met": False}
+    absent = [n for n in budget.measure.needs if n not in present]
+    if absent:
+        out["note"] = "entry point not present: " + ", ".join(
+            ENTRY[n].oneshot("f32") for n in absent)
+        return out
+    value, detail = measure(facts, budget.measure)
+    out["measured"] = value
+    if value is None:
+        out["note"] = detail
+        return out
+    out["met"] = value <= budget.limit
+    if detail and isinstance(budget.measure, Ratio):
+        out["detail"] = detail
+    return out
+
+
+def verdicts(facts, present_names):
+    """The budgets and the further comparisons, each keyed by its name."""
+    return ({b.key: verdict(b, facts, present_names) for b in BUDGETS},
+            {b.key: verdict(b, facts, present_names) for b in COMPARISONS})

@@ -1,0 +1,160 @@
+"""What the firmware report measures: one row per estimator, one per budget.
+
+The generic parts of the report (code attribution, stack depths, the
+instruction tables, the budgets) read these two tables; a new estimator
+(for example fault detection and exclusion with 0, 1 or 2 exclusions) is one
+:class:`Entry` row here plus its windows in ``bench_main.c``, and a new
+budget is one :class:`Budget` row.
+
+Bench windows: ``bench_main.c`` prints ``window <label> m=<M> k=<count>
+stack=<bytes>`` for every measured call; an entry's ``oneshot_window`` and
+``solve_window`` name its labels, ``counts`` the ``k=`` values it runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+M_LIST = (4, 8, 20, 32)       # UAV counts the bench runs (float32)
+BUDGET_M = 20                 # the M of every instruction budget
+PRECISIONS = ("f32", "f64")
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One estimator as the bench calls it."""
+
+    name: str                   # C stem: aoa_<name>_<p> (one-shot), aoa_solve_<name>_<p>
+    title: str                  # for people: "MSD-LS"
+    oneshot_window: str         # bench label of the one-shot call
+    solve_window: Optional[str] = None  # bench label of the solve on a filled state
+    count: str = ""             # letter of the count option: "K", "P"; "" = none
+    counts: Tuple[int, ...] = (0,)      # the bench's k= values
+    split_count: int = 0        # the count whose per-function split is reported
+    base: bool = False          # MSD-LS / CIS: code split among them ("only" / shared)
+    has_solve_symbol: bool = True       # aoa_solve_<name>_<p> exists
+
+    def oneshot(self, prec: str) -> str:
+        return f"aoa_{self.name}_{prec}"
+
+    def solve(self, prec: str) -> Optional[str]:
+        return f"aoa_solve_{self.name}_{prec}" if self.has_solve_symbol else None
+
+    def symbols(self, prec: str) -> Tuple[str, ...]:
+        """Entry points of this estimator in one precision."""
+        s = self.solve(prec)
+        return (self.oneshot(prec),) + ((s,) if s else ())
+
+    def label(self, k: int) -> str:
+        """'CIS K=3', or 'MSD-LS' for an estimator without a count."""
+        return f"{self.title} {self.count}={k}" if self.count else self.title
+
+
+ENTRIES: Tuple[Entry, ...] = (
+    Entry("msd_ls", "MSD-LS", "msd_oneshot", "solve_msd_ls", base=True),
+    Entry("cis", "CIS", "cis_oneshot", "solve_cis", count="K", counts=(1, 3, 5),
+          split_count=3, base=True),
+    Entry("msd_wls", "MSD-WLS", "wls_oneshot", "solve_msd_wls", count="P",
+          counts=(0, 1, 2), split_count=1),
+    # Direction-vector input: measured once aoa_msd_ls_dir_f32 exists and
+    # bench_main.c has a "msd_dir_oneshot" window; the state form reuses
+    # aoa_solve_msd_ls, so there is no solve symbol of its own.
+    Entry("msd_ls_dir", "MSD-LS (direction)", "msd_dir_oneshot",
+          has_solve_symbol=False),
+)
+ENTRY = {e.name: e for e in ENTRIES}
+INCREMENTAL = ("reset", "add")          # aoa_reset_<p>, aoa_add_<p>
+
+
+# ------------------------------------------------------------- budgets --
+
+@dataclass(frozen=True)
+class Insns:
+    """Instructions of one window at M = BUDGET_M (float32)."""
+
+    entry: str
+    form: str = "one_shot"      # "one_shot", "solve" or "add_plus_solve"
+    count: int = 0
+
+    @property
+    def needs(self) -> Tuple[str, ...]:
+        return (self.entry,)
+
+
+@dataclass(frozen=True)
+class Ratio:
+    """Instruction ratio of two windows."""
+
+    num: Insns
+    den: Insns
+
+    @property
+    def needs(self) -> Tuple[str, ...]:
+        return self.num.needs + self.den.needs
+
+
+@dataclass(frozen=True)
+class Code:
+    """Core code bytes of the image the estimators link (+ aoa_status_name)."""
+
+    entries: Tuple[str, ...]
+    prec: str = "f32"
+    status_name: bool = True
+    source: str = "nm"          # "nm" (functions reached) or "map" (aoa3d_example)
+
+    @property
+    def needs(self) -> Tuple[str, ...]:
+        return self.entries
+
+
+@dataclass(frozen=True)
+class Stack:
+    """Worst-case static stack over the estimators' entry points (+ add/reset)."""
+
+    entries: Tuple[str, ...]
+    prec: str = "f32"
+
+    @property
+    def needs(self) -> Tuple[str, ...]:
+        return self.entries
+
+
+@dataclass(frozen=True)
+class Budget:
+    key: str        # names the estimator, M=20 and one-shot / direction where it applies
+    limit: float
+    measure: object  # Insns, Ratio, Code or Stack
+
+
+_M = f"M={BUDGET_M}"
+# The M4F budgets (float32, -O2).
+BUDGETS: Tuple[Budget, ...] = (
+    Budget(f"MSD-LS {_M} one-shot from angles, f32 instructions", 3000, Insns("msd_ls")),
+    Budget(f"MSD-LS {_M} direction one-shot, f32 instructions", 2000, Insns("msd_ls_dir")),
+    Budget(f"CIS K=3 {_M} one-shot, f32 instructions", 5000, Insns("cis", count=3)),
+    Budget(f"MSD-WLS P=1 {_M} one-shot / MSD-LS {_M} one-shot, f32 instruction ratio", 2.0,
+           Ratio(Insns("msd_wls", count=1), Insns("msd_ls"))),
+    Budget("code MSD-LS + CIS f32, with aoa_status_name (bytes)", 4096,
+           Code(("msd_ls", "cis"))),
+    Budget("worst-case stack MSD-LS + CIS f32, static (bytes)", 256,
+           Stack(("msd_ls", "cis"))),
+)
+# Further comparisons with the same limits (other forms, precisions, images).
+COMPARISONS: Tuple[Budget, ...] = (
+    Budget(f"MSD-LS {_M} reset + adds + solve, f32 instructions", 3000,
+           Insns("msd_ls", "add_plus_solve")),
+    Budget(f"CIS K=3 {_M} solve on a filled state, f32 instructions", 5000,
+           Insns("cis", "solve", 3)),
+    Budget(f"MSD-WLS P=1 {_M} solve / MSD-LS {_M} solve, f32 instruction ratio", 2.0,
+           Ratio(Insns("msd_wls", "solve", 1), Insns("msd_ls", "solve"))),
+    Budget(f"MSD-WLS P=1 {_M} adds + solve / MSD-LS {_M} adds + solve, f32 instruction ratio",
+           2.0, Ratio(Insns("msd_wls", "add_plus_solve", 1), Insns("msd_ls", "add_plus_solve"))),
+    Budget("code MSD-LS + CIS in the flight-controller image, .text+.rodata from the map (bytes)",
+           4096, Code(("msd_ls", "cis"), source="map")),
+    Budget("code MSD-LS + CIS f64, without runtime (bytes)", 4096,
+           Code(("msd_ls", "cis"), prec="f64", status_name=False)),
+    Budget("worst-case stack MSD-LS + CIS f64, static (bytes)", 256,
+           Stack(("msd_ls", "cis"), prec="f64")),
+    Budget("worst-case stack MSD-WLS f32, static (bytes)", 256, Stack(("msd_wls",))),
+)

@@ -1,0 +1,90 @@
+"""The firmware report's analysis and rendering, without the ARM toolchain:
+the saved firmware_example/footprint.json is the input (report.py
+--from-json renders from it the same way)."""
+
+import copy
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+FW = Path(__file__).resolve().parents[2] / "firmware_example"
+sys.path.insert(0, str(FW))
+
+import report_analyse as an  # noqa: E402
+import report_entries as en  # noqa: E402
+import report_render as rd  # noqa: E402
+
+
+@pytest.fixture
+def facts():
+    return json.loads((FW / "footprint.json").read_text(encoding="utf-8"))
+
+
+def _dir_key():
+    return next(b.key for b in en.BUDGETS if b.measure == en.Insns("msd_ls_dir"))
+
+
+def test_saved_verdicts_are_what_the_analysis_decides(facts):
+    targets, comparisons = an.verdicts(facts, facts["estimators_present"])
+    assert targets == facts["targets"] and comparisons == facts["comparisons"]
+    for key in facts["targets"]:
+        if "one-shot" in key or "direction" in key:
+            assert f"M={en.BUDGET_M}" in key
+
+
+def test_direction_budget_not_built_is_null_and_not_met(facts):
+    present = [n for n in facts["estimators_present"] if n != "msd_ls_dir"]
+    t = an.verdict(next(b for b in en.BUDGETS if b.key == _dir_key()), facts, present)
+    assert t["measured"] is None and t["met"] is False
+    assert "entry point not present: aoa_msd_ls_dir_f32" in t["note"]
+
+
+def test_direction_budget_picked_up_when_present(facts):
+    budget = next(b for b in en.BUDGETS if b.key == _dir_key())
+    present = facts["estimators_present"] + ["msd_ls_dir"]
+    t = an.verdict(budget, facts, present)   # built, but no bench window yet
+    assert t["measured"] is None and not t["met"] and "msd_dir_oneshot" in t["note"]
+    f = copy.deepcopy(facts)
+    f["instructions_f32"][str(en.BUDGET_M)]["msd_ls_dir"] = {"one_shot": 1999}
+    assert an.verdict(budget, f, present) == {"measured": 1999, "target": 2000, "met": True}
+    f["instructions_f32"][str(en.BUDGET_M)]["msd_ls_dir"] = {"one_shot": 2001}
+    assert an.verdict(budget, f, present)["met"] is False
+
+
+def _window(what, m, k, insns, by_fn):
+    return {"what": what, "m": m, "k": k, "stack": 8, "insns": insns, "by_fn": by_fn}
+
+
+def test_a_new_entry_is_one_row():
+    """An estimator with a count (e.g. FDE with 0, 1, 2 exclusions) gets
+    its per-count figures from its table row alone."""
+    fde = en.Entry("fde", "FDE", "fde_oneshot", "solve_fde", count="E", counts=(0, 1, 2),
+                   split_count=1)
+    core = {"aoa_fde_f32", "aoa_solve_fde_f32", "fde_step_f32"}
+    add = _window("reset_add", 20, 0, 100, {})
+    wins = an.Windows([add] + [_window(w, 20, k, 1000 * (k + 1) + n, {"fde_step_f32": 7, "other": 3})
+                               for k in (0, 1, 2) for w, n in (("fde_oneshot", 1), ("solve_fde", 0))])
+    row = an.entry_row(fde, 20, wins, add, core)
+    assert row["one_shot"] == {"0": 1001, "1": 2001, "2": 3001}
+    assert row["add_plus_solve"] == {"0": 1100, "1": 2100, "2": 3100}
+    assert row["split_at"] == 1 and row["solve_split"] == {"other core": 7, "caller/loop": 3}
+    assert an.entry_row(fde, 8, wins, add, core) is None   # no window at M = 8
+
+
+def test_category():
+    core = {"cis_solve_f32", "aoa_cis_f32", "fill_state_f32"}
+    assert an.category("cis_solve_f32", core) == "cis loops"
+    assert an.category("aoa_cis_f32", core) == "entry body"
+    assert an.category("fill_state_f32", core) == "other core"
+    assert an.category("__aeabi_dmul", core) == "runtime"
+    assert an.category("other", core) == "caller/loop"
+
+
+def test_render_every_placeholder_filled(facts):
+    text = rd.report(facts) + rd.readme_section(facts)
+    assert "$" not in text.replace("$$", "")
+    assert "entry point not present: aoa_msd_ls_dir_f32" in text
+    v = facts["instructions_f32"][str(en.BUDGET_M)]["msd_ls"]["one_shot"]
+    assert f"| {v} |" in rd.readme_section(facts)
