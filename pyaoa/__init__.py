@@ -98,7 +98,7 @@ _NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "MAX_UAVS", "MAX_ITERATIONS",
                "MAX_PASSES", "MIN_UAVS")
 
 
-def __getattr__(name):
+def __getattr__(name: str):
     # Lazy submodules: ``pyaoa.reference`` etc. are imported on first use, so
     # that ``import pyaoa`` stays cheap and no import cycle can arise.
     if name in _SUBMODULES:

@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
-from ._args import check_count, check_on_error, prepare, prepare_sigma
+from typing import Optional
+
+from . import _core, _result
+from ._args import (ArrayLike, Prepared, check_count, check_on_error, prepare,
+                    prepare_sigma)
+from ._estimators import ESTIMATORS
 from ._result import CISResult, MSDResult, WLSResult
 from ._status import raise_on_error
 
@@ -29,12 +33,40 @@ _COMMON_PARAMS = """
     float64); complex or other dtypes raise ``TypeError``."""
 
 
-def _run_checks(status: np.ndarray, on_error: str) -> None:
+# upper triangle xx xy xz yy yz zz -> symmetric 3x3
+_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
+
+
+def _plan(name: str):
+    """The result class of estimator ``name`` and, per field of its table
+    entry, (name, shape, whether it is stored as an upper triangle)."""
+    e = ESTIMATORS[name]
+    return (getattr(_result, e.result_class),
+            tuple((f.name, f.shape, f.shape == (3, 3)) for f in e.fields))
+
+
+_PLANS = {name: _plan(name) for name in ESTIMATORS}
+
+
+def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
+    """Run estimator ``name`` of the table on a prepared batch and build its
+    result class, every field from the C result records."""
+    rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
+    b = p.batch_shape
+    status = status.reshape(b)
     if on_error == "raise":
         raise_on_error(status)
+    cls, fields = _PLANS[name]
+    out = {"status": status}
+    for fname, shape, triangle in fields:
+        v = rec[fname]
+        v = v[:, _SYM] if triangle else v.copy()
+        out[fname] = v.reshape(b + shape)
+    return cls(**out)
 
 
-def msd_ls(positions, azimuth, elevation, *, on_error="raise") -> MSDResult:
+def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+           on_error: str = "raise") -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
 
@@ -71,17 +103,13 @@ def msd_ls(positions, azimuth, elevation, *, on_error="raise") -> MSDResult:
     True
     """
     on_error = check_on_error(on_error)
-    p = prepare(positions, azimuth, elevation)
-    fn = _core.msd_ls
-    position, status = fn(p.pos, p.az, p.el)
-    position = position.reshape(p.batch_shape + (3,))
-    status = status.reshape(p.batch_shape)
-    _run_checks(status, on_error)
-    return MSDResult(position=position, status=status)
+    return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
+                     None, on_error)
 
 
-def cis(positions, azimuth, elevation, iterations=3, init=None, *,
-        on_error="raise") -> CISResult:
+def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
+        iterations: int = 3, init: Optional[ArrayLike] = None, *,
+        on_error: str = "raise") -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
     radius and two estimates of the angle-noise variance.
@@ -130,28 +158,12 @@ def cis(positions, azimuth, elevation, iterations=3, init=None, *,
     on_error = check_on_error(on_error)
     it = check_count(iterations)
     p = prepare(positions, azimuth, elevation, init)
-    fn = _core.cis
-    position, status, radius, sigma2_paper, sigma2 = fn(
-        p.pos, p.az, p.el, it, p.init
-    )
-    b = p.batch_shape
-    status = status.reshape(b)
-    _run_checks(status, on_error)
-    return CISResult(
-        position=position.reshape(b + (3,)),
-        status=status,
-        radius=radius.reshape(b),
-        sigma2_paper=sigma2_paper.reshape(b),
-        sigma2=sigma2.reshape(b),
-    )
+    return _estimate("cis", p, it, p.init, on_error)
 
 
-# upper triangle xx xy xz yy yz zz -> symmetric 3x3
-_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
-
-
-def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
-            on_error="raise") -> WLSResult:
+def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
+            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+            on_error: str = "raise") -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
 
@@ -197,19 +209,8 @@ def msd_wls(positions, azimuth, elevation, passes=1, sigma=None, *,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
-    p = prepare(positions, azimuth, elevation)
-    p, sig = prepare_sigma(p, sigma)
-    fn = _core.msd_wls
-    position, status, cov6, sigma2 = fn(p.pos, p.az, p.el, npass, sig)
-    b = p.batch_shape
-    status = status.reshape(b)
-    _run_checks(status, on_error)
-    return WLSResult(
-        position=position.reshape(b + (3,)),
-        status=status,
-        covariance=cov6[:, _SYM].reshape(b + (3, 3)),
-        sigma2=sigma2.reshape(b),
-    )
+    p, sig = prepare_sigma(prepare(positions, azimuth, elevation), sigma)
+    return _estimate("msd_wls", p, npass, sig, on_error)
 
 
 if msd_ls.__doc__:  # None under python -OO

@@ -6,9 +6,12 @@ Rules (the public contract, documented in the README):
 * ``positions`` has shape ``(..., M, 3)``; ``azimuth`` and ``elevation``
   ``(..., M)``; an optional ``init`` ``(..., 3)``.  The leading ``...``
   dimensions are a batch and broadcast NumPy-style against each other.
-* dtype: if every float input is float32 (or float16) the float32 core runs;
-  otherwise float64.  Integers and bools are converted to float64.  Complex,
-  object, string and long double inputs raise ``TypeError``.
+* dtype: if every float input is float32 (or float16, either byte order)
+  the float32 core runs; otherwise float64.  Integers and bools are
+  converted to float64.  An ``init`` or ``sigma`` given as a Python scalar
+  or list takes the measurements' dtype.  Complex, object, string and long
+  double inputs raise ``TypeError``; masked arrays raise ``TypeError``
+  (their mask cannot be honoured).
 * Any layout is accepted (non-contiguous, read-only): inputs are copied into
   contiguous arrays of the working dtype, never modified.
 """
@@ -16,9 +19,10 @@ Rules (the public contract, documented in the README):
 from __future__ import annotations
 
 import math
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 class Prepared:
@@ -75,8 +79,39 @@ def _prepare_fast(pos, az, el):
                     el.reshape((n, m)), None, batch, dt)
 
 
+def _max_dims() -> int:
+    """NumPy's ndarray rank limit (64 in NumPy 2, 32 before)."""
+    try:
+        np.empty((1,) * 64)
+        return 64
+    except ValueError:
+        return 32
+
+
+#: most batch dimensions: positions add (M, 3), a covariance (3, 3)
+MAX_BATCH_DIMS = _max_dims() - 2
+
+
+def as_array(name: str, x) -> np.ndarray:
+    """``np.asarray`` that names the argument when it fails (ragged nested
+    lists) and refuses masked arrays: the core cannot honour a mask, and
+    silently using the masked-out values would be wrong."""
+    if isinstance(x, np.ma.MaskedArray):
+        raise TypeError(
+            f"{name}: masked arrays are not supported (the mask would be "
+            "ignored); pass arr.filled(np.nan) to fail the masked cases, or "
+            "select the valid rows")
+    try:
+        a = np.asarray(x)
+    except ValueError as e:  # "inhomogeneous shape ..." (ragged lists)
+        raise ValueError(f"{name}: not a regular array ({e})") from None
+    if not a.dtype.isnative:  # big-endian '>f4' on x86 and the like
+        a = a.astype(a.dtype.newbyteorder("="))
+    return a
+
+
 def _as_real_array(name: str, x) -> np.ndarray:
-    a = np.asarray(x)
+    a = as_array(name, x)
     k = a.dtype.kind
     if k in "biu":
         return a.astype(np.float64)
@@ -90,6 +125,36 @@ def _as_real_array(name: str, x) -> np.ndarray:
     return a
 
 
+def is_python_value(x) -> bool:
+    """A Python scalar or list/tuple (not a NumPy array or scalar): such an
+    optional input has no dtype of its own and takes the measurements'."""
+    return not isinstance(x, (np.ndarray, np.generic))
+
+
+def broadcast_shapes(*shapes: Tuple[int, ...]) -> Tuple[int, ...]:
+    """np.broadcast_shapes without its 32-dimension limit (NumPy 2.4 still
+    has it; ndarrays may have 64).  ValueError if they do not broadcast."""
+    rank = max(len(sh) for sh in shapes)
+    out = []
+    for k in range(rank, 0, -1):
+        dims = {sh[-k] for sh in shapes if len(sh) >= k} - {1}
+        if len(dims) > 1:
+            raise ValueError("shapes do not broadcast")
+        out.append(dims.pop() if dims else 1)
+    return tuple(out)
+
+
+def check_batch_dims(**batches) -> None:
+    """Raise a ValueError naming the argument whose batch dimensions exceed
+    what NumPy can hold once the per-case axes are added."""
+    name, shape = max(batches.items(), key=lambda kv: len(kv[1]))
+    if len(shape) > MAX_BATCH_DIMS:
+        raise ValueError(
+            f"{name}: too many batch dimensions ({len(shape)}); at most "
+            f"{MAX_BATCH_DIMS} (NumPy's {MAX_BATCH_DIMS + 2} less the "
+            "per-case axes)")
+
+
 def working_dtype(*arrays: np.ndarray) -> np.dtype:
     """float32 if every array is float32, else float64."""
     if all(a.dtype == np.float32 for a in arrays):
@@ -97,7 +162,8 @@ def working_dtype(*arrays: np.ndarray) -> np.dtype:
     return np.dtype(np.float64)
 
 
-def prepare(positions, azimuth, elevation, init=None) -> Prepared:
+def prepare(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
+            init: Optional[ArrayLike] = None) -> Prepared:
     """Validate shapes and dtypes, broadcast the batch, return contiguous
     working arrays.  Raises ``ValueError`` (shapes) or ``TypeError`` (dtypes)."""
     if init is None:
@@ -127,11 +193,14 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
     shapes = [pos.shape[:-2], az.shape[:-1], el.shape[:-1]]
     if ini is not None:
         shapes.append(ini.shape[:-1])
+    check_batch_dims(positions=shapes[0], azimuth=shapes[1],
+                     elevation=shapes[2],
+                     **({} if ini is None else {"init": shapes[3]}))
     try:
         # equal shapes (the common case) need no broadcasting: skipping it
         # is most of a single-case call's overhead
         batch = (shapes[0] if all(sh == shapes[0] for sh in shapes)
-                 else np.broadcast_shapes(*shapes))
+                 else broadcast_shapes(*shapes))
     except ValueError:
         raise ValueError(
             "batch dimensions do not broadcast: positions "
@@ -139,7 +208,11 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
             + ("" if ini is None else f", init {ini.shape}")
         ) from None
 
-    dt = working_dtype(*([pos, az, el] + ([] if ini is None else [ini])))
+    # an init given as a Python list or scalar takes the measurements' dtype
+    voting = [pos, az, el]
+    if ini is not None and not is_python_value(init):
+        voting.append(ini)
+    dt = working_dtype(*voting)
     n = math.prod(batch)
 
     def flat(a, tail):
@@ -158,7 +231,7 @@ def prepare(positions, azimuth, elevation, init=None) -> Prepared:
     )
 
 
-def check_count(value, name: str = "iterations") -> int:
+def check_count(value: int, name: str = "iterations") -> int:
     """A CIS iteration count or an MSD-WLS pass count must be a
     non-negative int; the upper limit is the core's check (so that an
     out-of-range count gives AOA_ERR_ITERATIONS per case)."""
@@ -178,7 +251,7 @@ def check_on_error(on_error: str) -> str:
     return on_error
 
 
-def prepare_sigma(pre: Prepared, sigma):
+def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
     """Normalise MSD-WLS's optional ``sigma`` against a prepared batch.
 
     ``sigma`` is None, a scalar (both sigmas equal) or an array of shape
@@ -190,7 +263,7 @@ def prepare_sigma(pre: Prepared, sigma):
     """
     if sigma is None:
         return pre, None
-    s = np.asarray(sigma)
+    s = as_array("sigma", sigma)
     if s.dtype.kind not in "iuf" or (
         s.dtype == np.longdouble and np.longdouble != np.float64
     ):
@@ -200,8 +273,9 @@ def prepare_sigma(pre: Prepared, sigma):
     if s.shape[-1] != 2:
         raise ValueError(f"sigma must be a scalar or have shape (..., 2), "
                          f"got {s.shape}")
+    check_batch_dims(sigma=s.shape[:-1])
     try:
-        batch = np.broadcast_shapes(pre.batch_shape, s.shape[:-1])
+        batch = broadcast_shapes(pre.batch_shape, s.shape[:-1])
     except ValueError:
         raise ValueError(
             f"sigma {s.shape} does not broadcast with the batch "
@@ -215,7 +289,8 @@ def prepare_sigma(pre: Prepared, sigma):
             np.broadcast_to(pre.el.reshape(pre.batch_shape + (pre.m,)),
                             batch + (pre.m,)),
         )
-    sig = np.ascontiguousarray(
-        np.broadcast_to(s.astype(pre.dtype, copy=False), batch + (2,))
-        .reshape(pre.n, 2))
+    with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
+        s = s.astype(pre.dtype, copy=False)
+    sig = np.ascontiguousarray(np.broadcast_to(s, batch + (2,))
+                               .reshape(pre.n, 2))
     return pre, sig

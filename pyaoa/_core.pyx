@@ -2,16 +2,25 @@
 # cython: initializedcheck=False, cdivision=True, embedsignature=True
 """Low-level batch loops over the C core (private: use :mod:`pyaoa`).
 
-Every function takes C-contiguous arrays of one precision, already shaped
-``(N, M, 3)`` / ``(N, M)`` / ``(N, 3)`` by :func:`pyaoa._args.prepare`, runs
-the N cases with the GIL released, one C call per case, and returns freshly
-allocated outputs.  Errors are per case, in the int32 status array; outputs
-of failed cases are NaN (filled by the core).
+:func:`solve` takes C-contiguous arrays of one precision, already shaped
+``(N, M, 3)`` / ``(N, M)`` / ``(N, extra width)`` by :mod:`pyaoa._args`,
+runs the N cases with the GIL released, one C call per case, and returns
+freshly allocated outputs.  The C core writes each case's result struct
+straight into one record of a NumPy structured array whose fields are the
+estimator's table entry (:mod:`pyaoa._estimators`), so no field is copied
+out by hand.  Errors are per case, in the int32 status array; outputs of
+failed cases are NaN (filled by the core).
 """
 
-from libc.stdlib cimport malloc, free
+from cpython.exc cimport PyErr_CheckSignals
+from cpython.mem cimport PyMem_RawFree, PyMem_RawMalloc
 
 import numpy as np
+cimport numpy as cnp
+
+from ._estimators import ESTIMATORS
+
+cnp.import_array()
 
 # The declarations of include/aoa3d.h are in _core.pxd (same name: included
 # automatically).
@@ -33,11 +42,62 @@ CORE_VERSION = AOA3D_VERSION_STRING.decode("ascii")
 
 
 def status_name(code):
-    """Name of a status code as the C core spells it (``aoa_status_name``)."""
-    cdef long c = int(code)
-    if c < -2147483648 or c > 2147483647:
+    """Name of a status code as the C core spells it (``aoa_status_name``);
+    ``"AOA_ERR_UNKNOWN"`` for any other integer, however large."""
+    c = int(code)
+    if c < -2147483648 or c > 2147483647:  # compared as Python ints
         return "AOA_ERR_UNKNOWN"
     return aoa_status_name(<int>c).decode("ascii")
+
+
+# One implementation for both precisions: ``real`` is a fused type, Cython
+# compiles each function twice and dispatches on the arrays' dtype;
+# ``if real is float`` picks the core's _f32 or _f64 entry point at compile
+# time.
+ctypedef fused real:
+    float
+    double
+
+
+cdef inline object _np_dtype(real *tag):
+    return np.float32 if real is float else np.float64
+
+
+# The estimators, in the order of the branches of _solve_one.
+cdef enum:
+    EST_MSD_LS
+    EST_CIS
+    EST_MSD_WLS
+
+_EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS}
+_LIMIT = {"msd_ls": 0, "cis": AOA_MAX_ITERATIONS, "msd_wls": AOA_MAX_PASSES}
+_STRUCT_SIZE = {
+    ("msd_ls", 4): 3 * sizeof(float), ("msd_ls", 8): 3 * sizeof(double),
+    ("cis", 4): sizeof(aoa_cis_result_f32),
+    ("cis", 8): sizeof(aoa_cis_result_f64),
+    ("msd_wls", 4): sizeof(aoa_msd_wls_result_f32),
+    ("msd_wls", 8): sizeof(aoa_msd_wls_result_f64),
+}
+_RECORD = {}
+
+
+def record_dtype(name, dtype):
+    """The structured dtype of one case's result: the C result struct
+    (``aoa_cis_result_f32``, ...; MSD-LS: the position alone), field by
+    field from the estimator table (a covariance as its 6-value upper
+    triangle, as C stores it).  Checked against ``sizeof`` of the struct."""
+    key = (name, np.dtype(dtype).itemsize)
+    rec = _RECORD.get(key)
+    if rec is None:
+        dt = np.dtype(dtype)
+        rec = np.dtype([(f.name, dt, (f.golden_width,) if f.shape else ())
+                        for f in ESTIMATORS[name].fields])
+        if rec.itemsize != _STRUCT_SIZE[key]:  # pragma: no cover
+            raise RuntimeError(f"pyaoa._core: the {name} record is "
+                               f"{rec.itemsize} bytes, the C struct "
+                               f"{_STRUCT_SIZE[key]}")
+        _RECORD[key] = rec
+    return rec
 
 
 cdef unsigned _clamp_count(count, unsigned limit, str what) except? 0:
@@ -52,173 +112,113 @@ cdef unsigned _clamp_count(count, unsigned limit, str what) except? 0:
     return <unsigned>it
 
 
-cdef unsigned _clamp_iterations(iterations) except? 0:
-    return _clamp_count(iterations, AOA_MAX_ITERATIONS, "iterations")
+# Ctrl-C: the batch runs in stretches of about _WORK cost units, each with
+# the GIL released; between stretches the GIL is taken back and pending
+# signals are checked (PyErr_CheckSignals raises KeyboardInterrupt).  A case
+# costs about (M + 4) x (count + 10) units: one unit is a CIS iteration or
+# an MSD-WLS pass over one UAV (~20-30 ns on a desktop core), building the
+# planes costs ~10 (the sincos).  Measured (one loaded 2-core machine): a
+# stretch takes 0.5-2 ms for every estimator, M and count, except that it is
+# never less than one case (CIS K = 1000 at M = 256: ~4.5 ms a case); the
+# GIL round trip per stretch (~1 us) does not show in the timings.
+cdef enum:
+    _WORK = 65536
 
 
-# One implementation per estimator for both precisions: ``real`` is a fused
-# type, Cython compiles each function twice and dispatches on the arrays'
-# dtype; ``if real is float`` picks the core's _f32 or _f64 entry point at
-# compile time.
-ctypedef fused real:
-    float
-    double
+cdef Py_ssize_t _stretch(Py_ssize_t m, unsigned count):
+    cdef Py_ssize_t cost = (m + 4) * (<Py_ssize_t>count + 10)
+    return max(<Py_ssize_t>1, _WORK // cost)
 
 
-cdef inline object _np_dtype(real *tag):
-    return np.float32 if real is float else np.float64
+cdef aoa_status _solve_one(int est, const real *pos, const real *az,
+                           const real *el, size_t m, unsigned count,
+                           const real *extra, void *work,
+                           char *out) noexcept nogil:
+    """One case of one estimator, its result written to ``out``."""
+    if real is float:
+        if est == EST_MSD_LS:
+            return aoa_msd_ls_f32(<const vec3_f32 *>pos, az, el, m,
+                                  <float *>out)
+        if est == EST_CIS:
+            return aoa_cis_f32(<const vec3_f32 *>pos, az, el, m, count,
+                               extra, <aoa_state_f32 *>work,
+                               <aoa_cis_result_f32 *>out)
+        return aoa_msd_wls_f32(<const vec3_f32 *>pos, az, el, m, count,
+                               extra, <aoa_state_f32 *>work,
+                               <aoa_msd_wls_result_f32 *>out)
+    else:
+        if est == EST_MSD_LS:
+            return aoa_msd_ls_f64(<const vec3_f64 *>pos, az, el, m,
+                                  <double *>out)
+        if est == EST_CIS:
+            return aoa_cis_f64(<const vec3_f64 *>pos, az, el, m, count,
+                               extra, <aoa_state_f64 *>work,
+                               <aoa_cis_result_f64 *>out)
+        return aoa_msd_wls_f64(<const vec3_f64 *>pos, az, el, m, count,
+                               extra, <aoa_state_f64 *>work,
+                               <aoa_msd_wls_result_f64 *>out)
 
 
-# ---------------------------------------------------------------- MSD-LS
-
-def msd_ls(const real[:, :, ::1] pos, const real[:, ::1] az,
-           const real[:, ::1] el):
-    """MSD-LS over N cases.  Returns (position (N,3), status (N,))."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    dt = _np_dtype(<real *>NULL)
-    out_a = np.empty((n, 3), dtype=dt)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef real[:, ::1] out = out_a
-    cdef int[::1] st = st_a
-    with nogil:
-        for i in range(n):
-            if real is float:
-                st[i] = <int>aoa_msd_ls_f32(<const vec3_f32 *>&pos[i, 0, 0],
-                                            &az[i, 0], &el[i, 0], <size_t>m,
-                                            &out[i, 0])
-            else:
-                st[i] = <int>aoa_msd_ls_f64(<const vec3_f64 *>&pos[i, 0, 0],
-                                            &az[i, 0], &el[i, 0], <size_t>m,
-                                            &out[i, 0])
-    return out_a, st_a
-
-
-# ---------------------------------------------------------------- CIS
-
-def cis(const real[:, :, ::1] pos, const real[:, ::1] az,
-        const real[:, ::1] el, iterations, const real[:, ::1] init=None):
-    """CIS over N cases.  ``init`` is (N, 3) or None (MSD-LS start).
-    Returns (position (N,3), status (N,), radius, sigma2_paper, sigma2)."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    cdef bint has_init = init is not None
-    if has_init and (init.shape[0] != n or init.shape[1] != 3):
-        raise ValueError("init must have shape (N, 3)")
-    cdef unsigned k = _clamp_iterations(iterations)
-    dt = _np_dtype(<real *>NULL)
-    out_a = np.empty((n, 3), dtype=dt)
-    r_a = np.empty((n,), dtype=dt)
-    sp_a = np.empty((n,), dtype=dt)
-    s2_a = np.empty((n,), dtype=dt)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef real[:, ::1] out = out_a
-    cdef real[::1] r = r_a, sp = sp_a, s2 = s2_a
-    cdef int[::1] st = st_a
-    cdef aoa_cis_result_f32 res32
-    cdef aoa_cis_result_f64 res64
-    cdef const real *ini = NULL
-    cdef void *work = malloc(sizeof(aoa_state_f32) if real is float
-                             else sizeof(aoa_state_f64))
-    if work == NULL:
-        raise MemoryError()
-    try:
-        with nogil:
-            for i in range(n):
-                if has_init:
-                    ini = &init[i, 0]
-                if real is float:
-                    st[i] = <int>aoa_cis_f32(
-                        <const vec3_f32 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
-                        <size_t>m, k, ini, <aoa_state_f32 *>work, &res32)
-                    out[i, 0] = res32.position[0]
-                    out[i, 1] = res32.position[1]
-                    out[i, 2] = res32.position[2]
-                    r[i] = res32.radius
-                    sp[i] = res32.sigma2_paper
-                    s2[i] = res32.sigma2
-                else:
-                    st[i] = <int>aoa_cis_f64(
-                        <const vec3_f64 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
-                        <size_t>m, k, ini, <aoa_state_f64 *>work, &res64)
-                    out[i, 0] = res64.position[0]
-                    out[i, 1] = res64.position[1]
-                    out[i, 2] = res64.position[2]
-                    r[i] = res64.radius
-                    sp[i] = res64.sigma2_paper
-                    s2[i] = res64.sigma2
-    finally:
-        free(work)
-    return out_a, st_a, r_a, sp_a, s2_a
-
-
-# ---------------------------------------------------------------- MSD-WLS
-
-def msd_wls(const real[:, :, ::1] pos, const real[:, ::1] az,
-            const real[:, ::1] el, passes, const real[:, ::1] sigma=None):
-    """MSD-WLS over N cases.  ``sigma`` is (N, 2) {sigma_az, sigma_el} in
-    rad, or None (unknown, equal).  Returns (position (N,3), status (N,),
-    covariance (N,6) upper triangle xx xy xz yy yz zz, sigma2 (N,))."""
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i
-    _check_shapes(pos.shape[0], pos.shape[1], az.shape[0], az.shape[1],
-                  el.shape[0], el.shape[1])
-    cdef bint has_sigma = sigma is not None
-    if has_sigma and (sigma.shape[0] != n or sigma.shape[1] != 2):
-        raise ValueError("sigma must have shape (N, 2)")
-    cdef unsigned p = _clamp_count(passes, AOA_MAX_PASSES, "passes")
-    dt = _np_dtype(<real *>NULL)
-    out_a = np.empty((n, 3), dtype=dt)
-    cov_a = np.empty((n, 6), dtype=dt)
-    s2_a = np.empty((n,), dtype=dt)
-    st_a = np.empty((n,), dtype=np.int32)
-    cdef real[:, ::1] out = out_a, cov = cov_a
-    cdef real[::1] s2 = s2_a
-    cdef int[::1] st = st_a
-    cdef aoa_msd_wls_result_f32 res32
-    cdef aoa_msd_wls_result_f64 res64
-    cdef const real *sg = NULL
-    cdef int j
-    cdef void *work = malloc(sizeof(aoa_state_f32) if real is float
-                             else sizeof(aoa_state_f64))
-    if work == NULL:
-        raise MemoryError()
-    try:
-        with nogil:
-            for i in range(n):
-                if has_sigma:
-                    sg = &sigma[i, 0]
-                if real is float:
-                    st[i] = <int>aoa_msd_wls_f32(
-                        <const vec3_f32 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
-                        <size_t>m, p, sg, <aoa_state_f32 *>work, &res32)
-                    for j in range(3):
-                        out[i, j] = res32.position[j]
-                    for j in range(6):
-                        cov[i, j] = res32.covariance[j]
-                    s2[i] = res32.sigma2
-                else:
-                    st[i] = <int>aoa_msd_wls_f64(
-                        <const vec3_f64 *>&pos[i, 0, 0], &az[i, 0], &el[i, 0],
-                        <size_t>m, p, sg, <aoa_state_f64 *>work, &res64)
-                    for j in range(3):
-                        out[i, j] = res64.position[j]
-                    for j in range(6):
-                        cov[i, j] = res64.covariance[j]
-                    s2[i] = res64.sigma2
-    finally:
-        free(work)
-    return out_a, st_a, cov_a, s2_a
-
-
-cdef int _check_shapes(Py_ssize_t n, Py_ssize_t m, Py_ssize_t na,
-                       Py_ssize_t ma, Py_ssize_t ne, Py_ssize_t me) except -1:
-    if na != n or ne != n or ma != m or me != m:
+def solve(str name, const real[:, :, ::1] pos, const real[:, ::1] az,
+          const real[:, ::1] el, count=0, const real[:, ::1] extra=None):
+    """Estimator ``name`` (a key of :data:`pyaoa._estimators.ESTIMATORS`)
+    over N cases.  ``count`` is K or P (ignored by MSD-LS); ``extra`` the
+    estimator's optional ``(N, width)`` input (CIS ``init``, MSD-WLS
+    ``sigma``) or None.  Returns ``(records, status)``: a structured array
+    of shape (N,) with the estimator's fields (:func:`record_dtype`) and
+    the int32 statuses."""
+    cdef int est = _EST_CODE[name]
+    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i, start, stop
+    if az.shape[0] != n or el.shape[0] != n or az.shape[1] != m \
+            or el.shape[1] != m:
         raise ValueError(
-            f"shape mismatch: positions ({n}, {m}, 3), azimuth ({na}, {ma}), "
-            f"elevation ({ne}, {me})")
-    return 0
+            f"shape mismatch: positions ({n}, {m}, 3), azimuth "
+            f"({az.shape[0]}, {az.shape[1]}), elevation ({el.shape[0]}, "
+            f"{el.shape[1]})")
+    e = ESTIMATORS[name]
+    cdef bint has_extra = extra is not None
+    if has_extra and (e.extra is None or extra.shape[0] != n
+                      or extra.shape[1] != e.extra.width):
+        raise ValueError(f"{name}: extra input must have shape "
+                         f"(N, {e.extra.width if e.extra else 0}) or be None")
+    cdef unsigned k = 0
+    if e.count is not None:
+        k = _clamp_count(count, _LIMIT[name], e.count.name)
+    rec_dt = record_dtype(name, _np_dtype(<real *>NULL))
+    rec_a = np.empty((n,), dtype=rec_dt)
+    st_a = np.empty((n,), dtype=np.int32)
+    if n == 0:
+        return rec_a, st_a
+    cdef int[::1] st = st_a
+    cdef char *rec = <char *>cnp.PyArray_DATA(rec_a)
+    cdef Py_ssize_t size = rec_dt.itemsize
+    cdef Py_ssize_t step = _stretch(m, k)
+    cdef const real *ext = NULL
+    # CIS and MSD-WLS need a work state (MSD-LS does not).  PyMem_Raw:
+    # GIL-free, and seen by tracemalloc (the Ctrl-C test checks that an
+    # interrupted batch frees it).
+    cdef void *work = NULL
+    if est != EST_MSD_LS:
+        work = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
+                               else sizeof(aoa_state_f64))
+        if work == NULL:
+            raise MemoryError()
+    try:
+        start = 0
+        while start < n:
+            stop = min(n, start + step)
+            with nogil:
+                for i in range(start, stop):
+                    if has_extra:
+                        ext = &extra[i, 0]
+                    st[i] = <int>_solve_one(est, &pos[i, 0, 0], &az[i, 0],
+                                            &el[i, 0], <size_t>m, k, ext,
+                                            work, rec + i * size)
+            start = stop
+            PyErr_CheckSignals()  # raises KeyboardInterrupt; work is freed
+    finally:
+        PyMem_RawFree(work)  # NULL: a no-op
+    return rec_a, st_a
 
 
 # ---------------------------------------------------------------- sincos
@@ -243,15 +243,19 @@ def sincos(x):
 
 
 def _sincos_flat(const real[::1] xv):
-    cdef Py_ssize_t n = xv.shape[0], i
+    cdef Py_ssize_t n = xv.shape[0], i, start = 0, stop
     dt = _np_dtype(<real *>NULL)
     s_a = np.empty((n,), dtype=dt)
     c_a = np.empty((n,), dtype=dt)
     cdef real[::1] s = s_a, c = c_a
-    with nogil:
-        for i in range(n):
-            if real is float:
-                aoa_sincos_f32(xv[i], &s[i], &c[i])
-            else:
-                aoa_sincos_f64(xv[i], &s[i], &c[i])
+    while start < n:  # in stretches, for Ctrl-C (see _WORK)
+        stop = min(n, start + _WORK)
+        with nogil:
+            for i in range(start, stop):
+                if real is float:
+                    aoa_sincos_f32(xv[i], &s[i], &c[i])
+                else:
+                    aoa_sincos_f64(xv[i], &s[i], &c[i])
+        start = stop
+        PyErr_CheckSignals()
     return s_a, c_a

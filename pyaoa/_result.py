@@ -1,87 +1,60 @@
-"""Result objects returned by the estimators (extension and reference alike)."""
+"""Result objects returned by the estimators (extension and reference alike).
+
+One frozen dataclass per estimator, generated from its entry in
+:data:`pyaoa._estimators.ESTIMATORS`: the fields of the table (``position``
+first) with ``status`` after the position, and an ``ok`` mask.  They
+pickle and copy like any module-level dataclass.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import field, make_dataclass
 
 import numpy as np
 
+from ._estimators import ESTIMATORS, Estimator
 
-@dataclass(frozen=True)
-class MSDResult:
-    """Result of :func:`pyaoa.msd_ls`.
+__all__ = ["MSDResult", "CISResult", "WLSResult"]
 
-    Attributes
-    ----------
-    position : ndarray, shape (..., 3)
-        Estimated source position; NaN where ``status != 0``.
-    status : ndarray of int32, shape (...)
-        Per-case status code (0 = success; see :mod:`pyaoa.status`).
-    """
-
-    position: np.ndarray
-    status: np.ndarray
-
-    @property
-    def ok(self) -> np.ndarray:
-        """Boolean mask of the cases that succeeded."""
-        return self.status == 0
+_STATUS_DOC = ("per-case status code (0 = success; names in "
+               ":data:`pyaoa.STATUS_NAMES`, :func:`pyaoa.status_name`)")
 
 
-@dataclass(frozen=True)
-class CISResult:
-    """Result of :func:`pyaoa.cis`.
-
-    Attributes
-    ----------
-    position : ndarray, shape (..., 3)
-        CIS estimate after the requested iterations; NaN on error.
-    status : ndarray of int32, shape (...)
-    radius : ndarray, shape (...)
-        Mean distance of the estimate to the 2M bearing planes (the paper's r).
-    sigma2_paper : ndarray, shape (...)
-        The paper's noise-variance estimate (eq. ``sigma2`` as printed), rad^2.
-        Inconsistent: roughly M times too large; kept for comparison.
-    sigma2 : ndarray, shape (...)
-        Consistent estimate of the angle-noise variance, rad^2 (equal azimuth
-        and elevation noise assumed), from the MSD-LS residuals.
-    """
-
-    position: np.ndarray
-    status: np.ndarray
-    radius: np.ndarray
-    sigma2_paper: np.ndarray
-    sigma2: np.ndarray
-
-    @property
-    def ok(self) -> np.ndarray:
-        """Boolean mask of the cases that succeeded."""
-        return self.status == 0
+def _ok(self) -> np.ndarray:
+    """Boolean mask of the cases that succeeded."""
+    return self.status == 0
 
 
-@dataclass(frozen=True)
-class WLSResult:
-    """Result of :func:`pyaoa.msd_wls`.
+def _shape_doc(shape) -> str:
+    return "(...)" if not shape else "(..., " + ", ".join(map(str, shape)) + ")"
 
-    Attributes
-    ----------
-    position : ndarray, shape (..., 3)
-        MSD-WLS estimate after the requested reweighting passes; NaN on error.
-    status : ndarray of int32, shape (...)
-    covariance : ndarray, shape (..., 3, 3)
-        Estimated covariance of ``position`` (length unit squared), symmetric;
-        usable as the measurement covariance of a Kalman filter update.
-    sigma2 : ndarray, shape (...)
-        With ``sigma=None``: estimated angle-noise variance, rad^2.  With given
-        sigmas: the normalised residual variance (about 1 when they are right).
-    """
 
-    position: np.ndarray
-    status: np.ndarray
-    covariance: np.ndarray
-    sigma2: np.ndarray
+def _make(e: Estimator) -> type:
+    first, *rest = e.fields
+    names = [(first.name, first.shape, first.doc),
+             ("status", (), _STATUS_DOC)] + [(f.name, f.shape, f.doc)
+                                             for f in rest]
+    doc = [f"Result of :func:`pyaoa.{e.name}` ({e.title}).", "",
+           "Attributes", "----------"]
+    for name, shape, text in names:
+        kind = "int32" if name == "status" else "float32 or float64"
+        doc += [f"{name} : ndarray of {kind}, shape {_shape_doc(shape)}",
+                f"    {text[0].upper()}{text[1:]}."]
+    cls = make_dataclass(
+        e.result_class,
+        [(name, np.ndarray, field()) for name, _, _ in names],
+        namespace={"ok": property(_ok), "__module__": __name__,
+                   "__doc__": "\n".join(doc)},
+        frozen=True,
+    )
+    return cls
 
-    @property
-    def ok(self) -> np.ndarray:
-        """Boolean mask of the cases that succeeded."""
-        return self.status == 0
+
+for _e in ESTIMATORS.values():
+    globals()[_e.result_class] = _make(_e)
+del _e
+
+# the names, for readers and linters (the classes are the generated ones)
+MSDResult = globals()["MSDResult"]
+CISResult = globals()["CISResult"]
+WLSResult = globals()["WLSResult"]

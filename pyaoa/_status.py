@@ -3,6 +3,8 @@ exception that carries them.  Pure Python: the reference uses it too."""
 
 from __future__ import annotations
 
+from typing import Optional, Tuple
+
 import numpy as np
 
 OK = 0
@@ -49,7 +51,8 @@ _MEANING = {
 
 
 def status_name(code: int) -> str:
-    """Name of a status code, e.g. ``status_name(-6) == 'AOA_ERR_ILL_CONDITIONED'``."""
+    """Name of a status code, e.g. ``status_name(-6) == 'AOA_ERR_ILL_CONDITIONED'``;
+    ``'AOA_ERR_UNKNOWN'`` for any other integer."""
     return STATUS_NAMES.get(int(code), "AOA_ERR_UNKNOWN")
 
 
@@ -64,17 +67,39 @@ class AOAError(ValueError):
         Its name, e.g. ``'AOA_ERR_ILL_CONDITIONED'``.
     index : tuple of int or None
         Batch index of the first failing case (``None`` for a single case).
+    detail : str
+        Extra text appended to the message (may be empty).
+
+    It pickles and copies with its attributes (so a failing case in a
+    process pool reaches the parent as the ``AOAError`` it is).
     """
 
-    def __init__(self, status: int, index=None, detail: str = ""):
+    def __init__(self, status: int, index: Optional[Tuple[int, ...]] = None,
+                 detail: str = ""):
         self.status = int(status)
         self.name = status_name(status)
         self.index = index
+        self.detail = detail
         where = "" if index is None or index == () else f" at batch index {index}"
         msg = f"{self.name}{where}: {_MEANING.get(self.status, 'unknown error')}"
         if detail:
             msg += f" ({detail})"
         super().__init__(msg)
+
+    def __reduce__(self):
+        # BaseException pickles as cls(*self.args), i.e. cls(message), which
+        # is not this __init__'s signature: rebuild from the attributes.
+        return (type(self), (self.status, self.index, self.detail),
+                self.__dict__)
+
+
+def _unravel(flat: int, shape: Tuple[int, ...]) -> Tuple[int, ...]:
+    """np.unravel_index for one index, without its 32-dimension limit."""
+    index = []
+    for d in reversed(shape):
+        flat, i = divmod(flat, d)
+        index.append(i)
+    return tuple(reversed(index))
 
 
 def raise_on_error(status: np.ndarray) -> None:
@@ -82,9 +107,6 @@ def raise_on_error(status: np.ndarray) -> None:
     status = np.asarray(status)
     if not status.any():  # the common case, cheaply
         return
-    bad = np.flatnonzero(status.reshape(-1) != OK)
-    if bad.size:
-        flat = int(bad[0])
-        index = np.unravel_index(flat, status.shape) if status.ndim else ()
-        index = tuple(int(i) for i in index)
-        raise AOAError(int(status.reshape(-1)[flat]), index if status.ndim else None)
+    flat = int(np.flatnonzero(status.reshape(-1) != OK)[0])
+    code = int(status.reshape(-1)[flat])
+    raise AOAError(code, _unravel(flat, status.shape) if status.ndim else None)

@@ -43,7 +43,6 @@ py.install_sources(
     '_result.py',
     '_status.py',
     'cli.py',
-    'reference.py',
     'scenario.py',
     'crlb.py',
     'baselines.py',
@@ -54,6 +53,18 @@ py.install_sources(
     version_py,
   ],
   subdir: 'pyaoa',
+)
+
+py.install_sources(
+  [
+    'reference/__init__.py',
+    'reference/_msd.py',
+    'reference/_planes.py',
+    'reference/_precision.py',
+    'reference/_sincos.py',
+    'reference/_wls.py',
+  ],
+  subdir: 'pyaoa/reference',
 )
 
 py.install_sources(

@@ -181,8 +181,8 @@ def test_float32_in_float32_out(rng):
         assert getattr(c, f).dtype == np.float32
     assert c.status.dtype == np.int32
     # really the float32 core: the same as calling it directly
-    pos_c, st_c = _core.msd_ls(p32, a32, e32)
-    assert same_bits(pos_c, r.position)
+    rec_c, st_c = _core.solve("msd_ls", p32, a32, e32)
+    assert same_bits(rec_c["position"].copy(), r.position)
 
 
 def test_float64(rng):
@@ -259,12 +259,13 @@ def test_non_contiguous_and_read_only_same_bits(rng, dtype):
     assert same_bits(msd_ls(*ro).position, ref_m.position)
     assert cis_same_bits(cis(*ro, iterations=3), ref_c)
     # and straight into the extension, without _args copying
-    assert same_bits(_core.msd_ls(*ro)[0], ref_m.position)
+    assert same_bits(_core.solve("msd_ls", *ro)[0]["position"].copy(),
+                     ref_m.position)
     init = np.tile(SOURCE.astype(dtype), (6, 1))
     init.flags.writeable = False
-    fn = _core.cis
-    out = fn(*ro, 3, init)
-    assert same_bits(out[0], cis(pos, az, el, 3, init=init).position)
+    out = _core.solve("cis", *ro, 3, init)
+    assert same_bits(out[0]["position"].copy(),
+                     cis(pos, az, el, 3, init=init).position)
 
     # inputs are never modified
     assert same_bits(pos, ro[0]) and same_bits(az, ro[1])
@@ -389,9 +390,9 @@ def test_iterations_range(rng, dtype):
 def test_core_rejects_negative_iterations_directly(rng):
     pos, az, el = scene(rng, (1,))
     with pytest.raises(ValueError):
-        _core.cis(pos, az, el, -1)
+        _core.solve("cis", pos, az, el, -1)
     with pytest.raises(ValueError):
-        _core.cis(pos, az, el, 2, np.zeros((2, 3)))  # init of wrong N
+        _core.solve("cis", pos, az, el, 2, np.zeros((2, 3)))  # init of wrong N
 
 
 # ---------------------------------------------------------------- accuracy
@@ -528,7 +529,11 @@ def test_core_msd_wls_loop(rng, dtype):
     pos, az, el = scene(rng, (6,), m=8)
     az = az + rng.normal(0, 1e-3, az.shape)
     pos, az, el = (np.ascontiguousarray(x.astype(dtype)) for x in (pos, az, el))
-    fn = _core.msd_wls
+    def fn(*args):
+        rec, st = _core.solve("msd_wls", *args)
+        return (rec["position"].copy(), st, rec["covariance"].copy(),
+                rec["sigma2"].copy())
+
     p0, st0, cov0, s20 = fn(pos, az, el, 0)
     assert (st0 == 0).all() and p0.dtype == dtype and cov0.shape == (6, 6)
     # P = 0 is MSD-LS, bit for bit

@@ -175,7 +175,7 @@ TABLE = [
     Row("sigma_invalid",
         "MSD-WLS `sigma` 0, negative, NaN, +-inf (either component, or a "
         "scalar); 1e-30 in float32 and 1e-200 in float64 (square underflows "
-        "to 0)",
+        "to 0); 1e20 in float32 and 1e160 in float64 (square overflows)",
         ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA"),
         estimators=("msd_wls",)),
     Row("first_fault_decides",
@@ -209,6 +209,31 @@ TABLE = [
         "wider than double) positions, azimuth, elevation, `init` or "
         "`sigma`",
         None, "`TypeError` (unsupported dtype), before the core runs"),
+    Row("masked_array",
+        "a masked array (`numpy.ma`) as positions, azimuth, elevation, "
+        "`init` or `sigma`",
+        None, "`TypeError` naming the argument (a mask cannot be honoured; "
+        "use `.filled(np.nan)`), before the core runs"),
+    Row("ragged_list",
+        "ragged nested lists as positions, azimuth, elevation, `init` or "
+        "`sigma`",
+        None, "`ValueError` naming the argument: not a regular array"),
+    Row("too_many_batch_dims",
+        "more than 62 batch dimensions (NumPy's 64 less the per-case axes) "
+        "in azimuth, elevation, `init` or `sigma` (positions cannot hold "
+        "that many)",
+        None, "`ValueError` naming the argument: too many batch dimensions"),
+    Row("byte_order",
+        "non-native byte order: big-endian `'>f4'` / `'>f8'` arrays on a "
+        "little-endian machine",
+        OK, "accepted: `'>f4'` runs the float32 core, `'>f8'` float64; the "
+        "same bits as native arrays", note=" (converted to native order)"),
+    Row("python_options",
+        "CIS `init` or MSD-WLS `sigma` given as a Python int, float, list or "
+        "tuple with float32 measurements",
+        OK, "converted to the measurements' dtype: float32 stays float32 "
+        "(an `init` ndarray of float64 still selects float64)",
+        note=" (of the converted input)"),
     Row("converted_dtype",
         "integer or bool arrays; float16 arrays; a mix",
         OK, "converted: int and bool -> float64 (so int positions with "
@@ -617,8 +642,9 @@ def _(est, dt):
 @case("sigma_invalid")
 def _(est, dt):
     tiny = {np.float32: 1e-30, np.float64: 1e-200}[dt]
+    huge = {np.float32: 1e20, np.float64: 1e160}[dt]
     out = []
-    for v in (0.0, -0.0, -1e-3, np.nan, np.inf, -np.inf, tiny):
+    for v in (0.0, -0.0, -1e-3, np.nan, np.inf, -np.inf, tiny, huge):
         for comp in (0, 1, None):
             sig = np.full((2, 2), 1e-3, dt)
             if comp is None:
@@ -906,6 +932,79 @@ def _(est, dt):
             both_raise(TypeError,
                        call(est, p, a, e, sigma=conv(np.array([1e-3, 1e-3]), t)),
                        match="sigma: unsupported dtype")
+
+
+def _extra_calls(est, dt, make):
+    """(argument name, call) for every input of ``est``, the argument
+    replaced by ``make(name, value)``."""
+    p, a, e = good(dt)
+    args = {"positions": p, "azimuth": a, "elevation": e}
+    if est == "cis":
+        args["init"] = SRC.astype(dt)
+    if est == "msd_wls":
+        args["sigma"] = np.array([1e-3, 2e-3], dt)
+    out = []
+    for name in args:
+        kw = dict(args)
+        kw[name] = make(name, kw[name])
+        pos, az, el = kw.pop("positions"), kw.pop("azimuth"), kw.pop("elevation")
+        out.append((name, call(est, pos, az, el, **kw)))
+    return out
+
+
+@check("masked_array")
+def _(est, dt):
+    for name, f in _extra_calls(est, dt, lambda n, v: np.ma.masked_array(v)):
+        both_raise(TypeError, f, match=f"^{name}: masked arrays")
+
+
+@check("ragged_list")
+def _(est, dt):
+    def ragged(name, v):
+        rows = np.atleast_2d(v).tolist()
+        return rows + [rows[0][:-1]]
+
+    for name, f in _extra_calls(est, dt, ragged):
+        both_raise(ValueError, f, match=f"^{name}: not a regular array")
+
+
+@check("too_many_batch_dims")
+def _(est, dt):
+    deep = (1,) * 63
+    for name, f in _extra_calls(
+            est, dt, lambda n, v: v if n == "positions"
+            else v.reshape(deep + v.shape)):
+        if name == "positions":  # 63 + (M, 3): more than NumPy can hold
+            continue
+        both_raise(ValueError, f, match=f"^{name}: too many batch dimensions")
+
+
+@check("byte_order")
+def _(est, dt):
+    p, a, e = good(dt)
+    swapped = [x.astype(x.dtype.newbyteorder(">")) for x in (p, a, e)]
+    assert not swapped[0].dtype.isnative or sys.byteorder == "big"
+    for impl_name, impl in IMPLS:
+        fn = getattr(impl, est)
+        want, got = fn(p, a, e), fn(*swapped)
+        for f in FIELDS[est] + ("status",):
+            assert same_bits(getattr(got, f), getattr(want, f)), (impl_name, f)
+
+
+@check("python_options")
+def _(est, dt):
+    p, a, e = good(dt)
+    opts = {"msd_ls": [], "cis": [("init", [12, -7, 3]),
+                                  ("init", (12.0, -7.0, 3.0))],
+            "msd_wls": [("sigma", 1e-3), ("sigma", 1), ("sigma", [1e-3, 2e-3])]}
+    for impl_name, impl in IMPLS:
+        fn = getattr(impl, est)
+        for key, v in opts[est]:
+            got = fn(p, a, e, **{key: v})
+            want = fn(p, a, e, **{key: np.asarray(v, dt)})
+            for f in FIELDS[est]:
+                assert same_bits(getattr(got, f), getattr(want, f)), (
+                    impl_name, key, v, f)
 
 
 @check("converted_dtype")

@@ -1,0 +1,152 @@
+"""MSD-LS and CIS (``csrc/estimators.template.c``)."""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from .. import _status as st
+from .._args import ArrayLike, check_count, check_on_error, prepare
+from .._result import CISResult, MSDResult
+from ._planes import (Planes, dist2, fail, finish_status, input_status,
+                      invert, masked, nan, plane_sums, residuals, symv,
+                      to_world, uav_sums)
+from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
+
+
+def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+           on_error: str = "raise") -> MSDResult:
+    """MSD-LS, bit for bit as ``aoa_msd_ls_f32``/``aoa_msd_ls_f64``.
+
+    Parameters and result as :func:`pyaoa.msd_ls`: ``positions (..., M, 3)``,
+    ``azimuth``/``elevation (..., M)`` in radians; ``on_error`` ``"raise"``
+    (raise :class:`pyaoa.AOAError` for the first failing case) or ``"nan"``
+    (NaN outputs and a non-zero status for failing cases).
+    """
+    check_on_error(on_error)
+    pre = prepare(positions, azimuth, elevation)
+    n = pre.n
+    with np.errstate(all="ignore"):
+        p, s, status = input_status(pre)
+        pos = nan(p, (n, 3))
+        if s is not None and n:
+            nrm, rhs = plane_sums(p, s)
+            inv, ok = invert(p, nrm)
+            status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
+            out, ok = to_world(s, symv(inv, rhs))
+            status = fail(status, st.ERR_OVERFLOW, ~ok)
+            good = status == st.OK
+            for k in range(3):
+                pos[:, k] = masked(p, good, out[k])
+    status = finish_status(status, pre, on_error)
+    return MSDResult(position=pos.reshape(pre.batch_shape + (3,)),
+                     status=status)
+
+
+def _cis_step(p: Prec, s: Planes, inv, rhs, u):
+    """One fixed-point step (C cis_step)."""
+    ea, ee = residuals(s, u)  # (M, N)
+    sa = sign(p, ea)
+    se = sign(p, ee)
+    aea = absval(ea)
+    aee = absval(ee)
+    ga0 = s.a0 * sa
+    ga1 = s.a1 * sa
+    ge0 = s.e0 * se
+    ge1 = s.e1 * se
+    ge2 = s.e2 * se
+    total, g0, g1, g2 = uav_sums(p, [aea, ga0, ga1], [aee, ge0, ge1, ge2])
+    r = total / p.t(2 * s.m)
+    v = (rhs[0] + r * g0, rhs[1] + r * g1, rhs[2] + r * g2)
+    check_dtypes(p, total, g0, g1, g2, r, *v)
+    return symv(inv, v)
+
+
+def _abs_residuals(s: Planes, u):
+    ea, ee = residuals(s, u)
+    return absval(ea), absval(ee)
+
+
+def _cis_finish(p: Prec, s: Planes, u, v):
+    """Radius and noise estimates (C cis_finish)."""
+    c = absval(s.e2)  # |cos el|, (M, N)
+    ua, ue = _abs_residuals(s, u)
+    va, ve = _abs_residuals(s, v)
+    w2 = dist2(s, u) * (c * c + p.ONE)
+    w1 = np.sqrt(dist2(s, v)) * (c + p.ONE)
+    su, sv, d2, d1 = uav_sums(p, [ua, va, w2, w1], [ue, ve])
+    twom = p.t(2 * s.m)
+    radius = su / twom
+    sigma2_paper = (su * su) / d2
+    q = sv / d1
+    sigma2 = ((p.HALF_PI * q) * q) * (twom / (twom - p.THREE))
+    check_dtypes(p, su, sv, d1, d2, radius, sigma2_paper, sigma2)
+    # C: OVERFLOW for an infinite range sum, DEGENERATE for a zero one
+    ranges = np.where(~(finite(d1) & finite(d2)), st.ERR_OVERFLOW,
+                      np.where(~((d1 > p.ZERO) & (d2 > p.ZERO)),
+                               st.ERR_DEGENERATE, st.OK))
+    return radius, sigma2_paper, sigma2, ranges
+
+
+def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
+               init: Optional[np.ndarray]):
+    """aoa_solve_cis after its argument checks: (status, outputs) with the
+    outputs position (3 arrays), radius, sigma2_paper, sigma2."""
+    nrm, rhs = plane_sums(p, s)
+    inv, ok = invert(p, nrm)
+    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
+    ls = symv(inv, rhs)  # MSD-LS
+    if init is not None:
+        u = (init[:, 0] - s.ox, init[:, 1] - s.oy, init[:, 2] - s.oz)
+    else:
+        u = ls
+    for _ in range(k_iter):
+        u = _cis_step(p, s, inv, rhs, u)
+    r, sp_, sg, ranges = _cis_finish(p, s, u, ls)
+    out, ok = to_world(s, u)
+    status = fail(status, st.ERR_OVERFLOW, ~ok)
+    status = fail(status, ranges)
+    ok = finite(r) & finite(sp_) & finite(sg)
+    status = fail(status, st.ERR_OVERFLOW, ~ok)
+    return status, (out, r, sp_, sg)
+
+
+def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
+        iterations: int = 3, init: Optional[ArrayLike] = None, *,
+        on_error: str = "raise") -> CISResult:
+    """CIS, bit for bit as ``aoa_cis_f32``/``aoa_cis_f64``.
+
+    ``iterations`` is K (0 .. 1000; larger gives AOA_ERR_ITERATIONS);
+    ``init (..., 3)`` the start point (default: the MSD-LS estimate).
+    Other parameters as :func:`msd_ls`.
+    """
+    check_on_error(on_error)
+    k_iter = check_count(iterations, "iterations")
+    pre = prepare(positions, azimuth, elevation, init)
+    n = pre.n
+    with np.errstate(all="ignore"):
+        p, s, status = input_status(pre)
+        pos = nan(p, (n, 3))
+        radius, sig_p, sig = nan(p, n), nan(p, n), nan(p, n)
+        # aoa_solve_cis: iterations, then init, then the inverse
+        if k_iter > MAX_ITERATIONS:
+            status = fail(status, st.ERR_ITERATIONS)
+        if pre.init is not None:
+            ini = pre.init
+            ok = finite(ini[:, 0]) & finite(ini[:, 1]) & finite(ini[:, 2])
+            status = fail(status, st.ERR_NONFINITE, ~ok)
+        if s is not None and n and k_iter <= MAX_ITERATIONS:
+            status, (out, r, sp_, sg) = _cis_solve(p, s, status, k_iter,
+                                                   pre.init)
+            good = status == st.OK
+            for k in range(3):
+                pos[:, k] = masked(p, good, out[k])
+            radius = masked(p, good, r)
+            sig_p = masked(p, good, sp_)
+            sig = masked(p, good, sg)
+    status = finish_status(status, pre, on_error)
+    b = pre.batch_shape
+    return CISResult(position=pos.reshape(b + (3,)), status=status,
+                     radius=radius.reshape(b), sigma2_paper=sig_p.reshape(b),
+                     sigma2=sig.reshape(b))

@@ -1,0 +1,223 @@
+"""What the estimators share (``csrc/estimators.template.c``): the planes of
+every UAV (``make_uav``), their normal-equation sums, the 3x3 inverse,
+residuals, and the per-case status bookkeeping."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+import numpy as np
+
+from .. import _status as st
+from .._args import Prepared
+from ._precision import (MAX_UAVS, MIN_UAVS, Prec, absval, check_dtypes,
+                         finite, prec_of)
+from ._sincos import sincos_prec
+
+
+@dataclass(frozen=True)
+class Planes:
+    """The state of N cases, what ``aoa_add`` stores, as (M, N) arrays (the
+    origin ``o*`` is (N,)): UAV positions relative to the first UAV, the
+    azimuth plane ``a0 x + a1 y = ab`` and the elevation plane
+    ``e0 x + e1 y + e2 z = eb`` of every UAV."""
+
+    ox: np.ndarray
+    oy: np.ndarray
+    oz: np.ndarray
+    r0: np.ndarray
+    r1: np.ndarray
+    r2: np.ndarray
+    a0: np.ndarray
+    a1: np.ndarray
+    ab: np.ndarray
+    e0: np.ndarray
+    e1: np.ndarray
+    e2: np.ndarray
+    eb: np.ndarray
+
+    @property
+    def m(self) -> int:
+        return self.a0.shape[0]
+
+
+def fail(status, code, where=True):
+    """The C ``if (st == AOA_OK && cond) st = code``: the first fault of a
+    case decides its status.  ``code`` and ``where`` broadcast (per case)."""
+    return np.where((status == st.OK) & where, code, status)
+
+
+def first_code(code):
+    """Per case, the code of the first UAV (index order) that has one: the C
+    loops return at the first failing UAV.  ``code`` is (M, N)."""
+    bad = code != st.OK
+    first = bad.argmax(axis=0)
+    return np.where(bad.any(axis=0), code[first, np.arange(code.shape[1])],
+                    st.OK)
+
+
+def make_planes(p: Prec, pos, az, el) -> Tuple[Planes, np.ndarray]:
+    """make_uav for every UAV of every case; returns (Planes, status)
+    with status the first failing UAV's code per case (0 if none)."""
+    px = np.ascontiguousarray(pos[:, :, 0].T)  # (M, N)
+    py = np.ascontiguousarray(pos[:, :, 1].T)
+    pz = np.ascontiguousarray(pos[:, :, 2].T)
+    azt = np.ascontiguousarray(az.T)
+    elt = np.ascontiguousarray(el.T)
+    ox, oy, oz = px[0], py[0], pz[0]  # origin: the first UAV
+
+    nonfinite = ~(finite(px) & finite(py) & finite(pz) & finite(azt)
+                  & finite(elt))
+    out_of_range = (absval(azt) > p.AZ_LIMIT) | (absval(elt) > p.HALF_PI)
+
+    r0, r1, r2 = px - ox, py - oy, pz - oz
+    sa, ca = sincos_prec(p, azt)
+    se, ce = sincos_prec(p, elt)
+    a0, a1 = sa, -ca
+    ab = a0 * r0 + a1 * r1
+    e0, e1, e2 = se * ca, se * sa, -ce
+    eb = (e0 * r0 + e1 * r1) + e2 * r2
+    overflow = ~(finite(ab) & finite(eb))
+    check_dtypes(p, r0, a0, a1, ab, e0, e1, e2, eb)
+
+    code = np.where(nonfinite, st.ERR_NONFINITE,
+                    np.where(out_of_range, st.ERR_RANGE,
+                             np.where(overflow, st.ERR_OVERFLOW, st.OK)))
+    s = Planes(ox, oy, oz, r0, r1, r2, a0, a1, ab, e0, e1, e2, eb)
+    return s, first_code(code).astype(np.int32)
+
+
+def uav_sums(p: Prec, az_terms, el_terms, az_rows=None, el_rows=None):
+    """Sums over the UAVs in the C order: per UAV, the azimuth-plane terms
+    then the elevation-plane terms.  ``az_terms``/``el_terms`` are lists of
+    (M, N) arrays; term k goes to accumulator ``az_rows[k]`` /
+    ``el_rows[k]`` (default: k).  Returns the accumulators, (N,) each.
+    Each accumulator gets one IEEE addition per term and UAV, in the order
+    C adds them (independent accumulators are rows of one array)."""
+    az, el = np.stack(az_terms), np.stack(el_terms)  # (terms, M, N)
+    check_dtypes(p, az, el)
+    az_rows = list(range(len(az))) if az_rows is None else az_rows
+    el_rows = list(range(len(el))) if el_rows is None else el_rows
+    acc = np.zeros((max(az_rows + el_rows) + 1, az.shape[2]), p.t)
+    for i in range(az.shape[1]):
+        acc[az_rows] = acc[az_rows] + az[:, i]
+        acc[el_rows] = acc[el_rows] + el[:, i]
+    return tuple(acc)
+
+
+def plane_sums(p: Prec, s: Planes, wa=None, we=None, with_rhs=True):
+    """``sum_j w_j a_j a_j^T`` (and ``sum_j w_j a_j b_j``) over the 2M planes:
+    C ``accumulate`` (weights None), ``weighted_normal`` (w = rho2 / q) and
+    the middle of ``ls_sandwich`` (w = q / rho2, no right-hand side).  Each
+    term is ``(w a_k) a_l``, as C computes it.  Accumulators: N (xx xy xz
+    yy yz zz), then A^T b.  Returns (nrm6, rhs3 or None)."""
+    a0 = s.a0 if wa is None else wa * s.a0
+    a1 = s.a1 if wa is None else wa * s.a1
+    e0 = s.e0 if we is None else we * s.e0
+    e1 = s.e1 if we is None else we * s.e1
+    e2 = s.e2 if we is None else we * s.e2
+    az = [a0 * s.a0, a0 * s.a1, a1 * s.a1]  # an azimuth plane has no z
+    el = [e0 * s.e0, e0 * s.e1, e0 * s.e2, e1 * s.e1, e1 * s.e2, e2 * s.e2]
+    rows = [0, 1, 3]
+    if not with_rhs:
+        return uav_sums(p, az, el, rows), None
+    az += [a0 * s.ab, a1 * s.ab]
+    el += [e0 * s.eb, e1 * s.eb, e2 * s.eb]
+    acc = uav_sums(p, az, el, rows + [6, 7])
+    return acc[:6], acc[6:]
+
+
+def _frob2(p: Prec, s6):
+    diag = (s6[0] * s6[0] + s6[3] * s6[3]) + s6[5] * s6[5]
+    off = (s6[1] * s6[1] + s6[2] * s6[2]) + s6[4] * s6[4]
+    return diag + p.TWO * off
+
+
+def invert(p: Prec, nm):
+    """Cofactor inverse; returns (inv6, ok) with ok False where the C code
+    returns AOA_ERR_ILL_CONDITIONED."""
+    c = (
+        nm[3] * nm[5] - nm[4] * nm[4],
+        nm[2] * nm[4] - nm[1] * nm[5],
+        nm[1] * nm[4] - nm[2] * nm[3],
+        nm[0] * nm[5] - nm[2] * nm[2],
+        nm[1] * nm[2] - nm[0] * nm[4],
+        nm[0] * nm[3] - nm[1] * nm[1],
+    )
+    det = (nm[0] * c[0] + nm[1] * c[1]) + nm[2] * c[2]
+    ok = det > p.ZERO
+    rc2 = (det / _frob2(p, nm)) * (det / _frob2(p, c))
+    ok &= rc2 >= p.RCOND_MIN2
+    idet = p.ONE / det
+    inv = tuple(ck * idet for ck in c)
+    check_dtypes(p, det, rc2, *inv)
+    return inv, ok
+
+
+def symv(s6, v):
+    """Symmetric 3x3 (upper triangle xx xy xz yy yz zz) times a 3-vector."""
+    return (
+        (s6[0] * v[0] + s6[1] * v[1]) + s6[2] * v[2],
+        (s6[1] * v[0] + s6[3] * v[1]) + s6[4] * v[2],
+        (s6[2] * v[0] + s6[4] * v[1]) + s6[5] * v[2],
+    )
+
+
+def sym_full(s6):
+    """Upper triangle -> the 9 entries of the symmetric matrix, row major."""
+    return (s6[0], s6[1], s6[2], s6[1], s6[3], s6[4], s6[2], s6[4], s6[5])
+
+
+def to_world(s: Planes, rel):
+    """rel + origin; ok False where C's to_world returns AOA_ERR_OVERFLOW."""
+    out = (rel[0] + s.ox, rel[1] + s.oy, rel[2] + s.oz)
+    ok = finite(out[0]) & finite(out[1]) & finite(out[2])
+    return out, ok
+
+
+def residuals(s: Planes, u):
+    """C residuals: signed distances a . u - b to every azimuth and
+    elevation plane, (M, N) each."""
+    ea = (s.a0 * u[0] + s.a1 * u[1]) - s.ab
+    ee = ((s.e0 * u[0] + s.e1 * u[1]) + s.e2 * u[2]) - s.eb
+    return ea, ee
+
+
+def dist2(s: Planes, u):
+    """Squared distance of u to every UAV, (M, N)."""
+    dx = u[0] - s.r0
+    dy = u[1] - s.r1
+    dz = u[2] - s.r2
+    return (dx * dx + dy * dy) + dz * dz
+
+
+def input_status(pre: Prepared) -> Tuple[Prec, Optional[Planes], np.ndarray]:
+    """check_arrays and the per-UAV checks (first failing UAV decides).
+    Returns (precision, planes or None, status)."""
+    p = prec_of(pre.dtype)
+    n, m = pre.n, pre.m
+    if m < MIN_UAVS:
+        return p, None, np.full(n, st.ERR_TOO_FEW, np.int32)
+    if m > MAX_UAVS:
+        return p, None, np.full(n, st.ERR_TOO_MANY, np.int32)
+    s, status = make_planes(p, pre.pos, pre.az, pre.el)
+    return p, s, status
+
+
+def nan(p: Prec, shape):
+    """The C core's NAN in every element."""
+    return np.full(shape, p.NAN, p.t)
+
+
+def masked(p: Prec, good, values):
+    """Per case: the value where the case succeeded, NAN elsewhere."""
+    return np.where(good, values, p.NAN)
+
+
+def finish_status(status, pre: Prepared, on_error: str) -> np.ndarray:
+    """int32 statuses in the caller's batch shape; raise if asked to."""
+    status = status.astype(np.int32).reshape(pre.batch_shape)
+    if on_error == "raise":
+        st.raise_on_error(status)
+    return status
