@@ -17,10 +17,14 @@ Modules, by what they hold:
 * :mod:`~pyaoa_study.stats`: errors in dB, standard errors, NEES references;
 * :mod:`~pyaoa_study.experiments`: one function per experiment, plain data;
 * :mod:`~pyaoa_study.claims`: criteria and verdicts of C1-C7;
-* :mod:`~pyaoa_study.figures`: the PNG figures (matplotlib, optional);
+* :mod:`~pyaoa_study.figures`: figure files, formats, y range and
+  off-scale notes (matplotlib, optional); :mod:`~pyaoa_study.figplots`:
+  the drawing of each figure;
 * :mod:`~pyaoa_study.report`: the facts of REPRODUCTION.md, rendered from
   ``docs/templates/REPRODUCTION.md.in``;
 * :mod:`~pyaoa_study.reproduce`: run, then write CSVs, figures, report;
+* :mod:`~pyaoa_study.outdir`: the default output directory (scratch for
+  any run but the canonical one) and the write check before the work;
 * :mod:`~pyaoa_study.cli`: the ``reproduce`` subcommand, ``main(argv)``.
 
 Run from a checkout with ``<repo>/study`` on ``sys.path`` (``python -m

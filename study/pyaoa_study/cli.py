@@ -19,12 +19,18 @@ from pathlib import Path
 from typing import List, Optional
 
 from .experiments import DEFAULT_TRIALS
-from .reproduce import FIGURES, default_out_dir, machine, versions, write_outputs
+from .figures import FORMATS
+from .reproduce import (FIGURES, check_outputs, default_out_dir, machine,
+                        versions, write_outputs)
 
-__all__ = ["QUICK_TRIALS", "build_parser", "main"]
+__all__ = ["QUICK_TRIALS", "MAX_TRIALS", "build_parser", "main"]
 
 #: trials per point with ``--quick`` (unless ``--trials`` is given)
 QUICK_TRIALS = 300
+#: upper bound of ``--trials``: 125 times the paper's count; a full run at
+#: 10^6 trials holds about 1 GB per array of the M = 40 batch and takes
+#: hours, a larger count is a typing error rather than a study
+MAX_TRIALS = 10**6
 
 HELP = ("rerun the paper's simulations (Figs. 3-5, noise estimate, MSD-WLS "
         "evidence) and write CSVs, figures and REPRODUCTION.md with the "
@@ -35,8 +41,8 @@ class StudyError(Exception):
     """The study cannot run: reported as one line, exit code 1."""
 
 
-def _int_from(lowest: int):
-    """argparse type: an integer >= ``lowest``."""
+def _int_from(lowest: int, highest: Optional[int] = None):
+    """argparse type: an integer >= ``lowest`` (and <= ``highest``)."""
     def parse(s: str) -> int:
         try:
             v = int(s)
@@ -44,27 +50,38 @@ def _int_from(lowest: int):
             raise argparse.ArgumentTypeError(f"not an integer: {s!r}") from None
         if v < lowest:
             raise argparse.ArgumentTypeError(f"must be >= {lowest}, got {v}")
+        if highest is not None and v > highest:
+            raise argparse.ArgumentTypeError(
+                f"must be <= {highest:_}, got {v:_}".replace("_", " "))
         return v
     return parse
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The subcommand's options, on ``p``."""
-    p.add_argument("--trials", type=_int_from(2), default=None, metavar="N",
-                   help=f"Monte Carlo trials per point (default "
-                   f"{DEFAULT_TRIALS}, the paper's; {QUICK_TRIALS} with "
-                   "--quick)")
+    p.add_argument("--trials", type=_int_from(2, MAX_TRIALS), default=None,
+                   metavar="N",
+                   help=f"Monte Carlo trials per point, 2 to {MAX_TRIALS}"
+                   f" (default {DEFAULT_TRIALS}, the paper's; {QUICK_TRIALS} "
+                   "with --quick)")
     p.add_argument("--figure", choices=FIGURES + ("all",), default="all",
                    help="which experiment to run (default all)")
     p.add_argument("--out", metavar="DIR", default=None,
-                   help="output directory (default: docs when run from the "
-                   "repository root, else ./aoa-reproduction)")
+                   help="output directory (default, from the repository "
+                   "root: docs for the full default run, build/"
+                   "reproduce-scratch for a --quick, partial or re-seeded "
+                   "one; elsewhere ./aoa-reproduction or "
+                   "./aoa-reproduction-scratch)")
     p.add_argument("--seed", type=_int_from(0), default=1, metavar="S",
                    help="base seed of every experiment's generators "
                    "(default 1)")
     p.add_argument("--quick", action="store_true",
                    help=f"small run ({QUICK_TRIALS} trials per point) to "
                    "check the pipeline; not for conclusions")
+    p.add_argument("--format", nargs="+", choices=FORMATS, default=["png"],
+                   dest="formats", metavar="{" + ",".join(FORMATS) + "}",
+                   help="figure file format(s), one or several (default "
+                   "png; the report links the first of png, svg)")
 
 
 def build_parser(prog: str = "pyaoa reproduce") -> argparse.ArgumentParser:
@@ -96,7 +113,16 @@ def _command(args: argparse.Namespace) -> str:
         cmd += ["--seed", str(args.seed)]
     if args.quick:
         cmd += ["--quick"]
+    if args.formats != ["png"]:
+        cmd += ["--format", *args.formats]
     return " ".join(cmd)
+
+
+def _canonical(args: argparse.Namespace) -> bool:
+    """The run whose outputs are committed: every experiment, the paper's
+    trial count, the default seed."""
+    return (not args.quick and args.figure == "all" and args.seed == 1
+            and args.trials in (None, DEFAULT_TRIALS))
 
 
 def _progress_printer(t0: float):
@@ -116,9 +142,12 @@ def run(args: argparse.Namespace) -> int:
     trials = args.trials if args.trials is not None else (
         QUICK_TRIALS if args.quick else DEFAULT_TRIALS)
     names = list(FIGURES) if args.figure == "all" else [args.figure]
-    out = Path(args.out) if args.out else default_out_dir()
-    if out.exists() and not out.is_dir():  # say so before minutes of work
-        raise StudyError(f"--out {out}: exists and is not a directory")
+    formats = list(dict.fromkeys(args.formats))
+    out = (Path(args.out) if args.out
+           else default_out_dir(canonical=_canonical(args)))
+    why = check_outputs(out, names, formats)  # before minutes of work
+    if why:
+        raise StudyError(f"--out: {why}")
     progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
              f"seed {args.seed}; output {out}")
     res = run_experiments(names, trials, args.seed, progress)
@@ -128,10 +157,11 @@ def run(args: argparse.Namespace) -> int:
             .strftime("%Y-%m-%d %H:%M UTC"),
             "machine": machine(), "versions": versions(),
             "wall": time.perf_counter() - t0}
-    written = write_outputs(res, out, meta, progress)
+    written = write_outputs(res, out, meta, progress, formats)
     for c in written["claims"]:
         print(f"{c['claim']}: {c['verdict']}")
-    progress(f"done in {time.perf_counter() - t0:.1f} s")
+    progress(f"done in {time.perf_counter() - t0:.1f} s; outputs in {out}"
+             f" (report: {written['markdown'].name})")
     return 0
 
 

@@ -39,7 +39,7 @@ from .stats import (CHI2_3_Q95, chi2_3_quantile, db, error_stats,
 
 __all__ = [
     "DEFAULT_TRIALS", "FIG3_SIGMA2_DB", "FIG4_M", "FIG5_SIGMA2_DB",
-    "WLS_SIGMA2_DB", "ROW_COLUMNS", "NEES_PROBS", "TIMING_TRIALS",
+    "WLS_SIGMA2_DB", "ROW_COLUMNS", "TIMING_COLUMNS", "NEES_PROBS", "TIMING_TRIALS",
     "fig3", "fig4", "fig5", "noise", "wls", "timing",
 ]
 
@@ -55,7 +55,10 @@ FIG5_SIGMA2_DB = (-30.0, -20.0, -10.0)
 WLS_SIGMA2_DB = (-40.0, -30.0, -20.0)
 #: columns of a method row (besides the sweep's own key)
 ROW_COLUMNS = ("method", "trials", "n", "n_fail", "mse", "mse_db",
-               "mse_se_db", "median_db", "p99_db", "flagged", "seconds")
+               "mse_se_db", "median_db", "p99_db", "flagged")
+#: columns of a wall-clock row (``"timings"`` of Fig. 3 / Fig. 4): kept out
+#: of the measurement rows so that those are a function of the seed alone
+TIMING_COLUMNS = ("method", "trials", "seconds")
 
 #: chi-square(3) probabilities at the NEES histogram's bin edges
 NEES_PROBS = (0.05, 0.25, 0.5, 0.75, 0.9, 0.95, 0.99, 0.999)
@@ -77,14 +80,17 @@ def _noop(*_a, **_k):
 # --------------------------------------------------------------------------
 # Fig. 3 and Fig. 4: every method on one sweep
 
-def _method_rows(key: Dict, runs, trials: int) -> List[Dict]:
-    rows = []
+def _method_rows(key: Dict, runs, trials: int):
+    """Measurement rows and wall-clock rows of one sweep point."""
+    rows, times = [], []
     for name, r in runs.items():
         row = dict(key, method=name, trials=trials)
         row.update(error_stats(r["sq"]))
-        row.update(flagged=r["flagged"], seconds=r["seconds"])
+        row.update(flagged=r["flagged"])
         rows.append(row)
-    return rows
+        times.append(dict(key, method=name, trials=trials,
+                          seconds=r["seconds"]))
+    return rows, times
 
 
 def _clip_info(scen: Scenario, runs) -> Dict:
@@ -105,17 +111,19 @@ def _clip_info(scen: Scenario, runs) -> Dict:
 def _method_sweep(experiment: str, key: str, points, seed, scenario: Callable,
                   methods, trials: int, progress: Callable, label: Callable):
     """Run ``methods`` at each point of a sweep; ``scenario(x, rng)`` draws
-    the trials of point x.  Returns rows, errors {(x, method): sq} and the
-    clipping info per point."""
-    rows, errors, clip = [], {}, []
+    the trials of point x.  Returns rows, errors {(x, method): sq}, the
+    clipping info per point and the wall-clock rows."""
+    rows, errors, clip, times = [], {}, [], []
     for i, x in enumerate(points):
         progress(f"{experiment}: {label(x)} ({i + 1}/{len(points)})")
         scen = scenario(x, _rng(seed, experiment, i))
         runs = run_methods(scen, methods)
-        rows += _method_rows({key: x}, runs, trials)
+        point_rows, point_times = _method_rows({key: x}, runs, trials)
+        rows += point_rows
+        times += point_times
         errors.update({(x, k): v["sq"] for k, v in runs.items()})
         clip.append({key: x, **_clip_info(scen, runs)})
-    return rows, errors, clip
+    return rows, errors, clip, times
 
 
 def fig3(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_DB,
@@ -124,20 +132,20 @@ def fig3(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_
     """Fig. 3: MSE vs noise level sigma^2 at M UAVs.
 
     Returns ``{"rows": [...], "errors": {(sigma2_db, method): sq}, "clip":
-    [...], "params": {...}}``.  Row columns: ``sigma2_db`` and
-    :data:`ROW_COLUMNS` (``n_fail`` failures, ``flagged`` as in
-    :func:`pyaoa_study.methods.method_fn`, ``seconds`` wall time of that
-    method on the batch).  ``clip`` rows: ``sigma2_db``, ``clipped_trials``
+    [...], "timings": [...], "params": {...}}``.  Row columns: ``sigma2_db``
+    and :data:`ROW_COLUMNS` (``n_fail`` failures, ``flagged`` as in
+    :func:`pyaoa_study.methods.method_fn`); ``timings`` rows: ``sigma2_db``
+    and :data:`TIMING_COLUMNS` (wall time of that method on the batch).  ``clip`` rows: ``sigma2_db``, ``clipped_trials``
     (trials with an elevation clipped to +-pi/2) and the LS / MSD-LS MSE on
     the clipped and the other trials.
     """
     sigma2_db = [float(s) for s in sigma2_db]
-    rows, errors, clip = _method_sweep(
+    rows, errors, clip, times = _method_sweep(
         "fig3", "sigma2_db", sigma2_db, seed,
         lambda sd, rng: paper_scenario(trials, m=m, sigma2_db=sd, cube=cube,
                                        rng=rng),
         methods, trials, progress, lambda sd: f"sigma^2 = {sd:g} dB")
-    return {"rows": rows, "errors": errors, "clip": clip,
+    return {"rows": rows, "errors": errors, "clip": clip, "timings": times,
             "params": {"trials": trials, "m": m, "seed": seed, "cube": cube,
                        "sigma2_db": sigma2_db, "methods": list(methods)}}
 
@@ -147,16 +155,17 @@ def fig4(trials: int = DEFAULT_TRIALS, m_values: Iterable[int] = FIG4_M,
          seed: int = 1, cube: float = 50.0, progress: Callable = _noop) -> Dict:
     """Fig. 4: MSE vs number of UAVs M at one noise level.
 
-    Returns ``{"rows", "errors": {(m, method): sq}, "params"}``; row
-    columns ``m`` and :data:`ROW_COLUMNS`.
+    Returns ``{"rows", "errors": {(m, method): sq}, "timings", "params"}``;
+    row columns ``m`` and :data:`ROW_COLUMNS`, ``timings`` as in
+    :func:`fig3`.
     """
     m_values = [int(v) for v in m_values]
-    rows, errors, _clip = _method_sweep(
+    rows, errors, _clip, times = _method_sweep(
         "fig4", "m", m_values, seed,
         lambda m, rng: paper_scenario(trials, m=m, sigma2_db=sigma2_db,
                                       cube=cube, rng=rng),
         methods, trials, progress, lambda m: f"M = {m}")
-    return {"rows": rows, "errors": errors,
+    return {"rows": rows, "errors": errors, "timings": times,
             "params": {"trials": trials, "sigma2_db": float(sigma2_db),
                        "seed": seed, "cube": cube, "m_values": m_values,
                        "methods": list(methods)}}
@@ -468,7 +477,8 @@ def timing(trials: int = TIMING_TRIALS, sigma2_db: float = -20.0, m: int = 20,
     vectorised NumPy, so the ratios mix implementation technologies: they
     are indicative of complexity, not a benchmark (``python -m pyaoa
     bench`` is).  Returns ``{"rows", "params"}``; row columns ``method,
-    trials, seconds_per_1000, mse_db, mse_se_db, n_fail``.
+    trials, seconds, seconds_per_1000, mse_db, mse_se_db, n_fail``
+    (``seconds``: the best wall time of the batch).
     """
     progress(f"timing: {len(methods)} methods x {repeats} repeats, "
              f"{trials} trials")
@@ -483,7 +493,7 @@ def timing(trials: int = TIMING_TRIALS, sigma2_db: float = -20.0, m: int = 20,
             pos, _fl = fn(scen)
             best = min(best, time.perf_counter() - t0)
         st = error_stats(sq_err(pos, scen.source))
-        rows.append({"method": name, "trials": trials,
+        rows.append({"method": name, "trials": trials, "seconds": best,
                      "seconds_per_1000": best * 1000.0 / trials,
                      "mse_db": st["mse_db"], "mse_se_db": st["mse_se_db"],
                      "n_fail": st["n_fail"]})

@@ -1,17 +1,42 @@
-"""The figures of the study (PNG, matplotlib's Agg backend).
+"""The figures of the study (matplotlib's Agg backend; PNG, SVG or PDF).
 
-matplotlib is optional (the ``plot`` extra): without it no figure is drawn
-and the report says so.  Each ``_plot_*`` draws one file from the plain
-data the experiments return.
+matplotlib is optional (the ``plot`` extra): without it no figure is drawn,
+the progress stream says so in one line (:data:`MISSING`) and the report
+has a note.  Labels are matplotlib mathtext (no LaTeX install needed).
+Units: the MSE in dB re 1 m^2 (10 log10 of the mean squared distance in
+metres), the noise variance sigma^2 in dB re 1 rad^2.
+
+Where one method leaves the scale (conventional LS on clipped elevations,
+hundreds of dB above the rest), the axis keeps the range of the others and
+an arrow at the upper edge says where the method went and how far: see
+:func:`_y_range` and :func:`_mark_off_scale`.  The drawing functions of
+each figure are in :mod:`pyaoa_study.figplots`.
 """
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import Callable, Dict, List, Optional, Sequence
 
-__all__ = ["write_figures"]
+__all__ = ["FORMATS", "DPI", "MISSING", "available", "file_names",
+           "write_figures"]
+
+#: file formats of ``--format``
+FORMATS = ("png", "svg", "pdf")
+#: PNG resolution (print: 200 dpi and more)
+DPI = 200
+#: the one line of the progress stream when matplotlib is missing
+MISSING = ("not drawn: matplotlib is not installed (pip install matplotlib, "
+           "or the plot extra: pip install '.[plot]')")
+
+#: y label of every MSE axis
+MSE_LABEL = r"MSE, mean $\|\hat{u}-u_0\|^2$ (dB re 1 m$^2$)"
+#: x label of every noise-level axis
+SIGMA2_LABEL = r"$\sigma^2$ (dB re 1 rad$^2$)"
+#: a value this many dB above the median of the series at the same x is
+#: off the scale of the others (it would flatten them)
+OFF_SCALE_DB = 30.0
 
 
 def _mpl():
@@ -24,154 +49,170 @@ def _mpl():
         return None
 
 
-_STYLE = {"CRLB": ("k", "-", ""), "LS": ("tab:gray", "--", "x"),
-          "MSD-LS": ("tab:blue", "-", "o"), "CIS K=3": ("tab:orange", "-", "s"),
-          "CIS K=20": ("tab:orange", ":", "s"), "BR-PLE": ("tab:green", "-", "^"),
-          "MLE": ("tab:red", "-", "v"), "MSD-WLS P=1": ("tab:purple", "-", "D"),
-          "MSD-WLS P=2": ("tab:purple", ":", "d")}
+def available() -> bool:
+    """True when matplotlib can draw (the figures will be written)."""
+    return _mpl() is not None
 
 
-def _plot_methods(plt, rows, xkey, path, xlabel, title):
-    methods = []
-    for r in rows:
-        if r["method"] not in methods:
-            methods.append(r["method"])
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
-    finite = [r["mse_db"] for r in rows if r["method"] != "LS"
-              and math.isfinite(r["mse_db"])]
-    top = max(finite) + 12 if finite else None
-    off = False
-    for mth in methods:
-        rs = [r for r in rows if r["method"] == mth]
-        x = [r[xkey] for r in rs]
-        y = [r["mse_db"] for r in rs]
-        e = [1.96 * r["mse_se_db"] if math.isfinite(r["mse_se_db"]) else 0
-             for r in rs]
-        c, ls, mk = _STYLE.get(mth, (None, "-", "."))
-        ax.errorbar(x, y, yerr=e, color=c, linestyle=ls, marker=mk,
-                    markersize=4, capsize=2, label=mth)
-        if top is not None and any(v > top for v in y if math.isfinite(v)):
-            off = True
-    if top is not None:
-        lo = min(finite) - 3
-        ax.set_ylim(lo, top)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel("MSE (dB, 10 log10 mean ||u - u0||^2)")
-    ax.set_title(title + ("\n(LS off-scale at high noise: clipped elevations)"
-                          if off else ""), fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+def minus(v: float, fmt: str = "g") -> str:
+    """A number with a typographic minus sign, for titles and labels."""
+    return format(v, fmt).replace("-", "\u2212")
 
 
-def _plot_fig5(plt, f5, path):
-    inits = f5["params"].get("inits", ["random", "ls"])
-    names = {"random": "(a) random start in the cube",
-             "ls": "(b) MSD-LS start",
-             "conv-ls": "(c) conventional-LS start"}
-    # own y scale per panel: the conventional-LS start is off by ~300 dB
-    # at -10 dB (clipped elevations), which would flatten the other panels
-    fig, axes = plt.subplots(1, len(inits), figsize=(4.3 * len(inits), 4.3),
-                             squeeze=False)
-    axes = axes[0]
-    for ax, init in zip(axes, inits):
-        for sd in f5["params"]["sigma2_db"]:
-            rs = [r for r in f5["rows"] if r["init"] == init
-                  and r["sigma2_db"] == sd]
-            ax.plot([r["k"] for r in rs], [r["mse_db"] for r in rs],
-                    marker="o", markersize=3,
-                    label=f"sigma^2 = {sd:g} dB")
-        ax.set_title(names.get(init, init), fontsize=10)
-        ax.set_xlabel("CIS iterations K")
-        ax.set_ylabel("MSE (dB)")
-        ax.grid(True, alpha=0.3)
-    axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+# --------------------------------------------------------------------------
+# y range and off-scale arrows
+
+def _y_range(series: Dict[str, Dict], pad: float = 0.08):
+    """(lo, hi) that shows every value not off the scale of the others.
+
+    ``series``: name -> {x: y}.  A value more than :data:`OFF_SCALE_DB`
+    above the (lower) median of all series at its x is off the scale; the range is
+    that of the remaining finite values, padded by ``pad`` of its span."""
+    keep = []
+    xs = {x for s in series.values() for x in s}
+    for x in xs:
+        col = [s[x] for s in series.values() if x in s and math.isfinite(s[x])]
+        if not col:
+            continue
+        med = sorted(col)[(len(col) - 1) // 2]  # lower median: 2 series too
+        keep += [v for v in col if v <= med + OFF_SCALE_DB]
+    if not keep:
+        return None
+    lo, hi = min(keep), max(keep)
+    span = max(hi - lo, 1.0)
+    return lo - pad * span, hi + pad * span
 
 
-def _plot_noise(plt, nz, path):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for est in ("CIS sigma2_paper", "CIS sigma2", "MSD-WLS sigma2"):
-        rs = [r for r in nz["rows"] if r["sweep"] == "sigma2"
-              and r["estimator"] == est]
-        (ln,) = ax.plot([r["sigma2_db"] for r in rs],
-                        [r["mean_ratio"] for r in rs], marker="o",
-                        label=f"{est} (mean)")
-        ax.plot([r["sigma2_db"] for r in rs], [r["median_ratio"] for r in rs],
-                marker=".", linestyle=":", color=ln.get_color(),
-                label=f"{est} (median)")
-    ax.axhline(1.0, color="k", linewidth=0.8)
-    ax.set_yscale("log")
-    ax.set_xlabel("true sigma^2 (dB)")
-    ax.set_ylabel("estimate / true sigma^2")
-    ax.set_title(f"Noise-level estimates, M = {nz['params']['m']}", fontsize=10)
-    ax.grid(True, alpha=0.3, which="both")
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+def _off_scale(series: Dict[str, Dict], hi: float) -> Dict[str, List]:
+    """name -> [(x, y), ...] of the finite values above ``hi``."""
+    out = {}
+    for name, s in series.items():
+        pts = [(x, y) for x, y in sorted(s.items())
+               if math.isfinite(y) and y > hi]
+        if pts:
+            out[name] = pts
+    return out
 
 
-def _plot_nees(plt, wl, path):
+def _curve_points(ax):
+    """Points along every line of ``ax`` (10 per segment), in axes
+    fraction coordinates."""
     import numpy as np
 
-    keys = [k for k in wl["nees"] if k[1] in (1, 2)]
-    sds = sorted({k[0] for k in keys})
-    fig, axes = plt.subplots(1, len(sds), figsize=(4.3 * len(sds), 4.0),
-                             sharey=True, squeeze=False)
-    x = np.linspace(0.01, 16, 300)
-    pdf = np.sqrt(x / (2 * np.pi)) * np.exp(-x / 2)  # chi2(3) density
-    for ax, sd in zip(axes[0], sds):
-        for (s, p, mode), ne in wl["nees"].items():
-            if s != sd or p != 1:
-                continue
-            ne = ne[np.isfinite(ne)]
-            ax.hist(np.minimum(ne, 16), bins=40, range=(0, 16), density=True,
-                    histtype="step", label=f"P=1, sigma {mode}")
-        ax.plot(x, pdf, "k-", linewidth=1, label="chi2(3)")
-        ax.set_title(f"MSD-WLS NEES, sigma^2 = {sd:g} dB", fontsize=10)
-        ax.set_xlabel("NEES e^T C^-1 e (clipped at 16)")
-        ax.grid(True, alpha=0.3)
-    axes[0][0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    to_axes = ax.transData + ax.transAxes.inverted()
+    pts = []
+    for ln in ax.get_lines():
+        xy = np.column_stack([np.asarray(ln.get_xdata(), float),
+                              np.asarray(ln.get_ydata(), float)])
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if len(xy) == 0:
+            continue
+        t = np.linspace(0.0, 1.0, 10)[:, None, None]
+        seg = xy[:-1] + t * (xy[1:] - xy[:-1]) if len(xy) > 1 else xy[None]
+        pts.append(to_axes.transform(seg.reshape(-1, 2)))
+    return np.concatenate(pts) if pts else np.zeros((0, 2))
+
+
+def _free_spot(ax, pts, lines: List[str]):
+    """Axes-fraction (x centre, y top) of a text box of ``lines`` (8 pt)
+    where the fewest curve points ``pts`` fall; the top centre first."""
+    import numpy as np
+
+    w_pt = ax.bbox.width / ax.figure.dpi * 72
+    h_pt = ax.bbox.height / ax.figure.dpi * 72
+    w = min(0.95, max(len(t) for t in lines) * 4.6 / w_pt + 0.02)
+    h = len(lines) * 11.0 / h_pt + 0.03
+    best = None
+    for top in (0.96, 0.80, 0.64):
+        for cx in (0.5, 0.27, 0.73):
+            cx = min(max(cx, 0.5 * w + 0.01), 0.99 - 0.5 * w)
+            inside = np.count_nonzero((np.abs(pts[:, 0] - cx) <= 0.5 * w)
+                                      & (pts[:, 1] <= top)
+                                      & (pts[:, 1] >= top - h))
+            if best is None or inside < best[0]:
+                best = (inside, cx, top, w, h)
+    return best[1:]
+
+
+def _mark_off_scale(ax, series: Dict[str, Dict], xfmt: Callable,
+                    colors: Dict[str, str]) -> None:
+    """Clip ``ax`` to :func:`_y_range` of ``series`` and, for each series
+    that leaves it, a note (on a white box, where it hides the fewest curve
+    points) with an arrow to the point where it leaves the scale, saying
+    how far it went."""
+    import numpy as np
+
+    rng = _y_range(series)
+    if rng is None:
+        return
+    ax.set_ylim(*rng)
+    pts = _curve_points(ax)
+    for name, off in _off_scale(series, rng[1]).items():
+        (x, y), (xl, yl) = off[0], off[-1]
+        lines = [f"{name} off scale:", f"{y:.0f} dB at {xfmt(x)}"]
+        if len(off) > 1:
+            lines[-1] += f" to {yl:.0f} dB at {xfmt(xl)}"
+        cx, top, w, h = _free_spot(ax, pts, lines)
+        color = colors.get(name, "k")
+        ax.annotate("\n".join(lines), xy=(x, rng[1]), xycoords="data",
+                    xytext=(cx, top), textcoords="axes fraction",
+                    fontsize=8, ha="center", va="top", color=color,
+                    bbox={"boxstyle": "round,pad=0.25", "fc": "white",
+                          "ec": color, "lw": 0.6, "alpha": 0.9},
+                    arrowprops={"arrowstyle": "->", "color": color, "lw": 1.0})
+        # the next note avoids this one
+        box = np.column_stack([np.linspace(cx - w / 2, cx + w / 2, 20),
+                               np.full(20, top - h / 2)])
+        pts = np.concatenate([pts, np.repeat(box, 5, axis=0)])
+
+
+# --------------------------------------------------------------------------
+# files
+
+#: experiment -> file stem, in report order
+STEMS = (("fig3", "fig3"), ("fig4", "fig4"), ("fig5", "fig5"),
+         ("noise", "noise"), ("wls", "wls_nees"))
+
+
+def file_names(names: Sequence[str], formats: Sequence[str] = ("png",)) -> List[str]:
+    """The figure files that a run of the experiments ``names`` draws."""
+    return [f"{stem}.{fmt}" for exp, stem in STEMS if exp in names
+            for fmt in formats]
+
+
+def save(plt, fig, figdir: Path, stem: str, formats: Sequence[str]) -> List[str]:
+    """Write ``fig`` as ``stem.<fmt>`` for each format; the file names.
+    Fixed metadata (no creation date) so that a rerun with the same data
+    writes the same SVG and PDF bytes."""
+    made = []
+    for fmt in formats:
+        meta = {"png": {"Software": None}, "svg": {"Date": None},
+                "pdf": {"CreationDate": None}}[fmt]
+        fig.savefig(figdir / f"{stem}.{fmt}", dpi=DPI, format=fmt,
+                    metadata=meta)
+        made.append(f"{stem}.{fmt}")
     plt.close(fig)
+    return made
 
 
-def _plot_fig3(plt, f3, path):
-    p = f3["params"]
-    _plot_methods(plt, f3["rows"], "sigma2_db", path, "sigma^2 (dB)",
-                  f"Fig. 3: MSE vs noise, M = {p['m']}, {p['trials']} trials "
-                  "(bars: 95% MC interval)")
+def write_figures(res: Dict, figdir: Path,
+                  formats: Sequence[str] = ("png",)) -> Optional[List[str]]:
+    """Draw the figures of the experiments in ``res`` into ``figdir``, in
+    each of ``formats``; returns the file names, or None when matplotlib is
+    not importable."""
+    from . import figplots
 
-
-def _plot_fig4(plt, f4, path):
-    p = f4["params"]
-    _plot_methods(plt, f4["rows"], "m", path, "number of UAVs M",
-                  f"Fig. 4: MSE vs M, sigma^2 = {p['sigma2_db']:g} dB, "
-                  f"{p['trials']} trials")
-
-
-#: experiment -> (file, drawing function), in report order
-_FIGURES = (("fig3", "fig3.png", _plot_fig3), ("fig4", "fig4.png", _plot_fig4),
-            ("fig5", "fig5.png", _plot_fig5), ("noise", "noise.png", _plot_noise),
-            ("wls", "wls_nees.png", _plot_nees))
-
-
-def write_figures(res: Dict, figdir: Path) -> Optional[List[str]]:
-    """Draw the figures of the experiments in ``res`` into ``figdir``;
-    returns the file names, or None when matplotlib is not importable."""
     plt = _mpl()
     if plt is None:
         return None
+    bad = [f for f in formats if f not in FORMATS]
+    if bad:
+        raise ValueError(f"figure format {bad[0]!r}: not one of {FORMATS}")
     figdir.mkdir(parents=True, exist_ok=True)
     made = []
-    for exp, name, draw in _FIGURES:
-        if exp in res:
-            draw(plt, res[exp], figdir / name)
-            made.append(name)
+    with plt.rc_context({"svg.hashsalt": "pyaoa", "font.size": 9}):
+        for exp, stem in STEMS:
+            if exp in res:
+                fig = figplots.DRAW[exp](plt, res[exp])
+                made += save(plt, fig, figdir, stem, formats)
     return made

@@ -93,6 +93,20 @@ def _meta_facts(res: Dict, claims: List[Dict], meta: Dict,
     }
 
 
+def _figure_facts(figs: Optional[List[str]], exp: str, stem: str,
+                  alt: str) -> Dict:
+    """``<exp>_drawn`` and ``<exp>_figure``: the figure as a markdown image
+    (PNG, else SVG) or, drawn only as PDF, a link to it."""
+    drawn = [f for f in figs or [] if f.rsplit(".", 1)[0] == stem]
+    img = [f for ext in ("png", "svg") for f in drawn if f.endswith("." + ext)]
+    if img:
+        md = f"![{alt}](figures/{img[0]})"
+    else:
+        md = ", ".join(f"[{alt} ({f.rsplit('.', 1)[1].upper()})](figures/{f})"
+                       for f in drawn)
+    return {f"{exp}_drawn": bool(drawn), f"{exp}_figure": md}
+
+
 def _methods_table(rows, xkey, xs, methods, head) -> str:
     """MSE dB ± SE (median) of each method at each x, failures noted."""
     idx = {(r[xkey], r["method"]): r for r in rows}
@@ -135,7 +149,7 @@ def _fig3_facts(f3, figs) -> Dict:
     blown = [s for s in xs if (s, "LS") in idx and (s, "MSD-LS") in idx
              and idx[(s, "LS")] - idx[(s, "MSD-LS")] > 50]
     return {
-        "fig3_png": bool(figs and "fig3.png" in figs),
+        **_figure_facts(figs, "fig3", "fig3", "Fig. 3"),
         "fig3_m": p["m"], "fig3_trials": p["trials"],
         "fig3_table": _methods_table(f3["rows"], "sigma2_db", xs,
                                      p["methods"], lambda s: f"{_lvl(s)} dB"),
@@ -150,7 +164,7 @@ def _fig3_facts(f3, figs) -> Dict:
 def _fig4_facts(f4, figs) -> Dict:
     p = f4["params"]
     return {
-        "fig4_png": bool(figs and "fig4.png" in figs),
+        **_figure_facts(figs, "fig4", "fig4", "Fig. 4"),
         "fig4_sigma2_db": f"{p['sigma2_db']:g}", "fig4_trials": p["trials"],
         "fig4_table": _methods_table(f4["rows"], "m", p["m_values"],
                                      p["methods"], lambda m: f"M={m}"),
@@ -184,7 +198,7 @@ def _fig5_facts(f5, figs) -> Dict:
              if math.isfinite(s["slope_initial_db"])]
     r = sum(rates) / len(rates) if rates else float("nan")
     return {
-        "fig5_png": bool(figs and "fig5.png" in figs),
+        **_figure_facts(figs, "fig5", "fig5", "Fig. 5"),
         "fig5_m": p["m"], "fig5_trials": p["trials"],
         "fig5_klast": p["iterations"], "fig5_table": _fig5_table(f5),
         "fig5_worse": bool(worse),
@@ -216,7 +230,7 @@ def _noise_facts(nz, figs) -> Dict:
     ms = [r for r in nz["rows"] if r["sweep"] == "m"
           and r["estimator"] == "CIS sigma2_paper"]
     return {
-        "noise_png": bool(figs and "noise.png" in figs),
+        **_figure_facts(figs, "noise", "noise", "noise"),
         "noise_m": p["m"], "noise_trials": p["trials"],
         "noise_cis_iterations": p["cis_iterations"],
         "noise_wls_passes": p["wls_passes"],
@@ -309,7 +323,7 @@ def _wls_facts(wl, figs) -> Dict:
     d2 = 2 * p["m"] - 3
     hist = _wls_hist_table(wl)
     return {
-        "wls_png": bool(figs and "wls_nees.png" in figs),
+        **_figure_facts(figs, "wls", "wls_nees", "NEES"),
         "wls_m": p["m"], "wls_trials": p["trials"],
         "wls_gap_target": f"{WLS_GAP_TARGET:g}",
         "wls_nees_tol_pct": f"{100 * WLS_NEES_TOL:g}",

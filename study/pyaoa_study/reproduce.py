@@ -4,9 +4,13 @@
 :mod:`pyaoa_study.experiments` (Fig. 3, Fig. 4, Fig. 5, the noise estimate,
 the MSD-WLS evidence, timing); :func:`write_outputs` writes into ``DIR``:
 
-* ``DIR/data/*.csv``: every number behind every figure and table;
-* ``DIR/figures/*.png``: the figures, when matplotlib is importable (an
-  optional extra); otherwise a note in the report;
+* ``DIR/data/*.csv``: every number behind every figure and table.  All
+  but ``timings.csv`` are a function of the seed and the trial count
+  alone (a rerun rewrites them byte for byte); ``timings.csv`` holds every
+  wall-clock measurement of the run;
+* ``DIR/figures/*.{png,svg,pdf}``: the figures in the formats asked for,
+  when matplotlib is importable (the ``plot`` extra); otherwise one line
+  on the progress stream and a note in the report;
 * ``DIR/REPRODUCTION.md``: how it was produced, the figures, and the claims
   table C1-C7 with verdicts computed from the measurements by the criteria
   stated in it (:func:`pyaoa_study.claims.evaluate_claims`), rendered from
@@ -26,9 +30,14 @@ from typing import Dict, List, Optional, Sequence
 from . import experiments as E
 from . import figures, report
 from .claims import evaluate_claims
+from .outdir import check_writable, default_out_dir
 
-__all__ = ["FIGURES", "run_experiments", "write_outputs", "default_out_dir",
-           "versions", "machine"]
+__all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
+           "default_out_dir", "planned_files", "check_outputs",
+           "timings_rows", "versions", "machine"]
+
+#: the one data file that changes from run to run: wall-clock times
+TIMINGS_CSV = "timings.csv"
 
 #: experiment names accepted by ``--figure`` (besides ``all``)
 FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "timing")
@@ -85,13 +94,36 @@ def _write_csv(path: Path, rows: List[Dict]) -> None:
 _CSV = (("fig3.csv", "fig3", "rows"), ("fig3_clipping.csv", "fig3", "clip"),
         ("fig4.csv", "fig4", "rows"), ("fig5.csv", "fig5", "rows"),
         ("fig5_summary.csv", "fig5", "summary"), ("noise.csv", "noise", "rows"),
-        ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"),
-        ("timing.csv", "timing", "rows"))
+        ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"))
+
+#: sweep key of the experiments whose results carry ``"timings"`` rows
+_TIMED = (("fig3", "sigma2_db"), ("fig4", "m"))
+
+
+def timings_rows(res: Dict) -> List[Dict]:
+    """Every wall-clock measurement of a run, one row each: the batch of
+    each method at each Fig. 3 / Fig. 4 point, the timing experiment
+    (with the MSE of its batch), and each experiment's total."""
+    rows = []
+    for exp, key in _TIMED:
+        for t in (res.get(exp) or {}).get("timings", []):
+            rows.append({"experiment": exp, "sweep": key, "point": t[key],
+                         "method": t["method"], "trials": t["trials"],
+                         "seconds": t["seconds"],
+                         "seconds_per_1000": 1000.0 * t["seconds"] / t["trials"]})
+    if res.get("timing"):
+        tm = res["timing"]
+        rows += [{"experiment": "timing", "sweep": "sigma2_db",
+                  "point": tm["params"]["sigma2_db"], **r} for r in tm["rows"]]
+    rows += [{"experiment": exp, "method": "(whole experiment)", "seconds": v}
+             for exp, v in res.get("_seconds", {}).items()]
+    return rows
 
 
 def _csv_tables(res: Dict, claims: List[Dict]) -> Dict[str, List[Dict]]:
     t = {name: res[exp][key] for name, exp, key in _CSV if exp in res}
     t["claims.csv"] = claims
+    t[TIMINGS_CSV] = timings_rows(res)
     return t
 
 
@@ -136,15 +168,6 @@ def machine() -> str:
 # --------------------------------------------------------------------------
 # outputs
 
-def default_out_dir(cwd: Optional[Path] = None) -> Path:
-    """``docs`` inside the repository root (a ``docs/`` directory and a
-    ``pyproject.toml`` in ``cwd``), else ``./aoa-reproduction``."""
-    cwd = Path.cwd() if cwd is None else Path(cwd)
-    if (cwd / "docs").is_dir() and (cwd / "pyproject.toml").is_file():
-        return cwd / "docs"
-    return cwd / "aoa-reproduction"
-
-
 def report_name(names: Sequence[str]) -> str:
     """REPRODUCTION.md for a full run; a partial run (``--figure X``) gets
     its own file, so that it never replaces the full report."""
@@ -153,10 +176,29 @@ def report_name(names: Sequence[str]) -> str:
     return "REPRODUCTION-" + "-".join(names) + ".md"
 
 
-def write_outputs(res: Dict, out: Path, meta: Dict,
-                  progress=None) -> Dict[str, object]:
-    """Write CSVs, figures and the report into ``out``; returns
-    ``{"claims", "csv": [names], "figures": [names] or None, "markdown"}``."""
+def planned_files(out: Path, names: Sequence[str],
+                  formats: Sequence[str] = ("png",)) -> List[Path]:
+    """Every file a run of the experiments ``names`` writes into ``out``."""
+    out = Path(out)
+    data = [out / "data" / n for n, exp, _ in _CSV if exp in names]
+    data += [out / "data" / "claims.csv", out / "data" / TIMINGS_CSV]
+    figs = [out / "figures" / f for f in figures.file_names(names, formats)
+            if figures.available()]
+    return data + figs + [out / report_name(names)]
+
+
+def check_outputs(out: Path, names: Sequence[str],
+                  formats: Sequence[str] = ("png",)) -> Optional[str]:
+    """Why the outputs of a run cannot be written into ``out`` (a sentence),
+    or None; run it before the experiments, not after minutes of work."""
+    return check_writable(out, planned_files(out, names, formats))
+
+
+def write_outputs(res: Dict, out: Path, meta: Dict, progress=None,
+                  formats: Sequence[str] = ("png",)) -> Dict[str, object]:
+    """Write CSVs, figures (in ``formats``) and the report into ``out``;
+    returns ``{"claims", "csv": [names], "figures": [names] or None,
+    "markdown"}``."""
     progress = progress or _noop
     out = Path(out)
     data = out / "data"
@@ -166,10 +208,10 @@ def write_outputs(res: Dict, out: Path, meta: Dict,
     for name, rows in tables.items():
         _write_csv(data / name, rows)
     progress(f"wrote {len(tables)} CSV files into {data}")
-    figs = figures.write_figures(res, out / "figures")
-    progress("figures: " + (f"{len(figs)} PNG files into {out / 'figures'}"
-                            if figs is not None else
-                            "skipped (matplotlib not importable)"))
+    figs = figures.write_figures(res, out / "figures", formats)
+    progress("figures: " + (f"{len(figs)} files ({', '.join(formats)}) into "
+                            f"{out / 'figures'}" if figs is not None else
+                            figures.MISSING))
     md = report.render(res, claims, meta, figs)
     path = out / report_name(meta.get("figures", list(FIGURES)))
     path.write_text(md, encoding="utf-8")

@@ -209,9 +209,70 @@ def test_claims_table_from_small_run():
 
 def test_default_out_dir(tmp_path):
     assert R.default_out_dir(tmp_path) == tmp_path / "aoa-reproduction"
+    assert R.default_out_dir(tmp_path, canonical=False) == \
+        tmp_path / "aoa-reproduction-scratch"
     (tmp_path / "docs").mkdir()
     (tmp_path / "pyproject.toml").write_text("")
     assert R.default_out_dir(tmp_path) == tmp_path / "docs"
+    assert R.default_out_dir(tmp_path, canonical=False) == \
+        tmp_path / "build" / "reproduce-scratch"
+
+
+def test_quick_run_never_writes_the_committed_docs(tmp_path, monkeypatch,
+                                                   capsys):
+    """From the repository root, --quick goes to the scratch directory (and
+    says where at the end); docs/ is left alone."""
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "pyproject.toml").write_text("")
+    monkeypatch.chdir(tmp_path)
+    assert CLI.main(["--quick", "--trials", "20", "--figure", "noise"]) == 0
+    err = capsys.readouterr().err
+    scratch = tmp_path / "build" / "reproduce-scratch"
+    assert list((tmp_path / "docs").iterdir()) == []
+    assert (scratch / "data" / "noise.csv").is_file()
+    assert f"outputs in {scratch}" in err.splitlines()[-1]
+    # --out still chooses
+    assert CLI.main(["--quick", "--trials", "20", "--figure", "noise",
+                     "--out", "docs"]) == 0
+    assert (tmp_path / "docs" / "data" / "noise.csv").is_file()
+
+
+def test_canonical_run_is_the_only_one_for_docs():
+    p = CLI.build_parser()
+    assert CLI._canonical(p.parse_args([]))
+    assert CLI._canonical(p.parse_args(["--trials", str(E.DEFAULT_TRIALS)]))
+    for argv in (["--quick"], ["--trials", "100"], ["--seed", "2"],
+                 ["--figure", "fig3"]):
+        assert not CLI._canonical(p.parse_args(argv)), argv
+
+
+def _data_bytes(out):
+    return {f.name: f.read_bytes() for f in sorted((out / "data").iterdir())}
+
+
+def test_rerun_same_seed_rewrites_data_byte_for_byte(tmp_path, capsys,
+                                                     monkeypatch):
+    """Two quick runs with the same seed: every data CSV but timings.csv
+    identical to the byte; the wall-clock times are all in timings.csv."""
+    monkeypatch.setattr(FIG, "_mpl", lambda: None)  # figures: not the point
+    a, b = tmp_path / "a", tmp_path / "b"
+    for out in (a, b):
+        assert CLI.main(["--quick", "--trials", "30", "--out", str(out)]) == 0
+    da, db = _data_bytes(a), _data_bytes(b)
+    assert set(da) == set(db) and R.TIMINGS_CSV in da
+    same = {n: da[n] == db[n] for n in da if n != R.TIMINGS_CSV}
+    assert all(same.values()), same
+    for name, data in da.items():
+        header = data.decode().splitlines()[0].split(",")
+        assert ("seconds" in header) == (name == R.TIMINGS_CSV), name
+    with open(a / "data" / R.TIMINGS_CSV, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert {r["experiment"] for r in rows} == set(R.FIGURES)
+    assert all(float(r["seconds"]) > 0 for r in rows)
+    # the timing experiment's rows carry the MSE of their batch
+    tm = [r for r in rows if r["experiment"] == "timing"
+          and r["method"] != "(whole experiment)"]
+    assert tm and all(r["mse_db"] and r["seconds_per_1000"] for r in tm)
 
 
 def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
@@ -228,6 +289,8 @@ def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
     assert not (tmp_path / "REPRODUCTION.md").exists()
     md = out["markdown"].read_text()
     assert "not drawn" in md and "matplotlib" in md
+    # and the CLI says so in one line
+    assert FIG.MISSING.count("\n") == 0 and "pip install" in FIG.MISSING
     assert (tmp_path / "data" / "noise.csv").is_file()
 
 
@@ -237,7 +300,7 @@ def _check_quick_outputs(out, stderr):
     assert "fig3" in stderr and "done" in stderr  # progress on stderr
     for name in ("fig3.csv", "fig3_clipping.csv", "fig4.csv", "fig5.csv",
                  "fig5_summary.csv", "noise.csv", "wls.csv",
-                 "wls_nees_hist.csv", "timing.csv", "claims.csv"):
+                 "wls_nees_hist.csv", "timings.csv", "claims.csv"):
         f = out / "data" / name
         assert f.is_file(), name
         with open(f, newline="") as fh:
@@ -285,6 +348,19 @@ def test_main_options(capsys):
     assert "must be >= 0" in capsys.readouterr().err
 
 
+def test_trials_upper_bound(capsys):
+    """--trials 10**12 is an argparse error naming the option, not an
+    internal error after minutes of allocation."""
+    assert CLI.main(["--trials", str(10**12)]) == 2
+    err = capsys.readouterr().err
+    assert "argument --trials" in err and "must be <= 1 000 000" in err
+    assert CLI.main(["--trials", str(CLI.MAX_TRIALS + 1)]) == 2
+    assert CLI.build_parser().parse_args(
+        ["--trials", str(CLI.MAX_TRIALS)]).trials == CLI.MAX_TRIALS
+    assert CLI.main(["--format", "jpg"]) == 2
+    assert "argument --format" in capsys.readouterr().err
+
+
 def test_main_out_is_a_file_fails_before_the_work(tmp_path, capsys):
     f = tmp_path / "a_file"
     f.write_text("")
@@ -294,17 +370,86 @@ def test_main_out_is_a_file_fails_before_the_work(tmp_path, capsys):
     assert "fig3" not in err  # no experiment ran
 
 
-def test_template_blocks():
-    text = "a\n<!-- if x -->\nb\n<!-- if not y -->\nc\n<!-- endif -->\n<!-- endif -->\nd"
-    assert REP.strip_blocks(text, {"x": True, "y": False}) == "a\nb\nc\nd"
-    assert REP.strip_blocks(text, {"x": True, "y": True}) == "a\nb\nd"
-    assert REP.strip_blocks(text, {"x": False, "y": False}) == "a\nd"
-    with pytest.raises(KeyError, match="y"):
-        REP.strip_blocks(text, {"x": True})
-    # inside a dropped block, the names need no facts
-    assert REP.strip_blocks(text, {"x": False}) == "a\nd"
-    with pytest.raises(ValueError, match="not closed"):
-        REP.strip_blocks("<!-- if x -->\nb", {"x": True})
+def test_unwritable_outputs_fail_before_the_work(tmp_path, capsys):
+    """Every output path is checked first: a directory under a file, an
+    output file that is a directory, and (not as root) a read-only dir."""
+    f = tmp_path / "a_file"
+    f.write_text("")
+    assert CLI.main(["--quick", "--out", str(f / "sub")]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("pyaoa: error: --out") and "fig3" not in err
+    out = tmp_path / "out"
+    (out / "data" / "noise.csv").mkdir(parents=True)
+    assert CLI.main(["--quick", "--figure", "noise", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "noise.csv: is a directory" in err and "noise:" not in err
+    out2 = tmp_path / "out2"
+    out2.mkdir()
+    (out2 / "figures").write_text("")  # a file where the figures go
+    if FIG.available():
+        assert CLI.main(["--quick", "--figure", "fig5", "--out",
+                         str(out2)]) == 1
+        assert "figures: exists and is not a directory" in \
+            capsys.readouterr().err
+    if os.geteuid() != 0:  # root writes anywhere
+        ro = tmp_path / "ro"
+        ro.mkdir()
+        ro.chmod(0o500)
+        try:
+            assert CLI.main(["--quick", "--out", str(ro / "x")]) == 1
+            assert "cannot write" in capsys.readouterr().err
+        finally:
+            ro.chmod(0o700)
+
+
+@pytest.mark.skipif(not FIG.available(), reason="matplotlib not installed")
+def test_format_svg_and_pdf(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert CLI.main(["--quick", "--trials", "20", "--figure", "fig5",
+                     "--out", str(out), "--format", "svg", "pdf"]) == 0
+    capsys.readouterr()
+    figs = sorted(p.name for p in (out / "figures").iterdir())
+    assert figs == ["fig5.pdf", "fig5.svg"]
+    svg = (out / "figures" / "fig5.svg").read_text()
+    assert svg.lstrip().startswith("<?xml") and "<svg" in svg
+    assert (out / "figures" / "fig5.pdf").read_bytes().startswith(b"%PDF")
+    md = (out / "REPRODUCTION-fig5.md").read_text()
+    assert "![Fig. 5](figures/fig5.svg)" in md  # SVG renders in markdown
+
+
+@pytest.mark.skipif(not FIG.available(), reason="matplotlib not installed")
+def test_png_resolution_and_off_scale_arrow(tmp_path):
+    """PNG at print resolution; a curve off the scale of the others (as
+    conventional LS on clipped elevations: ~300 dB in Fig. 5(c) at -10 dB)
+    leaves the axis to the others and gets a note with its values."""
+    import struct
+
+    from pyaoa_study import figplots
+
+    f5 = E.fig5(trials=40, sigma2_db=(-30.0, -10.0), iterations=2)
+    # (c) := (b), then one curve pushed off the scale, as in the full run
+    ls = {(r["sigma2_db"], r["k"]): r["mse_db"] for r in f5["rows"]
+          if r["init"] == "ls"}
+    for r in f5["rows"]:
+        if r["init"] == "conv-ls":
+            r["mse_db"] = ls[(r["sigma2_db"], r["k"])] + (
+                280.0 if r["sigma2_db"] == -10.0 else 0.0)
+    plt = FIG._mpl()
+    fig = figplots.DRAW["fig5"](plt, f5)
+    ax_c = fig.axes[2]
+    lo, hi = ax_c.get_ylim()
+    conv = {r["sigma2_db"]: r["mse_db"] for r in f5["rows"]
+            if r["init"] == "conv-ls" and r["k"] == 0}
+    assert conv[-30.0] < hi < conv[-10.0]  # the other curve sets the scale
+    notes = [t.get_text() for t in ax_c.texts]
+    assert len(notes) == 1 and "off scale" in notes[0], notes
+    assert f"{conv[-10.0]:.0f} dB at K = 0" in notes[0]
+    assert len(fig.axes[1].texts) == 0  # nothing off scale in (b)
+    names = FIG.save(plt, fig, tmp_path, "f", ["png"])
+    png = (tmp_path / names[0]).read_bytes()
+    i = png.index(b"pHYs")
+    ppm = struct.unpack(">I", png[i + 4:i + 8])[0]
+    assert ppm * 0.0254 >= 199.5  # dpi
 
 
 def test_cli_quick(tmp_path):
