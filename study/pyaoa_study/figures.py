@@ -200,11 +200,10 @@ def write_figures(res: Dict, figdir: Path,
     """Draw the figures of the experiments in ``res`` into ``figdir``, in
     each of ``formats``; returns the file names, or None when matplotlib is
     not importable."""
-    from . import figplots
-
     plt = _mpl()
     if plt is None:
         return None
+    from . import figplots  # imports matplotlib: only once it is there
     bad = [f for f in formats if f not in FORMATS]
     if bad:
         raise ValueError(f"figure format {bad[0]!r}: not one of {FORMATS}")

@@ -277,7 +277,12 @@ def test_rerun_same_seed_rewrites_data_byte_for_byte(tmp_path, capsys,
 
 def test_without_matplotlib_writes_a_note(tmp_path, monkeypatch):
     res = R.run_experiments(["noise"], trials=20, seed=1)
-    monkeypatch.setattr(FIG, "_mpl", lambda: None)
+    # matplotlib not importable, as in a venv without the plot extra
+    for name in [m for m in sys.modules if m.split(".")[0] == "matplotlib"]:
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    monkeypatch.delitem(sys.modules, "pyaoa_study.figplots", raising=False)
+    assert not FIG.available()
     meta = {"command": "pyaoa reproduce", "seed": 1, "trials": 20,
             "quick": True, "figures": ["noise"], "date": "today",
             "machine": "test", "versions": {}, "wall": 0.0}
