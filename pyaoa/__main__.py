@@ -1,4 +1,4 @@
-"""``python -m pyaoa COMMAND ...``: see :mod:`pyaoa.cli` (subcommand registry)."""
+"""``python -m pyaoa COMMAND ...``: see :mod:`pyaoa.cli`."""
 
 import sys
 

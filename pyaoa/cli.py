@@ -1,44 +1,75 @@
-"""Command line of pyaoa: ``python -m pyaoa SUBCOMMAND ...``.
+"""Command line of pyaoa: ``python -m pyaoa COMMAND ...``.
 
-Subcommands live in a registry, so that a new one can be added from its own
-module with one line::
+Commands
+--------
+``locate FILE``
+    One fix from a CSV of bearings (:mod:`pyaoa.cli_locate`), in the
+    library.
+``reproduce ...``, ``bench ...``
+    The paper study (package ``pyaoa_study``, ``study/`` of the source
+    checkout) and the benchmark harness (``pyaoa_bench``, ``bench/``): not
+    part of the library.  ``pyaoa`` passes the rest of the command line to
+    ``pyaoa_study.cli.main(argv)`` / ``pyaoa_bench.cli.main(argv)``, found
+    as an installed package if there is one, else in the checkout named by
+    ``$AOA3D_CHECKOUT``, else in the first of the current directory and
+    its parents that holds ``study/pyaoa_study/`` (``bench/pyaoa_bench/``);
+    that checkout's ``study/`` and ``bench/`` go on ``sys.path``.  Without
+    either: one error line saying so, exit 2.
 
-    # pyaoa/mycommand.py
-    from .cli import add_subcommand
-
-    def setup(parser):            # add arguments to the subparser
-        parser.add_argument("--trials", type=int, default=1000)
-
-    def run(args):                # return an exit code (None means 0)
-        ...
-
-    add_subcommand("reproduce", "reproduce the paper's figures", setup, run)
-
-and its name added to ``_SUBCOMMAND_MODULES`` below (imported when the
-parser is built) and to the install list in ``pyaoa/meson.build``.
-
-Errors: a subcommand raises :class:`CLIError` (or :class:`pyaoa.AOAError`);
-:func:`main` prints exactly one line ``pyaoa: error: ...`` to stderr and
-returns the exit code (2 for unusable input files, 1 for failed estimates),
+Exit codes (every command): 0 success; 1 an estimation failed (a core
+status != 0); 2 unusable input (a file, an argument, a missing part);
+130 interrupted.  Errors are one line ``pyaoa: error: ...`` on stderr,
 never a traceback.
+
+``locate --format json`` schema (``"schema": "pyaoa.locate/1"``)
+-----------------------------------------------------------------
+::
+
+    {
+      "schema": "pyaoa.locate/1",
+      "input":   {"file": str ("-" = stdin), "uavs": int,
+                  "angles": "radians" | "degrees", "dtype": "float64" | "float32"},
+      "options": {"iterations": int, "passes": int,
+                  "sigma": null | [sigma_az, sigma_el]  (rad, standard deviations)},
+      "results": {                       # only the estimators asked for, in this order
+        "msd_ls":  {"title": "MSD-LS", "status": int, "status_name": str,
+                    "error": null | str, "position": [x, y, z]},
+        "cis":     {..., "radius": num, "sigma2_paper": num, "sigma2": num},
+        "msd_wls": {..., "covariance": [[3 x 3]], "sigma2": num}
+      }
+    }
+
+Numbers are JSON numbers in the working dtype's precision; a value that is
+not finite (every output of a failed estimator) is ``null``.  ``status``
+is the C status code (0 = ``AOA_OK``); ``error`` the message when it is
+not 0.  Angles-noise variances are in rad^2.  The field lists come from
+``pyaoa._estimators`` (one table per estimator).  ``--format csv`` writes
+the same results one row per estimator (columns: ``method, status,
+status_name, x, y, z``, then each further field of the estimators asked
+for; a covariance as ``cov_xx, cov_xy, cov_xz, cov_yy, cov_yz, cov_zz``;
+empty where an estimator has no such field or failed).
+
+Library-internal subcommands are registered with :func:`add_subcommand`
+(``setup(parser)`` adds arguments, ``run(args)`` returns an exit code).
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import importlib
-import math
+import os
 import sys
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable, Dict, List, Optional
 
 __all__ = ["add_subcommand", "build_parser", "main", "CLIError",
-           "EXIT_ESTIMATION", "EXIT_INPUT", "read_measurements"]
+           "EXIT_ESTIMATION", "EXIT_INPUT", "output_path_problem",
+           "find_checkout", "load_external"]
 
 #: exit code of a failed estimate (core status != 0)
 EXIT_ESTIMATION = 1
-#: exit code of an unusable input (missing file, malformed CSV)
+#: exit code of an unusable input (file, argument, missing part)
 EXIT_INPUT = 2
 
 
@@ -64,37 +95,123 @@ _REGISTRY: Dict[str, _Subcommand] = {}
 def add_subcommand(name: str, help: str,
                    setup_fn: Callable[[argparse.ArgumentParser], None],
                    run_fn: Callable[[argparse.Namespace], Optional[int]]) -> None:
-    """Register subcommand ``name``.
-
-    ``setup_fn(parser)`` adds its arguments to the argparse subparser;
-    ``run_fn(args)`` runs it and returns an exit code (``None`` = 0).
-    Registering the same name twice replaces the earlier entry.
-    """
+    """Register subcommand ``name`` (the same name again replaces it)."""
     _REGISTRY[name] = _Subcommand(name, help, setup_fn, run_fn)
 
 
-# Modules that register more subcommands when imported; listed explicitly so
-# that what the CLI offers is visible here, and imported only when the
-# parser is built (``locate`` does not pay for them).
-_SUBCOMMAND_MODULES = ("reproduce", "cli_bench")
+@dataclass(frozen=True)
+class _External:
+    """A command whose code lives outside the library."""
+
+    package: str   # import name: pyaoa_study, pyaoa_bench
+    folder: str    # its folder in the checkout: study, bench
+    what: str      # for the error message
+    help: str
 
 
-def _load_plugins() -> None:
-    pkg = __package__ or "pyaoa"
-    for name in _SUBCOMMAND_MODULES:
-        importlib.import_module(f"{pkg}.{name}")
+_EXTERNAL: Dict[str, _External] = {
+    "reproduce": _External(
+        "pyaoa_study", "study", "the paper study",
+        "rerun the paper's study (figures, claims, docs/REPRODUCTION.md); "
+        "from a source checkout"),
+    "bench": _External(
+        "pyaoa_bench", "bench", "the benchmark harness",
+        "benchmark pyaoa against the C core, the NumPy reference, plain "
+        "NumPy, the MLE and SciPy; from a source checkout"),
+}
+#: the checkout folders that go on sys.path together
+_CHECKOUT_FOLDERS = ("study", "bench")
+
+
+def find_checkout(marker: str, cwd: Optional[Path] = None) -> Optional[Path]:
+    """The source checkout holding ``marker`` (a relative path):
+    ``$AOA3D_CHECKOUT`` if set and it holds it, else the first of ``cwd``
+    (default: the current directory) and its parents that does."""
+    cands = []
+    if os.environ.get("AOA3D_CHECKOUT"):
+        cands.append(Path(os.environ["AOA3D_CHECKOUT"]))
+    here = (cwd or Path.cwd()).resolve()
+    cands += [here, *here.parents]
+    for c in cands:
+        if (c / marker).is_file():
+            return c.resolve()
+    return None
+
+
+def _import_cli(package: str):
+    """``package.cli``, or None if ``package`` itself is not importable."""
+    try:
+        return importlib.import_module(f"{package}.cli")
+    except ModuleNotFoundError as e:
+        if e.name in (package, f"{package}.cli"):
+            return None
+        raise
+
+
+def load_external(command: str) -> Callable[[List[str]], int]:
+    """The ``main(argv) -> int`` of an external command (see the module
+    docstring for where it is looked for); CLIError if it is nowhere."""
+    ext = _EXTERNAL[command]
+    mod = _import_cli(ext.package)
+    if mod is None:
+        root = find_checkout(f"{ext.folder}/{ext.package}/__init__.py")
+        if root is None:
+            raise CLIError(
+                f"'{command}' needs {ext.what} (package {ext.package}), which "
+                "is not installed here: run it from a source checkout of "
+                f"aoa3d (it lives in {ext.folder}/{ext.package}/), or set "
+                "AOA3D_CHECKOUT to one")
+        for folder in _CHECKOUT_FOLDERS:
+            if str(root / folder) not in sys.path:
+                sys.path.insert(0, str(root / folder))
+        importlib.invalidate_caches()
+        mod = _import_cli(ext.package)
+        if mod is None:
+            raise CLIError(f"'{command}': {root / ext.folder} holds no "
+                           f"importable {ext.package}.cli")
+    return mod.main
+
+
+def output_path_problem(path: str) -> Optional[str]:
+    """Why ``path`` cannot be written, or None if it can: checked before
+    any work starts (a missing file is created and removed again, so a
+    read-only file system or a missing folder shows now, not at the end)."""
+    p = Path(path)
+    if p.is_dir():
+        return f"{path}: is a directory"
+    try:
+        if p.exists():
+            with open(p, "r+b"):
+                pass
+        else:
+            with open(p, "xb"):
+                pass
+            p.unlink()
+    except FileNotFoundError:
+        return f"{path}: no such directory: {p.parent}"
+    except NotADirectoryError:
+        return f"{path}: {p.parent} is not a directory"
+    except OSError as e:
+        return f"{path}: cannot write: {e.strerror or e}"
+    return None
+
+
+_SUBCOMMAND_MODULES = ("cli_locate",)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argparse parser with every registered subcommand."""
-    _load_plugins()
+    """The argparse parser with every subcommand (external ones listed for
+    --help; their own parsers are theirs)."""
     from . import __version__
 
+    pkg = __package__ or "pyaoa"
+    for name in _SUBCOMMAND_MODULES:
+        importlib.import_module(f"{pkg}.{name}")
     parser = argparse.ArgumentParser(
         prog="pyaoa",
         description="3-D emitter localisation from multi-UAV "
         "azimuth/elevation bearings (MSD-LS, CIS, MSD-WLS).",
-    )
+        epilog="Exit codes: 0 success, 1 estimation failed, 2 bad input.")
     parser.add_argument("--version", action="version",
                         version=f"pyaoa {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -103,6 +220,8 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help)
         cmd.setup(p)
         p.set_defaults(_run=cmd.run)
+    for name, ext in _EXTERNAL.items():
+        sub.add_parser(name, help=ext.help, add_help=False)
     return parser
 
 
@@ -112,15 +231,21 @@ def _error(message: str) -> None:
     print(f"pyaoa: error: {line}", file=sys.stderr)
 
 
+def _dispatch(argv: List[str]) -> int:
+    if argv and argv[0] in _EXTERNAL:
+        return int(load_external(argv[0])(argv[1:]) or 0)
+    args = build_parser().parse_args(argv)
+    code = args._run(args)
+    return 0 if code is None else int(code)
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     """Run the command line; returns the exit code."""
     from ._status import AOAError
 
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
     try:
-        parser = build_parser()
-        args = parser.parse_args(argv)
-        code = args._run(args)
-        return 0 if code is None else int(code)
+        return _dispatch(argv)
     except CLIError as e:
         _error(e)
         return e.code
@@ -135,171 +260,3 @@ def main(argv: Optional[List[str]] = None) -> int:
     except Exception as e:  # never a traceback
         _error(f"internal error: {type(e).__name__}: {e}")
         return EXIT_ESTIMATION
-
-
-# --------------------------------------------------------------------------
-# locate
-
-#: required CSV columns; a header may also say az / el
-COLUMNS = ("x", "y", "z", "azimuth", "elevation")
-_ALIASES = {"az": "azimuth", "el": "elevation"}
-
-
-def read_measurements(path: str):
-    """Read one set of measurements from a CSV file.
-
-    Header row ``x,y,z,azimuth,elevation`` (any order, case-insensitive,
-    extra columns ignored), then one row per UAV; blank lines and lines
-    starting with ``#`` are skipped.  Returns ``(positions (M, 3),
-    azimuth (M,), elevation (M,))`` as float64 lists-of-floats arrays.
-    Raises :class:`CLIError` (exit code 2) for any problem with the file.
-    """
-    import numpy as np
-
-    try:
-        with open(path, "r", encoding="utf-8-sig", newline="") as f:
-            text = f.read()
-    except FileNotFoundError:
-        raise CLIError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise CLIError(f"{path}: is a directory") from None
-    except PermissionError:
-        raise CLIError(f"{path}: permission denied") from None
-    except UnicodeDecodeError:
-        raise CLIError(f"{path}: not a text (UTF-8) file") from None
-    except OSError as e:
-        raise CLIError(f"{path}: cannot read: {e.strerror or e}") from None
-
-    lines = [(i, ln) for i, ln in enumerate(text.splitlines(), start=1)
-             if ln.strip() and not ln.lstrip().startswith("#")]
-    if not lines:
-        raise CLIError(f"{path}: empty file (expected a header row "
-                       f"{','.join(COLUMNS)})")
-
-    def fields(ln: str) -> List[str]:
-        return [c.strip() for c in next(csv.reader([ln]))]
-
-    hline, header = lines[0][0], fields(lines[0][1])
-    names = [_ALIASES.get(h.lower(), h.lower()) for h in header]
-    col = {}
-    for j, name in enumerate(names):
-        if name in COLUMNS:
-            if name in col:
-                raise CLIError(f"{path}:{hline}: duplicate column {name!r}")
-            col[name] = j
-    missing = [c for c in COLUMNS if c not in col]
-    if missing:
-        raise CLIError(
-            f"{path}:{hline}: missing column(s) {', '.join(missing)} in "
-            f"header (need {','.join(COLUMNS)}; got {','.join(header)})")
-
-    rows = []
-    for lineno, ln in lines[1:]:
-        vals = fields(ln)
-        if len(vals) != len(header):
-            raise CLIError(f"{path}:{lineno}: expected {len(header)} fields "
-                           f"like the header, got {len(vals)}")
-        row = []
-        for c in COLUMNS:
-            s = vals[col[c]]
-            try:
-                v = float(s)
-            except ValueError:
-                raise CLIError(f"{path}:{lineno}: column {c}: not a number: "
-                               f"{s!r}") from None
-            row.append(v)
-        rows.append(row)
-
-    if len(rows) < 2:
-        raise CLIError(f"{path}: too few rows: {len(rows)} UAV(s), need at "
-                       "least 2")
-    a = np.array(rows, dtype=np.float64)
-    return a[:, 0:3], a[:, 3], a[:, 4]
-
-
-def _nonneg_int(s: str) -> int:
-    try:
-        v = int(s)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {s!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {v}")
-    return v
-
-
-def _setup_locate(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE",
-                   help="CSV with header x,y,z,azimuth,elevation, one row "
-                   "per UAV ('#' comment lines allowed)")
-    p.add_argument("--degrees", action="store_true",
-                   help="angles in the file are in degrees (default radians)")
-    p.add_argument("--iterations", "-k", type=_nonneg_int, default=3,
-                   metavar="K", help="CIS iterations (default 3)")
-    p.add_argument("--passes", "-p", type=_nonneg_int, default=1,
-                   metavar="P", help="MSD-WLS reweighting passes (default 1)")
-    p.add_argument("--dtype", choices=("float32", "float64"),
-                   default="float64", help="working precision (default "
-                   "float64)")
-
-
-def _fmt(v: float, width: int = 14) -> str:
-    return f"{v:{width}.6f}" if math.isfinite(v) else f"{v!s:>{width}}"
-
-
-def _run_locate(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from ._api import cis, msd_ls, msd_wls
-    from ._status import AOAError
-
-    pos, az, el = read_measurements(args.file)
-    if args.degrees:
-        az, el = np.deg2rad(az), np.deg2rad(el)
-    dt = np.dtype(args.dtype)
-    pos, az, el = pos.astype(dt), az.astype(dt), el.astype(dt)
-
-    try:
-        m = msd_ls(pos, az, el)
-    except AOAError as e:
-        raise CLIError(f"MSD-LS: {e}", EXIT_ESTIMATION) from None
-    try:
-        c = cis(pos, az, el, iterations=args.iterations)
-    except AOAError as e:
-        raise CLIError(f"CIS: {e}", EXIT_ESTIMATION) from None
-    try:
-        w = msd_wls(pos, az, el, passes=args.passes)
-    except AOAError as e:
-        raise CLIError(f"MSD-WLS: {e}", EXIT_ESTIMATION) from None
-
-    unit = "degrees" if args.degrees else "radians"
-    out = [
-        f"{args.file}: {pos.shape[0]} UAVs, angles in {unit}, {dt.name}",
-        "",
-        f"{'estimator':<16}{'x':>14}{'y':>14}{'z':>14}",
-    ]
-    for label, p in (("MSD-LS", m.position),
-                     (f"CIS (K={args.iterations})", c.position),
-                     (f"MSD-WLS (P={args.passes})", w.position)):
-        out.append(f"{label:<16}" + "".join(_fmt(float(v)) for v in p))
-    sd = np.sqrt(np.clip(np.diag(w.covariance), 0, None))
-    out.append(f"{'  1-sigma':<16}" + "".join(_fmt(float(v)) for v in sd)
-               + "   (MSD-WLS covariance)")
-    out += [
-        "",
-        f"CIS radius r = {float(c.radius):.6g} (mean distance to the "
-        f"{2 * pos.shape[0]} bearing planes)",
-        "",
-        f"{'noise estimate':<26}{'sigma^2 (rad^2)':>16}{'sigma (deg)':>13}",
-    ]
-    for label, s2 in (("CIS sigma2 (consistent)", c.sigma2),
-                      ("CIS sigma2_paper (paper)", c.sigma2_paper),
-                      ("MSD-WLS sigma2", w.sigma2)):
-        s2 = float(s2)
-        sd = math.degrees(math.sqrt(s2)) if s2 >= 0 else float("nan")
-        out.append(f"{label:<26}{s2:>16.6g}{sd:>13.4f}")
-    print("\n".join(out))
-    return 0
-
-
-add_subcommand("locate", "locate one emitter from a CSV of UAV bearings "
-               "(MSD-LS, CIS and MSD-WLS)", _setup_locate, _run_locate)

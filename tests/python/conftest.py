@@ -8,11 +8,22 @@ Run them from outside the repository, e.g.::
     cd /tmp && python -m pytest /work/main/tests/python -q -p no:cacheprovider
 """
 
+import os
+import sys
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+
+# The study and the benchmark harness are not in the wheel: the tests import
+# them from the checkout (``study/pyaoa_study``, ``bench/pyaoa_bench``), and
+# ``python -m pyaoa reproduce|bench`` run by a test finds them through
+# AOA3D_CHECKOUT, as it would from a user's checkout.
+for _folder in ("study", "bench"):
+    if str(REPO / _folder) not in sys.path:
+        sys.path.insert(0, str(REPO / _folder))
+os.environ["AOA3D_CHECKOUT"] = str(REPO)
 
 
 def _check_installed():

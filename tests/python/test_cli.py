@@ -1,5 +1,11 @@
-"""Tests of ``python -m pyaoa`` (the installed package)."""
+"""Tests of ``python -m pyaoa`` (the installed package): ``locate`` (input
+bounds and checks, exit codes, text / JSON / CSV output, --method, --sigma)
+and the loader of the commands that live outside the library (``reproduce``,
+``bench``)."""
 
+import csv
+import io
+import json
 import math
 import os
 import re
@@ -10,18 +16,21 @@ import numpy as np
 import pytest
 
 import pyaoa
-from pyaoa import cli
+from pyaoa import cli, cli_locate
 
 SOURCE = (120.0, -45.0, 10.0)  # documented in data/example.csv
 
 
-def run_module(args, cwd):
+def run_module(args, cwd, env_update=None, drop_checkout=False, stdin=None):
     """Run ``python -m pyaoa ARGS`` in a fresh interpreter, outside the repo."""
     env = dict(os.environ)
     env.pop("PYTHONPATH", None)
+    if drop_checkout:
+        env.pop("AOA3D_CHECKOUT", None)
+    env.update(env_update or {})
     return subprocess.run([sys.executable, "-m", "pyaoa", *map(str, args)],
                           capture_output=True, text=True, cwd=cwd, env=env,
-                          timeout=120)
+                          timeout=120, input=stdin)
 
 
 def run_main(args, capsys):
@@ -101,13 +110,13 @@ def test_locate_example_subprocess(example_csv, tmp_path):
 def test_example_comment_documents_source(example_csv):
     text = example_csv.read_text()
     assert re.search(r"^#.*x=120\.0, y=-45\.0, z=10\.0", text, re.M)
-    assert cli.read_measurements(str(example_csv))[0].shape == (6, 3)
+    assert cli_locate.read_measurements(str(example_csv))[0].shape == (6, 3)
 
 
 def test_locate_matches_api(example_csv, capsys):
     code, out, err = run_main(["locate", example_csv, "--iterations", "4"], capsys)
     assert code == 0 and err == ""
-    pos, az, el = cli.read_measurements(str(example_csv))
+    pos, az, el = cli_locate.read_measurements(str(example_csv))
     est = estimates(out)
     np.testing.assert_allclose(est["MSD-LS"], pyaoa.msd_ls(pos, az, el).position, atol=1e-6)
     np.testing.assert_allclose(est["CIS"], pyaoa.cis(pos, az, el, 4).position, atol=1e-6)
@@ -157,7 +166,7 @@ GOOD_ROWS = "100,0,50,0,0.46\n0,100,50,1.5707963,0.46\n-100,0,80,3.14159,0.67\n"
     ("missing column", "x,y,azimuth,elevation\n1,2,3,4\n5,6,7,8\n", "missing column.*z"),
     ("two missing", "x,y,z\n1,2,3\n", "azimuth, elevation"),
     ("duplicate column", "x,y,z,azimuth,az,elevation\n" + "1,2,3,0,0,0\n" * 3, "duplicate"),
-    ("not a number", GOOD_HEAD + GOOD_ROWS + "1,2,abc,0,0\n", r":5: column z: not a number"),
+    ("not a number", GOOD_HEAD + GOOD_ROWS + "1,2,abc,0,0\n", r":5: row 4: column z: not a number"),
     ("empty field", GOOD_HEAD + "1,2,,0,0\n" + GOOD_ROWS, "not a number"),
     ("short row", GOOD_HEAD + GOOD_ROWS + "1,2,3\n", "expected 5 fields"),
     ("long row", GOOD_HEAD + "1,2,3,4,5,6\n" + GOOD_ROWS, "expected 5 fields"),
@@ -199,37 +208,126 @@ def test_bad_files_subprocess(tmp_path):
         assert r.stdout == ""
 
 
-# ------------------------------------------------------------------ estimation errors (exit 1)
+# ------------------------------------------------------------------ bad values: exit 2, the row named
 
 @pytest.mark.parametrize("rows,pattern", [
-    # collinear with the source: the planes do not fix a point
-    ("60,0,80,0,0.927295218\n120,0,160,0,0.927295218\n180,0,240,0,0.927295218\n",
-     "AOA_ERR_ILL_CONDITIONED"),
-    ("100,0,50,7.5,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n", "AOA_ERR_RANGE"),
-    ("100,0,50,nan,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n", "AOA_ERR_NONFINITE"),
-    ("inf,0,50,0,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n", "AOA_ERR_NONFINITE"),
+    ("100,0,50,7.5,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n",
+     r":2: row 1: column azimuth: 7.5 is out of range"),
+    ("100,0,50,0,0.46\n0,100,50,1.57,-1.6\n-100,0,80,3.1,0.67\n",
+     r":3: row 2: column elevation: -1.6 is out of range"),
+    ("100,0,50,0,0.46\n0,100,50,1.57,0.46\n-100,0,80,nan,0.67\n",
+     r":4: row 3: column azimuth: 'nan' is not finite"),
+    ("inf,0,50,0,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n",
+     r":2: row 1: column x: 'inf' is not finite"),
 ])
-def test_estimation_error(tmp_path, capsys, rows, pattern):
+def test_bad_value_names_row(tmp_path, capsys, rows, pattern):
     code, out, err = run_main(["locate", write(tmp_path, GOOD_HEAD + rows)], capsys)
-    assert_one_line_error(code, err, 1, pattern)
+    assert_one_line_error(code, err, 2, pattern)
+    assert out == ""
 
 
-def test_too_many_uavs(tmp_path, capsys):
+def test_degrees_range(tmp_path, capsys):
+    rows = "100,0,50,361,10\n0,100,50,90,10\n-100,0,80,180,20\n"
+    code, out, err = run_main(["locate", "--degrees", write(tmp_path, GOOD_HEAD + rows)],
+                              capsys)
+    assert_one_line_error(code, err, 2, r"row 1: column azimuth: 361.0 is out of "
+                          r"range \(\|azimuth\| <= 360 degrees\)")
+    # the limits themselves are accepted
+    rows = "100,0,50,360,10\n0,100,50,90,90\n-100,0,80,-360,-90\n"
+    code, out, err = run_main(["locate", "--degrees", "--method", "msd_ls",
+                               write(tmp_path, GOOD_HEAD + rows)], capsys)
+    assert "out of range" not in err
+
+
+def test_too_many_rows(tmp_path, capsys):
     n = pyaoa.MAX_UAVS + 1
     rows = "".join(f"{100 + i},{i % 7},{50 + i % 5},0.1,0.3\n" for i in range(n))
     code, out, err = run_main(["locate", write(tmp_path, GOOD_HEAD + rows)], capsys)
-    assert_one_line_error(code, err, 1, "AOA_ERR_TOO_MANY")
+    assert_one_line_error(code, err, 2, rf":{n + 1}: row {n}: too many rows "
+                          rf"\(at most {n - 1} UAVs")
 
 
-def test_too_many_iterations(example_csv, tmp_path):
-    r = run_module(["locate", example_csv, "--iterations", pyaoa.MAX_ITERATIONS + 1],
-                   cwd=tmp_path)
-    assert_one_line_error(r.returncode, r.stderr, 1, "AOA_ERR_ITERATIONS")
+@pytest.mark.parametrize("device", ["/dev/zero", "/dev/urandom"])
+def test_unbounded_input_is_bounded(device, tmp_path):
+    if not os.path.exists(device):
+        pytest.skip(f"no {device}")
+    r = run_module(["locate", device], cwd=tmp_path)
+    assert_one_line_error(r.returncode, r.stderr, 2,
+                          f"{device}: more than {cli_locate.MAX_BYTES:,} bytes")
+    assert r.stdout == ""
+
+
+def test_help_states_limits(tmp_path):
+    r = run_module(["locate", "--help"], cwd=tmp_path)
+    assert r.returncode == 0
+    text = " ".join(r.stdout.split())
+    assert f"{cli_locate.MAX_BYTES:,} bytes" in text and "MAX_UAVS rows" in text
+    assert "'-' reads standard input" in text
+
+
+def test_stdin(example_csv, tmp_path):
+    r = run_module(["locate", "--format", "json", "-"], cwd=tmp_path,
+                   stdin=example_csv.read_text())
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["input"]["file"] == "-" and doc["input"]["uavs"] == 6
+    r = run_module(["locate", "-"], cwd=tmp_path, stdin="")
+    assert_one_line_error(r.returncode, r.stderr, 2, "<stdin>: empty")
+
+
+# ------------------------------------------------------------------ estimation errors (exit 1)
+
+def test_estimation_error(tmp_path, capsys):
+    # collinear with the source: the planes do not fix a point
+    rows = ("60,0,80,0,0.927295218\n120,0,160,0,0.927295218\n"
+            "180,0,240,0,0.927295218\n")
+    code, out, err = run_main(["locate", write(tmp_path, GOOD_HEAD + rows)], capsys)
+    assert_one_line_error(code, err, 1, "MSD-LS: AOA_ERR_ILL_CONDITIONED")
+    assert "failed: MSD-LS: AOA_ERR_ILL_CONDITIONED" in out
+
+
+# every UAV at one point, different bearings: MSD-LS finds the point, CIS and
+# MSD-WLS fail (AOA_ERR_DEGENERATE)
+ONE_POINT = GOOD_HEAD + "5,6,7,0,0\n5,6,7,1.5,0.3\n5,6,7,3,-0.5\n"
+
+
+def test_one_failure_does_not_hide_the_others(tmp_path, capsys):
+    p = write(tmp_path, ONE_POINT)
+    code, out, err = run_main(["locate", p], capsys)
+    assert_one_line_error(code, err, 1, "CIS: AOA_ERR_DEGENERATE.*MSD-WLS: "
+                          "AOA_ERR_DEGENERATE")
+    assert re.search(r"^MSD-LS\s+5\.000000\s+6\.000000\s+7\.000000$", out, re.M), out
+    code, out, err = run_main(["locate", "--format", "json", p], capsys)
+    assert code == 1
+    res = json.loads(out)["results"]
+    assert res["msd_ls"]["status"] == 0 and res["msd_ls"]["position"] == [5.0, 6.0, 7.0]
+    for name in ("cis", "msd_wls"):
+        assert res[name]["status"] == pyaoa.ERR_DEGENERATE
+        assert res[name]["status_name"] == "AOA_ERR_DEGENERATE"
+        assert res[name]["position"] == [None, None, None]
+        assert "AOA_ERR_DEGENERATE" in res[name]["error"]
+
+
+def test_no_numpy_warning_leaks(tmp_path):
+    """Failing float32 estimates (warnings would come from NaN arithmetic)
+    print one error line and nothing else on stderr."""
+    r = run_module(["locate", "--dtype", "float32", write(tmp_path, ONE_POINT)],
+                   cwd=tmp_path, env_update={"PYTHONWARNINGS": "always"})
+    assert_one_line_error(r.returncode, r.stderr, 1)
+    assert "Warning" not in r.stderr
 
 
 def test_bad_arguments_no_traceback(example_csv, tmp_path):
     for args in (["locate", example_csv, "--dtype", "float16"],
                  ["locate", example_csv, "--iterations", "-1"],
+                 ["locate", example_csv, "--iterations", pyaoa.MAX_ITERATIONS + 1],
+                 ["locate", example_csv, "--passes", pyaoa.MAX_PASSES + 1],
+                 ["locate", example_csv, "--format", "xml"],
+                 ["locate", example_csv, "--method", "mle"],
+                 ["locate", example_csv, "--sigma", "-1"],
+                 ["locate", example_csv, "--sigma", "0,0.1"],
+                 ["locate", example_csv, "--sigma", "1,2,3"],
+                 ["locate", example_csv, "--sigma", "nan"],
                  ["locate", example_csv, "--iterations", "two"],
                  ["locate"], [], ["nosuchcommand"]):
         r = run_module(args, cwd=tmp_path)
@@ -272,3 +370,168 @@ def test_add_subcommand_registry(capsys):
     finally:
         cli._REGISTRY.pop("_demo", None)
         cli._REGISTRY.pop("_fail", None)
+
+
+# ------------------------------------------------------------------ output formats, --method, --sigma
+
+def test_json_example_subprocess(example_csv, tmp_path):
+    """The issue's check: ``locate --format json example.csv`` is valid JSON."""
+    r = run_module(["locate", "--format", "json", example_csv], cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""
+    doc = json.loads(r.stdout)
+    assert doc["schema"] == "pyaoa.locate/1"
+    assert doc["input"] == {"file": str(example_csv), "uavs": 6,
+                            "angles": "radians", "dtype": "float64"}
+    assert doc["options"] == {"iterations": 3, "passes": 1, "sigma": None}
+    assert list(doc["results"]) == ["msd_ls", "cis", "msd_wls"]
+    pos, az, el = cli_locate.read_measurements(str(example_csv))
+    want = {"msd_ls": pyaoa.msd_ls(pos, az, el), "cis": pyaoa.cis(pos, az, el, 3),
+            "msd_wls": pyaoa.msd_wls(pos, az, el, 1)}
+    for name, res in doc["results"].items():
+        assert res["status"] == 0 and res["status_name"] == "AOA_OK"
+        assert res["error"] is None
+        assert math.dist(res["position"], SOURCE) < 5.0
+        for field in pyaoa._estimators.ESTIMATORS[name].fields:
+            np.testing.assert_array_equal(np.array(res[field.name]),
+                                          getattr(want[name], field.name))
+    assert res["title"] == "MSD-WLS" and np.array(res["covariance"]).shape == (3, 3)
+
+
+def test_csv_format(example_csv, capsys):
+    code, out, err = run_main(["locate", "--format", "csv", example_csv], capsys)
+    assert code == 0, err
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [r["method"] for r in rows] == ["msd_ls", "cis", "msd_wls"]
+    assert list(rows[0])[:6] == ["method", "status", "status_name", "x", "y", "z"]
+    for col in ("radius", "sigma2_paper", "sigma2", "cov_xx", "cov_xy", "cov_zz"):
+        assert col in rows[0]
+    assert rows[0]["radius"] == "" and rows[0]["cov_xx"] == ""
+    assert float(rows[1]["radius"]) > 0 and float(rows[2]["cov_zz"]) > 0
+    pos, az, el = cli_locate.read_measurements(str(example_csv))
+    w = pyaoa.msd_wls(pos, az, el)
+    assert float(rows[2]["cov_yz"]) == w.covariance[1, 2]
+    assert [float(rows[2][c]) for c in "xyz"] == list(w.position)
+
+
+def test_csv_failed_estimator_has_empty_cells(tmp_path, capsys):
+    code, out, err = run_main(["locate", "--format", "csv", "--method", "cis",
+                               write(tmp_path, ONE_POINT)], capsys)
+    assert code == 1
+    (row,) = list(csv.DictReader(io.StringIO(out)))
+    assert row["status_name"] == "AOA_ERR_DEGENERATE" and row["x"] == ""
+
+
+@pytest.mark.parametrize("method,want", [
+    (["--method", "cis"], ["cis"]),
+    (["--method", "msd_wls,msd_ls"], ["msd_ls", "msd_wls"]),
+    (["-m", "msd_wls", "-m", "cis"], ["cis", "msd_wls"]),
+])
+def test_method_selection(example_csv, capsys, method, want):
+    code, out, err = run_main(["locate", "--format", "json", *method, example_csv],
+                              capsys)
+    assert code == 0, err
+    assert list(json.loads(out)["results"]) == want
+    code, out, err = run_main(["locate", *method, example_csv], capsys)
+    assert ("CIS (K=3)" in out) == ("cis" in want)
+    assert ("MSD-WLS (P=1)" in out) == ("msd_wls" in want)
+    assert ("\nMSD-LS " in out) == ("msd_ls" in want)
+
+
+def test_sigma(example_csv, capsys):
+    pos, az, el = cli_locate.read_measurements(str(example_csv))
+    s = math.radians(0.2)  # the noise of the example file
+    for arg, pair in ((f"{s!r}", [s, s]), (f"{s!r},{2 * s!r}", [s, 2 * s])):
+        code, out, err = run_main(["locate", "--format", "json", "--sigma", arg,
+                                   example_csv], capsys)
+        assert code == 0, err
+        doc = json.loads(out)
+        assert doc["options"]["sigma"] == pair
+        w = pyaoa.msd_wls(pos, az, el, 1, sigma=np.array(pair))
+        assert doc["results"]["msd_wls"]["sigma2"] == float(w.sigma2)
+        np.testing.assert_array_equal(doc["results"]["msd_wls"]["covariance"],
+                                      w.covariance)
+    code, out, err = run_main(["locate", "--sigma", "0.01", "--method", "cis",
+                               example_csv], capsys)
+    assert_one_line_error(code, err, 2, "--sigma")
+
+
+# ------------------------------------------------------------------ reproduce / bench loader
+
+def _installed(package, cwd):
+    """Is ``package`` importable in a fresh interpreter from ``cwd``?"""
+    env = dict(os.environ)
+    env.pop("PYTHONPATH", None)
+    r = subprocess.run([sys.executable, "-c", f"import {package}"], cwd=cwd,
+                       env=env, capture_output=True, timeout=60)
+    return r.returncode == 0
+
+
+FAKE_CLI = '''
+import sys
+
+def main(argv):
+    import pyaoa_study, pyaoa_bench  # both checkout folders are on sys.path
+    print("{name}", argv, pyaoa_bench.__file__)
+    return 3
+'''
+
+
+def fake_checkout(root):
+    """A checkout holding fake pyaoa_study / pyaoa_bench packages."""
+    for folder, pkg in (("study", "pyaoa_study"), ("bench", "pyaoa_bench")):
+        d = root / folder / pkg
+        d.mkdir(parents=True)
+        (d / "__init__.py").write_text("")
+        (d / "cli.py").write_text(FAKE_CLI.replace("{name}", pkg))
+    return root
+
+
+@pytest.mark.parametrize("command,package", [("reproduce", "pyaoa_study"),
+                                             ("bench", "pyaoa_bench")])
+def test_external_command_from_checkout(tmp_path, command, package):
+    if _installed(package, tmp_path):
+        pytest.skip(f"{package} is installed: the checkout is not looked at")
+    co = fake_checkout(tmp_path / "co")
+    sub = co / "some" / "dir"
+    sub.mkdir(parents=True)
+    # found by walking up from the current directory
+    r = run_module([command, "--x", "1"], cwd=sub, drop_checkout=True)
+    assert r.returncode == 3, r.stderr
+    assert r.stdout.startswith(f"{package} ['--x', '1'] {co / 'bench'}")
+    # found through AOA3D_CHECKOUT, from anywhere
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    r = run_module([command, "y"], cwd=elsewhere,
+                   env_update={"AOA3D_CHECKOUT": str(co)})
+    assert r.returncode == 3 and f"{package} ['y']" in r.stdout, r.stderr
+
+
+@pytest.mark.parametrize("command,package", [("reproduce", "pyaoa_study"),
+                                             ("bench", "pyaoa_bench")])
+def test_external_command_missing(tmp_path, command, package):
+    if _installed(package, tmp_path):
+        pytest.skip(f"{package} is installed")
+    r = run_module([command, "--quick"], cwd=tmp_path, drop_checkout=True)
+    assert_one_line_error(r.returncode, r.stderr, 2,
+                          f"'{command}' needs .*{package}.*AOA3D_CHECKOUT")
+    assert r.stdout == ""
+
+
+def test_help_lists_external_commands(tmp_path):
+    r = run_module(["--help"], cwd=tmp_path, drop_checkout=True)
+    assert r.returncode == 0
+    for word in ("locate", "reproduce", "bench"):
+        assert word in r.stdout
+
+
+def test_output_path_problem(tmp_path):
+    f = tmp_path / "f.txt"
+    f.write_text("keep")
+    assert cli.output_path_problem(str(tmp_path / "new.json")) is None
+    assert not (tmp_path / "new.json").exists()       # not left behind
+    assert cli.output_path_problem(str(f)) is None
+    assert f.read_text() == "keep"                   # not truncated
+    assert "is a directory" in cli.output_path_problem(str(tmp_path))
+    assert "no such directory" in cli.output_path_problem(str(tmp_path / "no" / "x"))
+    assert "not a directory" in cli.output_path_problem(str(f / "x"))

@@ -1,0 +1,110 @@
+"""What the measurements say: linear scaling with M and the speed targets,
+each with its verdict (met / missed / n/a), computed apart from the prose."""
+
+from __future__ import annotations
+
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+from .records import Results
+from .settings import Config
+
+#: keys whose time per solve is fitted as a + b M
+SCALING_KEYS = ("pyaoa.msd_ls.f64", "pyaoa.cis.f64", "pyaoa.msd_ls.f32",
+                "pyaoa.cis.f32")
+#: scaling fits that are targets (per-UAV cost within 20 %)
+SCALING_TARGETS = ("pyaoa.msd_ls.f64", "pyaoa.cis.f64", "core.msd_ls.f64",
+                   "core.cis.f64")
+
+
+def linear_fit(ms, t_ns) -> Tuple[float, float]:
+    """Least-squares fit t = a + b M; returns (a, b) in ns."""
+    b, a = np.polyfit(np.asarray(ms, float), np.asarray(t_ns, float), 1)
+    return float(a), float(b)
+
+
+def _scaling(res: Results, cfg: Config, keys: List[str]) -> List[dict]:
+    ms = list(cfg.ms)
+    m_lo = 20 if 20 in ms else ms[0]
+    m_hi = 256 if 256 in ms else ms[-1]
+    out = []
+    for key in keys:
+        pts = [(m, res.find(m, key, cfg.big[m])) for m in ms]
+        pts = [(m, r.best_ns) for m, r in pts if r is not None]
+        if len(pts) < 2:
+            continue
+        a, b = linear_fit([p[0] for p in pts], [p[1] for p in pts])
+        t = dict(pts)
+        c_lo = (t[m_lo] - a) / m_lo if m_lo in t else float("nan")
+        c_hi = (t[m_hi] - a) / m_hi if m_hi in t else float("nan")
+        ratio = c_hi / c_lo if c_lo else float("nan")
+        out.append(dict(key=key, a_ns=a, b_ns=b, t_ns=t, m_lo=m_lo,
+                        m_hi=m_hi, per_uav_lo=c_lo, per_uav_hi=c_hi,
+                        ratio=ratio, met=bool(abs(ratio - 1.0) <= 0.2)))
+    return out
+
+
+def _target(name: str, value: str, goal: str, met: Optional[bool],
+            detail: str = "") -> dict:
+    return dict(target=name, value=value, goal=goal, met=met, detail=detail)
+
+
+def _speed_targets(t, m0: int, nb: int, have_scipy: bool) -> List[dict]:
+    out = []
+    p64, tn, ts = t("pyaoa.msd_ls.f64"), t("numpy.msd_ls"), \
+        t("scipy.least_squares")
+    if p64 and tn:
+        out.append(_target(f"MSD-LS f64, M={m0}, batch {nb:,}: speed-up over "
+                           "vectorised NumPy", f"{tn / p64:.1f}x", ">= 10x",
+                           tn / p64 >= 10))
+    if p64 and ts:
+        out.append(_target(f"MSD-LS f64, M={m0}, batch {nb:,}: speed-up over "
+                           "SciPy least_squares per case", f"{ts / p64:,.0f}x",
+                           ">= 1,000x", ts / p64 >= 1000))
+    elif not have_scipy:
+        out.append(_target("speed-up over SciPy least_squares", "n/a",
+                           ">= 1,000x", None, "SciPy not installed"))
+    return out
+
+
+def _core_targets(t, m0: int, nb: int) -> List[dict]:
+    tc = t("core.msd_ls.f64")
+    if not tc:
+        return [_target("C core MSD-LS < 500 ns; batch-of-1 overhead <= 3 us",
+                        "n/a", "", None, "C core not measured")]
+    tc1 = t("core.msd_ls.f64", 1)
+    out = [_target(f"C core MSD-LS f64, M={m0}, batch {nb:,}: time per solve",
+                   f"{tc:.0f} ns", "< 500 ns", tc < 500,
+                   f"batch 1 (fresh case per call): {tc1:.0f} ns"
+                   if tc1 else "")]
+    p1 = t("pyaoa.msd_ls.f64", 1)
+    if p1 and tc1:
+        out.append(_target(f"batch-of-1 overhead, MSD-LS f64, M={m0}: pyaoa "
+                           "call minus C call", f"{(p1 - tc1) / 1000:.2f} us",
+                           "<= 3 us", p1 - tc1 <= 3000,
+                           f"pyaoa {p1 / 1000:.2f} us, C {tc1 / 1000:.2f} us"))
+    return out
+
+
+def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
+    """Fill ``res.scaling`` and ``res.targets`` from the records."""
+    keys = list(SCALING_KEYS)
+    if have_c:
+        keys += [k.replace("pyaoa.", "core.") for k in SCALING_KEYS]
+    res.scaling = _scaling(res, cfg, keys)
+    ms = list(cfg.ms)
+    m0 = cfg.headline_m if cfg.headline_m in ms else ms[len(ms) // 2]
+    nb = cfg.big[m0]
+
+    def t(key, batch=nb):
+        r = res.find(m0, key, batch)
+        return None if r is None else r.best_ns
+
+    res.targets = _speed_targets(t, m0, nb, have_scipy) + _core_targets(t, m0, nb)
+    for s in res.scaling:
+        if s["key"] in SCALING_TARGETS:
+            res.targets.append(_target(
+                f"linear scaling, {s['key']}: per-UAV cost at M={s['m_hi']} "
+                f"vs M={s['m_lo']}", f"{s['ratio']:.2f}", "within 20%",
+                s["met"], f"b = {s['b_ns']:.1f} ns/UAV"))

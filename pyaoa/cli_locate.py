@@ -1,0 +1,410 @@
+"""``python -m pyaoa locate FILE``: one fix from a CSV of UAV bearings.
+
+Input: a CSV (UTF-8) with a header naming the columns
+``x,y,z,azimuth,elevation`` (any order, case-insensitive, ``az``/``el``
+accepted, extra columns ignored), one row per UAV; blank lines and lines
+starting with ``#`` are skipped.  ``-`` reads standard input.  What is read
+is bounded: at most :data:`MAX_BYTES` bytes and ``pyaoa.MAX_UAVS`` rows
+(a larger input, ``/dev/zero`` say, is refused after that many bytes).
+Every value is checked on reading: an error names the line and row at
+fault (not a number, NaN or infinite, angle out of range, one row too
+many) and exits with 2.
+
+Output: ``--format text`` (a table for people), ``json`` or ``csv`` (the
+schemas are in :mod:`pyaoa.cli`).  Each estimator asked for (``--method``)
+runs on its own: one failing is reported (status, message; exit 1) and does
+not hide the others' results.  NumPy floating-point warnings are never
+printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+import warnings
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from ._estimators import ESTIMATORS
+from .cli import EXIT_ESTIMATION, CLIError, add_subcommand
+
+#: most bytes ``locate`` reads from its input (1 MiB: 256 UAV rows need
+#: about 20 kB; the rest is room for comments)
+MAX_BYTES = 1 << 20
+#: required CSV columns; a header may also say az / el
+COLUMNS = ("x", "y", "z", "azimuth", "elevation")
+_ALIASES = {"az": "azimuth", "el": "elevation"}
+#: |angle| limits per unit: what the core accepts (2 pi, pi/2)
+_LIMITS = {False: {"azimuth": 2 * math.pi, "elevation": math.pi / 2},
+           True: {"azimuth": 360.0, "elevation": 90.0}}
+FORMATS = ("text", "json", "csv")
+
+
+def _max_rows() -> int:
+    from . import MAX_UAVS
+
+    return int(MAX_UAVS)
+
+
+def _read_text(path: str) -> str:
+    """At most MAX_BYTES of ``path`` (``-``: stdin), decoded."""
+    name = "<stdin>" if path == "-" else path
+    try:
+        if path == "-":
+            data = sys.stdin.buffer.read(MAX_BYTES + 1)
+        else:
+            with open(path, "rb") as f:
+                data = f.read(MAX_BYTES + 1)
+    except FileNotFoundError:
+        raise CLIError(f"{name}: no such file") from None
+    except IsADirectoryError:
+        raise CLIError(f"{name}: is a directory") from None
+    except PermissionError:
+        raise CLIError(f"{name}: permission denied") from None
+    except OSError as e:
+        raise CLIError(f"{name}: cannot read: {e.strerror or e}") from None
+    if len(data) > MAX_BYTES:
+        raise CLIError(f"{name}: more than {MAX_BYTES:,} bytes, the input "
+                       f"limit of locate (at most {_max_rows()} UAV rows)")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise CLIError(f"{name}: not a text (UTF-8) file") from None
+
+
+def _fields(name: str, lineno: int, line: str) -> List[str]:
+    try:
+        return [c.strip() for c in next(csv.reader([line]))]
+    except csv.Error as e:
+        raise CLIError(f"{name}:{lineno}: not CSV: {e}") from None
+
+
+def _columns(name: str, lineno: int, header: List[str]) -> Dict[str, int]:
+    """Column index of each of COLUMNS in the header."""
+    col: Dict[str, int] = {}
+    for j, h in enumerate(header):
+        c = _ALIASES.get(h.lower(), h.lower())
+        if c in COLUMNS:
+            if c in col:
+                raise CLIError(f"{name}:{lineno}: duplicate column {c!r}")
+            col[c] = j
+    missing = [c for c in COLUMNS if c not in col]
+    if missing:
+        raise CLIError(
+            f"{name}:{lineno}: missing column(s) {', '.join(missing)} in "
+            f"header (need {','.join(COLUMNS)}; got {','.join(header)})")
+    return col
+
+
+def _value(where: str, c: str, s: str, degrees: bool) -> float:
+    try:
+        v = float(s)
+    except ValueError:
+        raise CLIError(f"{where}: column {c}: not a number: {s!r}") from None
+    if not math.isfinite(v):
+        raise CLIError(f"{where}: column {c}: {s!r} is not finite")
+    lim = _LIMITS[degrees].get(c)
+    if lim is not None and abs(v) > lim:
+        unit = "degrees" if degrees else "rad"
+        raise CLIError(f"{where}: column {c}: {v!r} is out of range "
+                       f"(|{c}| <= {lim:.10g} {unit})")
+    return v
+
+
+def read_measurements(path: str, degrees: bool = False):
+    """Read one set of measurements (see the module docstring).
+
+    Returns ``(positions (M, 3), azimuth (M,), elevation (M,))`` as float64
+    arrays, angles in radians (converted when ``degrees``).  Raises
+    :class:`CLIError` (exit code 2) for any problem with the input, naming
+    the line and row at fault.
+    """
+    name = "<stdin>" if path == "-" else path
+    lines = [(i, ln) for i, ln in enumerate(_read_text(path).splitlines(), 1)
+             if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        raise CLIError(f"{name}: empty (expected a header row "
+                       f"{','.join(COLUMNS)})")
+    hline, header = lines[0][0], _fields(name, *lines[0])
+    col = _columns(name, hline, header)
+    rows, limit = [], _max_rows()
+    for k, (lineno, ln) in enumerate(lines[1:], 1):
+        where = f"{name}:{lineno}: row {k}"
+        if k > limit:
+            raise CLIError(f"{where}: too many rows (at most {limit} UAVs, "
+                           "pyaoa.MAX_UAVS)")
+        vals = _fields(name, lineno, ln)
+        if len(vals) != len(header):
+            raise CLIError(f"{where}: expected {len(header)} fields like the "
+                           f"header, got {len(vals)}")
+        rows.append([_value(where, c, vals[col[c]], degrees) for c in COLUMNS])
+    if len(rows) < 2:
+        raise CLIError(f"{name}: too few rows: {len(rows)} UAV(s), need at "
+                       "least 2")
+    a = np.array(rows, dtype=np.float64)
+    az, el = a[:, 3], a[:, 4]
+    if degrees:
+        az, el = np.deg2rad(az), np.deg2rad(el)
+    return a[:, 0:3], az, el
+
+
+# ---------------------------------------------------------------- options
+
+def _bounded_int(limit_name: str):
+    def parse(s: str) -> int:
+        from . import _core
+
+        limit = int(getattr(_core, limit_name))
+        try:
+            v = int(s)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"not an integer: {s!r}") from None
+        if not 0 <= v <= limit:
+            raise argparse.ArgumentTypeError(
+                f"must be in 0..{limit} (pyaoa.{limit_name}), got {v}")
+        return v
+    return parse
+
+
+def _methods(s: str) -> List[str]:
+    names = [n.strip() for n in s.split(",") if n.strip()]
+    bad = [n for n in names if n not in ESTIMATORS]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(
+            f"unknown estimator {', '.join(bad) or repr(s)} (choose from "
+            f"{', '.join(ESTIMATORS)})")
+    return names
+
+
+def _sigma(s: str) -> List[float]:
+    try:
+        v = [float(x) for x in s.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {s!r}") from None
+    if len(v) not in (1, 2) or not all(math.isfinite(x) and x > 0 for x in v):
+        raise argparse.ArgumentTypeError(
+            f"need one or two finite positive numbers (SIGMA or "
+            f"SIGMA_AZ,SIGMA_EL, rad), got {s!r}")
+    return v * 2 if len(v) == 1 else v
+
+
+def _setup(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", metavar="FILE",
+                   help="CSV with header x,y,z,azimuth,elevation, one row "
+                   "per UAV ('#' comment lines allowed); '-' reads standard "
+                   f"input; at most {MAX_BYTES:,} bytes and pyaoa.MAX_UAVS "
+                   "rows are read")
+    p.add_argument("--degrees", action="store_true",
+                   help="angles in the file are in degrees (default radians)")
+    p.add_argument("--method", "-m", type=_methods, action="append",
+                   metavar="NAMES", help="estimators to run, comma-separated "
+                   f"or repeated: {', '.join(ESTIMATORS)} (default all)")
+    p.add_argument("--iterations", "-k", type=_bounded_int("MAX_ITERATIONS"),
+                   default=ESTIMATORS["cis"].count.default, metavar="K",
+                   help="CIS iterations (default %(default)s)")
+    p.add_argument("--passes", "-p", type=_bounded_int("MAX_PASSES"),
+                   default=ESTIMATORS["msd_wls"].count.default, metavar="P",
+                   help="MSD-WLS reweighting passes (default %(default)s)")
+    p.add_argument("--sigma", type=_sigma, metavar="SIGMA[,SIGMA_EL]",
+                   help="known angle-noise standard deviation in rad for "
+                   "MSD-WLS: one value for both angles or azimuth,elevation "
+                   "(default: estimated from the residuals)")
+    p.add_argument("--dtype", choices=("float32", "float64"),
+                   default="float64", help="working precision (default "
+                   "float64)")
+    p.add_argument("--format", "-f", choices=FORMATS, default="text",
+                   help="output: text (default), json or csv (schemas: "
+                   "pyaoa.cli docstring, docs/CLI.md)")
+
+
+# ---------------------------------------------------------------- estimation
+
+_COUNT_LETTER = {"iterations": "K", "passes": "P"}
+
+
+def _selected(args: argparse.Namespace) -> List[str]:
+    """The estimators asked for, in the table's order."""
+    if not args.method:
+        return list(ESTIMATORS)
+    chosen = {n for group in args.method for n in group}
+    return [n for n in ESTIMATORS if n in chosen]
+
+
+def _label(name: str, args: argparse.Namespace) -> str:
+    est = ESTIMATORS[name]
+    if est.count is None:
+        return est.title
+    n = getattr(args, est.count.name)
+    return f"{est.title} ({_COUNT_LETTER[est.count.name]}={n})"
+
+
+def _estimate(name: str, pos, az, el, args: argparse.Namespace) -> dict:
+    """Run one estimator; its status, error message and float64 fields."""
+    import pyaoa
+
+    est = ESTIMATORS[name]
+    kw = {}
+    if est.count is not None:
+        kw[est.count.name] = getattr(args, est.count.name)
+    if est.extra is not None and est.extra.name == "sigma" and args.sigma:
+        kw["sigma"] = np.asarray(args.sigma)
+    r = getattr(pyaoa, name)(pos, az, el, on_error="nan", **kw)
+    status = int(r.status)
+    return dict(
+        name=name, status=status,
+        error=None if status == 0 else f"{est.title}: {pyaoa.AOAError(status)}",
+        values={f.name: np.asarray(getattr(r, f.name), dtype=np.float64)
+                for f in est.fields})
+
+
+# ---------------------------------------------------------------- output
+
+def _num(v: float) -> Optional[float]:
+    return float(v) if math.isfinite(v) else None
+
+
+def _jsonable(a: np.ndarray):
+    if a.ndim == 0:
+        return _num(float(a))
+    return [_jsonable(x) for x in a]
+
+
+def format_json(out: List[dict], meta: dict) -> str:
+    """The ``pyaoa.locate/1`` document (schema in :mod:`pyaoa.cli`)."""
+    from . import status_name
+
+    results = {}
+    for o in out:
+        d = dict(title=ESTIMATORS[o["name"]].title, status=o["status"],
+                 status_name=status_name(o["status"]), error=o["error"])
+        d.update({k: _jsonable(v) for k, v in o["values"].items()})
+        results[o["name"]] = d
+    doc = dict(schema="pyaoa.locate/1", input=meta["input"],
+               options=meta["options"], results=results)
+    return json.dumps(doc, indent=2, allow_nan=False)
+
+
+def _csv_names(field) -> List[str]:
+    if field.name == "position":
+        return ["x", "y", "z"]
+    if field.shape == (3, 3):
+        return [f"cov_{a}{b}" for i, a in enumerate("xyz") for b in "xyz"[i:]]
+    if field.shape == (3,):
+        return [f"{field.name}_{a}" for a in "xyz"]
+    return [field.name]
+
+
+def _csv_cells(field, v: np.ndarray) -> List[Optional[float]]:
+    if field.shape == (3, 3):
+        v = v[np.triu_indices(3)]
+    return [_num(float(x)) for x in np.ravel(v)]
+
+
+def format_csv(out: List[dict]) -> str:
+    """One row per estimator; columns described in :mod:`pyaoa.cli`."""
+    from . import status_name
+
+    fields = {}
+    for o in out:
+        for f in ESTIMATORS[o["name"]].fields:
+            fields.setdefault(f.name, f)
+    head = ["method", "status", "status_name"]
+    for f in fields.values():
+        head += _csv_names(f)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(head)
+    for o in out:
+        row = {"method": o["name"], "status": o["status"],
+               "status_name": status_name(o["status"])}
+        for f in ESTIMATORS[o["name"]].fields:
+            row.update(zip(_csv_names(f), _csv_cells(f, o["values"][f.name])))
+        w.writerow(["" if row.get(c) is None else
+                    (repr(row[c]) if isinstance(row[c], float) else row[c])
+                    for c in head])
+    return buf.getvalue().rstrip("\n")
+
+
+def _fmt(v: float, width: int = 14) -> str:
+    return f"{v:{width}.6f}" if math.isfinite(v) else f"{v!s:>{width}}"
+
+
+def _noise_rows(by: Dict[str, dict]) -> List[str]:
+    rows = []
+    for name, field, label in (("cis", "sigma2", "CIS sigma2 (consistent)"),
+                               ("cis", "sigma2_paper", "CIS sigma2_paper (paper)"),
+                               ("msd_wls", "sigma2", "MSD-WLS sigma2")):
+        if name in by and by[name]["status"] == 0:
+            s2 = float(by[name]["values"][field])
+            sd = math.degrees(math.sqrt(s2)) if s2 >= 0 else float("nan")
+            rows.append(f"{label:<26}{s2:>16.6g}{sd:>13.4f}")
+    if not rows:
+        return []
+    return ["", f"{'noise estimate':<26}{'sigma^2 (rad^2)':>16}"
+            f"{'sigma (deg)':>13}"] + rows
+
+
+def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
+    """The table for people."""
+    inp = meta["input"]
+    lines = [f"{inp['file']}: {inp['uavs']} UAVs, angles in {inp['angles']}, "
+             f"{inp['dtype']}", "",
+             f"{'estimator':<16}{'x':>14}{'y':>14}{'z':>14}"]
+    by = {o["name"]: o for o in out}
+    for o in out:
+        label = _label(o["name"], args)
+        if o["status"]:
+            lines.append(f"{label:<16}  failed: {o['error']}")
+            continue
+        lines.append(f"{label:<16}" + "".join(
+            _fmt(float(v)) for v in o["values"]["position"]))
+        if o["name"] == "msd_wls":
+            sd = np.sqrt(np.clip(np.diag(o["values"]["covariance"]), 0, None))
+            lines.append(f"{'  1-sigma':<16}" + "".join(
+                _fmt(float(v)) for v in sd) + "   (MSD-WLS covariance)")
+    if "cis" in by and by["cis"]["status"] == 0:
+        lines += ["", f"CIS radius r = {float(by['cis']['values']['radius']):.6g}"
+                  f" (mean distance to the {2 * inp['uavs']} bearing planes)"]
+    return "\n".join(lines + _noise_rows(by))
+
+
+# ---------------------------------------------------------------- the command
+
+def _run(args: argparse.Namespace) -> int:
+    names = _selected(args)
+    if args.sigma and "msd_wls" not in names:
+        raise CLIError("argument --sigma: only MSD-WLS takes a known sigma, "
+                       "and --method leaves msd_wls out")
+    pos, az, el = read_measurements(args.file, args.degrees)
+    dt = np.dtype(args.dtype)
+    pos, az, el = pos.astype(dt), az.astype(dt), el.astype(dt)
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")
+        out = [_estimate(n, pos, az, el, args) for n in names]
+    meta = dict(
+        input=dict(file=args.file, uavs=int(pos.shape[0]),
+                   angles="degrees" if args.degrees else "radians",
+                   dtype=dt.name),
+        options=dict(iterations=args.iterations, passes=args.passes,
+                     sigma=args.sigma))
+    if args.format == "json":
+        text = format_json(out, meta)
+    elif args.format == "csv":
+        text = format_csv(out)
+    else:
+        text = format_text(out, meta, args)
+    print(text, flush=True)
+    errors = [o["error"] for o in out if o["error"]]
+    if errors:
+        raise CLIError("; ".join(errors), EXIT_ESTIMATION)
+    return 0
+
+
+add_subcommand("locate", "locate one emitter from a CSV of UAV bearings "
+               "(MSD-LS, CIS and MSD-WLS)", _setup, _run)
