@@ -1,7 +1,7 @@
 /*
  * bench_core: time the aoa3d C core called directly (no Python), to show
  * what the pyaoa wrapper adds.  Used by `python -m pyaoa bench`
- * (pyaoa/bench.py), which builds it with the system C compiler from a
+ * (bench/pyaoa_bench/, core.py), which builds it with the system C compiler from a
  * source checkout and feeds it the very inputs it gives pyaoa; it also
  * runs on its own.
  *
@@ -24,7 +24,7 @@
  *                     caches, trained branch predictor) instead of the next
  *                     n cases of the input
  *
- * Input FILE (native byte order, what pyaoa/bench.py writes):
+ * Input FILE (native byte order, what pyaoa_bench.core.write_input writes):
  *   char magic[8] = "AOABENCH"; uint64 n; uint64 m;
  *   double pos[n][m][3]; double az[n][m]; double el[n][m];
  * float32 runs use the same inputs rounded to float (a C cast, the same
@@ -32,12 +32,12 @@
  *
  * Timing: one pass solves `inner` batches of n cases, `inner` chosen so that
  * a pass lasts >= ~2 ms; each batch takes the next n cases of the input
- * (wrapping around), as pyaoa/bench.py does with pyaoa; best pass of
+ * (wrapping around), as pyaoa_bench/timing.py does with pyaoa; best pass of
  * several (CLOCK_MONOTONIC).  Output, one line per measurement:
  *   result METHOD DTYPE M BATCH REPS BEST_NS MEDIAN_NS CHECKSUM NFAIL CPU_NS
  * with times per solve in ns (wall clock; CPU_NS: the best pass in process
  * CPU time, which excludes time the CPU spent on other processes), CHECKSUM the wrapping 64-bit sum of the bit
- * patterns of every output position (x, y, z) of the batch (pyaoa/bench.py
+ * patterns of every output position (x, y, z) of the batch (pyaoa_bench.core.bit_checksum
  * computes the same sum over pyaoa's outputs: equal means bit-identical),
  * NFAIL the number of cases whose status is not AOA_OK.
  */

@@ -42,7 +42,7 @@ never a traceback.
 Numbers are JSON numbers in the working dtype's precision; a value that is
 not finite (every output of a failed estimator) is ``null``.  ``status``
 is the C status code (0 = ``AOA_OK``); ``error`` the message when it is
-not 0.  Angles-noise variances are in rad^2.  The field lists come from
+not 0.  Angle-noise variances are in rad^2.  The field lists come from
 ``pyaoa._estimators`` (one table per estimator).  ``--format csv`` writes
 the same results one row per estimator (columns: ``method, status,
 status_name, x, y, z``, then each further field of the estimators asked
@@ -188,6 +188,8 @@ def output_path_problem(path: str) -> Optional[str]:
                 pass
             p.unlink()
     except FileNotFoundError:
+        if p.parent.is_dir():  # e.g. /proc: a folder that takes no new file
+            return f"{path}: cannot create a file in {p.parent}"
         return f"{path}: no such directory: {p.parent}"
     except NotADirectoryError:
         return f"{path}: {p.parent} is not a directory"

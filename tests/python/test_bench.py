@@ -94,14 +94,14 @@ def test_bench_quick_runs(tmp_path, capsys):
     (lambda t: ["--json", t / "no" / "such" / "dir.json"], r"argument --json: .*no such directory"),
     (lambda t: ["--json", t], r"argument --json: .*is a directory"),
     (lambda t: ["--markdown", t / "plain.txt" / "x.md"], r"argument --markdown: .*not a directory"),
-    (lambda t: ["--markdown", "/proc/version"], r"argument --markdown: /proc/version: cannot write"),
+    (lambda t: ["--markdown", "/sys/pyaoa-bench.md"], r"argument --markdown: /sys/pyaoa-bench.md: cannot write"),
     (lambda t: ["--src", t], r"argument --src: .*not a source checkout"),
 ])
 def test_bad_arguments_fail_before_the_run(tmp_path, make_args, pattern):
     (tmp_path / "plain.txt").write_text("not a program")
     args = make_args(tmp_path)
-    if "/proc/version" in args and not os.path.exists("/proc/version"):
-        pytest.skip("no /proc")
+    if "/sys/pyaoa-bench.md" in args and not os.path.isdir("/sys/kernel"):
+        pytest.skip("no sysfs (a folder nobody may create a file in)")
     r, seconds = run_bench(args, tmp_path)
     assert r.returncode == 2, r.stderr
     assert r.stdout == "" and "[bench]" not in r.stderr   # no work started

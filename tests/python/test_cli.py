@@ -535,3 +535,5 @@ def test_output_path_problem(tmp_path):
     assert "is a directory" in cli.output_path_problem(str(tmp_path))
     assert "no such directory" in cli.output_path_problem(str(tmp_path / "no" / "x"))
     assert "not a directory" in cli.output_path_problem(str(f / "x"))
+    if os.path.isdir("/proc/self"):
+        assert "cannot create" in cli.output_path_problem("/proc/pyaoa-x.json")
