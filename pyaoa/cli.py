@@ -219,6 +219,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
     for cmd in _REGISTRY.values():
+        if cmd.name in _EXTERNAL:  # dispatched before argparse, see _dispatch
+            continue
         p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help)
         cmd.setup(p)
         p.set_defaults(_run=cmd.run)

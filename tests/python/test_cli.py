@@ -537,3 +537,15 @@ def test_output_path_problem(tmp_path):
     assert "not a directory" in cli.output_path_problem(str(f / "x"))
     if os.path.isdir("/proc/self"):
         assert "cannot create" in cli.output_path_problem("/proc/pyaoa-x.json")
+
+
+def test_registered_name_of_an_external_command_is_ignored(capsys):
+    """A library module still registering 'bench' or 'reproduce' (the old
+    plugin way) does not break the parser: the external command wins."""
+    cli.add_subcommand("bench", "old plugin", lambda p: None, lambda a: 5)
+    try:
+        assert "bench" in cli.build_parser().format_help()
+        code, out, err = run_main(["locate", cli_locate.__file__ + ".missing"], capsys)
+        assert_one_line_error(code, err, 2, "no such file")
+    finally:
+        cli._REGISTRY.pop("bench", None)
