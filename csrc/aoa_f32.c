@@ -1,15 +1,17 @@
 /* Single-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include <stdint.h>
+
 #include "aoa_internal.h"
 
 #define T float
 #define SFX(name) name##_f32
 #define LIT(x) x##f
 #define SQRT sqrtf
-#define SINCOS aoa_sincos_f32
 #define RCOND_MIN AOA_RCOND_MIN_F32
-#define AZ_LIMIT AOA_AZ_LIMIT_F32
+#define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
+#define UBITS uint32_t
 #define HALF_PI 1.57079637f /* pi/2 rounded to float (up) */
 #define NAN_T AOA_NAN_F32
 #define STATE aoa_state_f32

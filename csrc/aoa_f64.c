@@ -1,15 +1,17 @@
 /* Double-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include <stdint.h>
+
 #include "aoa_internal.h"
 
 #define T double
 #define SFX(name) name##_f64
 #define LIT(x) x
 #define SQRT sqrt
-#define SINCOS aoa_sincos_f64
 #define RCOND_MIN AOA_RCOND_MIN_F64
-#define AZ_LIMIT AOA_AZ_LIMIT_F64
+#define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
+#define UBITS uint64_t
 #define HALF_PI 1.5707963267948966 /* pi/2 rounded to double (down) */
 #define NAN_T AOA_NAN_F64
 #define STATE aoa_state_f64

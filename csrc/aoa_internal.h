@@ -9,4 +9,12 @@
 #define AOA_NAN_F32 ((float)NAN)
 #define AOA_NAN_F64 ((double)NAN)
 
+/* For the per-UAV path of the one-shot MSD-LS: inlined whatever the
+ * compiler's size heuristics say (gcc and clang; elsewhere plain inline). */
+#if defined(__GNUC__)
+#define AOA_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define AOA_ALWAYS_INLINE inline
+#endif
+
 #endif /* AOA_INTERNAL_H */

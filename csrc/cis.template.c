@@ -153,7 +153,7 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NONFINITE;
     }
     if (st == AOA_OK) {
-        st = SFX(invert)(s->nrm, inv); /* once, for every iteration */
+        st = SFX(ls_inverse)(s->m, s->dd, inv); /* once, for every iteration */
     }
     if (st != AOA_OK) {
         return SFX(cis_fail)(out, st);

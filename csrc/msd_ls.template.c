@@ -17,12 +17,12 @@
 #include "planes.template.c"
 #include "state.template.c"
 
-/* MSD-LS from accumulated normal equations. */
-static aoa_status SFX(msd_core)(const T origin[3], const T nrm[6],
+/* MSD-LS from the sums of m UAVs. */
+static aoa_status SFX(msd_core)(const T origin[3], size_t m, const T dd[6],
                                 const T rhs[3], T out[3])
 {
     T inv[6], rel[3];
-    aoa_status st = SFX(invert)(nrm, inv);
+    const aoa_status st = SFX(ls_inverse)(m, dd, inv);
     if (st != AOA_OK) {
         SFX(nan3)(out);
         return st;
@@ -41,31 +41,26 @@ aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
         SFX(nan3)(out);
         return AOA_ERR_TOO_FEW;
     }
-    return SFX(msd_core)(s->origin, s->nrm, s->rhs, out);
+    return SFX(msd_core)(s->origin, s->m, s->dd, s->rhs, out);
 }
 
-/* No state needed: the normal equations are summed on the fly, in the
- * order aoa_add would sum them (same bits). */
+/* No state needed: sweep stores nothing and sums as aoa_add would (same
+ * bits). */
 aoa_status SFX(aoa_msd_ls)(const T pos[][3], const T az[], const T el[],
                            size_t m, T out[3])
 {
-    T nrm[6] = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0)};
-    T rhs[3] = {LIT(0.0), LIT(0.0), LIT(0.0)};
-    SFX(uav) u;
-    size_t i;
+    SFX(sums) a;
     aoa_status st = SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && out == NULL) {
         st = AOA_ERR_NULL;
     }
-    for (i = 0; st == AOA_OK && i < m; ++i) {
-        st = SFX(make_uav)(pos[0], pos[i], az[i], el[i], &u);
-        if (st == AOA_OK) {
-            SFX(add_planes)(nrm, rhs, u.an, u.an, u.ab, u.en, u.en, u.eb);
-        }
+    if (st == AOA_OK) {
+        SFX(sums_zero)(&a);
+        st = SFX(sweep)(pos[0], pos, az, el, m, NULL, &a);
     }
     if (st != AOA_OK) {
         SFX(nan3)(out);
         return st;
     }
-    return SFX(msd_core)(pos[0], nrm, rhs, out);
+    return SFX(msd_core)(pos[0], m, a.dd, a.rhs, out);
 }

@@ -56,6 +56,40 @@ static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
     return AOA_OK;
 }
 
+/*
+ * The one accumulation of a UAV's two planes into weighted normal
+ * equations:  N += la a^T + le e^T,  rhs += la ab + le eb,
+ * where la = w_a a and le = w_e e are the normals already multiplied by
+ * their planes' weights.  Azimuth plane, then elevation plane.  N is
+ * stored as its upper triangle: xx xy xz yy yz zz.  The azimuth normal has
+ * no z component, so its zero terms are not added.  rhs may be NULL (a
+ * normal matrix alone, as the P = 0 sandwich needs); the rhs sums are
+ * independent of N's, so skipping them changes no bit of N.  (The planes
+ * have separate weights here, so the d d^T form of MSD-LS does not apply.)
+ * (inline: on every UAV's path; out of line it costs a call per UAV.)
+ */
+static inline void SFX(add_planes)(T nrm[6], T rhs[3], const T la[2],
+                                   const T a[2], T ab, const T le[3],
+                                   const T e[3], T eb)
+{
+    nrm[0] = nrm[0] + la[0] * a[0];
+    nrm[1] = nrm[1] + la[0] * a[1];
+    nrm[3] = nrm[3] + la[1] * a[1];
+    nrm[0] = nrm[0] + le[0] * e[0];
+    nrm[1] = nrm[1] + le[0] * e[1];
+    nrm[2] = nrm[2] + le[0] * e[2];
+    nrm[3] = nrm[3] + le[1] * e[1];
+    nrm[4] = nrm[4] + le[1] * e[2];
+    nrm[5] = nrm[5] + le[2] * e[2];
+    if (rhs != NULL) {
+        rhs[0] = rhs[0] + la[0] * ab;
+        rhs[1] = rhs[1] + la[1] * ab;
+        rhs[0] = rhs[0] + le[0] * eb;
+        rhs[1] = rhs[1] + le[1] * eb;
+        rhs[2] = rhs[2] + le[2] * eb;
+    }
+}
+
 /* la = wa a, le = we e: UAV i's plane normals times their weights. */
 static inline void SFX(scale_normals)(const STATE *s, size_t i, T wa, T we,
                                       T la[2], T le[3])
@@ -205,7 +239,7 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     const unsigned builds = passes > 0u ? passes : 1u;
     unsigned p;
     int k;
-    aoa_status st = SFX(invert)(s->nrm, inv);
+    aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
     if (st != AOA_OK) {
         return st;
     }

@@ -1,13 +1,14 @@
-/* Undefines the estimator templates' parameters at the end of an
- * instantiation file (aoa_f32.c, aoa_f64.c), so that none leaks past the
- * templates that use them.  The list is the one aoa_f32.c defines. */
+/* Undefines the templates' parameters at the end of an instantiation
+ * (aoa_f32.c, aoa_f64.c, each precision of sincos.c), so that none leaks
+ * past the templates that use them.  The list is the one aoa_f32.c
+ * defines. */
 #undef T
 #undef SFX
 #undef LIT
+#undef UBITS
 #undef SQRT
-#undef SINCOS
 #undef RCOND_MIN
-#undef AZ_LIMIT
+#undef ANGLE_LIMIT
 #undef HALF_PI
 #undef NAN_T
 #undef STATE

@@ -1,8 +1,8 @@
 /*
  * The helpers every estimator shares, written once for both precisions:
- * the bearing planes (build), their normal equations (weighted
- * accumulation), the 3x3 symmetric solve (inverse with a conditioning
- * test) and the plane residuals.
+ * one bearing's direction and planes (make_bearing), the sums of the
+ * MSD-LS normal equations, the 3x3 symmetric solve (inverse with a
+ * conditioning test) and the plane residuals.
  *
  * Not compiled on its own: each estimator template includes it (include
  * guard: one copy per translation unit).  Needs, from the instantiating
@@ -10,35 +10,63 @@
  *   T          the real type (float / double)
  *   SFX(name)  name##_f32 / name##_f64
  *   LIT(x)     a literal of type T (x##f / x)
- *   SINCOS     aoa_sincos_f32 / aoa_sincos_f64
- *   RCOND_MIN, AZ_LIMIT, HALF_PI, NAN_T   the precision's limits
+ *   UBITS      the unsigned integer of T's width (bit-pattern checks)
+ *   RCOND_MIN, ANGLE_LIMIT, NAN_T   the precision's limits
  *   STATE      the public state type
  * Defines no macro of its own (except its include guard).
+ *
+ * The algebra.  With the unit direction d = [ce ca, ce sa, se] of a
+ * bearing (sa = sin az, ..., ce = cos el), its azimuth-plane normal
+ * a = [sa, -ca, 0] and elevation-plane normal e = [se ca, se sa, -ce] are
+ * orthonormal and orthogonal to d, so a a^T + e e^T = I - d d^T and
+ * a (a . rel) + e (e . rel) = rel - d t, t = d . rel.  MSD-LS's normal
+ * equations are then N = m I - sum d d^T and rhs = sum (rel - d t): per
+ * UAV six products of d, t, and three terms of rhs, instead of the two
+ * planes' outer products.  (In rounded arithmetic the two forms differ by
+ * a few ulp; this one is the contract.)
+ *
+ * Signs.  The sines and cosines are taken up to sign (sincos_line: sin and
+ * cos of the angle modulo pi), and the azimuth's sign flag moves to ce:
+ * with sa' = s_a sa, ca' = s_a ca, se' = s_e se, ce' = s_a s_e ce
+ * (s_a, s_e = +-1), d' = s_e d, a' = s_a a, e' = s_a s_e e.  Every use of
+ * a direction or a plane is invariant under its negation, bit for bit
+ * (d d^T, d t, a a^T, a b, sign(a . u - b) a, |cos el|: IEEE negation is
+ * exact and rounding symmetric), so this saves three of the four
+ * negations a true sincos pair needs, and changes no result.
  *
  * OPERATION ORDER IS PART OF THE CONTRACT.  pyaoa/reference.py repeats every
  * expression below in the same order and association, so any change here
  * must be made there too (the bit-for-bit tests will say so).  Sums run
- * sequentially over the planes in the order
- *   azimuth plane of UAV 0, elevation plane of UAV 0, azimuth plane of UAV 1...
- * and each `x = x + y` below is one IEEE operation.
+ * sequentially over the UAVs in index order, each `x = x + y` below one
+ * IEEE operation.
  */
 #ifndef AOA_PLANES_TEMPLATE_C
 #define AOA_PLANES_TEMPLATE_C
 
-#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SINCOS) ||   \
-    !defined(RCOND_MIN) || !defined(AZ_LIMIT) || !defined(HALF_PI) ||      \
-    !defined(NAN_T) || !defined(STATE)
-#error "planes.template.c needs T, SFX, LIT, SINCOS, RCOND_MIN, AZ_LIMIT, HALF_PI, NAN_T and STATE"
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(UBITS) ||    \
+    !defined(RCOND_MIN) || !defined(ANGLE_LIMIT) || !defined(NAN_T) ||     \
+    !defined(STATE)
+#error "planes.template.c needs T, SFX, LIT, UBITS, RCOND_MIN, ANGLE_LIMIT, NAN_T and STATE"
 #endif
 
-/* One UAV's two planes, relative to the state's origin. */
+#include "sincos.template.c" /* sincos_kernel, finite, angle_ok */
+
+/* One UAV's bearing, validated: sines and cosines (up to sign, see
+ * "Signs"), position relative to the origin, unit direction d and offset
+ * t = d . rel. */
 typedef struct {
-    T rel[3]; /* position minus origin */
-    T an[2];  /* azimuth-plane unit normal (its z component is 0) */
-    T ab;     /* azimuth-plane offset: an . rel */
-    T en[3];  /* elevation-plane unit normal */
-    T eb;     /* elevation-plane offset: en . rel */
-} SFX(uav);
+    T sa, ca, se, ce;
+    T rel[3];
+    T d[3];
+    T t;
+} SFX(bearing);
+
+/* The MSD-LS sums over the UAVs so far: sum d d^T (xx xy xz yy yz zz) and
+ * sum (rel - d t).  A local of this type stays in registers. */
+typedef struct {
+    T dd[6];
+    T rhs[3];
+} SFX(sums);
 
 /* NaN-fill a position, so a caller ignoring the status cannot use it. */
 static void SFX(nan3)(T out[3])
@@ -50,84 +78,89 @@ static void SFX(nan3)(T out[3])
     }
 }
 
-static int SFX(finite)(T x)
-{
-    return x - x == LIT(0.0); /* false for NaN and +-inf */
-}
-
 static T SFX(absval)(T x)
 {
     return x < LIT(0.0) ? -x : x;
 }
 
-/*
- * Validate one bearing and build its planes.
- *   a_az = [sin az, -cos az, 0],           b_az = a_az . rel
- *   a_el = [sin el cos az, sin el sin az, -cos el], b_el = a_el . rel
- * (the paper's a_thetai .. b_phii, with rel = u_m - origin).
- */
-static aoa_status SFX(make_uav)(const T origin[3], const T pos[3], T az, T el,
-                                SFX(uav) *u)
+/* Which check a rejected bearing failed, in the documented order:
+ * NaN/inf anywhere, then an angle's range, else the offset overflowed.
+ * Out of line: only a failing UAV comes here. */
+static aoa_status SFX(bearing_error)(const T pos[3], T az, T el)
 {
-    T sa, ca, se, ce;
     if (!SFX(finite)(pos[0]) || !SFX(finite)(pos[1]) ||
         !SFX(finite)(pos[2]) || !SFX(finite)(az) || !SFX(finite)(el)) {
         return AOA_ERR_NONFINITE;
     }
-    if (SFX(absval)(az) > AZ_LIMIT || SFX(absval)(el) > HALF_PI) {
+    if (!SFX(angle_ok)(az) || !SFX(angle_ok)(el)) {
         return AOA_ERR_RANGE;
     }
-    u->rel[0] = pos[0] - origin[0];
-    u->rel[1] = pos[1] - origin[1];
-    u->rel[2] = pos[2] - origin[2];
-    SINCOS(az, &sa, &ca);
-    SINCOS(el, &se, &ce);
-    u->an[0] = sa;
-    u->an[1] = -ca;
-    u->ab = u->an[0] * u->rel[0] + u->an[1] * u->rel[1];
-    u->en[0] = se * ca;
-    u->en[1] = se * sa;
-    u->en[2] = -ce;
-    u->eb = (u->en[0] * u->rel[0] + u->en[1] * u->rel[1]) +
-            u->en[2] * u->rel[2];
-    if (!SFX(finite)(u->ab) || !SFX(finite)(u->eb)) {
-        return AOA_ERR_OVERFLOW; /* |pos - origin| near the type's limit */
+    return AOA_ERR_OVERFLOW; /* |pos - origin| near the type's limit */
+}
+
+/*
+ * Build one bearing's direction, then validate it with one branch, every
+ * check done once per value: each angle's bit pattern against the limit
+ * (NaN and inf fail it too) and t finite, which a NaN or inf position or an
+ * offset beyond the type's range all make fail (an infinite rel gives an
+ * infinite or NaN t, whatever d is); bearing_error says which.  (The
+ * kernel on a rejected angle computes garbage, harmlessly: no integer
+ * conversion of it.)
+ * (inline: on every UAV's path, with the two sincos kernels.)
+ */
+static AOA_ALWAYS_INLINE aoa_status SFX(make_bearing)(const T origin[3], const T pos[3],
+                                           T az, T el, SFX(bearing) *b)
+{
+    const unsigned neg = SFX(sincos_line)(az, &b->sa, &b->ca);
+    (void)SFX(sincos_line)(el, &b->se, &b->ce);
+    if (neg) { /* see "Signs" above */
+        b->ce = -b->ce;
+    }
+    b->rel[0] = pos[0] - origin[0];
+    b->rel[1] = pos[1] - origin[1];
+    b->rel[2] = pos[2] - origin[2];
+    b->d[0] = b->ce * b->ca;
+    b->d[1] = b->ce * b->sa;
+    b->d[2] = b->se;
+    b->t = (b->d[0] * b->rel[0] + b->d[1] * b->rel[1]) + b->d[2] * b->rel[2];
+    if (!(SFX(angle_ok)(az) & SFX(angle_ok)(el) & SFX(finite)(b->t))) {
+        return SFX(bearing_error)(pos, az, el);
     }
     return AOA_OK;
 }
 
-/*
- * The one accumulation of a UAV's two planes into normal equations:
- *   N += la a^T + le e^T,  rhs += la ab + le eb,
- * where la = w_a a and le = w_e e are the normals already multiplied by
- * their planes' weights (the unweighted sums pass la = a, le = e: no
- * multiplication by 1 is spent).  Azimuth plane, then elevation plane.
- * N is stored as its upper triangle: xx xy xz yy yz zz.  The azimuth normal
- * has no z component, so its zero terms are not added.  rhs may be NULL
- * (a normal matrix alone, as the MSD-WLS P = 0 sandwich needs); the rhs
- * sums are independent of N's, so skipping them changes no bit of N.
- * (inline: on every UAV's path; out of line it costs a call per UAV.)
- */
-static inline void SFX(add_planes)(T nrm[6], T rhs[3], const T la[2],
-                                   const T a[2], T ab, const T le[3],
-                                   const T e[3], T eb)
+static inline void SFX(sums_zero)(SFX(sums) *a)
 {
-    nrm[0] = nrm[0] + la[0] * a[0];
-    nrm[1] = nrm[1] + la[0] * a[1];
-    nrm[3] = nrm[3] + la[1] * a[1];
-    nrm[0] = nrm[0] + le[0] * e[0];
-    nrm[1] = nrm[1] + le[0] * e[1];
-    nrm[2] = nrm[2] + le[0] * e[2];
-    nrm[3] = nrm[3] + le[1] * e[1];
-    nrm[4] = nrm[4] + le[1] * e[2];
-    nrm[5] = nrm[5] + le[2] * e[2];
-    if (rhs != NULL) {
-        rhs[0] = rhs[0] + la[0] * ab;
-        rhs[1] = rhs[1] + la[1] * ab;
-        rhs[0] = rhs[0] + le[0] * eb;
-        rhs[1] = rhs[1] + le[1] * eb;
-        rhs[2] = rhs[2] + le[2] * eb;
-    }
+    int k;
+    for (k = 0; k < 6; ++k) a->dd[k] = LIT(0.0);
+    for (k = 0; k < 3; ++k) a->rhs[k] = LIT(0.0);
+}
+
+/* One UAV's terms of the MSD-LS sums. */
+static AOA_ALWAYS_INLINE void SFX(sums_add)(SFX(sums) *a, const SFX(bearing) *b)
+{
+    const T *d = b->d;
+    a->dd[0] = a->dd[0] + d[0] * d[0];
+    a->dd[1] = a->dd[1] + d[0] * d[1];
+    a->dd[2] = a->dd[2] + d[0] * d[2];
+    a->dd[3] = a->dd[3] + d[1] * d[1];
+    a->dd[4] = a->dd[4] + d[1] * d[2];
+    a->dd[5] = a->dd[5] + d[2] * d[2];
+    a->rhs[0] = a->rhs[0] + (b->rel[0] - d[0] * b->t);
+    a->rhs[1] = a->rhs[1] + (b->rel[1] - d[1] * b->t);
+    a->rhs[2] = a->rhs[2] + (b->rel[2] - d[2] * b->t);
+}
+
+/* MSD-LS's normal matrix N = m I - sum d d^T (upper triangle). */
+static void SFX(ls_normal)(size_t m, const T dd[6], T nrm[6])
+{
+    const T mm = (T)m; /* exact: m <= 65536 */
+    nrm[0] = mm - dd[0];
+    nrm[1] = -dd[1];
+    nrm[2] = -dd[2];
+    nrm[3] = mm - dd[3];
+    nrm[4] = -dd[4];
+    nrm[5] = mm - dd[5];
 }
 
 /* Sum of squares of a symmetric 3x3 stored as 6: the squared Frobenius
@@ -171,6 +204,14 @@ static aoa_status SFX(invert)(const T n[6], T inv[6])
     inv[4] = c[4] * id;
     inv[5] = c[5] * id;
     return AOA_OK;
+}
+
+/* The inverse of MSD-LS's normal matrix m I - dd (invert's statuses). */
+static aoa_status SFX(ls_inverse)(size_t m, const T dd[6], T inv[6])
+{
+    T nrm[6];
+    SFX(ls_normal)(m, dd, nrm);
+    return SFX(invert)(nrm, inv);
 }
 
 /* x = S v for a symmetric S stored as 6. */

@@ -1,109 +1,98 @@
 /*
- * Portable sincos kernel, written once for both precisions (see sincos.c,
- * which defines T, SFX, LIT, the constants and the polynomials, then
- * includes this file).
+ * Portable sincos kernel, written once for both precisions: the same bits
+ * on every IEEE-754 target (glibc, newlib and NumPy round sin/cos
+ * differently in the last bit; the estimators' results must not).
  *
- *  1. ax = |x|; octant j = trunc(ax * 4/pi), rounded up to even, so the
- *     reduced argument t = ax - j pi/4 lies in about [-pi/4, pi/4].
- *  2. pi/4 = P1 + P2 + tail, Cody-Waite: every j * part is exact for the
- *     |x| accepted, and t1 = ax - j P1 is exact (Sterbenz).  t1 - j P2 is
- *     split exactly into th + e (TwoSum); the tail parts go into tl = e - ...
- *     so t = th + tl carries about twice the working precision.  This is
- *     what keeps the error within 1 ulp: rounding t itself to one word
- *     would already cost 0.5 ulp before the polynomial.
- *  3. sin t = th + (tl + th z Ps(z)),  z = th^2;
- *     cos t = 1 - z/2 + z^2 Pc(z) - th tl    (cos(th + tl) ~ cos th - th tl)
- *     with Cephes' minimax polynomials on [-pi/4, pi/4].  For cos, the big
- *     term z/2 is formed exactly (Dekker's product th * th = z + ze, with
- *     Veltkamp's split) and 1 - z/2 exactly (Fast2Sum), so only the final
- *     addition rounds at full weight.
- *  4. Swap and negate by octant and by the sign of x.
+ *  1. k = round(x * 2/pi) by adding and subtracting 1.5 * 2^(p-1) (exact
+ *     for |x * 2/pi| < 2^(p-2) under strict IEEE evaluation); the
+ *     quadrant q = k mod 4 is read from the low bits of the sum.
+ *  2. r = x - k pi/2, one Cody-Waite step with pi/2 in three parts
+ *     (sincos_consts.h): r in about [-pi/4, pi/4].
+ *  3. sin r = r + r z Ps(z), cos r = (1 - z/2) + z^2 Pc(z), z = r^2,
+ *     Cephes' minimax polynomials.
+ *  4. Quadrant: swap (and negate sin r) when q is odd, then negate both
+ *     when q & 2: selects, no branch.
+ * Within 2 ulp for |x| <= 2 pi (tests/c/test_sincos.c measures it).
  * Plain + - * / in the order written: compile with -ffp-contract=off.
  * pyaoa/reference.py mirrors this file operation for operation.
  *
- * Includes no other template.  Undefines every parameter at its end, so
- * sincos.c can define the next precision's.
+ * The kernel has no checks: the estimators call it on angles they have
+ * validated (|x| <= AOA_ANGLE_LIMIT, finite), inlined.  With AOA_SINCOS_PUBLIC
+ * defined (sincos.c) the public aoa_sincos_* wrapper follows it.
+ * Needs T, SFX, LIT, UBITS (the unsigned integer of T's width),
+ * ANGLE_LIMIT and, for the wrapper, NAN_T from the including file.  No
+ * include guard: sincos.c includes it once per precision, the estimators
+ * through planes.template.c (which has one).
  */
-#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
-    !defined(SINCOS_LIMIT) || !defined(FOPI) || !defined(SPLIT) ||         \
-    !defined(P1) || !defined(P2) || !defined(REDUCE_TAIL) ||               \
-    !defined(POLY_SIN) || !defined(POLY_COS)
-#error "sincos.template.c needs T, SFX, LIT, NAN_T, SINCOS_LIMIT, FOPI, SPLIT, P1, P2, REDUCE_TAIL, POLY_SIN and POLY_COS"
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(UBITS)
+#error "sincos.template.c needs T, SFX, LIT and UBITS"
 #endif
 
+#include <string.h> /* memcpy: the bit pattern of a T */
+
+#include "bits.template.c" /* abs_bits, finite, angle_ok */
+#include "sincos_consts.h"
+
+/* sin r and cos r of the reduced argument r = x - k pi/2 (steps 1-3);
+ * returns the quadrant k mod 4. */
+static AOA_ALWAYS_INLINE unsigned SFX(sincos_reduced)(T x, T *sp, T *cp)
+{
+    const T t = x * SFX(AOA_SC_INV_PIO2) + SFX(AOA_SC_ROUND);
+    const T k = t - SFX(AOA_SC_ROUND);
+    UBITS tb;
+    T r, z;
+    memcpy(&tb, &t, sizeof tb);
+    r = x - k * SFX(AOA_SC_PIO2_1); /* exact */
+    r = r - k * SFX(AOA_SC_PIO2_2);
+    r = r - k * SFX(AOA_SC_PIO2_3);
+    z = r * r;
+    *sp = r + (r * z) * SFX(AOA_SC_POLY_SIN)(z);
+    *cp = (LIT(1.0) - LIT(0.5) * z) + (z * z) * SFX(AOA_SC_POLY_COS)(z);
+    return (unsigned)(tb & 3u); /* k mod 4 (t = 1.5 2^(p-1) + k) */
+}
+
+/* sin x and cos x up to a common sign (those of x modulo pi, the
+ * direction of a line): (sin x, cos x) for k mod 4 in {0, 1}, their
+ * negatives for {2, 3}.  Returns that sign flag (k & 2, non-zero:
+ * negated).  A line's direction is all a bearing plane needs, so the
+ * estimators skip the negations (see planes.template.c). */
+static AOA_ALWAYS_INLINE unsigned SFX(sincos_line)(T x, T *s, T *c)
+{
+    T sp, cp;
+    const unsigned q = SFX(sincos_reduced)(x, &sp, &cp);
+    *s = (q & 1u) ? cp : sp;
+    *c = (q & 1u) ? -sp : cp;
+    return q & 2u;
+}
+
+/* sin x, cos x (step 4). */
+static inline void SFX(sincos_kernel)(T x, T *s, T *c)
+{
+    T sl, cl;
+    const unsigned neg = SFX(sincos_line)(x, &sl, &cl);
+    *s = neg ? -sl : sl;
+    *c = neg ? -cl : cl;
+}
+
+#ifdef AOA_SINCOS_PUBLIC
+#if !defined(NAN_T)
+#error "the aoa_sincos wrapper needs NAN_T"
+#endif
 void SFX(aoa_sincos)(T x, T *s, T *c)
 {
-    const int neg = x < LIT(0.0);
-    const T ax = neg ? -x : x;
-    unsigned j;
-    T y, t1, b, th, bv, e, tl, z, sp, cp, so, co;
-    T sh, hh, hl, ze, w, f;
-
     if (s == NULL || c == NULL) {
         return;
     }
-    if (!(ax <= SINCOS_LIMIT)) { /* also NaN and inf */
+    if (!SFX(angle_ok)(x)) { /* also NaN and inf */
         *s = NAN_T;
         *c = NAN_T;
         return;
     }
-    if (ax == LIT(0.0)) { /* sin(+-0) = +-0 exactly, as IEEE asks */
+    if (x == LIT(0.0)) { /* sin(+-0) = +-0 exactly, as IEEE asks */
         *s = x;
         *c = LIT(1.0);
         return;
     }
-    j = (unsigned)(ax * FOPI);
-    j = (j + 1u) & ~1u; /* up to even; y exact, as j < 2^24 */
-    y = (T)j;
-    j &= 7u;
-
-    t1 = ax - y * P1;              /* exact */
-    b = y * P2;                    /* exact */
-    th = t1 - b;                   /* TwoSum(t1, -b) = th + e exactly */
-    bv = t1 - th;
-    e = (t1 - (th + bv)) - (b - bv);
-    tl = REDUCE_TAIL(e, y);
-
-    z = th * th;
-    sp = POLY_SIN(z) * z * th;
-    sp = th + (tl + sp);
-    sh = th * SPLIT;               /* Veltkamp: th = hh + hl, half-width parts */
-    hh = sh - (sh - th);
-    hl = th - hh;
-    ze = ((hh * hh - z) + hh * hl + hl * hh) + hl * hl; /* th^2 - z, exact */
-    w = LIT(1.0) - LIT(0.5) * z;   /* Fast2Sum: w + f = 1 - z/2 exactly */
-    f = (LIT(1.0) - w) - LIT(0.5) * z;
-    cp = POLY_COS(z) * z * z;
-    cp = ((cp - LIT(0.5) * ze) - th * tl) + f;
-    cp = w + cp;
-
-    /* octant j in {0, 2, 4, 6}: x = j pi/4 + t */
-    if (j == 0u) {
-        so = sp;
-        co = cp;
-    } else if (j == 2u) {
-        so = cp;
-        co = -sp;
-    } else if (j == 4u) {
-        so = -sp;
-        co = -cp;
-    } else {
-        so = -cp;
-        co = sp;
-    }
-    *s = neg ? -so : so;
-    *c = co;
+    SFX(sincos_kernel)(x, s, c);
 }
-
-#undef T
-#undef SFX
-#undef LIT
-#undef NAN_T
-#undef SINCOS_LIMIT
-#undef FOPI
-#undef SPLIT
-#undef P1
-#undef P2
-#undef REDUCE_TAIL
-#undef POLY_SIN
-#undef POLY_COS
+#endif

@@ -15,6 +15,8 @@
 #error "state.template.c needs T, SFX, LIT and STATE"
 #endif
 
+#include <string.h> /* memcpy */
+
 #include "planes.template.c"
 
 aoa_status SFX(aoa_reset)(STATE *s)
@@ -29,25 +31,81 @@ aoa_status SFX(aoa_reset)(STATE *s)
         s->rhs[k] = LIT(0.0);
     }
     for (k = 0; k < 6; ++k) {
-        s->nrm[k] = LIT(0.0);
+        s->dd[k] = LIT(0.0);
     }
     return AOA_OK;
 }
 
+/* Store UAV i's planes (what CIS and MSD-WLS iterate over):
+ *   a = [sa, -ca, 0],  b_a = a . rel = sa rel_x - ca rel_y,
+ *   e = [se ca, se sa, -ce],  b_e = e . rel
+ * (the paper's a_thetai .. b_phii, with rel = u_m - origin). */
+static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(bearing) *b)
+{
+    const T *r = b->rel;
+    T e0 = b->se * b->ca, e1 = b->se * b->sa;
+    s->rel[i][0] = r[0];
+    s->rel[i][1] = r[1];
+    s->rel[i][2] = r[2];
+    s->az_n[i][0] = b->sa;
+    s->az_n[i][1] = -b->ca;
+    s->az_b[i] = b->sa * r[0] - b->ca * r[1];
+    s->el_n[i][0] = e0;
+    s->el_n[i][1] = e1;
+    s->el_n[i][2] = -b->ce;
+    s->el_b[i] = (e0 * r[0] + e1 * r[1]) - b->ce * r[2];
+}
+
+/*
+ * The one per-UAV loop of every path: build UAVs 0 .. m-1 (positions
+ * relative to origin), add them to *acc and, when s is not NULL, store
+ * their planes at s->m + i.  Stops at the first failing UAV and returns
+ * its status (*acc then holds the sums up to it; callers discard them).
+ * The sums live in locals through the loop and are written back once.
+ * One copy serves aoa_add (m = 1), the one-shot MSD-LS (s NULL: nothing
+ * stored) and the one-shot CIS and MSD-WLS.
+ */
+static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
+                             const T *az, const T *el, size_t m, STATE *s,
+                             SFX(sums) *acc)
+{
+    SFX(sums) a = *acc;
+    SFX(bearing) b;
+    size_t i;
+    aoa_status st = AOA_OK;
+    for (i = 0; i < m; ++i) {
+        st = SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
+        if (st != AOA_OK) {
+            break;
+        }
+        if (s != NULL) {
+            SFX(store_planes)(s, s->m + i, &b);
+        }
+        SFX(sums_add)(&a, &b);
+    }
+    *acc = a;
+    return st;
+}
+
 aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
 {
-    SFX(uav) u;
+    SFX(sums) a;
+    T p1[1][3];
     aoa_status st;
-    size_t i;
     if (s == NULL || pos == NULL) {
         return AOA_ERR_NULL;
     }
     if (s->m >= AOA_MAX_UAVS) {
         return AOA_ERR_TOO_MANY;
     }
-    /* The first UAV defines the origin; build into locals, commit last,
-     * so a rejected bearing leaves the state exactly as it was. */
-    st = SFX(make_uav)(s->m == 0 ? pos : s->origin, pos, az, el, &u);
+    /* The first UAV defines the origin; sum into locals, commit last, so
+     * a rejected bearing leaves the state exactly as it was (the planes
+     * slot at s->m is written only for an accepted one). */
+    memcpy(a.dd, s->dd, sizeof a.dd);
+    memcpy(a.rhs, s->rhs, sizeof a.rhs);
+    memcpy(p1[0], pos, sizeof p1[0]);
+    st = SFX(sweep)(s->m == 0 ? pos : s->origin, (const T(*)[3])p1, &az,
+                    &el, 1u, s, &a);
     if (st != AOA_OK) {
         return st;
     }
@@ -56,19 +114,9 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
         s->origin[1] = pos[1];
         s->origin[2] = pos[2];
     }
-    i = s->m;
-    s->rel[i][0] = u.rel[0];
-    s->rel[i][1] = u.rel[1];
-    s->rel[i][2] = u.rel[2];
-    s->az_n[i][0] = u.an[0];
-    s->az_n[i][1] = u.an[1];
-    s->az_b[i] = u.ab;
-    s->el_n[i][0] = u.en[0];
-    s->el_n[i][1] = u.en[1];
-    s->el_n[i][2] = u.en[2];
-    s->el_b[i] = u.eb;
-    SFX(add_planes)(s->nrm, s->rhs, u.an, u.an, u.ab, u.en, u.en, u.eb);
-    s->m = i + 1u;
+    memcpy(s->dd, a.dd, sizeof s->dd);
+    memcpy(s->rhs, a.rhs, sizeof s->rhs);
+    s->m = s->m + 1u;
     return AOA_OK;
 }
 
@@ -88,24 +136,34 @@ static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
     return AOA_OK;
 }
 
-/* The one-shot forms that need a state: check the arrays, then reset and
- * add every UAV (the first failing one decides the status). */
+/* The one-shot forms that need a state: check the arrays, then fill the
+ * state as aoa_add would, UAV by UAV (the same bits; the first failing UAV
+ * decides the status). */
 static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
                                   const T *el, size_t m, STATE *work,
                                   const void *out)
 {
-    size_t i;
+    SFX(sums) a;
     aoa_status st = SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && (work == NULL || out == NULL)) {
         st = AOA_ERR_NULL;
     }
-    if (st == AOA_OK) {
-        st = SFX(aoa_reset)(work);
+    if (st != AOA_OK) {
+        return st;
     }
-    for (i = 0; st == AOA_OK && i < m; ++i) {
-        st = SFX(aoa_add)(work, pos[i], az[i], el[i]);
+    (void)SFX(aoa_reset)(work);
+    SFX(sums_zero)(&a);
+    st = SFX(sweep)(pos[0], pos, az, el, m, work, &a);
+    if (st != AOA_OK) {
+        return st;
     }
-    return st;
+    work->m = m;
+    work->origin[0] = pos[0][0];
+    work->origin[1] = pos[0][1];
+    work->origin[2] = pos[0][2];
+    memcpy(work->dd, a.dd, sizeof work->dd);
+    memcpy(work->rhs, a.rhs, sizeof work->rhs);
+    return AOA_OK;
 }
 
 #endif /* AOA_STATE_TEMPLATE_C */

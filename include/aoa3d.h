@@ -40,8 +40,12 @@
  *    `angle1`/`angle2`: az = atan2(y_m - y_0, x_m - x_0)) or from the UAV to
  *    the source (az + pi, -el): both give the same two planes, so the same
  *    estimate up to the rounding of az + pi.
- *  - Accepted ranges: |az| <= 2 pi (::AOA_AZ_LIMIT), |el| <= pi/2 (the pi/2
- *    of the working precision).  Outside: ::AOA_ERR_RANGE.
+ *  - Any bearing is accepted: |az| <= 2 pi and |el| <= 2 pi, both bounded
+ *    by ::AOA_ANGLE_LIMIT_F32 / ::AOA_ANGLE_LIMIT_F64 (2 pi rounded to the
+ *    precision, compared exactly).  Outside (degrees passed as radians,
+ *    say): ::AOA_ERR_RANGE.  An elevation past the pole (|el| > pi/2, as
+ *    plain `el + noise` gives) is the same bearing as (az + pi, pi - el):
+ *    the same two planes up to sign, so the same estimate up to rounding.
  *
  * Naming scheme (every function exists as `_f32` and `_f64`; `<p>` below):
  *  - one-shot over arrays:        `aoa_<estimator>_<p>`  (aoa_msd_ls_f32,
@@ -137,9 +141,14 @@
 #define AOA_WLS_MIN_COS2_F32 1e-4f
 #define AOA_WLS_MIN_COS2_F64 1e-4
 
-/** Largest accepted |azimuth|, radians (2 pi). */
-#define AOA_AZ_LIMIT_F32 6.28318548f
-#define AOA_AZ_LIMIT_F64 6.283185307179586
+/** Largest accepted |azimuth| and |elevation|, radians: 2 pi rounded to
+ * the precision (float: up, 0x40C90FDB; double: down, 0x401921FB54442D18).
+ * The same bound for both angles and for aoa_sincos_f32() / _f64(). */
+#define AOA_ANGLE_LIMIT_F32 6.28318548f
+#define AOA_ANGLE_LIMIT_F64 6.283185307179586
+/** Former names of ::AOA_ANGLE_LIMIT_F32 / _F64 (the azimuth's bound). */
+#define AOA_AZ_LIMIT_F32 AOA_ANGLE_LIMIT_F32
+#define AOA_AZ_LIMIT_F64 AOA_ANGLE_LIMIT_F64
 
 #if AOA_MAX_UAVS < AOA_MIN_UAVS || AOA_MAX_UAVS > 65536
 #error "AOA_MAX_UAVS must be in [2, 65536]"
@@ -170,8 +179,8 @@ typedef enum aoa_status {
                                        ::AOA_MAX_UAVS (Python:
                                        pyaoa.MAX_UAVS) */
     AOA_ERR_NONFINITE = -4,       /**< NaN or infinity in an input */
-    AOA_ERR_RANGE = -5,           /**< azimuth beyond +-2 pi or elevation
-                                       beyond +-pi/2 */
+    AOA_ERR_RANGE = -5,           /**< azimuth or elevation beyond +-2 pi
+                                       (degrees passed as radians?) */
     AOA_ERR_ILL_CONDITIONED = -6, /**< the bearings do not fix a point
                                        (UAVs collinear with the source,
                                        identical bearings, a far source
@@ -212,8 +221,11 @@ const char *aoa_status_name(int status);
 typedef struct aoa_state_f32 {
     size_t m;                     /**< UAVs added */
     float origin[3];              /**< first UAV's position */
-    float nrm[6];                 /**< normal matrix N: xx xy xz yy yz zz */
-    float rhs[3];                 /**< right-hand side A^T b */
+    float dd[6];                  /**< sum of d d^T over the unit bearing
+                                       directions d: xx xy xz yy yz zz
+                                       (MSD-LS's N = m I - dd) */
+    float rhs[3];                 /**< right-hand side A^T b = sum of
+                                       rel - d (d . rel) */
     float rel[AOA_MAX_UAVS][3];   /**< UAV position minus origin */
     float az_n[AOA_MAX_UAVS][2];  /**< azimuth-plane normal (x, y) */
     float az_b[AOA_MAX_UAVS];     /**< azimuth-plane offset */
@@ -225,7 +237,7 @@ typedef struct aoa_state_f32 {
 typedef struct aoa_state_f64 {
     size_t m;
     double origin[3];
-    double nrm[6];
+    double dd[6];
     double rhs[3];
     double rel[AOA_MAX_UAVS][3];
     double az_n[AOA_MAX_UAVS][2];
@@ -299,16 +311,16 @@ aoa_status aoa_reset_f32(aoa_state_f32 *s);
 aoa_status aoa_reset_f64(aoa_state_f64 *s);
 
 /**
- * Add one UAV's bearing to a state (float).  Costs one sincos pair per
- * angle and 17 multiply-adds; the normal equations are updated at once, so
+ * Add one UAV's bearing to a state (float).  Costs a sine and cosine per
+ * angle and about 30 multiply-adds; the normal equations are updated at once, so
  * the solves below cost O(1) (MSD-LS) or O(K m) (CIS, MSD-WLS).
  * @param[in,out] s  state (not NULL)
  * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
  * @param[in] az     azimuth, rad, |az| <= 2 pi
- * @param[in] el     elevation, rad, |el| <= pi/2
+ * @param[in] el     elevation, rad, |el| <= 2 pi
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
  *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE, ::AOA_ERR_OVERFLOW
- *         (position minus origin overflows).  On error the state is
+ *         (the offset d . (pos - origin) overflows).  On error the state is
  *         unchanged.
  */
 aoa_status aoa_add_f32(aoa_state_f32 *s, const float pos[3], float az,
@@ -320,10 +332,10 @@ aoa_status aoa_add_f32(aoa_state_f32 *s, const float pos[3], float az,
  * @param[in,out] s  state (not NULL)
  * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
  * @param[in] az     azimuth, rad, |az| <= 2 pi
- * @param[in] el     elevation, rad, |el| <= pi/2
+ * @param[in] el     elevation, rad, |el| <= 2 pi
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
  *         ::AOA_ERR_NONFINITE, ::AOA_ERR_RANGE, ::AOA_ERR_OVERFLOW
- *         (position minus origin overflows).  On error the state is
+ *         (the offset d . (pos - origin) overflows).  On error the state is
  *         unchanged.
  */
 aoa_status aoa_add_f64(aoa_state_f64 *s, const double pos[3], double az,
@@ -460,7 +472,7 @@ aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
  * aoa_solve_msd_ls_f32().
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[out] out   position {x, y, z}, length unit (not NULL)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
@@ -478,7 +490,7 @@ aoa_status aoa_msd_ls_f32(const float pos[][3], const float az[],
  * bits as reset + add each UAV + aoa_solve_msd_ls_f64().
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[out] out   position {x, y, z}, length unit (not NULL)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
@@ -496,7 +508,7 @@ aoa_status aoa_msd_ls_f64(const double pos[][3], const double az[],
  * static on a microcontroller; its previous contents do not matter).
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[in] iterations  K, as aoa_solve_cis_f32()
  * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f32()
@@ -519,7 +531,7 @@ aoa_status aoa_cis_f32(const float pos[][3], const float az[],
  * contents do not matter).
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[in] iterations  K, as aoa_solve_cis_f64()
  * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f64()
@@ -540,7 +552,7 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
  * aoa_solve_msd_wls_f32(), into `work`, scratch the caller owns.
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[in] passes  P, as aoa_solve_msd_wls_f32()
  * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
@@ -563,7 +575,7 @@ aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
  * scratch the caller owns.
  * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
  * @param[in] az     m azimuths, rad, |az| <= 2 pi (not NULL)
- * @param[in] el     m elevations, rad, |el| <= pi/2 (not NULL)
+ * @param[in] el     m elevations, rad, |el| <= 2 pi (not NULL)
  * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
  * @param[in] passes  P, as aoa_solve_msd_wls_f64()
  * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
@@ -586,14 +598,13 @@ aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
 
 /**
  * sin and cos of x (float), identical bits on every IEEE-754 target.
- * Cody-Waite reduction by pi/4 carried in two words, Cephes minimax
- * polynomials, an exactly formed 1 - t^2/2 for the cosine.
- * Accuracy for |x| <= 2 pi, measured by tests/c/test_sincos.c against a
- * double reference: below 1 ulp (figures in the README).  sin(+-0) = +-0.
- * For 2 pi < |x| <= 2048 the results are still deterministic but less
- * accurate (measured up to about 6 ulp).
+ * One Cody-Waite step by pi/2 (three-part constant), Cephes minimax
+ * polynomials, branch-free quadrant selection; the estimators inline the
+ * same kernel.  Accuracy for |x| <= ::AOA_ANGLE_LIMIT_F32, measured by
+ * tests/c/test_sincos.c against a double reference: within 2 ulp (figures
+ * in the README).  sin(+-0) = +-0.
  * No status: if s or c is NULL nothing is written; NaN, infinities and
- * |x| > 2048 give NaN in both.
+ * |x| > ::AOA_ANGLE_LIMIT_F32 give NaN in both.
  * @param[in] x   angle, rad
  * @param[out] s  sin x
  * @param[out] c  cos x
@@ -602,10 +613,10 @@ void aoa_sincos_f32(float x, float *s, float *c);
 
 /**
  * sin and cos of x (double).  Double-precision twin of the _f32 function
- * above: the same scheme, measured against a long double reference: below 1
- * ulp for |x| <= 2 pi; deterministic but less accurate (up to about 2.5
- * ulp) for 2 pi < |x| <= 524288.  No status: if s or c is NULL nothing is
- * written; NaN, infinities and |x| > 524288 give NaN in both.
+ * above: the same scheme, measured against a long double reference: within
+ * 2 ulp for |x| <= ::AOA_ANGLE_LIMIT_F64.  No status: if s or c is NULL
+ * nothing is written; NaN, infinities and |x| > ::AOA_ANGLE_LIMIT_F64 give
+ * NaN in both.
  * @param[in] x   angle, rad
  * @param[out] s  sin x
  * @param[out] c  cos x

@@ -293,6 +293,59 @@ static void SFX(test_bearing_direction)(void)
     }
 }
 
+/* |a - b| <= TOL * scale for each of n components. */
+static void SFX(check_close)(const char *what, const T *a, const T *b, int n,
+                             double scale)
+{
+    int k;
+    for (k = 0; k < n; ++k) {
+        CHECK_MSG(fabs((double)a[k] - (double)b[k]) <= TOL * scale,
+                  "%s: %g vs %g", what, (double)a[k], (double)b[k]);
+    }
+}
+
+/* An elevation past the pole, (az, el) with |el| > pi/2, is the bearing
+ * (az + pi, pi - el): noisy bearings folded either way give the same
+ * estimate, to rounding, for every estimator. */
+static void SFX(test_past_pole)(void)
+{
+    static SFX(scene) s, f;
+    static STATE w;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    const double src[3] = {1.0, 2.0, -3.0};
+    const double pi = 3.14159265358979323846;
+    SFX(outcis) ca, cb;
+    SFX(outwls) wa, wb;
+    T a[3], b[3];
+    size_t i;
+    SFX(cube_scene)(&s, 10, 50.0, zero, src);
+    f = s;
+    for (i = 0; i < s.m; ++i) { /* a UAV below the source, looking up */
+        const double el = (double)s.el[i] + 0.01 * (double)(i % 3);
+        const double past = el >= 0.0 ? pi - el : -pi - el; /* |.| > pi/2 */
+        s.el[i] = (T)el;
+        f.el[i] = (T)past;
+        f.az[i] = (T)((double)s.az[i] + (s.az[i] < (T)0.0 ? pi : -pi));
+    }
+    CHECK(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m, a) ==
+          AOA_OK);
+    CHECK(SFX(aoa_msd_ls)((const T(*)[3])f.pos, f.az, f.el, f.m, b) ==
+          AOA_OK);
+    SFX(check_close)("past pole, MSD-LS", a, b, 3, s.scale);
+    CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 3u, NULL, &w,
+                       &ca.r) == AOA_OK);
+    CHECK(SFX(aoa_cis)((const T(*)[3])f.pos, f.az, f.el, f.m, 3u, NULL, &w,
+                       &cb.r) == AOA_OK);
+    SFX(check_close)("past pole, CIS", ca.r.position, cb.r.position, 3,
+                     s.scale);
+    CHECK(SFX(aoa_msd_wls)((const T(*)[3])s.pos, s.az, s.el, s.m, 1u, NULL,
+                           &w, &wa.r) == AOA_OK);
+    CHECK(SFX(aoa_msd_wls)((const T(*)[3])f.pos, f.az, f.el, f.m, 1u, NULL,
+                           &w, &wb.r) == AOA_OK);
+    SFX(check_close)("past pole, MSD-WLS", wa.r.position, wb.r.position, 3,
+                     s.scale);
+}
+
 /* CIS with K = 0 is MSD-LS exactly; K = 0 with init returns init. */
 static void SFX(test_cis_k0)(void)
 {
@@ -418,14 +471,16 @@ static void SFX(test_statuses)(void)
         CHECK(SFX(aoa_add)(&st, s.pos[1], LIT(6.3), s.el[1]) == AOA_ERR_RANGE);
         CHECK(SFX(aoa_add)(&st, s.pos[1], LIT(-6.3), s.el[1]) ==
               AOA_ERR_RANGE);
-        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(1.571)) ==
+        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(6.3)) ==
               AOA_ERR_RANGE);
-        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(-1.571)) ==
+        CHECK(SFX(aoa_add)(&st, s.pos[1], s.az[1], LIT(-6.3)) ==
               AOA_ERR_RANGE);
         CHECK(memcmp(&before, &st, sizeof st) == 0);
-        /* the limits themselves are accepted */
-        CHECK(SFX(aoa_add)(&st, s.pos[1], AZ_LIMIT, HALF_PI) == AOA_OK);
-        CHECK(SFX(aoa_add)(&st, s.pos[2], -AZ_LIMIT, -HALF_PI) == AOA_OK);
+        /* the limits themselves are accepted, past the pole too */
+        CHECK(SFX(aoa_add)(&st, s.pos[1], AZ_LIMIT, AZ_LIMIT) == AOA_OK);
+        CHECK(SFX(aoa_add)(&st, s.pos[2], -AZ_LIMIT, -AZ_LIMIT) == AOA_OK);
+        CHECK(SFX(aoa_add)(&st, s.pos[3], LIT(1.0), HALF_PI + LIT(0.5)) ==
+              AOA_OK);
 
         /* one-shot: a NaN in the third UAV */
         s.el[2] = nan;
@@ -652,6 +707,7 @@ static void SFX(run_all)(void)
     SFX(test_wls)();
     SFX(test_geometries)();
     SFX(test_bearing_direction)();
+    SFX(test_past_pole)();
     SFX(test_cis_k0)();
     SFX(test_statuses)();
 }

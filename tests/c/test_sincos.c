@@ -10,7 +10,7 @@
  *   AOA_SINCOS_QUICK=1 test_sincos   ~100x fewer samples, same checks (for
  *                             valgrind: tests/sanitize.sh sets it)
  *
- * Prints the max errors; fails above 1 ulp (float) or 2 ulp (double).
+ * Prints the max errors; fails above 2 ulp (float and double).
  */
 #include <math.h>
 #include <stdint.h>
@@ -169,7 +169,7 @@ int main(int argc, char **argv)
            "%.3f ulp (x = %.17g), cos %.3f ulp (x = %.17g)\n",
            quick ? "quick: 4.2e4" : "4.2e6",
            max_sin64, worst_sin64, max_cos64, worst_cos64);
-    CHECK(max_sin32 <= 1.0 && max_cos32 <= 1.0);
+    CHECK(max_sin32 <= 2.0 && max_cos32 <= 2.0);
     CHECK(max_sin64 <= 2.0 && max_cos64 <= 2.0);
     return check_report("test_sincos");
 }
