@@ -18,9 +18,10 @@ Inputs batch and broadcast over leading dimensions (``(..., M, 3)``,
 :class:`AOAError` (a ``ValueError``), or with ``on_error="nan"`` give NaN and
 per-case ``status`` codes.
 
-Submodules (pure NumPy, loaded on first access): ``pyaoa.reference`` (the
-bit-exact NumPy reference), ``pyaoa.scenario``, ``pyaoa.crlb``,
-``pyaoa.baselines``.  Command line: ``python -m pyaoa locate FILE.csv``.
+Submodule (pure NumPy, loaded on first access): ``pyaoa.reference``, the
+bit-exact NumPy reference.  Command line: ``python -m pyaoa locate FILE.csv``.
+The paper study (scenario, CRLB, baselines) is the separate package
+``pyaoa_study`` in the repository's ``study/`` folder, outside the wheel.
 """
 
 # In a source checkout (``python -m pyaoa ...`` from the repository root)
@@ -93,12 +94,12 @@ __all__ = [
     "ERR_SIGMA",
 ]
 
-_SUBMODULES = ("reference", "scenario", "crlb", "baselines", "cli")
+_SUBMODULES = ("reference", "cli")
 _NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "MAX_UAVS", "MAX_ITERATIONS",
                "MAX_PASSES", "MIN_UAVS")
 
 
-def __getattr__(name):
+def __getattr__(name: str):
     # Lazy submodules: ``pyaoa.reference`` etc. are imported on first use, so
     # that ``import pyaoa`` stays cheap and no import cycle can arise.
     if name in _SUBMODULES:

@@ -44,12 +44,23 @@ py.install_sources(
     '_status.py',
     '_status_table.py',
     'cli.py',
-    'reference.py',
     'bench.py',
     'cli_bench.py',
     version_py,
   ],
   subdir: 'pyaoa',
+)
+
+py.install_sources(
+  [
+    'reference/__init__.py',
+    'reference/_msd.py',
+    'reference/_planes.py',
+    'reference/_precision.py',
+    'reference/_sincos.py',
+    'reference/_wls.py',
+  ],
+  subdir: 'pyaoa/reference',
 )
 
 py.install_sources(
