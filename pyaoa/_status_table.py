@@ -36,7 +36,7 @@ STATUS_MEANINGS = {
     ERR_TOO_FEW: 'fewer than 2 UAVs (AOA_MIN_UAVS)',
     ERR_TOO_MANY: 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
     ERR_NONFINITE: 'NaN or infinity in an input',
-    ERR_RANGE: 'azimuth beyond +-2 pi or elevation beyond +-pi/2',
+    ERR_RANGE: 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
     ERR_ILL_CONDITIONED: 'the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN',
     ERR_ITERATIONS: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
     ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',

@@ -10,7 +10,7 @@ from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare
 from .._result import CISResult, MSDResult
 from ._planes import (Planes, dist2, fail, finish_status, input_status,
-                      invert, masked, nan, plane_sums, residuals, symv,
+                      invert, ls_normal_eq, masked, nan, residuals, symv,
                       to_world, uav_sums)
 from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
 
@@ -31,7 +31,7 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         p, s, status = input_status(pre)
         pos = nan(p, (n, 3))
         if s is not None and n:
-            nrm, rhs = plane_sums(p, s)
+            nrm, rhs = ls_normal_eq(p, s)
             inv, ok = invert(p, nrm)
             status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
             out, ok = to_world(s, symv(inv, rhs))
@@ -93,7 +93,7 @@ def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
                init: Optional[np.ndarray]):
     """aoa_solve_cis after its argument checks: (status, outputs) with the
     outputs position (3 arrays), radius, sigma2_paper, sigma2."""
-    nrm, rhs = plane_sums(p, s)
+    nrm, rhs = ls_normal_eq(p, s)
     inv, ok = invert(p, nrm)
     status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
     ls = symv(inv, rhs)  # MSD-LS

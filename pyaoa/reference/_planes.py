@@ -1,6 +1,12 @@
-"""What the estimators share (``csrc/estimators.template.c``): the planes of
-every UAV (``make_uav``), their normal-equation sums, the 3x3 inverse,
-residuals, and the per-case status bookkeeping."""
+"""What the estimators share (``csrc/planes.template.c``,
+``csrc/state.template.c``): every UAV's direction and planes
+(``make_bearing``, ``store_planes``), the normal-equation sums, the 3x3
+inverse, residuals, and the per-case status bookkeeping.
+
+As in C, sines and cosines are taken up to sign (``sincos_line``) and the
+azimuth's sign moves to cos el, so directions and planes may come out
+negated; every use of them is invariant under that, bit for bit (see
+"Signs" in ``csrc/planes.template.c``)."""
 
 from __future__ import annotations
 
@@ -13,7 +19,7 @@ from .. import _status as st
 from .._args import Prepared
 from ._precision import (MAX_UAVS, MIN_UAVS, Prec, absval, check_dtypes,
                          finite, prec_of)
-from ._sincos import sincos_prec
+from ._sincos import sincos_line
 
 
 @dataclass(frozen=True)
@@ -21,7 +27,8 @@ class Planes:
     """The state of N cases, what ``aoa_add`` stores, as (M, N) arrays (the
     origin ``o*`` is (N,)): UAV positions relative to the first UAV, the
     azimuth plane ``a0 x + a1 y = ab`` and the elevation plane
-    ``e0 x + e1 y + e2 z = eb`` of every UAV."""
+    ``e0 x + e1 y + e2 z = eb`` of every UAV; its unit direction
+    ``d0, d1, d2`` and offset ``t = d . rel``."""
 
     ox: np.ndarray
     oy: np.ndarray
@@ -36,6 +43,10 @@ class Planes:
     e1: np.ndarray
     e2: np.ndarray
     eb: np.ndarray
+    d0: np.ndarray
+    d1: np.ndarray
+    d2: np.ndarray
+    t: np.ndarray
 
     @property
     def m(self) -> int:
@@ -58,8 +69,9 @@ def first_code(code):
 
 
 def make_planes(p: Prec, pos, az, el) -> Tuple[Planes, np.ndarray]:
-    """make_uav for every UAV of every case; returns (Planes, status)
-    with status the first failing UAV's code per case (0 if none)."""
+    """make_bearing and store_planes for every UAV of every case; returns
+    (Planes, status) with status the first failing UAV's code per case (0
+    if none)."""
     px = np.ascontiguousarray(pos[:, :, 0].T)  # (M, N)
     py = np.ascontiguousarray(pos[:, :, 1].T)
     pz = np.ascontiguousarray(pos[:, :, 2].T)
@@ -69,23 +81,43 @@ def make_planes(p: Prec, pos, az, el) -> Tuple[Planes, np.ndarray]:
 
     nonfinite = ~(finite(px) & finite(py) & finite(pz) & finite(azt)
                   & finite(elt))
-    out_of_range = (absval(azt) > p.AZ_LIMIT) | (absval(elt) > p.HALF_PI)
+    out_of_range = ((absval(azt) > p.ANGLE_LIMIT)
+                    | (absval(elt) > p.ANGLE_LIMIT))
 
+    sa, ca, neg = sincos_line(p, azt)
+    se, ce, _ = sincos_line(p, elt)
+    ce = np.where(neg, -ce, ce)
     r0, r1, r2 = px - ox, py - oy, pz - oz
-    sa, ca = sincos_prec(p, azt)
-    se, ce = sincos_prec(p, elt)
-    a0, a1 = sa, -ca
-    ab = a0 * r0 + a1 * r1
-    e0, e1, e2 = se * ca, se * sa, -ce
-    eb = (e0 * r0 + e1 * r1) + e2 * r2
-    overflow = ~(finite(ab) & finite(eb))
-    check_dtypes(p, r0, a0, a1, ab, e0, e1, e2, eb)
+    d0, d1, d2 = ce * ca, ce * sa, se
+    t = (d0 * r0 + d1 * r1) + d2 * r2
+    overflow = ~finite(t)
+    e0, e1 = se * ca, se * sa
+    ab = sa * r0 - ca * r1
+    eb = (e0 * r0 + e1 * r1) - ce * r2
+    check_dtypes(p, r0, sa, ca, ab, e0, e1, ce, eb, d0, t)
 
     code = np.where(nonfinite, st.ERR_NONFINITE,
                     np.where(out_of_range, st.ERR_RANGE,
                              np.where(overflow, st.ERR_OVERFLOW, st.OK)))
-    s = Planes(ox, oy, oz, r0, r1, r2, a0, a1, ab, e0, e1, e2, eb)
+    s = Planes(ox, oy, oz, r0, r1, r2, sa, -ca, ab, e0, e1, -ce, eb,
+               d0, d1, d2, t)
     return s, first_code(code).astype(np.int32)
+
+
+def ls_normal_eq(p: Prec, s: Planes):
+    """MSD-LS's normal equations (C sums_add, then ls_normal):
+    N = m I - sum d d^T (xx xy xz yy yz zz), rhs = sum (rel - d t)."""
+    terms = np.stack([s.d0 * s.d0, s.d0 * s.d1, s.d0 * s.d2, s.d1 * s.d1,
+                      s.d1 * s.d2, s.d2 * s.d2, s.r0 - s.d0 * s.t,
+                      s.r1 - s.d1 * s.t, s.r2 - s.d2 * s.t])  # (9, M, N)
+    check_dtypes(p, terms)
+    acc = np.zeros((9, terms.shape[2]), p.t)
+    for i in range(terms.shape[1]):
+        acc = acc + terms[:, i]
+    mm = p.t(s.m)
+    dd = acc[:6]
+    nrm = (mm - dd[0], -dd[1], -dd[2], mm - dd[3], -dd[4], mm - dd[5])
+    return nrm, tuple(acc[6:])
 
 
 def uav_sums(p: Prec, az_terms, el_terms, az_rows=None, el_rows=None):
@@ -108,7 +140,7 @@ def uav_sums(p: Prec, az_terms, el_terms, az_rows=None, el_rows=None):
 
 def plane_sums(p: Prec, s: Planes, wa=None, we=None, with_rhs=True):
     """``sum_j w_j a_j a_j^T`` (and ``sum_j w_j a_j b_j``) over the 2M planes:
-    C ``accumulate`` (weights None), ``weighted_normal`` (w = rho2 / q) and
+    C ``add_planes`` from ``weighted_normal`` (w = rho2 / q) and
     the middle of ``ls_sandwich`` (w = q / rho2, no right-hand side).  Each
     term is ``(w a_k) a_l``, as C computes it.  Accumulators: N (xx xy xz
     yy yz zz), then A^T b.  Returns (nrm6, rhs3 or None)."""

@@ -33,24 +33,21 @@ class Prec:
             setattr(self, name, t(value))
 
 
-# Values exactly as written in csrc/sincos.c, aoa_f32.c, aoa_f64.c, aoa3d.h.
-# The sincos polynomial coefficients keep the sign they have in the C
-# source's POLY_SIN / POLY_COS (subtracted ones are stored positive).
+# Values exactly as written in csrc/sincos_consts.h, aoa_f32.c, aoa_f64.c,
+# aoa3d.h.  The sincos polynomial coefficients keep the sign they have in
+# the C source's POLY_SIN / POLY_COS (subtracted ones are stored positive).
 F32 = Prec(
     np.float32,
     ZERO=0.0, ONE=1.0, TWO=2.0, THREE=3.0, HALF=0.5,
-    SINCOS_LIMIT=2048.0,
-    FOPI=1.27323954,
-    SPLIT=4097.0,
-    P1=0.785400390625,
-    P2=-2.226792275905609e-06,
-    P3=-4.353069016360678e-10,
-    P4=3.111400026512001e-14,
-    P5=2.860594458229364e-18,
+    INV_PIO2=float.fromhex("0x1.45f306p-1"),
+    ROUND=float.fromhex("0x1.8p23"),
+    PIO2_1=float.fromhex("0x1.921fbp0"),
+    PIO2_2=float.fromhex("0x1.5110bp-22"),
+    PIO2_3=float.fromhex("0x1.184698p-44"),
     S0=-1.9515295891e-4, S1=8.3321608736e-3, S2=1.6666654611e-1,
     C0=2.443315711809948e-5, C1=1.388731625493765e-3, C2=4.166664568298827e-2,
     RCOND_MIN=1e-5,
-    AZ_LIMIT=6.28318548,
+    ANGLE_LIMIT=6.28318548,
     HALF_PI=1.57079637,
     NAN=np.nan,
 )
@@ -61,13 +58,11 @@ F32.MIN_COS2 = np.float32(1e-4)  # AOA_WLS_MIN_COS2_F32
 F64 = Prec(
     np.float64,
     ZERO=0.0, ONE=1.0, TWO=2.0, THREE=3.0, HALF=0.5,
-    SINCOS_LIMIT=524288.0,
-    FOPI=1.2732395447351628,
-    SPLIT=134217729.0,
-    P1=0.7853981633670628,
-    P2=3.038550253151983e-11,
-    P3=1.0111331243555832e-21,
-    P4=4.23921383018445e-32,
+    INV_PIO2=float.fromhex("0x1.45f306dc9c883p-1"),
+    ROUND=float.fromhex("0x1.8p52"),
+    PIO2_1=float.fromhex("0x1.921fb54442d18p+0"),
+    PIO2_2=float.fromhex("0x1.1a62633145c00p-54"),
+    PIO2_3=float.fromhex("0x1.b839a252049c1p-104"),
     S0=1.58962301576546568060e-10, S1=2.50507477628578072866e-8,
     S2=2.75573136213857245213e-6, S3=1.98412698295895385996e-4,
     S4=8.33333333332211858878e-3, S5=1.66666666666666307295e-1,
@@ -75,7 +70,7 @@ F64 = Prec(
     C2=2.75573141792967388112e-7, C3=2.48015872888517045348e-5,
     C4=1.38888888888730564116e-3, C5=4.16666666666665929218e-2,
     RCOND_MIN=1e-10,
-    AZ_LIMIT=6.283185307179586,
+    ANGLE_LIMIT=6.283185307179586,
     HALF_PI=1.5707963267948966,
     NAN=np.nan,
 )
@@ -85,13 +80,12 @@ F64.MIN_COS2 = np.float64(1e-4)  # AOA_WLS_MIN_COS2_F64
 # Bit patterns of the float32 constants as gcc rounds the C literals (a
 # decimal -> double -> float conversion could in principle round twice).
 F32_BITS = {
-    "FOPI": 0x3FA2F983, "P1": 0x3F491000, "P2": 0xB6157000,
-    "P3": 0xAFEF5000, "P4": 0x290C2000, "P5": 0x2253131A,
+    "INV_PIO2": 0x3F22F983, "ROUND": 0x4B400000, "PIO2_1": 0x3FC90FD8,
+    "PIO2_2": 0x34A88858, "PIO2_3": 0x298C234C,
     "S0": 0xB94CA1F9, "S1": 0x3C08839E, "S2": 0x3E2AAAA3,
     "C0": 0x37CCF5CE, "C1": 0x3AB6061A, "C2": 0x3D2AAAA5,
     "RCOND_MIN": 0x3727C5AC, "RCOND_MIN2": 0x2EDBE6FE,
-    "AZ_LIMIT": 0x40C90FDB, "HALF_PI": 0x3FC90FDB,
-    "SINCOS_LIMIT": 0x45000000, "SPLIT": 0x45800800, "NAN": 0x7FC00000,
+    "ANGLE_LIMIT": 0x40C90FDB, "HALF_PI": 0x3FC90FDB, "NAN": 0x7FC00000,
     "MIN_COS2": 0x38D1B717,
 }
 for _name, _bits in F32_BITS.items():

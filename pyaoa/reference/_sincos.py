@@ -1,66 +1,55 @@
-"""``aoa_sincos_f32`` / ``aoa_sincos_f64`` (``csrc/sincos.template.c``,
-constants in ``csrc/sincos.c``), operation for operation."""
+"""``aoa_sincos_f32`` / ``aoa_sincos_f64`` and the kernels the estimators
+inline (``csrc/sincos.template.c``, constants in ``csrc/sincos_consts.h``),
+operation for operation."""
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._precision import F32, Prec, check_dtypes, prec_of
+from ._precision import F32, Prec, absval, check_dtypes, prec_of
+
+
+def _reduced(p: Prec, x: np.ndarray):
+    """C sincos_reduced: (sin r, cos r, k mod 4), r = x - k pi/2."""
+    t = x * p.INV_PIO2 + p.ROUND
+    k = t - p.ROUND
+    bits = t.view(np.uint32 if p is F32 else np.uint64)
+    q = (bits & 3).astype(np.uint32)  # k mod 4, from the low bits of t
+    r = x - k * p.PIO2_1  # exact
+    r = r - k * p.PIO2_2
+    r = r - k * p.PIO2_3
+    z = r * r
+    if p is F32:  # POLY_SIN(z), POLY_COS(z)
+        ps = (p.S0 * z + p.S1) * z - p.S2
+        pc = (p.C0 * z - p.C1) * z + p.C2
+    else:
+        ps = ((((p.S0 * z - p.S1) * z + p.S2) * z - p.S3) * z + p.S4) * z - p.S5
+        pc = ((((p.C0 * z + p.C1) * z - p.C2) * z + p.C3) * z - p.C4) * z + p.C5
+    sp = r + (r * z) * ps
+    cp = (p.ONE - p.HALF * z) + (z * z) * pc
+    return sp, cp, q
+
+
+def sincos_line(p: Prec, x: np.ndarray):
+    """C sincos_line: sin x, cos x up to a common sign (that of x modulo
+    pi), and the flag (True: negated)."""
+    sp, cp, q = _reduced(p, x)
+    odd = (q & 1) != 0
+    s = np.where(odd, cp, sp)
+    c = np.where(odd, -sp, cp)
+    return s, c, (q & 2) != 0
 
 
 def sincos_prec(p: Prec, x: np.ndarray):
-    """aoa_sincos_f32 / aoa_sincos_f64 (csrc/sincos.template.c) on an
-    array of the precision."""
-    neg = x < p.ZERO
-    ax = np.where(neg, -x, x)
-    ok = ax <= p.SINCOS_LIMIT  # False for NaN, inf and beyond the limit
-    zero = ax == p.ZERO  # sin(+-0) = +-0 (= x), cos = 1
-    axs = np.where(ok, ax, p.ZERO)  # keep the integer conversion defined
-    j = (axs * p.FOPI).astype(np.uint32)  # C (unsigned): truncation
-    y = j.astype(p.t)
-    odd = (j & np.uint32(1)) != 0
-    j = np.where(odd, j + np.uint32(1), j)
-    y = np.where(odd, y + p.ONE, y)
-    j = j & np.uint32(7)
-
-    t1 = axs - y * p.P1  # exact
-    b = y * p.P2  # exact
-    th = t1 - b  # TwoSum(t1, -b) = th + e
-    bv = t1 - th
-    e = (t1 - (th + bv)) - (b - bv)
-    if p is F32:  # REDUCE_TAIL
-        tl = ((e - y * p.P3) - y * p.P4) - y * p.P5
-    else:
-        tl = (e - y * p.P3) - y * p.P4
-
-    z = th * th
-    if p is F32:  # POLY_SIN(z) * z * th
-        sp = ((p.S0 * z + p.S1) * z - p.S2) * z * th
-    else:
-        sp = (((((p.S0 * z - p.S1) * z + p.S2) * z - p.S3) * z + p.S4) * z
-              - p.S5) * z * th
-    sp = th + (tl + sp)
-    sh = th * p.SPLIT  # Veltkamp split th = hh + hl
-    hh = sh - (sh - th)
-    hl = th - hh
-    ze = ((hh * hh - z) + hh * hl + hl * hh) + hl * hl  # th^2 - z, exact
-    w = p.ONE - p.HALF * z  # Fast2Sum: w + f = 1 - z/2
-    f = (p.ONE - w) - p.HALF * z
-    if p is F32:  # POLY_COS(z) * z * z
-        cp = ((p.C0 * z - p.C1) * z + p.C2) * z * z
-    else:
-        cp = (((((p.C0 * z + p.C1) * z - p.C2) * z + p.C3) * z - p.C4) * z
-              + p.C5) * z * z
-    cp = ((cp - p.HALF * ze) - th * tl) + f
-    cp = w + cp
-
-    # octant j in {0, 2, 4, 6}
-    so = np.where(j == 0, sp, np.where(j == 2, cp, np.where(j == 4, -sp, -cp)))
-    co = np.where(j == 0, cp, np.where(j == 2, -sp, np.where(j == 4, -cp, sp)))
-    s = np.where(neg, -so, so)
+    """aoa_sincos_f32 / aoa_sincos_f64 on an array of the precision."""
+    ok = absval(x) <= p.ANGLE_LIMIT  # False for NaN, inf and beyond
+    zero = x == p.ZERO  # sin(+-0) = +-0 (= x), cos = 1
+    sl, cl, neg = sincos_line(p, np.where(ok, x, p.ZERO))
+    s = np.where(neg, -sl, sl)
+    c = np.where(neg, -cl, cl)
     s = np.where(zero, x, s)
-    c = np.where(zero, p.ONE, co)
+    c = np.where(zero, p.ONE, c)
     s = np.where(ok, s, p.NAN)
     c = np.where(ok, c, p.NAN)
     check_dtypes(p, s, c)
@@ -72,8 +61,8 @@ def sincos(x: ArrayLike):
 
     float32 (and float16) input runs the float32 algorithm, anything else
     float64.  Returns ``(s, c)``, arrays of the shape of ``x`` (0-d for a
-    scalar).  NaN, +-inf and ``|x|`` beyond 2048 (float32) / 524288
-    (float64) give NaN in both.
+    scalar).  NaN, +-inf and ``|x|`` beyond ``AOA_ANGLE_LIMIT`` (2 pi
+    rounded to the precision) give NaN in both.
     """
     a = np.asarray(x)
     if a.dtype == np.float16:
@@ -83,4 +72,3 @@ def sincos(x: ArrayLike):
     p = prec_of(a.dtype)
     with np.errstate(all="ignore"):
         return sincos_prec(p, a)
-

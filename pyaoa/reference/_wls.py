@@ -10,8 +10,8 @@ from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare, prepare_sigma
 from .._result import WLSResult
 from ._planes import (Planes, fail, finish_status, first_code, input_status,
-                      invert, masked, nan, plane_sums, residuals, sym_full,
-                      symv, to_world, uav_sums)
+                      invert, ls_normal_eq, masked, nan, plane_sums,
+                      residuals, sym_full, symv, to_world, uav_sums)
 from ._precision import MAX_PASSES, Prec, finite
 
 
@@ -89,7 +89,7 @@ def _wls_passes(p: Prec, s: Planes, status, n_pass: int, va, ve):
     P = 0, for the sandwich covariance).  Returns (status, u, uw, ur, iw,
     rho2): the estimate, the point the last weights came from, the point of
     the residuals, the covariance's inverse matrix (unscaled)."""
-    nrm, rhs = plane_sums(p, s)
+    nrm, rhs = ls_normal_eq(p, s)
     inv, ok = invert(p, nrm)
     status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
     u = symv(inv, rhs)

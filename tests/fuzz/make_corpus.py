@@ -189,7 +189,7 @@ def sincos_seeds(prec):
     seeds = {}
     for name, v in (("zero", 0.0), ("neg_zero", -0.0), ("one", 1.0),
                     ("pi", math.pi), ("two_pi", 2 * math.pi),
-                    ("limit", 2048.0 if prec == 32 else 524288.0),
+                    ("limit", 6.28318548 if prec == 32 else 6.283185307179586),
                     ("past_limit", 4096.0 if prec == 32 else 1048576.0),
                     ("inf", math.inf), ("nan", math.nan)):
         seeds["raw_" + name] = bytes([0]) + raw(prec, v) + bytes([3])

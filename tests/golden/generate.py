@@ -143,6 +143,12 @@ def _specs(rng, estimator):
     az = az + np.pi  # opposite bearing, unwrapped into (0, 2 pi]
     add("opposite bearings (az + pi, -el), azimuth in (0, 2 pi]",
         (pos, az, -el), src)
+    g, src = _cube(rng, 6, 0.01)
+    pos, az, el = g
+    fold = np.arange(6) % 2 == 0  # every other UAV past the pole
+    add("elevations past the pole: (az -+ pi, +-pi - el) for UAVs 0, 2, 4",
+        (pos, np.where(fold, np.where(az > 0, az - np.pi, az + np.pi), az),
+         np.where(fold, np.where(el >= 0, np.pi, -np.pi) - el, el)), src)
     pos = np.array([[0.0, -0.0, 0.0], [-0.0, 40.0, -0.0], [30.0, 0.0, -0.0],
                     [-0.0, -0.0, 25.0]])
     src = np.array([10.0, 10.0, 10.0])
@@ -172,7 +178,7 @@ def _specs(rng, estimator):
     bad("NaN azimuth (UAV 2)", st.ERR_NONFINITE, set_("az", 2, np.nan))
     bad("infinite position (UAV 1)", st.ERR_NONFINITE, set_("pos", (1, 2), np.inf))
     bad("azimuth beyond 2 pi", st.ERR_RANGE, set_("az", 0, 6.2832))
-    bad("elevation beyond pi/2", st.ERR_RANGE, set_("el", 3, -1.5708))
+    bad("elevation beyond 2 pi", st.ERR_RANGE, set_("el", 3, -6.2832))
     bad("first failing UAV decides: RANGE at UAV 1 before NaN at UAV 2",
         st.ERR_RANGE,
         lambda s: (set_("az", 1, -7.0)(s), set_("el", 2, np.nan)(s)))

@@ -292,7 +292,7 @@ def test_aoaerror_names_status_and_first_index(rng):
 def test_aoaerror_multi_dim_index(rng):
     pos, az, el = scene(rng, (2, 3))
     el = el.copy()
-    el[1, 2, 0] = 3.0  # > pi/2
+    el[1, 2, 0] = 7.0  # > 2 pi: degrees passed as radians, say
     with pytest.raises(AOAError) as ei:
         msd_ls(pos, az, el)
     assert ei.value.index == (1, 2) and ei.value.status == pyaoa.ERR_RANGE
@@ -315,7 +315,7 @@ def test_on_error_nan(rng, dtype):
     pos, az, el = scene(rng, (5,))
     pos, az, el = (x.astype(dtype) for x in (pos, az, el))
     az[2, 0] = np.inf
-    el[4, 1] = -2.0
+    el[4, 1] = -7.0
     r = msd_ls(pos, az, el, on_error="nan")
     assert list(r.status) == [0, 0, pyaoa.ERR_NONFINITE, 0, pyaoa.ERR_RANGE]
     assert list(r.ok) == [True, True, False, True, False]

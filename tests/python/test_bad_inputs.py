@@ -91,17 +91,22 @@ TABLE = [
         ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
     # ------------------------------------------------------------ ranges
     Row("azimuth_range",
-        "azimuth beyond +-2 pi: the next float after +-`AOA_AZ_LIMIT` of the "
-        "dtype, and +-7",
+        "azimuth beyond +-2 pi: the next float after +-`AOA_ANGLE_LIMIT` of "
+        "the dtype, and +-7",
         ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
     Row("azimuth_limit",
-        "azimuth exactly +-`AOA_AZ_LIMIT` (2 pi rounded to the dtype) for a "
-        "bearing along +x", OK, "no error",
+        "azimuth exactly +-`AOA_ANGLE_LIMIT` (2 pi rounded to the dtype) for "
+        "a bearing along +x", OK, "no error",
         note=" (accepted; the estimate is the source within rounding)"),
     Row("elevation_range",
-        "elevation beyond +-pi/2: the next float after +-pi/2 of the dtype, "
-        "and +-2",
+        "elevation beyond +-2 pi: the next float after +-`AOA_ANGLE_LIMIT` "
+        "of the dtype, and +-7 (degrees passed as radians)",
         ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
+    Row("elevation_past_pole",
+        "elevation past the pole, pi/2 < |el| <= 2 pi: bearings given as "
+        "(az -+ pi, +-pi - el), and el -+ 2 pi, for two of the UAVs",
+        OK, "no error",
+        note=" (accepted: the same bearing; the source within rounding)"),
     Row("elevation_limit",
         "elevation exactly +pi/2 and -pi/2 of the dtype (float32: "
         "1.57079637 > pi/2) for UAVs straight above and below the source",
@@ -503,13 +508,30 @@ def _(est, dt):
 @case("elevation_range")
 def _(est, dt):
     out = []
-    h = HALF_PI[dt]
+    h = AZ_LIMIT[dt]
     for v in (np.nextafter(h, dt(10)), np.nextafter(-h, dt(-10)),
-              dt(2.0), dt(-2.0)):
+              dt(7.0), dt(-7.0)):
         az, el = bearings(GOOD)
         el[1] = v
         out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
                         what=f"el = {v!r}"))
+    return out
+
+
+@case("elevation_past_pole")
+def _(est, dt):
+    out = []
+    for how in ("folded", "plus 2 pi"):
+        az, el = bearings(GOOD)
+        for uav in (1, 3):
+            if how == "folded":
+                az[uav] = az[uav] - np.pi if az[uav] > 0 else az[uav] + np.pi
+                el[uav] = (np.pi if el[uav] >= 0 else -np.pi) - el[uav]
+            else:
+                el[uav] = el[uav] + (2 * np.pi if el[uav] <= 0 else -2 * np.pi)
+            assert np.pi / 2 < abs(el[uav]) <= 2 * np.pi
+        out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
+                        check=near_source(), what=f"elevations {how}"))
     return out
 
 
@@ -669,7 +691,7 @@ def _(est, dt):
     el[1] = np.nan   # UAV 1: NONFINITE
     out = [Case(*pair(dt, GOOD, az, el), default_kw(est, dt), what="UAVs")]
     az, el = bearings(GOOD)
-    el[4] = -2.0  # RANGE ...
+    el[4] = -7.0  # RANGE ...
     if est == "cis":  # ... before K, before init
         init = np.tile(SRC, (2, 1)).astype(dt)
         init[1, 0] = np.nan
