@@ -31,6 +31,17 @@ max_uavs_arg = '-DAOA_MAX_UAVS=@0@'.format(get_option('max_uavs'))
 subdir('include')
 subdir('csrc')
 
+# pkg-config file for non-meson users of an installed core (installed
+# with the library).  Its Cflags carry the configured AOA_MAX_UAVS: a user
+# compiled with another value would misread every aoa_state_*.
+if not meson.is_subproject() and not get_option('python')
+  import('pkgconfig').generate(aoa3d_lib,
+    name: 'aoa3d',
+    description: '3-D emitter localisation from multi-UAV bearings (C99 core)',
+    extra_cflags: [max_uavs_arg],
+  )
+endif
+
 if get_option('tests') and not meson.is_cross_build()
   subdir('tests')
 endif

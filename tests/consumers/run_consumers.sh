@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Every way a firmware project takes in the C core, each tried by a small
+# consumer project that builds the core its way and runs the golden vectors:
+#
+#   cmake_subdir    add_subdirectory() on the repository, aoa3d::aoa3d (gcc, clang)
+#   cmake_package   cmake --install, then find_package(aoa3d) from the prefix
+#   make            a plain Makefile including aoa3d.mk
+#   pkgconfig       meson install, then pkg-config --cflags/--libs aoa3d
+#   cmake_m4f       cross-compile with cmake/arm-none-eabi-cortex-m4f.cmake
+#                   and -std=gnu11 (GCC's FMA-contracting mode): the
+#                   target's own flags must leave no vfma in the library
+#
+# Each consumer is configured with a capacity other than the default and
+# checks (max_uavs_check.c) that its path delivered that AOA_MAX_UAVS.
+# A missing tool skips its consumers with a message, except under CI=true,
+# where it is a failure.  Build trees: build/consumers/ (AOA3D_CONSUMERS_BUILD).
+# Ends with "run_consumers: N passed, M failed, K skipped".
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+ROOT=$PWD
+B=${AOA3D_CONSUMERS_BUILD:-$ROOT/build/consumers}
+C=tests/consumers
+mkdir -p "$B"
+
+passed=0 failed=0 skipped=0
+
+# have TOOL...: all present, or count a skip (a failure under CI=true).
+have() {
+  local t
+  for t in "$@"; do
+    if ! command -v "$t" >/dev/null 2>&1; then
+      if [ "${CI:-}" = true ]; then
+        echo "FAIL $name: '$t' not found (required under CI=true)"
+        failed=$((failed + 1))
+      else
+        echo "SKIPPED $name: '$t' not found"
+        skipped=$((skipped + 1))
+      fi
+      return 1
+    fi
+  done
+}
+
+# consumer NAME FUNCTION: runs FUNCTION with its output in a log; prints
+# the log's tail on failure.
+consumer() {
+  name=$1
+  local log=$B/$1.log
+  rm -rf "${B:?}/$1"
+  if "$2" >"$log" 2>&1; then
+    echo "ok   $name  ($(grep -oE 'test_golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+' "$log" | tail -1 || true))"
+    passed=$((passed + 1))
+  else
+    echo "FAIL $name (log: $log)"
+    tail -n 30 "$log" | sed 's/^/    /'
+    failed=$((failed + 1))
+  fi
+}
+
+run_ctest() { ctest --test-dir "$1" --output-on-failure -V; }
+
+cmake_subdir() {
+  cmake -S $C/cmake_subdir -B "$B/$name" -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_C_COMPILER="$CC_UNDER_TEST" \
+        -DAOA_MAX_UAVS=40 -DAOA3D_EXPECTED_MAX_UAVS=40 &&
+    cmake --build "$B/$name" && run_ctest "$B/$name"
+}
+
+cmake_package() {
+  local core=$B/$name/core prefix=$B/$name/prefix
+  cmake -S . -B "$core" -DCMAKE_BUILD_TYPE=Release -DAOA_MAX_UAVS=48 \
+        -DCMAKE_INSTALL_PREFIX="$prefix" &&
+    cmake --build "$core" && cmake --install "$core" &&
+    cmake -S $C/cmake_package -B "$B/$name/consumer" -DCMAKE_BUILD_TYPE=Release \
+          -DCMAKE_PREFIX_PATH="$prefix" -DAOA3D_EXPECTED_MAX_UAVS=48 &&
+    cmake --build "$B/$name/consumer" && run_ctest "$B/$name/consumer"
+}
+
+make_consumer() {
+  make -C $C/make BUILD="$B/$name" AOA3D_MAX_UAVS=64 check
+}
+
+pkgconfig_consumer() {
+  local prefix=$B/$name/prefix
+  meson setup "$B/$name/core" --prefix="$prefix" --libdir=lib \
+        -Dtests=false -Dmax_uavs=48 &&
+    meson install -C "$B/$name/core" &&
+    PKG_CONFIG_PATH="$prefix/lib/pkgconfig" \
+      make -C $C/pkgconfig BUILD="$B/$name" EXPECTED_MAX_UAVS=48 check
+}
+
+# The library only (no runner: the golden run on the M4F is the firmware
+# example's, under QEMU): hard-float objects, and no fused multiply-add
+# although -std=gnu11 asks GCC to contract.
+cmake_m4f() {
+  CFLAGS=-std=gnu11 cmake -S . -B "$B/$name" -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_TOOLCHAIN_FILE="$ROOT/cmake/arm-none-eabi-cortex-m4f.cmake" &&
+    cmake --build "$B/$name" || return 1
+  local lib=$B/$name/libaoa3d.a n attrs
+  attrs=$(arm-none-eabi-readelf -A "$lib")
+  grep -q 'Tag_ABI_VFP_args: VFP registers' <<<"$attrs" ||
+    { echo "libaoa3d.a is not hard-float (toolchain file flags lost)"; return 1; }
+  n=$(arm-none-eabi-objdump -d "$lib" | grep -cE '\svfn?m[as]\.f32\s' || true)
+  echo "vfma/vfms/vfnma/vfnms in libaoa3d.a: $n"
+  [ "$n" -eq 0 ]
+}
+
+name=cmake_subdir_gcc
+if have cmake gcc; then CC_UNDER_TEST=gcc consumer $name cmake_subdir; fi
+name=cmake_subdir_clang
+if have cmake clang; then CC_UNDER_TEST=clang consumer $name cmake_subdir; fi
+name=cmake_package
+if have cmake; then consumer $name cmake_package; fi
+name=make
+if have make; then consumer $name make_consumer; fi
+name=pkgconfig
+if have meson make pkg-config; then consumer $name pkgconfig_consumer; fi
+name=cmake_m4f
+if have cmake arm-none-eabi-gcc; then consumer $name cmake_m4f; fi
+
+echo "run_consumers: $passed passed, $failed failed, $skipped skipped"
+[ "$failed" -eq 0 ]
