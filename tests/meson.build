@@ -28,3 +28,14 @@ test_golden = executable('test_golden', 'c/test_golden.c',
   c_args: test_args, override_options: ['werror=true'])
 test('golden', test_golden, suite: 'c',
   args: [meson.current_source_dir() / 'golden'])
+
+# The CMake file, aoa3d.mk and docs/INTEGRATION.md describe the same core
+# as csrc/meson.build (sources, required flags, the vendor's file list);
+# the self-test checks that a drift planted in each one is caught.
+check_lists = files('consumers/check_build_lists.py')
+python3 = find_program('python3')
+test('build-lists', python3, args: [check_lists, meson.project_source_root()],
+  suite: 'integration')
+test('build-lists-self-test', python3,
+  args: [check_lists, '--self-test', meson.project_source_root()],
+  suite: 'integration')

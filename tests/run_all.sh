@@ -8,7 +8,11 @@
 #  3. The Cortex-M4F firmware example under QEMU, checked against the golden
 #     vectors (skipped with a message if the ARM toolchain or QEMU is
 #     missing, except under CI=true where that is a failure).
-#  4. Hardening: cppcheck + clang-tidy on the core, the C tests under
+#  4. The integration consumers (tests/consumers/run_consumers.sh): CMake
+#     add_subdirectory and installed package, aoa3d.mk, pkg-config, the M4F
+#     CMake cross-build (no vfma); the host ones run the golden vectors (skipped
+#     with a message if cmake is missing, except under CI=true).
+#  5. Hardening: cppcheck + clang-tidy on the core, the C tests under
 #     ASan+UBSan and under valgrind, a bounded libFuzzer run of every entry
 #     point (each skipped with a message if its tool is missing, except
 #     under CI=true).
@@ -40,6 +44,9 @@ cd "$ROOT"
 
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
+
+step "Integration paths: CMake, Make, pkg-config consumers + golden vectors"
+bash tests/consumers/run_consumers.sh
 
 step "Hardening: static analysis, sanitizers + valgrind, bounded fuzzing"
 bash tests/hardening.sh
