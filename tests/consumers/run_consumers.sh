@@ -9,6 +9,8 @@
 #   cmake_m4f       cross-compile with cmake/arm-none-eabi-cortex-m4f.cmake
 #                   and -std=gnu11 (GCC's FMA-contracting mode): the
 #                   target's own flags must leave no vfma in the library
+#   flag_matrix_self_test  flag_matrix.sh classifies a planted case of each
+#                   verdict correctly
 #
 # Each consumer is configured with a capacity other than the default and
 # checks (max_uavs_check.c) that its path delivered that AOA_MAX_UAVS.
@@ -48,7 +50,7 @@ consumer() {
   local log=$B/$1.log
   rm -rf "${B:?}/$1"
   if "$2" >"$log" 2>&1; then
-    echo "ok   $name  ($(grep -oE 'test_golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+' "$log" | tail -1 || true))"
+    echo "ok   $name  ($(grep -oE 'test_golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed' "$log" | tail -1 || true))"
     passed=$((passed + 1))
   else
     echo "FAIL $name (log: $log)"
@@ -117,6 +119,12 @@ name=pkgconfig
 if have meson make pkg-config; then consumer $name pkgconfig_consumer; fi
 name=cmake_m4f
 if have cmake arm-none-eabi-gcc; then consumer $name cmake_m4f; fi
+
+# The flag-set matrix's verdicts (flag_matrix.sh; the matrix itself is run
+# on its own): one planted case per verdict must be classified right.
+name=flag_matrix_self_test
+flag_matrix_self_test() { bash $C/flag_matrix.sh --self-test; }
+if have cmake gcc; then consumer $name flag_matrix_self_test; fi
 
 echo "run_consumers: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]
