@@ -90,8 +90,8 @@ def doc_files(text):
 
 
 def tree_files(root):
-    """The files a vendor needs: csrc/* but meson.build, and include/*.h."""
-    csrc = [p for p in (root / "csrc").iterdir() if p.is_file() and p.name != "meson.build"]
+    """The files a vendor needs: csrc/* but meson.build and the generator scripts (*.py), and include/*.h."""
+    csrc = [p for p in (root / "csrc").iterdir() if p.is_file() and p.name != "meson.build" and p.suffix != ".py"]
     headers = list((root / "include").glob("*.h"))
     return sorted(p.relative_to(root).as_posix() for p in csrc + headers)
 
