@@ -123,7 +123,8 @@ run_set() {
   rm -rf "$d" && mkdir -p "$d"
   if ! cmake -S tests/consumers/cmake_subdir -B "$d/build" -DCMAKE_BUILD_TYPE= \
        -DCMAKE_C_COMPILER="$CC_OF" -DCMAKE_C_FLAGS="$FLAGS_OF" \
-       -DAOA3D_RUNNER_NO_WARNINGS=ON >"$d/configure.log" 2>&1; then
+       -DAOA3D_RUNNER_NO_WARNINGS=ON -DAOA3D_GOLDEN_DIR="$GOLDEN_DIR" \
+       >"$d/configure.log" 2>&1; then
     printf 'FOREIGN FAILURE\tconfigure failed (%s)\n' "$d/configure.log"
     return
   fi
@@ -140,14 +141,14 @@ run_set() {
     printf 'FOREIGN FAILURE\trunner build failed (%s)\n' "$d/runner.log"
     return
   fi
-  "$d/build/golden_runner" "$GOLDEN_DIR" >"$d/golden.log" 2>&1
-  out=$(grep -oE '^test_golden: [0-9]+ passed, [0-9]+ failed' "$d/golden.log" | tail -1)
+  "$d/build/golden_runner" >"$d/golden.log" 2>&1
+  out=$(grep -oE '^golden: [0-9]+ passed, [0-9]+ failed' "$d/golden.log" | tail -1)
   if [ -z "$out" ]; then
     printf 'FOREIGN FAILURE\trunner ended without its summary (%s)\n' "$d/golden.log"
   elif [[ $out =~ \ 0\ failed$ ]]; then
-    printf 'REPRODUCED\t%s\n' "${out#test_golden: }"
+    printf 'REPRODUCED\t%s\n' "${out#golden: }"
   else
-    printf 'SILENT DIFFERENCE\t%s\n' "${out#test_golden: }"
+    printf 'SILENT DIFFERENCE\t%s\n' "${out#golden: }"
   fi
 }
 

@@ -50,7 +50,7 @@ consumer() {
   local log=$B/$1.log
   rm -rf "${B:?}/$1"
   if "$2" >"$log" 2>&1; then
-    echo "ok   $name  ($(grep -oE 'test_golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed' "$log" | tail -1 || true))"
+    echo "ok   $name  ($(grep -oE '^golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed' "$log" | tail -1 || true))"
     passed=$((passed + 1))
   else
     echo "FAIL $name (log: $log)"
