@@ -1,6 +1,7 @@
 /* Single-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include "aoa_build_guard.h" /* first: flags that would change the bits */
 #include <stdint.h>
 
 #include "aoa_internal.h"
@@ -24,3 +25,5 @@
 #include "msd_wls.template.c"
 
 #include "params_undef.h"
+
+#include "aoa_build_guard.h" /* last: restores the includer's options */

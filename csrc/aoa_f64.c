@@ -1,6 +1,7 @@
 /* Double-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include "aoa_build_guard.h" /* first: flags that would change the bits */
 #include <stdint.h>
 
 #include "aoa_internal.h"
@@ -12,7 +13,7 @@
 #define RCOND_MIN AOA_RCOND_MIN_F64
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define UBITS uint64_t
-#define HALF_PI 1.5707963267948966 /* pi/2 rounded to double (down) */
+#define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0) /* pi/2 rounded to double (down) */
 #define NAN_T AOA_NAN_F64
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
@@ -24,3 +25,5 @@
 #include "msd_wls.template.c"
 
 #include "params_undef.h"
+
+#include "aoa_build_guard.h" /* last: restores the includer's options */

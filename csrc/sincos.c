@@ -2,6 +2,7 @@
  * The public portable sine and cosine, aoa_sincos_f32 / aoa_sincos_f64
  * (the estimators inline the same kernel, sincos.template.c).
  */
+#include "aoa_build_guard.h" /* first: flags that would change the bits */
 #include <stdint.h>
 
 #include "aoa_internal.h"
@@ -25,3 +26,5 @@
 #define NAN_T AOA_NAN_F64
 #include "sincos.template.c"
 #include "params_undef.h"
+
+#include "aoa_build_guard.h" /* last: restores the includer's options */

@@ -88,7 +88,7 @@ void SFX(aoa_sincos)(T x, T *s, T *c)
         *c = NAN_T;
         return;
     }
-    if (x == LIT(0.0)) { /* sin(+-0) = +-0 exactly, as IEEE asks */
+    if (SFX(abs_bits)(x) == 0u) { /* +-0: sin(+-0) = +-0 exactly, as IEEE asks */
         *s = x;
         *c = LIT(1.0);
         return;

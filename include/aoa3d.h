@@ -111,6 +111,16 @@
 #define AOA_MAX_UAVS 256
 #endif
 
+/**
+ * A double constant that no compiler flag can shorten: `hex` is an exact
+ * hexadecimal floating constant of the double's value, read as long double
+ * (suffix L) and cast back, which is exact.  GCC's
+ * -fsingle-precision-constant (ArduPilot's flags) rounds every unsuffixed
+ * floating constant to float, hexadecimal ones included; suffixed ones it
+ * leaves alone.  Float constants carry their `f` suffix and are immune.
+ */
+#define AOA_EXACT_F64(hex) ((double)hex##L)
+
 /** Fewest UAVs for a unique fix: two non-collinear bearings give 4 planes. */
 #define AOA_MIN_UAVS 2
 
@@ -126,7 +136,7 @@
  * 1e5 * 6e-8 = 0.6 % in float, 1e10 * 1.1e-16 = 1.1e-6 in double.
  */
 #define AOA_RCOND_MIN_F32 1e-5f
-#define AOA_RCOND_MIN_F64 1e-10
+#define AOA_RCOND_MIN_F64 AOA_EXACT_F64(0x1.b7cdfd9d7bdbbp-34) /* 1e-10 */
 
 /** Largest MSD-WLS reweighting pass count accepted. */
 #define AOA_MAX_PASSES 100u
@@ -139,13 +149,13 @@
  * unbounded weight.  Equivalent to |cos el| >= 0.01.
  */
 #define AOA_WLS_MIN_COS2_F32 1e-4f
-#define AOA_WLS_MIN_COS2_F64 1e-4
+#define AOA_WLS_MIN_COS2_F64 AOA_EXACT_F64(0x1.a36e2eb1c432dp-14) /* 1e-4 */
 
 /** Largest accepted |azimuth| and |elevation|, radians: 2 pi rounded to
  * the precision (float: up, 0x40C90FDB; double: down, 0x401921FB54442D18).
  * The same bound for both angles and for aoa_sincos_f32() / _f64(). */
-#define AOA_ANGLE_LIMIT_F32 6.28318548f
-#define AOA_ANGLE_LIMIT_F64 6.283185307179586
+#define AOA_ANGLE_LIMIT_F32 0x1.921fb6p+2f /* 6.28318548f */
+#define AOA_ANGLE_LIMIT_F64 AOA_EXACT_F64(0x1.921fb54442d18p+2) /* 6.283185307179586 */
 /** Former names of ::AOA_ANGLE_LIMIT_F32 / _F64 (the azimuth's bound). */
 #define AOA_AZ_LIMIT_F32 AOA_ANGLE_LIMIT_F32
 #define AOA_AZ_LIMIT_F64 AOA_ANGLE_LIMIT_F64

@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Floating-point build guard: the first and the last include of every
+ * translation unit of the core (aoa_f32.c, aoa_f64.c, sincos.c, status.c).
+ * Bit-exactness needs plain IEEE-754 evaluation of + - * / and sqrt in the
+ * order written; the including project's flags must not change that.  This
+ * header makes the sources enforce it themselves:
+ *
+ *  - flags a pragma can undo are undone for the core's functions:
+ *    GCC `#pragma GCC optimize` (fused multiply-add off, no reassociation,
+ *    no reciprocals, signed zeros, no math errno: covers
+ *    -funsafe-math-optimizations, -ffp-contract=fast, GCC's default
+ *    contraction in the gnu* modes); clang `float_control(precise, on)`
+ *    and `fp contract(off)`, `fp reassociate(off)`.  GCC keeps its
+ *    __ASSOCIATIVE_MATH__ / __RECIPROCAL_MATH__ macros in step with the
+ *    pragma, so they are checked after it: if the pragma did not take, the
+ *    build stops instead of producing other bits.
+ *  - flags that cannot be undone stop the build with an #error naming them:
+ *    -ffast-math / -Ofast (besides code generation it links crtfastmath,
+ *    which turns on flush-to-zero for the whole program) and
+ *    -ffinite-math-only (the NaN checks' premise), and an excess-precision
+ *    evaluation (FLT_EVAL_METHOD other than 0: x87).
+ *  - -fsingle-precision-constant cannot reach the constants: every
+ *    non-float constant of the core is a long double hex literal cast to
+ *    double (exact; the flag shortens unsuffixed constants only).
+ *  - clang's -ffp-contract=fast ignores the pragmas (by its documentation)
+ *    and has no macro: the build descriptions (meson, CMake, aoa3d.mk) put
+ *    -ffp-contract=off after the project's flags for that case.
+ *
+ * Usage: `#include "aoa_build_guard.h"` before anything else, and again as
+ * the last line: the first include checks and pushes the options, the
+ * second pops them (so a unity build that appends other code after a core
+ * file gets its own options back).  No include guard, on purpose.
+ */
+#ifndef AOA_BUILD_GUARD_OPEN
+#define AOA_BUILD_GUARD_OPEN
+
+#include <float.h> /* FLT_EVAL_METHOD */
+
+#if defined(__FAST_MATH__)
+#error "aoa3d: compiled with -ffast-math (or -Ofast): results would differ from the golden bits and NaN inputs pass unseen; build csrc/*.c without it (append -fno-fast-math)"
+#endif
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "aoa3d: compiled with -ffinite-math-only: the core rejects NaN and infinity and must see them; build csrc/*.c without it (append -fno-finite-math-only)"
+#endif
+/* 0: each type evaluates in itself; 16 (GCC, targets with half-precision
+ * arithmetic) says the same of float and double.  2 is x87. */
+#if !defined(FLT_EVAL_METHOD) || (FLT_EVAL_METHOD != 0 && FLT_EVAL_METHOD != 16)
+#error "aoa3d: FLT_EVAL_METHOD is not 0 (x87 excess precision?): the results would not be bit-exact; build with SSE2 arithmetic (-msse2 -mfpmath=sse)"
+#endif
+
+#if defined(__clang__)
+#pragma float_control(precise, on, push)
+#pragma clang fp contract(off)
+#pragma clang fp reassociate(off)
+#elif defined(__GNUC__)
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off", "no-unsafe-math-optimizations", \
+                     "no-associative-math", "no-reciprocal-math",       \
+                     "signed-zeros", "trapping-math", "no-math-errno")
+#if defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
+#error "aoa3d: #pragma GCC optimize did not undo -funsafe-math-optimizations (-fassociative-math, -freciprocal-math) for the core; build csrc/*.c without them"
+#endif
+#else
+#pragma STDC FP_CONTRACT OFF
+#endif
+
+#else /* second include: the end of the translation unit */
+#undef AOA_BUILD_GUARD_OPEN
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#elif defined(__GNUC__)
+#pragma GCC pop_options
+#endif
+
+#endif /* AOA_BUILD_GUARD_OPEN */
