@@ -13,6 +13,8 @@
 #   FOREIGN FAILURE    anything else: configure failed, a warning made an
 #                      error, a compiler error, the runner failed to build
 #                      or crashed
+#   SKIPPED            a -m32 set where the compiler cannot link 32-bit
+#                      programs (a FOREIGN FAILURE under CI=true)
 # Exit status 1 if any set is a SILENT DIFFERENCE or a FOREIGN FAILURE
 # (0 with --report-only), 2 on a usage error.  The flags go into
 # CMAKE_C_FLAGS, so they apply to the whole consumer project as a vendor's
@@ -61,7 +63,8 @@ PX4_MATH_FLAGS="-std=gnu11 -O2 -fomit-frame-pointer -funsafe-math-optimizations
  -fno-strict-aliasing -fno-math-errno"
 
 ALL_SETS="gcc-O2 clang-O2 px4 px4-math ardupilot ardupilot-werror gnu11-fma
- gcc-fast-math clang-fast-math"
+ clang-unsafe-math gcc-fast-math clang-fast-math gcc-finite-math gcc-x87
+ gcc-m32-sse2"
 
 # set_def NAME: sets CC_OF and FLAGS_OF for a set, or returns 1.
 set_def() {
@@ -79,6 +82,12 @@ set_def() {
     gnu11-fma) CC_OF=gcc FLAGS_OF="-std=gnu11 -O2 $FMA_FLAGS" ;;
     gcc-fast-math) CC_OF=gcc FLAGS_OF="-O2 -ffast-math" ;;
     clang-fast-math) CC_OF=clang FLAGS_OF="-O2 -ffast-math" ;;
+    clang-unsafe-math) CC_OF=clang FLAGS_OF="-std=gnu11 -O2 -funsafe-math-optimizations $FMA_FLAGS" ;;
+    gcc-finite-math) CC_OF=gcc FLAGS_OF="-O2 -ffinite-math-only" ;;
+    # 32-bit x86: x87 arithmetic (FLT_EVAL_METHOD 2) must stop the build;
+    # SSE2 arithmetic, the remedy the #error names, must reproduce.
+    gcc-x87) CC_OF=gcc FLAGS_OF="-m32 -mfpmath=387 -O2" ;;
+    gcc-m32-sse2) CC_OF=gcc FLAGS_OF="-m32 -msse2 -mfpmath=sse -O2" ;;
     *) return 1 ;;
   esac
   FLAGS_OF=$(echo $FLAGS_OF) # one line
@@ -114,6 +123,12 @@ classify_build_log() {
   else
     printf 'foreign\t%s\n' "${first//$ROOT\//}"
   fi
+}
+
+# links_m32 CC: the compiler builds 32-bit x86 programs (gcc-multilib).
+links_m32() {
+  echo 'int main(void) { return 0; }' |
+    "$1" -m32 -x c - -o "$B/m32-probe" >/dev/null 2>&1
 }
 
 # run_set NAME: configure, build the core, build and run the runner;
@@ -190,6 +205,7 @@ main() {
     esac
   done
   [ ${#sets[@]} -gt 0 ] || read -r -a sets <<<"$(echo $ALL_SETS)"
+  mkdir -p "$B"
   command -v cmake >/dev/null || { echo "flag_matrix: cmake not found" >&2; return 1; }
   echo "| set | compiler | result | detail |"
   echo "|---|---|---|---|"
@@ -197,6 +213,9 @@ main() {
     set_def "$name"
     if ! command -v "$CC_OF" >/dev/null; then
       result="FOREIGN FAILURE" detail="$CC_OF not found"
+    elif [[ " $FLAGS_OF " == *" -m32 "* ]] && ! links_m32 "$CC_OF"; then
+      detail="$CC_OF cannot link -m32 programs (Debian: apt-get install gcc-multilib)"
+      if [ "${CI:-}" = true ]; then result="FOREIGN FAILURE"; else result=SKIPPED; fi
     else
       IFS=$'\t' read -r result detail < <(run_set "$name")
     fi

@@ -9,8 +9,16 @@
 #   cmake_m4f       cross-compile with cmake/arm-none-eabi-cortex-m4f.cmake
 #                   and -std=gnu11 (GCC's FMA-contracting mode): the
 #                   target's own flags must leave no vfma in the library
+#   make_bare_gcc, make_bare_clang  the Make consumer with none of the
+#                   core's required flags (AOA3D_CFLAGS empty) and
+#                   contracting, reassociating flags instead
+#                   (-std=gnu11 -funsafe-math-optimizations -mfma): the
+#                   sources' own pragmas (csrc/aoa_build_guard.h) must keep
+#                   the golden bits
 #   flag_matrix_self_test  flag_matrix.sh classifies a planted case of each
 #                   verdict correctly
+#   flag_matrix     every flag set of flag_matrix.sh reproduces the golden
+#                   bits or stops at the core's own #error
 #
 # Each consumer is configured with a capacity other than the default and
 # checks (max_uavs_check.c) that its path delivered that AOA_MAX_UAVS.
@@ -50,7 +58,7 @@ consumer() {
   local log=$B/$1.log
   rm -rf "${B:?}/$1"
   if "$2" >"$log" 2>&1; then
-    echo "ok   $name  ($(grep -oE '^golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed' "$log" | tail -1 || true))"
+    echo "ok   $name  ($(grep -oE 'golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed|flag_matrix: [0-9]+ sets.*' "$log" | tail -1 || true))"
     passed=$((passed + 1))
   else
     echo "FAIL $name (log: $log)"
@@ -80,6 +88,11 @@ cmake_package() {
 
 make_consumer() {
   make -C $C/make BUILD="$B/$name" AOA3D_MAX_UAVS=64 check
+}
+
+make_bare() {
+  make -C $C/make BUILD="$B/$name" CC="$CC_UNDER_TEST" AOA3D_CFLAGS= \
+       CFLAGS="-std=gnu11 -O2 -funsafe-math-optimizations $BARE_FMA" check
 }
 
 pkgconfig_consumer() {
@@ -115,6 +128,11 @@ name=cmake_package
 if have cmake; then consumer $name cmake_package; fi
 name=make
 if have make; then consumer $name make_consumer; fi
+case $(uname -m) in x86_64) BARE_FMA="-mfma -march=haswell" ;; *) BARE_FMA="" ;; esac
+name=make_bare_gcc
+if have make gcc; then CC_UNDER_TEST=gcc consumer $name make_bare; fi
+name=make_bare_clang
+if have make clang; then CC_UNDER_TEST=clang consumer $name make_bare; fi
 name=pkgconfig
 if have meson make pkg-config; then consumer $name pkgconfig_consumer; fi
 name=cmake_m4f
@@ -125,6 +143,9 @@ if have cmake arm-none-eabi-gcc; then consumer $name cmake_m4f; fi
 name=flag_matrix_self_test
 flag_matrix_self_test() { bash $C/flag_matrix.sh --self-test; }
 if have cmake gcc; then consumer $name flag_matrix_self_test; fi
+name=flag_matrix
+flag_matrix() { bash $C/flag_matrix.sh; }
+if have cmake gcc clang; then consumer $name flag_matrix; fi
 
 echo "run_consumers: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]
