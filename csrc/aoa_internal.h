@@ -17,4 +17,7 @@
 #define AOA_ALWAYS_INLINE inline
 #endif
 
+/* aoa_state_*.magic of a state that aoa_init_* set up ("AOA3"). */
+#define AOA_STATE_MAGIC 0x414f4133u
+
 #endif /* AOA_INTERNAL_H */

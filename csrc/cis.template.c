@@ -143,7 +143,8 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = s->m < AOA_MIN_UAVS               ? AOA_ERR_TOO_FEW
+        st = SFX(state_check)(s) != AOA_OK     ? AOA_ERR_STATE
+             : s->m < AOA_MIN_UAVS               ? AOA_ERR_TOO_FEW
              : iterations > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
              : AOA_OK;
     }
@@ -184,10 +185,11 @@ aoa_status SFX(aoa_solve_cis)(const STATE *s, unsigned iterations,
     return SFX(cis_solve)(AOA_OK, s, iterations, init, out);
 }
 
-aoa_status SFX(aoa_cis)(const T pos[][3], const T az[], const T el[],
-                        size_t m, unsigned iterations, const T init[3],
-                        STATE *work, CIS_RESULT *out)
+aoa_status SFX(aoa_cis_sized)(const T pos[][3], const T az[], const T el[],
+                              size_t m, unsigned iterations, const T init[3],
+                              STATE *work, CIS_RESULT *out, size_t capacity,
+                              size_t size)
 {
-    return SFX(cis_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
-                          iterations, init, out);
+    return SFX(cis_solve)(SFX(fill_state)(pos, az, el, m, work, out, capacity, size),
+                          work, iterations, init, out);
 }

@@ -37,6 +37,10 @@ aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
         SFX(nan3)(out);
         return AOA_ERR_NULL;
     }
+    if (SFX(state_check)(s) != AOA_OK) {
+        SFX(nan3)(out);
+        return AOA_ERR_STATE;
+    }
     if (s->m < AOA_MIN_UAVS) {
         SFX(nan3)(out);
         return AOA_ERR_TOO_FEW;

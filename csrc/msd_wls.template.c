@@ -304,7 +304,8 @@ static aoa_status SFX(wls_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
+        st = SFX(state_check)(s) != AOA_OK ? AOA_ERR_STATE
+             : s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
              : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
              : SFX(wls_variances)(sigma, &va, &ve);
     }
@@ -320,10 +321,11 @@ aoa_status SFX(aoa_solve_msd_wls)(const STATE *s, unsigned passes,
     return SFX(wls_solve)(AOA_OK, s, passes, sigma, out);
 }
 
-aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
-                            size_t m, unsigned passes, const T sigma[2],
-                            STATE *work, WLS_RESULT *out)
+aoa_status SFX(aoa_msd_wls_sized)(const T pos[][3], const T az[], const T el[],
+                                  size_t m, unsigned passes, const T sigma[2],
+                                  STATE *work, WLS_RESULT *out, size_t capacity,
+                                  size_t size)
 {
-    return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
-                          passes, sigma, out);
+    return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out, capacity, size),
+                          work, passes, sigma, out);
 }

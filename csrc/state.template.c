@@ -15,16 +15,29 @@
 #error "state.template.c needs T, SFX, LIT and STATE"
 #endif
 
+#include <stdint.h> /* uint32_t */
 #include <string.h> /* memcpy */
 
 #include "planes.template.c"
 
-aoa_status SFX(aoa_reset)(STATE *s)
+/* aoa_reset_f32 / _f64 (macros of aoa3d.h) call this with the caller's
+ * AOA_MAX_UAVS and sizeof(STATE): a caller compiled with another capacity
+ * than the library has another struct layout, so nothing past the fields
+ * that every layout shares (magic, capacity, m: first in the struct) may
+ * be touched.  Such a state is marked invalid, and every later call on it
+ * returns AOA_ERR_STATE. */
+aoa_status SFX(aoa_init)(STATE *s, size_t capacity, size_t size)
 {
     int k;
     if (s == NULL) {
         return AOA_ERR_NULL;
     }
+    if (capacity != (size_t)AOA_MAX_UAVS || size != sizeof(STATE)) {
+        s->magic = 0u;
+        return AOA_ERR_CAPACITY;
+    }
+    s->magic = AOA_STATE_MAGIC;
+    s->capacity = (uint32_t)AOA_MAX_UAVS;
     s->m = 0;
     for (k = 0; k < 3; ++k) {
         s->origin[k] = LIT(0.0);
@@ -32,6 +45,17 @@ aoa_status SFX(aoa_reset)(STATE *s)
     }
     for (k = 0; k < 6; ++k) {
         s->dd[k] = LIT(0.0);
+    }
+    return AOA_OK;
+}
+
+/* A state this library's aoa_init set up, with no more UAVs than its
+ * capacity (so no loop over s->m reads past the arrays).  s not NULL. */
+static inline aoa_status SFX(state_check)(const STATE *s)
+{
+    if (s->magic != AOA_STATE_MAGIC || s->capacity != (uint32_t)AOA_MAX_UAVS ||
+        s->m > (size_t)AOA_MAX_UAVS) {
+        return AOA_ERR_STATE;
     }
     return AOA_OK;
 }
@@ -95,6 +119,10 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     if (s == NULL || pos == NULL) {
         return AOA_ERR_NULL;
     }
+    st = SFX(state_check)(s);
+    if (st != AOA_OK) {
+        return st;
+    }
     if (s->m >= AOA_MAX_UAVS) {
         return AOA_ERR_TOO_MANY;
     }
@@ -138,20 +166,24 @@ static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
 
 /* The one-shot forms that need a state: check the arrays, then fill the
  * state as aoa_add would, UAV by UAV (the same bits; the first failing UAV
- * decides the status). */
+ * decides the status).  capacity, size: the caller's AOA_MAX_UAVS and
+ * sizeof(STATE), as for aoa_init. */
 static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
                                   const T *el, size_t m, STATE *work,
-                                  const void *out)
+                                  const void *out, size_t capacity,
+                                  size_t size)
 {
     SFX(sums) a;
     aoa_status st = SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && (work == NULL || out == NULL)) {
         st = AOA_ERR_NULL;
     }
+    if (st == AOA_OK) {
+        st = SFX(aoa_init)(work, capacity, size);
+    }
     if (st != AOA_OK) {
         return st;
     }
-    (void)SFX(aoa_reset)(work);
     SFX(sums_zero)(&a);
     st = SFX(sweep)(pos[0], pos, az, el, m, work, &a);
     if (st != AOA_OK) {

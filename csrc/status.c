@@ -19,6 +19,8 @@ const char *aoa_status_name(int status)
     case AOA_ERR_OVERFLOW: return "AOA_ERR_OVERFLOW";
     case AOA_ERR_DEGENERATE: return "AOA_ERR_DEGENERATE";
     case AOA_ERR_SIGMA: return "AOA_ERR_SIGMA";
+    case AOA_ERR_CAPACITY: return "AOA_ERR_CAPACITY";
+    case AOA_ERR_STATE: return "AOA_ERR_STATE";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

@@ -241,7 +241,7 @@ def instruction_row(m, wins, present, core):
     windows, sincos per call, the painted stack of every window label."""
     add = wins.get("reset_add", m)
     row = {"reset_plus_adds": add["insns"],
-           "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_reset_f32", 0)) / m,
+           "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_init_f32", 0)) / m,
            "add_split": split(add["by_fn"], core)}
     msd = wins.get(ENTRY["msd_ls"].oneshot_window, m)
     if msd is not None:

@@ -93,6 +93,7 @@
 #define AOA3D_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #define AOA3D_VERSION_MAJOR 0
 #define AOA3D_VERSION_MINOR 1
@@ -206,8 +207,16 @@ typedef enum aoa_status {
                                        type): MSD-WLS's weight would be
                                        infinite, or CIS's noise estimates
                                        undefined */
-    AOA_ERR_SIGMA = -10           /**< a given noise sigma is not a finite
+    AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
                                        positive number (MSD-WLS) */
+    AOA_ERR_CAPACITY = -11,       /**< the caller was compiled with another
+                                       ::AOA_MAX_UAVS (state size) than the
+                                       library: build both with the same
+                                       -DAOA_MAX_UAVS */
+    AOA_ERR_STATE = -12           /**< the state was not set up by
+                                       aoa_reset_f32() / _f64() (or by a
+                                       reset that failed), or is corrupted
+                                       (more UAVs than its capacity) */
 } aoa_status;
 
 /**
@@ -221,15 +230,29 @@ const char *aoa_status_name(int status);
 
 /**
  * Estimation state: the UAVs added so far.  Caller-owned; declare it
- * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 64 bytes).
+ * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 72 bytes).
  * Fields are private: use the functions below.
+ *
+ * Capacity check: the layout depends on ::AOA_MAX_UAVS, so the caller and
+ * the library must agree on it.  aoa_reset_f32() is a macro that hands the
+ * library the caller's AOA_MAX_UAVS and sizeof(aoa_state_f32); on a
+ * mismatch it returns ::AOA_ERR_CAPACITY and touches nothing but `magic`
+ * (first in every layout), and every later call on that state returns
+ * ::AOA_ERR_STATE.  Every call that takes a state checks `magic`,
+ * `capacity` and m <= capacity before it reads a UAV, so a state that was
+ * never reset, or whose fields were overwritten, is a status, never an
+ * out-of-bounds access.  The one-shot CIS and MSD-WLS forms pass the
+ * caller's values the same way for their `work` state.
  *
  * Positions are stored relative to the first UAV added (`origin`), which
  * keeps the plane offsets b small and the 3x3 solve accurate even for large
  * absolute coordinates.
  */
 typedef struct aoa_state_f32 {
-    size_t m;                     /**< UAVs added */
+    uint32_t magic;               /**< set by aoa_reset_f32(); checked by
+                                       every call */
+    uint32_t capacity;            /**< AOA_MAX_UAVS of the library */
+    size_t m;                     /**< UAVs added, <= capacity */
     float origin[3];              /**< first UAV's position */
     float dd[6];                  /**< sum of d d^T over the unit bearing
                                        directions d: xx xy xz yy yz zz
@@ -245,6 +268,8 @@ typedef struct aoa_state_f32 {
 
 /** Double-precision twin of ::aoa_state_f32. */
 typedef struct aoa_state_f64 {
+    uint32_t magic;
+    uint32_t capacity;
     size_t m;
     double origin[3];
     double dd[6];
@@ -305,20 +330,42 @@ typedef struct aoa_msd_wls_result_f64 {
 /* Incremental API: reset, add one UAV at a time, solve.              */
 /* ------------------------------------------------------------------ */
 
-/**
- * Empty a state (float).
- * @param[out] s  state to clear (not NULL)
- * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
- */
-aoa_status aoa_reset_f32(aoa_state_f32 *s);
+/** The caller's capacity and state size, as aoa_init_f32() takes them. */
+#define AOA_CALLER_CAPACITY_F32 ((size_t)AOA_MAX_UAVS), sizeof(aoa_state_f32)
+/** Double-precision twin of ::AOA_CALLER_CAPACITY_F32. */
+#define AOA_CALLER_CAPACITY_F64 ((size_t)AOA_MAX_UAVS), sizeof(aoa_state_f64)
 
 /**
- * Empty a state (double).  Double-precision twin of the _f32 function
- * above.
+ * Empty a state (float): `aoa_reset_f32(&s)`, a macro for
+ * aoa_init_f32(&s, AOA_MAX_UAVS, sizeof(aoa_state_f32)) with the values the
+ * caller was compiled with.  Call it once before the first aoa_add_f32().
  * @param[out] s  state to clear (not NULL)
- * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
+ * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written),
+ *         ::AOA_ERR_CAPACITY (the caller's AOA_MAX_UAVS or state size is
+ *         not the library's: only `magic` is written, marking s invalid).
  */
-aoa_status aoa_reset_f64(aoa_state_f64 *s);
+#define aoa_reset_f32(s) aoa_init_f32((s), AOA_CALLER_CAPACITY_F32)
+
+/**
+ * Empty a state (double).  Double-precision twin of aoa_reset_f32().
+ * @param[out] s  state to clear (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_CAPACITY as aoa_reset_f32().
+ */
+#define aoa_reset_f64(s) aoa_init_f64((s), AOA_CALLER_CAPACITY_F64)
+
+/**
+ * What aoa_reset_f32() calls: empty s if capacity and size are this
+ * library's ::AOA_MAX_UAVS and sizeof(aoa_state_f32).  For bindings from
+ * other languages, which pass the size of the buffer they allocated.
+ * @param[out] s      state to clear (not NULL)
+ * @param[in] capacity  the caller's AOA_MAX_UAVS
+ * @param[in] size    the caller's sizeof(aoa_state_f32)
+ * @return as aoa_reset_f32().
+ */
+aoa_status aoa_init_f32(aoa_state_f32 *s, size_t capacity, size_t size);
+
+/** Double-precision twin of aoa_init_f32(). */
+aoa_status aoa_init_f64(aoa_state_f64 *s, size_t capacity, size_t size);
 
 /**
  * Add one UAV's bearing to a state (float).  Costs a sine and cosine per
@@ -529,10 +576,19 @@ aoa_status aoa_msd_ls_f64(const double pos[][3], const double az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_cis_f32().  After an error
  *         every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_cis_f32(const float pos[][3], const float az[],
-                       const float el[], size_t m, unsigned iterations,
-                       const float init[3], aoa_state_f32 *work,
-                       aoa_cis_result_f32 *out);
+#define aoa_cis_f32(pos, az, el, m, iterations, init, work, out)              \
+    aoa_cis_sized_f32((pos), (az), (el), (m), (iterations), (init), (work),    \
+                      (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_cis_f32() calls, with the caller's AOA_MAX_UAVS and
+ * sizeof(aoa_state_f32) last (as aoa_init_f32()): a mismatch is
+ * ::AOA_ERR_CAPACITY, checked after the arrays and before work is
+ * written. */
+aoa_status aoa_cis_sized_f32(const float pos[][3], const float az[],
+                             const float el[], size_t m, unsigned iterations,
+                             const float init[3], aoa_state_f32 *work,
+                             aoa_cis_result_f32 *out, size_t capacity,
+                             size_t size);
 
 /**
  * CIS over arrays (double).  Double-precision twin of the _f32 function
@@ -552,10 +608,19 @@ aoa_status aoa_cis_f32(const float pos[][3], const float az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_cis_f64().  After an error
  *         every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_cis_f64(const double pos[][3], const double az[],
-                       const double el[], size_t m, unsigned iterations,
-                       const double init[3], aoa_state_f64 *work,
-                       aoa_cis_result_f64 *out);
+#define aoa_cis_f64(pos, az, el, m, iterations, init, work, out)              \
+    aoa_cis_sized_f64((pos), (az), (el), (m), (iterations), (init), (work),    \
+                      (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_cis_f64() calls, with the caller's AOA_MAX_UAVS and
+ * sizeof(aoa_state_f64) last (as aoa_init_f64()): a mismatch is
+ * ::AOA_ERR_CAPACITY, checked after the arrays and before work is
+ * written. */
+aoa_status aoa_cis_sized_f64(const double pos[][3], const double az[],
+                             const double el[], size_t m, unsigned iterations,
+                             const double init[3], aoa_state_f64 *work,
+                             aoa_cis_result_f64 *out, size_t capacity,
+                             size_t size);
 
 /**
  * MSD-WLS over arrays (float): reset + add each UAV +
@@ -574,10 +639,17 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f32().  After an
  *         error every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
-                           const float el[], size_t m, unsigned passes,
-                           const float sigma[2], aoa_state_f32 *work,
-                           aoa_msd_wls_result_f32 *out);
+#define aoa_msd_wls_f32(pos, az, el, m, passes, sigma, work, out)             \
+    aoa_msd_wls_sized_f32((pos), (az), (el), (m), (passes), (sigma), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_f32() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_sized_f32(const float pos[][3], const float az[],
+                                 const float el[], size_t m, unsigned passes,
+                                 const float sigma[2], aoa_state_f32 *work,
+                                 aoa_msd_wls_result_f32 *out,
+                                 size_t capacity, size_t size);
 
 /**
  * MSD-WLS over arrays (double).  Double-precision twin of the _f32 function
@@ -597,10 +669,17 @@ aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f64().  After an
  *         error every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
-                           const double el[], size_t m, unsigned passes,
-                           const double sigma[2], aoa_state_f64 *work,
-                           aoa_msd_wls_result_f64 *out);
+#define aoa_msd_wls_f64(pos, az, el, m, passes, sigma, work, out)             \
+    aoa_msd_wls_sized_f64((pos), (az), (el), (m), (passes), (sigma), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_f64() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f64(). */
+aoa_status aoa_msd_wls_sized_f64(const double pos[][3], const double az[],
+                                 const double el[], size_t m, unsigned passes,
+                                 const double sigma[2], aoa_state_f64 *work,
+                                 aoa_msd_wls_result_f64 *out,
+                                 size_t capacity, size_t size);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

@@ -23,6 +23,8 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_OVERFLOW
         AOA_ERR_DEGENERATE
         AOA_ERR_SIGMA
+        AOA_ERR_CAPACITY
+        AOA_ERR_STATE
 
     const char *aoa_status_name(int status)
 
@@ -55,7 +57,8 @@ cdef extern from "aoa3d.h" nogil:
         double covariance[6]
         double sigma2
 
-    # Incremental API
+    # Incremental API (aoa_reset_*, aoa_cis_*, aoa_msd_wls_* are macros of
+    # the header: they pass the capacity this module was compiled with)
     aoa_status aoa_reset_f32(aoa_state_f32 *s)
     aoa_status aoa_reset_f64(aoa_state_f64 *s)
     aoa_status aoa_add_f32(aoa_state_f32 *s, const float *pos, float az,

@@ -13,6 +13,8 @@ ERR_ITERATIONS = -7
 ERR_OVERFLOW = -8
 ERR_DEGENERATE = -9
 ERR_SIGMA = -10
+ERR_CAPACITY = -11
+ERR_STATE = -12
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {
@@ -27,6 +29,8 @@ STATUS_NAMES = {
     ERR_OVERFLOW: 'AOA_ERR_OVERFLOW',
     ERR_DEGENERATE: 'AOA_ERR_DEGENERATE',
     ERR_SIGMA: 'AOA_ERR_SIGMA',
+    ERR_CAPACITY: 'AOA_ERR_CAPACITY',
+    ERR_STATE: 'AOA_ERR_STATE',
 }
 
 #: code -> what it means (the header's text for the entry)
@@ -42,4 +46,6 @@ STATUS_MEANINGS = {
     ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',
     ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined",
     ERR_SIGMA: 'a given noise sigma is not a finite positive number (MSD-WLS)',
+    ERR_CAPACITY: 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
+    ERR_STATE: 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
 }

@@ -7,6 +7,14 @@ test_core = executable('test_core', 'c/test_core.c',
   c_args: test_args, override_options: ['werror=true'])
 test('core', test_core, suite: 'c')
 
+# A caller compiled with another AOA_MAX_UAVS, and corrupted states: a
+# status, never an out-of-bounds access (ASan: tests/sanitize.sh).
+test_capacity = executable('test_capacity',
+  'c/test_capacity.c', 'c/capacity_caller.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('capacity', test_capacity, suite: 'c')
+
 test_sincos = executable('test_sincos', 'c/test_sincos.c',
   dependencies: aoa3d_dep, include_directories: test_inc,
   c_args: test_args, override_options: ['werror=true'])

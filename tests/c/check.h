@@ -40,7 +40,7 @@ static int check_report(const char *name)
 
 /* Deterministic xorshift64* in [0, 1). */
 static unsigned long long check_rng_state = 0x9E3779B97F4A7C15ull;
-static double check_uniform(void)
+static inline double check_uniform(void)
 {
     check_rng_state ^= check_rng_state >> 12;
     check_rng_state ^= check_rng_state << 25;
