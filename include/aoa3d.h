@@ -47,6 +47,50 @@
  *    plain `el + noise` gives) is the same bearing as (az + pi, pi - el):
  *    the same two planes up to sign, so the same estimate up to rounding.
  *
+ *
+ * Frames: from NED and compass headings (PX4, ArduPilot)
+ * -------------------------------------------------------
+ * The core is ENU-like (z up, azimuth counter-clockwise from +x).  From a
+ * NED position (north, east, down) and a bearing given as a compass
+ * heading psi (clockwise from north) and an elevation (positive up):
+ *     x = east = pos_ned[1],  y = north = pos_ned[0],  z = -down = -pos_ned[2];
+ *     az = pi/2 - psi  (any value: |az| <= 2 pi is accepted, no wrapping
+ *                       needed for psi in [-3 pi / 2, 5 pi / 2]);
+ *     el unchanged (a depression angle, positive down, is -el).
+ * The estimate comes back in the same x, y, z: north = y, east = x,
+ * down = -z; the covariance (upper triangle xx xy xz yy yz zz) in NED is
+ * nn = yy, ne = xy, nd = -yz, ee = xx, ed = -xz, dd = zz.
+ *
+ * Contracts
+ * ---------
+ *  - Aliasing: no output may overlap an input or the state (the `restrict`
+ *    contract, not written as the keyword so that the header stays valid
+ *    C++); inputs may overlap each other.  An output overlapping an input
+ *    is undefined.
+ *  - Alignment: every pointer must be naturally aligned for its type (a
+ *    float array on a 4-byte boundary, ...); a misaligned pointer is
+ *    undefined behaviour (it faults on some cores).  The Python layer
+ *    copies misaligned NumPy arrays before the call (pyaoa/_args.py,
+ *    np.require(..., "CA")).
+ *  - Threads and re-entrancy: the library has no global or static mutable
+ *    data and no locks; every call touches only its arguments.  Any number
+ *    of calls may run at once (threads, interrupts) as long as no two use
+ *    the same state or output buffer at the same time: one state per
+ *    thread or per task.  Calls on one state from several contexts need
+ *    the caller's own lock.
+ *  - Floating-point environment: round-to-nearest and no flush-to-zero
+ *    (the default on every target; -ffast-math's start-up code on x86
+ *    sets flush-to-zero, one reason the sources refuse -ffast-math).  The
+ *    sources themselves undo or refuse the compiler flags that would change
+ *    the bits (csrc/aoa_build_guard.h): -funsafe-math-optimizations and
+ *    contraction are undone by pragmas, -ffast-math, -ffinite-math-only
+ *    and x87 evaluation (FLT_EVAL_METHOD != 0) stop the build with an
+ *    #error; clang's -ffp-contract=fast ignores pragmas, so the build
+ *    descriptions also pass -ffp-contract=off.
+ *  - Capacity: the library and its callers must be built with the same
+ *    ::AOA_MAX_UAVS; a mismatch is a status (::AOA_ERR_CAPACITY), never an
+ *    overflow (see ::aoa_state_f32).
+ *
  * Naming scheme (every function exists as `_f32` and `_f64`; `<p>` below):
  *  - one-shot over arrays:        `aoa_<estimator>_<p>`  (aoa_msd_ls_f32,
  *    aoa_cis_f32, aoa_msd_wls_f32);

@@ -70,7 +70,11 @@ def _prepare_fast(pos, az, el):
     if (len(sh) < 2 or sh[-1] != 3 or az.shape != sh[:-1]
             or el.shape != sh[:-1] or not (pos.flags.c_contiguous
                                            and az.flags.c_contiguous
-                                           and el.flags.c_contiguous)):
+                                           and el.flags.c_contiguous
+                                           # the C core needs natural alignment
+                                           and pos.flags.aligned
+                                           and az.flags.aligned
+                                           and el.flags.aligned)):
         return None
     batch = sh[:-2]
     n = math.prod(batch)
@@ -219,7 +223,8 @@ def prepare(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         a = a.astype(dt, copy=False)
         if a.shape != batch + tail:
             a = np.broadcast_to(a, batch + tail)
-        return np.ascontiguousarray(a.reshape((n,) + tail))
+        # C order and natural alignment (a misaligned view is copied)
+        return np.require(a.reshape((n,) + tail), requirements="CA")
 
     return Prepared(
         pos=flat(pos, (m, 3)),
@@ -291,6 +296,6 @@ def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
         )
     with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
         s = s.astype(pre.dtype, copy=False)
-    sig = np.ascontiguousarray(np.broadcast_to(s, batch + (2,))
-                               .reshape(pre.n, 2))
+    sig = np.require(np.broadcast_to(s, batch + (2,)).reshape(pre.n, 2),
+                     requirements="CA")
     return pre, sig
