@@ -1,9 +1,11 @@
 """Misaligned arrays (a view at an odd byte offset, as a packed record or a
-network buffer gives) reach the C core copied to natural alignment: the
-results are those of aligned copies, bit for bit."""
+network buffer gives) reach the C core copied to natural alignment (the
+header's contract: a misaligned pointer is undefined behaviour, a fault on
+some cores), and the results are those of aligned copies, bit for bit."""
 
 import numpy as np
 import pyaoa
+from pyaoa import _args
 
 
 def _misaligned(a):
@@ -19,7 +21,7 @@ def _misaligned(a):
 def test_misaligned_inputs_give_the_aligned_bits():
     rng = np.random.default_rng(7)
     for dt in (np.float32, np.float64):
-        pos = rng.uniform(-50, 50, (4, 6, 3)).astype(dt)
+        pos = np.ascontiguousarray(rng.uniform(-50, 50, (4, 6, 3)).astype(dt))
         src = rng.uniform(-10, 10, (4, 1, 3)).astype(dt)
         d = (pos - src).astype(np.float64)
         az = np.arctan2(d[..., 1], d[..., 0]).astype(dt)
@@ -27,7 +29,16 @@ def test_misaligned_inputs_give_the_aligned_bits():
         want = pyaoa.msd_wls(pos, az, el, sigma=[0.01, 0.02])
         got = pyaoa.msd_wls(_misaligned(pos), _misaligned(az), _misaligned(el),
                             sigma=_misaligned(np.array([0.01, 0.02], dt)))
-        np.testing.assert_array_equal(got.position.view(np.uint8),
-                                      want.position.view(np.uint8))
-        np.testing.assert_array_equal(got.covariance.view(np.uint8),
-                                      want.covariance.view(np.uint8))
+        assert np.asarray(got.position).tobytes() == np.asarray(want.position).tobytes()
+        assert np.asarray(got.covariance).tobytes() == np.asarray(want.covariance).tobytes()
+
+
+def test_arrays_handed_to_the_core_are_aligned():
+    for dt in (np.float32, np.float64):
+        pos = _misaligned(np.ones((2, 3, 3), dt))
+        ang = _misaligned(np.full((2, 3), 0.5, dt))
+        pre = _args.prepare(pos, ang, ang)
+        assert pre.pos.flags.aligned and pre.az.flags.aligned and pre.el.flags.aligned
+        sig = _args.prepare_sigma(pre, _misaligned(np.array([0.1, 0.2], dt)))
+        assert all(a.flags.aligned for a in (sig if isinstance(sig, tuple) else (sig,))
+                   if isinstance(a, np.ndarray))
