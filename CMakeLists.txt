@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # aoa3d C core for CMake projects.  Meson (meson.build, csrc/meson.build)
 # stays the primary build; this file describes the same library, and
 # tests/consumers/check_build_lists.py fails when the two disagree on the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # aoa3d C core for a plain Makefile (a vendor's or an IDE-generated one).
 # Meson (csrc/meson.build) stays the primary build; this fragment lists the
 # same sources and required flags, and tests/consumers/check_build_lists.py

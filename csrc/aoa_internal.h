@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by the core's translation units. */
 #ifndef AOA_INTERNAL_H
 #define AOA_INTERNAL_H

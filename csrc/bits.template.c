@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Checks on the IEEE-754 bit pattern of a T, written once for both
  * precisions: one integer comparison each, exact under any floating-point

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * CIS (the centre of the "inscribed sphere" of the bearing planes, K
  * fixed-point iterations, with the radius and noise estimates), written

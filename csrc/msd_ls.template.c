@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * MSD-LS (the least sum of squared distances to the 2M bearing planes),
  * written once for both precisions: from a state and one-shot.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * MSD-WLS: MSD-LS reweighted by each plane's expected error, written once
  * for both precisions: from a state and one-shot.

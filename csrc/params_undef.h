@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Undefines the templates' parameters at the end of an instantiation
  * (aoa_f32.c, aoa_f64.c, each precision of sincos.c), so that none leaks
  * past the templates that use them.  The list is the one aoa_f32.c

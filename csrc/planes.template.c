@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The helpers every estimator shares, written once for both precisions:
  * one bearing's direction and planes (make_bearing), the sums of the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The public portable sine and cosine, aoa_sincos_f32 / aoa_sincos_f64
  * (the estimators inline the same kernel, sincos.template.c).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Portable sincos kernel, written once for both precisions: the same bits
  * on every IEEE-754 target (glibc, newlib and NumPy round sin/cos

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Constants of the portable sincos (sincos.template.c), both precisions,
  * named NAME_f32 / NAME_f64 so that a template reaches its precision's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The estimation state (aoa_reset_*, aoa_add_*) and the checks and filling
  * that the one-shot entry points share, written once for both precisions.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /**
  * @file aoa3d.h
  * @brief 3-D angle-of-arrival (AOA) localisation from multi-UAV bearings.
