@@ -27,4 +27,4 @@
 
 #include "params_undef.h"
 
-#include "aoa_build_guard.h" /* last: restores the includer's options */
+#include "aoa_build_guard.h" /* last: restores the includer's options; NOLINT(readability-duplicate-include) */

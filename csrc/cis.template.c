@@ -144,10 +144,8 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = SFX(state_check)(s) != AOA_OK     ? AOA_ERR_STATE
-             : s->m < AOA_MIN_UAVS               ? AOA_ERR_TOO_FEW
-             : iterations > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
-             : AOA_OK;
+        st = SFX(solvable)(s, iterations > AOA_MAX_ITERATIONS
+                                  ? AOA_ERR_ITERATIONS : AOA_OK);
     }
     if (st == AOA_OK && init != NULL &&
         (!SFX(finite)(init[0]) || !SFX(finite)(init[1]) ||

@@ -59,7 +59,7 @@ def status_c(rows) -> str:
             "const char *aoa_status_name(int status)\n{\n"
             "    switch (status) {\n" + cases +
             '    default: return "AOA_ERR_UNKNOWN";\n    }\n}\n\n'
-            + guard % "last: restores the includer's options")
+            + guard % "last: restores the includer's options; NOLINT(readability-duplicate-include)")
 
 
 def status_py(rows) -> str:

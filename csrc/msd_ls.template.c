@@ -34,17 +34,15 @@ static aoa_status SFX(msd_core)(const T origin[3], size_t m, const T dd[6],
 
 aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
 {
+    aoa_status st;
     if (s == NULL || out == NULL) {
         SFX(nan3)(out);
         return AOA_ERR_NULL;
     }
-    if (SFX(state_check)(s) != AOA_OK) {
+    st = SFX(solvable)(s, AOA_OK);
+    if (st != AOA_OK) {
         SFX(nan3)(out);
-        return AOA_ERR_STATE;
-    }
-    if (s->m < AOA_MIN_UAVS) {
-        SFX(nan3)(out);
-        return AOA_ERR_TOO_FEW;
+        return st;
     }
     return SFX(msd_core)(s->origin, s->m, s->dd, s->rhs, out);
 }

@@ -305,10 +305,9 @@ static aoa_status SFX(wls_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = SFX(state_check)(s) != AOA_OK ? AOA_ERR_STATE
-             : s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
-             : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-             : SFX(wls_variances)(sigma, &va, &ve);
+        st = SFX(solvable)(s, passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
+                                                     : AOA_OK);
+        st = st != AOA_OK ? st : SFX(wls_variances)(sigma, &va, &ve);
     }
     if (st == AOA_OK) {
         st = SFX(wls_run)(s, passes, sigma != NULL, va, ve, out);

@@ -61,6 +61,16 @@ static inline aoa_status SFX(state_check)(const STATE *s)
     return AOA_OK;
 }
 
+/* The checks of a solve on a state: state_check, then at least
+ * AOA_MIN_UAVS UAVs, then `next` (the solve's own first check). */
+static inline aoa_status SFX(solvable)(const STATE *s, aoa_status next)
+{
+    if (SFX(state_check)(s) != AOA_OK) {
+        return AOA_ERR_STATE;
+    }
+    return s->m < AOA_MIN_UAVS ? AOA_ERR_TOO_FEW : next;
+}
+
 /* Store UAV i's planes (what CIS and MSD-WLS iterate over):
  *   a = [sa, -ca, 0],  b_a = a . rel = sa rel_x - ca rel_y,
  *   e = [se ca, se sa, -ce],  b_e = e . rel

@@ -25,4 +25,4 @@ const char *aoa_status_name(int status)
     }
 }
 
-#include "aoa_build_guard.h" /* last: restores the includer's options */
+#include "aoa_build_guard.h" /* last: restores the includer's options; NOLINT(readability-duplicate-include) */
