@@ -13,6 +13,10 @@ Usage::
     print(pyaoa.msd_ls(pos, az, el).position)                      # ~ [0, 0, 0]
     r = pyaoa.cis(pos, az, el, iterations=3); print(r.position, r.sigma2)
 
+Results unpack (``pos, status = pyaoa.msd_ls(pos, az, el)``) and convert
+(``r._asdict()``); statuses are :class:`Status` members (an ``IntEnum``
+equal to the C codes and to ``pyaoa.OK``, ``pyaoa.ERR_*``).
+
 Inputs batch and broadcast over leading dimensions (``(..., M, 3)``,
 ``(..., M)``); float32 inputs run the float32 core.  Errors raise
 :class:`AOAError` (a ``ValueError``), or with ``on_error="nan"`` give NaN and
@@ -30,6 +34,7 @@ The paper study (scenario, CRLB, baselines) is the separate package
 # search path of submodules, so ``_core`` and ``_version`` are found there
 # (build it with ``pip install .``).  An installed package is unaffected.
 from pkgutil import extend_path
+from typing import Any, List, Optional
 
 __path__ = extend_path(__path__, __name__)
 
@@ -51,9 +56,11 @@ from ._status import (
     ERR_SIGMA,
     STATUS_NAMES,
     AOAError,
+    Status,
 )
 from ._result import MSDResult, CISResult, WLSResult
 
+_CORE_IMPORT_ERROR: Optional[ImportError]
 try:
     from ._core import MAX_UAVS, MAX_ITERATIONS, MAX_PASSES, MIN_UAVS, status_name
     from ._api import msd_ls, cis, msd_wls
@@ -72,6 +79,7 @@ __all__ = [
     "cis",
     "msd_wls",
     "AOAError",
+    "Status",
     "MSDResult",
     "CISResult",
     "WLSResult",
@@ -99,7 +107,7 @@ _NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "MAX_UAVS", "MAX_ITERATIONS",
                "MAX_PASSES", "MIN_UAVS")
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> Any:
     # Lazy submodules: ``pyaoa.reference`` etc. are imported on first use, so
     # that ``import pyaoa`` stays cheap and no import cycle can arise.
     if name in _SUBMODULES:
@@ -117,5 +125,5 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def __dir__():
+def __dir__() -> List[str]:
     return sorted(set(globals()) | set(_SUBMODULES))

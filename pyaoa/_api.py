@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from typing import Optional
+from typing import Any, Dict, Optional, Tuple, Type
+
+from numpy.typing import ArrayLike
 
 from . import _core, _result
-from ._args import (ArrayLike, Prepared, check_count, check_on_error, prepare,
+from ._args import (Prepared, check_count, check_on_error, prepare,
                     prepare_sigma)
 from ._estimators import ESTIMATORS
 from ._result import CISResult, MSDResult, WLSResult
@@ -32,12 +34,30 @@ _COMMON_PARAMS = """
     promoted to float32), the float64 core otherwise (integers become
     float64); complex or other dtypes raise ``TypeError``."""
 
+# Every estimator's docstring ends with these (the same paper for all).
+_REFERENCES = """
+    References
+    ----------
+    .. [1] Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
+       AOA-Cross Geometric Center Localization Methods via Multi-UAV
+       network"."""
+
+# The scene of the Examples: three UAVs, an emitter at the origin and its
+# exact bearings (from the source to each UAV).
+_EXAMPLE_SCENE = """
+    >>> import numpy as np, pyaoa
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])  # (M, 3), m
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0])
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
+
 
 # upper triangle xx xy xz yy yz zz -> symmetric 3x3
 _SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
 
 
-def _plan(name: str):
+def _plan(name: str) -> Tuple[Type[Any], Tuple[Tuple[str, Tuple[int, ...], bool], ...]]:
     """The result class of estimator ``name`` and, per field of its table
     entry, (name, shape, whether it is stored as an upper triangle)."""
     e = ESTIMATORS[name]
@@ -48,7 +68,8 @@ def _plan(name: str):
 _PLANS = {name: _plan(name) for name in ESTIMATORS}
 
 
-def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
+def _estimate(name: str, p: Prepared, count: int,
+              extra: Optional[np.ndarray], on_error: str) -> Any:
     """Run estimator ``name`` of the table on a prepared batch and build its
     result class, every field from the C result records."""
     rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
@@ -57,7 +78,7 @@ def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
     if on_error == "raise":
         raise_on_error(status)
     cls, fields = _PLANS[name]
-    out = {"status": status}
+    out: Dict[str, Any] = {"status": status}
     for fname, shape, triangle in fields:
         v = rec[fname]
         v = v[:, _SYM] if triangle else v.copy()
@@ -80,8 +101,11 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     Returns
     -------
     MSDResult
-        ``position`` of shape ``batch + (3,)`` and int32 ``status`` of shape
-        ``batch``, in the working dtype (float32 or float64).
+        ``position`` of shape ``batch + (3,)`` in the working dtype
+        (float32 or float64) and int32 ``status`` of shape ``batch``
+        (:class:`pyaoa.Status` codes).  Unpacks as ``position, status``;
+        ``r._asdict()`` converts it to a dict.  For a single case (no
+        batch dimensions) ``status`` is a NumPy scalar.
 
     Raises
     ------
@@ -93,14 +117,28 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     ValueError, TypeError
         Malformed shapes or unsupported dtypes.
 
-    Examples
+    See Also
     --------
-    >>> import numpy as np, pyaoa
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
-    >>> np.allclose(pyaoa.msd_ls(pos, az, el).position, 0, atol=1e-9)
-    True
+    msd_wls : reweighted MSD-LS with a position covariance (recommended).
+    cis : the paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_ls : the bit-identical NumPy reference.
+{references}
+
+    Examples
+    --------{scene}
+    >>> position, status = pyaoa.msd_ls(pos, az, el)
+    >>> bool(np.allclose(position, src, atol=1e-9)), pyaoa.Status(int(status))
+    (True, <Status.OK: 0>)
+
+    A batch: leading dimensions broadcast; with ``on_error="nan"`` a
+    failing case gives NaN and its status instead of an exception.
+
+    >>> bad = np.stack([az, az + 10.0])     # 2nd case: azimuth beyond 2 pi
+    >>> r = pyaoa.msd_ls(pos, bad, el, on_error="nan")
+    >>> r.position.shape, r.ok.tolist()
+    ((2, 3), [True, False])
+    >>> [pyaoa.status_name(s) for s in r.status]
+    ['AOA_OK', 'AOA_ERR_RANGE']
     """
     on_error = check_on_error(on_error)
     return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
@@ -133,8 +171,11 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         ``position`` (batch + (3,)), ``status`` (int32, batch), ``radius``
         (mean distance of the estimate to the 2M planes), ``sigma2_paper``
         (the paper's noise-variance estimate, rad^2, about M times too
-        large) and ``sigma2`` (consistent angle-noise variance estimate,
-        rad^2), each of shape ``batch``, in the working dtype.
+        large) and ``sigma2`` (consistent angle-noise variance estimate:
+        the square of the standard deviation, rad^2), each of shape
+        ``batch``, in the working dtype.  Unpacks in that order
+        (``position, status, radius, sigma2_paper, sigma2``); for a single
+        case the scalar fields are NumPy scalars.
 
     Raises
     ------
@@ -145,15 +186,28 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         Malformed shapes, unsupported dtypes, negative or non-integer
         ``iterations``.
 
-    Examples
+    See Also
     --------
-    >>> import numpy as np, pyaoa
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    msd_ls : the closed-form start point (``iterations=0``).
+    msd_wls : reweighted MSD-LS with a position covariance (recommended).
+    pyaoa.reference.cis : the bit-identical NumPy reference.
+
+    Notes
+    -----
+    The iterations make the estimate worse than its MSD-LS start on
+    noisy data (they pull the plane distances toward a common value while
+    the true distances grow with range); prefer :func:`msd_wls` unless
+    reproducing the paper.
+{references}
+
+    Examples
+    --------{scene}
     >>> r = pyaoa.cis(pos, az, el, iterations=5)
-    >>> np.allclose(r.position, 0, atol=1e-9), float(r.radius) < 1e-9
+    >>> position, status, radius, sigma2_paper, sigma2 = r
+    >>> bool(np.allclose(position, src, atol=1e-9)), float(radius) < 1e-9
     (True, True)
+    >>> list(r._asdict())
+    ['position', 'status', 'radius', 'sigma2_paper', 'sigma2']
     """
     on_error = check_on_error(on_error)
     it = check_count(iterations)
@@ -180,8 +234,9 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         covariance.  Counts above :data:`pyaoa.MAX_PASSES` give status
         ``AOA_ERR_ITERATIONS``.
     sigma : None, float or array_like of shape (..., 2), optional
-        ``{{sigma_az, sigma_el}}`` in radians (a scalar means both equal);
-        the leading dimensions broadcast with the batch.  ``None``
+        Known angle-noise standard deviation, radians (not a variance):
+        ``{{sigma_az, sigma_el}}``, or a scalar for both; the leading
+        dimensions broadcast with the batch.  ``None``
         (default): unknown and equal, estimated from the residuals.  Sigma
         does not choose the working dtype; it is converted to the dtype of
         the measurements.  Non-positive or non-finite values give status
@@ -194,9 +249,12 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     WLSResult
         ``position`` (batch + (3,)), ``status`` (int32, batch),
         ``covariance`` (batch + (3, 3), symmetric, length unit squared) and
-        ``sigma2`` (batch): the estimated angle-noise variance (rad^2) when
-        ``sigma`` is None, else the normalised residual variance (about 1
-        when the given sigmas are right).
+        ``sigma2`` (batch): the estimated angle-noise variance (the square
+        of the standard deviation, rad^2) when ``sigma`` is None, else the
+        normalised residual variance (about 1 when the given sigmas are
+        right).  Unpacks in the order ``position, status, covariance,
+        sigma2``; for a single case ``status`` and ``sigma2`` are NumPy
+        scalars.
 
     Raises
     ------
@@ -206,6 +264,45 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     ValueError, TypeError
         Malformed shapes, unsupported dtypes, negative or non-integer
         ``passes``.
+
+    See Also
+    --------
+    msd_ls : the unweighted start (``passes=0``).
+    cis : the paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_wls : the bit-identical NumPy reference.
+{references}
+
+    Examples
+    --------
+    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
+    noise (standard deviation) on each angle:
+
+    >>> import numpy as np, pyaoa
+    >>> rng = np.random.default_rng(7)
+    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
+    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
+    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
+    (True, (3, 3))
+
+    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
+    covariance is honest, so the normalised error is chi-square(3):
+
+    >>> bool(0.5e-4 < sigma2 < 2e-4)
+    True
+    >>> err = position - src
+    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
+    True
+
+    With the noise known (standard deviation in radians, one per angle or
+    one for both), ``sigma2`` is the normalised residual variance, about 1:
+
+    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
+    >>> bool(0.5 < r.sigma2 < 2)
+    True
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
@@ -213,7 +310,8 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     return _estimate("msd_wls", p, npass, sig, on_error)
 
 
-if msd_ls.__doc__:  # None under python -OO
-    msd_ls.__doc__ = msd_ls.__doc__.format(common=_COMMON_PARAMS)
-    cis.__doc__ = cis.__doc__.format(common=_COMMON_PARAMS)
-    msd_wls.__doc__ = msd_wls.__doc__.format(common=_COMMON_PARAMS)
+for _f in (msd_ls, cis, msd_wls):
+    if _f.__doc__:  # None under python -OO
+        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE,
+                                       references=_REFERENCES)
+del _f

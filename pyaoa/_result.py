@@ -2,13 +2,27 @@
 
 One frozen dataclass per estimator, generated from its entry in
 :data:`pyaoa._estimators.ESTIMATORS`: the fields of the table (``position``
-first) with ``status`` after the position, and an ``ok`` mask.  They
-pickle and copy like any module-level dataclass.
+first) with ``status`` after the position, and an ``ok`` mask.
+
+They behave like a named tuple of their fields, in that order:
+
+* unpacking: ``pos, status = pyaoa.msd_ls(...)``;
+  ``pos, status, radius, sigma2_paper, sigma2 = pyaoa.cis(...)``;
+  ``pos, status, covariance, sigma2 = pyaoa.msd_wls(...)``;
+* conversion: ``r._asdict()`` (a dict, field name -> value, in that order)
+  and ``r._fields`` (the names), as for :func:`collections.namedtuple`.
+
+A single case (no batch dimensions) holds NumPy scalars, not 0-d arrays,
+in its per-case scalar fields (``status`` as ``numpy.int32``, ``radius``,
+``sigma2`` ... in the working dtype); ``position`` and ``covariance`` stay
+arrays.  A batch holds arrays throughout (``status`` int32).  They pickle
+and copy like any module-level dataclass.
 """
 
 from __future__ import annotations
 
 from dataclasses import field, make_dataclass
+from typing import TYPE_CHECKING, Any, ClassVar, Dict, Iterator, List, Tuple
 
 import numpy as np
 
@@ -16,45 +30,118 @@ from ._estimators import ESTIMATORS, Estimator
 
 __all__ = ["MSDResult", "CISResult", "WLSResult"]
 
-_STATUS_DOC = ("per-case status code (0 = success; names in "
-               ":data:`pyaoa.STATUS_NAMES`, :func:`pyaoa.status_name`)")
+_STATUS_DOC = ("per-case status code (0 = success; :class:`pyaoa.Status`, "
+               ":func:`pyaoa.status_name`)")
 
 
-def _ok(self) -> np.ndarray:
-    """Boolean mask of the cases that succeeded."""
-    return self.status == 0
+class _Result:
+    """What every result class adds to its generated fields."""
+
+    __slots__ = ()
+    _fields: ClassVar[Tuple[str, ...]]
+
+    @property
+    def ok(self) -> Any:
+        """Boolean mask of the cases that succeeded (``status == 0``)."""
+        return getattr(self, "status") == 0
+
+    def __iter__(self) -> Iterator[Any]:
+        """The fields in order, so that results unpack like a tuple."""
+        return (getattr(self, name) for name in self._fields)
+
+    def __len__(self) -> int:
+        return len(self._fields)
+
+    def _asdict(self) -> Dict[str, Any]:
+        """``{field name: value}``, in field order (as a named tuple's)."""
+        return {name: getattr(self, name) for name in self._fields}
+
+    def __post_init__(self) -> None:
+        # A single case: 0-d arrays become NumPy scalars of the same dtype
+        # (both front ends build results through here, so they agree).
+        for name in self._fields:
+            v = getattr(self, name)
+            if isinstance(v, np.ndarray) and v.ndim == 0:
+                object.__setattr__(self, name, v[()])
 
 
-def _shape_doc(shape) -> str:
+def _shape_doc(shape: Tuple[int, ...]) -> str:
     return "(...)" if not shape else "(..., " + ", ".join(map(str, shape)) + ")"
 
 
-def _make(e: Estimator) -> type:
+_FieldDoc = Tuple[str, Tuple[int, ...], str]
+
+
+def _field_list(e: Estimator) -> List[_FieldDoc]:
+    """(name, per-case shape, doc) of the result's fields, in order."""
     first, *rest = e.fields
-    names = [(first.name, first.shape, first.doc),
-             ("status", (), _STATUS_DOC)] + [(f.name, f.shape, f.doc)
-                                             for f in rest]
+    return [(first.name, first.shape, first.doc),
+            ("status", (), _STATUS_DOC)] + [(f.name, f.shape, f.doc)
+                                            for f in rest]
+
+
+def _doc(e: Estimator, names: List[_FieldDoc]) -> str:
     doc = [f"Result of :func:`pyaoa.{e.name}` ({e.title}).", "",
+           "Unpacks as ``" + ", ".join(n for n, _, _ in names) + "``; "
+           "``_asdict()`` gives a dict in that order.  Per-case scalar fields "
+           "are NumPy scalars for a single case, arrays for a batch.", "",
            "Attributes", "----------"]
     for name, shape, text in names:
         kind = "int32" if name == "status" else "float32 or float64"
         doc += [f"{name} : ndarray of {kind}, shape {_shape_doc(shape)}",
                 f"    {text[0].upper()}{text[1:]}."]
-    cls = make_dataclass(
+    doc += ["ok : ndarray of bool, shape (...)",
+            "    The cases that succeeded (``status == 0``)."]
+    return "\n".join(doc)
+
+
+def _make(e: Estimator) -> type:
+    names = _field_list(e)
+    return make_dataclass(
         e.result_class,
         [(name, np.ndarray, field()) for name, _, _ in names],
-        namespace={"ok": property(_ok), "__module__": __name__,
-                   "__doc__": "\n".join(doc)},
+        bases=(_Result,),
+        namespace={"__module__": __name__, "__doc__": _doc(e, names),
+                   "_fields": tuple(n for n, _, _ in names)},
         frozen=True,
     )
-    return cls
 
 
-for _e in ESTIMATORS.values():
-    globals()[_e.result_class] = _make(_e)
-del _e
+if TYPE_CHECKING:
+    # What a type checker sees of the generated classes (it cannot run
+    # make_dataclass).  tests/python/test_typing.py checks that these
+    # declarations list the generated fields, in order.  Per-case scalar
+    # fields are ``Any``: an ndarray for a batch, a NumPy scalar otherwise.
+    class MSDResult(_Result):
+        position: np.ndarray
+        status: Any
 
-# the names, for readers and linters (the classes are the generated ones)
-MSDResult = globals()["MSDResult"]
-CISResult = globals()["CISResult"]
-WLSResult = globals()["WLSResult"]
+        def __init__(self, position: np.ndarray, status: Any) -> None: ...
+
+    class CISResult(_Result):
+        position: np.ndarray
+        status: Any
+        radius: Any
+        sigma2_paper: Any
+        sigma2: Any
+
+        def __init__(self, position: np.ndarray, status: Any, radius: Any,
+                     sigma2_paper: Any, sigma2: Any) -> None: ...
+
+    class WLSResult(_Result):
+        position: np.ndarray
+        status: Any
+        covariance: np.ndarray
+        sigma2: Any
+
+        def __init__(self, position: np.ndarray, status: Any,
+                     covariance: np.ndarray, sigma2: Any) -> None: ...
+else:
+    for _e in ESTIMATORS.values():
+        globals()[_e.result_class] = _make(_e)
+    del _e
+
+    # the names, for readers and linters (the classes are the generated ones)
+    MSDResult = globals()["MSDResult"]
+    CISResult = globals()["CISResult"]
+    WLSResult = globals()["WLSResult"]

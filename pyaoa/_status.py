@@ -3,13 +3,39 @@ exception that carries them.  Pure Python: the reference uses it too."""
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 
-# OK, ERR_*, STATUS_NAMES: generated from include/aoa3d.h (csrc/gen_status.py)
+# OK, ERR_*, Status, STATUS_NAMES: generated from include/aoa3d.h
+# (csrc/gen_status.py)
 from ._status_table import *  # noqa: F401,F403
-from ._status_table import STATUS_MEANINGS as _MEANING, STATUS_NAMES
+from ._status_table import (OK, STATUS_MEANINGS as _MEANING, STATUS_NAMES,
+                            Status)
+
+Status.__doc__ = """Status codes of the C core (``aoa_status``) as an :class:`enum.IntEnum`.
+
+Members compare equal to the C codes and to the plain ints ``pyaoa.OK``,
+``pyaoa.ERR_*`` (``Status.ERR_RANGE == pyaoa.ERR_RANGE == -5``).
+:attr:`AOAError.status` is a member.  A result's ``status`` field stays
+an int32 array (a NumPy scalar for a single case): convert one code with
+``Status(int(r.status))``, or compare the array with the members.
+
+Examples
+--------
+>>> import pyaoa
+>>> pyaoa.Status.ERR_RANGE == pyaoa.ERR_RANGE == -5
+True
+>>> pyaoa.Status(-6).name, pyaoa.status_name(pyaoa.Status(-6))
+('ERR_ILL_CONDITIONED', 'AOA_ERR_ILL_CONDITIONED')
+"""
+
+
+def as_status(code: int) -> Union[Status, int]:
+    """``Status(code)`` for a code of the table, the plain int otherwise
+    (a code this version does not know must not turn into another error)."""
+    c = int(code)
+    return Status(c) if c in STATUS_NAMES else c
 
 
 def status_name(code: int) -> str:
@@ -23,8 +49,9 @@ class AOAError(ValueError):
 
     Attributes
     ----------
-    status : int
-        The C status code (negative).
+    status : Status
+        The C status code (negative), a :class:`Status` member (an int;
+        the plain int for a code outside the table).
     name : str
         Its name, e.g. ``'AOA_ERR_ILL_CONDITIONED'``.
     index : tuple of int or None
@@ -38,7 +65,7 @@ class AOAError(ValueError):
 
     def __init__(self, status: int, index: Optional[Tuple[int, ...]] = None,
                  detail: str = ""):
-        self.status = int(status)
+        self.status: Union[Status, int] = as_status(status)
         self.name = status_name(status)
         self.index = index
         self.detail = detail
@@ -48,7 +75,7 @@ class AOAError(ValueError):
             msg += f" ({detail})"
         super().__init__(msg)
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...], Dict[str, Any]]:
         # BaseException pickles as cls(*self.args), i.e. cls(message), which
         # is not this __init__'s signature: rebuild from the attributes.
         return (type(self), (self.status, self.index, self.detail),

@@ -2,17 +2,37 @@
 ``aoa_status`` enum of include/aoa3d.h: edit the enum, then run the
 script (the tests check that this file is up to date)."""
 
-OK = 0
-ERR_NULL = -1
-ERR_TOO_FEW = -2
-ERR_TOO_MANY = -3
-ERR_NONFINITE = -4
-ERR_RANGE = -5
-ERR_ILL_CONDITIONED = -6
-ERR_ITERATIONS = -7
-ERR_OVERFLOW = -8
-ERR_DEGENERATE = -9
-ERR_SIGMA = -10
+from enum import IntEnum
+
+
+class Status(IntEnum):
+    """The codes as an IntEnum (members compare equal to the ints)."""
+
+    OK = 0
+    ERR_NULL = -1
+    ERR_TOO_FEW = -2
+    ERR_TOO_MANY = -3
+    ERR_NONFINITE = -4
+    ERR_RANGE = -5
+    ERR_ILL_CONDITIONED = -6
+    ERR_ITERATIONS = -7
+    ERR_OVERFLOW = -8
+    ERR_DEGENERATE = -9
+    ERR_SIGMA = -10
+
+
+# The same codes as plain ints (pyaoa.OK, pyaoa.ERR_*, as before the enum)
+OK = int(Status.OK)
+ERR_NULL = int(Status.ERR_NULL)
+ERR_TOO_FEW = int(Status.ERR_TOO_FEW)
+ERR_TOO_MANY = int(Status.ERR_TOO_MANY)
+ERR_NONFINITE = int(Status.ERR_NONFINITE)
+ERR_RANGE = int(Status.ERR_RANGE)
+ERR_ILL_CONDITIONED = int(Status.ERR_ILL_CONDITIONED)
+ERR_ITERATIONS = int(Status.ERR_ITERATIONS)
+ERR_OVERFLOW = int(Status.ERR_OVERFLOW)
+ERR_DEGENERATE = int(Status.ERR_DEGENERATE)
+ERR_SIGMA = int(Status.ERR_SIGMA)
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {

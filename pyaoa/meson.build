@@ -43,6 +43,8 @@ py.install_sources(
     '_result.py',
     '_status.py',
     '_status_table.py',
+    '_core.pyi',
+    'py.typed',
     'cli.py',
     'bench.py',
     'cli_bench.py',

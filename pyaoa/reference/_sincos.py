@@ -67,7 +67,7 @@ def sincos_prec(p: Prec, x: np.ndarray):
     return s, c
 
 
-def sincos(x: ArrayLike):
+def sincos(x: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     """sin and cos of ``x`` with the bits of ``aoa_sincos_f32``/``_f64``.
 
     float32 (and float16) input runs the float32 algorithm, anything else

@@ -1,0 +1,19 @@
+# Type stub of the compiled extension pyaoa/_core.pyx (a type checker cannot
+# read Cython).  tests/python/test_typing.py checks that the names and
+# parameters here match the built module's.
+from typing import Any, Optional, Tuple
+
+import numpy as np
+
+MAX_UAVS: int
+MAX_ITERATIONS: int
+MAX_PASSES: int
+MIN_UAVS: int
+CORE_VERSION: str
+
+def status_name(code: int) -> str: ...
+def record_dtype(name: str, dtype: Any) -> np.dtype: ...
+def solve(name: str, pos: np.ndarray, az: np.ndarray, el: np.ndarray,
+          count: int = ..., extra: Optional[np.ndarray] = ...
+          ) -> Tuple[np.ndarray, np.ndarray]: ...
+def sincos(x: Any) -> Tuple[Any, Any]: ...

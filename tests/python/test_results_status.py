@@ -1,0 +1,136 @@
+"""The Python-facing shape of results and statuses: the ``Status`` IntEnum,
+results that unpack and convert, NumPy scalars for a single case, and the
+docstrings' Examples (doctest, against the installed package)."""
+
+import copy
+import doctest
+import pickle
+import re
+
+import numpy as np
+import pytest
+
+import pyaoa
+import pyaoa._api
+import pyaoa._status
+import pyaoa._status_table
+import pyaoa.reference
+from pyaoa import Status
+
+POS = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+AZ = np.arctan2(POS[:, 1], POS[:, 0])
+EL = np.arctan2(POS[:, 2], np.hypot(POS[:, 0], POS[:, 1]))
+
+ESTIMATORS = {  # name -> (call, the fields in unpacking order)
+    "msd_ls": (lambda m, *a, **k: m.msd_ls(*a, **k),
+               ["position", "status"]),
+    "cis": (lambda m, *a, **k: m.cis(*a, **k),
+            ["position", "status", "radius", "sigma2_paper", "sigma2"]),
+    "msd_wls": (lambda m, *a, **k: m.msd_wls(*a, sigma=0.01, **k),
+                ["position", "status", "covariance", "sigma2"]),
+}
+
+
+def test_status_members_equal_the_c_codes_and_the_int_constants():
+    assert [m.name for m in Status] == [n[4:] for n in pyaoa.STATUS_NAMES.values()]
+    for m in Status:
+        assert m == getattr(pyaoa, m.name) and type(getattr(pyaoa, m.name)) is int
+        assert pyaoa.STATUS_NAMES[m] == pyaoa.status_name(m) == "AOA_" + m.name
+        assert Status(int(m)) is m and isinstance(m, int)
+    assert Status.OK == 0 and Status.ERR_RANGE == -5 and Status.ERR_SIGMA == -10
+
+
+def test_status_matches_the_c_core_names():
+    # the compiled core's aoa_status_name, not the Python table, names them
+    for m in Status:
+        assert pyaoa._core.status_name(int(m)) == "AOA_" + m.name
+
+
+@pytest.mark.parametrize("code", [int(m) for m in Status if m] + [-99, 7])
+def test_aoaerror_status_is_the_member_and_survives_pickle(code):
+    e = pyaoa.AOAError(code, (1,), "why")
+    if code in pyaoa.STATUS_NAMES:
+        assert type(e.status) is Status and e.status == code
+    else:  # a code outside the table stays a plain int, no second error
+        assert type(e.status) is int and e.name == "AOA_ERR_UNKNOWN"
+    for back in (pickle.loads(pickle.dumps(e)), copy.deepcopy(e)):
+        assert type(back.status) is type(e.status) and back.status == code
+        assert str(back) == str(e)
+
+
+def test_raised_error_carries_the_member():
+    with pytest.raises(pyaoa.AOAError) as ei:
+        pyaoa.msd_ls(POS, AZ + 10.0, EL)
+    assert ei.value.status is Status.ERR_RANGE
+
+
+@pytest.mark.parametrize("mod", [pyaoa, pyaoa.reference], ids=["core", "reference"])
+@pytest.mark.parametrize("name", list(ESTIMATORS))
+def test_results_unpack_and_convert_in_field_order(mod, name):
+    call, fields = ESTIMATORS[name]
+    r = call(mod, POS, AZ, EL)
+    assert r._fields == tuple(fields) and len(r) == len(fields)
+    values = list(r)  # unpacking is iteration
+    assert len(values) == len(fields)
+    for f, v in zip(fields, values):
+        assert v is getattr(r, f)
+    d = r._asdict()
+    assert list(d) == fields and all(d[f] is getattr(r, f) for f in fields)
+    position, status, *rest = r
+    assert position is r.position and status is r.status
+
+
+@pytest.mark.parametrize("mod", [pyaoa, pyaoa.reference], ids=["core", "reference"])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+@pytest.mark.parametrize("name", list(ESTIMATORS))
+def test_single_case_scalars_batch_arrays(mod, name, dtype):
+    call, fields = ESTIMATORS[name]
+    one = call(mod, POS.astype(dtype), AZ.astype(dtype), EL.astype(dtype))
+    batch = call(mod, POS.astype(dtype), np.stack([AZ, AZ]).astype(dtype),
+                 EL.astype(dtype))
+    for f in fields:
+        v, b = getattr(one, f), getattr(batch, f)
+        want = np.int32 if f == "status" else dtype
+        assert b.dtype == want and isinstance(b, np.ndarray), f
+        if b.ndim == 1:  # a per-case scalar field
+            assert type(v) is want, (f, type(v))
+        else:
+            assert isinstance(v, np.ndarray) and v.shape == b.shape[1:], f
+    assert one.ok and Status(int(one.status)) is Status.OK
+
+
+def test_results_with_scalars_pickle_and_copy():
+    r = pyaoa.cis(POS, AZ, EL)
+    for back in (pickle.loads(pickle.dumps(r)), copy.copy(r), copy.deepcopy(r)):
+        assert type(back) is type(r)
+        for a, b in zip(r, back):
+            assert type(a) is type(b) and np.array_equal(a, b)
+
+
+def test_empty_batch_stays_arrays():
+    r = pyaoa.msd_ls(POS, np.empty((0, 3)), EL)
+    assert r.status.shape == (0,) and r.position.shape == (0, 3)
+
+
+@pytest.mark.parametrize("mod", [pyaoa._api, pyaoa._status_table, pyaoa._status],
+                         ids=lambda m: m.__name__)
+def test_docstring_examples(mod):
+    # The Examples of the estimators and of Status, run against the
+    # installed package (doctest's own output check: exact text).
+    res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS, verbose=False)
+    assert res.failed == 0
+    if mod is not pyaoa._status:  # its Status doc is tested with the class
+        assert res.attempted >= 3
+
+
+@pytest.mark.parametrize("fn", [pyaoa.msd_ls, pyaoa.cis, pyaoa.msd_wls],
+                         ids=lambda f: f.__name__)
+def test_estimator_docstrings_have_numpy_sections(fn):
+    doc = fn.__doc__
+    for section in ("Parameters", "Returns", "Raises", "See Also",
+                    "References", "Examples"):
+        assert f"\n    {section}\n    {'-' * len(section)}\n" in doc, section
+    assert "Low-Complexity Three-Dimensional" in doc and "Shi, Li, Wu, Yan and Shu" in doc
+    assert not re.search(r"\{[a-z_]+\}", doc), "a template placeholder is left"
+    if fn is pyaoa.msd_wls:
+        assert "standard deviation, radians" in doc
