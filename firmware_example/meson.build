@@ -62,8 +62,12 @@ golden_inc = include_directories('../tests/golden')
 
 common_src = files('print.c')
 
+# The board: the cross file may name it ([properties] of cross/cortex-m3.ini
+# etc., layered on cross/cortex-m4f.ini); the default is the M4F's AN386.
 if is_target
-  ld_script = meson.current_source_dir() / 'mps2_an386.ld'
+  ld_name = meson.get_external_property('ld_script', 'mps2_an386.ld')
+  qemu_machine = meson.get_external_property('qemu_machine', 'mps2-an386')
+  ld_script = meson.current_source_dir() / ld_name
   platform_src = files('startup.c', 'semihost.c')
 else
   platform_src = files('platform_host.c')
@@ -84,9 +88,10 @@ foreach name, src : {
     kw = {
       'name_suffix': 'elf',
       'link_args': ['-nostartfiles', '-T' + ld_script,
+                    '-L' + meson.current_source_dir(), # INCLUDE mps2_sections.ld
                     '-Wl,-Map=@0@.map'.format(name),
                     '-Wl,--print-memory-usage'],
-      'link_depends': files('mps2_an386.ld'),
+      'link_depends': files(ld_name, 'mps2_sections.ld'),
     }
   else
     kw = {}
@@ -115,7 +120,7 @@ if is_target
   if qemu.found()
     foreach t : [['example', fw_main], ['golden', fw_golden]]
       test(t[0], qemu,
-        args: ['-M', 'mps2-an386', '-nographic', '-monitor', 'none',
+        args: ['-M', qemu_machine, '-nographic', '-monitor', 'none',
                '-serial', 'none',
                '-semihosting-config', 'enable=on,target=native',
                '-kernel', t[1]],

@@ -1,5 +1,7 @@
 /*
- * Reset and vector table for a Cortex-M4F (QEMU mps2-an386).
+ * Reset and vector table for a Cortex-M4F (QEMU mps2-an386); the same for
+ * the other boards of the target matrix (M3 on mps2-an385, M7 on
+ * mps2-an500, M33 on mps2-an505 in its Secure state).
  *
  * On reset the CPU loads SP from word 0 of the vector table and jumps to
  * word 1 (Reset_Handler).  Reset_Handler then, in this order:
@@ -35,8 +37,10 @@ void Reset_Handler(void)
     uint32_t *dst;
     const uint32_t *src;
 
+#if defined(__ARM_FP) /* no FPU (Cortex-M3, soft-float): nothing to enable */
     CPACR |= 0xFu << 20; /* CP10, CP11: full access */
     __asm__ volatile("dsb\n\tisb" ::: "memory");
+#endif
 
     for (src = __data_load, dst = __data_start; dst < __data_end;) {
         *dst++ = *src++;
