@@ -1,9 +1,10 @@
 /*
- * Output sections of every MPS2 image (mps2_an386.ld, mps2_an505.ld): the
- * board's script defines the CODE and RAM regions and INCLUDEs this file
- * (found through the -L of firmware_example/meson.build).  The vector table
- * goes first in CODE: the board's reset vector table address must be
- * CODE's origin.
+ * Output sections of every MPS2/MPS3 image: the board's script
+ * (mps2_an386.ld, mps2_an505.ld, mps3_an547.ld) defines the CODE and RAM
+ * regions and INCLUDEs this file (found through the -L that
+ * firmware_example/meson.build passes).  The vector table goes first in
+ * CODE, so CODE's origin must be where the board's CPU reads its reset
+ * vector table.
  */
 /* A flight controller would set these to what it budgets; the bench checks
  * the real depth against 256 bytes for the core. */

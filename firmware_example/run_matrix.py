@@ -10,7 +10,8 @@ Targets:
   * under QEMU (qemu-system-arm): the golden image (golden.c) built with the
     cross files of cross/ on the board each names: Cortex-M3 soft-float
     (mps2-an385), M4F (mps2-an386), M7 with the double FPU (mps2-an500), M33
-    in its Secure state (mps2-an505);
+    (mps2-an505) and M55 with MVE and the double FPU (mps3-an547), both in
+    their Secure state;
   * on the host: the C golden test (tests/c/test_golden.c) built by the
     root meson project with gcc and clang at -O0 and -O2, and gcc -O3
     -march=native.
@@ -60,6 +61,7 @@ QEMU_TARGETS = [
     ("cortex-m4f", None),
     ("cortex-m7", "cortex-m7.ini"),
     ("cortex-m33", "cortex-m33.ini"),
+    ("cortex-m55", "cortex-m55.ini"),
 ]
 QEMU_TOOLS = ["arm-none-eabi-gcc", "arm-none-eabi-size", "arm-none-eabi-nm",
               "qemu-system-arm", "meson", "ninja"]

@@ -1,7 +1,8 @@
 /*
  * Reset and vector table for a Cortex-M4F (QEMU mps2-an386); the same for
  * the other boards of the target matrix (M3 on mps2-an385, M7 on
- * mps2-an500, M33 on mps2-an505 in its Secure state).
+ * mps2-an500, M33 on mps2-an505 and M55 on mps3-an547 in their Secure
+ * state).
  *
  * On reset the CPU loads SP from word 0 of the vector table and jumps to
  * word 1 (Reset_Handler).  Reset_Handler then, in this order:

@@ -41,7 +41,7 @@ cd "$ROOT"
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
 
-step "Target matrix: golden vectors on Cortex-M3/M4F/M7/M33 (QEMU), host gcc + clang"
+step "Target matrix: golden vectors on Cortex-M3/M4F/M7/M33/M55 (QEMU), host gcc + clang"
 "$PY" firmware_example/run_matrix.py
 
 step "Hardening: static analysis, sanitizers + valgrind, bounded fuzzing"
