@@ -186,6 +186,8 @@ def msd_ls_count(bdir, machine):
         return "no plugin (no native C compiler)"
     rc, out = run(["arm-none-eabi-nm", bench])
     addr = {p[2]: int(p[0], 16) for p in (l.split() for l in out.splitlines()) if len(p) == 3}
+    if rc != 0 or "bench_begin" not in addr or "bench_end" not in addr:
+        return "no bench markers in aoa3d_bench.elf"
     out_path = os.path.join(bdir, "matrix_counts.txt")
     arg = (f"{plugin},begin=0x{addr['bench_begin']:x},end=0x{addr['bench_end']:x},"
            f"out={out_path}")
@@ -294,12 +296,15 @@ def main(argv):
         print(__doc__.split("\n\n")[1], file=sys.stderr)
         return 2
     rows = []
-    for name, cross in QEMU_TARGETS:
+    jobs = [(t[0], qemu_row, t) for t in QEMU_TARGETS] + \
+           [(t[0], host_row, t) for t in HOST_TARGETS]
+    for name, row, args in jobs:
         log(f"{name} ...")
-        rows.append(qemu_row(name, cross))
-    for name, cc, opt, c_args in HOST_TARGETS:
-        log(f"{name} ...")
-        rows.append(host_row(name, cc, opt, c_args))
+        try:
+            rows.append(row(*args))
+        except (OSError, RuntimeError, ValueError, KeyError, StopIteration) as e:
+            # one target's broken tool output must not hide the others
+            rows.append(failed_row(name, f"{type(e).__name__}: {e}"))
     as_md = "--markdown" in argv or "--readme" in argv
     if as_md:
         section = markdown(rows)
