@@ -12,7 +12,10 @@
 #     add_subdirectory and installed package, aoa3d.mk, pkg-config, the M4F
 #     CMake cross-build (no vfma); the host ones run the golden vectors (skipped
 #     with a message if cmake is missing, except under CI=true).
-#  5. Hardening: cppcheck + clang-tidy on the core, the C tests under
+#  5. The target matrix (firmware_example/run_matrix.py): the golden vectors
+#     on Cortex-M3 (soft float), M4F, M7 (double FPU), M33 and M55 under
+#     QEMU, and on the host with gcc and clang at several -O levels.
+#  6. Hardening: cppcheck + clang-tidy on the core, the C tests under
 #     ASan+UBSan and under valgrind, a bounded libFuzzer run of every entry
 #     point (each skipped with a message if its tool is missing, except
 #     under CI=true).
@@ -47,6 +50,9 @@ bash firmware_example/run_qemu.sh
 
 step "Integration paths: CMake, Make, pkg-config consumers + golden vectors"
 bash tests/consumers/run_consumers.sh
+
+step "Target matrix: golden vectors on Cortex-M3/M4F/M7/M33/M55 (QEMU), host gcc + clang"
+"$PY" firmware_example/run_matrix.py
 
 step "Hardening: static analysis, sanitizers + valgrind, bounded fuzzing"
 bash tests/hardening.sh
