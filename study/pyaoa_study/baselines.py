@@ -1,9 +1,17 @@
 """Reference (baseline) estimators for 3-D AOA localisation, in NumPy.
 
 All functions take ``positions`` (..., M, 3), ``azimuth`` and ``elevation``
-(..., M) in radians, with the project's convention (bearing from the source to
-the UAV, see :mod:`pyaoa_study.scenario`), and are vectorised over the leading batch
-dimensions: no Python loop runs over cases, only over iterations.
+(..., M) in radians, and are vectorised over the leading batch dimensions:
+no Python loop runs over cases, only over iterations.
+
+Bearing convention: the project's is source -> UAV (see
+:mod:`pyaoa_study.scenario`), but every baseline here also accepts the
+opposite one (UAV -> source: theta + pi, -phi).  The conventional LS and
+BR-PLE see a bearing only through its two planes, which are the same for
+both conventions (see :mod:`pyaoa_study.planes`): they accept either, and
+even a mixture, UAV by UAV, with the same estimate to rounding.  The MLE
+depends on the direction; :func:`mle` detects the convention, and flags
+(``status``, NaN position) what it cannot explain.
 
 The estimators are those the paper (Shi et al.) compares against in Fig. 3
 but only cites; the equations here are our reading of the cited works and are
@@ -14,79 +22,29 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .crlb import angles_jacobian
-from .scenario import true_angles, wrap_angle
+from .mle import MLEResult, MLEStatus, mle
+from .planes import as_batch, lstsq, msd_ls, msd_ls_flat, unit_normal_system
+from .sigmas import angle_sigmas
 
-__all__ = ["conventional_ls", "br_ple", "mle", "BRPLEResult", "MLEResult"]
+__all__ = ["conventional_ls", "br_ple", "mle", "BRPLEResult", "MLEResult",
+           "MLEStatus"]
 
-
-# ----------------------------------------------------------------------------
-# shared helpers
-# ----------------------------------------------------------------------------
-
-def _as_batch(positions, azimuth, elevation):
-    """Broadcast the inputs and flatten the batch to one leading axis."""
-    positions = np.asarray(positions, dtype=np.float64)
-    azimuth = np.asarray(azimuth, dtype=np.float64)
-    elevation = np.asarray(elevation, dtype=np.float64)
-    batch = np.broadcast_shapes(positions.shape[:-2], azimuth.shape[:-1],
-                                elevation.shape[:-1])
-    m = positions.shape[-2]
-    pos = np.broadcast_to(positions, batch + (m, 3)).reshape(-1, m, 3)
-    az = np.broadcast_to(azimuth, batch + (m,)).reshape(-1, m)
-    el = np.broadcast_to(elevation, batch + (m,)).reshape(-1, m)
-    return pos, az, el, batch
+#: the private name the tests know MSD-LS by (the public one is pyaoa.msd_ls)
+_msd_ls = msd_ls
 
 
-def _sigma_ratio2(sigma_az, sigma_el):
-    """kappa = sigma_az^2 / sigma_el^2; only the ratio matters to PLE weights."""
-    if sigma_az is None and sigma_el is None:
+def _sigma_ratio2(sigma, batch, n, m, sigma_az, sigma_el):
+    """kappa = sigma_az^2 / sigma_el^2, a float or (n, m): only the ratio
+    matters to the PLE weights and Omega."""
+    pair = angle_sigmas(sigma, len(batch) + 2, sigma_az=sigma_az,
+                        sigma_el=sigma_el, where="br_ple")
+    if pair is None:
         return 1.0
-    if sigma_az is None or sigma_el is None:
-        raise ValueError("give both sigma_az and sigma_el, or neither")
-    return (float(sigma_az) / float(sigma_el)) ** 2
-
-
-def _lstsq(a, b):
-    """Batched least squares min ||a x - b|| via QR (a: (B, n, 3), b: (B, n)).
-
-    QR instead of normal equations: the tan-form rows of the conventional LS
-    can be huge (theta near +-pi/2), and A^T A would square the conditioning.
-    """
-    q, r = np.linalg.qr(a)
-    qtb = np.einsum("bni,bn->bi", q, b)
-    return np.linalg.solve(r, qtb[..., None])[..., 0]
-
-
-def _unit_normal_system(pos, az, el):
-    """Paper's unit-normal planes (`a_thetai`..`b_phii`): rows A (B,2M,3), b."""
-    st, ct = np.sin(az), np.cos(az)
-    sp, cp = np.sin(el), np.cos(el)
-    a_az = np.stack([st, -ct, np.zeros_like(st)], axis=-1)
-    a_el = np.stack([sp * ct, sp * st, -cp], axis=-1)
-    a = np.concatenate([a_az, a_el], axis=-2)
-    b = np.einsum("bni,bni->bn", a, np.concatenate([pos, pos], axis=-2))
-    return a, b
-
-
-def _msd_ls_flat(pos, az, el):
-    a, b = _unit_normal_system(pos, az, el)
-    return _lstsq(a, b)
-
-
-def _msd_ls(positions, azimuth, elevation):
-    """MSD-LS of the paper (`AOAl1P1`..`u_est`), NumPy reference version.
-
-    Minimises the sum of squared distances to the 2M unit-normal planes,
-    u = (A^T A)^-1 A^T b. Private: the C core provides the public version;
-    this one initialises :func:`mle` and :func:`br_ple` and serves tests.
-
-    Returns
-    -------
-    ndarray, shape (..., 3)
-    """
-    pos, az, el, batch = _as_batch(positions, azimuth, elevation)
-    return _msd_ls_flat(pos, az, el).reshape(batch + (3,))
+    s_az, s_el = pair
+    kappa = np.square(s_az / s_el)
+    if kappa.ndim == 0:
+        return float(kappa)
+    return np.broadcast_to(kappa, batch + (m,)).reshape(n, m)
 
 
 # ----------------------------------------------------------------------------
@@ -114,6 +72,11 @@ def conventional_ls(positions, azimuth, elevation):
     common, this estimator's MSE explodes (~290 dB measured). That is the
     literal method, so it is not patched here.
 
+    Bearing convention: either, and any mixture UAV by UAV: turning a
+    bearing round (theta + pi, -phi) leaves tan(theta), tan(phi) cos(theta)
+    and tan(phi) sin(theta), hence both rows, unchanged (to rounding). No
+    status is needed: the input cannot be inconsistent in its convention.
+
     Parameters
     ----------
     positions : array_like, shape (..., M, 3)
@@ -129,14 +92,14 @@ def conventional_ls(positions, azimuth, elevation):
     Shi et al., "Low-Complexity Three-Dimensional AOA-Cross Geometric Center
     Localization Methods via Multi-UAV network", eqs. `plane1`, `plane2`.
     """
-    pos, az, el, batch = _as_batch(positions, azimuth, elevation)
+    pos, az, el, batch = as_batch(positions, azimuth, elevation)
     tt, tp = np.tan(az), np.tan(el)
     ct, st = np.cos(az), np.sin(az)
     row_az = np.stack([tt, -np.ones_like(tt), np.zeros_like(tt)], axis=-1)
     row_el = np.stack([tp * ct, tp * st, -np.ones_like(tp)], axis=-1)
     a = np.concatenate([row_az, row_el], axis=-2)
     b = np.einsum("bni,bni->bn", a, np.concatenate([pos, pos], axis=-2))
-    return _lstsq(a, b).reshape(batch + (3,))
+    return lstsq(a, b).reshape(batch + (3,))
 
 
 # ----------------------------------------------------------------------------
@@ -185,10 +148,10 @@ def _wls(pos, az, el, est, kappa):
     mean square. W is in units of 1/sigma_el^2, so s^2 estimates sigma_el^2
     and s^2 N the estimate's covariance, with no noise level given.
     """
-    a, b = _unit_normal_system(pos, az, el)
+    a, b = unit_normal_system(pos, az, el)
     w, _, _ = _ple_weights(pos, est, kappa)
     sw = np.sqrt(w)
-    u = _lstsq(a * sw[..., None], b * sw)
+    u = lstsq(a * sw[..., None], b * sw)
     res = np.einsum("bni,bi->bn", a, u) - b
     s2 = np.sum(w * res ** 2, axis=-1) / max(a.shape[-2] - 3, 1)
     inv_normal = np.linalg.inv(np.einsum("bni,bnj,bn->bij", a, a, w))
@@ -272,8 +235,8 @@ def _bias_reduced(pos, az, el, est, cov, kappa, tol):
     return u, ok
 
 
-def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
-           fallback_tol=1e-3, outlier_chi2=25.0):
+def br_ple(positions, azimuth, elevation, sigma=None, *, fallback_tol=1e-3,
+           outlier_chi2=25.0, sigma_az=None, sigma_el=None):
     """Bias-reduced pseudo-linear estimator (BR-PLE), after Wang & Ho (2015).
 
     Three closed-form stages, all on the unit-normal pseudo-linear planes:
@@ -300,13 +263,23 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     -10 dB, and most cases at 0 dB (sigma = 1 rad, where the first-order
     model behind both the weights and Omega no longer holds).
 
+    Bearing convention: either, and any mixture UAV by UAV. Turning a
+    bearing round negates its azimuth row (and that row's noise terms) and
+    leaves its elevation row unchanged; every stage uses the rows through
+    squares and outer products only, so the estimate and ``fallback`` are
+    the same to rounding: no convention status is needed.
+
     Parameters
     ----------
     positions : array_like, shape (..., M, 3)
     azimuth, elevation : array_like, shape (..., M)
-    sigma_az, sigma_el : float, optional
-        Noise standard deviations. Only their ratio is used (weights and
-        Omega scale together); default equal.
+    sigma : float or array_like, shape (..., 2) or (..., M, 2), optional
+        Angle-noise standard deviation, radians (not a variance): a scalar,
+        one ``(sigma_az, sigma_el)`` pair per case, or one per UAV (as many
+        dimensions as the batch plus two); see :mod:`pyaoa_study.sigmas`.
+        Only the ratio sigma_az / sigma_el is used (weights and Omega scale
+        together); default equal. ``sigma_az=``/``sigma_el=``: deprecated
+        spelling.
     fallback_tol : float
         Threshold of the last-entry guard described above.
     outlier_chi2 : float
@@ -326,9 +299,10 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     from that description (Shi et al. cite it for BR-PLE but print none of
     its equations).
     """
-    pos, az, el, batch = _as_batch(positions, azimuth, elevation)
-    kappa = _sigma_ratio2(sigma_az, sigma_el)
-    first = _msd_ls_flat(pos, az, el)
+    pos, az, el, batch = as_batch(positions, azimuth, elevation)
+    kappa = _sigma_ratio2(sigma, batch, az.shape[0], az.shape[1], sigma_az,
+                          sigma_el)
+    first = msd_ls_flat(pos, az, el)
     wls, inv_normal, s2 = _wls(pos, az, el, first, kappa)
     u, ok = _bias_reduced(pos, az, el, wls, inv_normal, kappa, fallback_tol)
     # Second guard (ours): the bias correction is O(sigma^2) while the WLS
@@ -341,141 +315,3 @@ def br_ple(positions, azimuth, elevation, sigma_az=None, sigma_el=None,
     ok &= maha_s2 <= outlier_chi2 * s2 + 1e-20
     u = np.where(ok[:, None], u, wls)
     return BRPLEResult(u.reshape(batch + (3,)), (~ok).reshape(batch))
-
-
-# ----------------------------------------------------------------------------
-# MLE (Gauss-Newton)
-# ----------------------------------------------------------------------------
-
-class MLEResult(NamedTuple):
-    """Output of :func:`mle`: position (..., 3) and iterations (...,) used."""
-
-    position: np.ndarray
-    iterations: np.ndarray
-
-
-def _residuals(pos, az, el, u):
-    """Angle residuals (measured - model); azimuth wrapped to (-pi, pi]."""
-    th, ph = true_angles(pos, u)
-    return wrap_angle(az - th), el - ph
-
-
-def _cost(pos, az, el, u, w_az, w_el):
-    r_az, r_el = _residuals(pos, az, el, u)
-    c = np.sum(w_az * r_az ** 2 + w_el * r_el ** 2, axis=-1)
-    return np.where(np.isfinite(c), c, np.inf)
-
-
-def _gn_step(pos, az, el, u, w_az, w_el):
-    """Gauss-Newton step delta = (J^T W J)^-1 J^T W r for angle residuals r."""
-    r_az, r_el = _residuals(pos, az, el, u)
-    jac = angles_jacobian(pos, u)
-    j_az, j_el = jac[..., 0, :], jac[..., 1, :]
-    h = (np.einsum("bmi,bmj,bm->bij", j_az, j_az, w_az)
-         + np.einsum("bmi,bmj,bm->bij", j_el, j_el, w_el))
-    g = (np.einsum("bmi,bm->bi", j_az, w_az * r_az)
-         + np.einsum("bmi,bm->bi", j_el, w_el * r_el))
-    # Relative ridge (Levenberg-style, 1e-12 of the trace): harmless when H is
-    # well conditioned and keeps the solve finite for a degenerate geometry.
-    h = h + (1e-12 * np.trace(h, axis1=-2, axis2=-1))[:, None, None] * np.eye(3)
-    step = np.linalg.solve(h, g[..., None])[..., 0]
-    return np.where(np.isfinite(step), step, 0.0)
-
-
-def _angle_weights(sigma, batch, n, m):
-    """Per-angle weights 1/sigma^2 as (n, m); ones when sigma is None."""
-    if sigma is None:
-        return np.ones((n, m))
-    w = 1.0 / np.square(np.asarray(sigma, dtype=np.float64))
-    return np.broadcast_to(w, batch + (m,)).reshape(n, m)
-
-
-def _halve_steps(args, ws, u, cost, step, max_halvings):
-    """Step halving: shrink each case's Gauss-Newton step until the cost does
-    not increase (at most ``max_halvings`` times).  Returns the step factors,
-    the candidates, their costs and the cases still worse than ``cost``."""
-    alpha = np.ones(u.shape[0])
-    cand = u + step
-    cand_cost = _cost(*args, cand, *ws)
-    worse = ~(cand_cost <= cost)
-    for _h in range(int(max_halvings)):
-        if not worse.any():
-            break
-        alpha[worse] *= 0.5
-        sub = np.flatnonzero(worse)
-        cand[sub] = u[sub] + alpha[sub, None] * step[sub]
-        cand_cost[sub] = _cost(*(a[sub] for a in args), cand[sub],
-                               *(w[sub] for w in ws))
-        worse[sub] = ~(cand_cost[sub] <= cost[sub])
-    return alpha, cand, cand_cost, worse
-
-
-def mle(positions, azimuth, elevation, sigma_az=None, sigma_el=None, init=None,
-        max_iter=50, tol=1e-10, max_halvings=30):
-    """Maximum-likelihood estimate by Gauss-Newton on the angle residuals.
-
-    Minimises sum_m (wrap(theta~_m - theta_m(u)))^2 / sigma_az^2
-    + (phi~_m - phi_m(u))^2 / sigma_el^2, the negative log-likelihood under
-    independent Gaussian angle noise, by Gauss-Newton with step halving.
-
-    Initialisation: `init`, or the MSD-LS closed form (NumPy helper here).
-    Safeguard: a step that does not decrease the cost is halved up to
-    `max_halvings` times; if it still fails, the case stops where it is
-    (already at a minimum to working precision). The cost never increases,
-    so the iteration cannot diverge to inf.
-    Stopping rule, per case: the accepted step norm is at most `tol` times
-    the mean UAV range at the new estimate, or `max_iter` iterations are used.
-
-    Parameters
-    ----------
-    positions : array_like, shape (..., M, 3)
-    azimuth, elevation : array_like, shape (..., M)
-    sigma_az, sigma_el : float or array_like, optional
-        Noise standard deviations, broadcastable to (..., M); default equal
-        (the estimate then does not depend on their common value).
-    init : array_like, shape (..., 3), optional
-    max_iter : int
-    tol : float
-    max_halvings : int
-
-    Returns
-    -------
-    MLEResult
-        ``(position (..., 3), iterations int (...,))``.
-
-    References
-    ----------
-    Y. Wang and K. C. Ho, "Unified near-field and far-field localization for
-    AOA and hybrid AOA-TDOA positionings", IEEE Trans. Wireless Commun.,
-    17(2), 2018 (cited by Shi et al. as the MLE). Implementation: standard
-    Gauss-Newton, ours.
-    """
-    pos, az, el, batch = _as_batch(positions, azimuth, elevation)
-    n, m = az.shape
-    w_az = _angle_weights(sigma_az, batch, n, m)
-    w_el = _angle_weights(sigma_el, batch, n, m)
-    if init is None:
-        u = _msd_ls_flat(pos, az, el)
-    else:
-        u = np.broadcast_to(np.asarray(init, dtype=np.float64), batch + (3,)).reshape(n, 3).copy()
-
-    cost = _cost(pos, az, el, u, w_az, w_el)
-    iters = np.zeros(n, dtype=np.int64)
-    active = np.ones(n, dtype=bool)
-    for _ in range(int(max_iter)):
-        idx = np.flatnonzero(active)
-        if idx.size == 0:
-            break
-        iters[idx] += 1
-        args = (pos[idx], az[idx], el[idx])
-        ws = (w_az[idx], w_el[idx])
-        step = _gn_step(*args, u[idx], *ws)
-        alpha, cand, cand_cost, worse = _halve_steps(
-            args, ws, u[idx], cost[idx], step, max_halvings)
-        take = ~worse
-        u[idx[take]] = cand[take]
-        cost[idx[take]] = cand_cost[take]
-        rng = np.mean(np.linalg.norm(pos[idx] - u[idx][:, None, :], axis=-1), axis=-1)
-        small = alpha * np.linalg.norm(step, axis=-1) <= tol * rng
-        active[idx[small | worse]] = False
-    return MLEResult(u.reshape(batch + (3,)), iters.reshape(batch))

@@ -20,6 +20,8 @@ the MSE.
 
 import numpy as np
 
+from .sigmas import angle_sigmas
+
 __all__ = ["angles_jacobian", "fisher_information", "crlb", "crlb_trace"]
 
 
@@ -57,38 +59,60 @@ def angles_jacobian(positions, source):
     return jac
 
 
-def fisher_information(positions, source, sigma_az, sigma_el):
+def fisher_information(positions, source, sigma=None, *legacy, sigma_az=None,
+                       sigma_el=None):
     """Fisher information of the source position from M bearing pairs.
 
     Parameters
     ----------
     positions : array_like, shape (..., M, 3)
     source : array_like, shape (..., 3)
-    sigma_az, sigma_el : float or array_like
-        Noise standard deviations (radians), broadcastable to (..., M).
+    sigma : float or array_like, shape (..., 2) or (..., M, 2)
+        Angle-noise standard deviation, radians (not a variance): a scalar
+        (azimuth and elevation equal), one ``(sigma_az, sigma_el)`` pair per
+        case, or one pair per UAV (as many dimensions as the batch plus
+        two, like ``positions`` with the full batch); see
+        :mod:`pyaoa_study.sigmas`.  ``sigma_az=``/``sigma_el=`` (or two
+        positional values) are the deprecated spelling, kept for one release.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
     """
     jac = angles_jacobian(positions, source)
-    w_az = 1.0 / np.square(np.asarray(sigma_az, dtype=np.float64))
-    w_el = 1.0 / np.square(np.asarray(sigma_el, dtype=np.float64))
-    w_az = np.broadcast_to(w_az, jac.shape[:-2])
-    w_el = np.broadcast_to(w_el, jac.shape[:-2])
+    ndim = max(np.ndim(positions), np.ndim(source) + 1)  # batch + (M, 3)
+    s_az, s_el = angle_sigmas(sigma, ndim, legacy=legacy,
+                              sigma_az=sigma_az, sigma_el=sigma_el,
+                              where="fisher_information", required=True)
+    w_az = np.broadcast_to(1.0 / np.square(s_az), jac.shape[:-2])
+    w_el = np.broadcast_to(1.0 / np.square(s_el), jac.shape[:-2])
     g_az, g_el = jac[..., 0, :], jac[..., 1, :]
     return (np.einsum("...mi,...mj,...m->...ij", g_az, g_az, w_az)
             + np.einsum("...mi,...mj,...m->...ij", g_el, g_el, w_el))
 
 
-def crlb(positions, source, sigma_az, sigma_el):
+def crlb(positions, source, sigma=None, *legacy, sigma_az=None, sigma_el=None):
     """CRLB on the covariance of an unbiased source-position estimate.
 
-    Returns ``inv(fisher_information(...))``, shape (..., 3, 3).
+    Parameters: as :func:`fisher_information` (``sigma``: angle-noise
+    standard deviation, radians; scalar, (..., 2) or per UAV (..., M, 2)).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        ``inv(fisher_information(...))``, in squared position units.
     """
-    return np.linalg.inv(fisher_information(positions, source, sigma_az, sigma_el))
+    return np.linalg.inv(fisher_information(positions, source, sigma, *legacy,
+                                            sigma_az=sigma_az, sigma_el=sigma_el))
 
 
-def crlb_trace(positions, source, sigma_az, sigma_el):
-    """Bound on the MSE E||u_hat - u_0||^2: trace of the CRLB, shape (...,)."""
-    return np.trace(crlb(positions, source, sigma_az, sigma_el), axis1=-2, axis2=-1)
+def crlb_trace(positions, source, sigma=None, *legacy, sigma_az=None,
+               sigma_el=None):
+    """Bound on the MSE E||u_hat - u_0||^2: trace of the CRLB, shape (...,).
+
+    Parameters: as :func:`fisher_information` (``sigma``: angle-noise
+    standard deviation, radians; scalar, (..., 2) or per UAV (..., M, 2)).
+    """
+    return np.trace(crlb(positions, source, sigma, *legacy, sigma_az=sigma_az,
+                         sigma_el=sigma_el), axis1=-2, axis2=-1)
+

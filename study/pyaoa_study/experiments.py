@@ -440,12 +440,11 @@ def wls(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = WLS_SIGMA2_DB
         scen = paper_scenario(trials, m=m, sigma2_db=sd, cube=cube,
                               rng=_rng(seed, "wls", i))
         with np.errstate(all="ignore"):
-            tr = crlb_trace(scen.positions, scen.source, scen.sigma_az,
-                            scen.sigma_el)
+            tr = crlb_trace(scen.positions, scen.source, scen.sigma)
         crlb_db = db(np.mean(tr[np.isfinite(tr)]))
         for p in passes:
             for mode, sig in (("estimated", None),
-                              ("true", (scen.sigma_az, scen.sigma_el))):
+                              ("true", scen.sigma)):
                 r = pyaoa.msd_wls(scen.positions, scen.azimuth,
                                   scen.elevation, passes=p, sigma=sig,
                                   on_error="nan")

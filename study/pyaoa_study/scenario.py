@@ -80,6 +80,12 @@ class Scenario:
     sigma_az: float
     sigma_el: float
 
+    @property
+    def sigma(self):
+        """``(sigma_az, sigma_el)``: standard deviations, radians, as the
+        ``sigma`` argument of the library, the CRLB and the baselines."""
+        return (self.sigma_az, self.sigma_el)
+
 
 def _db_to_sigma(sigma2_db):
     # The paper quotes the variance in dB of rad^2: sigma^2 = 10^(dB/10).
