@@ -12,7 +12,11 @@ Modules, by what they hold:
 * :mod:`~pyaoa_study.scenario`: the paper's Monte Carlo geometry and noise;
 * :mod:`~pyaoa_study.crlb`: the Cramer-Rao bound from the measurement model;
 * :mod:`~pyaoa_study.baselines`: conventional LS, BR-PLE and the MLE
-  (NumPy), the methods the paper compares against;
+  (NumPy), the methods the paper compares against; :mod:`~pyaoa_study.mle`
+  holds the MLE (and its bearing-convention check),
+  :mod:`~pyaoa_study.planes` the plane system they share;
+* :mod:`~pyaoa_study.sigmas`: the one spelling of noise arguments,
+  ``sigma`` (standard deviation, radians; per case or per UAV);
 * :mod:`~pyaoa_study.methods`: every estimator by its table name;
 * :mod:`~pyaoa_study.stats`: errors in dB, standard errors, NEES references;
 * :mod:`~pyaoa_study.experiments`: one function per experiment, plain data;
