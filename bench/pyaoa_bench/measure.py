@@ -50,8 +50,7 @@ def _inputs(m: int, nbig: int):
             np.ascontiguousarray(sc.azimuth),
             np.ascontiguousarray(sc.elevation))
     data32 = tuple(x.astype(np.float32) for x in data)
-    crb = float(np.mean(crlb_trace(sc.positions, sc.source, sc.sigma_az,
-                                   sc.sigma_el)))
+    crb = float(np.mean(crlb_trace(sc.positions, sc.source, sigma=sc.sigma)))
     return sc, data, data32, crb
 
 
