@@ -43,3 +43,11 @@ endif
 if get_option('python')
   subdir('pyaoa')
 endif
+
+# Source distributions (meson dist, hence the sdist meson-python builds):
+# the firmware example's subprojects/aoa3d symlink would be dropped, so the
+# dist tree gets a copy of the core there instead (the script says why).
+if not meson.is_subproject()
+  meson.add_dist_script(import('python').find_installation(),
+    files('firmware_example/subprojects/dist_core.py'))
+endif
