@@ -21,6 +21,35 @@ PY=${PYTHON:-python3}
 
 step() { printf '\n=== %s ===\n' "$*"; }
 
+# Preflight: every tool the steps below need, checked before any of them
+# runs, so that a fresh environment gets one line saying what is missing
+# and how to install it (exit 2), never a traceback half-way through.
+preflight() {
+  local fix="$PY -m pip install -r .ci/requirements.txt" missing=() tool
+  if ! command -v "$PY" >/dev/null 2>&1; then
+    echo "tests/run_all.sh: missing: $PY (set PYTHON=/path/to/python)"
+    exit 2
+  fi
+  # Python packages (tests/preflight.py prints the missing ones).
+  local out
+  if ! out=$("$PY" tests/preflight.py 2>/dev/null); then
+    echo "tests/run_all.sh: $PY cannot run tests/preflight.py (need Python >= 3.9; set PYTHON=...)"
+    exit 2
+  fi
+  read -r -a missing <<<"$out"
+  # Tools pip installed next to that Python (meson, ninja in a venv that
+  # is not activated) count as installed.
+  PATH="$("$PY" -c 'import sysconfig; print(sysconfig.get_path("scripts"))'):$PATH"
+  for tool in meson ninja; do
+    command -v "$tool" >/dev/null 2>&1 || missing+=("$tool")
+  done
+  if [ "${#missing[@]}" -ne 0 ]; then
+    echo "tests/run_all.sh: missing: ${missing[*]}; install with: $fix"
+    exit 2
+  fi
+}
+preflight
+
 step "C core and C tests (meson)"
 if [ -f build/native/build.ninja ]; then
   meson setup --reconfigure build/native >/dev/null

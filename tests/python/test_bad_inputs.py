@@ -27,6 +27,7 @@ repository, against the installed package::
 
 from __future__ import annotations
 
+import math
 import re
 import sys
 from dataclasses import dataclass
@@ -327,11 +328,20 @@ GOOD = SRC + np.array([[100.0, 0, 50], [0, 100, 60], [-100, 0, 80],
                        [0, -100, 40], [70, 70, 30]])
 
 
+# Python's math (the C library's atan2/hypot), not NumPy's: NumPy's own
+# float64 arctan2/hypot differ in the last bit between versions (1.26 vs
+# 2.x), and some rows depend on those bits (source_at_uav: whether the
+# MSD-LS start lands on the UAV exactly, DEGENERATE, or within rounding of
+# it, ILL_CONDITIONED).
+_atan2 = np.frompyfunc(math.atan2, 2, 1)
+_hypot = np.frompyfunc(math.hypot, 2, 1)
+
+
 def bearings(pos, src=SRC):
     """Exact bearings from the source to each UAV (float64)."""
     d = np.asarray(pos, np.float64) - np.asarray(src, np.float64)
-    az = np.arctan2(d[..., 1], d[..., 0])
-    el = np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1]))
+    az = _atan2(d[..., 1], d[..., 0]).astype(np.float64)
+    el = _atan2(d[..., 2], _hypot(d[..., 0], d[..., 1])).astype(np.float64)
     return az, el
 
 
