@@ -5,10 +5,12 @@
 #     symbol allow-list, golden vectors.
 #  2. pip-installs pyaoa (the Cython extension) into the current Python and
 #     runs pytest against the INSTALLED package, from outside the source tree.
-#  3. The Cortex-M4F firmware example under QEMU, checked against the golden
+#  3. The sdist (tests/sdist_check.sh): its metadata, the firmware example
+#     built from it, and pip install from it into a fresh venv.
+#  4. The Cortex-M4F firmware example under QEMU, checked against the golden
 #     vectors (skipped with a message if the ARM toolchain or QEMU is
 #     missing, except under CI=true where that is a failure).
-#  4. Hardening: cppcheck + clang-tidy on the core, the C tests under
+#  5. Hardening: cppcheck + clang-tidy on the core, the C tests under
 #     ASan+UBSan and under valgrind, a bounded libFuzzer run of every entry
 #     point (each skipped with a message if its tool is missing, except
 #     under CI=true).
@@ -66,6 +68,9 @@ step "Python tests (pytest, installed package)"
 cd "$(mktemp -d)"
 "$PY" -m pytest "$ROOT/tests/python" -q -p no:cacheprovider
 cd "$ROOT"
+
+step "Source distribution: metadata, firmware example and install from the sdist"
+PYTHON="$PY" bash tests/sdist_check.sh
 
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
