@@ -7,6 +7,8 @@
 #
 # subprojects/aoa3d is a symlink to the repository root (../..), committed
 # as a symlink: the example always builds the core of the same checkout.
+# In the sdist it is a copy of the core instead (sdists drop directory
+# symlinks; subprojects/dist_core.py makes the copy at `meson dist`).
 project('aoa3d_firmware_example', 'c',
   version: '0.1.0',
   meson_version: '>=1.1.0',
