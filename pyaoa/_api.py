@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from typing import Optional
 
-from . import _core, _result
-from ._args import (ArrayLike, Prepared, check_count, check_on_error, prepare,
-                    prepare_sigma)
-from ._estimators import ESTIMATORS
+from . import _core
+from ._args import (ArrayLike, check_count, check_on_error, check_workers,
+                    prepare, prepare_sigma)
 from ._result import CISResult, MSDResult, WLSResult
-from ._status import raise_on_error
 
 __all__ = ["msd_ls", "cis", "msd_wls"]
 
@@ -33,40 +29,41 @@ _COMMON_PARAMS = """
     float64); complex or other dtypes raise ``TypeError``."""
 
 
-# upper triangle xx xy xz yy yz zz -> symmetric 3x3
-_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
+_WORKERS_PARAM = """workers : int, default 1, keyword-only
+        Threads for a large batch (like SciPy's ``workers``): ``-1`` means
+        every CPU this process may use.  The batch is cut into contiguous
+        chunks run with the GIL released; the results, statuses and errors
+        are bit for bit those of ``workers=1``.  Small batches (less than
+        ~2 ms of work per thread) use fewer threads, down to one."""
 
 
-def _plan(name: str):
-    """The result class of estimator ``name`` and, per field of its table
-    entry, (name, shape, whether it is stored as an upper triangle)."""
-    e = ESTIMATORS[name]
-    return (getattr(_result, e.result_class),
-            tuple((f.name, f.shape, f.shape == (3, 3)) for f in e.fields))
+def _plain(positions, azimuth, elevation):
+    return prepare(positions, azimuth, elevation), None
 
 
-_PLANS = {name: _plan(name) for name in ESTIMATORS}
+def _estimate(name: str, positions, azimuth, elevation, count: int,
+              on_error: str, workers: int, prepare_extra=None):
+    """Run estimator ``name`` of the table: its result class (or the
+    AOAError of the first failed case, with ``on_error="raise"``).
 
-
-def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
-    """Run estimator ``name`` of the table on a prepared batch and build its
-    result class, every field from the C result records."""
-    rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
-    b = p.batch_shape
-    status = status.reshape(b)
-    if on_error == "raise":
-        raise_on_error(status)
-    cls, fields = _PLANS[name]
-    out = {"status": status}
-    for fname, shape, triangle in fields:
-        v = rec[fname]
-        v = v[:, _SYM] if triangle else v.copy()
-        out[fname] = v.reshape(b + shape)
-    return cls(**out)
+    The caller's arrays go straight to the core when they need no
+    conversion (``_core.estimate`` returns None when they do, and checks
+    ``on_error`` and ``workers``); otherwise, and whenever there is an
+    extra input, ``prepare_extra(positions, azimuth, elevation)`` returns
+    the prepared batch and the extra array."""
+    if prepare_extra is None:
+        r = _core.estimate(name, positions, azimuth, elevation, count, None,
+                           workers, None, on_error)
+        if r is not None:
+            return r
+    workers = check_workers(workers)  # before the inputs, as on the fast path
+    p, extra = (prepare_extra or _plain)(positions, azimuth, elevation)
+    return _core.estimate(name, p.pos, p.az, p.el, count, extra, workers,
+                          p.batch_shape, on_error)
 
 
 def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
-           on_error: str = "raise") -> MSDResult:
+           on_error: str = "raise", workers: int = 1) -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
 
@@ -76,6 +73,7 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
         failing case.  ``"nan"``: return NaN for failing cases, with their
         status codes in ``result.status``.
+    {workers}
 
     Returns
     -------
@@ -102,14 +100,13 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     >>> np.allclose(pyaoa.msd_ls(pos, az, el).position, 0, atol=1e-9)
     True
     """
-    on_error = check_on_error(on_error)
-    return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
-                     None, on_error)
+    return _estimate("msd_ls", positions, azimuth, elevation, 0, on_error,
+                     workers)
 
 
 def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         iterations: int = 3, init: Optional[ArrayLike] = None, *,
-        on_error: str = "raise") -> CISResult:
+        on_error: str = "raise", workers: int = 1) -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
     radius and two estimates of the angle-noise variance.
@@ -126,6 +123,7 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         the MSD-LS estimate.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -157,13 +155,18 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     it = check_count(iterations)
-    p = prepare(positions, azimuth, elevation, init)
-    return _estimate("cis", p, it, p.init, on_error)
+
+    def with_init(*args):
+        p = prepare(*args, init)
+        return p, p.init
+
+    return _estimate("cis", positions, azimuth, elevation, it, on_error,
+                     workers, None if init is None else with_init)
 
 
 def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
             passes: int = 1, sigma: Optional[ArrayLike] = None, *,
-            on_error: str = "raise") -> WLSResult:
+            on_error: str = "raise", workers: int = 1) -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
 
@@ -188,6 +191,7 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         ``AOA_ERR_SIGMA``.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -209,11 +213,15 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
-    p, sig = prepare_sigma(prepare(positions, azimuth, elevation), sigma)
-    return _estimate("msd_wls", p, npass, sig, on_error)
+
+    def with_sigma(*args):
+        return prepare_sigma(prepare(*args), sigma)
+
+    return _estimate("msd_wls", positions, azimuth, elevation, npass,
+                     on_error, workers, None if sigma is None else with_sigma)
 
 
 if msd_ls.__doc__:  # None under python -OO
-    msd_ls.__doc__ = msd_ls.__doc__.format(common=_COMMON_PARAMS)
-    cis.__doc__ = cis.__doc__.format(common=_COMMON_PARAMS)
-    msd_wls.__doc__ = msd_wls.__doc__.format(common=_COMMON_PARAMS)
+    for _f in (msd_ls, cis, msd_wls):
+        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS,
+                                       workers=_WORKERS_PARAM)

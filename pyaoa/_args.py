@@ -19,6 +19,8 @@ Rules (the public contract, documented in the README):
 from __future__ import annotations
 
 import math
+import os
+import sys
 from typing import Optional, Tuple
 
 import numpy as np
@@ -243,6 +245,31 @@ def check_count(value: int, name: str = "iterations") -> int:
     if n < 0:
         raise ValueError(f"{name} must be >= 0, got {n}")
     return n
+
+
+def cpu_count() -> int:
+    """CPUs this process may run on (its affinity mask where the OS has
+    one, else ``os.cpu_count()``), at least 1."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):  # not Linux
+        return os.cpu_count() or 1
+
+
+def check_workers(workers: int) -> int:
+    """``workers=`` as SciPy takes it: an int >= 1, or -1 for every CPU
+    (:func:`cpu_count`).  Returns the thread count to allow."""
+    if type(workers) is int and 0 < workers <= sys.maxsize:  # cheaply
+        return workers
+    if isinstance(workers, (bool, np.bool_)) or not isinstance(
+            workers, (int, np.integer)):
+        raise TypeError(f"workers must be an int, got {workers!r}")
+    w = int(workers)
+    if w == -1:
+        return cpu_count()
+    if w < 1:
+        raise ValueError(f"workers must be >= 1, or -1 for every CPU, got {w}")
+    return min(w, sys.maxsize)
 
 
 def check_on_error(on_error: str) -> str:

@@ -13,11 +13,16 @@ failed cases are NaN (filled by the core).
 """
 
 from cpython.exc cimport PyErr_CheckSignals
+from cpython.object cimport PyObject, PyObject_GenericSetAttr, PyTypeObject
 from cpython.mem cimport PyMem_RawFree, PyMem_RawMalloc
+from libc.string cimport memcpy
+
+import threading
 
 import numpy as np
 cimport numpy as cnp
 
+from . import _args, _result, _status
 from ._estimators import ESTIMATORS
 
 cnp.import_array()
@@ -121,13 +126,43 @@ cdef unsigned _clamp_count(count, unsigned limit, str what) except? 0:
 # stretch takes 0.5-2 ms for every estimator, M and count, except that it is
 # never less than one case (CIS K = 1000 at M = 256: ~4.5 ms a case); the
 # GIL round trip per stretch (~1 us) does not show in the timings.
+#
+# workers > 1: the batch is cut into contiguous chunks, one per thread; the
+# calling thread runs the first chunk as above (so Ctrl-C is seen as fast),
+# worker threads (threading.Thread, no OpenMP) run the others with the GIL
+# released throughout and stop at their next stretch once the caller is
+# interrupted.  Every case is the same C call on the same inputs whichever
+# thread runs it, so the bits do not depend on workers.  A thread costs
+# ~50-100 us to start and join: a batch gets one thread per _THREAD_WORK
+# units (~2-8 ms of work) at most, so small batches stay on one thread.
 cdef enum:
     _WORK = 65536
+    _THREAD_WORK = 4 * 65536
+    _SMALL_WORK = 1024
 
 
-cdef Py_ssize_t _stretch(Py_ssize_t m, unsigned count):
-    cdef Py_ssize_t cost = (m + 4) * (<Py_ssize_t>count + 10)
-    return max(<Py_ssize_t>1, _WORK // cost)
+cdef Py_ssize_t _case_cost(Py_ssize_t m, unsigned count) noexcept nogil:
+    return (m + 4) * (<Py_ssize_t>count + 10)
+
+
+cdef Py_ssize_t _stretch(Py_ssize_t m, unsigned count) noexcept nogil:
+    return max(<Py_ssize_t>1, _WORK // _case_cost(m, count))
+
+
+cdef Py_ssize_t _threads(Py_ssize_t n, Py_ssize_t m, unsigned count,
+                         Py_ssize_t workers) noexcept nogil:
+    cdef Py_ssize_t by_work = n * _case_cost(m, count) // _THREAD_WORK
+    return max(<Py_ssize_t>1, min(workers, min(n, by_work)))
+
+
+def plan_threads(str name, Py_ssize_t n, Py_ssize_t m, count, workers):
+    """How many threads :func:`solve` uses for ``n`` cases of ``m`` UAVs of
+    estimator ``name`` with ``count`` (K or P) and ``workers`` (>= 1)."""
+    e = ESTIMATORS[name]
+    cdef unsigned k = 0
+    if e.count is not None:
+        k = _clamp_count(count, _LIMIT[name], e.count.name)
+    return _threads(n, m, k, workers)
 
 
 cdef aoa_status _solve_one(int est, const real *pos, const real *az,
@@ -159,66 +194,435 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                                <aoa_msd_wls_result_f64 *>out)
 
 
-def solve(str name, const real[:, :, ::1] pos, const real[:, ::1] az,
-          const real[:, ::1] el, count=0, const real[:, ::1] extra=None):
-    """Estimator ``name`` (a key of :data:`pyaoa._estimators.ESTIMATORS`)
-    over N cases.  ``count`` is K or P (ignored by MSD-LS); ``extra`` the
-    estimator's optional ``(N, width)`` input (CIS ``init``, MSD-WLS
-    ``sigma``) or None.  Returns ``(records, status)``: a structured array
-    of shape (N,) with the estimator's fields (:func:`record_dtype`) and
-    the int32 statuses."""
-    cdef int est = _EST_CODE[name]
-    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i, start, stop
-    if az.shape[0] != n or el.shape[0] != n or az.shape[1] != m \
-            or el.shape[1] != m:
-        raise ValueError(
-            f"shape mismatch: positions ({n}, {m}, 3), azimuth "
-            f"({az.shape[0]}, {az.shape[1]}), elevation ({el.shape[0]}, "
-            f"{el.shape[1]})")
+# Per estimator, what the batch call needs, as C values: one dict lookup
+# per call instead of one per table attribute.
+cdef class _Spec:
+    cdef int est
+    cdef unsigned limit
+    cdef Py_ssize_t size[2]   # record bytes: float32, float64
+    cdef Py_ssize_t width     # extra values per case, 0: no extra input
+    cdef object count_name    # None: no count option
+    cdef tuple layout         # per field (shape, values, is a triangle)
+    cdef object cls           # the result class
+    cdef tuple names          # its fields, in order
+    cdef bint plain           # a dataclass without __post_init__
+
+
+cdef _Spec _make_spec(str name):
     e = ESTIMATORS[name]
-    cdef bint has_extra = extra is not None
-    if has_extra and (e.extra is None or extra.shape[0] != n
-                      or extra.shape[1] != e.extra.width):
-        raise ValueError(f"{name}: extra input must have shape "
-                         f"(N, {e.extra.width if e.extra else 0}) or be None")
-    cdef unsigned k = 0
-    if e.count is not None:
-        k = _clamp_count(count, _LIMIT[name], e.count.name)
-    rec_dt = record_dtype(name, _np_dtype(<real *>NULL))
-    rec_a = np.empty((n,), dtype=rec_dt)
-    st_a = np.empty((n,), dtype=np.int32)
-    if n == 0:
-        return rec_a, st_a
-    cdef int[::1] st = st_a
-    cdef char *rec = <char *>cnp.PyArray_DATA(rec_a)
-    cdef Py_ssize_t size = rec_dt.itemsize
-    cdef Py_ssize_t step = _stretch(m, k)
-    cdef const real *ext = NULL
-    # CIS and MSD-WLS need a work state (MSD-LS does not).  PyMem_Raw:
-    # GIL-free, and seen by tracemalloc (the Ctrl-C test checks that an
-    # interrupted batch frees it).
-    cdef void *work = NULL
-    if est != EST_MSD_LS:
-        work = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
-                               else sizeof(aoa_state_f64))
-        if work == NULL:
-            raise MemoryError()
+    cdef _Spec sp = _Spec.__new__(_Spec)
+    sp.est = _EST_CODE[name]
+    sp.limit = _LIMIT[name]
+    sp.size[0] = record_dtype(name, np.float32).itemsize  # checks sizeof
+    sp.size[1] = record_dtype(name, np.float64).itemsize
+    sp.width = e.extra.width if e.extra is not None else 0
+    sp.count_name = None if e.count is None else e.count.name
+    sp.layout = tuple((f.shape, f.golden_width, f.shape == (3, 3))
+                      for f in e.fields)
+    sp.cls = getattr(_result, e.result_class)
+    sp.names = tuple(sp.cls.__dataclass_fields__)
+    sp.plain = not hasattr(sp.cls, "__post_init__")
+    return sp
+
+
+_SPECS = {name: _make_spec(name) for name in ESTIMATORS}
+
+
+# One batch as plain C data, shared by the threads that run its chunks.
+cdef struct _Job:
+    int est
+    bint f64
+    const char *pos       # (N, M, 3) reals
+    const char *az        # (N, M)
+    const char *el        # (N, M)
+    const char *extra     # (N, width) or NULL
+    Py_ssize_t m, width, size   # UAVs, extra values, record bytes per case
+    Py_ssize_t step       # cases per stretch
+    unsigned k
+    char *rec             # N records of `size` bytes
+    int *st               # N statuses
+    volatile int stop     # set by the calling thread when interrupted
+
+
+cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
+                 void *work) noexcept nogil:
+    cdef const real *pos = <const real *>j.pos
+    cdef const real *az = <const real *>j.az
+    cdef const real *el = <const real *>j.el
+    cdef const real *ext = <const real *>j.extra
+    cdef const real *e = NULL
+    cdef Py_ssize_t i, m = j.m
+    for i in range(a, b):
+        if ext != NULL:
+            e = ext + i * j.width
+        j.st[i] = <int>_solve_one(j.est, pos + i * m * 3, az + i * m,
+                                  el + i * m, <size_t>m, j.k, e, work,
+                                  j.rec + i * j.size)
+
+
+cdef void _run(_Job *j, Py_ssize_t a, Py_ssize_t b, void *work) noexcept nogil:
+    """Cases a..b-1 of the job, on the calling thread."""
+    if j.f64:
+        _run_t(<double *>NULL, j, a, b, work)
+    else:
+        _run_t(<float *>NULL, j, a, b, work)
+
+
+cdef int _own_chunk(_Job *j, Py_ssize_t a, Py_ssize_t b,
+                    void *work) except -1:
+    """The calling thread's chunk, in stretches with signal checks.  A
+    chunk of less than _SMALL_WORK (~10-30 us) keeps the GIL, as NumPy
+    does for small arrays: releasing it would cost a third of a single
+    MSD-LS case's overhead."""
+    cdef Py_ssize_t s
+    if (b - a) * _case_cost(j.m, j.k) < _SMALL_WORK:
+        _run(j, a, b, work)
+        return 0
+    while a < b:
+        s = min(b, a + j.step)
+        with nogil:
+            _run(j, a, s, work)
+        a = s
+        PyErr_CheckSignals()  # raises KeyboardInterrupt
+    return 0
+
+
+# Work states (CIS and MSD-WLS need one per thread; MSD-LS none) come from
+# PyMem_Raw: GIL-free, and seen by tracemalloc, which the Ctrl-C test uses
+# to check that an interrupted batch frees them.
+cdef void *_new_work(_Job *j) except? NULL:
+    if j.est == EST_MSD_LS:
+        return NULL
+    cdef void *w = PyMem_RawMalloc(sizeof(aoa_state_f64) if j.f64
+                                   else sizeof(aoa_state_f32))
+    if w == NULL:
+        raise MemoryError()
+    return w
+
+
+cdef int _run_job(_Job *j, Py_ssize_t n, Py_ssize_t workers) except -1:
+    """All n cases of the job, on up to ``workers`` threads."""
+    cdef Py_ssize_t nt = _threads(n, j.m, j.k, workers)
+    if nt > 1:
+        return _Threads.create(j, nt).run(n)
+    cdef void *work = _new_work(j)
     try:
-        start = 0
-        while start < n:
-            stop = min(n, start + step)
-            with nogil:
-                for i in range(start, stop):
-                    if has_extra:
-                        ext = &extra[i, 0]
-                    st[i] = <int>_solve_one(est, &pos[i, 0, 0], &az[i, 0],
-                                            &el[i, 0], <size_t>m, k, ext,
-                                            work, rec + i * size)
-            start = stop
-            PyErr_CheckSignals()  # raises KeyboardInterrupt; work is freed
+        _own_chunk(j, 0, n, work)
     finally:
         PyMem_RawFree(work)  # NULL: a no-op
+    return 0
+
+
+def _join_all(threads):
+    """Join every thread, even through a second Ctrl-C: the job, its work
+    states and its output arrays must outlive them."""
+    for th in threads:
+        while th.is_alive():
+            try:
+                th.join()
+            except KeyboardInterrupt:
+                pass
+
+
+cdef class _Threads:
+    """The worker threads of one job (which lives on the caller's stack:
+    :meth:`run` returns only once every thread has finished)."""
+
+    cdef _Job *job
+    cdef void **works
+    cdef Py_ssize_t nt
+
+    @staticmethod
+    cdef _Threads create(_Job *j, Py_ssize_t nt):
+        cdef _Threads t = _Threads.__new__(_Threads)
+        t.job = j
+        t.works = <void **>PyMem_RawMalloc(nt * sizeof(void *))
+        if t.works == NULL:
+            raise MemoryError()
+        for i in range(nt):
+            t.works[i] = NULL
+        t.nt = nt
+        for i in range(nt):
+            t.works[i] = _new_work(j)
+        return t
+
+    def __dealloc__(self):
+        if self.works != NULL:
+            for i in range(self.nt):
+                PyMem_RawFree(self.works[i])
+            PyMem_RawFree(self.works)
+
+    def _chunk(self, Py_ssize_t a, Py_ssize_t b, Py_ssize_t t):
+        """A worker thread's chunk, the GIL released throughout."""
+        cdef void *w = self.works[t]
+        cdef _Job *j = self.job
+        cdef Py_ssize_t s
+        with nogil:
+            while a < b and not j.stop:
+                s = min(b, a + j.step)
+                _run(j, a, s, w)
+                a = s
+
+    cdef int run(self, Py_ssize_t n) except -1:
+        cdef Py_ssize_t t, nt = self.nt
+        bounds = [n * t // nt for t in range(nt + 1)]
+        threads = []
+        try:
+            for t in range(1, nt):
+                th = threading.Thread(target=self._chunk, daemon=True,
+                                      args=(bounds[t], bounds[t + 1], t),
+                                      name=f"pyaoa-worker-{t}")
+                th.start()
+                threads.append(th)
+            _own_chunk(self.job, 0, bounds[1], self.works[0])
+            for th in threads:
+                th.join()  # interruptible (KeyboardInterrupt)
+        except BaseException:
+            self.job.stop = 1
+            raise
+        finally:
+            _join_all(threads)
+        return 0
+
+
+cdef inline cnp.ndarray _arr(x):
+    return <cnp.ndarray>x if cnp.PyArray_CheckExact(x) else None
+
+
+cdef int _fast_kind(pos, az, el) except -1:
+    """NPY_FLOAT or NPY_DOUBLE when pos, az and el can be used as they are:
+    exact ndarrays of one native float32/float64 dtype, C-contiguous and
+    aligned, pos (..., M, 3) and az, el of shape pos.shape[:-1]; else 0."""
+    cdef cnp.ndarray p = _arr(pos), a = _arr(az), e = _arr(el)
+    if p is None or a is None or e is None:
+        return 0
+    cdef int typ = cnp.PyArray_TYPE(p), nd = cnp.PyArray_NDIM(p), i
+    if ((typ != cnp.NPY_FLOAT and typ != cnp.NPY_DOUBLE)
+            or cnp.PyArray_TYPE(a) != typ or cnp.PyArray_TYPE(e) != typ
+            or nd < 2 or cnp.PyArray_DIMS(p)[nd - 1] != 3
+            or cnp.PyArray_NDIM(a) != nd - 1 or cnp.PyArray_NDIM(e) != nd - 1
+            or not (cnp.PyArray_ISCARRAY_RO(p) and cnp.PyArray_ISCARRAY_RO(a)
+                    and cnp.PyArray_ISCARRAY_RO(e))):
+        return 0
+    for i in range(nd - 1):
+        if (cnp.PyArray_DIMS(a)[i] != cnp.PyArray_DIMS(p)[i]
+                or cnp.PyArray_DIMS(e)[i] != cnp.PyArray_DIMS(p)[i]):
+            return 0
+    return typ
+
+
+cdef int _checked_kind(pos, az, el, extra, Py_ssize_t width) except -1:
+    """NPY_FLOAT or NPY_DOUBLE for arrays as :func:`solve` takes them
+    (prepared by pyaoa._args); TypeError or ValueError otherwise."""
+    arrays = (pos, az, el) if extra is None else (pos, az, el, extra)
+    cdef int typ = 0
+    for x in arrays:
+        if cnp.PyArray_Check(x) and typ == 0:
+            typ = cnp.PyArray_TYPE(<cnp.ndarray>x)
+        if (not cnp.PyArray_Check(x) or cnp.PyArray_TYPE(<cnp.ndarray>x) != typ
+                or (typ != cnp.NPY_FLOAT and typ != cnp.NPY_DOUBLE)):
+            raise TypeError("the arrays must all be float32 or all float64 "
+                            "ndarrays")
+        if not (cnp.PyArray_IS_C_CONTIGUOUS(<cnp.ndarray>x)
+                and cnp.PyArray_ISNOTSWAPPED(<cnp.ndarray>x)):
+            raise ValueError("the arrays must be C-contiguous, in native "
+                             "byte order")
+    sh = pos.shape
+    if len(sh) != 3 or sh[2] != 3 or az.shape != sh[:2] or el.shape != sh[:2]:
+        raise ValueError(f"shape mismatch: positions {sh} (want (N, M, 3)), "
+                         f"azimuth {az.shape}, elevation {el.shape}")
+    if extra is not None and extra.shape != (sh[0], width):
+        raise ValueError(f"extra input must have shape ({sh[0]}, {width}), "
+                         f"got {extra.shape}")
+    return typ
+
+
+cdef int _fill_job(_Job *j, _Spec sp, int typ, cnp.ndarray pos, az, el,
+                   extra, count, char *rec, int *st) except -1:
+    """The job of estimator ``sp`` over checked arrays."""
+    j.est = sp.est
+    j.f64 = typ == cnp.NPY_DOUBLE
+    j.m = cnp.PyArray_DIMS(pos)[cnp.PyArray_NDIM(pos) - 2]
+    j.k = 0
+    if sp.count_name is not None:
+        j.k = _clamp_count(count, sp.limit, sp.count_name)
+    j.pos = <const char *>cnp.PyArray_DATA(pos)
+    j.az = <const char *>cnp.PyArray_DATA(<cnp.ndarray>az)
+    j.el = <const char *>cnp.PyArray_DATA(<cnp.ndarray>el)
+    j.extra = NULL
+    j.width = sp.width
+    if extra is not None:
+        j.extra = <const char *>cnp.PyArray_DATA(<cnp.ndarray>extra)
+    j.size = sp.size[j.f64]
+    j.step = _stretch(j.m, j.k)
+    j.rec = rec
+    j.st = st
+    j.stop = 0
+    return 0
+
+
+cdef _Spec _spec(str name, extra):
+    cdef _Spec sp = _SPECS[name]
+    if extra is not None and sp.width == 0:
+        raise ValueError(f"{name}: takes no extra input")
+    return sp
+
+
+def solve(str name, pos, az, el, count=0, extra=None, Py_ssize_t workers=1):
+    """Estimator ``name`` (a key of :data:`pyaoa._estimators.ESTIMATORS`)
+    over N cases: ``pos (N, M, 3)``, ``az``, ``el (N, M)``, C-contiguous
+    ndarrays of one dtype, float32 or float64.  ``count`` is K or P
+    (ignored by MSD-LS); ``extra`` the estimator's optional ``(N, width)``
+    input (CIS ``init``, MSD-WLS ``sigma``) or None; ``workers`` the most
+    threads to use (>= 1).  Returns ``(records, status)``: a structured
+    array of shape (N,) with the estimator's fields (:func:`record_dtype`)
+    and the int32 statuses."""
+    cdef _Spec sp = _spec(name, extra)
+    cdef int typ = _checked_kind(pos, az, el, extra, sp.width)
+    cdef Py_ssize_t n = pos.shape[0]
+    rec_a = np.empty((n,), dtype=record_dtype(
+        name, np.float64 if typ == cnp.NPY_DOUBLE else np.float32))
+    st_a = np.empty((n,), dtype=np.int32)
+    cdef _Job job
+    _fill_job(&job, sp, typ, pos, az, el, extra, count,
+              <char *>cnp.PyArray_DATA(rec_a), <int *>cnp.PyArray_DATA(st_a))
+    _run_job(&job, n, workers)
     return rec_a, st_a
+
+
+cdef Py_ssize_t[9] _SYM = [0, 1, 2, 1, 3, 4, 2, 4, 5]
+
+
+cdef void _split(const char *rec, Py_ssize_t n, Py_ssize_t size,
+                 Py_ssize_t off, Py_ssize_t width, bint triangle,
+                 size_t es, char *dst) noexcept nogil:
+    """One field (``width`` values of ``es`` bytes from value ``off`` of
+    each record) out of n records into its own C-contiguous array; a
+    triangle (xx xy xz yy yz zz) becomes the symmetric 3x3."""
+    cdef Py_ssize_t i, q
+    cdef const char *src
+    for i in range(n):
+        src = rec + i * size + off * es
+        if triangle:
+            for q in range(9):
+                memcpy(dst + (i * 9 + q) * es, src + _SYM[q] * es, es)
+        else:
+            memcpy(dst + i * width * es, src, width * es)
+
+
+cdef cnp.ndarray _empty(int nb, cnp.npy_intp *batch, tuple tail, int typ):
+    """An uninitialised C-contiguous array of shape batch + tail."""
+    cdef cnp.npy_intp dims[cnp.NPY_MAXDIMS]
+    cdef int nd = nb
+    if nb + len(tail) > cnp.NPY_MAXDIMS:
+        raise ValueError(f"too many dimensions: {nb} + {tail}")
+    memcpy(dims, batch, nb * sizeof(cnp.npy_intp))
+    for d in tail:
+        dims[nd] = d
+        nd += 1
+    return <cnp.ndarray>cnp.PyArray_EMPTY(nd, dims, typ, 0)
+
+
+cdef tuple _NO_ARGS = ()
+
+
+cdef object _result_of(_Spec sp, list values):
+    """The result class from its field values.  As its frozen dataclass
+    __init__ sets them (object.__setattr__ of each field, in order) but
+    without a Python-level call per field: ~0.5 us less per call."""
+    if not sp.plain:
+        return sp.cls(*values)
+    cdef PyTypeObject *tp = <PyTypeObject *>sp.cls
+    obj = tp.tp_new(sp.cls, <PyObject *>_NO_ARGS, NULL)
+    cdef Py_ssize_t i
+    for i in range(len(sp.names)):
+        PyObject_GenericSetAttr(obj, sp.names[i], values[i])
+    return obj
+
+
+cdef bint _raises(on_error) except -1:
+    """on_error "raise" -> True, "nan" -> False, else _args' ValueError."""
+    if type(on_error) is str:
+        if on_error == "raise":
+            return True
+        if on_error == "nan":
+            return False
+    _args.check_on_error(on_error)
+    return False  # pragma: no cover (check_on_error raised)
+
+
+def estimate(str name, pos, az, el, count=0, extra=None, workers=1,
+             tuple batch=None, on_error="nan"):
+    """The batch call of the public estimators: their result object.
+
+    ``batch`` None (the fast path): ``pos (..., M, 3)``, ``az``, ``el``
+    ``(..., M)`` are the caller's own arrays, used when they need no
+    conversion (exact ndarrays of one native float dtype, C-contiguous and
+    aligned, equal batch shapes, no ``extra``); returns None otherwise, and
+    the caller prepares them (:mod:`pyaoa._args`).  ``batch`` a tuple:
+    arrays as :func:`solve` takes them, the outputs shaped ``batch``.
+
+    ``on_error`` and ``workers`` as the public functions take them (checked
+    here, by :mod:`pyaoa._args` where not the common value).  Returns the
+    estimator's result class, each field shaped ``batch`` + the field's
+    shape; with ``on_error="raise"`` raises the :class:`pyaoa.AOAError` of
+    the first failed case instead.
+    """
+    cdef bint raises = _raises(on_error)
+    cdef Py_ssize_t nw = 1
+    if type(workers) is not int or workers != 1:
+        nw = _args.check_workers(workers)
+    cdef _Spec sp = _spec(name, extra)
+    cdef int typ, nb
+    cdef Py_ssize_t i, n, off = 0
+    cdef cnp.npy_intp bdims[cnp.NPY_MAXDIMS]
+    cdef cnp.npy_intp *bd = bdims
+    if batch is None:
+        typ = 0 if extra is not None else _fast_kind(pos, az, el)
+        if typ == 0:
+            return None
+        nb = cnp.PyArray_NDIM(<cnp.ndarray>pos) - 2
+        bd = cnp.PyArray_DIMS(<cnp.ndarray>pos)
+    else:
+        typ = _checked_kind(pos, az, el, extra, sp.width)
+        nb = len(batch)
+        if nb > cnp.NPY_MAXDIMS:
+            raise ValueError(f"too many batch dimensions: {batch}")
+        for i in range(nb):
+            bdims[i] = batch[i]
+    n = cnp.PyArray_MultiplyList(bd, nb)
+    if n != cnp.PyArray_DIMS(<cnp.ndarray>pos)[0] and batch is not None:
+        raise ValueError(f"batch {batch} does not hold {pos.shape[0]} cases")
+    cdef cnp.ndarray st_a = _empty(nb, bd, (), cnp.NPY_INT32)
+    layout = sp.layout
+    cdef size_t es = 8 if typ == cnp.NPY_DOUBLE else 4
+    cdef Py_ssize_t size = sp.size[typ == cnp.NPY_DOUBLE]
+    cdef cnp.ndarray first = _empty(nb, bd, layout[0][0], typ)
+    # MSD-LS: the record is the position, written in place; else records in
+    # a scratch buffer, split into the fields below
+    buf = first if len(layout) == 1 else np.empty((n * size,), np.uint8)
+    cdef int *st = <int *>cnp.PyArray_DATA(st_a)
+    cdef _Job job
+    _fill_job(&job, sp, typ, pos, az, el, extra, count,
+              <char *>cnp.PyArray_DATA(buf), st)
+    _run_job(&job, n, nw)
+    values = [first, st_a]
+    cdef const char *rec = <const char *>cnp.PyArray_DATA(buf)
+    cdef cnp.ndarray out
+    if len(layout) > 1:
+        for i in range(len(layout)):
+            shape, w, triangle = layout[i]
+            out = first if i == 0 else _empty(nb, bd, shape, typ)
+            _split(rec, n, size, off, w, triangle, es,
+                   <char *>cnp.PyArray_DATA(out))
+            off += w
+            if i:
+                values.append(out)
+    if raises:
+        for i in range(n):
+            if st[i] != 0:
+                _status.raise_on_error(st_a)
+    return _result_of(sp, values)
 
 
 # ---------------------------------------------------------------- sincos
