@@ -41,23 +41,17 @@ def _plain(positions, azimuth, elevation):
     return prepare(positions, azimuth, elevation), None
 
 
-def _estimate(name: str, positions, azimuth, elevation, count: int,
-              on_error: str, workers: int, prepare_extra=None):
-    """Run estimator ``name`` of the table: its result class (or the
-    AOAError of the first failed case, with ``on_error="raise"``).
-
-    The caller's arrays go straight to the core when they need no
-    conversion (``_core.estimate`` returns None when they do, and checks
-    ``on_error`` and ``workers``); otherwise, and whenever there is an
-    extra input, ``prepare_extra(positions, azimuth, elevation)`` returns
-    the prepared batch and the extra array."""
-    if prepare_extra is None:
-        r = _core.estimate(name, positions, azimuth, elevation, count, None,
-                           workers, None, on_error)
-        if r is not None:
-            return r
+def _prepared(name: str, positions, azimuth, elevation, count: int,
+              on_error: str, workers: int, prepare_extra=_plain):
+    """Estimator ``name`` of the table on inputs that need converting,
+    broadcasting or an extra input (``prepare_extra(positions, azimuth,
+    elevation)`` returns the prepared batch and the extra array): its
+    result class, or the AOAError of the first failed case with
+    ``on_error="raise"``.  The estimators try ``_core.estimate`` on the
+    caller's arrays first (it returns None when they need this path, and
+    checks ``on_error`` and ``workers``): a single case costs ~2 us less."""
     workers = check_workers(workers)  # before the inputs, as on the fast path
-    p, extra = (prepare_extra or _plain)(positions, azimuth, elevation)
+    p, extra = prepare_extra(positions, azimuth, elevation)
     return _core.estimate(name, p.pos, p.az, p.el, count, extra, workers,
                           p.batch_shape, on_error)
 
@@ -100,8 +94,10 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     >>> np.allclose(pyaoa.msd_ls(pos, az, el).position, 0, atol=1e-9)
     True
     """
-    return _estimate("msd_ls", positions, azimuth, elevation, 0, on_error,
-                     workers)
+    r = _core.estimate("msd_ls", positions, azimuth, elevation, 0, None,
+                       workers, None, on_error)
+    return _prepared("msd_ls", positions, azimuth, elevation, 0, on_error,
+                     workers) if r is None else r
 
 
 def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
@@ -160,8 +156,13 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         p = prepare(*args, init)
         return p, p.init
 
-    return _estimate("cis", positions, azimuth, elevation, it, on_error,
-                     workers, None if init is None else with_init)
+    if init is not None:
+        return _prepared("cis", positions, azimuth, elevation, it, on_error,
+                         workers, with_init)
+    r = _core.estimate("cis", positions, azimuth, elevation, it, None,
+                       workers, None, on_error)
+    return _prepared("cis", positions, azimuth, elevation, it, on_error,
+                     workers) if r is None else r
 
 
 def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
@@ -217,8 +218,13 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     def with_sigma(*args):
         return prepare_sigma(prepare(*args), sigma)
 
-    return _estimate("msd_wls", positions, azimuth, elevation, npass,
-                     on_error, workers, None if sigma is None else with_sigma)
+    if sigma is not None:
+        return _prepared("msd_wls", positions, azimuth, elevation, npass,
+                         on_error, workers, with_sigma)
+    r = _core.estimate("msd_wls", positions, azimuth, elevation, npass, None,
+                       workers, None, on_error)
+    return _prepared("msd_wls", positions, azimuth, elevation, npass,
+                     on_error, workers) if r is None else r
 
 
 if msd_ls.__doc__:  # None under python -OO

@@ -225,7 +225,7 @@ cdef _Spec _make_spec(str name):
     return sp
 
 
-_SPECS = {name: _make_spec(name) for name in ESTIMATORS}
+cdef dict _SPECS = {name: _make_spec(name) for name in ESTIMATORS}
 
 
 # One batch as plain C data, shared by the threads that run its chunks.
