@@ -117,7 +117,7 @@ def test_failure_in_process_pool_executor_reaches_parent():
 # ---------------------------------------------------------------- 3 Ctrl-C
 
 LONG_BATCH = textwrap.dedent("""
-    import sys, time
+    import sys, threading, time
     import numpy as np, pyaoa
     rng = np.random.default_rng(0)
     n, m = 20000, 256   # MSD-WLS P = 100: ~0.8 ms a case, ~15 s in all
@@ -126,16 +126,19 @@ LONG_BATCH = textwrap.dedent("""
     el = rng.uniform(-1.5, 1.5, (n, m)).astype(np.float32)
     print("ready", flush=True)
     try:
-        pyaoa.msd_wls(pos, az, el, passes=100, on_error="nan")
+        pyaoa.msd_wls(pos, az, el, passes=100, on_error="nan",
+                      workers=int(sys.argv[1]))
     except KeyboardInterrupt:
-        print("interrupted", time.monotonic(), flush=True)
+        print("interrupted", time.monotonic(), threading.active_count(),
+              flush=True)
         sys.exit(0)
     print("finished", time.monotonic(), flush=True)
 """)
 
 
-def test_ctrl_c_interrupts_a_long_batch_within_half_a_second():
-    proc = subprocess.Popen([sys.executable, "-c", LONG_BATCH],
+@pytest.mark.parametrize("workers", [1, 2])
+def test_ctrl_c_interrupts_a_long_batch_within_half_a_second(workers):
+    proc = subprocess.Popen([sys.executable, "-c", LONG_BATCH, str(workers)],
                             stdout=subprocess.PIPE, text=True)
     try:
         assert proc.stdout.readline().strip() == "ready"
@@ -149,22 +152,29 @@ def test_ctrl_c_interrupts_a_long_batch_within_half_a_second():
     assert line and line[0] == "interrupted", line
     latency = float(line[1]) - sent
     assert 0 <= latency < 0.5, f"KeyboardInterrupt {latency:.3f} s after SIGINT"
+    assert line[2] == "1", "worker threads still running after Ctrl-C"
 
 
-def test_interrupted_batch_frees_its_work_memory():
-    """The work state (PyMem_RawMalloc, traced) is freed when Ctrl-C ends
-    a batch: memory after 5 interrupted batches is what it was before."""
+@pytest.mark.parametrize("workers", [1, 2])
+def test_interrupted_batch_frees_its_work_memory(workers):
+    """The work states (PyMem_RawMalloc, traced) are freed when Ctrl-C ends
+    a batch: memory after 5 interrupted batches is what it was before, and
+    no worker thread outlives its batch."""
     rng = np.random.default_rng(1)
     pos = rng.uniform(-100, 100, (400, 256, 3))
     az = rng.uniform(-3, 3, (400, 256))
     el = rng.uniform(-1.5, 1.5, (400, 256))
 
+    alive = threading.active_count()
+
     def interrupted():
         timer = threading.Timer(0.05, _interrupt_main)
         timer.start()
         with pytest.raises(KeyboardInterrupt):
-            _core.solve("cis", pos, az, el, 1000)  # ~2 s without Ctrl-C
+            # ~2 s without Ctrl-C
+            _core.solve("cis", pos, az, el, 1000, None, workers)
         timer.join()
+        assert threading.active_count() == alive
 
     interrupted()  # warm-up (caches, first allocations)
     tracemalloc.start()

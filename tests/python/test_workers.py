@@ -1,6 +1,7 @@
 """``workers=``: a large batch spread over threads gives the bits, statuses
 and errors of ``workers=1``; small batches stay on the calling thread;
-Ctrl-C still stops a threaded batch; bad ``workers`` values are refused.
+bad ``workers`` values are refused (Ctrl-C of a threaded batch: in
+test_reliability.py).
 Also the single-case fast path (``pyaoa._core.estimate`` on the caller's own
 arrays) against the general one.
 
@@ -13,13 +14,8 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import signal
-import subprocess
 import sys
-import textwrap
 import threading
-import time
-import tracemalloc
 
 import numpy as np
 import pytest
@@ -179,72 +175,8 @@ def test_workers_not_an_int(bad):
         pyaoa.msd_ls(pos.tolist(), az, el, workers=bad)  # general path
 
 
-# ---------------------------------------------------------------- Ctrl-C
-
-LONG_THREADED_BATCH = textwrap.dedent("""
-    import sys, threading, time
-    import numpy as np, pyaoa
-    rng = np.random.default_rng(0)
-    n, m = 20000, 256   # MSD-WLS P = 100: ~15 s on one core
-    pos = rng.uniform(-100, 100, (n, m, 3)).astype(np.float32)
-    az = rng.uniform(-3, 3, (n, m)).astype(np.float32)
-    el = rng.uniform(-1.5, 1.5, (n, m)).astype(np.float32)
-    print("ready", flush=True)
-    try:
-        pyaoa.msd_wls(pos, az, el, passes=100, on_error="nan", workers=2)
-    except KeyboardInterrupt:
-        print("interrupted", time.monotonic(), threading.active_count(),
-              flush=True)
-        sys.exit(0)
-    print("finished", time.monotonic(), flush=True)
-""")
-
-
-def test_ctrl_c_stops_a_threaded_batch_and_its_threads():
-    proc = subprocess.Popen([sys.executable, "-c", LONG_THREADED_BATCH],
-                            stdout=subprocess.PIPE, text=True)
-    try:
-        assert proc.stdout.readline().strip() == "ready"
-        time.sleep(1.0)
-        sent = time.monotonic()
-        proc.send_signal(signal.SIGINT)
-        line = proc.stdout.readline().split()
-        assert proc.wait(timeout=30) == 0
-    finally:
-        proc.kill()
-    assert line and line[0] == "interrupted", line
-    assert 0 <= float(line[1]) - sent < 0.5, line
-    assert line[2] == "1", "worker threads still running after Ctrl-C"
-
-
-def test_interrupted_threaded_batch_frees_its_work_memory():
-    rng = np.random.default_rng(1)
-    pos = rng.uniform(-100, 100, (400, 256, 3))
-    az = rng.uniform(-3, 3, (400, 256))
-    el = rng.uniform(-1.5, 1.5, (400, 256))
-
-    alive = threading.active_count()
-
-    def interrupted():
-        import _thread
-
-        timer = threading.Timer(0.05, _thread.interrupt_main)
-        timer.start()
-        with pytest.raises(KeyboardInterrupt):
-            _core.solve("cis", pos, az, el, 1000, None, 2)
-        timer.join()
-        assert threading.active_count() == alive  # the worker is joined
-
-    interrupted()
-    tracemalloc.start()
-    try:
-        before = tracemalloc.get_traced_memory()[0]
-        for _ in range(3):
-            interrupted()
-        after = tracemalloc.get_traced_memory()[0]
-    finally:
-        tracemalloc.stop()
-    assert after - before < 256 * 3 * 8, (before, after)
+# Ctrl-C of a threaded batch: test_reliability.py runs its Ctrl-C tests
+# (latency, no thread left, work memory freed) with workers=1 and 2.
 
 
 # ---------------------------------------------------------------- fast path
