@@ -2,18 +2,12 @@
 
 from __future__ import annotations
 
-import numpy as np
+from typing import Optional
 
-from typing import Any, Dict, Optional, Tuple, Type
-
-from numpy.typing import ArrayLike
-
-from . import _core, _result
-from ._args import (Prepared, check_count, check_on_error, prepare,
-                    prepare_sigma)
-from ._estimators import ESTIMATORS
+from . import _core
+from ._args import (ArrayLike, check_count, check_on_error, check_workers,
+                    prepare, prepare_sigma)
 from ._result import CISResult, MSDResult, WLSResult
-from ._status import raise_on_error
 
 __all__ = ["msd_ls", "cis", "msd_wls"]
 
@@ -53,41 +47,35 @@ _EXAMPLE_SCENE = """
     >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
 
 
-# upper triangle xx xy xz yy yz zz -> symmetric 3x3
-_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
+_WORKERS_PARAM = """workers : int, default 1, keyword-only
+        Threads for a large batch (like SciPy's ``workers``): ``-1`` means
+        every CPU this process may use.  The batch is cut into contiguous
+        chunks run with the GIL released; the results, statuses and errors
+        are bit for bit those of ``workers=1``.  Small batches (less than
+        ~2 ms of work per thread) use fewer threads, down to one."""
 
 
-def _plan(name: str) -> Tuple[Type[Any], Tuple[Tuple[str, Tuple[int, ...], bool], ...]]:
-    """The result class of estimator ``name`` and, per field of its table
-    entry, (name, shape, whether it is stored as an upper triangle)."""
-    e = ESTIMATORS[name]
-    return (getattr(_result, e.result_class),
-            tuple((f.name, f.shape, f.shape == (3, 3)) for f in e.fields))
+def _plain(positions, azimuth, elevation):
+    return prepare(positions, azimuth, elevation), None
 
 
-_PLANS = {name: _plan(name) for name in ESTIMATORS}
-
-
-def _estimate(name: str, p: Prepared, count: int,
-              extra: Optional[np.ndarray], on_error: str) -> Any:
-    """Run estimator ``name`` of the table on a prepared batch and build its
-    result class, every field from the C result records."""
-    rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
-    b = p.batch_shape
-    status = status.reshape(b)
-    if on_error == "raise":
-        raise_on_error(status)
-    cls, fields = _PLANS[name]
-    out: Dict[str, Any] = {"status": status}
-    for fname, shape, triangle in fields:
-        v = rec[fname]
-        v = v[:, _SYM] if triangle else v.copy()
-        out[fname] = v.reshape(b + shape)
-    return cls(**out)
+def _prepared(name: str, positions, azimuth, elevation, count: int,
+              on_error: str, workers: int, prepare_extra=_plain):
+    """Estimator ``name`` of the table on inputs that need converting,
+    broadcasting or an extra input (``prepare_extra(positions, azimuth,
+    elevation)`` returns the prepared batch and the extra array): its
+    result class, or the AOAError of the first failed case with
+    ``on_error="raise"``.  The estimators try ``_core.estimate`` on the
+    caller's arrays first (it returns None when they need this path, and
+    checks ``on_error`` and ``workers``): a single case costs ~2 us less."""
+    workers = check_workers(workers)  # before the inputs, as on the fast path
+    p, extra = prepare_extra(positions, azimuth, elevation)
+    return _core.estimate(name, p.pos, p.az, p.el, count, extra, workers,
+                          p.batch_shape, on_error)
 
 
 def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
-           on_error: str = "raise") -> MSDResult:
+           on_error: str = "raise", workers: int = 1) -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
 
@@ -97,6 +85,7 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
         failing case.  ``"nan"``: return NaN for failing cases, with their
         status codes in ``result.status``.
+    {workers}
 
     Returns
     -------
@@ -140,14 +129,15 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     >>> [pyaoa.status_name(s) for s in r.status]
     ['AOA_OK', 'AOA_ERR_RANGE']
     """
-    on_error = check_on_error(on_error)
-    return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
-                     None, on_error)
+    r = _core.estimate("msd_ls", positions, azimuth, elevation, 0, None,
+                       workers, None, on_error)
+    return _prepared("msd_ls", positions, azimuth, elevation, 0, on_error,
+                     workers) if r is None else r
 
 
 def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         iterations: int = 3, init: Optional[ArrayLike] = None, *,
-        on_error: str = "raise") -> CISResult:
+        on_error: str = "raise", workers: int = 1) -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
     radius and two estimates of the angle-noise variance.
@@ -164,6 +154,7 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         the MSD-LS estimate.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -211,13 +202,23 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     it = check_count(iterations)
-    p = prepare(positions, azimuth, elevation, init)
-    return _estimate("cis", p, it, p.init, on_error)
+
+    def with_init(*args):
+        p = prepare(*args, init)
+        return p, p.init
+
+    if init is not None:
+        return _prepared("cis", positions, azimuth, elevation, it, on_error,
+                         workers, with_init)
+    r = _core.estimate("cis", positions, azimuth, elevation, it, None,
+                       workers, None, on_error)
+    return _prepared("cis", positions, azimuth, elevation, it, on_error,
+                     workers) if r is None else r
 
 
 def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
             passes: int = 1, sigma: Optional[ArrayLike] = None, *,
-            on_error: str = "raise") -> WLSResult:
+            on_error: str = "raise", workers: int = 1) -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
 
@@ -243,6 +244,7 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         ``AOA_ERR_SIGMA``.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -306,12 +308,23 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
-    p, sig = prepare_sigma(prepare(positions, azimuth, elevation), sigma)
-    return _estimate("msd_wls", p, npass, sig, on_error)
+
+    def with_sigma(*args):
+        return prepare_sigma(prepare(*args), sigma)
+
+    if sigma is not None:
+        return _prepared("msd_wls", positions, azimuth, elevation, npass,
+                         on_error, workers, with_sigma)
+    r = _core.estimate("msd_wls", positions, azimuth, elevation, npass, None,
+                       workers, None, on_error)
+    return _prepared("msd_wls", positions, azimuth, elevation, npass,
+                     on_error, workers) if r is None else r
 
 
-for _f in (msd_ls, cis, msd_wls):
-    if _f.__doc__:  # None under python -OO
-        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE,
-                                       references=_REFERENCES)
-del _f
+if msd_ls.__doc__:  # None under python -OO
+    for _f in (msd_ls, cis, msd_wls):
+        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS,
+                                       scene=_EXAMPLE_SCENE,
+                                       references=_REFERENCES,
+                                       workers=_WORKERS_PARAM)
+    del _f
