@@ -17,7 +17,7 @@ from cpython.object cimport PyObject, PyObject_GenericSetAttr, PyTypeObject
 from cpython.mem cimport PyMem_RawFree, PyMem_RawMalloc
 from libc.string cimport memcpy
 
-import threading
+import threading as _threading
 
 import numpy as np
 cimport numpy as cnp
@@ -369,7 +369,7 @@ cdef class _Threads:
         threads = []
         try:
             for t in range(1, nt):
-                th = threading.Thread(target=self._chunk, daemon=True,
+                th = _threading.Thread(target=self._chunk, daemon=True,
                                       args=(bounds[t], bounds[t + 1], t),
                                       name=f"pyaoa-worker-{t}")
                 th.start()

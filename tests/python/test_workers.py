@@ -70,7 +70,7 @@ class CountingThread(threading.Thread):
 @pytest.fixture
 def count_threads(monkeypatch):
     CountingThread.started = 0
-    monkeypatch.setattr(_core.threading, "Thread", CountingThread)
+    monkeypatch.setattr(_core._threading, "Thread", CountingThread)
     return CountingThread
 
 
