@@ -1,6 +1,7 @@
 /* Double-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include <float.h> /* FLT_MIN, DBL_MIN */
 #include <stdint.h>
 
 #include "aoa_internal.h"
@@ -18,6 +19,7 @@
 #define CIS_RESULT aoa_cis_result_f64
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
+#define NORMAL_MIN DBL_MIN /* smallest normal number */
 
 #include "msd_ls.template.c"
 #include "cis.template.c"

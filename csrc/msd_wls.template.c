@@ -4,8 +4,8 @@
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
  * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
- * NAN_T, STATE, WLS_RESULT, MIN_COS2 from the instantiating file (and what
- * those two need).  Defines no macro of its own.
+ * NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN from the instantiating
+ * file (and what those two need).  Defines no macro of its own.
  *
  * Why it works: a bearing error n moves a plane through UAV m by about
  * n * (range), so the plane distances have variances sigma_az^2 h_m^2
@@ -19,8 +19,9 @@
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
-    !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2)
-#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT and MIN_COS2"
+    !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2) ||       \
+    !defined(NORMAL_MIN)
+#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT, MIN_COS2 and NORMAL_MIN"
 #endif
 
 #include "planes.template.c"
@@ -198,6 +199,55 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
     return AOA_OK;
 }
 
+/*
+ * The covariance c (upper triangle) as a caller will factor it: AOA_OK only
+ * if a float64 Cholesky of it (a float one converted to double) succeeds,
+ * with room to spare.
+ *   - a variance below 0: AOA_ERR_ILL_CONDITIONED (rounding won over a
+ *     nearly singular geometry);
+ *   - a variance below the smallest normal number of T, 0 included:
+ *     AOA_ERR_DEGENERATE (the covariance underflowed: sigma2 = 0 from an
+ *     exact fit, or a scene so small that its squares leave the type);
+ *   - else the correlation matrix R = D^-1 C D^-1 (D = sqrt diag C), minus
+ *     RCOND_MIN I, is factored as L D L^T in T; a pivot not > 0 is
+ *     AOA_ERR_ILL_CONDITIONED (indefinite, or too close to singular).
+ * Why a success is a proof: R has a unit diagonal, forming it costs a
+ * relative error of 4 u per entry (u the unit roundoff of T), and the
+ * factorisation's backward error is below 3 gamma_4 |L| D |L^T| <= 12 u;
+ * so lambda_min(R) > RCOND_MIN - 25 u (8.5e-6 in float, 1e-10 in double),
+ * far above the 3 gamma_4 = 1.3e-15 a double Cholesky needs (Higham,
+ * "Accuracy and Stability of Numerical Algorithms", Thm 10.7; a float one
+ * needs 7e-7: met too).  Scale-free: the margin is relative to the
+ * variances, whatever the scene's size.  NaN fails every test.
+ */
+static aoa_status SFX(cov_check)(const T c[6])
+{
+    const T g = LIT(1.0) - RCOND_MIN;
+    T s0, s1, s2, r01, r02, r12, l10, l20, d1, t, d2;
+    if (c[0] < LIT(0.0) || c[3] < LIT(0.0) || c[5] < LIT(0.0)) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    if (!(c[0] >= NORMAL_MIN) || !(c[3] >= NORMAL_MIN) ||
+        !(c[5] >= NORMAL_MIN)) {
+        return AOA_ERR_DEGENERATE;
+    }
+    s0 = SQRT(c[0]);
+    s1 = SQRT(c[3]);
+    s2 = SQRT(c[5]);
+    r01 = (c[1] / s0) / s1;
+    r02 = (c[2] / s0) / s2;
+    r12 = (c[4] / s1) / s2;
+    l10 = r01 / g;
+    l20 = r02 / g;
+    d1 = g - l10 * r01;
+    if (!(d1 > LIT(0.0))) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    t = r12 - l20 * r01;
+    d2 = (g - l20 * r02) - (t / d1) * t;
+    return d2 > LIT(0.0) ? AOA_OK : AOA_ERR_ILL_CONDITIONED;
+}
+
 /* NaN-fill every output (when out is not NULL) and return st. */
 static aoa_status SFX(wls_fail)(WLS_RESULT *out, aoa_status st)
 {
@@ -283,11 +333,10 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     if (!SFX(finite)(s2)) {
         return AOA_ERR_OVERFLOW;
     }
-    /* A variance below 0 is rounding winning over a nearly singular
-     * geometry: a Kalman filter must never receive it. */
-    if (out->covariance[0] < LIT(0.0) || out->covariance[3] < LIT(0.0) ||
-        out->covariance[5] < LIT(0.0)) {
-        return AOA_ERR_ILL_CONDITIONED;
+    /* A Kalman filter must receive a covariance it can factor. */
+    st = SFX(cov_check)(out->covariance);
+    if (st != AOA_OK) {
+        return st;
     }
     return SFX(to_world)(s->origin, u, out->position);
 }

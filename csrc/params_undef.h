@@ -15,3 +15,4 @@
 #undef CIS_RESULT
 #undef WLS_RESULT
 #undef MIN_COS2
+#undef NORMAL_MIN

@@ -185,7 +185,9 @@ typedef enum aoa_status {
                                        (UAVs collinear with the source,
                                        identical bearings, a far source
                                        seen from a short baseline, ...):
-                                       rcond < AOA_RCOND_MIN */
+                                       rcond < AOA_RCOND_MIN, or MSD-WLS's
+                                       covariance is not safely positive
+                                       definite */
     AOA_ERR_ITERATIONS = -7,      /**< iteration count out of range (CIS
                                        K > ::AOA_MAX_ITERATIONS, MSD-WLS
                                        P > ::AOA_MAX_PASSES) */
@@ -195,7 +197,9 @@ typedef enum aoa_status {
                                        (its squared range is 0 in the
                                        type): MSD-WLS's weight would be
                                        infinite, or CIS's noise estimates
-                                       undefined */
+                                       undefined; or MSD-WLS's covariance
+                                       underflows (a scene too small for
+                                       the type, or sigma2 = 0) */
     AOA_ERR_SIGMA = -10           /**< a given noise sigma is not a finite
                                        positive number (MSD-WLS) */
 } aoa_status;
@@ -423,6 +427,17 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  * from MSD-LS) when sigma is NULL, or s2 = 1 with the given sigmas.  For
  * P = 0 the covariance is the sandwich N^-1 A^T W^-1 A N^-1 of the
  * unweighted fit.
+ *
+ * With ::AOA_OK the covariance is finite, symmetric and positive definite
+ * with a margin: its correlation matrix R = D^-1 C D^-1 (D^2 = diag C)
+ * minus ::AOA_RCOND_MIN_F32 / _F64 times I has an L D L^T with positive
+ * pivots in the working precision, which proves lambda_min(R) > 8.5e-6
+ * (float) / 1e-10 (double): a Cholesky of it in double (a float result
+ * converted) or in float succeeds.  Otherwise ::AOA_ERR_ILL_CONDITIONED
+ * (indefinite or nearly so: rounding beats a nearly singular geometry,
+ * mostly the P = 0 sandwich) or, when a variance is below the smallest
+ * normal number (FLT_MIN / DBL_MIN, 0 included: a scene too small for the
+ * type, or sigma2 = 0 from an exact fit), ::AOA_ERR_DEGENERATE.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
  * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
@@ -432,10 +447,11 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  *                    is given)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
- *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
- *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
- *         (if not NULL) is NaN; the state is never written.
+ *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
+ *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
  */
 aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
                                  const float sigma[2],
@@ -453,10 +469,11 @@ aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
  *                    is given)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
- *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
- *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
- *         (if not NULL) is NaN; the state is never written.
+ *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
+ *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
  */
 aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
                                  const double sigma[2],

@@ -57,9 +57,9 @@ STATUS_MEANINGS = {
     ERR_TOO_MANY: 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
     ERR_NONFINITE: 'NaN or infinity in an input',
     ERR_RANGE: 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
-    ERR_ILL_CONDITIONED: 'the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN',
+    ERR_ILL_CONDITIONED: "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
     ERR_ITERATIONS: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
     ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',
-    ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined",
+    ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
     ERR_SIGMA: 'a given noise sigma is not a finite positive number (MSD-WLS)',
 }

@@ -54,6 +54,7 @@ F32 = Prec(
 # RCOND_MIN * RCOND_MIN is a float product in C (FLT_EVAL_METHOD 0).
 F32.RCOND_MIN2 = F32.RCOND_MIN * F32.RCOND_MIN
 F32.MIN_COS2 = np.float32(1e-4)  # AOA_WLS_MIN_COS2_F32
+F32.NORMAL_MIN = np.finfo(np.float32).tiny  # FLT_MIN
 
 F64 = Prec(
     np.float64,
@@ -76,6 +77,7 @@ F64 = Prec(
 )
 F64.RCOND_MIN2 = F64.RCOND_MIN * F64.RCOND_MIN
 F64.MIN_COS2 = np.float64(1e-4)  # AOA_WLS_MIN_COS2_F64
+F64.NORMAL_MIN = np.finfo(np.float64).tiny  # DBL_MIN
 
 # Bit patterns of the float32 constants as gcc rounds the C literals (a
 # decimal -> double -> float conversion could in principle round twice).

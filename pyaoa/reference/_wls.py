@@ -70,6 +70,30 @@ def _ls_sandwich(p: Prec, s: Planes, inv, u, va, ve, rho2):
     return tuple(cov), first_code(code_i)
 
 
+def _cov_check(p: Prec, c6):
+    """C cov_check: per case OK, or ILL_CONDITIONED (a variance below 0;
+    the correlation matrix minus RCOND_MIN I not positive definite in an
+    L D L^T), or DEGENERATE (a variance below the smallest normal)."""
+    c0, c1, c2, c3, c4, c5 = c6
+    g = p.ONE - p.RCOND_MIN
+    s0, s1, s2 = np.sqrt(c0), np.sqrt(c3), np.sqrt(c5)
+    r01 = (c1 / s0) / s1
+    r02 = (c2 / s0) / s2
+    r12 = (c4 / s1) / s2
+    l10 = r01 / g
+    l20 = r02 / g
+    d1 = g - l10 * r01
+    t = r12 - l20 * r01
+    d2 = (g - l20 * r02) - (t / d1) * t
+    neg = (c0 < p.ZERO) | (c3 < p.ZERO) | (c5 < p.ZERO)
+    tiny = ~((c0 >= p.NORMAL_MIN) & (c3 >= p.NORMAL_MIN)
+             & (c5 >= p.NORMAL_MIN))
+    code = np.where(~((d1 > p.ZERO) & (d2 > p.ZERO)), st.ERR_ILL_CONDITIONED,
+                    st.OK)
+    code = np.where(tiny, st.ERR_DEGENERATE, code)
+    return np.where(neg, st.ERR_ILL_CONDITIONED, code)
+
+
 def _wls_variances(p: Prec, sigma):
     """C wls_variances: (va, ve, ok) for sigma None or a pair (2,) / (..., 2)
     broadcast over the batch (an extension of the C API, per case)."""
@@ -121,8 +145,7 @@ def _wls_solve(p: Prec, s: Planes, status, n_pass: int, va, ve,
     for ck in c6:
         ok &= finite(ck)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
-    neg = (c6[0] < p.ZERO) | (c6[3] < p.ZERO) | (c6[5] < p.ZERO)
-    status = fail(status, st.ERR_ILL_CONDITIONED, neg)
+    status = fail(status, _cov_check(p, c6))
     out, ok = to_world(s, u)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
     return status, (out, c6, s2)

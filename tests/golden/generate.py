@@ -211,6 +211,7 @@ def _specs(rng, estimator):
 
         bad("M=2 at one point: the estimate is on a UAV", st.ERR_DEGENERATE,
             on_uav, m=2, k=1)
+        _wls_covariance_cases(add, bad)
     if cis:
         bad("K = 1001", st.ERR_ITERATIONS, lambda s: None, k=1001)
         bad("NaN in init", st.ERR_NONFINITE,
@@ -221,6 +222,30 @@ def _specs(rng, estimator):
         bad("huge start point: the radius overflows", st.ERR_OVERFLOW,
             lambda s: setattr(s, "tweak", huge_init), k=0, with_init=True)
     return specs
+
+
+def _wls_covariance_cases(add, bad):
+    """MSD-WLS covariances that are not safely positive definite (added
+    last: the cases before them keep their IDs and bits)."""
+    # nearly collinear with the source (tests/python/test_wls_covariance.py
+    # found it): at P = 0 the sandwich covariance is indefinite in rounding
+    # in float64 (float32: the normal matrix is already too ill-conditioned)
+    pos = [[-201.58808605600908, 247.02808529376884, -166.54452288530885],
+           [248.61679142072603, -302.87877803624264, 205.5157485472008],
+           [-542.2160099358788, 663.0242335473514, -447.99226669789584],
+           [-256.2469003572829, 313.78400926609254, -211.7169973840954]]
+    az = [2.256847406818578, -0.8847733506541166, 2.2568871758128215,
+          2.2568559572022826]
+    el = [-0.482300637513374, 0.48227260221989654, -0.4822650035857544,
+          -0.4823054256527197]
+    add("nearly collinear with the source, P = 0: indefinite sandwich "
+        "covariance", (pos, az, el), k=0, expect=st.ERR_ILL_CONDITIONED)
+
+    def tiny(pos, az, el, init, fmax):  # coordinates ~1e-18 / ~1e-156
+        pos *= fmax ** pos.dtype.type(-0.51)
+
+    bad("tiny scene: the covariance underflows", st.ERR_DEGENERATE,
+        lambda s: setattr(s, "tweak", tiny), m=5, k=1)
 
 
 # ----------------------------------------------------------------------

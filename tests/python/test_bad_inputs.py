@@ -161,6 +161,29 @@ TABLE = [
         "`AOAError` naming the status and the batch index",
         note=" (squared ranges of 0 in the type: as if the estimate were on "
         "every UAV)"),
+    Row("tiny_scene_covariance",
+        "coordinates ~1e-21 and ~1e-19 (float32) / ~1e-160 and ~1e-155 "
+        "(float64), bearings with 1e-3 rad of noise: the squared ranges "
+        "are still > 0, but MSD-WLS's covariance (~ sigma^2 x range^2) "
+        "underflows: to 0 (sigma2 = 0) or to subnormal numbers",
+        {"msd_ls": OK, "cis": OK, "msd_wls": ERR_DEGENERATE},
+        "MSD-LS, CIS: no error (the source within rounding); MSD-WLS: "
+        "`AOAError` naming `AOA_ERR_DEGENERATE` and the batch index",
+        note=" (MSD-WLS, P = 0, 1, 2: a variance below the smallest normal "
+        "number of the type, 0 included; with sigma given the smaller "
+        "scene is `AOA_ERR_ILL_CONDITIONED` earlier: its weights are "
+        "subnormal)"),
+    Row("nearly_collinear_sandwich",
+        "MSD-WLS P = 0, 4 UAVs nearly on one line through the source (within "
+        "~7e-3 rad in float32, ~5e-5 rad in float64; cases the property "
+        "test found): rounding makes the sandwich covariance of the MSD-LS "
+        "point indefinite (smallest eigenvalue -6e-5 / -5e-9 of the "
+        "largest)",
+        ERR_ILL_CONDITIONED, _RAISES.format(name="AOA_ERR_ILL_CONDITIONED"),
+        estimators=("msd_wls",),
+        note=" (the covariance's correlation matrix minus 1e-5 (float) / "
+        "1e-10 (double) x I has no L D L^T with positive pivots; the same "
+        "UAVs give `AOA_OK` at P = 1)"),
     # ------------------------------------------------------------ options
     Row("count_above_limit",
         "CIS K = 1001 (`MAX_ITERATIONS + 1`), MSD-WLS P = 101 "
@@ -638,6 +661,63 @@ def _(est, dt):
     tol = {np.float32: 1e-4 * 1e-30, np.float64: 1e-10 * 1e-300}
     return [Case(*pair(dt, pos, az, el), default_kw(est, dt),
                  check=near_source(SRC * scale, tol))]
+
+
+@case("tiny_scene_covariance")
+def _(est, dt):
+    az, el = bearings(GOOD)
+    az = az + 1e-3 * np.array([1.0, -0.5, 0.3, -1.2, 0.8])
+    el = el + 1e-3 * np.array([-0.7, 1.1, 0.4, -0.2, 0.9])
+    out = []
+    scales = {np.float32: (1e-21, 1e-19), np.float64: (1e-160, 1e-155)}[dt]
+    for k, scale in enumerate(scales):
+        pos = GOOD * (scale / 100.0)  # coordinates ~scale
+        kws = [default_kw(est, dt)]
+        if est == "msd_wls":
+            sigmas = (None, [1e-3, 1e-3]) if k else (None,)
+            kws = [{"passes": n, "sigma": sg} for n in (0, 1, 2)
+                   for sg in sigmas]
+        tol = {dt: 1e-2 * scale}
+        out += [Case(*pair(dt, pos, az, el), kw, what=f"{scale}, {kw}",
+                     check=None if est == "msd_wls"
+                     else near_source(SRC * (scale / 100.0), tol))
+                for kw in kws]
+    return out
+
+
+# Found by tests/python/test_wls_covariance.py (the "collinear" family);
+# float64 values (the float32 case's are floats exactly).
+NEARLY_COLLINEAR = {
+    np.float32: (
+        [[-406.9732360839844, 62.130470275878906, 310.3291015625],
+         [674.6680908203125, -94.80259704589844, -529.6875610351562],
+         [209.31124877929688, -27.286197662353516, -168.281494140625],
+         [564.7216186523438, -78.8551254272461, -444.2895812988281]],
+        [3.000835418701172, -0.1388787031173706, -0.14563702046871185,
+         -0.13984720408916473],
+        [0.6576046943664551, -0.6461896300315857, -0.6624556183815002,
+         -0.6504198312759399]),
+    np.float64: (
+        [[-170.53996644219768, -587.5821946559282, -606.713622772098],
+         [-168.9280083583854, -582.1879077818719, -601.116608899271],
+         [-62.19849757522131, -225.02911643045695, -230.53625783337316],
+         [-187.9486888479636, -645.8385299123702, -667.1591994497918]],
+        [-1.8612258943595743, -1.8611864290803775, -1.861179813889174,
+         -1.8611848051063786],
+        [-0.7824626631345581, -0.7824652070173473, -0.7824514369486443,
+         -0.7824553458303164]),
+}
+
+
+@case("nearly_collinear_sandwich")
+def _(est, dt):
+    pos, az, el = (np.asarray(x) for x in NEARLY_COLLINEAR[dt])
+    # one batch of the good 4-UAV scene and this one (pair() needs M = 5)
+    gp, ga, ge = cast(dt, GOOD[:4], *bearings(GOOD[:4]))
+    p, a, e = cast(dt, pos, az, el)
+    batch = np.stack([gp, p]), np.stack([ga, a]), np.stack([ge, e])
+    return [Case(*batch, kw, what=str(kw))
+            for kw in ({"passes": 0}, {"passes": 0, "sigma": [1e-3, 1e-3]})]
 
 
 @case("count_above_limit")
