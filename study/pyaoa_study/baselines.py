@@ -67,10 +67,12 @@ def conventional_ls(positions, azimuth, elevation):
     reading, and that is what this function does. Its rows are not normalised, so planes with theta near +-pi/2 or large
     |phi| get enormous weight: that is why it is worse than MSD-LS, which
     solves the same planes with unit normals. An elevation of exactly
-    +-pi/2 (e.g. clipped by ``paper_scenario``) gives tan(ph) ~ 1.6e16 and
-    a row that swamps all others: at sigma^2 >= -10 dB, where clipping is
-    common, this estimator's MSE explodes (~290 dB measured). That is the
-    literal method, so it is not patched here.
+    +-pi/2 gives tan(ph) ~ 1.6e16 and a row that swamps all others (when the
+    study clipped noisy elevations to +-pi/2, this estimator's MSE exploded
+    to ~290 dB at sigma^2 >= -10 dB; ``paper_scenario`` no longer clips).
+    An elevation past the pole is fine: tan has period pi, so (th, ph) and
+    the same bearing folded, (th + pi, pi - ph), give the same two rows.
+    That is the literal method, so it is not patched here.
 
     Bearing convention: either, and any mixture UAV by UAV: turning a
     bearing round (theta + pi, -phi) leaves tan(theta), tan(phi) cos(theta)

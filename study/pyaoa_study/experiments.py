@@ -9,8 +9,8 @@ Conventions
 -----------
 * Geometry and noise: :func:`pyaoa_study.scenario.paper_scenario` (source at
   the origin, M UAVs uniform in a 50-cube centred on it, real Gaussian angle
-  noise of variance sigma^2 = 10**(dB/10) rad^2 on both angles, noisy
-  elevations clipped to [-pi/2, pi/2]).
+  noise of variance sigma^2 = 10**(dB/10) rad^2 on both angles, added to
+  the true angles unclipped: a noisy elevation may be past the pole).
 * Seeds: every Monte Carlo point draws from its own generator
   ``numpy.random.default_rng([seed, experiment_id, point_index])``, so a
   point does not depend on which other experiments or points were run.
@@ -93,18 +93,32 @@ def _method_rows(key: Dict, runs, trials: int):
     return rows, times
 
 
-def _clip_info(scen: Scenario, runs) -> Dict:
-    """Trials with at least one clipped (|el| = pi/2) elevation, and the
-    conventional LS and MSD-LS error on those vs the others."""
-    clipped = np.any(np.abs(scen.elevation) >= 0.5 * np.pi, axis=-1)
-    info = {"clipped_trials": int(np.count_nonzero(clipped))}
+def _past_pole_info(scen: Scenario, runs) -> Dict:
+    """Elevations past the pole (|el| > pi/2, valid bearings since the
+    noise is not clipped), and the conventional LS and MSD-LS error on the
+    trials with at least one of them vs the others.
+
+    ``max_abs_el`` shows how far from the core's 2 pi bound the draws stay;
+    ``max_abs_tan_el`` is the largest tan-form row factor tan(phi) (finite:
+    no elevation is exactly +-pi/2 any more); ``wrapped_elevations`` counts
+    draws beyond +-2 pi that the scenario wrapped (expected 0).
+    """
+    el = scen.elevation
+    past = np.abs(el) > 0.5 * np.pi
+    trials = np.any(past, axis=-1)
+    info = {"past_pole_trials": int(np.count_nonzero(trials)),
+            "past_pole_elevations": int(np.count_nonzero(past)),
+            "max_abs_el": float(np.max(np.abs(el))),
+            "max_abs_tan_el": float(np.max(np.abs(np.tan(el)))),
+            "wrapped_elevations": scen.wrapped_elevations}
     for name in ("LS", "MSD-LS"):
         if name in runs:
             sq = runs[name]["sq"]
             tag = name.lower().replace("-", "_")
-            info[f"{tag}_mse_db_clipped"] = error_stats(sq[clipped])["mse_db"]
-            info[f"{tag}_mse_db_unclipped"] = error_stats(sq[~clipped])["mse_db"]
-            info[f"{tag}_median_db_unclipped"] = error_stats(sq[~clipped])["median_db"]
+            for part, sel in (("past_pole", trials), ("other", ~trials)):
+                st = error_stats(sq[sel])
+                info[f"{tag}_mse_db_{part}"] = st["mse_db"]
+                info[f"{tag}_median_db_{part}"] = st["median_db"]
     return info
 
 
@@ -112,8 +126,8 @@ def _method_sweep(experiment: str, key: str, points, seed, scenario: Callable,
                   methods, trials: int, progress: Callable, label: Callable):
     """Run ``methods`` at each point of a sweep; ``scenario(x, rng)`` draws
     the trials of point x.  Returns rows, errors {(x, method): sq}, the
-    clipping info per point and the wall-clock rows."""
-    rows, errors, clip, times = [], {}, [], []
+    past-pole info per point and the wall-clock rows."""
+    rows, errors, pole, times = [], {}, [], []
     for i, x in enumerate(points):
         progress(f"{experiment}: {label(x)} ({i + 1}/{len(points)})")
         scen = scenario(x, _rng(seed, experiment, i))
@@ -122,8 +136,8 @@ def _method_sweep(experiment: str, key: str, points, seed, scenario: Callable,
         rows += point_rows
         times += point_times
         errors.update({(x, k): v["sq"] for k, v in runs.items()})
-        clip.append({key: x, **_clip_info(scen, runs)})
-    return rows, errors, clip, times
+        pole.append({key: x, **_past_pole_info(scen, runs)})
+    return rows, errors, pole, times
 
 
 def fig3(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_DB,
@@ -131,21 +145,25 @@ def fig3(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_
          cube: float = 50.0, progress: Callable = _noop) -> Dict:
     """Fig. 3: MSE vs noise level sigma^2 at M UAVs.
 
-    Returns ``{"rows": [...], "errors": {(sigma2_db, method): sq}, "clip":
-    [...], "timings": [...], "params": {...}}``.  Row columns: ``sigma2_db``
-    and :data:`ROW_COLUMNS` (``n_fail`` failures, ``flagged`` as in
-    :func:`pyaoa_study.methods.method_fn`); ``timings`` rows: ``sigma2_db``
-    and :data:`TIMING_COLUMNS` (wall time of that method on the batch).  ``clip`` rows: ``sigma2_db``, ``clipped_trials``
-    (trials with an elevation clipped to +-pi/2) and the LS / MSD-LS MSE on
-    the clipped and the other trials.
+    Returns ``{"rows": [...], "errors": {(sigma2_db, method): sq},
+    "past_pole": [...], "timings": [...], "params": {...}}``.  Row columns:
+    ``sigma2_db`` and :data:`ROW_COLUMNS` (``n_fail`` failures, ``flagged``
+    as in :func:`pyaoa_study.methods.method_fn`); ``timings`` rows:
+    ``sigma2_db`` and :data:`TIMING_COLUMNS` (wall time of that method on
+    the batch).  ``past_pole`` rows: ``sigma2_db``, ``past_pole_trials``
+    (trials with an elevation past the pole, |el| > pi/2),
+    ``past_pole_elevations``, ``max_abs_el``, ``max_abs_tan_el``,
+    ``wrapped_elevations`` and the LS / MSD-LS MSE and median on those and
+    on the other trials (:func:`_past_pole_info`).
     """
     sigma2_db = [float(s) for s in sigma2_db]
-    rows, errors, clip, times = _method_sweep(
+    rows, errors, pole, times = _method_sweep(
         "fig3", "sigma2_db", sigma2_db, seed,
         lambda sd, rng: paper_scenario(trials, m=m, sigma2_db=sd, cube=cube,
                                        rng=rng),
         methods, trials, progress, lambda sd: f"sigma^2 = {sd:g} dB")
-    return {"rows": rows, "errors": errors, "clip": clip, "timings": times,
+    return {"rows": rows, "errors": errors, "past_pole": pole,
+            "timings": times,
             "params": {"trials": trials, "m": m, "seed": seed, "cube": cube,
                        "sigma2_db": sigma2_db, "methods": list(methods)}}
 
@@ -160,7 +178,7 @@ def fig4(trials: int = DEFAULT_TRIALS, m_values: Iterable[int] = FIG4_M,
     :func:`fig3`.
     """
     m_values = [int(v) for v in m_values]
-    rows, errors, _clip, times = _method_sweep(
+    rows, errors, _pole, times = _method_sweep(
         "fig4", "m", m_values, seed,
         lambda m, rng: paper_scenario(trials, m=m, sigma2_db=sigma2_db,
                                       cube=cube, rng=rng),

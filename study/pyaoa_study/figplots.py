@@ -157,8 +157,9 @@ def _fig5_panel(ax, f5, init) -> None:
 def draw_fig5(plt, f5):
     p = f5["params"]
     inits = p.get("inits", ["random", "ls"])
-    # own y scale per panel: the conventional-LS start is ~300 dB off at
-    # -10 dB (clipped elevations); it gets an arrow, not the scale
+    # own y scale per panel: the conventional-LS start sits higher than the
+    # others (and was ~300 dB off at -10 dB while the study clipped
+    # elevations); a curve off the scale gets an arrow, not the scale
     fig, axes = plt.subplots(1, len(inits), figsize=(4.4 * len(inits), 4.6),
                              squeeze=False)
     for ax, init in zip(axes[0], inits):

@@ -6,8 +6,8 @@ has a note.  Labels are matplotlib mathtext (no LaTeX install needed).
 Units: the MSE in dB re 1 m^2 (10 log10 of the mean squared distance in
 metres), the noise variance sigma^2 in dB re 1 rad^2.
 
-Where one method leaves the scale (conventional LS on clipped elevations,
-hundreds of dB above the rest), the axis keeps the range of the others and
+Where one method leaves the scale (as conventional LS did, hundreds of dB
+above the rest, while the study clipped elevations to +-pi/2), the axis keeps the range of the others and
 an arrow at the upper edge says where the method went and how far: see
 :func:`_y_range` and :func:`_mark_off_scale`.  The drawing functions of
 each figure are in :mod:`pyaoa_study.figplots`.

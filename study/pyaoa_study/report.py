@@ -126,18 +126,35 @@ def _methods_table(rows, xkey, xs, methods, head) -> str:
     return mdrender.table(["method"] + [head(x) for x in xs], body)
 
 
-def _clip_table(f3) -> str:
+def _past_pole_table(f3) -> str:
     return mdrender.table(
-        ["sigma^2", "trials with a clipped el", "LS MSE clipped",
-         "LS MSE unclipped (median)", "MSD-LS MSE clipped",
-         "MSD-LS MSE unclipped"],
+        ["sigma^2", "trials with an el past the pole",
+         "elevations past the pole", "max abs(el) (rad)",
+         "max abs(tan el)", "LS MSE past-pole trials (median)",
+         "LS MSE other trials (median)", "MSD-LS MSE past-pole trials",
+         "MSD-LS MSE other trials"],
         [[f"{_lvl(c['sigma2_db'])} dB",
-          f"{c['clipped_trials']} / {f3['params']['trials']}",
-          _f(c.get("ls_mse_db_clipped")),
-          f"{_f(c.get('ls_mse_db_unclipped'))} "
-          f"({_f(c.get('ls_median_db_unclipped'))})",
-          _f(c.get("msd_ls_mse_db_clipped")),
-          _f(c.get("msd_ls_mse_db_unclipped"))] for c in f3["clip"]])
+          f"{c['past_pole_trials']} / {f3['params']['trials']}",
+          f"{c['past_pole_elevations']} / "
+          f"{f3['params']['trials'] * f3['params']['m']}",
+          f"{c['max_abs_el']:.3f}", f"{c['max_abs_tan_el']:.3g}",
+          f"{_f(c.get('ls_mse_db_past_pole'))} "
+          f"({_f(c.get('ls_median_db_past_pole'))})",
+          f"{_f(c.get('ls_mse_db_other'))} "
+          f"({_f(c.get('ls_median_db_other'))})",
+          _f(c.get("msd_ls_mse_db_past_pole")),
+          _f(c.get("msd_ls_mse_db_other"))] for c in f3["past_pole"]])
+
+
+def _pole_gap(f3, tag: str) -> str:
+    """Range over the levels of (MSE on the trials with a past-pole
+    elevation) - (MSE on the others), dB, for ``tag`` ("ls", "msd_ls")."""
+    d = [c[f"{tag}_mse_db_past_pole"] - c[f"{tag}_mse_db_other"]
+         for c in f3["past_pole"] if f"{tag}_mse_db_other" in c]
+    d = [x for x in d if math.isfinite(x)]
+    if not d:
+        return "-"
+    return f"{min(d):+.1f} to {max(d):+.1f}" if len(d) > 1 else f"{d[0]:+.1f}"
 
 
 def _fig3_facts(f3, figs) -> Dict:
@@ -155,7 +172,11 @@ def _fig3_facts(f3, figs) -> Dict:
                                      p["methods"], lambda s: f"{_lvl(s)} dB"),
         "fig3_below": bool(below),
         "fig3_below_from": _lvl(min(below)) if below else "",
-        "fig3_clip_table": _clip_table(f3),
+        "fig3_past_pole_table": _past_pole_table(f3),
+        "fig3_wrapped": sum(c["wrapped_elevations"] for c in f3["past_pole"]),
+        "fig3_max_el": f"{max(c['max_abs_el'] for c in f3['past_pole']):.2f}",
+        "fig3_ls_pole_gap": _pole_gap(f3, "ls"),
+        "fig3_msd_pole_gap": _pole_gap(f3, "msd_ls"),
         "fig3_blown": bool(blown),
         "fig3_blown_from": _lvl(min(blown)) if blown else "",
     }

@@ -91,7 +91,7 @@ def _write_csv(path: Path, rows: List[Dict]) -> None:
 
 
 #: CSV file -> (experiment, key of its rows in the experiment's result)
-_CSV = (("fig3.csv", "fig3", "rows"), ("fig3_clipping.csv", "fig3", "clip"),
+_CSV = (("fig3.csv", "fig3", "rows"), ("fig3_past_pole.csv", "fig3", "past_pole"),
         ("fig4.csv", "fig4", "rows"), ("fig5.csv", "fig5", "rows"),
         ("fig5_summary.csv", "fig5", "summary"), ("noise.csv", "noise", "rows"),
         ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"))

@@ -10,14 +10,22 @@ so that u_m = u_0 + d_m [cos phi cos theta, cos phi sin theta, sin phi].
 The opposite bearing (UAV toward source, theta + pi and -phi) defines the
 same two planes, so the plane-based estimators do not depend on the choice.
 
-Noise is real, zero-mean Gaussian (the paper writes "CN"; angles are real).
+Noise is real, zero-mean Gaussian (the paper writes "CN"; angles are real),
+added to the true angles and not clipped, as in the paper's model: a noisy
+elevation past the pole (|phi| > pi/2) is a valid bearing, the same as
+(theta + pi, pi - phi), and the core accepts it (|angle| <= 2 pi).
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Scenario", "paper_scenario", "true_angles", "wrap_angle"]
+__all__ = ["ANGLE_LIMIT", "Scenario", "paper_scenario", "true_angles",
+           "wrap_angle"]
+
+#: largest |angle| the float64 core accepts (AOA_ANGLE_LIMIT_F64: 2 pi
+#: rounded down)
+ANGLE_LIMIT = 6.283185307179586
 
 
 def wrap_angle(angle):
@@ -63,12 +71,17 @@ class Scenario:
     positions : ndarray, shape (trials, m, 3)
     azimuth, elevation : ndarray, shape (trials, m)
         Noisy measurements. Azimuth is wrapped to (-pi, pi]. Elevation is
-        clipped to [-pi/2, pi/2] only if the scenario was built with
-        ``clip_elevation=True``.
+        the true elevation plus the noise, unclipped (it may be past the
+        pole), except that a value beyond +-:data:`ANGLE_LIMIT` is wrapped
+        to (-pi, pi] (see ``wrapped_elevations``).
     true_azimuth, true_elevation : ndarray, shape (trials, m)
     source : ndarray, shape (trials, 3)
     sigma_az, sigma_el : float
         Noise standard deviations in radians.
+    wrapped_elevations : int
+        How many noisy elevations were beyond +-2 pi and were wrapped by
+        whole turns (the same angle, so the same bearing and noise model).
+        It needs |noise| > 3 pi/2, i.e. 4.7 sigma at 0 dB: expected 0.
     """
 
     positions: np.ndarray
@@ -79,6 +92,7 @@ class Scenario:
     source: np.ndarray
     sigma_az: float
     sigma_el: float
+    wrapped_elevations: int = 0
 
     @property
     def sigma(self):
@@ -92,9 +106,21 @@ def _db_to_sigma(sigma2_db):
     return float(np.sqrt(10.0 ** (float(sigma2_db) / 10.0)))
 
 
+def _within_limit(elevation):
+    """Elevations with |el| beyond the core's bound wrapped by whole turns
+    to (-pi, pi], and how many were; the others are left bit for bit.
+
+    A whole turn leaves sin and cos, hence the bearing, its planes and the
+    Gaussian noise model (an angle modulo 2 pi) unchanged; it only keeps a
+    rare |noise| > 3 pi/2 (large sigma) inside what the core accepts.
+    """
+    beyond = np.abs(elevation) > ANGLE_LIMIT
+    return np.where(beyond, wrap_angle(elevation), elevation), \
+        int(np.count_nonzero(beyond))
+
+
 def paper_scenario(trials, m=20, sigma2_db=-20.0, cube=50.0, source=(0.0, 0.0, 0.0),
-                   rng=None, sigma2_az_db=None, sigma2_el_db=None,
-                   clip_elevation=True):
+                   rng=None, sigma2_az_db=None, sigma2_el_db=None):
     """Draw the paper's Section V geometry and noisy bearings.
 
     M UAVs are drawn uniformly in a cube of side `cube` centred on the source,
@@ -119,12 +145,13 @@ def paper_scenario(trials, m=20, sigma2_db=-20.0, cube=50.0, source=(0.0, 0.0, 0
         Draw order: positions, then azimuth noise, then elevation noise.
     sigma2_az_db, sigma2_el_db : float, optional
         Separate variances for azimuth and elevation noise.
-    clip_elevation : bool
-        Noisy elevation can leave [-pi/2, pi/2] when the true elevation is
-        near the pole or the noise is large (at 0 dB, sigma = 1 rad). The C
-        core rejects |el| > pi/2, so by default it is clipped. With False the
-        elevation is left unwrapped: it is *not* folded back, because folding
-        would also flip the azimuth and change the noise model.
+
+    The noisy elevation is not clipped: it leaves [-pi/2, pi/2] when the
+    true elevation is near the pole or the noise is large (at 0 dB, sigma =
+    1 rad), and stays as drawn (past the pole), which the core accepts; it
+    is not folded to (theta + pi, pi - phi) either, which would be the same
+    bearing but different numbers.  Only a value beyond +-2 pi is wrapped
+    (``Scenario.wrapped_elevations``).
 
     Returns
     -------
@@ -141,10 +168,10 @@ def paper_scenario(trials, m=20, sigma2_db=-20.0, cube=50.0, source=(0.0, 0.0, 0
 
     true_az, true_el = true_angles(positions, src)
     azimuth = wrap_angle(true_az + sigma_az * rng.standard_normal((trials, m)))
-    elevation = true_el + sigma_el * rng.standard_normal((trials, m))
-    if clip_elevation:
-        elevation = np.clip(elevation, -0.5 * np.pi, 0.5 * np.pi)
+    elevation, wrapped = _within_limit(
+        true_el + sigma_el * rng.standard_normal((trials, m)))
 
     return Scenario(positions=positions, azimuth=azimuth, elevation=elevation,
                     true_azimuth=true_az, true_elevation=true_el, source=src,
-                    sigma_az=sigma_az, sigma_el=sigma_el)
+                    sigma_az=sigma_az, sigma_el=sigma_el,
+                    wrapped_elevations=wrapped)

@@ -30,10 +30,10 @@ def test_scenario_shapes_seed_and_ranges():
     np.testing.assert_array_equal(a.azimuth, b.azimuth)
     assert np.all(np.abs(a.positions - a.source[:, None, :]) <= 25.0)
     assert np.all((a.azimuth > -np.pi) & (a.azimuth <= np.pi))
-    assert np.all(np.abs(a.elevation) <= np.pi / 2)          # clipped by default
+    assert np.all(np.abs(a.elevation) <= 2 * np.pi)          # not clipped
     assert a.sigma_az == pytest.approx(1.0) and a.sigma_el == pytest.approx(1.0)
-    c = paper_scenario(2000, m=20, sigma2_db=0.0, rng=3, clip_elevation=False)
-    assert np.any(np.abs(c.elevation) > np.pi / 2)            # left unwrapped
+    c = paper_scenario(2000, m=20, sigma2_db=0.0, rng=3)
+    assert np.any(np.abs(c.elevation) > np.pi / 2)            # past the pole
     d = paper_scenario(3, sigma2_az_db=-20.0, sigma2_el_db=-10.0, rng=1)
     assert d.sigma_az == pytest.approx(0.1) and d.sigma_el == pytest.approx(10 ** -0.5)
 
@@ -205,16 +205,15 @@ BASELINES = {
 SCENE = 50.0      # side of the paper's cube (m)
 
 
-# The tan-form LS only at -30 dB: above, clipped elevations give rows of
-# tan ~ 1e16 that turn the rounding of theta + pi into metres (the literal
-# method; its planes are still the same).
+# The tan-form LS too at every level: the elevations are not clipped, so
+# no row carries tan(+-pi/2) ~ 1e16 (which once turned the rounding of
+# theta + pi into metres).
 @pytest.mark.parametrize("name, sigma2_db", [
-    (n, sd) for n in sorted(BASELINES) for sd in (-30.0, -10.0, 0.0)
-    if n != "conventional_ls" or sd == -30.0])
+    (n, sd) for n in sorted(BASELINES) for sd in (-30.0, -10.0, 0.0)])
 def test_both_bearing_conventions_give_the_same_estimate(name, sigma2_db):
     s = paper_scenario(300, sigma2_db=sigma2_db, rng=9)
     f = BASELINES[name]
-    with np.errstate(all="ignore"):          # the tan-form LS at clipped poles
+    with np.errstate(all="ignore"):
         given = f(s.positions, s.azimuth, s.elevation)
         turned = f(s.positions, *_reverse(s.azimuth, s.elevation))
     assert np.all(np.isfinite(given))

@@ -97,6 +97,107 @@ def test_core_methods_are_the_public_functions():
 
 
 # --------------------------------------------------------------------------
+# the paper's noise model: not clipped
+
+def test_scenario_does_not_clip_elevations():
+    """At 0 dB (sigma = 1 rad) many noisy elevations are past the pole; they
+    are the true angle plus the drawn noise, bit for bit (no clip, no fold),
+    and none comes near the core's 2 pi bound."""
+    s = paper_scenario(2000, m=20, sigma2_db=0.0, rng=11)
+    past = np.abs(s.elevation) > np.pi / 2
+    assert np.count_nonzero(past) > 1000         # about 1 in 5 at 0 dB
+    assert not np.any(np.abs(s.elevation) == np.pi / 2)
+    rng = np.random.default_rng(11)
+    rng.uniform(size=(2000, 20, 3))              # the positions' draw
+    rng.standard_normal((2000, 20))              # the azimuth noise
+    expect = s.true_elevation + rng.standard_normal((2000, 20))
+    np.testing.assert_array_equal(s.elevation, expect)
+    assert s.wrapped_elevations == 0
+    assert np.max(np.abs(s.elevation)) < 2 * np.pi
+
+
+def test_scenario_wraps_only_beyond_two_pi():
+    """Far above the study's noise (sigma^2 = 20 dB, sigma = 10 rad) an
+    elevation can pass 2 pi: wrapped by whole turns (the same angle),
+    counted; every other one as drawn, bit for bit."""
+    from pyaoa_study.scenario import wrap_angle
+
+    s = paper_scenario(200, m=20, sigma2_db=20.0, rng=5)
+    rng = np.random.default_rng(5)
+    rng.uniform(size=(200, 20, 3))
+    rng.standard_normal((200, 20))
+    drawn = s.true_elevation + 10.0 * rng.standard_normal((200, 20))
+    beyond = np.abs(drawn) > 2 * np.pi
+    assert s.wrapped_elevations == np.count_nonzero(beyond) > 0
+    np.testing.assert_array_equal(s.elevation[~beyond], drawn[~beyond])
+    np.testing.assert_array_equal(s.elevation[beyond], wrap_angle(drawn[beyond]))
+    assert np.max(np.abs(s.elevation)) <= 2 * np.pi
+    r = pyaoa.msd_ls(s.positions, s.azimuth, s.elevation, on_error="nan")
+    assert np.all(np.asarray(r.status) != pyaoa.ERR_RANGE)
+
+
+def _fold(s):
+    """The scenario's bearings with every past-pole elevation folded:
+    (az, el) -> (az + pi, +-pi - el), the same bearing inside the poles."""
+    past = np.abs(s.elevation) > np.pi / 2
+    el = np.where(past, np.sign(s.elevation) * np.pi - s.elevation, s.elevation)
+    return np.where(past, s.azimuth + np.pi, s.azimuth), el
+
+
+@pytest.mark.parametrize("fn", [
+    lambda s: pyaoa.msd_ls(s.positions, s.azimuth, s.elevation),
+    lambda s: pyaoa.cis(s.positions, s.azimuth, s.elevation, iterations=3),
+    lambda s: pyaoa.msd_wls(s.positions, s.azimuth, s.elevation, passes=1),
+], ids=["msd_ls", "cis", "msd_wls"])
+def test_estimators_accept_the_unclipped_batch(fn):
+    """The unclipped 0 dB batch, past-pole elevations included, is accepted
+    (default on_error raises on any bad case) and gives the estimate of the
+    same bearings folded to (az + pi, pi - el)."""
+    s = paper_scenario(500, m=20, sigma2_db=0.0, rng=12)
+    assert np.any(np.abs(s.elevation) > np.pi / 2)
+    r = fn(s)
+    assert np.all(np.asarray(r.status) == pyaoa.OK)
+    az, el = _fold(s)
+    folded = fn(replace(s, azimuth=az, elevation=el))
+    np.testing.assert_allclose(folded.position, r.position,
+                               rtol=1e-9, atol=1e-9)
+
+
+def test_tan_form_rows_of_a_past_pole_bearing_are_those_of_its_fold():
+    """The conventional LS's rows at (az, el) past the pole and at the
+    folded (az + pi, pi - el) agree: tan has period pi, so the tan form
+    keeps meaning the same two planes past the pole."""
+    from pyaoa_study.baselines import conventional_ls
+
+    s = paper_scenario(300, m=20, sigma2_db=0.0, rng=13)
+    assert np.any(np.abs(s.elevation) > np.pi / 2)
+    az, el = _fold(s)
+    given = conventional_ls(s.positions, s.azimuth, s.elevation)
+    folded = conventional_ls(s.positions, az, el)
+    ok = np.all(np.isfinite(given), axis=-1)
+    assert ok.mean() > 0.99
+    np.testing.assert_allclose(folded[ok], given[ok], rtol=1e-6,
+                               atol=1e-6 * 50.0)
+
+
+def test_past_pole_info_counts_and_splits():
+    """fig3's past_pole rows: the counts and the largest |el| are those of
+    the scenario the point drew, and both groups of trials have an MSE."""
+    r = E.fig3(trials=200, sigma2_db=(0.0,), methods=("LS", "MSD-LS"))
+    info = r["past_pole"][0]
+    s = paper_scenario(200, m=20, sigma2_db=0.0, rng=E._rng(1, "fig3", 0))
+    past = np.abs(s.elevation) > np.pi / 2
+    assert info["past_pole_elevations"] == np.count_nonzero(past) > 0
+    assert info["past_pole_trials"] == np.count_nonzero(past.any(axis=-1))
+    assert info["max_abs_el"] == np.max(np.abs(s.elevation)) > np.pi / 2
+    assert info["wrapped_elevations"] == 0
+    assert math.isfinite(info["max_abs_tan_el"])
+    for tag in ("ls", "msd_ls"):
+        assert math.isfinite(info[f"{tag}_mse_db_past_pole"])
+        assert math.isfinite(info[f"{tag}_mse_db_other"])
+
+
+# --------------------------------------------------------------------------
 # each experiment: tiny run, documented columns
 
 def test_fig3_columns():
@@ -105,8 +206,11 @@ def test_fig3_columns():
     assert {"sigma2_db", *E.ROW_COLUMNS} <= _cols(r["rows"])
     assert {(s, m) for s in (-30.0, -10.0) for m in E.DEFAULT_METHODS} == set(r["errors"])
     assert all(v.shape == (30,) for v in r["errors"].values())
-    assert {"sigma2_db", "clipped_trials", "ls_mse_db_clipped",
-            "ls_mse_db_unclipped"} <= _cols(r["clip"])
+    assert {"sigma2_db", "past_pole_trials", "past_pole_elevations",
+            "max_abs_el", "max_abs_tan_el", "wrapped_elevations",
+            "ls_mse_db_past_pole", "ls_mse_db_other",
+            "msd_ls_mse_db_past_pole", "msd_ls_mse_db_other"} \
+        <= _cols(r["past_pole"])
     for row in r["rows"]:
         assert row["n"] + row["n_fail"] == 30
 
@@ -303,7 +407,7 @@ def _check_quick_outputs(out, stderr):
     """What a --quick run leaves behind: every CSV, the report with its
     seven claims, progress on stderr, figures when matplotlib is there."""
     assert "fig3" in stderr and "done" in stderr  # progress on stderr
-    for name in ("fig3.csv", "fig3_clipping.csv", "fig4.csv", "fig5.csv",
+    for name in ("fig3.csv", "fig3_past_pole.csv", "fig4.csv", "fig5.csv",
                  "fig5_summary.csv", "noise.csv", "wls.csv",
                  "wls_nees_hist.csv", "timings.csv", "claims.csv"):
         f = out / "data" / name
@@ -425,7 +529,8 @@ def test_format_svg_and_pdf(tmp_path, capsys):
 @pytest.mark.skipif(not FIG.available(), reason="matplotlib not installed")
 def test_png_resolution_and_off_scale_arrow(tmp_path):
     """PNG at print resolution; a curve off the scale of the others (as
-    conventional LS on clipped elevations: ~300 dB in Fig. 5(c) at -10 dB)
+    conventional LS on clipped elevations once was: ~300 dB in Fig. 5(c) at
+    -10 dB)
     leaves the axis to the others and gets a note with its values."""
     import struct
 
