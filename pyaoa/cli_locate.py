@@ -39,9 +39,10 @@ MAX_BYTES = 1 << 20
 #: required CSV columns; a header may also say az / el
 COLUMNS = ("x", "y", "z", "azimuth", "elevation")
 _ALIASES = {"az": "azimuth", "el": "elevation"}
-#: |angle| limits per unit: what the core accepts (2 pi, pi/2)
-_LIMITS = {False: {"azimuth": 2 * math.pi, "elevation": math.pi / 2},
-           True: {"azimuth": 360.0, "elevation": 90.0}}
+#: |angle| limits per unit: what the core accepts (2 pi for both angles: an
+#: elevation past the pole is a valid bearing)
+_LIMITS = {False: {"azimuth": 2 * math.pi, "elevation": 2 * math.pi},
+           True: {"azimuth": 360.0, "elevation": 360.0}}
 FORMATS = ("text", "json", "csv")
 
 

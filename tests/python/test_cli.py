@@ -213,8 +213,8 @@ def test_bad_files_subprocess(tmp_path):
 @pytest.mark.parametrize("rows,pattern", [
     ("100,0,50,7.5,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n",
      r":2: row 1: column azimuth: 7.5 is out of range"),
-    ("100,0,50,0,0.46\n0,100,50,1.57,-1.6\n-100,0,80,3.1,0.67\n",
-     r":3: row 2: column elevation: -1.6 is out of range"),
+    ("100,0,50,0,0.46\n0,100,50,1.57,-7\n-100,0,80,3.1,0.67\n",
+     r":3: row 2: column elevation: -7.0 is out of range"),
     ("100,0,50,0,0.46\n0,100,50,1.57,0.46\n-100,0,80,nan,0.67\n",
      r":4: row 3: column azimuth: 'nan' is not finite"),
     ("inf,0,50,0,0.46\n0,100,50,1.57,0.46\n-100,0,80,3.1,0.67\n",
@@ -237,6 +237,20 @@ def test_degrees_range(tmp_path, capsys):
     code, out, err = run_main(["locate", "--degrees", "--method", "msd_ls",
                                write(tmp_path, GOOD_HEAD + rows)], capsys)
     assert "out of range" not in err
+
+
+def test_elevation_past_the_pole_is_a_bearing(tmp_path, capsys):
+    # 100 degrees of elevation is the bearing (az + 180, 80): accepted, as the
+    # core accepts it; beyond 360 degrees is still an error naming the row.
+    rows = "100,0,50,0,100\n0,100,50,90,10\n-100,0,80,180,20\n"
+    code, out, err = run_main(["locate", "--degrees", "--method", "msd_ls",
+                               write(tmp_path, GOOD_HEAD + rows)], capsys)
+    assert "out of range" not in err
+    rows = "100,0,50,0,361\n0,100,50,90,10\n-100,0,80,180,20\n"
+    code, out, err = run_main(["locate", "--degrees", write(tmp_path, GOOD_HEAD + rows)],
+                              capsys)
+    assert_one_line_error(code, err, 2, r"row 1: column elevation: 361.0 is out of "
+                          r"range \(\|elevation\| <= 360 degrees\)")
 
 
 def test_too_many_rows(tmp_path, capsys):
