@@ -22,5 +22,6 @@
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
+#include "dir.template.c"
 
 #include "params_undef.h"

@@ -44,23 +44,33 @@ aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
     return SFX(msd_core)(s->origin, s->m, s->dd, s->rhs, out);
 }
 
-/* No state needed: sweep stores nothing and sums as aoa_add would (same
- * bits). */
-aoa_status SFX(aoa_msd_ls)(const T pos[][3], const T az[], const T el[],
-                           size_t m, T out[3])
+/* The one-shot MSD-LS from angles (dir NULL) or directions.  No state
+ * needed: the sweep stores nothing and sums as aoa_add / aoa_add_dir would
+ * (same bits).  Inlined into each entry point, so dir is a constant. */
+static AOA_ALWAYS_INLINE aoa_status SFX(msd_oneshot)(
+    const T (*pos)[3], const T *az, const T *el, const T (*dir)[3],
+    size_t m, T out[3])
 {
     SFX(sums) a;
-    aoa_status st = SFX(check_arrays)(pos, az, el, m);
+    aoa_status st = dir != NULL ? SFX(check_arrays)(pos, dir, dir, m)
+                                : SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && out == NULL) {
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
         SFX(sums_zero)(&a);
-        st = SFX(sweep)(pos[0], pos, az, el, m, NULL, &a);
+        st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, &a)
+                         : SFX(sweep)(pos[0], pos, az, el, m, NULL, &a);
     }
     if (st != AOA_OK) {
         SFX(nan3)(out);
         return st;
     }
     return SFX(msd_core)(pos[0], m, a.dd, a.rhs, out);
+}
+
+aoa_status SFX(aoa_msd_ls)(const T pos[][3], const T az[], const T el[],
+                           size_t m, T out[3])
+{
+    return SFX(msd_oneshot)(pos, az, el, NULL, m, out);
 }

@@ -18,6 +18,7 @@
 #include <string.h> /* memcpy */
 
 #include "planes.template.c"
+#include "bearing_dir.template.c" /* make_bearing_dir */
 
 aoa_status SFX(aoa_reset)(STATE *s)
 {
@@ -58,23 +59,28 @@ static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(be
 
 /*
  * The one per-UAV loop of every path: build UAVs 0 .. m-1 (positions
- * relative to origin), add them to *acc and, when s is not NULL, store
- * their planes at s->m + i.  Stops at the first failing UAV and returns
- * its status (*acc then holds the sums up to it; callers discard them).
- * The sums live in locals through the loop and are written back once.
- * One copy serves aoa_add (m = 1), the one-shot MSD-LS (s NULL: nothing
- * stored) and the one-shot CIS and MSD-WLS.
+ * relative to origin) from their angles az, el, or from their direction
+ * vectors dir when dir is not NULL, add them to *acc and, when s is not
+ * NULL, store their planes at s->m + i.  Stops at the first failing UAV
+ * and returns its status (*acc then holds the sums up to it; callers
+ * discard them).  The sums live in locals through the loop and are
+ * written back once.  One copy serves aoa_add (m = 1), the one-shot
+ * MSD-LS (s NULL: nothing stored) and the one-shot CIS and MSD-WLS, from
+ * angles (sweep) and from directions (sweep_dir): inlined into each, so
+ * the choice costs nothing per UAV.
  */
-static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
-                             const T *az, const T *el, size_t m, STATE *s,
-                             SFX(sums) *acc)
+static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
+    const T origin[3], const T (*pos)[3], const T *az, const T *el,
+    const T (*dir)[3], size_t m, STATE *s, SFX(sums) *acc)
 {
     SFX(sums) a = *acc;
     SFX(bearing) b;
     size_t i;
     aoa_status st = AOA_OK;
     for (i = 0; i < m; ++i) {
-        st = SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
+        st = dir != NULL
+                 ? SFX(make_bearing_dir)(origin, pos[i], dir[i], s != NULL, &b)
+                 : SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
         if (st != AOA_OK) {
             break;
         }
@@ -87,12 +93,28 @@ static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
     return st;
 }
 
-aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
+static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
+                             const T *az, const T *el, size_t m, STATE *s,
+                             SFX(sums) *acc)
+{
+    return SFX(sweep_in)(origin, pos, az, el, NULL, m, s, acc);
+}
+
+static aoa_status SFX(sweep_dir)(const T origin[3], const T (*pos)[3],
+                                 const T (*dir)[3], size_t m, STATE *s,
+                                 SFX(sums) *acc)
+{
+    return SFX(sweep_in)(origin, pos, NULL, NULL, dir, m, s, acc);
+}
+
+/* aoa_add (az, el: pointers to its arguments) and aoa_add_dir (dir). */
+static aoa_status SFX(add_one)(STATE *s, const T pos[3], const T *az,
+                               const T *el, const T *dir)
 {
     SFX(sums) a;
-    T p1[1][3];
+    T p1[1][3], d1[1][3];
     aoa_status st;
-    if (s == NULL || pos == NULL) {
+    if (s == NULL || pos == NULL || (az == NULL && dir == NULL)) {
         return AOA_ERR_NULL;
     }
     if (s->m >= AOA_MAX_UAVS) {
@@ -104,8 +126,11 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     memcpy(a.dd, s->dd, sizeof a.dd);
     memcpy(a.rhs, s->rhs, sizeof a.rhs);
     memcpy(p1[0], pos, sizeof p1[0]);
-    st = SFX(sweep)(s->m == 0 ? pos : s->origin, (const T(*)[3])p1, &az,
-                    &el, 1u, s, &a);
+    if (dir != NULL) {
+        memcpy(d1[0], dir, sizeof d1[0]);
+    }
+    st = SFX(sweep_in)(s->m == 0 ? pos : s->origin, (const T(*)[3])p1, az,
+                       el, dir != NULL ? (const T(*)[3])d1 : NULL, 1u, s, &a);
     if (st != AOA_OK) {
         return st;
     }
@@ -120,9 +145,15 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     return AOA_OK;
 }
 
-/* Checks shared by the one-shot forms, in the documented order. */
-static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
-                                    const T *el, size_t m)
+aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
+{
+    return SFX(add_one)(s, pos, &az, &el, NULL);
+}
+
+/* Checks shared by the one-shot forms, in the documented order (the
+ * measurement arrays: az and el, or the directions passed as both). */
+static aoa_status SFX(check_arrays)(const void *pos, const void *az,
+                                    const void *el, size_t m)
 {
     if (pos == NULL || az == NULL || el == NULL) {
         return AOA_ERR_NULL;
@@ -137,14 +168,15 @@ static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
 }
 
 /* The one-shot forms that need a state: check the arrays, then fill the
- * state as aoa_add would, UAV by UAV (the same bits; the first failing UAV
- * decides the status). */
-static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
-                                  const T *el, size_t m, STATE *work,
-                                  const void *out)
+ * state as aoa_add (dir NULL) or aoa_add_dir would, UAV by UAV (the same
+ * bits; the first failing UAV decides the status). */
+static AOA_ALWAYS_INLINE aoa_status SFX(fill_state_in)(
+    const T (*pos)[3], const T *az, const T *el, const T (*dir)[3],
+    size_t m, STATE *work, const void *out)
 {
     SFX(sums) a;
-    aoa_status st = SFX(check_arrays)(pos, az, el, m);
+    aoa_status st = dir != NULL ? SFX(check_arrays)(pos, dir, dir, m)
+                                : SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && (work == NULL || out == NULL)) {
         st = AOA_ERR_NULL;
     }
@@ -153,7 +185,8 @@ static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
     }
     (void)SFX(aoa_reset)(work);
     SFX(sums_zero)(&a);
-    st = SFX(sweep)(pos[0], pos, az, el, m, work, &a);
+    st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, work, &a)
+                     : SFX(sweep)(pos[0], pos, az, el, m, work, &a);
     if (st != AOA_OK) {
         return st;
     }
@@ -164,6 +197,19 @@ static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
     memcpy(work->dd, a.dd, sizeof work->dd);
     memcpy(work->rhs, a.rhs, sizeof work->rhs);
     return AOA_OK;
+}
+
+static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
+                                  const T *el, size_t m, STATE *work,
+                                  const void *out)
+{
+    return SFX(fill_state_in)(pos, az, el, NULL, m, work, out);
+}
+
+static aoa_status SFX(fill_state_dir)(const T (*pos)[3], const T (*dir)[3],
+                                      size_t m, STATE *work, const void *out)
+{
+    return SFX(fill_state_in)(pos, NULL, NULL, dir, m, work, out);
 }
 
 #endif /* AOA_STATE_TEMPLATE_C */

@@ -17,6 +17,7 @@ const char *aoa_status_name(int status)
     case AOA_ERR_OVERFLOW: return "AOA_ERR_OVERFLOW";
     case AOA_ERR_DEGENERATE: return "AOA_ERR_DEGENERATE";
     case AOA_ERR_SIGMA: return "AOA_ERR_SIGMA";
+    case AOA_ERR_DIRECTION: return "AOA_ERR_DIRECTION";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

@@ -53,8 +53,8 @@
  *  - from a state:                `aoa_solve_<estimator>_<p>`;
  *  - state operations:            `aoa_reset_<p>`, `aoa_add_<p>`;
  *  - result types:                `aoa_<estimator>_result_<p>`;
- *  - reserved for direction-vector input (not yet provided):
- *    `aoa_<estimator>_dir_<p>`, `aoa_add_dir_<p>`.
+ *  - direction-vector input instead of angles:
+ *    `aoa_<estimator>_dir_<p>` (one-shot), `aoa_add_dir_<p>` (state).
  * `<estimator>` is msd_ls, cis or msd_wls, always written whole.
  *
  * Both precisions are in one build; a firmware link with
@@ -196,8 +196,12 @@ typedef enum aoa_status {
                                        type): MSD-WLS's weight would be
                                        infinite, or CIS's noise estimates
                                        undefined */
-    AOA_ERR_SIGMA = -10           /**< a given noise sigma is not a finite
+    AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
                                        positive number (MSD-WLS) */
+    AOA_ERR_DIRECTION = -11       /**< a direction vector of zero length,
+                                       or one whose squared length
+                                       underflows or overflows the
+                                       precision */
 } aoa_status;
 
 /**
@@ -591,6 +595,185 @@ aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
                            const double el[], size_t m, unsigned passes,
                            const double sigma[2], aoa_state_f64 *work,
                            aoa_msd_wls_result_f64 *out);
+
+/* ------------------------------------------------------------------ */
+/* Direction-vector input (instead of azimuth/elevation).             */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Many AOA front ends (interferometers, antenna arrays) deliver a bearing
+ * as a direction vector v = {v_x, v_y, v_z} in the frame of the positions.
+ * These entry points take it as is: any non-zero length (normalised inside:
+ * u = v / |v|), either sense (toward or away from the source: the same
+ * planes), no trigonometry.  The planes follow from u: cos el = h =
+ * |(u_x, u_y)|, sin el = u_z, cos az = u_x / h, sin az = u_y / h; a
+ * vertical vector (h^2 below the smallest normal number, h = 0 included)
+ * gets azimuth 0.  The vector with angles (az, el) is
+ * {cos el cos az, cos el sin az, sin el}: given that, the results equal
+ * the angle forms' to rounding (not bit for bit: no sine is computed).
+ *
+ * Accepted: finite components with |v|^2 a normal number of the precision,
+ * that is |v| in about [1.1e-19, 1.8e19] (float) or [1.5e-154, 1.3e154]
+ * (double).  Outside: ::AOA_ERR_DIRECTION (zero vector included); NaN or
+ * infinity in a component: ::AOA_ERR_NONFINITE.  Per UAV the checks come
+ * in the order NONFINITE (position or vector), DIRECTION, OVERFLOW, and
+ * the first failing UAV decides, as for angles.
+ *
+ * A state may mix UAVs added by aoa_add_*() and aoa_add_dir_*(); the
+ * solves (aoa_solve_msd_ls_*() etc.) do not care how a UAV came in.
+ */
+
+/**
+ * Add one UAV's bearing, given as a direction vector, to a state (float).
+ * As aoa_add_f32() with the bearing from dir: about 20 multiply-adds, two
+ * square roots and five divisions, no sine.
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
+ * @param[in] dir    bearing direction {x, y, z}, any non-zero length
+ *                   (not NULL, finite)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION, ::AOA_ERR_OVERFLOW
+ *         (the offset d . (pos - origin) overflows).  On error the state is
+ *         unchanged.
+ */
+aoa_status aoa_add_dir_f32(aoa_state_f32 *s, const float pos[3],
+                           const float dir[3]);
+
+/**
+ * Add one UAV's bearing, given as a direction vector, to a state (double).
+ * Double-precision twin of aoa_add_dir_f32().
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
+ * @param[in] dir    bearing direction {x, y, z}, any non-zero length
+ *                   (not NULL, finite)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION, ::AOA_ERR_OVERFLOW.  On
+ *         error the state is unchanged.
+ */
+aoa_status aoa_add_dir_f64(aoa_state_f64 *s, const double pos[3],
+                           const double dir[3]);
+
+/**
+ * MSD-LS over arrays of positions and direction vectors (float).  Needs no
+ * state; no plane is formed (the normal equations need only the unit
+ * directions): per UAV one square root, three divisions and about 25
+ * multiply-adds.  Same bits as reset + aoa_add_dir_f32() each UAV +
+ * aoa_solve_msd_ls_f32().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
+ *         (checked in that order), then the first failing UAV's
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION or ::AOA_ERR_OVERFLOW,
+ *         then ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an
+ *         error out (if not NULL) is NaN.
+ */
+aoa_status aoa_msd_ls_dir_f32(const float pos[][3], const float dir[][3],
+                              size_t m, float out[3]);
+
+/**
+ * MSD-LS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_msd_ls_dir_f32(); same bits as reset +
+ * aoa_add_dir_f64() each UAV + aoa_solve_msd_ls_f64().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return as aoa_msd_ls_dir_f32().  After an error out (if not NULL) is
+ *         NaN.
+ */
+aoa_status aoa_msd_ls_dir_f64(const double pos[][3], const double dir[][3],
+                              size_t m, double out[3]);
+
+/**
+ * CIS over arrays of positions and direction vectors (float): reset +
+ * aoa_add_dir_f32() each UAV + aoa_solve_cis_f32(), into `work`, scratch
+ * the caller owns (its previous contents do not matter).
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f32()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f32()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_cis_f32().  After an error
+ *         every field of out (if not NULL) is NaN.
+ */
+aoa_status aoa_cis_dir_f32(const float pos[][3], const float dir[][3],
+                           size_t m, unsigned iterations,
+                           const float init[3], aoa_state_f32 *work,
+                           aoa_cis_result_f32 *out);
+
+/**
+ * CIS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_cis_dir_f32().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f64()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f64()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f64()
+ * @return as aoa_cis_dir_f32().  After an error every field of out (if
+ *         not NULL) is NaN.
+ */
+aoa_status aoa_cis_dir_f64(const double pos[][3], const double dir[][3],
+                           size_t m, unsigned iterations,
+                           const double init[3], aoa_state_f64 *work,
+                           aoa_cis_result_f64 *out);
+
+/**
+ * MSD-WLS over arrays of positions and direction vectors (float): reset +
+ * aoa_add_dir_f32() each UAV + aoa_solve_msd_wls_f32(), into `work`,
+ * scratch the caller owns.
+ * @param[in] pos     m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir     m bearing directions {x, y, z}, any non-zero length
+ *                    (not NULL)
+ * @param[in] m       UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f32()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f32() (the angular errors of the
+ *                    direction, in azimuth and elevation)
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f32().  After an
+ *         error every field of out (if not NULL) is NaN.
+ */
+aoa_status aoa_msd_wls_dir_f32(const float pos[][3], const float dir[][3],
+                               size_t m, unsigned passes,
+                               const float sigma[2], aoa_state_f32 *work,
+                               aoa_msd_wls_result_f32 *out);
+
+/**
+ * MSD-WLS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_msd_wls_dir_f32().
+ * @param[in] pos     m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir     m bearing directions {x, y, z}, any non-zero length
+ *                    (not NULL)
+ * @param[in] m       UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f64()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f64()
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f64()
+ * @return as aoa_msd_wls_dir_f32().  After an error every field of out
+ *         (if not NULL) is NaN.
+ */
+aoa_status aoa_msd_wls_dir_f64(const double pos[][3], const double dir[][3],
+                               size_t m, unsigned passes,
+                               const double sigma[2], aoa_state_f64 *work,
+                               aoa_msd_wls_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

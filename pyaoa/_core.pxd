@@ -23,6 +23,7 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_OVERFLOW
         AOA_ERR_DEGENERATE
         AOA_ERR_SIGMA
+        AOA_ERR_DIRECTION
 
     const char *aoa_status_name(int status)
 
@@ -94,6 +95,35 @@ cdef extern from "aoa3d.h" nogil:
                                const double *el, size_t m, unsigned passes,
                                const double *sigma, aoa_state_f64 *work,
                                aoa_msd_wls_result_f64 *out)
+
+    # Direction-vector input
+    aoa_status aoa_add_dir_f32(aoa_state_f32 *s, const float *pos,
+                               const float *dir)
+    aoa_status aoa_add_dir_f64(aoa_state_f64 *s, const double *pos,
+                               const double *dir)
+    aoa_status aoa_msd_ls_dir_f32(const float (*pos)[3],
+                                  const float (*dir)[3], size_t m, float *out)
+    aoa_status aoa_msd_ls_dir_f64(const double (*pos)[3],
+                                  const double (*dir)[3], size_t m,
+                                  double *out)
+    aoa_status aoa_cis_dir_f32(const float (*pos)[3], const float (*dir)[3],
+                               size_t m, unsigned iterations,
+                               const float *init, aoa_state_f32 *work,
+                               aoa_cis_result_f32 *out)
+    aoa_status aoa_cis_dir_f64(const double (*pos)[3],
+                               const double (*dir)[3], size_t m,
+                               unsigned iterations, const double *init,
+                               aoa_state_f64 *work, aoa_cis_result_f64 *out)
+    aoa_status aoa_msd_wls_dir_f32(const float (*pos)[3],
+                                   const float (*dir)[3], size_t m,
+                                   unsigned passes, const float *sigma,
+                                   aoa_state_f32 *work,
+                                   aoa_msd_wls_result_f32 *out)
+    aoa_status aoa_msd_wls_dir_f64(const double (*pos)[3],
+                                   const double (*dir)[3], size_t m,
+                                   unsigned passes, const double *sigma,
+                                   aoa_state_f64 *work,
+                                   aoa_msd_wls_result_f64 *out)
 
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)

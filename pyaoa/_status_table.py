@@ -13,6 +13,7 @@ ERR_ITERATIONS = -7
 ERR_OVERFLOW = -8
 ERR_DEGENERATE = -9
 ERR_SIGMA = -10
+ERR_DIRECTION = -11
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {
@@ -27,6 +28,7 @@ STATUS_NAMES = {
     ERR_OVERFLOW: 'AOA_ERR_OVERFLOW',
     ERR_DEGENERATE: 'AOA_ERR_DEGENERATE',
     ERR_SIGMA: 'AOA_ERR_SIGMA',
+    ERR_DIRECTION: 'AOA_ERR_DIRECTION',
 }
 
 #: code -> what it means (the header's text for the entry)
@@ -42,4 +44,5 @@ STATUS_MEANINGS = {
     ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',
     ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined",
     ERR_SIGMA: 'a given noise sigma is not a finite positive number (MSD-WLS)',
+    ERR_DIRECTION: 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
 }

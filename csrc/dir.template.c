@@ -1,0 +1,49 @@
+/*
+ * The entry points that take direction vectors instead of angles,
+ * written once for both precisions: aoa_add_dir and the one-shot
+ * aoa_msd_ls_dir, aoa_cis_dir, aoa_msd_wls_dir.  Each is its angle twin
+ * with the bearing built by make_bearing_dir (bearing_dir.template.c): the
+ * same state, the same solves, the same checks and their order, with
+ * AOA_ERR_DIRECTION where the twin has AOA_ERR_RANGE.
+ *
+ * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after the
+ * estimator templates, whose static solves it calls.  Needs T, SFX, STATE,
+ * CIS_RESULT, WLS_RESULT from the instantiating file.  Defines no macro of
+ * its own.
+ */
+#if !defined(T) || !defined(SFX) || !defined(STATE) ||                     \
+    !defined(CIS_RESULT) || !defined(WLS_RESULT)
+#error "dir.template.c needs T, SFX, STATE, CIS_RESULT and WLS_RESULT"
+#endif
+
+#ifndef AOA_STATE_TEMPLATE_C
+#error "include dir.template.c after msd_ls, cis and msd_wls.template.c"
+#endif
+
+aoa_status SFX(aoa_add_dir)(STATE *s, const T pos[3], const T dir[3])
+{
+    return SFX(add_one)(s, pos, NULL, NULL, dir);
+}
+
+aoa_status SFX(aoa_msd_ls_dir)(const T pos[][3], const T dir[][3], size_t m,
+                               T out[3])
+{
+    return SFX(msd_oneshot)(pos, NULL, NULL, dir, m, out);
+}
+
+aoa_status SFX(aoa_cis_dir)(const T pos[][3], const T dir[][3], size_t m,
+                            unsigned iterations, const T init[3],
+                            STATE *work, CIS_RESULT *out)
+{
+    return SFX(cis_solve)(SFX(fill_state_dir)(pos, dir, m, work, out), work,
+                          iterations, init, out);
+}
+
+aoa_status SFX(aoa_msd_wls_dir)(const T pos[][3], const T dir[][3],
+                                size_t m, unsigned passes,
+                                const T sigma[2], STATE *work,
+                                WLS_RESULT *out)
+{
+    return SFX(wls_solve)(SFX(fill_state_dir)(pos, dir, m, work, out), work,
+                          passes, sigma, out);
+}
