@@ -87,12 +87,11 @@ static AOA_ALWAYS_INLINE void SFX(dir_angles)(SFX(bearing) *b)
  * Build one bearing from pos and the direction vector v (any non-zero
  * length), then validate it with one branch: |v|^2 a normal number (NaN
  * and inf in v fail it too) and t finite (a NaN or inf position, or an
- * offset beyond the type's range); bearing_dir_error says which.  With
- * planes non-zero the planes' sines and cosines are filled too.
+ * offset beyond the type's range); bearing_dir_error says which.  The
+ * planes' sines and cosines are left to dir_angles (MSD-LS needs none).
  */
 static AOA_ALWAYS_INLINE aoa_status SFX(make_bearing_dir)(
-    const T origin[3], const T pos[3], const T v[3], int planes,
-    SFX(bearing) *b)
+    const T origin[3], const T pos[3], const T v[3], SFX(bearing) *b)
 {
     const T n2 = SFX(norm2)(v);
     const T n = SQRT(n2);
@@ -105,9 +104,6 @@ static AOA_ALWAYS_INLINE aoa_status SFX(make_bearing_dir)(
     b->t = (b->d[0] * b->rel[0] + b->d[1] * b->rel[1]) + b->d[2] * b->rel[2];
     if (!(SFX(normal_ok)(n2) & SFX(finite)(b->t))) {
         return SFX(bearing_dir_error)(pos, v);
-    }
-    if (planes) {
-        SFX(dir_angles)(b);
     }
     return AOA_OK;
 }

@@ -79,12 +79,15 @@ static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
     aoa_status st = AOA_OK;
     for (i = 0; i < m; ++i) {
         st = dir != NULL
-                 ? SFX(make_bearing_dir)(origin, pos[i], dir[i], s != NULL, &b)
+                 ? SFX(make_bearing_dir)(origin, pos[i], dir[i], &b)
                  : SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
         if (st != AOA_OK) {
             break;
         }
         if (s != NULL) {
+            if (dir != NULL) {
+                SFX(dir_angles)(&b); /* the planes' sines and cosines */
+            }
             SFX(store_planes)(s, s->m + i, &b);
         }
         SFX(sums_add)(&a, &b);
@@ -107,9 +110,11 @@ static aoa_status SFX(sweep_dir)(const T origin[3], const T (*pos)[3],
     return SFX(sweep_in)(origin, pos, NULL, NULL, dir, m, s, acc);
 }
 
-/* aoa_add (az, el: pointers to its arguments) and aoa_add_dir (dir). */
-static aoa_status SFX(add_one)(STATE *s, const T pos[3], const T *az,
-                               const T *el, const T *dir)
+/* aoa_add (az, el: pointers to its arguments) and aoa_add_dir (dir),
+ * inlined into each (dir a constant: neither carries the other's path). */
+static AOA_ALWAYS_INLINE aoa_status SFX(add_one)(STATE *s, const T pos[3],
+                                                 const T *az, const T *el,
+                                                 const T *dir)
 {
     SFX(sums) a;
     T p1[1][3], d1[1][3];
@@ -129,8 +134,11 @@ static aoa_status SFX(add_one)(STATE *s, const T pos[3], const T *az,
     if (dir != NULL) {
         memcpy(d1[0], dir, sizeof d1[0]);
     }
-    st = SFX(sweep_in)(s->m == 0 ? pos : s->origin, (const T(*)[3])p1, az,
-                       el, dir != NULL ? (const T(*)[3])d1 : NULL, 1u, s, &a);
+    st = dir != NULL ? SFX(sweep_dir)(s->m == 0 ? pos : s->origin,
+                                      (const T(*)[3])p1, (const T(*)[3])d1,
+                                      1u, s, &a)
+                     : SFX(sweep)(s->m == 0 ? pos : s->origin,
+                                  (const T(*)[3])p1, az, el, 1u, s, &a);
     if (st != AOA_OK) {
         return st;
     }

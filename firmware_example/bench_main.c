@@ -37,9 +37,12 @@ static const unsigned k_list[] = {1u, 3u, 5u};
 static const unsigned p_list[] = {0u, 1u, 2u}; /* MSD-WLS passes */
 
 static float pos[AOA_MAX_UAVS][3], az[AOA_MAX_UAVS], el[AOA_MAX_UAVS];
+/* The same bearings as direction vectors (length 3: not unit on purpose). */
+static float dir[AOA_MAX_UAVS][3];
 static aoa_state_f32 state, work;
 /* The same scene in double, for the soft-float comparison (M = 20). */
 static double pos64[AOA_MAX_UAVS][3], az64[AOA_MAX_UAVS], el64[AOA_MAX_UAVS];
+static double dir64[AOA_MAX_UAVS][3];
 static aoa_state_f64 work64;
 static uint32_t lcg = 12345u;
 static int n_bad;
@@ -66,6 +69,11 @@ static void make_scene(unsigned m)
         pos[i][2] = e[2] + r * sb;
         az[i] = a + 0.01f * (frand() - 0.5f);
         el[i] = b + 0.01f * (frand() - 0.5f);
+        aoa_sincos_f32(az[i], &sa, &ca);
+        aoa_sincos_f32(el[i], &sb, &cb);
+        dir[i][0] = 3.0f * cb * ca;
+        dir[i][1] = 3.0f * cb * sa;
+        dir[i][2] = 3.0f * sb;
     }
 }
 
@@ -173,6 +181,9 @@ int main(void)
         make_scene(m);
         WINDOW("msd_oneshot", m, 0u,
                aoa_msd_ls_f32((const float(*)[3])pos, az, el, m, out));
+        WINDOW("msd_dir_oneshot", m, 0u,
+               aoa_msd_ls_dir_f32((const float(*)[3])pos,
+                                  (const float(*)[3])dir, m, out));
         WINDOW("reset_add", m, 0u, reset_and_add(m));
         WINDOW("solve_msd_ls", m, 0u, aoa_solve_msd_ls_f32(&state, out));
         PER_COUNT(k_list, "solve_cis",
@@ -187,6 +198,7 @@ int main(void)
             for (i = 0; i < m; ++i) {
                 for (k = 0; k < 3u; ++k) {
                     pos64[i][k] = (double)pos[i][k];
+                    dir64[i][k] = (double)dir[i][k];
                 }
                 az64[i] = (double)az[i];
                 el64[i] = (double)el[i];
@@ -194,6 +206,9 @@ int main(void)
             WINDOW("msd_oneshot_f64", m, 0u,
                    aoa_msd_ls_f64((const double(*)[3])pos64, az64, el64, m,
                                   out64));
+            WINDOW("msd_dir_oneshot_f64", m, 0u,
+                   aoa_msd_ls_dir_f64((const double(*)[3])pos64,
+                                      (const double(*)[3])dir64, m, out64));
             WINDOW("cis_oneshot_f64", m, 3u,
                    aoa_cis_f64((const double(*)[3])pos64, az64, el64, m, 3u,
                                NULL, &work64, &res64));
