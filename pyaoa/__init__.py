@@ -49,6 +49,7 @@ from ._status import (
     ERR_OVERFLOW,
     ERR_DEGENERATE,
     ERR_SIGMA,
+    ERR_DIRECTION,
     STATUS_NAMES,
     AOAError,
 )
@@ -91,7 +92,7 @@ __all__ = [
     "ERR_ITERATIONS",
     "ERR_OVERFLOW",
     "ERR_DEGENERATE",
-    "ERR_SIGMA",
+    "ERR_SIGMA", "ERR_DIRECTION",
 ]
 
 _SUBMODULES = ("reference", "cli")

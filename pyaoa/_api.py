@@ -24,7 +24,15 @@ _COMMON_PARAMS = """
         the source to the UAV or from the UAV to the source (``az + pi``,
         ``-el``): both define the same planes.
     elevation : array_like, shape (..., M)
-        Elevation of each bearing, radians, positive up; ``|el| <= pi/2``.
+        Elevation of each bearing, radians, positive up; ``|el| <= 2 pi``
+        (past the pole is the same bearing as ``(az + pi, pi - el)``).
+    directions : array_like, shape (..., M, 3), keyword-only
+        Instead of azimuth and elevation: each bearing as a direction vector
+        ``{x, y, z}`` of any non-zero length (normalised inside, either
+        sense), e.g. from an interferometer; no trigonometry is done.  Give
+        exactly one of the two forms (else ``TypeError``).  A zero vector,
+        or one whose squared length under- or overflows, gives
+        ``AOA_ERR_DIRECTION``.
 
     The leading ``...`` dimensions form a batch; they broadcast against each
     other NumPy-style (e.g. one set of positions shared by many sets of
@@ -49,9 +57,14 @@ _PLANS = {name: _plan(name) for name in ESTIMATORS}
 
 
 def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
-    """Run estimator ``name`` of the table on a prepared batch and build its
-    result class, every field from the C result records."""
-    rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
+    """Run estimator ``name`` of the table (its ``_dir`` twin when the
+    bearings came as directions) on a prepared batch and build its result
+    class, every field from the C result records."""
+    if p.dirs is None:
+        rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
+    else:  # the twin reads the (N, 3M) directions in place of the angles
+        d = p.dirs.reshape(p.n, 3 * p.m)
+        rec, status = _core.solve(name + "_dir", p.pos, d, d, count, extra)
     b = p.batch_shape
     status = status.reshape(b)
     if on_error == "raise":
@@ -65,7 +78,9 @@ def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
     return cls(**out)
 
 
-def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+           elevation: Optional[ArrayLike] = None, *,
+           directions: Optional[ArrayLike] = None,
            on_error: str = "raise") -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
@@ -103,12 +118,15 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     True
     """
     on_error = check_on_error(on_error)
-    return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
-                     None, on_error)
+    return _estimate("msd_ls", prepare(positions, azimuth, elevation,
+                                       directions=directions),
+                     0, None, on_error)
 
 
-def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-        iterations: int = 3, init: Optional[ArrayLike] = None, *,
+def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, iterations: int = 3,
+        init: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
         on_error: str = "raise") -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
@@ -157,12 +175,14 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     it = check_count(iterations)
-    p = prepare(positions, azimuth, elevation, init)
+    p = prepare(positions, azimuth, elevation, init, directions=directions)
     return _estimate("cis", p, it, p.init, on_error)
 
 
-def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None, passes: int = 1,
+            sigma: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
@@ -209,7 +229,8 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
-    p, sig = prepare_sigma(prepare(positions, azimuth, elevation), sigma)
+    p, sig = prepare_sigma(prepare(positions, azimuth, elevation,
+                                   directions=directions), sigma)
     return _estimate("msd_wls", p, npass, sig, on_error)
 
 

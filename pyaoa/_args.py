@@ -28,20 +28,22 @@ from numpy.typing import ArrayLike
 class Prepared:
     """Inputs flattened to a C-contiguous batch of N cases.
 
-    ``pos (N, M, 3)``, ``az``/``el (N, M)``, ``init (N, 3)`` or None,
+    ``pos (N, M, 3)``, ``az``/``el (N, M)`` (None when the bearings came as
+    directions), ``dirs (N, M, 3)`` or None, ``init (N, 3)`` or None,
     ``batch_shape`` (the caller's leading dimensions), ``dtype``.
     (A plain slotted class: a single-case call pays for its construction.)
     """
 
-    __slots__ = ("pos", "az", "el", "init", "batch_shape", "dtype")
+    __slots__ = ("pos", "az", "el", "init", "batch_shape", "dtype", "dirs")
 
-    def __init__(self, pos, az, el, init, batch_shape, dtype):
+    def __init__(self, pos, az, el, init, batch_shape, dtype, dirs=None):
         self.pos = pos
         self.az = az
         self.el = el
         self.init = init
         self.batch_shape = batch_shape
         self.dtype = dtype
+        self.dirs = dirs
 
     @property
     def n(self) -> int:
@@ -162,73 +164,108 @@ def working_dtype(*arrays: np.ndarray) -> np.dtype:
     return np.dtype(np.float64)
 
 
-def prepare(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            init: Optional[ArrayLike] = None) -> Prepared:
-    """Validate shapes and dtypes, broadcast the batch, return contiguous
-    working arrays.  Raises ``ValueError`` (shapes) or ``TypeError`` (dtypes)."""
-    if init is None:
-        fast = _prepare_fast(positions, azimuth, elevation)
-        if fast is not None:
-            return fast
-    pos = _as_real_array("positions", positions)
+def bearing_form(azimuth, elevation, directions) -> bool:
+    """Which form the bearings came in: True for ``directions=``, False for
+    azimuth and elevation.  Exactly one form, else ``TypeError``."""
+    if directions is None:
+        if azimuth is None or elevation is None:
+            raise TypeError("give the bearings as azimuth and elevation, "
+                            "or as directions= (shape (..., M, 3))")
+        return False
+    if azimuth is not None or elevation is not None:
+        raise TypeError("give the bearings either as azimuth and elevation "
+                        "or as directions=, not both")
+    return True
+
+
+def _angle_inputs(azimuth, elevation, m: int):
+    """The angle form's arrays with their per-case shapes, checked."""
     az = _as_real_array("azimuth", azimuth)
     el = _as_real_array("elevation", elevation)
-    ini = None if init is None else _as_real_array("init", init)
-
-    if pos.ndim < 2 or pos.shape[-1] != 3:
-        raise ValueError(
-            f"positions must have shape (..., M, 3), got {pos.shape}"
-        )
     if az.ndim < 1 or el.ndim < 1:
         raise ValueError("azimuth and elevation must have shape (..., M)")
-    m = pos.shape[-2]
     if az.shape[-1] != m or el.shape[-1] != m:
         raise ValueError(
             f"mismatched UAV count: positions has M={m}, azimuth "
             f"{az.shape[-1]}, elevation {el.shape[-1]}"
         )
+    return {"azimuth": (az, (m,)), "elevation": (el, (m,))}
+
+
+def _direction_inputs(directions, m: int):
+    """The direction form's array with its per-case shape, checked."""
+    dv = _as_real_array("directions", directions)
+    if dv.ndim < 2 or dv.shape[-1] != 3:
+        raise ValueError(
+            f"directions must have shape (..., M, 3), got {dv.shape}")
+    if dv.shape[-2] != m:
+        raise ValueError(f"mismatched UAV count: positions has M={m}, "
+                         f"directions {dv.shape[-2]}")
+    return {"directions": (dv, (m, 3))}
+
+
+def prepare(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None,
+            init: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None) -> Prepared:
+    """Validate shapes and dtypes, broadcast the batch, return contiguous
+    working arrays.  The bearings are azimuth and elevation ``(..., M)`` or
+    ``directions (..., M, 3)``, exactly one of the two (``TypeError``).
+    Raises ``ValueError`` (shapes) or ``TypeError`` (dtypes)."""
+    use_dirs = bearing_form(azimuth, elevation, directions)
+    if init is None and not use_dirs:
+        fast = _prepare_fast(positions, azimuth, elevation)
+        if fast is not None:
+            return fast
+    pos = _as_real_array("positions", positions)
+    if pos.ndim < 2 or pos.shape[-1] != 3:
+        raise ValueError(
+            f"positions must have shape (..., M, 3), got {pos.shape}"
+        )
+    m = pos.shape[-2]
+    meas = (_direction_inputs(directions, m) if use_dirs
+            else _angle_inputs(azimuth, elevation, m))
+    ini = None if init is None else _as_real_array("init", init)
     if ini is not None and (ini.ndim < 1 or ini.shape[-1] != 3):
         raise ValueError(f"init must have shape (..., 3), got {ini.shape}")
 
-    shapes = [pos.shape[:-2], az.shape[:-1], el.shape[:-1]]
+    arrays = {"positions": (pos, (m, 3)), **meas}
     if ini is not None:
-        shapes.append(ini.shape[:-1])
-    check_batch_dims(positions=shapes[0], azimuth=shapes[1],
-                     elevation=shapes[2],
-                     **({} if ini is None else {"init": shapes[3]}))
+        arrays["init"] = (ini, (3,))
+    shapes = {k: a.shape[:a.ndim - len(tail)] for k, (a, tail) in arrays.items()}
+    check_batch_dims(**shapes)
+    first = shapes["positions"]
     try:
         # equal shapes (the common case) need no broadcasting: skipping it
         # is most of a single-case call's overhead
-        batch = (shapes[0] if all(sh == shapes[0] for sh in shapes)
-                 else broadcast_shapes(*shapes))
+        batch = (first if all(sh == first for sh in shapes.values())
+                 else broadcast_shapes(*shapes.values()))
     except ValueError:
         raise ValueError(
-            "batch dimensions do not broadcast: positions "
-            f"{pos.shape}, azimuth {az.shape}, elevation {el.shape}"
-            + ("" if ini is None else f", init {ini.shape}")
+            "batch dimensions do not broadcast: "
+            + ", ".join(f"{k} {a.shape}" for k, (a, _) in arrays.items())
         ) from None
 
     # an init given as a Python list or scalar takes the measurements' dtype
-    voting = [pos, az, el]
+    voting = [a for k, (a, _) in arrays.items() if k != "init"]
     if ini is not None and not is_python_value(init):
         voting.append(ini)
     dt = working_dtype(*voting)
     n = math.prod(batch)
 
-    def flat(a, tail):
+    def flat(key):
+        if key not in arrays:
+            return None
+        a, tail = arrays[key]
         a = a.astype(dt, copy=False)
         if a.shape != batch + tail:
             a = np.broadcast_to(a, batch + tail)
         return np.ascontiguousarray(a.reshape((n,) + tail))
 
-    return Prepared(
-        pos=flat(pos, (m, 3)),
-        az=flat(az, (m,)),
-        el=flat(el, (m,)),
-        init=None if ini is None else flat(ini, (3,)),
-        batch_shape=tuple(batch),
-        dtype=dt,
-    )
+    return Prepared(pos=flat("positions"), az=flat("azimuth"),
+                    el=flat("elevation"), init=flat("init"),
+                    batch_shape=tuple(batch), dtype=dt,
+                    dirs=flat("directions"))
 
 
 def check_count(value: int, name: str = "iterations") -> int:
@@ -281,14 +318,16 @@ def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
             f"sigma {s.shape} does not broadcast with the batch "
             f"{pre.batch_shape}") from None
     if batch != pre.batch_shape:  # sigma adds batch dimensions
-        pre = prepare(
-            np.broadcast_to(pre.pos.reshape(pre.batch_shape + (pre.m, 3)),
-                            batch + (pre.m, 3)),
-            np.broadcast_to(pre.az.reshape(pre.batch_shape + (pre.m,)),
-                            batch + (pre.m,)),
-            np.broadcast_to(pre.el.reshape(pre.batch_shape + (pre.m,)),
-                            batch + (pre.m,)),
-        )
+        def widen(a, tail):
+            return np.broadcast_to(a.reshape(pre.batch_shape + tail),
+                                   batch + tail)
+        m = pre.m
+        if pre.dirs is not None:
+            pre = prepare(widen(pre.pos, (m, 3)),
+                          directions=widen(pre.dirs, (m, 3)))
+        else:
+            pre = prepare(widen(pre.pos, (m, 3)), widen(pre.az, (m,)),
+                          widen(pre.el, (m,)))
     with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
         s = s.astype(pre.dtype, copy=False)
     sig = np.ascontiguousarray(np.broadcast_to(s, batch + (2,))

@@ -68,9 +68,15 @@ cdef enum:
     EST_MSD_LS
     EST_CIS
     EST_MSD_WLS
+    EST_MSD_LS_DIR   # the twins that take direction vectors
+    EST_CIS_DIR
+    EST_MSD_WLS_DIR
 
-_EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS}
+_EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS,
+             "msd_ls_dir": EST_MSD_LS_DIR, "cis_dir": EST_CIS_DIR,
+             "msd_wls_dir": EST_MSD_WLS_DIR}
 _LIMIT = {"msd_ls": 0, "cis": AOA_MAX_ITERATIONS, "msd_wls": AOA_MAX_PASSES}
+_LIMIT.update({k + "_dir": v for k, v in _LIMIT.items()})
 _STRUCT_SIZE = {
     ("msd_ls", 4): 3 * sizeof(float), ("msd_ls", 8): 3 * sizeof(double),
     ("cis", 4): sizeof(aoa_cis_result_f32),
@@ -78,6 +84,7 @@ _STRUCT_SIZE = {
     ("msd_wls", 4): sizeof(aoa_msd_wls_result_f32),
     ("msd_wls", 8): sizeof(aoa_msd_wls_result_f64),
 }
+_STRUCT_SIZE.update({(k + "_dir", w): v for (k, w), v in _STRUCT_SIZE.items()})
 _RECORD = {}
 
 
@@ -135,6 +142,8 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                            const real *extra, void *work,
                            char *out) noexcept nogil:
     """One case of one estimator, its result written to ``out``."""
+    if est >= EST_MSD_LS_DIR:
+        return _solve_one_dir(est, pos, az, m, count, extra, work, out)
     if real is float:
         if est == EST_MSD_LS:
             return aoa_msd_ls_f32(<const vec3_f32 *>pos, az, el, m,
@@ -159,6 +168,39 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                                <aoa_msd_wls_result_f64 *>out)
 
 
+cdef aoa_status _solve_one_dir(int est, const real *pos, const real *dirs,
+                               size_t m, unsigned count, const real *extra,
+                               void *work, char *out) noexcept nogil:
+    """One case of a direction twin (dirs: m vectors of 3)."""
+    if real is float:
+        if est == EST_MSD_LS_DIR:
+            return aoa_msd_ls_dir_f32(<const vec3_f32 *>pos,
+                                      <const vec3_f32 *>dirs, m, <float *>out)
+        if est == EST_CIS_DIR:
+            return aoa_cis_dir_f32(<const vec3_f32 *>pos,
+                                   <const vec3_f32 *>dirs, m, count, extra,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_cis_result_f32 *>out)
+        return aoa_msd_wls_dir_f32(<const vec3_f32 *>pos,
+                                   <const vec3_f32 *>dirs, m, count, extra,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_msd_wls_result_f32 *>out)
+    else:
+        if est == EST_MSD_LS_DIR:
+            return aoa_msd_ls_dir_f64(<const vec3_f64 *>pos,
+                                      <const vec3_f64 *>dirs, m,
+                                      <double *>out)
+        if est == EST_CIS_DIR:
+            return aoa_cis_dir_f64(<const vec3_f64 *>pos,
+                                   <const vec3_f64 *>dirs, m, count, extra,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_cis_result_f64 *>out)
+        return aoa_msd_wls_dir_f64(<const vec3_f64 *>pos,
+                                   <const vec3_f64 *>dirs, m, count, extra,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_msd_wls_result_f64 *>out)
+
+
 def solve(str name, const real[:, :, ::1] pos, const real[:, ::1] az,
           const real[:, ::1] el, count=0, const real[:, ::1] extra=None):
     """Estimator ``name`` (a key of :data:`pyaoa._estimators.ESTIMATORS`)
@@ -166,11 +208,13 @@ def solve(str name, const real[:, :, ::1] pos, const real[:, ::1] az,
     estimator's optional ``(N, width)`` input (CIS ``init``, MSD-WLS
     ``sigma``) or None.  Returns ``(records, status)``: a structured array
     of shape (N,) with the estimator's fields (:func:`record_dtype`) and
-    the int32 statuses."""
+    the int32 statuses.  A direction twin (``msd_ls_dir``, ...) takes the
+    ``(N, 3M)`` direction vectors as both ``az`` and ``el``."""
     cdef int est = _EST_CODE[name]
     cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i, start, stop
-    if az.shape[0] != n or el.shape[0] != n or az.shape[1] != m \
-            or el.shape[1] != m:
+    cdef Py_ssize_t w = 3 if est >= EST_MSD_LS_DIR else 1
+    if az.shape[0] != n or el.shape[0] != n or az.shape[1] != w * m \
+            or el.shape[1] != w * m:
         raise ValueError(
             f"shape mismatch: positions ({n}, {m}, 3), azimuth "
             f"({az.shape[0]}, {az.shape[1]}), elevation ({el.shape[0]}, "
@@ -198,7 +242,7 @@ def solve(str name, const real[:, :, ::1] pos, const real[:, ::1] az,
     # GIL-free, and seen by tracemalloc (the Ctrl-C test checks that an
     # interrupted batch frees it).
     cdef void *work = NULL
-    if est != EST_MSD_LS:
+    if est != EST_MSD_LS and est != EST_MSD_LS_DIR:
         work = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
                                else sizeof(aoa_state_f64))
         if work == NULL:

@@ -14,7 +14,7 @@ is stored as its upper triangle: 6 values).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Dict, Optional, Tuple
 
 
@@ -64,6 +64,12 @@ class Estimator:
     fields: Tuple[Field, ...]      # outputs besides status, in golden order
     count: Optional[Count] = None
     extra: Optional[Extra] = None
+    # how the bearings come in: "angles" (azimuth, elevation: M values
+    # each) or "directions" (M vectors of 3); a "directions" entry is the
+    # C twin aoa_<name>_<p> of its angle estimator `base`, reached from
+    # Python by the base's function with directions=
+    input: str = "angles"
+    base: Optional[str] = None
 
     @property
     def field_names(self) -> Tuple[str, ...]:
@@ -102,3 +108,17 @@ ESTIMATORS: Dict[str, Estimator] = {
         ),
     )
 }
+
+
+def _direction_twin(e: Estimator) -> Estimator:
+    """The direction-vector entry point of an angle estimator: the same
+    outputs, count and extra input (C aoa_<name>_dir_<p>)."""
+    return replace(e, name=e.name + "_dir", title=e.title + " (directions)",
+                   input="directions", base=e.name)
+
+
+#: the estimators as Python exposes them (bearings as angles; each takes
+#: directions= too)
+ANGLE_ESTIMATORS: Dict[str, Estimator] = dict(ESTIMATORS)
+ESTIMATORS.update((e.name + "_dir", _direction_twin(e))
+                  for e in ANGLE_ESTIMATORS.values())

@@ -51,7 +51,8 @@ def _make(e: Estimator) -> type:
 
 
 for _e in ESTIMATORS.values():
-    globals()[_e.result_class] = _make(_e)
+    if _e.base is None:  # a direction twin returns its base's class
+        globals()[_e.result_class] = _make(_e)
 del _e
 
 # the names, for readers and linters (the classes are the generated ones)

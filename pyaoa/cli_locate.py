@@ -30,7 +30,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from ._estimators import ESTIMATORS
+from ._estimators import ANGLE_ESTIMATORS as ESTIMATORS  # the CSV has angles
 from .cli import EXIT_ESTIMATION, CLIError, add_subcommand
 
 #: most bytes ``locate`` reads from its input (1 MiB: 256 UAV rows need

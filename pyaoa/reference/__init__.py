@@ -29,15 +29,18 @@ Any change to the operation order in the C files must be made here too.
 Layout: ``_precision`` (the constants of each precision, the element-wise
 C idioms), ``_sincos``, ``_planes`` (planes, normal-equation sums, inverse,
 status bookkeeping shared by the estimators), ``_msd`` (MSD-LS, CIS),
-``_wls`` (MSD-WLS).
+``_wls`` (MSD-WLS), ``_dir`` (bearings as direction vectors: the planes
+from a vector, and the ``*_dir`` twins; every estimator also takes
+``directions=`` instead of azimuth and elevation).
 """
 
 from __future__ import annotations
 
+from ._dir import cis_dir, msd_ls_dir, msd_wls_dir
 from ._msd import cis, msd_ls
 from ._precision import MAX_ITERATIONS, MAX_PASSES, MAX_UAVS, MIN_UAVS
 from ._sincos import sincos
 from ._wls import msd_wls
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
-           "msd_ls", "cis", "msd_wls"]
+           "msd_ls", "cis", "msd_wls", "msd_ls_dir", "cis_dir", "msd_wls_dir"]

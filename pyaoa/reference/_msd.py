@@ -15,17 +15,20 @@ from ._planes import (Planes, dist2, fail, finish_status, input_status,
 from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
 
 
-def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+           elevation: Optional[ArrayLike] = None, *,
+           directions: Optional[ArrayLike] = None,
            on_error: str = "raise") -> MSDResult:
     """MSD-LS, bit for bit as ``aoa_msd_ls_f32``/``aoa_msd_ls_f64``.
 
     Parameters and result as :func:`pyaoa.msd_ls`: ``positions (..., M, 3)``,
     ``azimuth``/``elevation (..., M)`` in radians; ``on_error`` ``"raise"``
     (raise :class:`pyaoa.AOAError` for the first failing case) or ``"nan"``
-    (NaN outputs and a non-zero status for failing cases).
+    (NaN outputs and a non-zero status for failing cases).  ``directions
+    (..., M, 3)`` instead of the angles: ``aoa_msd_ls_dir_*``.
     """
     check_on_error(on_error)
-    pre = prepare(positions, azimuth, elevation)
+    pre = prepare(positions, azimuth, elevation, directions=directions)
     n = pre.n
     with np.errstate(all="ignore"):
         p, s, status = input_status(pre)
@@ -112,18 +115,21 @@ def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
     return status, (out, r, sp_, sg)
 
 
-def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-        iterations: int = 3, init: Optional[ArrayLike] = None, *,
+def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, iterations: int = 3,
+        init: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
         on_error: str = "raise") -> CISResult:
     """CIS, bit for bit as ``aoa_cis_f32``/``aoa_cis_f64``.
 
     ``iterations`` is K (0 .. 1000; larger gives AOA_ERR_ITERATIONS);
     ``init (..., 3)`` the start point (default: the MSD-LS estimate).
-    Other parameters as :func:`msd_ls`.
+    Other parameters as :func:`msd_ls` (``directions``: ``aoa_cis_dir_*``).
     """
     check_on_error(on_error)
     k_iter = check_count(iterations, "iterations")
-    pre = prepare(positions, azimuth, elevation, init)
+    pre = prepare(positions, azimuth, elevation, init,
+                  directions=directions)
     n = pre.n
     with np.errstate(all="ignore"):
         p, s, status = input_status(pre)

@@ -233,7 +233,11 @@ def input_status(pre: Prepared) -> Tuple[Prec, Optional[Planes], np.ndarray]:
         return p, None, np.full(n, st.ERR_TOO_FEW, np.int32)
     if m > MAX_UAVS:
         return p, None, np.full(n, st.ERR_TOO_MANY, np.int32)
-    s, status = make_planes(p, pre.pos, pre.az, pre.el)
+    if pre.dirs is not None:  # bearings as direction vectors
+        from ._dir import make_planes_dir  # (_dir imports this module)
+        s, status = make_planes_dir(p, pre.pos, pre.dirs)
+    else:
+        s, status = make_planes(p, pre.pos, pre.az, pre.el)
     return p, s, status
 
 

@@ -128,8 +128,10 @@ def _wls_solve(p: Prec, s: Planes, status, n_pass: int, va, ve,
     return status, (out, c6, s2)
 
 
-def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None, passes: int = 1,
+            sigma: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
     """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64``.
 
@@ -137,11 +139,12 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     None (unknown, equal: estimated), a scalar, or ``(..., 2)`` =
     (sigma_az, sigma_el) in rad broadcast with the batch (as
     :func:`pyaoa.msd_wls`).
-    Other parameters as :func:`msd_ls`.
+    Other parameters as :func:`msd_ls` (``directions``:
+    ``aoa_msd_wls_dir_*``).
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
-    pre = prepare(positions, azimuth, elevation)
+    pre = prepare(positions, azimuth, elevation, directions=directions)
     pre, sig = prepare_sigma(pre, sigma)
     n = pre.n
     with np.errstate(all="ignore"):
