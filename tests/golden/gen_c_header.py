@@ -45,8 +45,9 @@ def _estimator_lines(counts):
         widths = ", ".join(f"{f.golden_width}u" for f in e.fields)
         n_out = sum(f.golden_width for f in e.fields)
         n_extra = e.extra.width if e.extra else 0
+        dirs = int(e.input == "directions")
         out.append(f"    {{{_c_string(n)}, {n_extra}u, {n_out}u, {len(e.fields)}u, {{{fields}}}, "
-                   f"{{{widths}}}, {counts[n]}u}},")
+                   f"{{{widths}}}, {counts[n]}u, {dirs}u}},")
     out.append("};\n")
     return out
 
@@ -60,7 +61,7 @@ def _precision_lines(cases, prec):
     for c in cases:
         est = list(gf.ESTIMATORS).index(c.estimator)
         first_uav, first_extra = len(uav), len(val)
-        uav += c.uav
+        uav += [u + [0] * (gf.DIR_UAV_WIDTH - len(u)) for u in c.uav]  # pad
         val += c.extra or []
         first_out = len(val)
         for name in gf.ESTIMATORS[c.estimator].field_names:
@@ -68,10 +69,10 @@ def _precision_lines(cases, prec):
         rows.append(f"    {{{_c_string(c.id)}, {est}u, {c.has_extra}u, {c.m}u, "
                     f"{c.count}u, {first_uav}u, {first_extra}u, {first_out}u, "
                     f"{c.status}}},")
-    uav = uav or [[0] * gf.UAV_WIDTH]  # C has no empty arrays; never read
+    uav = uav or [[0] * gf.DIR_UAV_WIDTH]  # C has no empty arrays; never read
     val = val or [0]
     rows = rows or ['    {"", 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0},']
-    out = [f"static const uint{bits}_t golden_uav_{prec}[][{gf.UAV_WIDTH}] = {{"]
+    out = [f"static const uint{bits}_t golden_uav_{prec}[][{gf.DIR_UAV_WIDTH}] = {{"]
     out += ["    {" + ", ".join(h(v) for v in r) + "}," for r in uav]
     out += ["};", f"static const uint{bits}_t golden_val_{prec}[] = {{"]
     out += ["    " + ", ".join(h(v) for v in val[i:i + 4]) + ","

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generate the golden vectors of tests/golden/ from pyaoa.reference.
 
-    python tests/golden/generate.py            # rewrites the six files
+    python tests/golden/generate.py            # rewrites the files
     python tests/golden/generate.py --check    # exit 1 if a file would change
 
 Uses the pure-NumPy reference only (never the extension), loaded from this
@@ -56,6 +56,8 @@ class Spec:
         # the estimator's optional input (cis: init, msd_wls: sigma) or None
         self.extra = None if extra is None else np.asarray(extra, np.float64)
         self.expect = expect  # status the case is meant to produce, if fixed
+        self.dirs = None  # (m, 3) direction vectors (direction estimators)
+        self.dir_tweak = None  # dir_tweak(dirs, type): after rounding
         # tweak(pos, az, el, extra, fmax): edits after rounding to a precision
         # (values relative to the precision's largest finite number)
         self.tweak = None
@@ -223,6 +225,78 @@ def _specs(rng, estimator):
     return specs
 
 
+def _unit(az, el):
+    """The direction vector of angles (float64; cast later)."""
+    ce = np.cos(el)
+    return np.stack([ce * np.cos(az), ce * np.sin(az), np.sin(el)], axis=-1)
+
+
+def _dir_specs(rng, base):
+    """A direction twin's cases: its base's (bearings as vectors of varied
+    length, either sense; the angle-range errors left out: a vector has no
+    range), then the vector's own edge and error cases."""
+    specs = []
+    for sp in _specs(rng, base):
+        if sp.expect == st.ERR_RANGE:
+            continue
+        scale = rng.choice([1.0, 0.25, 3.0, 40.0, 1e3], len(sp.az))
+        with np.errstate(invalid="ignore"):
+            sp.dirs = _unit(sp.az, sp.el) * scale[:, None]
+        specs.append(sp)
+    k = 3 if base == "cis" else 1 if base == "msd_wls" else 0
+
+    def vec(desc, mutate, m=5, expect=None):
+        (pos, az, el), src = _cube(rng, m, 0.01)
+        sp = Spec(desc, pos, az, el, iterations=k, expect=expect)
+        sp.dirs = _unit(az, el) * rng.uniform(0.5, 2.0, (m, 1))
+        mutate(sp, src)
+        specs.append(sp)
+
+    def toward(sp, src):  # from the UAV to the source, unnormalised
+        sp.dirs = src - sp.pos
+
+    def vertical(sp, src):
+        sp.pos[0, :2] = src[:2]
+        sp.dirs[0] = [0.0, 0.0, 7.0]
+        sp.dirs[1] = [0.0, -0.0, -1e-3]
+
+    def setd(i, value):
+        def f(sp, src):
+            sp.dirs[i] = value
+        return f
+
+    vec("directions from the UAVs to the source, lengths = ranges", toward)
+    vec("vertical vectors (h = 0): UAV 0 straight above the source",
+        vertical)
+    vec("unit axis vectors and signed zeros",
+        lambda sp, src: (setd(1, [1.0, -0.0, 0.0])(sp, src),
+                         setd(2, [-0.0, 1.0, -0.0])(sp, src)))
+    vec("zero vector (UAV 2)", setd(2, [0.0, -0.0, 0.0]),
+        expect=st.ERR_DIRECTION)
+    vec("NaN in a vector (UAV 1)", setd(1, [1.0, np.nan, 0.0]),
+        expect=st.ERR_NONFINITE)
+    vec("infinite vector component (UAV 3)", setd(3, [0.0, 0.0, -np.inf]),
+        expect=st.ERR_NONFINITE)
+    def length(i, rel):  # |v| = rel * sqrt(the precision's limit)
+        def f(sp, src):
+            sp.dir_tweak = lambda dv, t: dv.__setitem__(
+                i, dv[i] * t(rel) * np.sqrt(
+                    np.finfo(t).tiny if rel < 1 else np.finfo(t).max, dtype=t))
+        return f
+
+    vec("squared length underflows: |v| = 0.5 sqrt(smallest normal)",
+        length(0, 0.5), expect=st.ERR_DIRECTION)
+    vec("squared length overflows: |v| = 1.5 sqrt(largest finite)",
+        length(4, 1.5), expect=st.ERR_DIRECTION)
+    vec("squared length just normal: |v| = 1.5 sqrt(smallest normal)",
+        length(2, 1.5))
+    vec("first failing UAV decides: DIRECTION at UAV 1 before NaN at UAV 2",
+        lambda sp, src: (setd(1, [0.0, 0.0, 0.0])(sp, src),
+                         setd(2, [np.nan, 0.0, 1.0])(sp, src)),
+        expect=st.ERR_DIRECTION)
+    return specs
+
+
 # ----------------------------------------------------------------------
 # computing and writing (the format itself: golden_format.py)
 
@@ -240,28 +314,36 @@ def _golden_values(f, value, prec):
     return _bits(value, prec)
 
 
-def _run_reference(est, pos, az, el, count, extra):
-    """The reference estimator of the table entry, one case batched."""
+def _run_reference(est, pos, bearings, count, extra):
+    """The reference estimator of the table entry, one case batched;
+    bearings: (az, el), or (dirs,) for an estimator with directions."""
     kw = {"on_error": "nan"}
     if est.count is not None:
         kw[est.count.name] = count
     if est.extra is not None:
         kw[est.extra.name] = None if extra is None else extra[None]
-    return getattr(reference, est.name)(pos[None], az[None], el[None], **kw)
+    return getattr(reference, est.name)(pos[None],
+                                        *(b[None] for b in bearings), **kw)
 
 
 def _case(case_id, estimator, prec, spec):
     """The golden case of one spec at one precision, computed by the reference."""
     est = gf.ESTIMATORS[estimator]
     t = PRECISIONS[prec]
+    dirs = est.input == "directions"
     with np.errstate(all="ignore"):  # casting 3e38 etc. to float32
         pos = spec.pos.astype(t)
         az = spec.az.astype(t)
         el = spec.el.astype(t)
+        dv = spec.dirs.astype(t) if dirs else None
         extra = None if spec.extra is None else spec.extra.astype(t)
     if spec.tweak is not None:
         spec.tweak(pos, az, el, extra, np.finfo(t).max)
-    res = _run_reference(est, pos, az, el, spec.iterations, extra)
+    if spec.dir_tweak is not None:
+        with np.errstate(all="ignore"):
+            spec.dir_tweak(dv, t)
+    bearings = (dv,) if dirs else (az, el)
+    res = _run_reference(est, pos, bearings, spec.iterations, extra)
     status = int(res.status[0])
     if spec.expect is not None and status != spec.expect:
         raise AssertionError(f"{case_id} ({spec.desc}): status {status}, "
@@ -269,7 +351,9 @@ def _case(case_id, estimator, prec, spec):
     case = gf.Case(case_id, estimator, prec, len(az), spec.iterations,
                    0 if extra is None else 1, status=status,
                    extra=None if extra is None else _bits(extra, prec))
-    case.uav = [_bits([*pos[i], az[i], el[i]], prec) for i in range(len(az))]
+    case.uav = [_bits([*pos[i], *bearings[0][i]] if dirs
+                      else [*pos[i], az[i], el[i]], prec)
+                for i in range(len(az))]
     case.outputs = {f.name: _golden_values(f, getattr(res, f.name)[0], prec)
                     for f in est.fields}
     case.comment = spec.desc + (f" ({st.status_name(status)})" if status else "")
@@ -280,7 +364,10 @@ def generate():
     """{file name: text} for the six files."""
     files = {}
     for e_idx, estimator in enumerate(gf.ESTIMATORS):  # seed per table entry
-        specs = _specs(np.random.default_rng(SEED + e_idx), estimator)
+        e = gf.ESTIMATORS[estimator]
+        rng = np.random.default_rng(SEED + e_idx)
+        specs = (_dir_specs(rng, e.base) if e.input == "directions"
+                 else _specs(rng, estimator))
         for prec in PRECISIONS:
             files[f"{estimator}_{prec}.txt"] = gf.file_text(
                 _case(f"{estimator}_{prec}_{i:03d}", estimator, prec, spec)

@@ -30,6 +30,7 @@ DIGITS = {"f32": 8, "f64": 16}
 _FLOAT = {"f32": "<f", "f64": "<d"}
 _UINT = {"f32": "<I", "f64": "<Q"}
 UAV_WIDTH = 5  # x y z az el
+DIR_UAV_WIDTH = 6  # x y z dx dy dz: estimators whose input is "directions"
 # a (3, 3) field is stored as its upper triangle, in this order
 UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
@@ -126,10 +127,16 @@ def _parse_value(tok: str, prec: str, where: str) -> int:
 # reading
 
 
+def uav_width(estimator: str) -> int:
+    """Values on a uav line: position and angles, or position and vector."""
+    return (DIR_UAV_WIDTH if ESTIMATORS[estimator].input == "directions"
+            else UAV_WIDTH)
+
+
 def _line_widths(estimator: str) -> Dict[str, int]:
     """Values per keyed line of one estimator's cases (status aside)."""
     est = ESTIMATORS[estimator]
-    widths = {"uav": UAV_WIDTH}
+    widths = {"uav": uav_width(estimator)}
     if est.extra is not None:
         widths[est.extra.name] = est.extra.width
     widths.update((f.name, f.golden_width) for f in est.fields)

@@ -20,12 +20,14 @@
 typedef struct {
     const T (*pos)[3];
     const T *az, *el;
+    const T (*dir)[3]; /* the bearings of an estimator with directions */
     size_t m;
     unsigned count;
     const T *extra; /* NULL when the case has no extra line */
 } SFX(golden_in);
 
 static T SFX(pos)[AOA_MAX_UAVS][3], SFX(az)[AOA_MAX_UAVS], SFX(el)[AOA_MAX_UAVS];
+static T SFX(dir)[AOA_MAX_UAVS][3];
 static T SFX(extra)[GOLDEN_MAX_EXTRA];
 /* one-shot work state (garbage from the previous case) and solve state */
 static SFX(aoa_state) SFX(work), SFX(state);
@@ -84,6 +86,49 @@ static aoa_status SFX(call_msd_wls)(const SFX(golden_in) *in,
     return st;
 }
 
+/* The direction twins: the same solves on a state, the _dir one-shot. */
+static aoa_status SFX(call_msd_ls_dir)(const SFX(golden_in) *in,
+                                       SFX(aoa_state) *solved, T *out)
+{
+    return solved != NULL ? SFX(aoa_solve_msd_ls)(solved, out)
+                          : SFX(aoa_msd_ls_dir)(in->pos, in->dir, in->m, out);
+}
+
+static aoa_status SFX(call_cis_dir)(const SFX(golden_in) *in,
+                                    SFX(aoa_state) *solved, T *out)
+{
+    SFX(aoa_cis_result) r;
+    aoa_status st;
+    if (solved != NULL) {
+        return SFX(call_cis)(in, solved, out);
+    }
+    memset(&r, 0x5a, sizeof r);
+    st = SFX(aoa_cis_dir)(in->pos, in->dir, in->m, in->count, in->extra,
+                          &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    out[3] = r.radius;
+    out[4] = r.sigma2_paper;
+    out[5] = r.sigma2;
+    return st;
+}
+
+static aoa_status SFX(call_msd_wls_dir)(const SFX(golden_in) *in,
+                                        SFX(aoa_state) *solved, T *out)
+{
+    SFX(aoa_msd_wls_result) r;
+    aoa_status st;
+    if (solved != NULL) {
+        return SFX(call_msd_wls)(in, solved, out);
+    }
+    memset(&r, 0x5a, sizeof r);
+    st = SFX(aoa_msd_wls_dir)(in->pos, in->dir, in->m, in->count, in->extra,
+                              &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    memcpy(out + 3, r.covariance, sizeof r.covariance);
+    out[9] = r.sigma2;
+    return st;
+}
+
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
                                        SFX(aoa_state) *, T *);
 #define GOLDEN_CALL_ENTRY(name) SFX(call_##name),
@@ -109,7 +154,8 @@ static int SFX(check)(const golden_case *c, const char *api, aoa_status st,
  * solve (the first failing add decides the status).  1 if all matched. */
 static int SFX(run_case)(const golden_case *c)
 {
-    const UBITS(*u)[5] = &SFX(golden_uav)[c->uav];
+    const UBITS(*u)[6] = &SFX(golden_uav)[c->uav];
+    const int dirs = golden_estimators[c->estimator].directions;
     const SFX(golden_call) call = SFX(golden_calls)[c->estimator];
     SFX(golden_in) in;
     T out[GOLDEN_MAX_OUT];
@@ -123,6 +169,9 @@ static int SFX(run_case)(const golden_case *c)
         }
         SFX(az)[i] = SFX(from_bits)(u[i][3]);
         SFX(el)[i] = SFX(from_bits)(u[i][4]);
+        for (k = 0; k < 3; ++k) {
+            SFX(dir)[i][k] = SFX(from_bits)(u[i][3 + k]);
+        }
     }
     for (k = 0; c->has_extra && k < golden_estimators[c->estimator].n_extra;
          ++k) {
@@ -131,6 +180,7 @@ static int SFX(run_case)(const golden_case *c)
     in.pos = (const T(*)[3])SFX(pos);
     in.az = SFX(az);
     in.el = SFX(el);
+    in.dir = (const T(*)[3])SFX(dir);
     in.m = c->m;
     in.count = (unsigned)c->count;
     in.extra = c->has_extra ? SFX(extra) : NULL;
@@ -138,7 +188,9 @@ static int SFX(run_case)(const golden_case *c)
     ok = SFX(check)(c, "one-shot", call(&in, NULL, out), out);
     st = SFX(aoa_reset)(&SFX(state));
     for (i = 0; st == AOA_OK && i < c->m; ++i) {
-        st = SFX(aoa_add)(&SFX(state), SFX(pos)[i], SFX(az)[i], SFX(el)[i]);
+        st = dirs ? SFX(aoa_add_dir)(&SFX(state), SFX(pos)[i], SFX(dir)[i])
+                  : SFX(aoa_add)(&SFX(state), SFX(pos)[i], SFX(az)[i],
+                                 SFX(el)[i]);
     }
     if (st != AOA_OK) {
         return golden_compare(c, PREC, "incremental add", (int)st, NULL,

@@ -19,9 +19,11 @@ typedef struct {
     const char *field[GOLDEN_MAX_FIELDS];    /* "position", ... */
     uint8_t width[GOLDEN_MAX_FIELDS];        /* values per field */
     uint32_t n_cases;                        /* embedded, both precisions */
+    uint8_t directions;                      /* 1: bearings as vectors */
 } golden_estimator;
 
-/* One case.  uav indexes the first of its m rows {x, y, z, az, el} in
+/* One case.  uav indexes the first of its m rows {x, y, z, az, el, 0}
+ * (an estimator with directions: {x, y, z, dx, dy, dz}) in
  * golden_uav_f32 / _f64; extra (the optional input: cis init, msd_wls
  * sigma, when has_extra) and out (the expected outputs, n_out of its
  * estimator) index golden_val_f32 / _f64. */

@@ -38,9 +38,16 @@ def _values(bits, prec):
 def run(module, case: gf.Case):
     """The case's call through ``module`` (pyaoa or pyaoa.reference)."""
     est = gf.ESTIMATORS[case.estimator]
-    u = _values(case.uav, case.precision).reshape(case.m, 5)
-    args = [np.ascontiguousarray(a)[None] for a in (u[:, :3], u[:, 3], u[:, 4])]
+    u = _values(case.uav, case.precision).reshape(case.m,
+                                                  gf.uav_width(est.name))
     kw = {"on_error": "nan"}
+    if est.input == "directions":  # the base estimator with directions=
+        args = [np.ascontiguousarray(u[:, :3])[None]]
+        kw["directions"] = np.ascontiguousarray(u[:, 3:])[None]
+        est = gf.ESTIMATORS[est.base]
+    else:
+        args = [np.ascontiguousarray(a)[None]
+                for a in (u[:, :3], u[:, 3], u[:, 4])]
     if est.count is not None:
         kw[est.count.name] = case.count
     if est.extra is not None:
