@@ -37,6 +37,7 @@ import numpy as np
 # Pure Python: importable without the extension (for --table).
 from pyaoa._status import (
     ERR_DEGENERATE,
+    ERR_DIRECTION,
     ERR_ILL_CONDITIONED,
     ERR_ITERATIONS,
     ERR_NONFINITE,
@@ -189,6 +190,26 @@ TABLE = [
         "`sigma` errors",
         {"msd_ls": ERR_RANGE, "cis": ERR_RANGE, "msd_wls": ERR_RANGE},
         _RAISES.format(name="AOA_ERR_RANGE")),
+    # ------------------------------------------------ direction vectors
+    Row("direction_zero",
+        "`directions=`: a zero vector (`[0, 0, 0]`, `[-0, 0, -0]`) for a UAV",
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+    Row("direction_nonfinite",
+        "`directions=`: NaN, +inf or -inf in a vector component",
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+    Row("direction_length",
+        "`directions=`: a squared length that underflows or overflows (|v| "
+        "= 0.5 sqrt(smallest normal), 2 sqrt(largest finite))",
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+    Row("direction_any_length",
+        "`directions=`: any other length (1e-3, 1e6, just normal squared "
+        "length), either sense, a vertical vector",
+        OK, "no error", note=" (accepted; the source within rounding)"),
+    Row("directions_shape",
+        "`directions=` of shape `(..., M, 2)`, `(M,)` or M mismatched; both "
+        "forms given (angles and `directions=`), or neither",
+        None, "`ValueError`: directions must have shape (..., M, 3) / "
+        "mismatched UAV count; `TypeError` for both or neither form"),
     # ------------------------------------------------------------ Python only
     Row("positions_shape",
         "positions of shape `(M, 2)`, `(M, 4)`, `(3,)`, `(M,)` or a scalar",
@@ -394,12 +415,20 @@ class Case:
     (called for both implementations)."""
 
     pos: np.ndarray
-    az: np.ndarray
-    el: np.ndarray
+    az: Optional[np.ndarray]
+    el: Optional[np.ndarray]
     kw: dict
     bad: Optional[tuple] = (1,)
     check: Optional[Callable] = None
     what: str = ""
+    dirs: Optional[np.ndarray] = None  # instead of az, el: directions=
+
+    def run(self, fn, i=None, **kw):
+        """fn on the whole batch (i None) or on case i alone."""
+        sel = (lambda x: x) if i is None else (lambda x: x[i])
+        if self.dirs is not None:
+            return fn(sel(self.pos), directions=sel(self.dirs), **kw)
+        return fn(sel(self.pos), sel(self.az), sel(self.el), **kw)
 
 
 CASES: dict = {}   # row id -> builder(est, dt) -> list of Case
@@ -733,7 +762,7 @@ def _(est, dt):
 def run_status_case(row: Row, est: str, dt, c: Case):
     want = row.c_status if isinstance(row.c_status, int) else row.c_status[est]
     name = STATUS_NAMES[want]
-    n = c.az.shape[0]
+    n = c.pos.shape[0]
     bad = np.zeros(n, bool)
     bad[list(range(n)) if c.bad is None else list(c.bad)] = True
     expect = np.where(bad, want, OK).astype(np.int32)
@@ -742,7 +771,7 @@ def run_status_case(row: Row, est: str, dt, c: Case):
         where = f"{impl_name} {est} {np.dtype(dt).name} {c.what}"
         fn = getattr(impl, est)
         with np.errstate(all="ignore"):
-            r = fn(c.pos, c.az, c.el, **c.kw, on_error="nan")
+            r = c.run(fn, **c.kw, on_error="nan")
         got[impl_name] = r
         assert r.status.dtype == np.int32 and r.status.shape == (n,), where
         assert np.array_equal(r.status, expect), (
@@ -761,13 +790,13 @@ def run_status_case(row: Row, est: str, dt, c: Case):
         # on_error="raise"
         if want == OK:
             with np.errstate(all="ignore"):
-                r2 = fn(c.pos, c.az, c.el, **c.kw)
+                r2 = c.run(fn, **c.kw)
             for f in FIELDS[est] + ("status",):
                 assert same_bits(getattr(r2, f), getattr(r, f)), (where, f)
         else:
             first = (int(np.flatnonzero(bad)[0]),)
             with pytest.raises(AOAError) as ei, np.errstate(all="ignore"):
-                fn(c.pos, c.az, c.el, **c.kw, on_error="raise")
+                c.run(fn, **c.kw, on_error="raise")
             e = ei.value
             assert isinstance(e, ValueError)
             assert e.status == want and e.name == name, where
@@ -779,7 +808,7 @@ def run_status_case(row: Row, est: str, dt, c: Case):
             kw1 = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim == 2 else v)
                    for k, v in c.kw.items()}
             with pytest.raises(AOAError) as ei1, np.errstate(all="ignore"):
-                fn(c.pos[i], c.az[i], c.el[i], **kw1)
+                c.run(fn, i, **kw1)
             assert ei1.value.status == want and ei1.value.index is None
             assert "batch index" not in str(ei1.value)
     # the extension and the reference: the same status and the same bits
@@ -809,6 +838,97 @@ def call(est, pos, az, el, **kw):
     def f(impl):
         return getattr(impl, est)(pos, az, el, **kw)
     return f
+
+
+# ---------------------------------------------------------------- directions
+
+def unit(az, el):
+    """The direction vectors of angles (float64)."""
+    ce = np.cos(el)
+    return np.stack([ce * np.cos(az), ce * np.sin(az), np.sin(el)], -1)
+
+
+def dir_pair(dt, dirs, pos=GOOD):
+    """A batch of two cases with directions=: the good scene (index 0) and
+    the given vectors (index 1)."""
+    gp, _, _ = good(dt)
+    g = unit(*bearings(GOOD))
+    p, d, gd = cast(dt, pos, dirs, g)
+    return dict(pos=np.stack([gp, p]), az=None, el=None,
+                dirs=np.stack([gd, d]))
+
+
+def _dir_cases(est, dt, values, uavs=(0, 3), check=None):
+    out = []
+    for v in values:
+        for uav in uavs:
+            d = unit(*bearings(GOOD))
+            d[uav] = v(dt) if callable(v) else v
+            out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                            check=check, what=f"dir[{uav}] = {d[uav]}"))
+    return out
+
+
+@case("direction_zero")
+def _(est, dt):
+    return _dir_cases(est, dt, ([0.0, 0.0, 0.0], [-0.0, 0.0, -0.0]))
+
+
+@case("direction_nonfinite")
+def _(est, dt):
+    return _dir_cases(est, dt, [[v if k == j else 0.5 for k in range(3)]
+                                for v in (np.nan, np.inf, -np.inf)
+                                for j in (0, 2)])
+
+
+def _length(rel, limit):
+    return lambda dt: (np.array([0.6, 0.0, 0.8])
+                       * rel * np.sqrt(getattr(np.finfo(dt), limit)))
+
+
+@case("direction_length")
+def _(est, dt):
+    return _dir_cases(est, dt, (_length(0.5, "tiny"), _length(2.0, "max")))
+
+
+@case("direction_any_length")
+def _(est, dt):
+    out = []
+    g = unit(*bearings(GOOD))
+    for what, d in (("scaled 1e-3, 1e6", g * np.array([1e-3, 1e6, 1, -2, 3])[:, None]),
+                    ("toward the source", SRC - GOOD)):
+        out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                        check=near_source(), what=what))
+    d = g.copy()  # just-normal squared length, at UAV 1
+    d[1] = d[1] * 1.5 * np.sqrt(np.finfo(dt).tiny)
+    out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                    check=near_source(), what="|v| = 1.5 sqrt(tiny)"))
+    above = GOOD.copy()  # UAV 2 straight above the source
+    above[2, :2] = SRC[:2]
+    d = unit(*bearings(above))
+    d[2] = [0.0, -0.0, 5.0]
+    out.append(Case(**dir_pair(dt, d, above), kw=default_kw(est, dt),
+                    check=near_source(tol={np.float32: 0.1,
+                                           np.float64: 1e-8}),
+                    what="vertical"))
+    return out
+
+
+@check("directions_shape")
+def _(est, dt):
+    p, a, e = good(dt)
+    d = cast(dt, unit(a, e))[0]
+    for bad in (d[:, :2], d[:, 0], d[:4], np.concatenate([d, d[:1]])):
+        both_raise(ValueError,
+                   lambda impl: getattr(impl, est)(p, directions=bad),
+                   match="directions must have shape|mismatched UAV count")
+    both_raise(TypeError,
+               lambda impl: getattr(impl, est)(p, a, e, directions=d),
+               match="not both")
+    both_raise(TypeError, lambda impl: getattr(impl, est)(p),
+               match="or as directions=")
+    both_raise(TypeError, lambda impl: getattr(impl, est)(p, a),
+               match="or as directions=")
 
 
 # ---------------------------------------------------------------- Python-only checks
