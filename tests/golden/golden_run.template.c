@@ -20,7 +20,8 @@
 typedef struct {
     const T (*pos)[3];
     const T *az, *el;
-    const T (*dir)[3]; /* the bearings of an estimator with directions */
+    const T (*dir)[3]; /* the bearings of an estimator with directions,
+                        * else NULL */
     size_t m;
     unsigned count;
     const T *extra; /* NULL when the case has no extra line */
@@ -61,6 +62,9 @@ static aoa_status SFX(call_cis)(const SFX(golden_in) *in,
     memset(&r, 0x5a, sizeof r); /* an output the core leaves unset shows */
     st = solved != NULL
              ? SFX(aoa_solve_cis)(solved, in->count, in->extra, &r)
+         : in->dir != NULL
+             ? SFX(aoa_cis_dir)(in->pos, in->dir, in->m, in->count, in->extra,
+                                &SFX(work), &r)
              : SFX(aoa_cis)(in->pos, in->az, in->el, in->m, in->count,
                             in->extra, &SFX(work), &r);
     memcpy(out, r.position, sizeof r.position);
@@ -78,6 +82,9 @@ static aoa_status SFX(call_msd_wls)(const SFX(golden_in) *in,
     memset(&r, 0x5a, sizeof r);
     st = solved != NULL
              ? SFX(aoa_solve_msd_wls)(solved, in->count, in->extra, &r)
+         : in->dir != NULL
+             ? SFX(aoa_msd_wls_dir)(in->pos, in->dir, in->m, in->count,
+                                    in->extra, &SFX(work), &r)
              : SFX(aoa_msd_wls)(in->pos, in->az, in->el, in->m, in->count,
                                 in->extra, &SFX(work), &r);
     memcpy(out, r.position, sizeof r.position);
@@ -94,39 +101,18 @@ static aoa_status SFX(call_msd_ls_dir)(const SFX(golden_in) *in,
                           : SFX(aoa_msd_ls_dir)(in->pos, in->dir, in->m, out);
 }
 
+/* CIS and MSD-WLS from directions: the adapters above, which take the
+ * _dir one-shot when in->dir is set. */
 static aoa_status SFX(call_cis_dir)(const SFX(golden_in) *in,
                                     SFX(aoa_state) *solved, T *out)
 {
-    SFX(aoa_cis_result) r;
-    aoa_status st;
-    if (solved != NULL) {
-        return SFX(call_cis)(in, solved, out);
-    }
-    memset(&r, 0x5a, sizeof r);
-    st = SFX(aoa_cis_dir)(in->pos, in->dir, in->m, in->count, in->extra,
-                          &SFX(work), &r);
-    memcpy(out, r.position, sizeof r.position);
-    out[3] = r.radius;
-    out[4] = r.sigma2_paper;
-    out[5] = r.sigma2;
-    return st;
+    return SFX(call_cis)(in, solved, out);
 }
 
 static aoa_status SFX(call_msd_wls_dir)(const SFX(golden_in) *in,
                                         SFX(aoa_state) *solved, T *out)
 {
-    SFX(aoa_msd_wls_result) r;
-    aoa_status st;
-    if (solved != NULL) {
-        return SFX(call_msd_wls)(in, solved, out);
-    }
-    memset(&r, 0x5a, sizeof r);
-    st = SFX(aoa_msd_wls_dir)(in->pos, in->dir, in->m, in->count, in->extra,
-                              &SFX(work), &r);
-    memcpy(out, r.position, sizeof r.position);
-    memcpy(out + 3, r.covariance, sizeof r.covariance);
-    out[9] = r.sigma2;
-    return st;
+    return SFX(call_msd_wls)(in, solved, out);
 }
 
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
@@ -180,7 +166,7 @@ static int SFX(run_case)(const golden_case *c)
     in.pos = (const T(*)[3])SFX(pos);
     in.az = SFX(az);
     in.el = SFX(el);
-    in.dir = (const T(*)[3])SFX(dir);
+    in.dir = dirs ? (const T(*)[3])SFX(dir) : NULL;
     in.m = c->m;
     in.count = (unsigned)c->count;
     in.extra = c->has_extra ? SFX(extra) : NULL;
