@@ -151,3 +151,37 @@ def test_directions_broadcast_and_dtype():
     assert f32.position.dtype == np.float32
     w = pyaoa.msd_wls(pos, directions=dirs, sigma=np.full((2, 1, 2), 0.01))
     assert w.position.shape == (2, 4, 3)
+
+
+@pytest.mark.parametrize("est", ["msd_ls", "cis", "msd_wls"])
+def test_directions_fast_path_and_workers_keep_the_bits(est):
+    """The caller's own arrays take _core.estimate's fast path, a copy
+    that needs converting the prepared path, workers=2 two threads: every
+    field and status bit for bit the same, and the same first error."""
+    rng = np.random.default_rng(5)
+    n, m = 6000, 8
+    pos, dirs = scene(rng, n, m, "cube")
+    d = randomise(rng, dirs, 1e-3)
+    count = {"msd_ls": 0, "cis": 3, "msd_wls": 1}[est]
+    assert core.plan_threads(est + "_dir", n, m, count, 2) == 2
+    fast = core.estimate(est + "_dir", pos, d, d, count, None, 1, None, "nan")
+    assert fast is not None  # the fast path took the arrays as they are
+    assert core.estimate(est + "_dir", pos, np.asfortranarray(d),
+                         np.asfortranarray(d), count) is None
+    f = getattr(pyaoa, est)
+    kw = {} if est == "msd_ls" else {
+        "iterations" if est == "cis" else "passes": count}
+    runs = [f(pos, directions=d, on_error="nan", **kw),
+            f(pos, directions=np.asfortranarray(d), on_error="nan", **kw),
+            f(pos, directions=d, on_error="nan", workers=2, **kw)]
+    for r in runs:
+        for fld in FIELDS[est] + ("status",):
+            assert (_bits(getattr(r, fld)) == _bits(getattr(fast, fld))).all()
+    assert (fast.status == pyaoa.ERR_DIRECTION).any()
+    first = np.flatnonzero(fast.status)[0]
+    for workers in (1, 2):
+        with pytest.raises(pyaoa.AOAError) as ei:
+            f(pos, directions=d, workers=workers, **kw)
+        assert ei.value.index == (first,)
+    one = f(pos[0], directions=dirs[0], **kw)
+    assert one.status.shape == () and one.position.shape == (3,)
