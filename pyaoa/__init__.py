@@ -54,6 +54,7 @@ from ._status import (
     ERR_OVERFLOW,
     ERR_DEGENERATE,
     ERR_SIGMA,
+    ERR_DIRECTION,
     STATUS_NAMES,
     AOAError,
     Status,
@@ -99,7 +100,7 @@ __all__ = [
     "ERR_ITERATIONS",
     "ERR_OVERFLOW",
     "ERR_DEGENERATE",
-    "ERR_SIGMA",
+    "ERR_SIGMA", "ERR_DIRECTION",
 ]
 
 _SUBMODULES = ("reference", "cli")

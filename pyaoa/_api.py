@@ -20,7 +20,15 @@ _COMMON_PARAMS = """
         the source to the UAV or from the UAV to the source (``az + pi``,
         ``-el``): both define the same planes.
     elevation : array_like, shape (..., M)
-        Elevation of each bearing, radians, positive up; ``|el| <= pi/2``.
+        Elevation of each bearing, radians, positive up; ``|el| <= 2 pi``
+        (past the pole is the same bearing as ``(az + pi, pi - el)``).
+    directions : array_like, shape (..., M, 3), keyword-only
+        Instead of azimuth and elevation: each bearing as a direction vector
+        ``{x, y, z}`` of any non-zero length (normalised inside, either
+        sense), e.g. from an interferometer; no trigonometry is done.  Give
+        exactly one of the two forms (else ``TypeError``).  A zero vector,
+        or one whose squared length under- or overflows, gives
+        ``AOA_ERR_DIRECTION``.
 
     The leading ``...`` dimensions form a batch; they broadcast against each
     other NumPy-style (e.g. one set of positions shared by many sets of
@@ -55,26 +63,62 @@ _WORKERS_PARAM = """workers : int, default 1, keyword-only
         ~2 ms of work per thread) use fewer threads, down to one."""
 
 
-def _plain(positions, azimuth, elevation):
-    return prepare(positions, azimuth, elevation), None
+def _plain(positions, azimuth, elevation, directions):
+    return prepare(positions, azimuth, elevation,
+                   directions=directions), None
 
 
 def _prepared(name: str, positions, azimuth, elevation, count: int,
-              on_error: str, workers: int, prepare_extra=_plain):
+              on_error: str, workers: int, prepare_extra=_plain,
+              directions=None):
     """Estimator ``name`` of the table on inputs that need converting,
     broadcasting or an extra input (``prepare_extra(positions, azimuth,
-    elevation)`` returns the prepared batch and the extra array): its
-    result class, or the AOAError of the first failed case with
-    ``on_error="raise"``.  The estimators try ``_core.estimate`` on the
-    caller's arrays first (it returns None when they need this path, and
-    checks ``on_error`` and ``workers``): a single case costs ~2 us less."""
+    elevation, directions)`` returns the prepared batch and the extra
+    array): its result class, or the AOAError of the first failed case with
+    ``on_error="raise"``.  Bearings given as directions run the estimator's
+    ``_dir`` twin."""
     workers = check_workers(workers)  # before the inputs, as on the fast path
-    p, extra = prepare_extra(positions, azimuth, elevation)
-    return _core.estimate(name, p.pos, p.az, p.el, count, extra, workers,
+    p, extra = prepare_extra(positions, azimuth, elevation, directions)
+    if p.dirs is not None:  # the twin takes the directions as az and el
+        name, az, el = name + "_dir", p.dirs, p.dirs
+    else:
+        az, el = p.az, p.el
+    return _core.estimate(name, p.pos, az, el, count, extra, workers,
                           p.batch_shape, on_error)
 
 
-def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+def _fast(name: str, positions, azimuth, elevation, directions, count: int,
+          on_error: str, workers: int):
+    """``_core.estimate`` on the caller's own arrays (it checks
+    ``on_error`` and ``workers``): the result, or None when the inputs need
+    :func:`_prepared` (conversion, broadcasting, both bearing forms or
+    neither).  A single case costs ~2 us less than on :func:`_prepared`."""
+    if directions is None:
+        return _core.estimate(name, positions, azimuth, elevation, count,
+                              None, workers, None, on_error)
+    if azimuth is not None or elevation is not None:
+        return None  # _prepared raises the TypeError
+    return _core.estimate(name + "_dir", positions, directions, directions,
+                          count, None, workers, None, on_error)
+
+
+def _run(name: str, positions, azimuth, elevation, directions, count: int,
+         on_error: str, workers: int, prepare_extra=None):
+    """Estimator ``name`` on :func:`_fast` where it can (no extra input:
+    ``prepare_extra`` None), else on :func:`_prepared`."""
+    r = None
+    if prepare_extra is None:
+        r = _fast(name, positions, azimuth, elevation, directions, count,
+                  on_error, workers)
+    if r is None:
+        r = _prepared(name, positions, azimuth, elevation, count, on_error,
+                      workers, prepare_extra or _plain, directions)
+    return r
+
+
+def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+           elevation: Optional[ArrayLike] = None, *,
+           directions: Optional[ArrayLike] = None,
            on_error: str = "raise", workers: int = 1) -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
@@ -129,14 +173,14 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     >>> [pyaoa.status_name(s) for s in r.status]
     ['AOA_OK', 'AOA_ERR_RANGE']
     """
-    r = _core.estimate("msd_ls", positions, azimuth, elevation, 0, None,
-                       workers, None, on_error)
-    return _prepared("msd_ls", positions, azimuth, elevation, 0, on_error,
-                     workers) if r is None else r
+    return _run("msd_ls", positions, azimuth, elevation, directions, 0,
+                on_error, workers)
 
 
-def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-        iterations: int = 3, init: Optional[ArrayLike] = None, *,
+def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, iterations: int = 3,
+        init: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
         on_error: str = "raise", workers: int = 1) -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
@@ -203,21 +247,18 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     on_error = check_on_error(on_error)
     it = check_count(iterations)
 
-    def with_init(*args):
-        p = prepare(*args, init)
+    def with_init(pos, az, el, dirs):
+        p = prepare(pos, az, el, init, directions=dirs)
         return p, p.init
 
-    if init is not None:
-        return _prepared("cis", positions, azimuth, elevation, it, on_error,
-                         workers, with_init)
-    r = _core.estimate("cis", positions, azimuth, elevation, it, None,
-                       workers, None, on_error)
-    return _prepared("cis", positions, azimuth, elevation, it, on_error,
-                     workers) if r is None else r
+    return _run("cis", positions, azimuth, elevation, directions, it,
+                on_error, workers, None if init is None else with_init)
 
 
-def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None, passes: int = 1,
+            sigma: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None,
             on_error: str = "raise", workers: int = 1) -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
@@ -309,16 +350,11 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
 
-    def with_sigma(*args):
-        return prepare_sigma(prepare(*args), sigma)
+    def with_sigma(pos, az, el, dirs):
+        return prepare_sigma(prepare(pos, az, el, directions=dirs), sigma)
 
-    if sigma is not None:
-        return _prepared("msd_wls", positions, azimuth, elevation, npass,
-                         on_error, workers, with_sigma)
-    r = _core.estimate("msd_wls", positions, azimuth, elevation, npass, None,
-                       workers, None, on_error)
-    return _prepared("msd_wls", positions, azimuth, elevation, npass,
-                     on_error, workers) if r is None else r
+    return _run("msd_wls", positions, azimuth, elevation, directions, npass,
+                on_error, workers, None if sigma is None else with_sigma)
 
 
 if msd_ls.__doc__:  # None under python -OO

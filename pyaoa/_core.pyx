@@ -73,9 +73,15 @@ cdef enum:
     EST_MSD_LS
     EST_CIS
     EST_MSD_WLS
+    EST_MSD_LS_DIR   # the twins that take direction vectors
+    EST_CIS_DIR
+    EST_MSD_WLS_DIR
 
-_EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS}
+_EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS,
+             "msd_ls_dir": EST_MSD_LS_DIR, "cis_dir": EST_CIS_DIR,
+             "msd_wls_dir": EST_MSD_WLS_DIR}
 _LIMIT = {"msd_ls": 0, "cis": AOA_MAX_ITERATIONS, "msd_wls": AOA_MAX_PASSES}
+_LIMIT.update({k + "_dir": v for k, v in _LIMIT.items()})
 _STRUCT_SIZE = {
     ("msd_ls", 4): 3 * sizeof(float), ("msd_ls", 8): 3 * sizeof(double),
     ("cis", 4): sizeof(aoa_cis_result_f32),
@@ -83,6 +89,7 @@ _STRUCT_SIZE = {
     ("msd_wls", 4): sizeof(aoa_msd_wls_result_f32),
     ("msd_wls", 8): sizeof(aoa_msd_wls_result_f64),
 }
+_STRUCT_SIZE.update({(k + "_dir", w): v for (k, w), v in _STRUCT_SIZE.items()})
 _RECORD = {}
 
 
@@ -170,6 +177,8 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                            const real *extra, void *work,
                            char *out) noexcept nogil:
     """One case of one estimator, its result written to ``out``."""
+    if est >= EST_MSD_LS_DIR:
+        return _solve_one_dir(est, pos, az, m, count, extra, work, out)
     if real is float:
         if est == EST_MSD_LS:
             return aoa_msd_ls_f32(<const vec3_f32 *>pos, az, el, m,
@@ -194,6 +203,39 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                                <aoa_msd_wls_result_f64 *>out)
 
 
+cdef aoa_status _solve_one_dir(int est, const real *pos, const real *dirs,
+                               size_t m, unsigned count, const real *extra,
+                               void *work, char *out) noexcept nogil:
+    """One case of a direction twin (dirs: m vectors of 3)."""
+    if real is float:
+        if est == EST_MSD_LS_DIR:
+            return aoa_msd_ls_dir_f32(<const vec3_f32 *>pos,
+                                      <const vec3_f32 *>dirs, m, <float *>out)
+        if est == EST_CIS_DIR:
+            return aoa_cis_dir_f32(<const vec3_f32 *>pos,
+                                   <const vec3_f32 *>dirs, m, count, extra,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_cis_result_f32 *>out)
+        return aoa_msd_wls_dir_f32(<const vec3_f32 *>pos,
+                                   <const vec3_f32 *>dirs, m, count, extra,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_msd_wls_result_f32 *>out)
+    else:
+        if est == EST_MSD_LS_DIR:
+            return aoa_msd_ls_dir_f64(<const vec3_f64 *>pos,
+                                      <const vec3_f64 *>dirs, m,
+                                      <double *>out)
+        if est == EST_CIS_DIR:
+            return aoa_cis_dir_f64(<const vec3_f64 *>pos,
+                                   <const vec3_f64 *>dirs, m, count, extra,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_cis_result_f64 *>out)
+        return aoa_msd_wls_dir_f64(<const vec3_f64 *>pos,
+                                   <const vec3_f64 *>dirs, m, count, extra,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_msd_wls_result_f64 *>out)
+
+
 # Per estimator, what the batch call needs, as C values: one dict lookup
 # per call instead of one per table attribute.
 cdef class _Spec:
@@ -201,6 +243,7 @@ cdef class _Spec:
     cdef unsigned limit
     cdef Py_ssize_t size[2]   # record bytes: float32, float64
     cdef Py_ssize_t width     # extra values per case, 0: no extra input
+    cdef Py_ssize_t bw        # bearing values per UAV: 1 (az, el), 3 (dir)
     cdef object count_name    # None: no count option
     cdef tuple layout         # per field (shape, values, is a triangle)
     cdef object cls           # the result class
@@ -216,6 +259,7 @@ cdef _Spec _make_spec(str name):
     sp.size[0] = record_dtype(name, np.float32).itemsize  # checks sizeof
     sp.size[1] = record_dtype(name, np.float64).itemsize
     sp.width = e.extra.width if e.extra is not None else 0
+    sp.bw = 3 if e.input == "directions" else 1
     sp.count_name = None if e.count is None else e.count.name
     sp.layout = tuple((f.shape, f.golden_width, f.shape == (3, 3))
                       for f in e.fields)
@@ -233,10 +277,11 @@ cdef struct _Job:
     int est
     bint f64
     const char *pos       # (N, M, 3) reals
-    const char *az        # (N, M)
-    const char *el        # (N, M)
+    const char *az        # (N, M); a direction twin: (N, M, 3)
+    const char *el        # (N, M); a direction twin: the same as az
     const char *extra     # (N, width) or NULL
     Py_ssize_t m, width, size   # UAVs, extra values, record bytes per case
+    Py_ssize_t bw         # bearing values per UAV (_Spec.bw)
     Py_ssize_t step       # cases per stretch
     unsigned k
     char *rec             # N records of `size` bytes
@@ -251,12 +296,12 @@ cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     cdef const real *el = <const real *>j.el
     cdef const real *ext = <const real *>j.extra
     cdef const real *e = NULL
-    cdef Py_ssize_t i, m = j.m
+    cdef Py_ssize_t i, m = j.m, mb = j.m * j.bw
     for i in range(a, b):
         if ext != NULL:
             e = ext + i * j.width
-        j.st[i] = <int>_solve_one(j.est, pos + i * m * 3, az + i * m,
-                                  el + i * m, <size_t>m, j.k, e, work,
+        j.st[i] = <int>_solve_one(j.est, pos + i * m * 3, az + i * mb,
+                                  el + i * mb, <size_t>m, j.k, e, work,
                                   j.rec + i * j.size)
 
 
@@ -291,7 +336,7 @@ cdef int _own_chunk(_Job *j, Py_ssize_t a, Py_ssize_t b,
 # PyMem_Raw: GIL-free, and seen by tracemalloc, which the Ctrl-C test uses
 # to check that an interrupted batch frees them.
 cdef void *_new_work(_Job *j) except? NULL:
-    if j.est == EST_MSD_LS:
+    if j.est == EST_MSD_LS or j.est == EST_MSD_LS_DIR:
         return NULL
     cdef void *w = PyMem_RawMalloc(sizeof(aoa_state_f64) if j.f64
                                    else sizeof(aoa_state_f32))
@@ -389,31 +434,35 @@ cdef inline cnp.ndarray _arr(x):
     return <cnp.ndarray>x if cnp.PyArray_CheckExact(x) else None
 
 
-cdef int _fast_kind(pos, az, el) except -1:
+cdef int _fast_kind(pos, az, el, Py_ssize_t bw) except -1:
     """NPY_FLOAT or NPY_DOUBLE when pos, az and el can be used as they are:
     exact ndarrays of one native float32/float64 dtype, C-contiguous and
-    aligned, pos (..., M, 3) and az, el of shape pos.shape[:-1]; else 0."""
+    aligned, pos (..., M, 3) and az, el of shape pos.shape[:-1] (bw 1) or
+    pos.shape (bw 3: directions); else 0."""
     cdef cnp.ndarray p = _arr(pos), a = _arr(az), e = _arr(el)
     if p is None or a is None or e is None:
         return 0
     cdef int typ = cnp.PyArray_TYPE(p), nd = cnp.PyArray_NDIM(p), i
+    cdef int bnd = nd if bw == 3 else nd - 1  # the bearings' dimensions
     if ((typ != cnp.NPY_FLOAT and typ != cnp.NPY_DOUBLE)
             or cnp.PyArray_TYPE(a) != typ or cnp.PyArray_TYPE(e) != typ
             or nd < 2 or cnp.PyArray_DIMS(p)[nd - 1] != 3
-            or cnp.PyArray_NDIM(a) != nd - 1 or cnp.PyArray_NDIM(e) != nd - 1
+            or cnp.PyArray_NDIM(a) != bnd or cnp.PyArray_NDIM(e) != bnd
             or not (cnp.PyArray_ISCARRAY_RO(p) and cnp.PyArray_ISCARRAY_RO(a)
                     and cnp.PyArray_ISCARRAY_RO(e))):
         return 0
-    for i in range(nd - 1):
+    for i in range(bnd):
         if (cnp.PyArray_DIMS(a)[i] != cnp.PyArray_DIMS(p)[i]
                 or cnp.PyArray_DIMS(e)[i] != cnp.PyArray_DIMS(p)[i]):
             return 0
     return typ
 
 
-cdef int _checked_kind(pos, az, el, extra, Py_ssize_t width) except -1:
+cdef int _checked_kind(pos, az, el, extra, Py_ssize_t width,
+                       Py_ssize_t bw) except -1:
     """NPY_FLOAT or NPY_DOUBLE for arrays as :func:`solve` takes them
-    (prepared by pyaoa._args); TypeError or ValueError otherwise."""
+    (prepared by pyaoa._args; bw 3: az and el are (N, M, 3) directions);
+    TypeError or ValueError otherwise."""
     arrays = (pos, az, el) if extra is None else (pos, az, el, extra)
     cdef int typ = 0
     for x in arrays:
@@ -428,9 +477,11 @@ cdef int _checked_kind(pos, az, el, extra, Py_ssize_t width) except -1:
             raise ValueError("the arrays must be C-contiguous, in native "
                              "byte order")
     sh = pos.shape
-    if len(sh) != 3 or sh[2] != 3 or az.shape != sh[:2] or el.shape != sh[:2]:
+    bsh = sh if bw == 3 else sh[:2]  # the bearings' shape
+    if len(sh) != 3 or sh[2] != 3 or az.shape != bsh or el.shape != bsh:
         raise ValueError(f"shape mismatch: positions {sh} (want (N, M, 3)), "
-                         f"azimuth {az.shape}, elevation {el.shape}")
+                         f"azimuth {az.shape}, elevation {el.shape} (want "
+                         f"{bsh})")
     if extra is not None and extra.shape != (sh[0], width):
         raise ValueError(f"extra input must have shape ({sh[0]}, {width}), "
                          f"got {extra.shape}")
@@ -451,6 +502,7 @@ cdef int _fill_job(_Job *j, _Spec sp, int typ, cnp.ndarray pos, az, el,
     j.el = <const char *>cnp.PyArray_DATA(<cnp.ndarray>el)
     j.extra = NULL
     j.width = sp.width
+    j.bw = sp.bw
     if extra is not None:
         j.extra = <const char *>cnp.PyArray_DATA(<cnp.ndarray>extra)
     j.size = sp.size[j.f64]
@@ -476,9 +528,10 @@ def solve(str name, pos, az, el, count=0, extra=None, Py_ssize_t workers=1):
     input (CIS ``init``, MSD-WLS ``sigma``) or None; ``workers`` the most
     threads to use (>= 1).  Returns ``(records, status)``: a structured
     array of shape (N,) with the estimator's fields (:func:`record_dtype`)
-    and the int32 statuses."""
+    and the int32 statuses.  A direction twin (``msd_ls_dir``, ...) takes
+    the ``(N, M, 3)`` direction vectors as both ``az`` and ``el``."""
     cdef _Spec sp = _spec(name, extra)
-    cdef int typ = _checked_kind(pos, az, el, extra, sp.width)
+    cdef int typ = _checked_kind(pos, az, el, extra, sp.width, sp.bw)
     cdef Py_ssize_t n = pos.shape[0]
     rec_a = np.empty((n,), dtype=record_dtype(
         name, np.float64 if typ == cnp.NPY_DOUBLE else np.float32))
@@ -560,7 +613,9 @@ def estimate(str name, pos, az, el, count=0, extra=None, workers=1,
     conversion (exact ndarrays of one native float dtype, C-contiguous and
     aligned, equal batch shapes, no ``extra``); returns None otherwise, and
     the caller prepares them (:mod:`pyaoa._args`).  ``batch`` a tuple:
-    arrays as :func:`solve` takes them, the outputs shaped ``batch``.
+    arrays as :func:`solve` takes them, the outputs shaped ``batch``.  A
+    direction twin (``msd_ls_dir``, ...) takes the directions ``(..., M,
+    3)`` as both ``az`` and ``el``, on both paths.
 
     ``on_error`` and ``workers`` as the public functions take them (checked
     here, by :mod:`pyaoa._args` where not the common value).  Returns the
@@ -578,13 +633,13 @@ def estimate(str name, pos, az, el, count=0, extra=None, workers=1,
     cdef cnp.npy_intp bdims[cnp.NPY_MAXDIMS]
     cdef cnp.npy_intp *bd = bdims
     if batch is None:
-        typ = 0 if extra is not None else _fast_kind(pos, az, el)
+        typ = 0 if extra is not None else _fast_kind(pos, az, el, sp.bw)
         if typ == 0:
             return None
         nb = cnp.PyArray_NDIM(<cnp.ndarray>pos) - 2
         bd = cnp.PyArray_DIMS(<cnp.ndarray>pos)
     else:
-        typ = _checked_kind(pos, az, el, extra, sp.width)
+        typ = _checked_kind(pos, az, el, extra, sp.width, sp.bw)
         nb = len(batch)
         if nb > cnp.NPY_MAXDIMS:
             raise ValueError(f"too many batch dimensions: {batch}")
