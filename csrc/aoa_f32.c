@@ -20,10 +20,12 @@
 #define CIS_RESULT aoa_cis_result_f32
 #define WLS_RESULT aoa_msd_wls_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
+#define NORMAL_MIN 0x1p-126f /* smallest normal number, FLT_MIN */
 
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
+#include "dir.template.c"
 
 #include "params_undef.h"
 

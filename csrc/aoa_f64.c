@@ -20,10 +20,12 @@
 #define CIS_RESULT aoa_cis_result_f64
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
+#define NORMAL_MIN AOA_EXACT_F64(0x1p-1022) /* smallest normal number, DBL_MIN */
 
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
+#include "dir.template.c"
 
 #include "params_undef.h"
 

@@ -43,6 +43,8 @@ py.install_sources(
     '_result.py',
     '_status.py',
     '_status_table.py',
+    '_core.pyi',
+    'py.typed',
     'cli.py',
     'cli_locate.py',
     version_py,
@@ -53,6 +55,7 @@ py.install_sources(
 py.install_sources(
   [
     'reference/__init__.py',
+    'reference/_dir.py',
     'reference/_msd.py',
     'reference/_planes.py',
     'reference/_precision.py',

@@ -5,14 +5,19 @@
 #     symbol allow-list, golden vectors.
 #  2. pip-installs pyaoa (the Cython extension) into the current Python and
 #     runs pytest against the INSTALLED package, from outside the source tree.
-#  3. The Cortex-M4F firmware example under QEMU, checked against the golden
+#  3. The sdist (tests/sdist_check.sh): its metadata, the firmware example
+#     built from it, and pip install from it into a fresh venv.
+#  4. The Cortex-M4F firmware example under QEMU, checked against the golden
 #     vectors (skipped with a message if the ARM toolchain or QEMU is
 #     missing, except under CI=true where that is a failure).
-#  4. The integration consumers (tests/consumers/run_consumers.sh): CMake
+#  5. The integration consumers (tests/consumers/run_consumers.sh): CMake
 #     add_subdirectory and installed package, aoa3d.mk, pkg-config, the M4F
 #     CMake cross-build (no vfma); the host ones run the golden vectors (skipped
 #     with a message if cmake is missing, except under CI=true).
-#  5. Hardening: cppcheck + clang-tidy on the core, the C tests under
+#  6. The target matrix (firmware_example/run_matrix.py): the golden vectors
+#     on Cortex-M3 (soft float), M4F, M7 (double FPU), M33 and M55 under
+#     QEMU, and on the host with gcc and clang at several -O levels.
+#  7. Hardening: cppcheck + clang-tidy on the core, the C tests under
 #     ASan+UBSan and under valgrind, a bounded libFuzzer run of every entry
 #     point (each skipped with a message if its tool is missing, except
 #     under CI=true).
@@ -24,6 +29,35 @@ ROOT=$PWD
 PY=${PYTHON:-python3}
 
 step() { printf '\n=== %s ===\n' "$*"; }
+
+# Preflight: every tool the steps below need, checked before any of them
+# runs, so that a fresh environment gets one line saying what is missing
+# and how to install it (exit 2), never a traceback half-way through.
+preflight() {
+  local fix="$PY -m pip install -r .ci/requirements.txt" missing=() tool
+  if ! command -v "$PY" >/dev/null 2>&1; then
+    echo "tests/run_all.sh: missing: $PY (set PYTHON=/path/to/python)"
+    exit 2
+  fi
+  # Python packages (tests/preflight.py prints the missing ones).
+  local out
+  if ! out=$("$PY" tests/preflight.py 2>/dev/null); then
+    echo "tests/run_all.sh: $PY cannot run tests/preflight.py (need Python >= 3.9; set PYTHON=...)"
+    exit 2
+  fi
+  read -r -a missing <<<"$out"
+  # Tools pip installed next to that Python (meson, ninja in a venv that
+  # is not activated) count as installed.
+  PATH="$("$PY" -c 'import sysconfig; print(sysconfig.get_path("scripts"))'):$PATH"
+  for tool in meson ninja; do
+    command -v "$tool" >/dev/null 2>&1 || missing+=("$tool")
+  done
+  if [ "${#missing[@]}" -ne 0 ]; then
+    echo "tests/run_all.sh: missing: ${missing[*]}; install with: $fix"
+    exit 2
+  fi
+}
+preflight
 
 step "C core and C tests (meson)"
 if [ -f build/native/build.ninja ]; then
@@ -42,11 +76,17 @@ cd "$(mktemp -d)"
 "$PY" -m pytest "$ROOT/tests/python" -q -p no:cacheprovider
 cd "$ROOT"
 
+step "Source distribution: metadata, firmware example and install from the sdist"
+PYTHON="$PY" bash tests/sdist_check.sh
+
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
 
 step "Integration paths: CMake, Make, pkg-config consumers + golden vectors"
 bash tests/consumers/run_consumers.sh
+
+step "Target matrix: golden vectors on Cortex-M3/M4F/M7/M33/M55 (QEMU), host gcc + clang"
+"$PY" firmware_example/run_matrix.py
 
 step "Hardening: static analysis, sanitizers + valgrind, bounded fuzzing"
 bash tests/hardening.sh

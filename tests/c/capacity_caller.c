@@ -27,6 +27,7 @@ size_t caller_max_uavs(void)
         static const T pos[3][3] = {{0, 0, 0}, {10, 0, 0}, {0, 10, 5}};     \
         static const T az[3] = {(T)0.7, (T)2.1, (T)-1.2};                   \
         static const T el[3] = {(T)0.1, (T)0.3, (T)-0.2};                   \
+        static const T dir[3][3] = {{1, 2, 0}, {-1, 1, 1}, {0, -1, 2}};     \
         T p[3];                                                             \
         aoa_cis_result_##P c;                                               \
         aoa_msd_wls_result_##P w;                                           \
@@ -48,6 +49,11 @@ size_t caller_max_uavs(void)
         r->msd_wls = aoa_msd_wls_##P(pos, az, el, 3u, 1u, NULL, s, &w);     \
         r->outputs_nan = r->outputs_nan && isnan(c.radius) &&               \
                          isnan(w.sigma2);                                   \
+        r->add_dir = aoa_add_dir_##P(s, pos[0], dir[0]);                    \
+        r->cis_dir = aoa_cis_dir_##P(pos, dir, 3u, 3u, NULL, s, &c);        \
+        r->msd_wls_dir = aoa_msd_wls_dir_##P(pos, dir, 3u, 1u, NULL, s, &w); \
+        r->outputs_nan = r->outputs_nan && isnan(c.position[1]) &&          \
+                         isnan(w.position[1]);                              \
         free(s);                                                            \
     }
 

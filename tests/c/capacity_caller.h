@@ -9,6 +9,7 @@
 typedef struct {
     int reset, add, solve_msd_ls, solve_cis, solve_msd_wls; /* statuses */
     int cis, msd_wls;         /* one-shot forms, the same state as work */
+    int add_dir, cis_dir, msd_wls_dir; /* the direction-vector forms */
     int outputs_nan;          /* every output of the failed calls is NaN */
     size_t state_size;        /* the caller's sizeof(aoa_state_*) */
 } caller_result;

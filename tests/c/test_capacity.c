@@ -2,8 +2,8 @@
 /*
  * The state's capacity check (run under ASan by tests/sanitize.sh):
  *  - a caller compiled with another AOA_MAX_UAVS (capacity_caller.c, 8)
- *    gets AOA_ERR_CAPACITY from reset and from the one-shot forms, then
- *    AOA_ERR_STATE from every call on that state, with NaN outputs and no
+ *    gets AOA_ERR_CAPACITY from reset and from the one-shot forms (angles
+ *    and directions), then AOA_ERR_STATE from every call on that state, with NaN outputs and no
  *    access past its smaller struct;
  *  - aoa_init_* refuses a capacity or a size other than the library's;
  *  - a state that was never reset, or whose magic, capacity or m was
@@ -28,6 +28,9 @@ static void check_caller(const caller_result *r, size_t lib_size)
     CHECK(r->solve_msd_wls == AOA_ERR_STATE);
     CHECK(r->cis == AOA_ERR_CAPACITY);
     CHECK(r->msd_wls == AOA_ERR_CAPACITY);
+    CHECK(r->add_dir == AOA_ERR_STATE);
+    CHECK(r->cis_dir == AOA_ERR_CAPACITY);
+    CHECK(r->msd_wls_dir == AOA_ERR_CAPACITY);
     CHECK(r->outputs_nan);
 }
 
@@ -39,6 +42,7 @@ static void check_caller(const caller_result *r, size_t lib_size)
         static const T pos[3][3] = {{0, 0, 0}, {10, 0, 0}, {0, 10, 5}};     \
         static const T az[3] = {(T)0.7, (T)2.1, (T)-1.2};                   \
         static const T el[3] = {(T)0.1, (T)0.3, (T)-0.2};                   \
+        static const T dir[3][3] = {{1, 2, 0}, {-1, 1, 1}, {0, -1, 2}};     \
         aoa_state_##P *s = (aoa_state_##P *)malloc(sizeof *s);              \
         T p[3];                                                             \
         aoa_cis_result_##P c;                                               \
@@ -63,6 +67,7 @@ static void check_caller(const caller_result *r, size_t lib_size)
             if (kind == 4) memset(s, 0x5a, sizeof *s); /* never reset */    \
             CHECK_MSG(aoa_add_##P(s, pos[0], az[0], el[0]) == AOA_ERR_STATE, \
                       "corruption %d", kind);                               \
+            CHECK(aoa_add_dir_##P(s, pos[0], dir[0]) == AOA_ERR_STATE);     \
             CHECK(aoa_solve_msd_ls_##P(s, p) == AOA_ERR_STATE);             \
             CHECK(aoa_solve_cis_##P(s, 5u, NULL, &c) == AOA_ERR_STATE);     \
             CHECK(aoa_solve_msd_wls_##P(s, 2u, NULL, &w) == AOA_ERR_STATE); \
@@ -71,6 +76,9 @@ static void check_caller(const caller_result *r, size_t lib_size)
         }                                                                   \
         /* A one-shot form sets its work state up whatever it held. */      \
         CHECK(aoa_cis_##P(pos, az, el, 3u, 3u, NULL, s, &c) == AOA_OK);     \
+        CHECK(s->m == 3u);                                                  \
+        memset(s, 0x5a, sizeof *s);                                         \
+        CHECK(aoa_msd_wls_dir_##P(pos, dir, 3u, 1u, NULL, s, &w) == AOA_OK); \
         CHECK(s->m == 3u);                                                  \
         free(s);                                                            \
     }

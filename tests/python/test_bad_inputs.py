@@ -27,6 +27,7 @@ repository, against the installed package::
 
 from __future__ import annotations
 
+import math
 import re
 import sys
 from dataclasses import dataclass
@@ -37,6 +38,7 @@ import numpy as np
 # Pure Python: importable without the extension (for --table).
 from pyaoa._status import (
     ERR_DEGENERATE,
+    ERR_DIRECTION,
     ERR_ILL_CONDITIONED,
     ERR_ITERATIONS,
     ERR_NONFINITE,
@@ -161,6 +163,29 @@ TABLE = [
         "`AOAError` naming the status and the batch index",
         note=" (squared ranges of 0 in the type: as if the estimate were on "
         "every UAV)"),
+    Row("tiny_scene_covariance",
+        "coordinates ~1e-21 and ~1e-19 (float32) / ~1e-160 and ~1e-155 "
+        "(float64), bearings with 1e-3 rad of noise: the squared ranges "
+        "are still > 0, but MSD-WLS's covariance (~ sigma^2 x range^2) "
+        "underflows: to 0 (sigma2 = 0) or to subnormal numbers",
+        {"msd_ls": OK, "cis": OK, "msd_wls": ERR_DEGENERATE},
+        "MSD-LS, CIS: no error (the source within rounding); MSD-WLS: "
+        "`AOAError` naming `AOA_ERR_DEGENERATE` and the batch index",
+        note=" (MSD-WLS, P = 0, 1, 2: a variance below the smallest normal "
+        "number of the type, 0 included; with sigma given the smaller "
+        "scene is `AOA_ERR_ILL_CONDITIONED` earlier: its weights are "
+        "subnormal)"),
+    Row("nearly_collinear_sandwich",
+        "MSD-WLS P = 0, 4 UAVs nearly on one line through the source (within "
+        "~7e-3 rad in float32, ~5e-5 rad in float64; cases the property "
+        "test found): rounding makes the sandwich covariance of the MSD-LS "
+        "point indefinite (smallest eigenvalue -6e-5 / -5e-9 of the "
+        "largest)",
+        ERR_ILL_CONDITIONED, _RAISES.format(name="AOA_ERR_ILL_CONDITIONED"),
+        estimators=("msd_wls",),
+        note=" (the covariance's correlation matrix minus 1e-5 (float) / "
+        "1e-10 (double) x I has no L D L^T with positive pivots; the same "
+        "UAVs give `AOA_OK` at P = 1)"),
     # ------------------------------------------------------------ options
     Row("count_above_limit",
         "CIS K = 1001 (`MAX_ITERATIONS + 1`), MSD-WLS P = 101 "
@@ -189,6 +214,26 @@ TABLE = [
         "`sigma` errors",
         {"msd_ls": ERR_RANGE, "cis": ERR_RANGE, "msd_wls": ERR_RANGE},
         _RAISES.format(name="AOA_ERR_RANGE")),
+    # ------------------------------------------------ direction vectors
+    Row("direction_zero",
+        "`directions=`: a zero vector (`[0, 0, 0]`, `[-0, 0, -0]`) for a UAV",
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+    Row("direction_nonfinite",
+        "`directions=`: NaN, +inf or -inf in a vector component",
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+    Row("direction_length",
+        "`directions=`: a squared length that underflows or overflows (|v| "
+        "= 0.5 sqrt(smallest normal), 2 sqrt(largest finite))",
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+    Row("direction_any_length",
+        "`directions=`: any other length (1e-3, 1e6, just normal squared "
+        "length), either sense, a vertical vector",
+        OK, "no error", note=" (accepted; the source within rounding)"),
+    Row("directions_shape",
+        "`directions=` of shape `(..., M, 2)`, `(M,)` or M mismatched; both "
+        "forms given (angles and `directions=`), or neither",
+        None, "`ValueError`: directions must have shape (..., M, 3) / "
+        "mismatched UAV count; `TypeError` for both or neither form"),
     # ------------------------------------------------------------ Python only
     Row("positions_shape",
         "positions of shape `(M, 2)`, `(M, 4)`, `(3,)`, `(M,)` or a scalar",
@@ -357,11 +402,20 @@ GOOD = SRC + np.array([[100.0, 0, 50], [0, 100, 60], [-100, 0, 80],
                        [0, -100, 40], [70, 70, 30]])
 
 
+# Python's math (the C library's atan2/hypot), not NumPy's: NumPy's own
+# float64 arctan2/hypot differ in the last bit between versions (1.26 vs
+# 2.x), and some rows depend on those bits (source_at_uav: whether the
+# MSD-LS start lands on the UAV exactly, DEGENERATE, or within rounding of
+# it, ILL_CONDITIONED).
+_atan2 = np.frompyfunc(math.atan2, 2, 1)
+_hypot = np.frompyfunc(math.hypot, 2, 1)
+
+
 def bearings(pos, src=SRC):
     """Exact bearings from the source to each UAV (float64)."""
     d = np.asarray(pos, np.float64) - np.asarray(src, np.float64)
-    az = np.arctan2(d[..., 1], d[..., 0])
-    el = np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1]))
+    az = _atan2(d[..., 1], d[..., 0]).astype(np.float64)
+    el = _atan2(d[..., 2], _hypot(d[..., 0], d[..., 1])).astype(np.float64)
     return az, el
 
 
@@ -394,12 +448,20 @@ class Case:
     (called for both implementations)."""
 
     pos: np.ndarray
-    az: np.ndarray
-    el: np.ndarray
+    az: Optional[np.ndarray]
+    el: Optional[np.ndarray]
     kw: dict
     bad: Optional[tuple] = (1,)
     check: Optional[Callable] = None
     what: str = ""
+    dirs: Optional[np.ndarray] = None  # instead of az, el: directions=
+
+    def run(self, fn, i=None, **kw):
+        """fn on the whole batch (i None) or on case i alone."""
+        sel = (lambda x: x) if i is None else (lambda x: x[i])
+        if self.dirs is not None:
+            return fn(sel(self.pos), directions=sel(self.dirs), **kw)
+        return fn(sel(self.pos), sel(self.az), sel(self.el), **kw)
 
 
 CASES: dict = {}   # row id -> builder(est, dt) -> list of Case
@@ -640,6 +702,63 @@ def _(est, dt):
                  check=near_source(SRC * scale, tol))]
 
 
+@case("tiny_scene_covariance")
+def _(est, dt):
+    az, el = bearings(GOOD)
+    az = az + 1e-3 * np.array([1.0, -0.5, 0.3, -1.2, 0.8])
+    el = el + 1e-3 * np.array([-0.7, 1.1, 0.4, -0.2, 0.9])
+    out = []
+    scales = {np.float32: (1e-21, 1e-19), np.float64: (1e-160, 1e-155)}[dt]
+    for k, scale in enumerate(scales):
+        pos = GOOD * (scale / 100.0)  # coordinates ~scale
+        kws = [default_kw(est, dt)]
+        if est == "msd_wls":
+            sigmas = (None, [1e-3, 1e-3]) if k else (None,)
+            kws = [{"passes": n, "sigma": sg} for n in (0, 1, 2)
+                   for sg in sigmas]
+        tol = {dt: 1e-2 * scale}
+        out += [Case(*pair(dt, pos, az, el), kw, what=f"{scale}, {kw}",
+                     check=None if est == "msd_wls"
+                     else near_source(SRC * (scale / 100.0), tol))
+                for kw in kws]
+    return out
+
+
+# Found by tests/python/test_wls_covariance.py (the "collinear" family);
+# float64 values (the float32 case's are floats exactly).
+NEARLY_COLLINEAR = {
+    np.float32: (
+        [[-406.9732360839844, 62.130470275878906, 310.3291015625],
+         [674.6680908203125, -94.80259704589844, -529.6875610351562],
+         [209.31124877929688, -27.286197662353516, -168.281494140625],
+         [564.7216186523438, -78.8551254272461, -444.2895812988281]],
+        [3.000835418701172, -0.1388787031173706, -0.14563702046871185,
+         -0.13984720408916473],
+        [0.6576046943664551, -0.6461896300315857, -0.6624556183815002,
+         -0.6504198312759399]),
+    np.float64: (
+        [[-170.53996644219768, -587.5821946559282, -606.713622772098],
+         [-168.9280083583854, -582.1879077818719, -601.116608899271],
+         [-62.19849757522131, -225.02911643045695, -230.53625783337316],
+         [-187.9486888479636, -645.8385299123702, -667.1591994497918]],
+        [-1.8612258943595743, -1.8611864290803775, -1.861179813889174,
+         -1.8611848051063786],
+        [-0.7824626631345581, -0.7824652070173473, -0.7824514369486443,
+         -0.7824553458303164]),
+}
+
+
+@case("nearly_collinear_sandwich")
+def _(est, dt):
+    pos, az, el = (np.asarray(x) for x in NEARLY_COLLINEAR[dt])
+    # one batch of the good 4-UAV scene and this one (pair() needs M = 5)
+    gp, ga, ge = cast(dt, GOOD[:4], *bearings(GOOD[:4]))
+    p, a, e = cast(dt, pos, az, el)
+    batch = np.stack([gp, p]), np.stack([ga, a]), np.stack([ge, e])
+    return [Case(*batch, kw, what=str(kw))
+            for kw in ({"passes": 0}, {"passes": 0, "sigma": [1e-3, 1e-3]})]
+
+
 @case("count_above_limit")
 def _(est, dt):
     kw = ({"iterations": pyaoa.MAX_ITERATIONS + 1} if est == "cis"
@@ -733,7 +852,7 @@ def _(est, dt):
 def run_status_case(row: Row, est: str, dt, c: Case):
     want = row.c_status if isinstance(row.c_status, int) else row.c_status[est]
     name = STATUS_NAMES[want]
-    n = c.az.shape[0]
+    n = c.pos.shape[0]
     bad = np.zeros(n, bool)
     bad[list(range(n)) if c.bad is None else list(c.bad)] = True
     expect = np.where(bad, want, OK).astype(np.int32)
@@ -742,7 +861,7 @@ def run_status_case(row: Row, est: str, dt, c: Case):
         where = f"{impl_name} {est} {np.dtype(dt).name} {c.what}"
         fn = getattr(impl, est)
         with np.errstate(all="ignore"):
-            r = fn(c.pos, c.az, c.el, **c.kw, on_error="nan")
+            r = c.run(fn, **c.kw, on_error="nan")
         got[impl_name] = r
         assert r.status.dtype == np.int32 and r.status.shape == (n,), where
         assert np.array_equal(r.status, expect), (
@@ -761,13 +880,13 @@ def run_status_case(row: Row, est: str, dt, c: Case):
         # on_error="raise"
         if want == OK:
             with np.errstate(all="ignore"):
-                r2 = fn(c.pos, c.az, c.el, **c.kw)
+                r2 = c.run(fn, **c.kw)
             for f in FIELDS[est] + ("status",):
                 assert same_bits(getattr(r2, f), getattr(r, f)), (where, f)
         else:
             first = (int(np.flatnonzero(bad)[0]),)
             with pytest.raises(AOAError) as ei, np.errstate(all="ignore"):
-                fn(c.pos, c.az, c.el, **c.kw, on_error="raise")
+                c.run(fn, **c.kw, on_error="raise")
             e = ei.value
             assert isinstance(e, ValueError)
             assert e.status == want and e.name == name, where
@@ -779,7 +898,7 @@ def run_status_case(row: Row, est: str, dt, c: Case):
             kw1 = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim == 2 else v)
                    for k, v in c.kw.items()}
             with pytest.raises(AOAError) as ei1, np.errstate(all="ignore"):
-                fn(c.pos[i], c.az[i], c.el[i], **kw1)
+                c.run(fn, i, **kw1)
             assert ei1.value.status == want and ei1.value.index is None
             assert "batch index" not in str(ei1.value)
     # the extension and the reference: the same status and the same bits
@@ -809,6 +928,97 @@ def call(est, pos, az, el, **kw):
     def f(impl):
         return getattr(impl, est)(pos, az, el, **kw)
     return f
+
+
+# ---------------------------------------------------------------- directions
+
+def unit(az, el):
+    """The direction vectors of angles (float64)."""
+    ce = np.cos(el)
+    return np.stack([ce * np.cos(az), ce * np.sin(az), np.sin(el)], -1)
+
+
+def dir_pair(dt, dirs, pos=GOOD):
+    """A batch of two cases with directions=: the good scene (index 0) and
+    the given vectors (index 1)."""
+    gp, _, _ = good(dt)
+    g = unit(*bearings(GOOD))
+    p, d, gd = cast(dt, pos, dirs, g)
+    return dict(pos=np.stack([gp, p]), az=None, el=None,
+                dirs=np.stack([gd, d]))
+
+
+def _dir_cases(est, dt, values, uavs=(0, 3), check=None):
+    out = []
+    for v in values:
+        for uav in uavs:
+            d = unit(*bearings(GOOD))
+            d[uav] = v(dt) if callable(v) else v
+            out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                            check=check, what=f"dir[{uav}] = {d[uav]}"))
+    return out
+
+
+@case("direction_zero")
+def _(est, dt):
+    return _dir_cases(est, dt, ([0.0, 0.0, 0.0], [-0.0, 0.0, -0.0]))
+
+
+@case("direction_nonfinite")
+def _(est, dt):
+    return _dir_cases(est, dt, [[v if k == j else 0.5 for k in range(3)]
+                                for v in (np.nan, np.inf, -np.inf)
+                                for j in (0, 2)])
+
+
+def _length(rel, limit):
+    return lambda dt: (np.array([0.6, 0.0, 0.8])
+                       * rel * np.sqrt(getattr(np.finfo(dt), limit)))
+
+
+@case("direction_length")
+def _(est, dt):
+    return _dir_cases(est, dt, (_length(0.5, "tiny"), _length(2.0, "max")))
+
+
+@case("direction_any_length")
+def _(est, dt):
+    out = []
+    g = unit(*bearings(GOOD))
+    for what, d in (("scaled 1e-3, 1e6", g * np.array([1e-3, 1e6, 1, -2, 3])[:, None]),
+                    ("toward the source", SRC - GOOD)):
+        out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                        check=near_source(), what=what))
+    d = g.copy()  # just-normal squared length, at UAV 1
+    d[1] = d[1] * 1.5 * np.sqrt(np.finfo(dt).tiny)
+    out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
+                    check=near_source(), what="|v| = 1.5 sqrt(tiny)"))
+    above = GOOD.copy()  # UAV 2 straight above the source
+    above[2, :2] = SRC[:2]
+    d = unit(*bearings(above))
+    d[2] = [0.0, -0.0, 5.0]
+    out.append(Case(**dir_pair(dt, d, above), kw=default_kw(est, dt),
+                    check=near_source(tol={np.float32: 0.1,
+                                           np.float64: 1e-8}),
+                    what="vertical"))
+    return out
+
+
+@check("directions_shape")
+def _(est, dt):
+    p, a, e = good(dt)
+    d = cast(dt, unit(a, e))[0]
+    for bad in (d[:, :2], d[:, 0], d[:4], np.concatenate([d, d[:1]])):
+        both_raise(ValueError,
+                   lambda impl: getattr(impl, est)(p, directions=bad),
+                   match="directions must have shape|mismatched UAV count")
+    both_raise(TypeError,
+               lambda impl: getattr(impl, est)(p, a, e, directions=d),
+               match="not both")
+    both_raise(TypeError, lambda impl: getattr(impl, est)(p),
+               match="or as directions=")
+    both_raise(TypeError, lambda impl: getattr(impl, est)(p, a),
+               match="or as directions=")
 
 
 # ---------------------------------------------------------------- Python-only checks
