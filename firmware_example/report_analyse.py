@@ -151,7 +151,7 @@ def stack_depths(link, roots):
 def stack_facts(link, present):
     roots = [s for p in PRECISIONS
              for s in [x for e in present for x in e.symbols(p)]
-             + [f"aoa_{x}_{p}" for x in ("add", "reset", "sincos")]]
+             + [f"aoa_{x}_{p}" for x in INCREMENTAL + ("sincos",)]]
     per_entry, estimated = stack_depths(link, [r for r in roots if r in link.sizes])
     per_est = {}
     for p in PRECISIONS:

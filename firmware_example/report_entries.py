@@ -34,9 +34,12 @@ class Entry:
     split_count: int = 0        # the count whose per-function split is reported
     base: bool = False          # MSD-LS / CIS: code split among them ("only" / shared)
     has_solve_symbol: bool = True       # aoa_solve_<name>_<p> exists
+    sized: bool = False         # the one-shot is a header macro passing the
+                                # caller's capacity to aoa_<name>_sized_<p>
 
     def oneshot(self, prec: str) -> str:
-        return f"aoa_{self.name}_{prec}"
+        """The one-shot's symbol (what the macro of aoa3d.h calls)."""
+        return f"aoa_{self.name}{'_sized' if self.sized else ''}_{prec}"
 
     def solve(self, prec: str) -> Optional[str]:
         return f"aoa_solve_{self.name}_{prec}" if self.has_solve_symbol else None
@@ -54,9 +57,9 @@ class Entry:
 ENTRIES: Tuple[Entry, ...] = (
     Entry("msd_ls", "MSD-LS", "msd_oneshot", "solve_msd_ls", base=True),
     Entry("cis", "CIS", "cis_oneshot", "solve_cis", count="K", counts=(1, 3, 5),
-          split_count=3, base=True),
+          split_count=3, base=True, sized=True),
     Entry("msd_wls", "MSD-WLS", "wls_oneshot", "solve_msd_wls", count="P",
-          counts=(0, 1, 2), split_count=1),
+          counts=(0, 1, 2), split_count=1, sized=True),
     # Direction-vector input: measured once aoa_msd_ls_dir_f32 exists and
     # bench_main.c has a "msd_dir_oneshot" window; the state form reuses
     # aoa_solve_msd_ls, so there is no solve symbol of its own.
@@ -64,7 +67,8 @@ ENTRIES: Tuple[Entry, ...] = (
           has_solve_symbol=False),
 )
 ENTRY = {e.name: e for e in ENTRIES}
-INCREMENTAL = ("reset", "add")          # aoa_reset_<p>, aoa_add_<p>
+# aoa_init_<p> (what the aoa_reset_<p> macro calls), aoa_add_<p>
+INCREMENTAL = ("init", "add")
 
 
 # ------------------------------------------------------------- budgets --

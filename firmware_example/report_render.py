@@ -137,7 +137,10 @@ def stack_table(r):
             if sym("f32") is not None and sym("f32") in pe:
                 rows.append([f"`{sym('f32')[:-4]}`", pe[sym("f32")]["bytes"],
                              painted.get(win, "-"), pe[sym("f64")]["bytes"]])
-    for name, win in (("add", "reset_add"), ("reset", None)):
+    # aoa_reset_* is a macro for aoa_init_* (facts measured before that
+    # change name aoa_reset_*)
+    reset = "init" if "aoa_init_f32" in pe else "reset"
+    for name, win in (("add", "reset_add"), (reset, None)):
         rows.append([f"`aoa_{name}`", pe[f"aoa_{name}_f32"]["bytes"],
                      painted.get(win, "-") if win else "-", pe[f"aoa_{name}_f64"]["bytes"]])
     return md.table(["entry point", "f32", "f32 painted", "f64 (incl. libgcc soft-float)"],

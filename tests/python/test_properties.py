@@ -7,7 +7,9 @@
     the largest coordinate, since the core rounds positions relative to the
     first UAV).  Only cases near the core's conditioning threshold may fail
     (``AOA_ERR_ILL_CONDITIONED``); a failure of a well-conditioned case, or
-    an inaccurate success, fails the test;
+    an inaccurate success, fails the test (an MSD-WLS fit so exact that its
+    estimated sigma2 is 0, ``AOA_ERR_DEGENERATE``, runs again with sigma
+    given);
 (b) translating every position translates the estimate;
 (c) rotating the scene about z (positions rotated, azimuths shifted and
     wrapped) rotates the estimate;
@@ -203,6 +205,12 @@ def test_noiseless_recovery(dtype, data):
         k = kappa(est, az64, el64, p)
         r = getattr(pyaoa, est)(p, az, el, **KW[est], on_error="nan")
         what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} L={L:.3g}"
+        if est == "msd_wls" and r.status == pyaoa.ERR_DEGENERATE:
+            # noiseless: the residuals may be exactly 0, so the estimated
+            # sigma2 = 0 and the covariance underflows (AOA_ERR_DEGENERATE
+            # by the header); with the noise sigma given the case must pass
+            r = pyaoa.msd_wls(p, az, el, **KW[est], sigma=1e-3, on_error="nan")
+            what += " (sigma given)"
         if r.status != 0:
             allowed_failure(int(r.status), 1 / k, dtype, what)
             event(f"{est}: ill-conditioned near the threshold")
