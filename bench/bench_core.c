@@ -182,52 +182,39 @@ static void make_f32(void)
 
 enum method { MSD, CIS, WLS };
 
-/* Solve cases start .. start + n - 1, one core call each. */
+/* Solve cases start .. start + n - 1, one core call each, in one
+ * precision: written once, instantiated for float (S f32, the g_*32
+ * arrays) and double (S f64, the g_*64 arrays). */
+#define DEFINE_SOLVE_RANGE(T, S, B)                                         \
+    static void solve_range_##S(enum method meth, size_t start, size_t n)  \
+    {                                                                       \
+        size_t i, m = g_m;                                                  \
+        for (i = start; i < start + n; ++i) {                               \
+            const vec3_##S *pos = (const vec3_##S *)&g_pos##B[i * m];       \
+            const T *az = &g_az##B[i * m], *el = &g_el##B[i * m];           \
+            T *out = &g_out##B[3u * i];                                     \
+            if (meth == MSD) {                                              \
+                g_status[i] = (int)aoa_msd_ls_##S(pos, az, el, m, out);     \
+            } else if (meth == CIS) {                                       \
+                aoa_cis_result_##S res;                                     \
+                g_status[i] = (int)aoa_cis_##S(pos, az, el, m, g_iterations, \
+                                               NULL, &g_work##B, &res);     \
+                memcpy(out, res.position, sizeof res.position);             \
+            } else {                                                        \
+                aoa_msd_wls_result_##S res;                                 \
+                g_status[i] = (int)aoa_msd_wls_##S(pos, az, el, m, g_passes, \
+                                                   NULL, &g_work##B, &res); \
+                memcpy(out, res.position, sizeof res.position);             \
+            }                                                               \
+        }                                                                   \
+    }
+
+DEFINE_SOLVE_RANGE(float, f32, 32)
+DEFINE_SOLVE_RANGE(double, f64, 64)
+
 static void solve_range(enum method meth, int f32, size_t start, size_t n)
 {
-    size_t i, m = g_m;
-    for (i = start; i < start + n; ++i) {
-        size_t o = i * m;
-        if (f32) {
-            float *out = &g_out32[3u * i];
-            if (meth == MSD) {
-                g_status[i] = (int)aoa_msd_ls_f32(
-                    (const vec3_f32 *)&g_pos32[o], &g_az32[o], &g_el32[o], m,
-                    out);
-            } else if (meth == CIS) {
-                aoa_cis_result_f32 res;
-                g_status[i] = (int)aoa_cis_f32(
-                    (const vec3_f32 *)&g_pos32[o], &g_az32[o], &g_el32[o], m,
-                    g_iterations, NULL, &g_work32, &res);
-                memcpy(out, res.position, sizeof res.position);
-            } else {
-                aoa_msd_wls_result_f32 res;
-                g_status[i] = (int)aoa_msd_wls_f32(
-                    (const vec3_f32 *)&g_pos32[o], &g_az32[o], &g_el32[o], m,
-                    g_passes, NULL, &g_work32, &res);
-                memcpy(out, res.position, sizeof res.position);
-            }
-        } else {
-            double *out = &g_out64[3u * i];
-            if (meth == MSD) {
-                g_status[i] = (int)aoa_msd_ls_f64(
-                    (const vec3_f64 *)&g_pos64[o], &g_az64[o], &g_el64[o], m,
-                    out);
-            } else if (meth == CIS) {
-                aoa_cis_result_f64 res;
-                g_status[i] = (int)aoa_cis_f64(
-                    (const vec3_f64 *)&g_pos64[o], &g_az64[o], &g_el64[o], m,
-                    g_iterations, NULL, &g_work64, &res);
-                memcpy(out, res.position, sizeof res.position);
-            } else {
-                aoa_msd_wls_result_f64 res;
-                g_status[i] = (int)aoa_msd_wls_f64(
-                    (const vec3_f64 *)&g_pos64[o], &g_az64[o], &g_el64[o], m,
-                    g_passes, NULL, &g_work64, &res);
-                memcpy(out, res.position, sizeof res.position);
-            }
-        }
-    }
+    (f32 ? solve_range_f32 : solve_range_f64)(meth, start, n);
 }
 
 /* One pass: `inner` batches of n cases.  Each batch takes the next n cases

@@ -8,13 +8,12 @@
  * AOA_ERR_DIRECTION where the twin has AOA_ERR_RANGE.
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after the
- * estimator templates, whose static solves it calls.  Needs T, SFX, STATE,
- * CIS_RESULT, WLS_RESULT from the instantiating file.  Defines no macro of
- * its own.
+ * estimator templates, whose static solves it calls.  Needs T, SFX, STATE
+ * from the instantiating file (the result types it names by SFX, as the
+ * header does).  Its one macro, DIR_SIZED, is undefined at the end.
  */
-#if !defined(T) || !defined(SFX) || !defined(STATE) ||                     \
-    !defined(CIS_RESULT) || !defined(WLS_RESULT)
-#error "dir.template.c needs T, SFX, STATE, CIS_RESULT and WLS_RESULT"
+#if !defined(T) || !defined(SFX) || !defined(STATE)
+#error "dir.template.c needs T, SFX and STATE"
 #endif
 
 #ifndef AOA_STATE_TEMPLATE_C
@@ -32,26 +31,26 @@ aoa_status SFX(aoa_msd_ls_dir)(const T pos[][3], const T dir[][3], size_t m,
     return SFX(msd_oneshot)(pos, NULL, NULL, dir, m, out);
 }
 
-/* capacity, size: the caller's AOA_MAX_UAVS and sizeof(STATE) (the
- * aoa_cis_dir_* / aoa_msd_wls_dir_* macros of aoa3d.h), as for aoa_init. */
-aoa_status SFX(aoa_cis_dir_sized)(const T pos[][3], const T dir[][3],
-                                  size_t m, unsigned iterations,
-                                  const T init[3], STATE *work,
-                                  CIS_RESULT *out, size_t capacity,
-                                  size_t size)
-{
-    return SFX(cis_solve)(
-        SFX(fill_state_dir)(pos, dir, m, work, out, capacity, size), work,
-        iterations, init, out);
-}
+/* aoa_cis_dir_sized and aoa_msd_wls_dir_sized, written once: the angle
+ * form's solve (cis_solve, wls_solve) from the state filled by the
+ * directions, into the estimator's result type aoa_<est>_result.  count
+ * names its count option (iterations, passes), arg[n] its extra input
+ * (init[3], sigma[2]), as in the header; capacity, size: the caller's
+ * AOA_MAX_UAVS and sizeof(STATE) (the aoa_cis_dir_* / aoa_msd_wls_dir_*
+ * macros of aoa3d.h), as for aoa_init. */
+#define DIR_SIZED(est, solve, count, arg, n)                                \
+    aoa_status SFX(aoa_##est##_dir_sized)(                                 \
+        const T pos[][3], const T dir[][3], size_t m,                       \
+        unsigned count, /* NOLINT(bugprone-macro-parentheses): a name */    \
+        const T arg[n], STATE *work, SFX(aoa_##est##_result) *out,          \
+        size_t capacity, size_t size)                                       \
+    {                                                                       \
+        return SFX(solve)(                                                  \
+            SFX(fill_state_dir)(pos, dir, m, work, out, capacity, size),    \
+            work, count, arg, out);                                         \
+    }
 
-aoa_status SFX(aoa_msd_wls_dir_sized)(const T pos[][3], const T dir[][3],
-                                      size_t m, unsigned passes,
-                                      const T sigma[2], STATE *work,
-                                      WLS_RESULT *out, size_t capacity,
-                                      size_t size)
-{
-    return SFX(wls_solve)(
-        SFX(fill_state_dir)(pos, dir, m, work, out, capacity, size), work,
-        passes, sigma, out);
-}
+DIR_SIZED(cis, cis_solve, iterations, init, 3)
+DIR_SIZED(msd_wls, wls_solve, passes, sigma, 2)
+
+#undef DIR_SIZED

@@ -4,74 +4,48 @@ script (the tests check that this file is up to date)."""
 
 from enum import IntEnum
 
-
-class Status(IntEnum):
-    """The codes as an IntEnum (members compare equal to the ints)."""
-
-    OK = 0
-    ERR_NULL = -1
-    ERR_TOO_FEW = -2
-    ERR_TOO_MANY = -3
-    ERR_NONFINITE = -4
-    ERR_RANGE = -5
-    ERR_ILL_CONDITIONED = -6
-    ERR_ITERATIONS = -7
-    ERR_OVERFLOW = -8
-    ERR_DEGENERATE = -9
-    ERR_SIGMA = -10
-    ERR_DIRECTION = -11
-    ERR_CAPACITY = -12
-    ERR_STATE = -13
-
+#: The codes as an IntEnum (members compare equal to the ints).
+Status = IntEnum("Status", [
+    ('OK', 0),
+    ('ERR_NULL', -1),
+    ('ERR_TOO_FEW', -2),
+    ('ERR_TOO_MANY', -3),
+    ('ERR_NONFINITE', -4),
+    ('ERR_RANGE', -5),
+    ('ERR_ILL_CONDITIONED', -6),
+    ('ERR_ITERATIONS', -7),
+    ('ERR_OVERFLOW', -8),
+    ('ERR_DEGENERATE', -9),
+    ('ERR_SIGMA', -10),
+    ('ERR_DIRECTION', -11),
+    ('ERR_CAPACITY', -12),
+    ('ERR_STATE', -13),
+], module=__name__)
 
 # The same codes as plain ints (pyaoa.OK, pyaoa.ERR_*, as before the enum)
-OK = int(Status.OK)
-ERR_NULL = int(Status.ERR_NULL)
-ERR_TOO_FEW = int(Status.ERR_TOO_FEW)
-ERR_TOO_MANY = int(Status.ERR_TOO_MANY)
-ERR_NONFINITE = int(Status.ERR_NONFINITE)
-ERR_RANGE = int(Status.ERR_RANGE)
-ERR_ILL_CONDITIONED = int(Status.ERR_ILL_CONDITIONED)
-ERR_ITERATIONS = int(Status.ERR_ITERATIONS)
-ERR_OVERFLOW = int(Status.ERR_OVERFLOW)
-ERR_DEGENERATE = int(Status.ERR_DEGENERATE)
-ERR_SIGMA = int(Status.ERR_SIGMA)
-ERR_DIRECTION = int(Status.ERR_DIRECTION)
-ERR_CAPACITY = int(Status.ERR_CAPACITY)
-ERR_STATE = int(Status.ERR_STATE)
+(OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
+ ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE, ERR_SIGMA,
+ ERR_DIRECTION, ERR_CAPACITY, ERR_STATE) = (int(s) for s in Status)
 
 #: code -> name, as ``aoa_status_name`` spells it
-STATUS_NAMES = {
-    OK: 'AOA_OK',
-    ERR_NULL: 'AOA_ERR_NULL',
-    ERR_TOO_FEW: 'AOA_ERR_TOO_FEW',
-    ERR_TOO_MANY: 'AOA_ERR_TOO_MANY',
-    ERR_NONFINITE: 'AOA_ERR_NONFINITE',
-    ERR_RANGE: 'AOA_ERR_RANGE',
-    ERR_ILL_CONDITIONED: 'AOA_ERR_ILL_CONDITIONED',
-    ERR_ITERATIONS: 'AOA_ERR_ITERATIONS',
-    ERR_OVERFLOW: 'AOA_ERR_OVERFLOW',
-    ERR_DEGENERATE: 'AOA_ERR_DEGENERATE',
-    ERR_SIGMA: 'AOA_ERR_SIGMA',
-    ERR_DIRECTION: 'AOA_ERR_DIRECTION',
-    ERR_CAPACITY: 'AOA_ERR_CAPACITY',
-    ERR_STATE: 'AOA_ERR_STATE',
+STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}
+
+_MEANINGS = {  # member name -> the header's text for the entry
+    'OK': 'success; outputs are finite',
+    'ERR_NULL': 'a required pointer (Python: array) is NULL or missing',
+    'ERR_TOO_FEW': 'fewer than 2 UAVs (AOA_MIN_UAVS)',
+    'ERR_TOO_MANY': 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
+    'ERR_NONFINITE': 'NaN or infinity in an input',
+    'ERR_RANGE': 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
+    'ERR_ILL_CONDITIONED': "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
+    'ERR_ITERATIONS': 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
+    'ERR_OVERFLOW': 'a result overflowed (coordinates too large for the precision)',
+    'ERR_DEGENERATE': "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
+    'ERR_SIGMA': 'a given noise sigma is not a finite positive number (MSD-WLS)',
+    'ERR_DIRECTION': 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
+    'ERR_CAPACITY': 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
+    'ERR_STATE': 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
 }
 
 #: code -> what it means (the header's text for the entry)
-STATUS_MEANINGS = {
-    OK: 'success; outputs are finite',
-    ERR_NULL: 'a required pointer (Python: array) is NULL or missing',
-    ERR_TOO_FEW: 'fewer than 2 UAVs (AOA_MIN_UAVS)',
-    ERR_TOO_MANY: 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
-    ERR_NONFINITE: 'NaN or infinity in an input',
-    ERR_RANGE: 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
-    ERR_ILL_CONDITIONED: "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
-    ERR_ITERATIONS: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
-    ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',
-    ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
-    ERR_SIGMA: 'a given noise sigma is not a finite positive number (MSD-WLS)',
-    ERR_DIRECTION: 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
-    ERR_CAPACITY: 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
-    ERR_STATE: 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
-}
+STATUS_MEANINGS = {int(Status[n]): t for n, t in _MEANINGS.items()}

@@ -33,51 +33,46 @@ class Prec:
             setattr(self, name, t(value))
 
 
+def _prec(t, inv_pio2, round_, pio2, sin, cos, rcond_min, angle_limit,
+          half_pi) -> Prec:
+    """One precision's constants from the C values: the hex literals
+    (``float.fromhex``: exact) ``INV_PIO2``, ``ROUND``, ``PIO2_1..3``, the
+    sincos coefficients ``S0..``, ``C0..`` in order, and those common to
+    both precisions or derived the same way in both."""
+    p = Prec(t, ZERO=0.0, ONE=1.0, TWO=2.0, THREE=3.0, HALF=0.5, NAN=np.nan,
+             INV_PIO2=float.fromhex(inv_pio2), ROUND=float.fromhex(round_),
+             RCOND_MIN=rcond_min, ANGLE_LIMIT=angle_limit, HALF_PI=half_pi,
+             MIN_COS2=1e-4,  # AOA_WLS_MIN_COS2_F32 / _F64
+             NORMAL_MIN=np.finfo(t).tiny,  # FLT_MIN / DBL_MIN
+             **{f"PIO2_{i}": float.fromhex(h) for i, h in enumerate(pio2, 1)},
+             **{f"S{i}": v for i, v in enumerate(sin)},
+             **{f"C{i}": v for i, v in enumerate(cos)})
+    # RCOND_MIN * RCOND_MIN is a product in the type in C (FLT_EVAL_METHOD 0).
+    p.RCOND_MIN2 = p.RCOND_MIN * p.RCOND_MIN
+    return p
+
+
 # Values exactly as written in csrc/sincos_consts.h, aoa_f32.c, aoa_f64.c,
 # aoa3d.h.  The sincos polynomial coefficients keep the sign they have in
 # the C source's POLY_SIN / POLY_COS (subtracted ones are stored positive).
-F32 = Prec(
-    np.float32,
-    ZERO=0.0, ONE=1.0, TWO=2.0, THREE=3.0, HALF=0.5,
-    INV_PIO2=float.fromhex("0x1.45f306p-1"),
-    ROUND=float.fromhex("0x1.8p23"),
-    PIO2_1=float.fromhex("0x1.921fbp0"),
-    PIO2_2=float.fromhex("0x1.5110bp-22"),
-    PIO2_3=float.fromhex("0x1.184698p-44"),
-    S0=-1.9515295891e-4, S1=8.3321608736e-3, S2=1.6666654611e-1,
-    C0=2.443315711809948e-5, C1=1.388731625493765e-3, C2=4.166664568298827e-2,
-    RCOND_MIN=1e-5,
-    ANGLE_LIMIT=6.28318548,
-    HALF_PI=1.57079637,
-    NAN=np.nan,
-)
-# RCOND_MIN * RCOND_MIN is a float product in C (FLT_EVAL_METHOD 0).
-F32.RCOND_MIN2 = F32.RCOND_MIN * F32.RCOND_MIN
-F32.MIN_COS2 = np.float32(1e-4)  # AOA_WLS_MIN_COS2_F32
-F32.NORMAL_MIN = np.finfo(np.float32).tiny  # FLT_MIN
-
-F64 = Prec(
-    np.float64,
-    ZERO=0.0, ONE=1.0, TWO=2.0, THREE=3.0, HALF=0.5,
-    INV_PIO2=float.fromhex("0x1.45f306dc9c883p-1"),
-    ROUND=float.fromhex("0x1.8p52"),
-    PIO2_1=float.fromhex("0x1.921fb54442d18p+0"),
-    PIO2_2=float.fromhex("0x1.1a62633145c00p-54"),
-    PIO2_3=float.fromhex("0x1.b839a252049c1p-104"),
-    S0=1.58962301576546568060e-10, S1=2.50507477628578072866e-8,
-    S2=2.75573136213857245213e-6, S3=1.98412698295895385996e-4,
-    S4=8.33333333332211858878e-3, S5=1.66666666666666307295e-1,
-    C0=-1.13585365213876817300e-11, C1=2.08757008419747316778e-9,
-    C2=2.75573141792967388112e-7, C3=2.48015872888517045348e-5,
-    C4=1.38888888888730564116e-3, C5=4.16666666666665929218e-2,
-    RCOND_MIN=1e-10,
-    ANGLE_LIMIT=6.283185307179586,
-    HALF_PI=1.5707963267948966,
-    NAN=np.nan,
-)
-F64.RCOND_MIN2 = F64.RCOND_MIN * F64.RCOND_MIN
-F64.MIN_COS2 = np.float64(1e-4)  # AOA_WLS_MIN_COS2_F64
-F64.NORMAL_MIN = np.finfo(np.float64).tiny  # DBL_MIN
+F32 = _prec(
+    np.float32, inv_pio2="0x1.45f306p-1", round_="0x1.8p23",
+    pio2=("0x1.921fbp0", "0x1.5110bp-22", "0x1.184698p-44"),
+    sin=(-1.9515295891e-4, 8.3321608736e-3, 1.6666654611e-1),
+    cos=(2.443315711809948e-5, 1.388731625493765e-3, 4.166664568298827e-2),
+    rcond_min=1e-5, angle_limit=6.28318548, half_pi=1.57079637)
+F64 = _prec(
+    np.float64, inv_pio2="0x1.45f306dc9c883p-1", round_="0x1.8p52",
+    pio2=("0x1.921fb54442d18p+0", "0x1.1a62633145c00p-54",
+          "0x1.b839a252049c1p-104"),
+    sin=(1.58962301576546568060e-10, 2.50507477628578072866e-8,
+         2.75573136213857245213e-6, 1.98412698295895385996e-4,
+         8.33333333332211858878e-3, 1.66666666666666307295e-1),
+    cos=(-1.13585365213876817300e-11, 2.08757008419747316778e-9,
+         2.75573141792967388112e-7, 2.48015872888517045348e-5,
+         1.38888888888730564116e-3, 4.16666666666665929218e-2),
+    rcond_min=1e-10, angle_limit=6.283185307179586,
+    half_pi=1.5707963267948966)
 
 # Bit patterns of the float32 constants as gcc rounds the C literals (a
 # decimal -> double -> float conversion could in principle round twice).
