@@ -7,25 +7,31 @@
 static int check_passed;
 static int check_failed;
 
+/* Counts one check; a failed one is reported as "FILE:LINE: CHECK failed:
+ * COND" with the line left open for the caller's message, and gives 0. */
+static int check_count(int ok, const char *file, int line, const char *cond)
+{
+    if (ok) {
+        ++check_passed;
+        return 1;
+    }
+    ++check_failed;
+    fprintf(stderr, "%s:%d: CHECK failed: %s", file, line, cond);
+    return 0;
+}
+
 #define CHECK(cond)                                                         \
     do {                                                                    \
-        if (cond) {                                                         \
-            ++check_passed;                                                 \
-        } else {                                                            \
-            ++check_failed;                                                 \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, \
-                    #cond);                                                 \
+        if (!check_count((cond) ? 1 : 0, __FILE__, __LINE__, #cond)) {      \
+            fputc('\n', stderr);                                            \
         }                                                                   \
     } while (0)
 
+/* The message (printf arguments) is evaluated only when the check fails. */
 #define CHECK_MSG(cond, ...)                                                \
     do {                                                                    \
-        if (cond) {                                                         \
-            ++check_passed;                                                 \
-        } else {                                                            \
-            ++check_failed;                                                 \
-            fprintf(stderr, "%s:%d: CHECK failed: %s: ", __FILE__, __LINE__, \
-                    #cond);                                                 \
+        if (!check_count((cond) ? 1 : 0, __FILE__, __LINE__, #cond)) {      \
+            fputs(": ", stderr);                                            \
             fprintf(stderr, __VA_ARGS__);                                   \
             fputc('\n', stderr);                                            \
         }                                                                   \

@@ -19,36 +19,34 @@ typedef struct {
     uint32_t guard[4];
 } SFX(outcis);
 
-static void SFX(arm3)(SFX(out3) *o)
+/* The guard words after an output buffer: set before a call, and still
+ * intact after it unless the call wrote past the output. */
+static void SFX(arm_guard)(uint32_t guard[4])
 {
     int k;
-    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
-    for (k = 0; k < 3; ++k) o->v[k] = LIT(12345.0);
+    for (k = 0; k < 4; ++k) guard[k] = GUARD_WORD;
 }
 
-static int SFX(guard3_ok)(const SFX(out3) *o)
+static int SFX(guard_ok)(const uint32_t guard[4])
 {
     int k;
     for (k = 0; k < 4; ++k) {
-        if (o->guard[k] != GUARD_WORD) return 0;
+        if (guard[k] != GUARD_WORD) return 0;
     }
     return 1;
+}
+
+static void SFX(arm3)(SFX(out3) *o)
+{
+    int k;
+    SFX(arm_guard)(o->guard);
+    for (k = 0; k < 3; ++k) o->v[k] = LIT(12345.0);
 }
 
 static void SFX(armcis)(SFX(outcis) *o)
 {
-    int k;
-    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
+    SFX(arm_guard)(o->guard);
     memset(&o->r, 0, sizeof o->r);
-}
-
-static int SFX(guardcis_ok)(const SFX(outcis) *o)
-{
-    int k;
-    for (k = 0; k < 4; ++k) {
-        if (o->guard[k] != GUARD_WORD) return 0;
-    }
-    return 1;
 }
 
 typedef struct {
@@ -58,18 +56,8 @@ typedef struct {
 
 static void SFX(armwls)(SFX(outwls) *o)
 {
-    int k;
-    for (k = 0; k < 4; ++k) o->guard[k] = GUARD_WORD;
+    SFX(arm_guard)(o->guard);
     memset(&o->r, 0, sizeof o->r);
-}
-
-static int SFX(guardwls_ok)(const SFX(outwls) *o)
-{
-    int k;
-    for (k = 0; k < 4; ++k) {
-        if (o->guard[k] != GUARD_WORD) return 0;
-    }
-    return 1;
 }
 
 static int SFX(wls_all_nan)(const WLS_RESULT *r)
@@ -93,6 +81,17 @@ static int SFX(cis_all_nan)(const CIS_RESULT *r)
     return SFX(all_nan3)(r->position) && r->radius != r->radius &&
            r->sigma2_paper != r->sigma2_paper && r->sigma2 != r->sigma2;
 }
+
+/* The call expr (its text: text) returns the error code and leaves the
+ * output out, armed by arm before it, all NaN (all_nan true) with its
+ * guard words intact.  Under the EXPECT_MSD, EXPECT_CIS, EXPECT_WLS of
+ * the tests. */
+#define EXPECT_FAIL(arm, out, all_nan, expr, text, code)                   \
+    do {                                                                   \
+        SFX(arm)(&out);                                                    \
+        CHECK_MSG((expr) == (code), "%s", text);                           \
+        CHECK((all_nan) && SFX(guard_ok)(out.guard));                      \
+    } while (0)
 
 /* A scene: m UAVs and noiseless bearings toward the source (computed in
  * long double, then rounded to T). */
@@ -172,7 +171,7 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
     CHECK_MSG(SFX(err)(o.v, s->src) <= tol * s->scale,
               "%s: msd error %g > %g", name, SFX(err)(o.v, s->src),
               tol * s->scale);
-    CHECK(SFX(guard3_ok)(&o));
+    CHECK(SFX(guard_ok)(o.guard));
 
     SFX(armcis)(&c);
     r = SFX(aoa_cis)((const T(*)[3])s->pos, s->az, s->el, s->m, 5u, NULL, &st,
@@ -180,7 +179,7 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
     CHECK_MSG(r == AOA_OK, "%s: cis status %d", name, (int)r);
     CHECK_MSG(SFX(err)(c.r.position, s->src) <= tol * s->scale,
               "%s: cis error %g", name, SFX(err)(c.r.position, s->src));
-    CHECK(SFX(guardcis_ok)(&c));
+    CHECK(SFX(guard_ok)(c.guard));
     CHECK(c.r.radius >= LIT(0.0) && c.r.sigma2 >= LIT(0.0));
 
     {
@@ -194,7 +193,7 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
             CHECK_MSG(SFX(err)(w.r.position, s->src) <= tol * s->scale,
                       "%s: wls P=%u error %g", name, passes,
                       SFX(err)(w.r.position, s->src));
-            CHECK(SFX(guardwls_ok)(&w));
+            CHECK(SFX(guard_ok)(w.guard));
             /* a covariance: positive diagonal */
             CHECK(w.r.covariance[0] >= LIT(0.0) &&
                   w.r.covariance[3] >= LIT(0.0) &&
@@ -216,7 +215,7 @@ static void SFX(test_recovery)(const char *name, SFX(scene) *s, double tol)
         CHECK(SFX(aoa_solve_msd_ls)(&st, o2.v) == AOA_OK);
         CHECK_MSG(memcmp(o.v, o2.v, sizeof o.v) == 0, "%s: incremental msd",
                   name);
-        CHECK(SFX(guard3_ok)(&o2));
+        CHECK(SFX(guard_ok)(o2.guard));
     }
 }
 
@@ -370,7 +369,7 @@ static void SFX(test_cis_k0)(void)
         CHECK(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 0u, NULL,
                            &st, &c.r) == AOA_OK);
         CHECK(memcmp(o.v, c.r.position, sizeof o.v) == 0);
-        CHECK(SFX(guard3_ok)(&o) && SFX(guardcis_ok)(&c));
+        CHECK(SFX(guard_ok)(o.guard) && SFX(guard_ok)(c.guard));
     }
 }
 
@@ -389,16 +388,19 @@ static void SFX(test_statuses)(void)
     SFX(cube_scene)(&s, 8, 50.0, zero, src);
 
 #define EXPECT_MSD(expr, code)                                             \
-    do {                                                                   \
-        SFX(arm3)(&o);                                                     \
-        CHECK_MSG((expr) == (code), "%s", #expr);                          \
-        CHECK(SFX(all_nan3)(o.v) && SFX(guard3_ok)(&o));                   \
-    } while (0)
+    EXPECT_FAIL(arm3, o, SFX(all_nan3)(o.v), expr, #expr, code)
 #define EXPECT_CIS(expr, code)                                             \
+    EXPECT_FAIL(armcis, c, SFX(cis_all_nan)(&c.r), expr, #expr, code)
+/* Both one-shots, MSD-LS and CIS (K = k, into the state st), on the
+ * scene sc fail with code. */
+#define EXPECT_ONESHOTS(sc, k, code)                                       \
     do {                                                                   \
-        SFX(armcis)(&c);                                                   \
-        CHECK_MSG((expr) == (code), "%s", #expr);                          \
-        CHECK(SFX(cis_all_nan)(&c.r) && SFX(guardcis_ok)(&c));             \
+        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])sc.pos, sc.az, sc.el,    \
+                                   sc.m, o.v),                             \
+                   code);                                                  \
+        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])sc.pos, sc.az, sc.el, sc.m, \
+                                k, NULL, &st, &c.r),                       \
+                   code);                                                  \
     } while (0)
 
     /* AOA_ERR_NULL: each pointer. */
@@ -484,12 +486,7 @@ static void SFX(test_statuses)(void)
 
         /* one-shot: a NaN in the third UAV */
         s.el[2] = nan;
-        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m,
-                                   o.v),
-                   AOA_ERR_NONFINITE);
-        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])s.pos, s.az, s.el, s.m, 2u,
-                                NULL, &st, &c.r),
-                   AOA_ERR_NONFINITE);
+        EXPECT_ONESHOTS(s, 2u, AOA_ERR_NONFINITE);
         SFX(bearings)(&s, 0);
         s.az[3] = LIT(7.0);
         EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])s.pos, s.az, s.el, s.m,
@@ -529,12 +526,7 @@ static void SFX(test_statuses)(void)
             d.pos[i][2] = LIT(3.0);
         }
         SFX(bearings)(&d, 0);
-        EXPECT_MSD(SFX(aoa_msd_ls)((const T(*)[3])d.pos, d.az, d.el, d.m,
-                                   o.v),
-                   AOA_ERR_ILL_CONDITIONED);
-        EXPECT_CIS(SFX(aoa_cis)((const T(*)[3])d.pos, d.az, d.el, d.m, 3u,
-                                NULL, &st, &c.r),
-                   AOA_ERR_ILL_CONDITIONED);
+        EXPECT_ONESHOTS(d, 3u, AOA_ERR_ILL_CONDITIONED);
         for (i = 0; i < d.m; ++i) { /* on the line through the source */
             d.pos[i][0] = (T)(10.0 - 4.0 * (double)(i + 1u));
             d.pos[i][1] = (T)(10.0 - 4.0 * (double)(i + 1u));
@@ -586,7 +578,7 @@ static void SFX(test_statuses)(void)
             SFX(armwls)(&w);
             CHECK(SFX(aoa_msd_wls)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
                                    NULL, &st, &w.r) == AOA_ERR_OVERFLOW);
-            CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));
+            CHECK(SFX(wls_all_nan)(&w.r) && SFX(guard_ok)(w.guard));
         }
     }
     {
@@ -614,10 +606,11 @@ static void SFX(test_statuses)(void)
         SFX(armwls)(&w);
         CHECK(SFX(aoa_msd_wls)((const T(*)[3])d.pos, d.az, d.el, d.m, 1u,
                                NULL, &st, &w.r) == AOA_ERR_DEGENERATE);
-        CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));
+        CHECK(SFX(wls_all_nan)(&w.r) && SFX(guard_ok)(w.guard));
     }
 #undef EXPECT_MSD
 #undef EXPECT_CIS
+#undef EXPECT_ONESHOTS
 }
 
 /* MSD-WLS: its own statuses, the weight cap, the covariance's scale. */
@@ -633,11 +626,7 @@ static void SFX(test_wls)(void)
     int k;
 
 #define EXPECT_WLS(expr, code)                                             \
-    do {                                                                   \
-        SFX(armwls)(&w);                                                   \
-        CHECK_MSG((expr) == (code), "%s", #expr);                          \
-        CHECK(SFX(wls_all_nan)(&w.r) && SFX(guardwls_ok)(&w));             \
-    } while (0)
+    EXPECT_FAIL(armwls, w, SFX(wls_all_nan)(&w.r), expr, #expr, code)
 
     SFX(cube_scene)(&sc, 10, 50.0, zero, src);
     for (k = 0; k < 3; ++k) sc.pos[0][k] = LIT(0.0); /* origin = UAV 0 */
@@ -679,7 +668,7 @@ static void SFX(test_wls)(void)
         SFX(armwls)(&w);
         CHECK(SFX(aoa_solve_msd_wls)(&st, 2u, sig, &w.r) == AOA_OK);
         CHECK(w.r.sigma2 > LIT(0.05) && w.r.sigma2 < LIT(20.0));
-        CHECK(SFX(guardwls_ok)(&w));
+        CHECK(SFX(guard_ok)(w.guard));
     }
 
     /* AOA_ERR_DEGENERATE: the estimate exactly on a UAV.  White-box: the
@@ -698,7 +687,7 @@ static void SFX(test_wls)(void)
     edited.rel[3][2] = o.v[2] + LIT(20.0);
     SFX(armwls)(&w);
     CHECK(SFX(aoa_solve_msd_wls)(&edited, 1u, NULL, &w.r) == AOA_OK);
-    CHECK(w.r.position[0] == w.r.position[0] && SFX(guardwls_ok)(&w));
+    CHECK(w.r.position[0] == w.r.position[0] && SFX(guard_ok)(w.guard));
 #undef EXPECT_WLS
 }
 
@@ -711,3 +700,5 @@ static void SFX(run_all)(void)
     SFX(test_cis_k0)();
     SFX(test_statuses)();
 }
+
+#undef EXPECT_FAIL

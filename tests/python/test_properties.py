@@ -80,6 +80,21 @@ def finite(lo, hi, width=64):
     return st.floats(lo, hi, allow_nan=False, allow_infinity=False, width=width)
 
 
+def cases(max_examples, *, each_estimator=False):
+    """A property test: ``data`` drawn by hypothesis, ``dtype`` both
+    precisions, and with ``each_estimator`` ``est`` every estimator."""
+    decos = [given(data=st.data()), settings(max_examples=max_examples),
+             pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])]
+    if each_estimator:
+        decos.append(pytest.mark.parametrize("est", EST))
+
+    def wrap(test):
+        for deco in decos:
+            test = deco(test)
+        return test
+    return wrap
+
+
 # ---------------------------------------------------------------- geometry
 
 def bearings(pos, src):
@@ -194,9 +209,7 @@ def allowed_failure(status, rcond, dt, what):
 
 # ---------------------------------------------------------------- (a)
 
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=300)
-@given(data=st.data())
+@cases(300)
 def test_noiseless_recovery(dtype, data):
     src, p, az, el, az64, el64 = data.draw(measured(dtype, noisy=False))
     r_true = np.linalg.norm(p.astype(np.float64) - src, axis=1)
@@ -228,19 +241,18 @@ def _pair(est, dtype, data):
     return data.draw(measured(dtype, noisy=est != "cis"))
 
 
-@pytest.mark.parametrize("est", EST)
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=75)
-@given(data=st.data())
-def test_translation(est, dtype, data):
-    src, p, az, el, az64, el64 = _pair(est, dtype, data)
-    t = data.draw(hnp.arrays(np.float64, 3, elements=finite(-1e4, 1e4)))
+def check_moved(est, dtype, case, moved, label, expect, scales):
+    """Solves the scene ``case`` and its moved copy ``moved`` (pos, az, el):
+    a failure of either must be allowed (ill-conditioned near the
+    threshold); otherwise the moved estimate is ``expect`` of the first
+    (float64) to ``C_TOL kappa eps L``, L the scene's size plus the largest
+    of ``scales`` and the first estimate (the rounding of the move)."""
+    src, p, az, el, az64, el64 = case
     fn = getattr(pyaoa, est)
-    pt = (p.astype(np.float64) + t).astype(dtype)
     r1 = fn(p, az, el, **KW[est], on_error="nan")
-    r2 = fn(pt, az, el, **KW[est], on_error="nan")
+    r2 = fn(*moved, **KW[est], on_error="nan")
     k = kappa(est, az64, el64, p)
-    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} t={t}"
+    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} {label}"
     if r1.status != 0 or r2.status != 0:
         for s in (r1.status, r2.status):
             if s != 0:
@@ -248,11 +260,20 @@ def test_translation(est, dtype, data):
         event("ill-conditioned near the threshold")
         return
     event("ok")
-    # the translated scene's size, and the rounding of p + t
     L = (np.linalg.norm(p.astype(np.float64) - src, axis=1).max()
-         + scale_of(p, pt, t, r1.position))
-    close(r2.position, r1.position.astype(np.float64) + t,
+         + scale_of(*scales, r1.position))
+    close(r2.position, expect(r1.position.astype(np.float64)),
           C_TOL * k * EPS[dtype] * L, what)
+
+
+@cases(75, each_estimator=True)
+def test_translation(est, dtype, data):
+    case = _pair(est, dtype, data)
+    p, az, el = case[1:4]
+    t = data.draw(hnp.arrays(np.float64, 3, elements=finite(-1e4, 1e4)))
+    pt = (p.astype(np.float64) + t).astype(dtype)
+    check_moved(est, dtype, case, (pt, az, el), f"t={t}",
+                lambda x: x + t, (p, pt, t))
 
 
 def _rotate(xy, theta):
@@ -261,61 +282,29 @@ def _rotate(xy, theta):
                      s * xy[..., 0] + c * xy[..., 1]], -1)
 
 
-@pytest.mark.parametrize("est", EST)
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=75)
-@given(data=st.data())
+@cases(75, each_estimator=True)
 def test_rotation_about_z(est, dtype, data):
-    src, p, az, el, az64, el64 = _pair(est, dtype, data)
+    case = _pair(est, dtype, data)
+    p, az, el = case[1:4]
     theta = data.draw(finite(-np.pi, np.pi))
-    fn = getattr(pyaoa, est)
     p64 = p.astype(np.float64)
     pr = np.concatenate([_rotate(p64[:, :2], theta), p64[:, 2:]], -1)
     pr = pr.astype(dtype)
     azr = az.astype(np.float64) + theta
     azr = np.where(azr > np.pi, azr - 2 * np.pi, azr)  # wrap into [-pi, pi]
     azr = np.where(azr < -np.pi, azr + 2 * np.pi, azr).astype(dtype)
-    r1 = fn(p, az, el, **KW[est], on_error="nan")
-    r2 = fn(pr, azr, el, **KW[est], on_error="nan")
-    k = kappa(est, az64, el64, p)
-    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} theta={theta}"
-    if r1.status != 0 or r2.status != 0:
-        for s in (r1.status, r2.status):
-            if s != 0:
-                allowed_failure(int(s), 1 / k, dtype, what)
-        event("ill-conditioned near the threshold")
-        return
-    event("ok")
-    want = r1.position.astype(np.float64)
-    want = np.concatenate([_rotate(want[:2], theta), want[2:]])
-    L = (np.linalg.norm(p64 - src, axis=1).max()
-         + scale_of(p, pr, r1.position))
-    close(r2.position, want, C_TOL * k * EPS[dtype] * L, what)
+    check_moved(est, dtype, case, (pr, azr, el), f"theta={theta}",
+                lambda x: np.concatenate([_rotate(x[:2], theta), x[2:]]),
+                (p, pr))
 
 
-@pytest.mark.parametrize("est", EST)
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=75)
-@given(data=st.data())
+@cases(75, each_estimator=True)
 def test_permutation(est, dtype, data):
-    src, p, az, el, az64, el64 = _pair(est, dtype, data)
+    case = _pair(est, dtype, data)
+    p, az, el = case[1:4]
     perm = np.array(data.draw(st.permutations(range(len(az)))))
-    fn = getattr(pyaoa, est)
-    r1 = fn(p, az, el, **KW[est], on_error="nan")
-    r2 = fn(p[perm], az[perm], el[perm], **KW[est], on_error="nan")
-    k = kappa(est, az64, el64, p)
-    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} perm={perm}"
-    if r1.status != 0 or r2.status != 0:
-        for s in (r1.status, r2.status):
-            if s != 0:
-                allowed_failure(int(s), 1 / k, dtype, what)
-        event("ill-conditioned near the threshold")
-        return
-    event("ok")
-    L = (np.linalg.norm(p.astype(np.float64) - src, axis=1).max()
-         + scale_of(p, r1.position))
-    close(r2.position, r1.position.astype(np.float64),
-          C_TOL * k * EPS[dtype] * L, what)
+    check_moved(est, dtype, case, (p[perm], az[perm], el[perm]),
+                f"perm={perm}", lambda x: x, (p,))
 
 
 # ---------------------------------------------------------------- (e), (f)
@@ -386,21 +375,28 @@ def any_inputs(draw, dt):
     return pos, az, el, kw
 
 
+def solve_any(dtype, data, *modules):
+    """Draws any_inputs and lists, for each estimator, its name and the
+    results of ``modules`` (the extension, the reference) on them, errors
+    as NaN."""
+    pos, az, el, kw = data.draw(any_inputs(dtype))
+    out = []
+    for est in EST:
+        with np.errstate(all="ignore"):
+            out.append((est, [getattr(m, est)(pos, az, el, **kw.get(est, {}),
+                                              on_error="nan")
+                              for m in modules]))
+    return out
+
+
 def _bits(a):
     a = np.ascontiguousarray(a)
     return a.dtype, a.shape, a.tobytes()
 
 
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=200)
-@given(data=st.data())
+@cases(200)
 def test_reference_bit_exact(dtype, data):
-    pos, az, el, kw = data.draw(any_inputs(dtype))
-    for est in EST:
-        k = kw.get(est, {})
-        with np.errstate(all="ignore"):
-            a = getattr(pyaoa, est)(pos, az, el, **k, on_error="nan")
-            b = getattr(reference, est)(pos, az, el, **k, on_error="nan")
+    for est, (a, b) in solve_any(dtype, data, pyaoa, reference):
         for f in FIELDS[est] + ("status",):
             assert _bits(getattr(a, f)) == _bits(getattr(b, f)), (
                 f"{est}: {f} differs\nextension {getattr(a, f)!r}\n"
@@ -409,15 +405,9 @@ def test_reference_bit_exact(dtype, data):
             event(f"{est}: {pyaoa.status_name(s)}")
 
 
-@pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
-@settings(max_examples=300)
-@given(data=st.data())
+@cases(300)
 def test_nan_promise(dtype, data):
-    pos, az, el, kw = data.draw(any_inputs(dtype))
-    for est in EST:
-        with np.errstate(all="ignore"):
-            r = getattr(pyaoa, est)(pos, az, el, **kw.get(est, {}),
-                                    on_error="nan")
+    for est, (r,) in solve_any(dtype, data, pyaoa):
         ok = r.status == 0
         for f in FIELDS[est]:
             v = getattr(r, f)

@@ -155,24 +155,24 @@ def test_workers_minus_one_is_every_cpu():
     assert _args.check_workers(2 ** 80) == sys.maxsize
 
 
-@pytest.mark.parametrize("bad", [0, -2, -100, np.int32(0)])
-def test_workers_out_of_range(bad):
-    pos, az, el = batch(n=2)
-    for fn in (pyaoa.msd_ls, pyaoa.cis, pyaoa.msd_wls):
-        with pytest.raises(ValueError, match="workers must be >= 1"):
-            fn(pos, az, el, workers=bad)
-    with pytest.raises(ValueError, match="workers must be >= 1"):
-        pyaoa.cis(pos, az, el, init=[0, 0, 0], workers=bad)  # general path
+_BAD_WORKERS = (
+    [(bad, ValueError, "workers must be >= 1")
+     for bad in (0, -2, -100, np.int32(0))]
+    + [(bad, TypeError, "workers must be an int")
+       for bad in (1.0, 2.5, "2", True, None, [2])])
 
 
-@pytest.mark.parametrize("bad", [1.0, 2.5, "2", True, None, [2]])
-def test_workers_not_an_int(bad):
+@pytest.mark.parametrize("bad, error, match", _BAD_WORKERS)
+def test_bad_workers(bad, error, match):
     pos, az, el = batch(n=2)
     for fn in (pyaoa.msd_ls, pyaoa.cis, pyaoa.msd_wls):
-        with pytest.raises(TypeError, match="workers must be an int"):
+        with pytest.raises(error, match=match):
             fn(pos, az, el, workers=bad)
-    with pytest.raises(TypeError, match="workers must be an int"):
-        pyaoa.msd_ls(pos.tolist(), az, el, workers=bad)  # general path
+    # the general path: an init for CIS, a list for the positions
+    with pytest.raises(error, match=match):
+        pyaoa.cis(pos, az, el, init=[0, 0, 0], workers=bad)
+    with pytest.raises(error, match=match):
+        pyaoa.msd_ls(pos.tolist(), az, el, workers=bad)
 
 
 # Ctrl-C of a threaded batch: test_reliability.py runs its Ctrl-C tests
