@@ -17,10 +17,12 @@
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
 #define WLS_RESULT aoa_msd_wls_result_f32
+#define FDE_RESULT aoa_fde_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
 
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
+#include "fde.template.c" /* after msd_wls: uses its helpers */
 
 #include "params_undef.h"

@@ -26,14 +26,37 @@
 #include "planes.template.c"
 #include "state.template.c"
 
+/* What weights the planes: the angle variances, either one pair for every
+ * UAV (va, ve; sig NULL) or per UAV (sig[i] = {sigma_az, sigma_el}, squared
+ * where used: no per-UAV storage), the UAVs' position sigmas (psig, NULL:
+ * exact positions) and the UAVs left out of the fit (skip, NULL: none;
+ * FDE's exclusions). */
+typedef struct {
+    T va, ve;
+    const T (*sig)[2];
+    const T *psig;
+    const unsigned char *skip;
+} SFX(noise);
+
+/* UAV i is left out of the fit (FDE). */
+static inline int SFX(skipped)(const SFX(noise) *nz, size_t i)
+{
+    return nz->skip != NULL && nz->skip[i] != 0u;
+}
+
 /* Squared error scales of UAV i's two planes seen from u (relative):
- * qa = va * max(h^2, MIN_COS2 d^2), qe = ve * d^2.  AOA_ERR_DEGENERATE when
- * u is on the UAV (d^2 = 0, or squares below the type's range): its weight
- * would be infinite; AOA_ERR_OVERFLOW when d^2 is beyond the type.
+ * qa = va * max(h^2, MIN_COS2 d^2) + s^2, qe = ve * d^2 + s^2, with s the
+ * UAV's position sigma (a position error of s moves each plane by about s,
+ * independently for the two planes: their normals are orthogonal; the
+ * term is not added, not even as 0, without position sigmas).
+ * AOA_ERR_DEGENERATE when u is on the UAV (d^2 = 0, or squares below the
+ * type's range): its weight would be infinite; AOA_ERR_OVERFLOW when d^2
+ * is beyond the type.
  * (inline: called per UAV in every pass; out of line it costs ~35 Cortex-M4
  * instructions a call.) */
 static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
-                                           const T u[3], T va, T ve, T *qa,
+                                           const T u[3],
+                                           const SFX(noise) *nz, T *qa,
                                            T *qe)
 {
     const T dx = u[0] - s->rel[i][0];
@@ -42,6 +65,7 @@ static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
     T h2 = dx * dx + dy * dy;
     const T d2 = h2 + dz * dz;
     const T floor2 = MIN_COS2 * d2;
+    T va = nz->va, ve = nz->ve;
     if (!SFX(finite)(d2)) {
         return AOA_ERR_OVERFLOW;
     }
@@ -51,8 +75,17 @@ static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
     if (h2 < floor2) {
         h2 = floor2; /* straight above/below: cap the azimuth weight */
     }
+    if (nz->sig != NULL) {
+        va = nz->sig[i][0] * nz->sig[i][0];
+        ve = nz->sig[i][1] * nz->sig[i][1];
+    }
     *qa = va * h2;
     *qe = ve * d2;
+    if (nz->psig != NULL) {
+        const T p2 = nz->psig[i] * nz->psig[i];
+        *qa = *qa + p2;
+        *qe = *qe + p2;
+    }
     return AOA_OK;
 }
 
@@ -101,14 +134,29 @@ static inline void SFX(scale_normals)(const STATE *s, size_t i, T wa, T we,
     le[2] = we * s->el_n[i][2];
 }
 
+/* The first UAV in the fit (0 unless FDE left it out; at least two
+ * remain).  (A for loop with its bound: gcc turns an unbounded scan for
+ * a zero byte into a call of strlen.) */
+static size_t SFX(first_in)(const STATE *s, const SFX(noise) *nz)
+{
+    size_t i;
+    for (i = 0; i + 1u < s->m; ++i) {
+        if (!SFX(skipped)(nz, i)) {
+            break;
+        }
+    }
+    return i;
+}
+
 /*
  * Weighted normal equations with weights from point u:
  *   N_w = sum_j w_j a_j a_j^T,  r_w = sum_j w_j a_j b_j,  w_j = rho2 / q_j,
- * where rho2 = qe of UAV 0 keeps N_w of order m whatever the scene's scale
- * (the covariance is rescaled by rho2 at the end).
+ * where rho2 = qe of the first UAV in the fit keeps N_w of order m whatever
+ * the scene's scale (the covariance is rescaled by rho2 at the end).
  */
-static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
-                                       T ve, T *rho2, T nrm[6], T rhs[3])
+static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3],
+                                       const SFX(noise) *nz, T *rho2,
+                                       T nrm[6], T rhs[3])
 {
     size_t i;
     int k;
@@ -116,14 +164,17 @@ static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
     aoa_status st;
     for (k = 0; k < 6; ++k) nrm[k] = LIT(0.0);
     for (k = 0; k < 3; ++k) rhs[k] = LIT(0.0);
-    st = SFX(plane_scales)(s, 0, u, va, ve, &qa, &qe);
+    st = SFX(plane_scales)(s, SFX(first_in)(s, nz), u, nz, &qa, &qe);
     if (st != AOA_OK) {
         return st;
     }
     *rho2 = qe;
     for (i = 0; i < s->m; ++i) {
         T la[2], le[3];
-        st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
+        if (SFX(skipped)(nz, i)) {
+            continue;
+        }
+        st = SFX(plane_scales)(s, i, u, nz, &qa, &qe);
         if (st != AOA_OK) {
             return st;
         }
@@ -135,15 +186,18 @@ static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3], T va,
 }
 
 /* sum_j e_j^2 / q_j: residuals at x, scales from the weighting point u. */
-static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3], T va,
-                           T ve)
+static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3],
+                           const SFX(noise) *nz)
 {
     T sum = LIT(0.0), qa = LIT(1.0), qe = LIT(1.0);
     size_t i;
     for (i = 0; i < s->m; ++i) {
         T ea, ee;
+        if (SFX(skipped)(nz, i)) {
+            continue;
+        }
         SFX(residuals)(s, i, x, &ea, &ee);
-        (void)SFX(plane_scales)(s, i, u, va, ve, &qa, &qe); /* ok here */
+        (void)SFX(plane_scales)(s, i, u, nz, &qa, &qe); /* ok here */
         sum = sum + (ea * ea) / qa;
         sum = sum + (ee * ee) / qe;
     }
@@ -160,8 +214,8 @@ static const unsigned char SFX(sym9)[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
  * still to be scaled like the weighted case.
  */
 static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
-                                   const T u[3], T va, T ve, T rho2,
-                                   T cov6[6])
+                                   const T u[3], const SFX(noise) *nz,
+                                   T rho2, T cov6[6])
 {
     T mq[6] = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0)};
     const unsigned char *x = SFX(sym9);
@@ -171,7 +225,7 @@ static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
     int r, c;
     for (i = 0; i < s->m; ++i) {
         T la[2], le[3];
-        const aoa_status st = SFX(plane_scales)(s, i, u, va, ve, &qa, &qe);
+        const aoa_status st = SFX(plane_scales)(s, i, u, nz, &qa, &qe);
         if (st != AOA_OK) {
             return st;
         }
@@ -231,22 +285,53 @@ static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
     return AOA_OK;
 }
 
-/* The passes proper, once the inputs are checked. */
-static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
-                               T va, T ve, WLS_RESULT *out)
+/* Validate per-UAV sigmas (NULL: unknown, then no position sigmas
+ * either: an unknown angle scale cannot be added to a known length) and
+ * position sigmas (finite, >= 0, square finite); fill the noise. */
+static aoa_status SFX(uav_noise)(size_t m, const T sigma[][2],
+                                 const T pos_sigma[], SFX(noise) *nz)
 {
-    T inv[6], u[3], uw[3], ur[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2, f;
+    size_t i;
+    nz->va = LIT(1.0);
+    nz->ve = LIT(1.0);
+    nz->sig = sigma;
+    nz->psig = pos_sigma;
+    nz->skip = NULL;
+    if (sigma == NULL) {
+        return pos_sigma == NULL ? AOA_OK : AOA_ERR_SIGMA;
+    }
+    for (i = 0; i < m; ++i) {
+        T va, ve;
+        if (SFX(wls_variances)(sigma[i], &va, &ve) != AOA_OK) {
+            return AOA_ERR_SIGMA;
+        }
+        if (pos_sigma != NULL &&
+            (!SFX(finite)(pos_sigma[i] * pos_sigma[i]) ||
+             !(pos_sigma[i] >= LIT(0.0)))) {
+            return AOA_ERR_SIGMA; /* NaN, negative, or square overflows */
+        }
+    }
+    return AOA_OK;
+}
+
+/*
+ * P reweighting passes from the start point u (relative; replaced by the
+ * estimate): each pass builds the weighted normal equations at u (kept in
+ * uw), inverts them (nw -> iw) and, for the first P, solves (u).  P = 0
+ * builds once and keeps u.  The last pass's matrix is left in nw, its rhs
+ * in rw, its scale in rho2.
+ */
+static aoa_status SFX(wls_iterate)(const STATE *s, unsigned passes,
+                                   const SFX(noise) *nz, T u[3], T uw[3],
+                                   T nw[6], T iw[6], T rw[3], T *rho2)
+{
     const unsigned builds = passes > 0u ? passes : 1u;
     unsigned p;
     int k;
-    aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
-    if (st != AOA_OK) {
-        return st;
-    }
-    SFX(symv)(inv, s->rhs, u); /* MSD-LS: the first weighting point */
+    aoa_status st;
     for (p = 0; p < builds; ++p) {
         for (k = 0; k < 3; ++k) uw[k] = u[k];
-        st = SFX(weighted_normal)(s, uw, va, ve, &rho2, nw, rw);
+        st = SFX(weighted_normal)(s, uw, nz, rho2, nw, rw);
         if (st == AOA_OK) {
             st = SFX(invert)(nw, iw);
         }
@@ -257,6 +342,48 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
             SFX(symv)(iw, rw, u);
         }
     }
+    return AOA_OK;
+}
+
+/* cov6 = f * iw, each finite (else AOA_ERR_OVERFLOW). */
+static aoa_status SFX(scaled_cov)(T f, const T iw[6], T cov6[6])
+{
+    int k;
+    for (k = 0; k < 6; ++k) {
+        cov6[k] = f * iw[k];
+        if (!SFX(finite)(cov6[k])) {
+            return AOA_ERR_OVERFLOW;
+        }
+    }
+    return AOA_OK;
+}
+
+/* A variance below 0 is rounding winning over a nearly singular
+ * geometry: a Kalman filter must never receive it. */
+static aoa_status SFX(cov_signs)(const T cov6[6])
+{
+    if (cov6[0] < LIT(0.0) || cov6[3] < LIT(0.0) || cov6[5] < LIT(0.0)) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    return AOA_OK;
+}
+
+/* The passes proper, once the inputs are checked. */
+static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
+                               const SFX(noise) *nz, WLS_RESULT *out)
+{
+    T inv[6], u[3], uw[3], ur[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2,
+        f;
+    int k;
+    aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
+    if (st != AOA_OK) {
+        return st;
+    }
+    SFX(symv)(inv, s->rhs, u); /* MSD-LS: the first weighting point */
+    st = SFX(wls_iterate)(s, passes, nz, u, uw, nw, iw, rw, &rho2);
+    if (st != AOA_OK) {
+        return st;
+    }
     /* sigma^2 from the weighted residuals at the weighted solution: for
      * P >= 1 that is u itself; for P = 0 the weighted step is solved only
      * for this (u stays MSD-LS), since residuals at the unweighted point
@@ -265,31 +392,41 @@ static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
     if (passes == 0u) {
         SFX(symv)(iw, rw, ur);
         /* the covariance of the MSD-LS point itself */
-        st = SFX(ls_sandwich)(s, inv, uw, va, ve, rho2, iw);
+        st = SFX(ls_sandwich)(s, inv, uw, nz, rho2, iw);
         if (st != AOA_OK) {
             return st;
         }
     }
-    s2 = SFX(weighted_rss)(s, uw, ur, va, ve) /
-         ((T)(2u * s->m) - LIT(3.0));
+    s2 = SFX(weighted_rss)(s, uw, ur, nz) / ((T)(2u * s->m) - LIT(3.0));
     out->sigma2 = s2;
     f = known ? rho2 : s2 * rho2;
-    for (k = 0; k < 6; ++k) {
-        out->covariance[k] = f * iw[k];
-        if (!SFX(finite)(out->covariance[k])) {
-            return AOA_ERR_OVERFLOW;
-        }
+    st = SFX(scaled_cov)(f, iw, out->covariance);
+    if (st == AOA_OK && !SFX(finite)(s2)) {
+        st = AOA_ERR_OVERFLOW;
     }
-    if (!SFX(finite)(s2)) {
-        return AOA_ERR_OVERFLOW;
+    if (st == AOA_OK) {
+        st = SFX(cov_signs)(out->covariance);
     }
-    /* A variance below 0 is rounding winning over a nearly singular
-     * geometry: a Kalman filter must never receive it. */
-    if (out->covariance[0] < LIT(0.0) || out->covariance[3] < LIT(0.0) ||
-        out->covariance[5] < LIT(0.0)) {
-        return AOA_ERR_ILL_CONDITIONED;
+    if (st != AOA_OK) {
+        return st;
     }
     return SFX(to_world)(s->origin, u, out->position);
+}
+
+/* The checks every MSD-WLS entry point shares, after the caller's own
+ * (st): pointers, UAV count, pass count. */
+static aoa_status SFX(wls_checks)(aoa_status st, const STATE *s,
+                                  unsigned passes, const void *out)
+{
+    if (st == AOA_OK && (s == NULL || out == NULL)) {
+        st = AOA_ERR_NULL;
+    }
+    if (st == AOA_OK) {
+        st = s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
+             : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
+                                       : AOA_OK;
+    }
+    return st;
 }
 
 /* MSD-WLS from a state, after the caller's own checks gave st (AOA_OK:
@@ -299,17 +436,29 @@ static aoa_status SFX(wls_solve)(aoa_status st, const STATE *s,
                                  unsigned passes, const T sigma[2],
                                  WLS_RESULT *out)
 {
-    T va = LIT(1.0), ve = LIT(1.0);
-    if (st == AOA_OK && (s == NULL || out == NULL)) {
-        st = AOA_ERR_NULL;
+    SFX(noise) nz = {LIT(1.0), LIT(1.0), NULL, NULL, NULL};
+    st = SFX(wls_checks)(st, s, passes, out);
+    if (st == AOA_OK) {
+        st = SFX(wls_variances)(sigma, &nz.va, &nz.ve);
     }
     if (st == AOA_OK) {
-        st = s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
-             : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-             : SFX(wls_variances)(sigma, &va, &ve);
+        st = SFX(wls_run)(s, passes, sigma != NULL, &nz, out);
+    }
+    return st == AOA_OK ? st : SFX(wls_fail)(out, st);
+}
+
+/* The same with per-UAV sigmas and position sigmas. */
+static aoa_status SFX(wls_uav_solve)(aoa_status st, const STATE *s,
+                                     unsigned passes, const T sigma[][2],
+                                     const T pos_sigma[], WLS_RESULT *out)
+{
+    SFX(noise) nz;
+    st = SFX(wls_checks)(st, s, passes, out);
+    if (st == AOA_OK) {
+        st = SFX(uav_noise)(s->m, sigma, pos_sigma, &nz);
     }
     if (st == AOA_OK) {
-        st = SFX(wls_run)(s, passes, sigma != NULL, va, ve, out);
+        st = SFX(wls_run)(s, passes, sigma != NULL, &nz, out);
     }
     return st == AOA_OK ? st : SFX(wls_fail)(out, st);
 }
@@ -326,4 +475,20 @@ aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
 {
     return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
                           passes, sigma, out);
+}
+
+aoa_status SFX(aoa_solve_msd_wls_uav)(const STATE *s, unsigned passes,
+                                      const T sigma[][2],
+                                      const T pos_sigma[], WLS_RESULT *out)
+{
+    return SFX(wls_uav_solve)(AOA_OK, s, passes, sigma, pos_sigma, out);
+}
+
+aoa_status SFX(aoa_msd_wls_uav)(const T pos[][3], const T az[],
+                                const T el[], size_t m, unsigned passes,
+                                const T sigma[][2], const T pos_sigma[],
+                                STATE *work, WLS_RESULT *out)
+{
+    return SFX(wls_uav_solve)(SFX(fill_state)(pos, az, el, m, work, out),
+                              work, passes, sigma, pos_sigma, out);
 }

@@ -14,4 +14,5 @@
 #undef STATE
 #undef CIS_RESULT
 #undef WLS_RESULT
+#undef FDE_RESULT
 #undef MIN_COS2

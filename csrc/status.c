@@ -17,6 +17,9 @@ const char *aoa_status_name(int status)
     case AOA_ERR_OVERFLOW: return "AOA_ERR_OVERFLOW";
     case AOA_ERR_DEGENERATE: return "AOA_ERR_DEGENERATE";
     case AOA_ERR_SIGMA: return "AOA_ERR_SIGMA";
+    case AOA_ERR_UNTRUSTED: return "AOA_ERR_UNTRUSTED";
+    case AOA_ERR_EXCLUSIONS: return "AOA_ERR_EXCLUSIONS";
+    case AOA_ERR_PFA: return "AOA_ERR_PFA";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

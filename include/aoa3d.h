@@ -141,6 +141,13 @@
 #define AOA_WLS_MIN_COS2_F32 1e-4f
 #define AOA_WLS_MIN_COS2_F64 1e-4
 
+/**
+ * Most UAVs aoa_fde_f32() / aoa_fde_f64() may exclude (bounds their
+ * worst-case time: (1 + E) reweighted fits and E candidate scans, each
+ * O(M)).
+ */
+#define AOA_FDE_MAX_EXCLUSIONS 8u
+
 /** Largest accepted |azimuth| and |elevation|, radians: 2 pi rounded to
  * the precision (float: up, 0x40C90FDB; double: down, 0x401921FB54442D18).
  * The same bound for both angles and for aoa_sincos_f32() / _f64(). */
@@ -196,8 +203,20 @@ typedef enum aoa_status {
                                        type): MSD-WLS's weight would be
                                        infinite, or CIS's noise estimates
                                        undefined */
-    AOA_ERR_SIGMA = -10           /**< a given noise sigma is not a finite
-                                       positive number (MSD-WLS) */
+    AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
+                                       positive number, or a position
+                                       sigma not a finite number >= 0, or
+                                       position sigmas without angle
+                                       sigmas (MSD-WLS, FDE) */
+    AOA_ERR_UNTRUSTED = -11,      /**< FDE: the fit still fails its
+                                       consistency test after the allowed
+                                       exclusions (more faulty bearings
+                                       than max_exclusions, or sigmas too
+                                       small): no position can be trusted */
+    AOA_ERR_EXCLUSIONS = -12,     /**< FDE: max_exclusions above M - 2 or
+                                       above ::AOA_FDE_MAX_EXCLUSIONS */
+    AOA_ERR_PFA = -13             /**< FDE: the false-alarm probability
+                                       is not in (0, 1) */
 } aoa_status;
 
 /**
@@ -290,6 +309,35 @@ typedef struct aoa_msd_wls_result_f64 {
     double covariance[6];
     double sigma2;
 } aoa_msd_wls_result_f64;
+
+/**
+ * What FDE (fault detection and exclusion) returns: the MSD-WLS fit of the
+ * UAVs kept, its covariance, and which UAVs were excluded.
+ */
+typedef struct aoa_fde_result_f32 {
+    float position[3];   /**< MSD-WLS estimate from the UAVs kept */
+    float covariance[6]; /**< its covariance (given sigmas), length
+                              unit^2, upper triangle: xx xy xz yy yz zz */
+    float statistic;     /**< sum of the squared weighted residuals of
+                              the kept UAVs' planes (chi-square with
+                              2 M' - 3 degrees of freedom when the
+                              sigmas are right and no bearing is faulty) */
+    float threshold;     /**< the test's threshold for 2 M' - 3 degrees
+                              of freedom: statistic <= threshold passed */
+    unsigned n_excluded; /**< UAVs excluded, 0 .. max_exclusions */
+    unsigned char excluded[AOA_MAX_UAVS]; /**< 1 for an excluded UAV, in
+                              input order; entries past m are 0 */
+} aoa_fde_result_f32;
+
+/** Double-precision twin of ::aoa_fde_result_f32. */
+typedef struct aoa_fde_result_f64 {
+    double position[3];
+    double covariance[6];
+    double statistic;
+    double threshold;
+    unsigned n_excluded;
+    unsigned char excluded[AOA_MAX_UAVS];
+} aoa_fde_result_f64;
 
 /* ------------------------------------------------------------------ */
 /* Incremental API: reset, add one UAV at a time, solve.              */
@@ -591,6 +639,128 @@ aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
                            const double el[], size_t m, unsigned passes,
                            const double sigma[2], aoa_state_f64 *work,
                            aoa_msd_wls_result_f64 *out);
+
+/* ------------------------------------------------------------------ */
+/* Per-UAV noise, UAV position error, fault detection and exclusion.  */
+/* ------------------------------------------------------------------ */
+
+/**
+ * MSD-WLS with per-UAV noise (float): as aoa_solve_msd_wls_f32(), with
+ * UAV i's planes weighted by 1 / (sigma[i][0]^2 h^2 + s_i^2) (azimuth) and
+ * 1 / (sigma[i][1]^2 d^2 + s_i^2) (elevation), s_i = pos_sigma[i] the
+ * standard deviation of UAV i's position per axis (a position error of s
+ * moves each plane by about s).  The covariance is N_w^-1 of those
+ * weights.  sigma all equal and pos_sigma NULL: the same bits as
+ * aoa_solve_msd_wls_f32() with that pair.
+ * @param[in] s          state (not NULL)
+ * @param[in] passes     P, 0 .. ::AOA_MAX_PASSES
+ * @param[in] sigma      s->m pairs {sigma_az, sigma_el}, rad, finite and
+ *                       > 0; or NULL (unknown and equal, estimated; then
+ *                       pos_sigma must be NULL)
+ * @param[in] pos_sigma  s->m position sigmas, length unit, finite and
+ *                       >= 0; or NULL (exact positions)
+ * @param[out] out       result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_solve_msd_wls_f32(); ::AOA_ERR_SIGMA also for a bad
+ *         pos_sigma or pos_sigma without sigma.
+ */
+aoa_status aoa_solve_msd_wls_uav_f32(const aoa_state_f32 *s, unsigned passes,
+                                     const float sigma[][2],
+                                     const float pos_sigma[],
+                                     aoa_msd_wls_result_f32 *out);
+
+/** Double-precision twin of aoa_solve_msd_wls_uav_f32(). */
+aoa_status aoa_solve_msd_wls_uav_f64(const aoa_state_f64 *s, unsigned passes,
+                                     const double sigma[][2],
+                                     const double pos_sigma[],
+                                     aoa_msd_wls_result_f64 *out);
+
+/**
+ * MSD-WLS with per-UAV noise over arrays (float): reset + add each UAV +
+ * aoa_solve_msd_wls_uav_f32(), into `work`.
+ * @return as aoa_msd_wls_f32() for the arrays, then as
+ *         aoa_solve_msd_wls_uav_f32().
+ */
+aoa_status aoa_msd_wls_uav_f32(const float pos[][3], const float az[],
+                               const float el[], size_t m, unsigned passes,
+                               const float sigma[][2],
+                               const float pos_sigma[], aoa_state_f32 *work,
+                               aoa_msd_wls_result_f32 *out);
+
+/** Double-precision twin of aoa_msd_wls_uav_f32(). */
+aoa_status aoa_msd_wls_uav_f64(const double pos[][3], const double az[],
+                               const double el[], size_t m, unsigned passes,
+                               const double sigma[][2],
+                               const double pos_sigma[],
+                               aoa_state_f64 *work,
+                               aoa_msd_wls_result_f64 *out);
+
+/**
+ * Fault detection and exclusion (float), receiver-autonomous-integrity
+ * style.  Fit MSD-WLS (P passes, per-UAV sigmas) to the M' UAVs kept
+ * (first all M); test statistic T = sum of the squared weighted residuals
+ * against the chi-square quantile for 2 M' - 3 degrees of freedom at
+ * false-alarm probability pfa.  While T > threshold and fewer than
+ * max_exclusions UAVs are excluded: exclude the UAV whose removal reduces
+ * T most (both of its planes; each candidate is a rank-2 downdate of the
+ * weighted normal equations, T' = T - e_i^T S_i^-1 e_i, O(1) a UAV), solve
+ * the downdated equations, then refit from there (P passes).
+ * Fixed worst-case time: at most (1 + E) fits and E candidate scans.
+ *
+ * The threshold: Wilson-Hilferty, k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with
+ * z the standard normal quantile of 1 - pfa (Acklam's rational
+ * approximation, relative error < 1.2e-9; its logarithm computed in the
+ * library, no libm).  Against the exact chi-square quantile (measured in
+ * tests/python/test_fde.py): within 0.5 % for k >= 5, 2.5 % for k = 3 and
+ * 3.1 % for k = 1 at pfa >= 1e-6.
+ *
+ * @param[in] s               state (not NULL)
+ * @param[in] passes          P, 1 .. ::AOA_MAX_PASSES
+ * @param[in] sigma           s->m pairs {sigma_az, sigma_el}, rad, finite
+ *                            and > 0 (not NULL: the test needs them)
+ * @param[in] pos_sigma       s->m position sigmas or NULL, as
+ *                            aoa_solve_msd_wls_uav_f32()
+ * @param[in] max_exclusions  E, 0 .. min(M - 2, ::AOA_FDE_MAX_EXCLUSIONS)
+ * @param[in] pfa             false-alarm probability, in (0, 1)
+ * @param[out] out            result (not NULL)
+ * @return ::AOA_OK (the test passed, after out->n_excluded exclusions);
+ *         ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_ITERATIONS (P = 0
+ *         or too large), ::AOA_ERR_EXCLUSIONS, ::AOA_ERR_PFA,
+ *         ::AOA_ERR_SIGMA, then the fit's errors as
+ *         aoa_solve_msd_wls_f32(), ::AOA_ERR_UNTRUSTED (still failing
+ *         after E exclusions, or no UAV can be removed).  After an error
+ *         every float of out (if not NULL) is NaN, n_excluded 0 and
+ *         excluded all 0.
+ */
+aoa_status aoa_solve_fde_f32(const aoa_state_f32 *s, unsigned passes,
+                             const float sigma[][2], const float pos_sigma[],
+                             unsigned max_exclusions, float pfa,
+                             aoa_fde_result_f32 *out);
+
+/** Double-precision twin of aoa_solve_fde_f32(). */
+aoa_status aoa_solve_fde_f64(const aoa_state_f64 *s, unsigned passes,
+                             const double sigma[][2],
+                             const double pos_sigma[],
+                             unsigned max_exclusions, double pfa,
+                             aoa_fde_result_f64 *out);
+
+/**
+ * FDE over arrays (float): reset + add each UAV + aoa_solve_fde_f32(),
+ * into `work`.
+ * @return as aoa_msd_wls_f32() for the arrays, then as
+ *         aoa_solve_fde_f32().
+ */
+aoa_status aoa_fde_f32(const float pos[][3], const float az[],
+                       const float el[], size_t m, unsigned passes,
+                       const float sigma[][2], const float pos_sigma[],
+                       unsigned max_exclusions, float pfa,
+                       aoa_state_f32 *work, aoa_fde_result_f32 *out);
+
+/** Double-precision twin of aoa_fde_f32(). */
+aoa_status aoa_fde_f64(const double pos[][3], const double az[],
+                       const double el[], size_t m, unsigned passes,
+                       const double sigma[][2], const double pos_sigma[],
+                       unsigned max_exclusions, double pfa,
+                       aoa_state_f64 *work, aoa_fde_result_f64 *out);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

@@ -49,14 +49,19 @@ from ._status import (
     ERR_OVERFLOW,
     ERR_DEGENERATE,
     ERR_SIGMA,
+    ERR_UNTRUSTED,
+    ERR_EXCLUSIONS,
+    ERR_PFA,
     STATUS_NAMES,
     AOAError,
 )
 from ._result import MSDResult, CISResult, WLSResult
+from ._fde_result import FDEResult
 
 try:
     from ._core import MAX_UAVS, MAX_ITERATIONS, MAX_PASSES, MIN_UAVS, status_name
-    from ._api import msd_ls, cis, msd_wls
+    from ._core import FDE_MAX_EXCLUSIONS
+    from ._api import msd_ls, cis, msd_wls, fde
 except ImportError as _e:
     # No compiled extension (e.g. the source tree on sys.path).  The pure
     # NumPy submodules (pyaoa.reference, ...) stay importable; the
@@ -71,7 +76,10 @@ __all__ = [
     "msd_ls",
     "cis",
     "msd_wls",
+    "fde",
     "AOAError",
+    "FDEResult",
+    "FDE_MAX_EXCLUSIONS",
     "MSDResult",
     "CISResult",
     "WLSResult",
@@ -92,11 +100,14 @@ __all__ = [
     "ERR_OVERFLOW",
     "ERR_DEGENERATE",
     "ERR_SIGMA",
+    "ERR_UNTRUSTED",
+    "ERR_EXCLUSIONS",
+    "ERR_PFA",
 ]
 
 _SUBMODULES = ("reference", "cli")
-_NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "MAX_UAVS", "MAX_ITERATIONS",
-               "MAX_PASSES", "MIN_UAVS")
+_NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "fde", "MAX_UAVS",
+               "MAX_ITERATIONS", "MAX_PASSES", "MIN_UAVS", "FDE_MAX_EXCLUSIONS")
 
 
 def __getattr__(name: str):

@@ -10,10 +10,12 @@ from . import _core, _result
 from ._args import (ArrayLike, Prepared, check_count, check_on_error, prepare,
                     prepare_sigma)
 from ._estimators import ESTIMATORS
+from ._fde_result import FDEResult, prepare_fde
+from ._noise import prepare_noise
 from ._result import CISResult, MSDResult, WLSResult
 from ._status import raise_on_error
 
-__all__ = ["msd_ls", "cis", "msd_wls"]
+__all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 
 _COMMON_PARAMS = """
     positions : array_like, shape (..., M, 3)
@@ -52,7 +54,11 @@ def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
     """Run estimator ``name`` of the table on a prepared batch and build its
     result class, every field from the C result records."""
     rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
-    b = p.batch_shape
+    return _build(name, rec, status, p.batch_shape, on_error)
+
+
+def _build(name: str, rec, status, b, on_error: str):
+    """The result class of estimator ``name`` from its C records."""
     status = status.reshape(b)
     if on_error == "raise":
         raise_on_error(status)
@@ -163,6 +169,8 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
 
 def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
             passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+            uav_sigma: Optional[ArrayLike] = None,
+            position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
@@ -186,6 +194,16 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         does not choose the working dtype; it is converted to the dtype of
         the measurements.  Non-positive or non-finite values give status
         ``AOA_ERR_SIGMA``.
+    uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
+        One ``{{sigma_az, sigma_el}}`` pair per UAV (mixed sensors): each
+        UAV's planes are weighted by its own variances and the covariance
+        reflects them.  Not together with ``sigma``.
+    position_sigma : float or array_like of shape (..., M), keyword-only
+        Standard deviation of each UAV's position per axis (length unit,
+        >= 0; GPS error): added in quadrature to each plane's error (a
+        position error of s moves a plane by about s) and so to the
+        covariance.  Needs ``sigma`` or ``uav_sigma`` (else
+        ``AOA_ERR_SIGMA``).
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
 
@@ -209,11 +227,75 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
-    p, sig = prepare_sigma(prepare(positions, azimuth, elevation), sigma)
-    return _estimate("msd_wls", p, npass, sig, on_error)
+    p = prepare(positions, azimuth, elevation)
+    if uav_sigma is None and position_sigma is None:
+        p, sig = prepare_sigma(p, sigma)
+        return _estimate("msd_wls", p, npass, sig, on_error)
+    p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
+    rec, status = _core.solve_uav("msd_wls", p.pos, p.az, p.el, npass, sig3,
+                                  psig)
+    return _build("msd_wls", rec, status, p.batch_shape, on_error)
 
 
 if msd_ls.__doc__:  # None under python -OO
     msd_ls.__doc__ = msd_ls.__doc__.format(common=_COMMON_PARAMS)
     cis.__doc__ = cis.__doc__.format(common=_COMMON_PARAMS)
     msd_wls.__doc__ = msd_wls.__doc__.format(common=_COMMON_PARAMS)
+
+
+def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+        sigma: Optional[ArrayLike] = None,
+        uav_sigma: Optional[ArrayLike] = None,
+        position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
+        pfa: float = 1e-3, passes: int = 1,
+        on_error: str = "raise") -> FDEResult:
+    """Fault detection and exclusion: MSD-WLS with a chi-square test of its
+    weighted residuals, excluding faulty UAVs one at a time.
+
+    Fit MSD-WLS to the UAVs kept; if the sum of squared weighted residuals
+    exceeds the chi-square quantile (2 M' - 3 degrees of freedom, false-
+    alarm probability ``pfa``), exclude the UAV whose removal reduces it
+    most (both of its planes) and refit; at most ``max_exclusions`` times.
+
+    Parameters
+    ----------{common}
+    sigma, uav_sigma, position_sigma : keyword-only
+        The noise, as in :func:`msd_wls`; ``sigma`` or ``uav_sigma`` is
+        required (the test needs absolute sigmas).
+    max_exclusions : int, default 2
+        E, at most ``min(M - 2, pyaoa.FDE_MAX_EXCLUSIONS)`` (else status
+        ``AOA_ERR_EXCLUSIONS``).
+    pfa : float, default 1e-3
+        False-alarm probability of each test, in (0, 1) (else
+        ``AOA_ERR_PFA``).
+    passes : int, default 1
+        MSD-WLS reweighting passes per fit, 1 .. :data:`pyaoa.MAX_PASSES`.
+    on_error : {{"raise", "nan"}}, keyword-only
+        As in :func:`msd_ls`.
+
+    Returns
+    -------
+    FDEResult
+        ``position``, ``status``, ``covariance``, ``statistic``,
+        ``threshold``, ``excluded`` (bool per UAV), ``n_excluded``.
+    """
+    p, sig3, psig, npass, max_excl, pfa_t = prepare_fde(
+        positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
+        max_exclusions, pfa, passes, on_error)
+    rec, status = _core.solve_uav("fde", p.pos, p.az, p.el, npass, sig3,
+                                  psig, max_excl, float(pfa_t))
+    b = p.batch_shape
+    status = status.reshape(b)
+    if on_error == "raise":
+        raise_on_error(status)
+    return FDEResult(
+        position=rec["position"].reshape(b + (3,)), status=status,
+        covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
+        statistic=rec["statistic"].reshape(b),
+        threshold=rec["threshold"].reshape(b),
+        excluded=rec["excluded"][:, :p.m].astype(bool).reshape(b + (p.m,)),
+        n_excluded=rec["n_excluded"].astype(np.int32).reshape(b))
+
+
+if fde.__doc__:
+    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS)

@@ -9,6 +9,7 @@ cdef extern from "aoa3d.h" nogil:
     enum: AOA_MIN_UAVS
     const unsigned AOA_MAX_ITERATIONS
     const unsigned AOA_MAX_PASSES
+    const unsigned AOA_FDE_MAX_EXCLUSIONS
     const char *AOA3D_VERSION_STRING
 
     ctypedef enum aoa_status:
@@ -23,6 +24,9 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_OVERFLOW
         AOA_ERR_DEGENERATE
         AOA_ERR_SIGMA
+        AOA_ERR_UNTRUSTED
+        AOA_ERR_EXCLUSIONS
+        AOA_ERR_PFA
 
     const char *aoa_status_name(int status)
 
@@ -94,6 +98,46 @@ cdef extern from "aoa3d.h" nogil:
                                const double *el, size_t m, unsigned passes,
                                const double *sigma, aoa_state_f64 *work,
                                aoa_msd_wls_result_f64 *out)
+
+    ctypedef struct aoa_fde_result_f32:
+        float position[3]
+        float covariance[6]
+        float statistic
+        float threshold
+        unsigned n_excluded
+        unsigned char excluded[AOA_MAX_UAVS]
+
+    ctypedef struct aoa_fde_result_f64:
+        double position[3]
+        double covariance[6]
+        double statistic
+        double threshold
+        unsigned n_excluded
+        unsigned char excluded[AOA_MAX_UAVS]
+
+    # Per-UAV noise, position sigmas, FDE (one-shot forms)
+    aoa_status aoa_msd_wls_uav_f32(const float (*pos)[3], const float *az,
+                                   const float *el, size_t m, unsigned passes,
+                                   const float (*sigma)[2],
+                                   const float *pos_sigma,
+                                   aoa_state_f32 *work,
+                                   aoa_msd_wls_result_f32 *out)
+    aoa_status aoa_msd_wls_uav_f64(const double (*pos)[3], const double *az,
+                                   const double *el, size_t m, unsigned passes,
+                                   const double (*sigma)[2],
+                                   const double *pos_sigma,
+                                   aoa_state_f64 *work,
+                                   aoa_msd_wls_result_f64 *out)
+    aoa_status aoa_fde_f32(const float (*pos)[3], const float *az,
+                           const float *el, size_t m, unsigned passes,
+                           const float (*sigma)[2], const float *pos_sigma,
+                           unsigned max_exclusions, float pfa,
+                           aoa_state_f32 *work, aoa_fde_result_f32 *out)
+    aoa_status aoa_fde_f64(const double (*pos)[3], const double *az,
+                           const double *el, size_t m, unsigned passes,
+                           const double (*sigma)[2], const double *pos_sigma,
+                           unsigned max_exclusions, double pfa,
+                           aoa_state_f64 *work, aoa_fde_result_f64 *out)
 
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)

@@ -259,3 +259,118 @@ def _sincos_flat(const real[::1] xv):
         start = stop
         PyErr_CheckSignals()
     return s_a, c_a
+
+
+# ------------------------------------------- per-UAV noise, FDE (issue 15)
+
+ctypedef float vec2_f32[2]
+ctypedef double vec2_f64[2]
+
+#: Most UAVs FDE may exclude (``AOA_FDE_MAX_EXCLUSIONS``)
+FDE_MAX_EXCLUSIONS = <int>AOA_FDE_MAX_EXCLUSIONS
+
+
+def fde_record_dtype(dtype):
+    """The structured dtype of ``aoa_fde_result_f32`` / ``_f64`` (C layout,
+    ``align=True``), checked against ``sizeof``."""
+    dt = np.dtype(dtype)
+    rec = np.dtype([("position", dt, (3,)), ("covariance", dt, (6,)),
+                    ("statistic", dt), ("threshold", dt),
+                    ("n_excluded", np.uint32),
+                    ("excluded", np.uint8, (AOA_MAX_UAVS,))], align=True)
+    size = (sizeof(aoa_fde_result_f32) if dt.itemsize == 4
+            else sizeof(aoa_fde_result_f64))
+    if rec.itemsize != size:  # pragma: no cover
+        raise RuntimeError(f"pyaoa._core: the FDE record is {rec.itemsize} "
+                           f"bytes, the C struct {size}")
+    return rec
+
+
+cdef aoa_status _solve_uav_one(bint fde, const real *pos, const real *az,
+                               const real *el, size_t m, unsigned count,
+                               const real *sig, const real *psig,
+                               unsigned max_excl, double pfa, void *work,
+                               char *out) noexcept nogil:
+    if real is float:
+        if fde:
+            return aoa_fde_f32(<const vec3_f32 *>pos, az, el, m, count,
+                               <const vec2_f32 *>sig, psig, max_excl,
+                               <float>pfa, <aoa_state_f32 *>work,
+                               <aoa_fde_result_f32 *>out)
+        return aoa_msd_wls_uav_f32(<const vec3_f32 *>pos, az, el, m, count,
+                                   <const vec2_f32 *>sig, psig,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_msd_wls_result_f32 *>out)
+    else:
+        if fde:
+            return aoa_fde_f64(<const vec3_f64 *>pos, az, el, m, count,
+                               <const vec2_f64 *>sig, psig, max_excl, pfa,
+                               <aoa_state_f64 *>work,
+                               <aoa_fde_result_f64 *>out)
+        return aoa_msd_wls_uav_f64(<const vec3_f64 *>pos, az, el, m, count,
+                                   <const vec2_f64 *>sig, psig,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_msd_wls_result_f64 *>out)
+
+
+def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
+              const real[:, ::1] el, count, const real[:, :, ::1] sigma,
+              const real[:, ::1] pos_sigma=None, max_exclusions=0,
+              double pfa=1e-3):
+    """``kind`` "msd_wls" (``aoa_msd_wls_uav_*``) or "fde" (``aoa_fde_*``)
+    over N cases with per-UAV ``sigma (N, M, 2)`` (None: unknown; MSD-WLS
+    only) and optional ``pos_sigma (N, M)``.  Returns ``(records,
+    status)`` as :func:`solve` (FDE records: :func:`fde_record_dtype`)."""
+    cdef bint fde = kind == "fde"
+    if not fde and kind != "msd_wls":
+        raise ValueError(f"solve_uav: unknown kind {kind!r}")
+    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i, start, stop
+    if (az.shape[0] != n or el.shape[0] != n or az.shape[1] != m
+            or el.shape[1] != m):
+        raise ValueError("solve_uav: shape mismatch")
+    if sigma is not None and (sigma.shape[0] != n or sigma.shape[1] != m
+                              or sigma.shape[2] != 2):
+        raise ValueError("solve_uav: sigma must have shape (N, M, 2)")
+    if pos_sigma is not None and (pos_sigma.shape[0] != n
+                                  or pos_sigma.shape[1] != m):
+        raise ValueError("solve_uav: pos_sigma must have shape (N, M)")
+    cdef unsigned k = _clamp_count(count, AOA_MAX_PASSES, "passes")
+    cdef unsigned ex = _clamp_count(max_exclusions, AOA_FDE_MAX_EXCLUSIONS,
+                                    "max_exclusions")
+    dt = _np_dtype(<real *>NULL)
+    rec_dt = fde_record_dtype(dt) if fde else record_dtype("msd_wls", dt)
+    rec_a = np.empty((n,), dtype=rec_dt)
+    st_a = np.empty((n,), dtype=np.int32)
+    if n == 0:
+        return rec_a, st_a
+    cdef int[::1] st = st_a
+    cdef char *rec = <char *>cnp.PyArray_DATA(rec_a)
+    cdef Py_ssize_t size = rec_dt.itemsize
+    # FDE costs up to (1 + E) fits and E scans: count it as (E + 1) (P + 1)
+    cdef Py_ssize_t step = _stretch(m, (k + 1u) * (ex + 1u) if fde else k)
+    cdef bint has_sig = sigma is not None, has_ps = pos_sigma is not None
+    cdef const real *sg = NULL
+    cdef const real *ps = NULL
+    cdef void *work = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
+                                      else sizeof(aoa_state_f64))
+    if work == NULL:
+        raise MemoryError()
+    try:
+        start = 0
+        while start < n:
+            stop = min(n, start + step)
+            with nogil:
+                for i in range(start, stop):
+                    if has_sig:
+                        sg = &sigma[i, 0, 0]
+                    if has_ps:
+                        ps = &pos_sigma[i, 0]
+                    st[i] = <int>_solve_uav_one(fde, &pos[i, 0, 0], &az[i, 0],
+                                                &el[i, 0], <size_t>m, k, sg,
+                                                ps, ex, pfa, work,
+                                                rec + i * size)
+            start = stop
+            PyErr_CheckSignals()
+    finally:
+        PyMem_RawFree(work)
+    return rec_a, st_a

@@ -13,6 +13,9 @@ ERR_ITERATIONS = -7
 ERR_OVERFLOW = -8
 ERR_DEGENERATE = -9
 ERR_SIGMA = -10
+ERR_UNTRUSTED = -11
+ERR_EXCLUSIONS = -12
+ERR_PFA = -13
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {
@@ -27,6 +30,9 @@ STATUS_NAMES = {
     ERR_OVERFLOW: 'AOA_ERR_OVERFLOW',
     ERR_DEGENERATE: 'AOA_ERR_DEGENERATE',
     ERR_SIGMA: 'AOA_ERR_SIGMA',
+    ERR_UNTRUSTED: 'AOA_ERR_UNTRUSTED',
+    ERR_EXCLUSIONS: 'AOA_ERR_EXCLUSIONS',
+    ERR_PFA: 'AOA_ERR_PFA',
 }
 
 #: code -> what it means (the header's text for the entry)
@@ -41,5 +47,8 @@ STATUS_MEANINGS = {
     ERR_ITERATIONS: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
     ERR_OVERFLOW: 'a result overflowed (coordinates too large for the precision)',
     ERR_DEGENERATE: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined",
-    ERR_SIGMA: 'a given noise sigma is not a finite positive number (MSD-WLS)',
+    ERR_SIGMA: 'a given noise sigma is not a finite positive number, or a position sigma not a finite number >= 0, or position sigmas without angle sigmas (MSD-WLS, FDE)',
+    ERR_UNTRUSTED: 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
+    ERR_EXCLUSIONS: 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
+    ERR_PFA: 'FDE: the false-alarm probability is not in (0, 1)',
 }

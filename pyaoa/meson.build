@@ -40,6 +40,8 @@ py.install_sources(
     '_api.py',
     '_args.py',
     '_estimators.py',
+    '_fde_result.py',
+    '_noise.py',
     '_result.py',
     '_status.py',
     '_status_table.py',
@@ -58,6 +60,7 @@ py.install_sources(
     'reference/_precision.py',
     'reference/_sincos.py',
     'reference/_wls.py',
+    'reference/_fde.py',
   ],
   subdir: 'pyaoa/reference',
 )

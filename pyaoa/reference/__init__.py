@@ -37,7 +37,8 @@ from __future__ import annotations
 from ._msd import cis, msd_ls
 from ._precision import MAX_ITERATIONS, MAX_PASSES, MAX_UAVS, MIN_UAVS
 from ._sincos import sincos
+from ._fde import fde
 from ._wls import msd_wls
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
-           "msd_ls", "cis", "msd_wls"]
+           "msd_ls", "cis", "msd_wls", "fde"]

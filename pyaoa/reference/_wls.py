@@ -1,13 +1,16 @@
-"""MSD-WLS (``csrc/wls.template.c``)."""
+"""MSD-WLS (``csrc/msd_wls.template.c``), with per-UAV noise and position
+sigmas; the helpers FDE (``_fde.py``) builds on."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
 
 from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare, prepare_sigma
+from .._noise import prepare_noise
 from .._result import WLSResult
 from ._planes import (Planes, fail, finish_status, first_code, input_status,
                       invert, ls_normal_eq, masked, nan, plane_sums,
@@ -15,9 +18,30 @@ from ._planes import (Planes, fail, finish_status, first_code, input_status,
 from ._precision import MAX_PASSES, Prec, finite
 
 
-def _plane_scales(p: Prec, s: Planes, u, va, ve):
+@dataclass(frozen=True)
+class Noise:
+    """C's noise struct: angle variances va, ve (scalars, (N,) or per UAV
+    (M, N): the squares C forms in plane_scales), squared position sigmas
+    p2 ((M, N) or None: the term is not added) and the UAVs left out of the
+    fit (skip, (M, N) bool or None)."""
+
+    va: object
+    ve: object
+    p2: Optional[np.ndarray] = None
+    skip: Optional[np.ndarray] = None
+
+    def keep(self, x):
+        """x where the UAV is in the fit, 0 elsewhere (C skips the UAV:
+        adding +-0 to a sum changes no bit)."""
+        if self.skip is None:
+            return x
+        return np.where(self.skip, x.dtype.type(0), x)
+
+
+def _plane_scales(p: Prec, s: Planes, u, nz: Noise):
     """C plane_scales for every UAV: (qa, qe, code), (M, N) arrays; code is
-    OVERFLOW where d^2 is not finite, DEGENERATE where it is not > 0."""
+    OVERFLOW where d^2 is not finite, DEGENERATE where it is not > 0 (OK
+    for UAVs left out)."""
     dx = u[0] - s.r0
     dy = u[1] - s.r1
     dz = u[2] - s.r2
@@ -26,33 +50,47 @@ def _plane_scales(p: Prec, s: Planes, u, va, ve):
     floor2 = p.MIN_COS2 * d2
     code = np.where(~finite(d2), st.ERR_OVERFLOW,
                     np.where(~(d2 > p.ZERO), st.ERR_DEGENERATE, st.OK))
+    if nz.skip is not None:
+        code = np.where(nz.skip, st.OK, code)
     h2 = np.where(h2 < floor2, floor2, h2)
-    return va * h2, ve * d2, code
+    qa, qe = nz.va * h2, nz.ve * d2
+    if nz.p2 is not None:
+        qa, qe = qa + nz.p2, qe + nz.p2
+    return qa, qe, code
 
 
-def _weighted_normal(p: Prec, s: Planes, u, va, ve):
+def _first_in(nz: Noise):
+    """C first_in: per case the first UAV in the fit (the last UAV when
+    none before it is: C's loop bound)."""
+    c = ~nz.skip
+    c[-1] = True
+    return np.argmax(c, axis=0)
+
+
+def _weighted_normal(p: Prec, s: Planes, u, nz: Noise):
     """C weighted_normal: (rho2, nrm6, rhs3, code)."""
-    qa, qe, code_i = _plane_scales(p, s, u, va, ve)
-    # C returns at the first failing UAV (UAV 0 is checked first, for
-    # rho2, then all in order: the same first one).
-    rho2 = qe[0]
-    nrm, rhs = plane_sums(p, s, rho2 / qa, rho2 / qe)
+    qa, qe, code_i = _plane_scales(p, s, u, nz)
+    # C returns at the first failing UAV (the first UAV in the fit is
+    # checked first, for rho2, then all in order: the same first one).
+    rho2 = (qe[0] if nz.skip is None
+            else qe[_first_in(nz), np.arange(qe.shape[1])])
+    nrm, rhs = plane_sums(p, s, nz.keep(rho2 / qa), nz.keep(rho2 / qe))
     return rho2, nrm, rhs, first_code(code_i)
 
 
-def _weighted_rss(p: Prec, s: Planes, u, x, va, ve):
+def _weighted_rss(p: Prec, s: Planes, u, x, nz: Noise):
     """C weighted_rss: sum_j e_j^2 / q_j, residuals at x, scales from u."""
     ea, ee = residuals(s, x)
-    qa, qe, _ = _plane_scales(p, s, u, va, ve)
-    ta = (ea * ea) / qa
-    te = (ee * ee) / qe
+    qa, qe, _ = _plane_scales(p, s, u, nz)
+    ta = nz.keep((ea * ea) / qa)
+    te = nz.keep((ee * ee) / qe)
     (total,) = uav_sums(p, [ta], [te])
     return total
 
 
-def _ls_sandwich(p: Prec, s: Planes, inv, u, va, ve, rho2):
+def _ls_sandwich(p: Prec, s: Planes, inv, u, nz: Noise, rho2):
     """C ls_sandwich: N^-1 (sum (q/rho2) a a^T) N^-1, upper triangle; code."""
-    qa, qe, code_i = _plane_scales(p, s, u, va, ve)
+    qa, qe, code_i = _plane_scales(p, s, u, nz)
     mq, _ = plane_sums(p, s, qa / rho2, qe / rho2, with_rhs=False)
     fi = sym_full(inv)
     fm = sym_full(mq)
@@ -84,65 +122,121 @@ def _wls_variances(p: Prec, sigma):
     return va, ve, ok
 
 
-def _wls_passes(p: Prec, s: Planes, status, n_pass: int, va, ve):
-    """The MSD-LS start, then P reweighting passes (one weighted build at
-    P = 0, for the sandwich covariance).  Returns (status, u, uw, ur, iw,
-    rho2): the estimate, the point the last weights came from, the point of
-    the residuals, the covariance's inverse matrix (unscaled)."""
-    nrm, rhs = ls_normal_eq(p, s)
-    inv, ok = invert(p, nrm)
-    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
-    u = symv(inv, rhs)
+def iterate(p: Prec, s: Planes, status, u, n_pass: int, nz: Noise):
+    """C wls_iterate: P passes from u (one build at P = 0).  Returns
+    (status, u, uw, nw, iw, rw, rho2)."""
     for k in range(max(n_pass, 1)):
         uw = u
-        rho2, nw, rw, code = _weighted_normal(p, s, uw, va, ve)
+        rho2, nw, rw, code = _weighted_normal(p, s, uw, nz)
         status = fail(status, code)
         iw, ok = invert(p, nw)
         status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
         if k < n_pass:
             u = symv(iw, rw)
+    return status, u, uw, nw, iw, rw, rho2
+
+
+def ls_start(p: Prec, s: Planes, status):
+    """MSD-LS, the first weighting point: (status, inverse, point)."""
+    nrm, rhs = ls_normal_eq(p, s)
+    inv, ok = invert(p, nrm)
+    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
+    return status, inv, symv(inv, rhs)
+
+
+def _wls_passes(p: Prec, s: Planes, status, n_pass: int, nz: Noise):
+    """The MSD-LS start, then P reweighting passes (one weighted build at
+    P = 0, for the sandwich covariance).  Returns (status, u, uw, ur, iw,
+    rho2): the estimate, the point the last weights came from, the point of
+    the residuals, the covariance's inverse matrix (unscaled)."""
+    status, inv, u = ls_start(p, s, status)
+    status, u, uw, _, iw, rw, rho2 = iterate(p, s, status, u, n_pass, nz)
     ur = u
     if n_pass == 0:
         ur = symv(iw, rw)  # the weighted solution, for sigma^2 only
-        iw, code = _ls_sandwich(p, s, inv, uw, va, ve, rho2)
+        iw, code = _ls_sandwich(p, s, inv, uw, nz, rho2)
         status = fail(status, code)
     return status, u, uw, ur, iw, rho2
 
 
-def _wls_solve(p: Prec, s: Planes, status, n_pass: int, va, ve,
+def scaled_cov(p: Prec, status, f, iw, also_ok=True):
+    """C scaled_cov (each element finite, else OVERFLOW; also_ok: C's
+    further finiteness checks), then cov_signs: (status, cov6)."""
+    c6 = tuple(f * ck for ck in iw)
+    ok = also_ok
+    for ck in c6:
+        ok = ok & finite(ck)
+    status = fail(status, st.ERR_OVERFLOW, ~ok)
+    neg = (c6[0] < p.ZERO) | (c6[3] < p.ZERO) | (c6[5] < p.ZERO)
+    return fail(status, st.ERR_ILL_CONDITIONED, neg), c6
+
+
+def _wls_solve(p: Prec, s: Planes, status, n_pass: int, nz: Noise,
                given: bool):
     """aoa_solve_msd_wls after its argument checks: (status, (position,
     covariance upper triangle, sigma2))."""
-    status, u, uw, ur, iw, rho2 = _wls_passes(p, s, status, n_pass, va, ve)
-    s2 = _weighted_rss(p, s, uw, ur, va, ve) / (p.t(2 * s.m) - p.THREE)
+    status, u, uw, ur, iw, rho2 = _wls_passes(p, s, status, n_pass, nz)
+    s2 = _weighted_rss(p, s, uw, ur, nz) / (p.t(2 * s.m) - p.THREE)
     f = rho2 if given else s2 * rho2
-    c6 = tuple(f * ck for ck in iw)
-    ok = finite(s2)
-    for ck in c6:
-        ok &= finite(ck)
-    status = fail(status, st.ERR_OVERFLOW, ~ok)
-    neg = (c6[0] < p.ZERO) | (c6[3] < p.ZERO) | (c6[5] < p.ZERO)
-    status = fail(status, st.ERR_ILL_CONDITIONED, neg)
+    status, c6 = scaled_cov(p, status, f, iw, finite(s2))
     out, ok = to_world(s, u)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
     return status, (out, c6, s2)
 
 
+def uav_noise(p: Prec, sig, psig):
+    """C uav_noise: (Noise, ok per case) from sig (N, M, 2) or None and
+    psig (N, M) or None."""
+    one = p.t(1.0)
+    if sig is None:
+        return Noise(one, one), psig is None
+    s0, s1 = sig[:, :, 0].T, sig[:, :, 1].T  # (M, N)
+    ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
+    va = s0 * s0
+    ve = s1 * s1
+    ok &= (va > p.ZERO) & (ve > p.ZERO) & finite(va) & finite(ve)
+    p2 = None
+    if psig is not None:
+        pt = psig.T
+        p2 = pt * pt
+        ok &= finite(p2) & (pt >= p.ZERO)
+    return Noise(va, ve, p2), ok.all(axis=0)
+
+
+def _noise_of(p: Prec, sig, uav: bool):
+    """(Noise, ok per case): the scalar pair (sig (N, 2) or None) or the
+    per-UAV form (sig = (sig3, psig))."""
+    if uav:
+        return uav_noise(p, *sig)
+    va, ve, ok = _wls_variances(p, sig)
+    return Noise(va, ve), ok
+
+
 def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
             passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+            uav_sigma: Optional[ArrayLike] = None,
+            position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
-    """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64``.
+    """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64`` (and
+    ``aoa_msd_wls_uav_*`` when ``uav_sigma`` or ``position_sigma`` is
+    given).
 
     ``passes`` is P (0 .. 100; larger gives AOA_ERR_ITERATIONS); ``sigma``
     None (unknown, equal: estimated), a scalar, or ``(..., 2)`` =
-    (sigma_az, sigma_el) in rad broadcast with the batch (as
-    :func:`pyaoa.msd_wls`).
-    Other parameters as :func:`msd_ls`.
+    (sigma_az, sigma_el) in rad broadcast with the batch; ``uav_sigma``
+    ``(..., M, 2)`` per UAV; ``position_sigma`` a scalar or ``(..., M)``
+    (as :func:`pyaoa.msd_wls`).  Other parameters as :func:`msd_ls`.
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
     pre = prepare(positions, azimuth, elevation)
-    pre, sig = prepare_sigma(pre, sigma)
+    uav = uav_sigma is not None or position_sigma is not None
+    if uav:
+        pre, sig3, psig = prepare_noise(pre, sigma, uav_sigma, position_sigma)
+        sig, given = (sig3, psig), sig3 is not None
+    else:
+        pre, sig = prepare_sigma(pre, sigma)
+        given = sig is not None
     n = pre.n
     with np.errstate(all="ignore"):
         p, s, status = input_status(pre)
@@ -151,11 +245,11 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         s2o = nan(p, n)
         if n_pass > MAX_PASSES:
             status = fail(status, st.ERR_ITERATIONS)
-        va, ve, ok = _wls_variances(p, sig)
+        nz, ok = _noise_of(p, sig, uav)
         status = fail(status, st.ERR_SIGMA, ~np.asarray(ok))
         if s is not None and n and n_pass <= MAX_PASSES:
-            status, (out, c6, s2) = _wls_solve(p, s, status, n_pass, va, ve,
-                                               sig is not None)
+            status, (out, c6, s2) = _wls_solve(p, s, status, n_pass, nz,
+                                               given)
             good = status == st.OK
             for k in range(3):
                 pos[:, k] = masked(p, good, out[k])

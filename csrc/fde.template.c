@@ -1,0 +1,347 @@
+/*
+ * FDE: fault detection and exclusion on top of MSD-WLS, written once for
+ * both precisions: from a state and one-shot.
+ *
+ * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after
+ * msd_wls.template.c, whose helpers (noise, plane_scales, weighted_normal,
+ * weighted_rss, wls_iterate, scaled_cov, ...) it uses.  Needs T, SFX, LIT,
+ * SQRT, NAN_T, STATE, FDE_RESULT from the instantiating file.  Defines no
+ * macro of its own.
+ *
+ * Why it works: with the right sigmas and no faulty bearing, the weighted
+ * residual sum T = sum_j e_j^2 / q_j of the linearised fit is chi-square
+ * with 2M - 3 degrees of freedom (2M planes, 3 unknowns).  A bearing off
+ * by much more than its sigma inflates it; the UAV whose two planes
+ * explain most of it is the one to drop.  Leaving UAV i out of a linear
+ * weighted fit at fixed weights changes T by exactly e_i^T S_i^-1 e_i,
+ * S_i = W_i^-1 - A_i N_w^-1 A_i^T (2x2, its two planes): every candidate
+ * costs O(1), not a refit.
+ *
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_fde.py
+ * mirrors it).
+ */
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SQRT) ||    \
+    !defined(NAN_T) || !defined(STATE) || !defined(FDE_RESULT)
+#error "fde.template.c needs T, SFX, LIT, SQRT, NAN_T, STATE and FDE_RESULT"
+#endif
+
+/* ------------------------------------------------------------------ */
+/* The threshold: chi-square quantile without libm (beyond sqrt).      */
+
+/* ln x for 0 < x < 1: x = m 2^e by exact scalings (bounded loops: at most
+ * 34 + 32 steps in double), m in [sqrt(1/2), sqrt(2)), then
+ * ln m = 2 atanh s, s = (m - 1) / (m + 1), |s| < 0.172, by its series to
+ * s^17 (truncation below 2e-15 relative). */
+static T SFX(fde_log)(T x)
+{
+    T m = x, s, s2, p;
+    int e = 0;
+    while (m < LIT(2.3283064365386963e-10)) { /* 2^-32 */
+        m = m * LIT(4294967296.0);
+        e = e - 32;
+    }
+    while (m < LIT(0.5)) {
+        m = m * LIT(2.0);
+        e = e - 1;
+    }
+    if (m < LIT(0.70710678118654752)) {
+        m = m * LIT(2.0);
+        e = e - 1;
+    }
+    s = (m - LIT(1.0)) / (m + LIT(1.0));
+    s2 = s * s;
+    p = LIT(1.0) / LIT(17.0);
+    p = p * s2 + LIT(1.0) / LIT(15.0);
+    p = p * s2 + LIT(1.0) / LIT(13.0);
+    p = p * s2 + LIT(1.0) / LIT(11.0);
+    p = p * s2 + LIT(1.0) / LIT(9.0);
+    p = p * s2 + LIT(1.0) / LIT(7.0);
+    p = p * s2 + LIT(1.0) / LIT(5.0);
+    p = p * s2 + LIT(1.0) / LIT(3.0);
+    p = p * s2 + LIT(1.0);
+    return (T)e * LIT(0.69314718055994531) + (LIT(2.0) * s) * p;
+}
+
+/* Acklam's tail form: the lower-tail normal quantile of q < 0.02425. */
+static T SFX(fde_tail)(T q)
+{
+    const T t = SQRT(LIT(-2.0) * SFX(fde_log)(q));
+    T num = LIT(-7.784894002430293e-03);
+    T den = LIT(7.784695709041462e-03);
+    num = num * t + LIT(-3.223964580411365e-01);
+    num = num * t + LIT(-2.400758277161838e+00);
+    num = num * t + LIT(-2.549671010229297e+00);
+    num = num * t + LIT(4.374664141464968e+00);
+    num = num * t + LIT(2.938163982698783e+00);
+    den = den * t + LIT(3.224671290700398e-01);
+    den = den * t + LIT(2.445134137142996e+00);
+    den = den * t + LIT(3.754408661907416e+00);
+    den = den * t + LIT(1.0);
+    return num / den;
+}
+
+/* z = the standard normal quantile of 1 - pfa (Acklam's rational
+ * approximation, relative error < 1.15e-9 in exact arithmetic). */
+static T SFX(fde_z)(T pfa)
+{
+    T r, r2, num, den;
+    if (pfa < LIT(0.02425)) {
+        return -SFX(fde_tail)(pfa);
+    }
+    if (pfa > LIT(0.97575)) {
+        return SFX(fde_tail)(LIT(1.0) - pfa);
+    }
+    r = pfa - LIT(0.5);
+    r2 = r * r;
+    num = LIT(-3.969683028665376e+01);
+    num = num * r2 + LIT(2.209460984245205e+02);
+    num = num * r2 + LIT(-2.759285104469687e+02);
+    num = num * r2 + LIT(1.383577518672690e+02);
+    num = num * r2 + LIT(-3.066479806614716e+01);
+    num = num * r2 + LIT(2.506628277459239e+00);
+    den = LIT(-5.447609879822406e+01);
+    den = den * r2 + LIT(1.615858368580409e+02);
+    den = den * r2 + LIT(-1.556989798598866e+02);
+    den = den * r2 + LIT(6.680131188771972e+01);
+    den = den * r2 + LIT(-1.328068155288572e+01);
+    den = den * r2 + LIT(1.0);
+    return -((num * r) / den);
+}
+
+/* Wilson-Hilferty: chi-square quantile for k degrees of freedom at the
+ * normal quantile z, k (1 - c + z sqrt(c))^3 with c = 2 / (9k); 0 when
+ * the base is negative (pfa near 1, small k). */
+static T SFX(fde_threshold)(T k, T z)
+{
+    const T c = LIT(2.0) / (LIT(9.0) * k);
+    const T b = (LIT(1.0) - c) + z * SQRT(c);
+    if (!(b > LIT(0.0))) {
+        return LIT(0.0);
+    }
+    return k * ((b * b) * b);
+}
+
+/* ------------------------------------------------------------------ */
+/* The fit, the candidates, the exclusion.                             */
+
+/* One fit of the UAVs kept: what a candidate scan and the result need. */
+typedef struct {
+    T u[3];   /* estimate (relative to the origin) */
+    T uw[3];  /* the point its weights came from */
+    T nw[6];  /* weighted normal matrix, its inverse, its rhs, its scale */
+    T iw[6];
+    T rw[3];
+    T rho2;
+    T stat;   /* sum_j e_j^2 / q_j at u */
+} SFX(fde_fit);
+
+/* P passes from f->u, then the statistic; AOA_ERR_OVERFLOW if it is not
+ * finite. */
+static aoa_status SFX(fde_refit)(const STATE *s, unsigned passes,
+                                 const SFX(noise) *nz, SFX(fde_fit) *f)
+{
+    aoa_status st = SFX(wls_iterate)(s, passes, nz, f->u, f->uw, f->nw,
+                                     f->iw, f->rw, &f->rho2);
+    if (st != AOA_OK) {
+        return st;
+    }
+    f->stat = SFX(weighted_rss)(s, f->uw, f->u, nz);
+    return SFX(finite)(f->stat) ? AOA_OK : AOA_ERR_OVERFLOW;
+}
+
+static T SFX(dot3)(const T a[3], const T b[3])
+{
+    return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+}
+
+/* How much leaving UAV i out reduces the statistic: e^T S^-1 e with
+ * S = diag(qa, qe) - rho2 [a e]^T N_w^-1 [a e].  0 (not a candidate) when
+ * S is not positive definite (the UAV is needed to fix the point) or the
+ * value is not finite. */
+static int SFX(fde_reduction)(const STATE *s, const SFX(noise) *nz,
+                              const SFX(fde_fit) *f, size_t i, T *red)
+{
+    const T a[3] = {s->az_n[i][0], s->az_n[i][1], LIT(0.0)};
+    T ia[3], ie[3], qa = LIT(1.0), qe = LIT(1.0), ea, ee, haa, hae, hee, s00,
+      s11, det;
+    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe); /* ok: fitted */
+    SFX(residuals)(s, i, f->u, &ea, &ee);
+    SFX(symv)(f->iw, a, ia);
+    SFX(symv)(f->iw, s->el_n[i], ie);
+    haa = f->rho2 * SFX(dot3)(a, ia);
+    hae = f->rho2 * SFX(dot3)(a, ie);
+    hee = f->rho2 * SFX(dot3)(s->el_n[i], ie);
+    s00 = qa - haa;
+    s11 = qe - hee;
+    det = s00 * s11 - hae * hae;
+    if (!(s00 > LIT(0.0)) || !(det > LIT(0.0))) {
+        return 0;
+    }
+    *red = (((s11 * ea) * ea + (LIT(2.0) * hae) * (ea * ee)) +
+            (s00 * ee) * ee) / det;
+    return SFX(finite)(*red);
+}
+
+/* Subtract UAV i's two planes (weights from f->uw) from the normal
+ * equations: the exact reverse of add_planes, term for term. */
+static void SFX(fde_downdate)(const STATE *s, const SFX(noise) *nz,
+                              const SFX(fde_fit) *f, size_t i, T nrm[6],
+                              T rhs[3])
+{
+    T qa = LIT(1.0), qe = LIT(1.0), la[2], le[3];
+    const T *a = s->az_n[i], *e = s->el_n[i];
+    int k;
+    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe);
+    SFX(scale_normals)(s, i, f->rho2 / qa, f->rho2 / qe, la, le);
+    for (k = 0; k < 6; ++k) nrm[k] = f->nw[k];
+    for (k = 0; k < 3; ++k) rhs[k] = f->rw[k];
+    nrm[0] = nrm[0] - la[0] * a[0];
+    nrm[1] = nrm[1] - la[0] * a[1];
+    nrm[3] = nrm[3] - la[1] * a[1];
+    nrm[0] = nrm[0] - le[0] * e[0];
+    nrm[1] = nrm[1] - le[0] * e[1];
+    nrm[2] = nrm[2] - le[0] * e[2];
+    nrm[3] = nrm[3] - le[1] * e[1];
+    nrm[4] = nrm[4] - le[1] * e[2];
+    nrm[5] = nrm[5] - le[2] * e[2];
+    rhs[0] = rhs[0] - la[0] * s->az_b[i];
+    rhs[1] = rhs[1] - la[1] * s->az_b[i];
+    rhs[0] = rhs[0] - le[0] * s->el_b[i];
+    rhs[1] = rhs[1] - le[1] * s->el_b[i];
+    rhs[2] = rhs[2] - le[2] * s->el_b[i];
+}
+
+/*
+ * Exclude the kept UAV whose removal reduces the statistic most (the
+ * first of equals, in index order) among those whose downdated normal
+ * matrix still inverts, and start the refit at the downdated solution
+ * (f->u).  AOA_ERR_UNTRUSTED when no UAV can be removed.
+ */
+static aoa_status SFX(fde_exclude)(const STATE *s, const SFX(noise) *nz,
+                                   SFX(fde_fit) *f, FDE_RESULT *out)
+{
+    T best_red = LIT(0.0), red, nrm[6], rhs[3], inv[6];
+    size_t i, best = s->m;
+    for (i = 0; i < s->m; ++i) {
+        if (out->excluded[i] != 0u || !SFX(fde_reduction)(s, nz, f, i, &red) ||
+            !(best == s->m || red > best_red)) {
+            continue;
+        }
+        SFX(fde_downdate)(s, nz, f, i, nrm, rhs);
+        if (SFX(invert)(nrm, inv) != AOA_OK) {
+            continue;
+        }
+        best = i;
+        best_red = red;
+    }
+    if (best == s->m) {
+        return AOA_ERR_UNTRUSTED;
+    }
+    /* the winner's downdate again (same bits; no copies in the loop) */
+    SFX(fde_downdate)(s, nz, f, best, nrm, rhs);
+    (void)SFX(invert)(nrm, inv);
+    out->excluded[best] = 1u;
+    out->n_excluded = out->n_excluded + 1u;
+    SFX(symv)(inv, rhs, f->u);
+    return AOA_OK;
+}
+
+/* NaN-fill every float of out (when not NULL), no exclusions; return st. */
+static aoa_status SFX(fde_fail)(FDE_RESULT *out, aoa_status st)
+{
+    size_t i;
+    int k;
+    if (out != NULL) {
+        SFX(nan3)(out->position);
+        for (k = 0; k < 6; ++k) out->covariance[k] = NAN_T;
+        out->statistic = NAN_T;
+        out->threshold = NAN_T;
+        out->n_excluded = 0u;
+        for (i = 0; i < AOA_MAX_UAVS; ++i) out->excluded[i] = 0u;
+    }
+    return st;
+}
+
+/* Test, exclude, refit, at most max_exclusions times; then the result. */
+static aoa_status SFX(fde_run)(const STATE *s, unsigned passes,
+                               const SFX(noise) *nz, unsigned max_excl,
+                               T z, FDE_RESULT *out)
+{
+    SFX(fde_fit) f;
+    T inv[6];
+    unsigned k;
+    aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
+    if (st != AOA_OK) {
+        return st;
+    }
+    SFX(symv)(inv, s->rhs, f.u); /* MSD-LS: the first weighting point */
+    st = SFX(fde_refit)(s, passes, nz, &f);
+    for (k = 0; st == AOA_OK; ++k) {
+        const size_t kept = s->m - (size_t)out->n_excluded;
+        out->statistic = f.stat;
+        out->threshold =
+            SFX(fde_threshold)((T)(2u * kept) - LIT(3.0), z);
+        if (f.stat <= out->threshold) {
+            break;
+        }
+        st = k < max_excl ? SFX(fde_exclude)(s, nz, &f, out)
+                          : AOA_ERR_UNTRUSTED;
+        if (st == AOA_OK) {
+            st = SFX(fde_refit)(s, passes, nz, &f);
+        }
+    }
+    if (st == AOA_OK) {
+        st = SFX(scaled_cov)(f.rho2, f.iw, out->covariance);
+    }
+    if (st == AOA_OK) {
+        st = SFX(cov_signs)(out->covariance);
+    }
+    return st == AOA_OK ? SFX(to_world)(s->origin, f.u, out->position) : st;
+}
+
+/* FDE from a state, after the caller's own checks gave st. */
+static aoa_status SFX(fde_solve)(aoa_status st, const STATE *s,
+                                 unsigned passes, const T sigma[][2],
+                                 const T pos_sigma[], unsigned max_excl,
+                                 T pfa, FDE_RESULT *out)
+{
+    SFX(noise) nz;
+    st = SFX(wls_checks)(st, s, passes, out);
+    if (st == AOA_OK && sigma == NULL) {
+        st = AOA_ERR_NULL;
+    }
+    if (st == AOA_OK) {
+        st = passes == 0u ? AOA_ERR_ITERATIONS
+             : (max_excl > AOA_FDE_MAX_EXCLUSIONS ||
+                (size_t)max_excl > s->m - AOA_MIN_UAVS)
+                 ? AOA_ERR_EXCLUSIONS
+             : !(pfa > LIT(0.0) && pfa < LIT(1.0))
+                 ? AOA_ERR_PFA
+                 : SFX(uav_noise)(s->m, sigma, pos_sigma, &nz);
+    }
+    if (st == AOA_OK) {
+        (void)SFX(fde_fail)(out, AOA_OK); /* no exclusions yet */
+        nz.skip = out->excluded;
+        st = SFX(fde_run)(s, passes, &nz, max_excl, SFX(fde_z)(pfa), out);
+    }
+    return st == AOA_OK ? st : SFX(fde_fail)(out, st);
+}
+
+aoa_status SFX(aoa_solve_fde)(const STATE *s, unsigned passes,
+                              const T sigma[][2], const T pos_sigma[],
+                              unsigned max_exclusions, T pfa,
+                              FDE_RESULT *out)
+{
+    return SFX(fde_solve)(AOA_OK, s, passes, sigma, pos_sigma,
+                          max_exclusions, pfa, out);
+}
+
+aoa_status SFX(aoa_fde)(const T pos[][3], const T az[], const T el[],
+                        size_t m, unsigned passes, const T sigma[][2],
+                        const T pos_sigma[], unsigned max_exclusions, T pfa,
+                        STATE *work, FDE_RESULT *out)
+{
+    return SFX(fde_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
+                          passes, sigma, pos_sigma, max_exclusions, pfa,
+                          out);
+}

@@ -1,0 +1,239 @@
+"""FDE (``csrc/fde.template.c``): the chi-square threshold without libm,
+the leave-one-UAV-out reductions, the exclusion loop.
+
+The C loop runs per case until its test passes; here every case runs the
+same rounds, each case's state frozen (``np.where``) once it passed or
+failed, so no case sees another's arithmetic.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from .. import _status as st
+from .._args import ArrayLike
+from .._fde_result import FDEResult, prepare_fde
+from ._planes import (Planes, fail, finish_status, input_status, invert,
+                      masked, nan, residuals, sym_full, symv, to_world)
+from ._precision import MAX_PASSES, Prec, finite
+from ._wls import (Noise, _plane_scales, _weighted_rss, iterate, ls_start,
+                   scaled_cov, uav_noise)
+
+FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
+
+_ACKLAM_TAIL_NUM = (-7.784894002430293e-03, -3.223964580411365e-01,
+                    -2.400758277161838e+00, -2.549671010229297e+00,
+                    4.374664141464968e+00, 2.938163982698783e+00)
+_ACKLAM_TAIL_DEN = (7.784695709041462e-03, 3.224671290700398e-01,
+                    2.445134137142996e+00, 3.754408661907416e+00, 1.0)
+_ACKLAM_MID_NUM = (-3.969683028665376e+01, 2.209460984245205e+02,
+                   -2.759285104469687e+02, 1.383577518672690e+02,
+                   -3.066479806614716e+01, 2.506628277459239e+00)
+_ACKLAM_MID_DEN = (-5.447609879822406e+01, 1.615858368580409e+02,
+                   -1.556989798598866e+02, 6.680131188771972e+01,
+                   -1.328068155288572e+01, 1.0)
+
+
+def _horner(t, coefs, x):
+    acc = t(coefs[0])
+    for c in coefs[1:]:
+        acc = acc * x + t(c)
+    return acc
+
+
+def fde_log(p: Prec, x):
+    """C fde_log for one scalar 0 < x < 1."""
+    t = p.t
+    m, e = t(x), 0
+    while m < t(2.3283064365386963e-10):
+        m, e = m * t(4294967296.0), e - 32
+    while m < t(0.5):
+        m, e = m * t(2.0), e - 1
+    if m < t(0.70710678118654752):
+        m, e = m * t(2.0), e - 1
+    s = (m - t(1.0)) / (m + t(1.0))
+    s2 = s * s
+    poly = t(1.0) / t(17.0)
+    for k in (15.0, 13.0, 11.0, 9.0, 7.0, 5.0, 3.0):
+        poly = poly * s2 + t(1.0) / t(k)
+    poly = poly * s2 + t(1.0)
+    return t(e) * t(0.69314718055994531) + (t(2.0) * s) * poly
+
+
+def _tail(p: Prec, q):
+    t = p.t
+    r = np.sqrt(t(-2.0) * fde_log(p, q))
+    return _horner(t, _ACKLAM_TAIL_NUM, r) / _horner(t, _ACKLAM_TAIL_DEN, r)
+
+
+def fde_z(p: Prec, pfa):
+    """C fde_z: the standard normal quantile of 1 - pfa."""
+    t = p.t
+    if pfa < t(0.02425):
+        return -_tail(p, pfa)
+    if pfa > t(0.97575):
+        return _tail(p, t(1.0) - pfa)
+    r = pfa - t(0.5)
+    r2 = r * r
+    num = _horner(t, _ACKLAM_MID_NUM, r2)
+    den = _horner(t, _ACKLAM_MID_DEN, r2)
+    return -((num * r) / den)
+
+
+def fde_threshold(p: Prec, k, z):
+    """C fde_threshold (Wilson-Hilferty), element-wise over k."""
+    t = p.t
+    c = t(2.0) / (t(9.0) * k)
+    b = (t(1.0) - c) + z * np.sqrt(c)
+    return np.where(b > p.ZERO, k * ((b * b) * b), p.ZERO)
+
+
+def _dot3(a, b):
+    return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]
+
+
+def _candidates(p: Prec, s: Planes, nz: Noise, f):
+    """C fde_reduction and fde_downdate for every UAV: (red, ok, inv, rhs),
+    (M, N) each (inv and rhs tuples of them).  ok: a candidate whose
+    reduction is valid and whose downdated matrix inverts."""
+    u, uw, nw, rw, iw, rho2 = f["u"], f["uw"], f["nw"], f["rw"], f["iw"], f["rho2"]
+    zero = np.zeros_like(s.a0)
+    a = (s.a0, s.a1, zero)
+    e = (s.e0, s.e1, s.e2)
+    qa, qe, _ = _plane_scales(p, s, uw, nz)
+    ea, ee = residuals(s, u)
+    ia, ie = symv(iw, a), symv(iw, e)
+    haa, hae, hee = rho2 * _dot3(a, ia), rho2 * _dot3(a, ie), rho2 * _dot3(e, ie)
+    s00, s11 = qa - haa, qe - hee
+    det = s00 * s11 - hae * hae
+    red = (((s11 * ea) * ea + (p.TWO * hae) * (ea * ee)) + (s00 * ee) * ee) / det
+    ok = (s00 > p.ZERO) & (det > p.ZERO) & finite(red)
+    la0, la1 = (rho2 / qa) * s.a0, (rho2 / qa) * s.a1
+    le0, le1, le2 = (rho2 / qe) * s.e0, (rho2 / qe) * s.e1, (rho2 / qe) * s.e2
+    n0 = (nw[0] - la0 * s.a0) - le0 * s.e0
+    n1 = (nw[1] - la0 * s.a1) - le0 * s.e1
+    n2 = nw[2] - le0 * s.e2
+    n3 = (nw[3] - la1 * s.a1) - le1 * s.e1
+    n4 = nw[4] - le1 * s.e2
+    n5 = nw[5] - le2 * s.e2
+    r0 = (rw[0] - la0 * s.ab) - le0 * s.eb
+    r1 = (rw[1] - la1 * s.ab) - le1 * s.eb
+    r2 = rw[2] - le2 * s.eb
+    inv, inv_ok = invert(p, (n0, n1, n2, n3, n4, n5))
+    return red, ok & inv_ok, inv, (r0, r1, r2)
+
+
+def _refit(p: Prec, s: Planes, status, u, n_pass, nz: Noise):
+    """C fde_refit: (status, fit dict)."""
+    status, u, uw, nw, iw, rw, rho2 = iterate(p, s, status, u, n_pass, nz)
+    stat = _weighted_rss(p, s, uw, u, nz)
+    status = fail(status, st.ERR_OVERFLOW, ~finite(stat))
+    return status, dict(u=u, uw=uw, nw=nw, iw=iw, rw=rw, rho2=rho2, stat=stat)
+
+
+def _exclude(p: Prec, s: Planes, nz: Noise, f, excluded):
+    """C fde_exclude for every case: (best index, any candidate, new u)."""
+    red, ok, inv, rhs = _candidates(p, s, nz, f)
+    ok &= ~excluded
+    best = np.argmax(np.where(ok, red, -np.inf), axis=0)
+    cols = np.arange(best.shape[0])
+    u = symv(tuple(x[best, cols] for x in inv), tuple(x[best, cols] for x in rhs))
+    return best, ok.any(axis=0), u
+
+
+def _freeze(active, new, old):
+    """Per case: the new fit where the case is still in the loop."""
+    return {k: (tuple(np.where(active, a, b) for a, b in zip(new[k], old[k]))
+                if isinstance(new[k], tuple) else np.where(active, new[k], old[k]))
+            for k in new}
+
+
+def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
+    """C fde_run: (status, fit, statistic, threshold, excluded (M, N))."""
+    n = status.shape[0]
+    excluded = np.zeros((s.m, n), bool)
+    nex = np.zeros(n, np.int64)
+    status, _, u = ls_start(p, s, status)
+    status, f = _refit(p, s, status, u, n_pass, Noise(nz.va, nz.ve, nz.p2, excluded))
+    active = status == st.OK
+    stat_o, thr_o = f["stat"], f["stat"]
+    for k in range(max_excl + 1):
+        thr = fde_threshold(p, (2 * (s.m - nex)).astype(p.t) - p.THREE, z)
+        stat_o = np.where(active, f["stat"], stat_o)
+        thr_o = np.where(active, thr, thr_o)
+        active &= ~(f["stat"] <= thr)
+        if k == max_excl:
+            status = fail(status, st.ERR_UNTRUSTED, active)
+            break
+        best, found, u_new = _exclude(p, s, Noise(nz.va, nz.ve, nz.p2, excluded), f,
+                                      excluded)
+        status = fail(status, st.ERR_UNTRUSTED, active & ~found)
+        active &= found
+        excluded = excluded.copy()
+        excluded[best, np.arange(n)] |= active
+        nex = nex + active
+        u = tuple(np.where(active, a, b) for a, b in zip(u_new, f["u"]))
+        st2, f2 = _refit(p, s, status, u, n_pass, Noise(nz.va, nz.ve, nz.p2, excluded))
+        status = np.where(active, st2, status)
+        f = _freeze(active, f2, f)  # cases that passed keep their fit
+        active &= status == st.OK
+    return status, f, stat_o, thr_o, excluded
+
+
+def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+        sigma: Optional[ArrayLike] = None,
+        uav_sigma: Optional[ArrayLike] = None,
+        position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
+        pfa: float = 1e-3, passes: int = 1,
+        on_error: str = "raise") -> FDEResult:
+    """FDE, bit for bit as ``aoa_fde_f32``/``aoa_fde_f64``; parameters and
+    result as :func:`pyaoa.fde`."""
+    pre, sig3, psig, n_pass, max_excl, pfa_t = prepare_fde(
+        positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
+        max_exclusions, pfa, passes, on_error)
+    n, m = pre.n, pre.m
+    with np.errstate(all="ignore"):
+        p, s, status = input_status(pre)
+        status = _arg_status(p, status, n_pass, max_excl, pfa_t, m)
+        nz, ok = uav_noise(p, sig3, psig)
+        status = fail(status, st.ERR_SIGMA, ~np.asarray(ok))
+        out = dict(pos=nan(p, (n, 3)), cov=nan(p, (n, 3, 3)), stat=nan(p, n),
+                   thr=nan(p, n), excl=np.zeros((n, m), bool))
+        if s is not None and n and (status == st.OK).any():
+            z = fde_z(p, pfa_t)
+            status, f, stat, thr, excl = _fde_run(p, s, status, n_pass, nz,
+                                                   max_excl, z)
+            status, c6 = scaled_cov(p, status, f["rho2"], f["iw"])
+            world, okw = to_world(s, f["u"])
+            status = fail(status, st.ERR_OVERFLOW, ~okw)
+            _fill(p, out, status == st.OK, world, c6, stat, thr, excl)
+    status = finish_status(status, pre, on_error)
+    b = pre.batch_shape
+    return FDEResult(position=out["pos"].reshape(b + (3,)), status=status,
+                     covariance=out["cov"].reshape(b + (3, 3)),
+                     statistic=out["stat"].reshape(b),
+                     threshold=out["thr"].reshape(b),
+                     excluded=out["excl"].reshape(b + (m,)),
+                     n_excluded=out["excl"].sum(axis=1).astype(np.int32)
+                     .reshape(b))
+
+
+def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):
+    """C fde_solve's checks after the arrays' (the sigma check follows)."""
+    status = fail(status, st.ERR_ITERATIONS, n_pass == 0 or n_pass > MAX_PASSES)
+    status = fail(status, st.ERR_EXCLUSIONS,
+                  max_excl > FDE_MAX_EXCLUSIONS or max_excl > m - 2)
+    return fail(status, st.ERR_PFA, not (pfa > p.ZERO and pfa < p.t(1.0)))
+
+
+def _fill(p: Prec, out, good, world, c6, stat, thr, excl):
+    for k in range(3):
+        out["pos"][:, k] = masked(p, good, world[k])
+    full = sym_full(c6)
+    for k in range(9):
+        out["cov"][:, k // 3, k % 3] = masked(p, good, full[k])
+    out["stat"][:] = masked(p, good, stat)
+    out["thr"][:] = masked(p, good, thr)
+    out["excl"][:] = excl.T & good[:, None]
