@@ -70,7 +70,7 @@ static T SFX(fde_tail)(T q)
     T den = LIT(7.784695709041462e-03);
     num = num * t + LIT(-3.223964580411365e-01);
     num = num * t + LIT(-2.400758277161838e+00);
-    num = num * t + LIT(-2.549671010229297e+00);
+    num = num * t + LIT(-2.549732539343734e+00);
     num = num * t + LIT(4.374664141464968e+00);
     num = num * t + LIT(2.938163982698783e+00);
     den = den * t + LIT(3.224671290700398e-01);
@@ -108,13 +108,18 @@ static T SFX(fde_z)(T pfa)
     return -((num * r) / den);
 }
 
-/* Wilson-Hilferty: chi-square quantile for k degrees of freedom at the
- * normal quantile z, k (1 - c + z sqrt(c))^3 with c = 2 / (9k); 0 when
- * the base is negative (pfa near 1, small k). */
-static T SFX(fde_threshold)(T k, T z)
+/* The chi-square quantile for k (odd) degrees of freedom at 1 - pfa:
+ * exact for k = 1, z1^2 with z1 the normal quantile of 1 - pfa/2;
+ * otherwise Wilson-Hilferty at z, the normal quantile of 1 - pfa:
+ * k (1 - c + z sqrt(c))^3 with c = 2 / (9k); 0 when the base is negative
+ * (pfa near 1, small k). */
+static T SFX(fde_threshold)(T k, T z, T z1)
 {
     const T c = LIT(2.0) / (LIT(9.0) * k);
     const T b = (LIT(1.0) - c) + z * SQRT(c);
+    if (k == LIT(1.0)) {
+        return z1 * z1;
+    }
     if (!(b > LIT(0.0))) {
         return LIT(0.0);
     }
@@ -265,9 +270,10 @@ static aoa_status SFX(fde_fail)(FDE_RESULT *out, aoa_status st)
 /* Test, exclude, refit, at most max_exclusions times; then the result. */
 static aoa_status SFX(fde_run)(const STATE *s, unsigned passes,
                                const SFX(noise) *nz, unsigned max_excl,
-                               T z, FDE_RESULT *out)
+                               T pfa, FDE_RESULT *out)
 {
     SFX(fde_fit) f;
+    const T z = SFX(fde_z)(pfa), z1 = SFX(fde_z)(LIT(0.5) * pfa);
     T inv[6];
     unsigned k;
     aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
@@ -280,7 +286,7 @@ static aoa_status SFX(fde_run)(const STATE *s, unsigned passes,
         const size_t kept = s->m - (size_t)out->n_excluded;
         out->statistic = f.stat;
         out->threshold =
-            SFX(fde_threshold)((T)(2u * kept) - LIT(3.0), z);
+            SFX(fde_threshold)((T)(2u * kept) - LIT(3.0), z, z1);
         if (f.stat <= out->threshold) {
             break;
         }
@@ -322,7 +328,7 @@ static aoa_status SFX(fde_solve)(aoa_status st, const STATE *s,
     if (st == AOA_OK) {
         (void)SFX(fde_fail)(out, AOA_OK); /* no exclusions yet */
         nz.skip = out->excluded;
-        st = SFX(fde_run)(s, passes, &nz, max_excl, SFX(fde_z)(pfa), out);
+        st = SFX(fde_run)(s, passes, &nz, max_excl, pfa, out);
     }
     return st == AOA_OK ? st : SFX(fde_fail)(out, st);
 }

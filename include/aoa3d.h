@@ -706,12 +706,15 @@ aoa_status aoa_msd_wls_uav_f64(const double pos[][3], const double az[],
  * the downdated equations, then refit from there (P passes).
  * Fixed worst-case time: at most (1 + E) fits and E candidate scans.
  *
- * The threshold: Wilson-Hilferty, k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with
- * z the standard normal quantile of 1 - pfa (Acklam's rational
- * approximation, relative error < 1.2e-9; its logarithm computed in the
- * library, no libm).  Against the exact chi-square quantile (measured in
- * tests/python/test_fde.py): within 0.5 % for k >= 5, 2.5 % for k = 3 and
- * 3.1 % for k = 1 at pfa >= 1e-6.
+ * The threshold for k = 2 M' - 3 degrees of freedom (odd): exact for
+ * k = 1 (z1^2, z1 the normal quantile of 1 - pfa/2), else Wilson-Hilferty,
+ * k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z the normal quantile of 1 - pfa;
+ * the quantiles by Acklam's rational approximation (relative error
+ * < 1.2e-9), its logarithm computed in the library (no libm).  Against
+ * the exact chi-square quantile for 1e-6 <= pfa <= 0.5 (measured in
+ * tests/python/test_fde.py): k = 1 within 3e-4 (float) / 1e-8 (double),
+ * k = 3 within 7 %, k >= 5 within 4.6 %, k >= 37 (M' >= 20) within
+ * 0.6 %.
  *
  * @param[in] s               state (not NULL)
  * @param[in] passes          P, 1 .. ::AOA_MAX_PASSES

@@ -24,7 +24,7 @@ from ._wls import (Noise, _plane_scales, _weighted_rss, iterate, ls_start,
 FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
 
 _ACKLAM_TAIL_NUM = (-7.784894002430293e-03, -3.223964580411365e-01,
-                    -2.400758277161838e+00, -2.549671010229297e+00,
+                    -2.400758277161838e+00, -2.549732539343734e+00,
                     4.374664141464968e+00, 2.938163982698783e+00)
 _ACKLAM_TAIL_DEN = (7.784695709041462e-03, 3.224671290700398e-01,
                     2.445134137142996e+00, 3.754408661907416e+00, 1.0)
@@ -82,12 +82,14 @@ def fde_z(p: Prec, pfa):
     return -((num * r) / den)
 
 
-def fde_threshold(p: Prec, k, z):
-    """C fde_threshold (Wilson-Hilferty), element-wise over k."""
+def fde_threshold(p: Prec, k, z, z1):
+    """C fde_threshold (exact for k = 1, else Wilson-Hilferty),
+    element-wise over k."""
     t = p.t
     c = t(2.0) / (t(9.0) * k)
     b = (t(1.0) - c) + z * np.sqrt(c)
-    return np.where(b > p.ZERO, k * ((b * b) * b), p.ZERO)
+    wh = np.where(b > p.ZERO, k * ((b * b) * b), p.ZERO)
+    return np.where(k == t(1.0), z1 * z1, wh)
 
 
 def _dot3(a, b):
@@ -160,7 +162,7 @@ def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
     active = status == st.OK
     stat_o, thr_o = f["stat"], f["stat"]
     for k in range(max_excl + 1):
-        thr = fde_threshold(p, (2 * (s.m - nex)).astype(p.t) - p.THREE, z)
+        thr = fde_threshold(p, (2 * (s.m - nex)).astype(p.t) - p.THREE, *z)
         stat_o = np.where(active, f["stat"], stat_o)
         thr_o = np.where(active, thr, thr_o)
         active &= ~(f["stat"] <= thr)
@@ -202,7 +204,7 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         out = dict(pos=nan(p, (n, 3)), cov=nan(p, (n, 3, 3)), stat=nan(p, n),
                    thr=nan(p, n), excl=np.zeros((n, m), bool))
         if s is not None and n and (status == st.OK).any():
-            z = fde_z(p, pfa_t)
+            z = (fde_z(p, pfa_t), fde_z(p, p.HALF * pfa_t))
             status, f, stat, thr, excl = _fde_run(p, s, status, n_pass, nz,
                                                    max_excl, z)
             status, c6 = scaled_cov(p, status, f["rho2"], f["iw"])

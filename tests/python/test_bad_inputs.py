@@ -37,20 +37,23 @@ import numpy as np
 # Pure Python: importable without the extension (for --table).
 from pyaoa._status import (
     ERR_DEGENERATE,
+    ERR_EXCLUSIONS,
     ERR_ILL_CONDITIONED,
     ERR_ITERATIONS,
     ERR_NONFINITE,
     ERR_OVERFLOW,
+    ERR_PFA,
     ERR_RANGE,
     ERR_SIGMA,
     ERR_TOO_FEW,
     ERR_TOO_MANY,
+    ERR_UNTRUSTED,
     OK,
     STATUS_NAMES,
 )
 
 EST = ("msd_ls", "cis", "msd_wls")
-LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS"}
+LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE"}
 
 
 @dataclass(frozen=True)
@@ -258,6 +261,36 @@ TABLE = [
         "\"nan\": only case 3 is NaN, the others have the bits they have "
         "alone",
         note=" for case 3 only"),
+    # ------------------------------------------------------------ per-UAV noise, FDE
+    Row("uav_sigma_invalid",
+        "MSD-WLS / FDE `uav_sigma` with one UAV's sigma 0, negative, NaN or "
+        "inf; `position_sigma` negative, NaN or inf at one UAV",
+        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA"),
+        estimators=("msd_wls", "fde")),
+    Row("position_sigma_alone",
+        "MSD-WLS `position_sigma` without `sigma` or `uav_sigma` (an unknown "
+        "angle scale cannot be added to a known length)",
+        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA") + " (every case)",
+        estimators=("msd_wls",)),
+    Row("fde_max_exclusions",
+        "FDE `max_exclusions` above M - 2 (M = 5: 4), or above "
+        "`pyaoa.FDE_MAX_EXCLUSIONS` (M = 20: 9)",
+        ERR_EXCLUSIONS, _RAISES.format(name="AOA_ERR_EXCLUSIONS") +
+        " (every case)", estimators=("fde",)),
+    Row("fde_pfa",
+        "FDE `pfa` 0, 1, -0.1, 1.5, NaN or inf",
+        ERR_PFA, _RAISES.format(name="AOA_ERR_PFA") + " (every case)",
+        estimators=("fde",)),
+    Row("fde_passes",
+        "FDE `passes` 0 (the test needs a weighted fit) or above "
+        "`pyaoa.MAX_PASSES`",
+        ERR_ITERATIONS, _RAISES.format(name="AOA_ERR_ITERATIONS") +
+        " (every case)", estimators=("fde",)),
+    Row("fde_untrusted",
+        "FDE with two bearings off by 0.3 rad (M = 5, sigma 1e-3) and "
+        "`max_exclusions` 1",
+        ERR_UNTRUSTED, _RAISES.format(name="AOA_ERR_UNTRUSTED"),
+        estimators=("fde",)),
 ]
 
 # ----------------------------------------------------------------------
@@ -277,7 +310,7 @@ def _status_cell(row: Row) -> str:
     if len(groups) == 1:
         (code,) = groups
         txt = f"`{STATUS_NAMES[code]}`"
-        if len(row.estimators) < len(EST):
+        if tuple(row.estimators) != EST:
             txt = ", ".join(groups[code]) + ": " + txt
     else:
         txt = "; ".join(", ".join(v) + f": `{STATUS_NAMES[k]}`"
@@ -306,7 +339,7 @@ def markdown_doc() -> str:
         "--table` prints the table alone, as the README shows it.\n\n"
         "Every row is asserted by `tests/python/test_bad_inputs.py::"
         "test_bad_input` for each estimator it applies to (MSD-LS, CIS, "
-        "MSD-WLS), in float32 and float64, against the compiled extension "
+        "MSD-WLS, FDE), in float32 and float64, against the compiled extension "
         "and the NumPy reference `pyaoa.reference` (same status, same bits, "
         "same exception type).  A C status other than `AOA_OK` means: with "
         "`on_error=\"nan\"` that `.status` and NaN in every output of the "
@@ -344,6 +377,7 @@ FIELDS = {
     "msd_ls": ("position",),
     "cis": ("position", "radius", "sigma2_paper", "sigma2"),
     "msd_wls": ("position", "covariance", "sigma2"),
+    "fde": ("position", "covariance", "statistic", "threshold"),
 }
 HALF_PI = {np.float32: np.float32(1.57079637), np.float64: np.float64(np.pi / 2)}
 AZ_LIMIT = {np.float32: np.float32(6.28318548),
@@ -421,7 +455,8 @@ def check(row_id):
 
 
 def default_kw(est, dt):
-    return {"cis": {"iterations": 3}, "msd_wls": {"passes": 1}}.get(est, {})
+    return {"cis": {"iterations": 3}, "msd_wls": {"passes": 1},
+            "fde": {"sigma": 1e-3}}.get(est, {})
 
 
 def near_source(src=SRC, tol=None):
@@ -776,7 +811,7 @@ def run_status_case(row: Row, est: str, dt, c: Case):
             assert name in msg and f"batch index {first}" in msg, (where, msg)
             # a single case (no batch): the same status, no index
             i = first[0]
-            kw1 = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim == 2 else v)
+            kw1 = {k: (v[i] if isinstance(v, np.ndarray) and v.ndim >= 2 else v)
                    for k, v in c.kw.items()}
             with pytest.raises(AOAError) as ei1, np.errstate(all="ignore"):
                 fn(c.pos[i], c.az[i], c.el[i], **kw1)
@@ -809,6 +844,75 @@ def call(est, pos, az, el, **kw):
     def f(impl):
         return getattr(impl, est)(pos, az, el, **kw)
     return f
+
+
+# ---------------------------------------------------------------- per-UAV noise, FDE
+
+@case("uav_sigma_invalid")
+def _(est, dt):
+    p, a, e = good(dt)
+    p2, a2, e2 = pair(dt, *good(dt))
+    out = []
+    for v in (0.0, -1e-3, np.nan, np.inf):
+        us = np.full((2, 5, 2), 1e-3)
+        us[1, 3, 1] = v
+        out.append(Case(p2, a2, e2, {"uav_sigma": us.astype(dt)},
+                        what=f"uav_sigma[1, 3, 1] = {v}"))
+        if v != 0.0:
+            ps = np.full((2, 5), 0.5)
+            ps[1, 2] = v
+            out.append(Case(p2, a2, e2, {"sigma": 1e-3,
+                                         "position_sigma": ps.astype(dt)},
+                            what=f"position_sigma[1, 2] = {v}"))
+    return out
+
+
+@case("position_sigma_alone")
+def _(est, dt):
+    p2, a2, e2 = pair(dt, *good(dt))
+    return [Case(p2, a2, e2, {"position_sigma": 0.5}, bad=None)]
+
+
+def _fde_scene(dt, m):
+    t = np.arange(m) * 2.399963
+    pos = SRC + 100 * np.stack([np.cos(t), np.sin(t), 0.3 + (np.arange(m) % 7) / 7], -1)
+    return tuple(np.stack([x, x]) for x in cast(dt, pos, *bearings(pos)))
+
+
+@case("fde_max_exclusions")
+def _(est, dt):
+    p5, a5, e5 = pair(dt, *good(dt))
+    p20, a20, e20 = _fde_scene(dt, 20)
+    return [Case(p5, a5, e5, {"sigma": 1e-3, "max_exclusions": 4}, bad=None,
+                 what="M = 5, E = 4"),
+            Case(p20, a20, e20, {"sigma": 1e-3, "max_exclusions": 9},
+                 bad=None, what="M = 20, E = 9")]
+
+
+@case("fde_pfa")
+def _(est, dt):
+    p2, a2, e2 = pair(dt, *good(dt))
+    return [Case(p2, a2, e2, {"sigma": 1e-3, "pfa": v}, bad=None,
+                 what=f"pfa = {v}")
+            for v in (0.0, 1.0, -0.1, 1.5, np.nan, np.inf)]
+
+
+@case("fde_passes")
+def _(est, dt):
+    p2, a2, e2 = pair(dt, *good(dt))
+    return [Case(p2, a2, e2, {"sigma": 1e-3, "passes": k}, bad=None,
+                 what=f"passes = {k}") for k in (0, pyaoa.MAX_PASSES + 1)]
+
+
+@case("fde_untrusted")
+def _(est, dt):
+    pos = GOOD
+    az, el = bearings(pos)
+    az, el = az.copy(), el.copy()
+    az[[1, 3]] += 0.3
+    el[[1, 3]] -= 0.3
+    p2, a2, e2 = pair(dt, pos, az, el)
+    return [Case(p2, a2, e2, {"sigma": 1e-3, "max_exclusions": 1})]
 
 
 # ---------------------------------------------------------------- Python-only checks
