@@ -21,6 +21,12 @@
  *
  * MSD-WLS windows ("wls_oneshot", "solve_msd_wls"; k= is the pass count P)
  * use sigma = NULL (unknown, estimated): the default use.
+ *
+ * FDE windows ("fde_oneshot", "solve_fde"; k= is the number of exclusions
+ * made) run P = 1, pfa = 1e-3, max_exclusions = 2, per-UAV sigmas of
+ * 0.003 rad, on the scene with its first k bearings 0.3 rad off in both
+ * angles; a window whose FDE does not exclude exactly those k UAVs fails
+ * the bench.
  */
 #include "aoa3d.h"
 #include "platform.h"
@@ -41,6 +47,10 @@ static aoa_state_f32 state, work;
 /* The same scene in double, for the soft-float comparison (M = 20). */
 static double pos64[AOA_MAX_UAVS][3], az64[AOA_MAX_UAVS], el64[AOA_MAX_UAVS];
 static aoa_state_f64 work64;
+/* FDE: the scene with faulty bearings, its state, the per-UAV sigmas. */
+static float az_f[AOA_MAX_UAVS], el_f[AOA_MAX_UAVS], fsig[AOA_MAX_UAVS][2];
+static aoa_state_f32 state_f;
+static const unsigned x_list[] = {0u, 1u, 2u}; /* exclusions */
 static uint32_t lcg = 12345u;
 static int n_bad;
 
@@ -67,6 +77,23 @@ static void make_scene(unsigned m)
         az[i] = a + 0.01f * (frand() - 0.5f);
         el[i] = b + 0.01f * (frand() - 0.5f);
     }
+}
+
+/* The current scene with its first nf bearings 0.3 rad off (both
+ * angles; the scene's own noise is uniform +-0.005 rad, 0.0029 rms), and
+ * state_f filled with it. */
+static int fde_scene(unsigned m, unsigned nf)
+{
+    unsigned i;
+    int st = aoa_reset_f32(&state_f);
+    for (i = 0; i < m; ++i) {
+        az_f[i] = az[i] + (i < nf ? 0.3f : 0.0f);
+        el_f[i] = el[i] + (i < nf ? 0.3f : 0.0f);
+        fsig[i][0] = 0.003f;
+        fsig[i][1] = 0.003f;
+        st |= aoa_add_f32(&state_f, pos[i], az_f[i], el_f[i]);
+    }
+    return st;
 }
 
 /* --- stack painting --------------------------------------------------- */
@@ -156,6 +183,63 @@ static int reset_and_add(unsigned m)
         WINDOW(oneshot_label, m, n, oneshot_call);                            \
     }
 
+static void check_excluded(const aoa_fde_result_f32 *r, unsigned nf)
+{
+    unsigned i, wrong = r->n_excluded != nf;
+    for (i = 0; i < nf; ++i) {
+        wrong |= r->excluded[i] == 0u;
+    }
+    if (wrong) {
+        plat_puts("  unexpected exclusions\n");
+        ++n_bad;
+    }
+}
+
+/* FDE with 0, 1, 2 faulty UAVs: solve on the filled state, one-shot. */
+static void fde_windows(unsigned m)
+{
+    static aoa_fde_result_f32 fres; /* 300 bytes: not on the stack */
+    unsigned ki;
+    for (ki = 0; ki < sizeof x_list / sizeof x_list[0]; ++ki) {
+        const unsigned n = x_list[ki];
+        if (fde_scene(m, n) != AOA_OK) {
+            ++n_bad;
+        }
+        WINDOW("solve_fde", m, n,
+               aoa_solve_fde_f32(&state_f, 1u, (const float(*)[2])fsig,
+                                 NULL, 2u, 1e-3f, &fres));
+        check_excluded(&fres, n);
+        WINDOW("fde_oneshot", m, n,
+               aoa_fde_f32((const float(*)[3])pos, az_f, el_f, m, 1u,
+                           (const float(*)[2])fsig, NULL, 2u, 1e-3f, &work,
+                           &fres));
+        check_excluded(&fres, n);
+    }
+}
+
+/* FDE in double (soft-float) with one faulty UAV, at one size. */
+static void fde_f64_window(unsigned m)
+{
+    static aoa_fde_result_f64 fres64;
+    static double az_f64[AOA_MAX_UAVS], el_f64[AOA_MAX_UAVS], fsig64[AOA_MAX_UAVS][2];
+    unsigned i;
+    (void)fde_scene(m, 1u);
+    for (i = 0; i < m; ++i) {
+        az_f64[i] = (double)az_f[i];
+        el_f64[i] = (double)el_f[i];
+        fsig64[i][0] = 0.003;
+        fsig64[i][1] = 0.003;
+    }
+    WINDOW("fde_oneshot_f64", m, 1u,
+           aoa_fde_f64((const double(*)[3])pos64, az_f64, el_f64, m, 1u,
+                       (const double(*)[2])fsig64, NULL, 2u, 1e-3, &work64,
+                       &fres64));
+    if (fres64.n_excluded != 1u || fres64.excluded[0] == 0u) {
+        plat_puts("  unexpected exclusions\n");
+        ++n_bad;
+    }
+}
+
 int main(void)
 {
     float out[3];
@@ -183,6 +267,9 @@ int main(void)
                   aoa_solve_msd_wls_f32(&state, n, NULL, &wres), "wls_oneshot",
                   aoa_msd_wls_f32((const float(*)[3])pos, az, el, m, n, NULL,
                                   &work, &wres));
+        if (m >= 8u) { /* M = 4 leaves too few UAVs to tell 2 faults */
+            fde_windows(m);
+        }
         if (m == 20u) { /* float64 (soft-float) at one size, for scale */
             for (i = 0; i < m; ++i) {
                 for (k = 0; k < 3u; ++k) {
@@ -200,6 +287,7 @@ int main(void)
             WINDOW("wls_oneshot_f64", m, 1u,
                    aoa_msd_wls_f64((const double(*)[3])pos64, az64, el64, m,
                                    1u, NULL, &work64, &wres64));
+            fde_f64_window(m);
         }
     }
     plat_puts(n_bad ? "bench: FAILED\n" : "bench: done\n");

@@ -57,6 +57,10 @@ ENTRIES: Tuple[Entry, ...] = (
           split_count=3, base=True),
     Entry("msd_wls", "MSD-WLS", "wls_oneshot", "solve_msd_wls", count="P",
           counts=(0, 1, 2), split_count=1),
+    # FDE: k= is the number of exclusions made (0, 1, 2; P = 1,
+    # max_exclusions = 2), on a scene with that many faulty bearings.
+    Entry("fde", "FDE", "fde_oneshot", "solve_fde", count="excl",
+          counts=(0, 1, 2), split_count=1),
     # Direction-vector input: measured once aoa_msd_ls_dir_f32 exists and
     # bench_main.c has a "msd_dir_oneshot" window; the state form reuses
     # aoa_solve_msd_ls, so there is no solve symbol of its own.

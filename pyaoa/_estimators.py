@@ -102,3 +102,41 @@ ESTIMATORS: Dict[str, Estimator] = {
         ),
     )
 }
+
+
+#: Inputs the golden vectors carry beyond ESTIMATORS: the per-UAV form of
+#: MSD-WLS and FDE.  They are not entries of ESTIMATORS (no generic batch
+#: loop or result class: their per-UAV inputs have no fixed width, and
+#: FDE's ``excluded`` has one value per UAV); a golden case derives the
+#: per-UAV sigmas from its extra line by a fixed pattern of powers of two
+#: (``tests/golden/golden_forms.py``, and the C adapters of
+#: ``tests/golden/golden_run.template.c``), and stores FDE's exclusions as
+#: the indices of the excluded UAVs, ascending, padded with -1.
+FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
+
+GOLDEN_FORMS: Dict[str, Estimator] = {
+    e.name: e
+    for e in (
+        Estimator(
+            name="msd_wls_uav", title="MSD-WLS, per-UAV sigmas",
+            result_class="WLSResult",
+            fields=ESTIMATORS["msd_wls"].fields,
+            count=Count("passes", 1, "AOA_MAX_PASSES"),
+            extra=Extra("noise", 3),   # sigma_az, sigma_el, position sigma
+        ),
+        Estimator(
+            name="fde", title="FDE", result_class="FDEResult",
+            fields=(
+                _POSITION,
+                Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric"),
+                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs"),
+                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom"),
+                Field("n_excluded", (), "number of excluded UAVs"),
+                Field("excluded_index", (FDE_MAX_EXCLUSIONS,), "indices of the excluded UAVs, ascending, then -1"),
+            ),
+            count=Count("passes", 1, "AOA_MAX_PASSES"),
+            # sigma_az, sigma_el, position sigma, pfa, max_exclusions
+            extra=Extra("fde", 5),
+        ),
+    )
+}

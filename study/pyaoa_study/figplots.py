@@ -16,6 +16,7 @@ from typing import Dict
 from matplotlib.ticker import MaxNLocator
 
 from .claims import paired
+from .integrity_report import draw_integrity
 from .figures import (MSE_LABEL, SIGMA2_LABEL, _mark_off_scale, minus)
 
 __all__ = ["DRAW", "STYLE"]
@@ -283,4 +284,4 @@ def draw_nees(plt, wl):
 
 #: experiment -> drawing function
 DRAW = {"fig3": draw_fig3, "fig4": draw_fig4, "fig5": draw_fig5,
-        "noise": draw_noise, "wls": draw_nees}
+        "noise": draw_noise, "wls": draw_nees, "integrity": draw_integrity}

@@ -23,6 +23,7 @@ import re
 from typing import Dict, List, Optional
 
 from . import claims as C
+from .integrity_report import integrity_facts
 from .methods import MLE_MAX_ITER
 from .paths import mdrender
 from .stats import CHI2_3_Q95
@@ -335,6 +336,10 @@ def _wls_facts(wl, figs) -> Dict:
     }
 
 
+def _integrity_facts(it, figs) -> Dict:
+    return integrity_facts(it, figs, _figure_facts)
+
+
 def _timing_facts(tm, figs) -> Dict:
     p = tm["params"]
     by = {r["method"]: r for r in tm["rows"]}
@@ -426,7 +431,8 @@ def facts(res: Dict, claims: List[Dict], meta: Dict,
     fx = _meta_facts(res, claims, meta, figs)
     sections = (("fig3", _fig3_facts), ("fig4", _fig4_facts),
                 ("fig5", _fig5_facts), ("noise", _noise_facts),
-                ("wls", _wls_facts), ("timing", _timing_facts))
+                ("wls", _wls_facts), ("integrity", _integrity_facts),
+                ("timing", _timing_facts))
     for name, section in sections:
         fx[name] = bool(res.get(name))
         if fx[name]:

@@ -30,6 +30,7 @@ from typing import Dict, List, Optional, Sequence
 from . import experiments as E
 from . import figures, report
 from .claims import evaluate_claims
+from .integrity import integrity
 from .outdir import check_writable, default_out_dir
 
 __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
@@ -40,7 +41,7 @@ __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
 TIMINGS_CSV = "timings.csv"
 
 #: experiment names accepted by ``--figure`` (besides ``all``)
-FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "timing")
+FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "timing")
 
 
 def _noop(_msg: str) -> None:
@@ -53,7 +54,8 @@ def run_experiments(names: Sequence[str], trials: int, seed: int,
     ``"_seconds": {name: wall seconds}``."""
     progress = progress or _noop
     experiments = {"fig3": E.fig3, "fig4": E.fig4, "fig5": E.fig5,
-                   "noise": E.noise, "wls": E.wls, "timing": E.timing}
+                   "noise": E.noise, "wls": E.wls, "integrity": integrity,
+                   "timing": E.timing}
     out, secs = {}, {}
     for name in FIGURES:
         if name in names:
@@ -94,7 +96,9 @@ def _write_csv(path: Path, rows: List[Dict]) -> None:
 _CSV = (("fig3.csv", "fig3", "rows"), ("fig3_clipping.csv", "fig3", "clip"),
         ("fig4.csv", "fig4", "rows"), ("fig5.csv", "fig5", "rows"),
         ("fig5_summary.csv", "fig5", "summary"), ("noise.csv", "noise", "rows"),
-        ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"))
+        ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"),
+        ("integrity.csv", "integrity", "rows"),
+        ("integrity_detection.csv", "integrity", "detect"))
 
 #: sweep key of the experiments whose results carry ``"timings"`` rows
 _TIMED = (("fig3", "sigma2_db"), ("fig4", "m"))

@@ -33,6 +33,7 @@ from pyaoa import _status as st  # noqa: E402
 
 sys.path.insert(0, str(HERE))
 import golden_format as gf  # noqa: E402
+import golden_forms  # noqa: E402
 
 SEED = 20240611
 PRECISIONS = {"f32": np.float32, "f64": np.float64}
@@ -223,6 +224,74 @@ def _specs(rng, estimator):
     return specs
 
 
+def _faulty(rng, m, sigma, n_faulty, size=0.3):
+    """The paper's cube with the first n_faulty bearings off by +-size."""
+    (pos, az, el), src = _cube(rng, m, sigma)
+    sign = rng.choice([-1.0, 1.0], (2, n_faulty))
+    az[:n_faulty] += sign[0] * size
+    el[:n_faulty] = np.clip(el[:n_faulty] + sign[1] * size, -np.pi / 2, np.pi / 2)
+    return pos, az, el
+
+
+def _form_specs(rng, name):
+    """The cases of a golden form (per-UAV MSD-WLS, FDE): extra = sigma_az,
+    sigma_el, position sigma (0: none) [, pfa, max_exclusions]."""
+    fde = name == "fde"
+    specs = []
+
+    def add(desc, geom, extra, k=1, expect=None):
+        specs.append(Spec(desc, *geom, iterations=k, extra=extra,
+                          expect=expect))
+
+    def noise(s, ps, pfa=1e-3, e=2):
+        return [s, 1.5 * s, ps] + ([pfa, e] if fde else [])
+
+    for m, s, ps, k in [(3, 0.01, 0.0, 1), (5, 0.01, 0.5, 2), (8, 0.03, 0.0, 1),
+                        (12, 0.0316, 1.0, 1), (20, 0.0316, 0.5, 1),
+                        (32, 0.01, 0.0, 3), (20, 0.1, 0.0, 2)]:
+        g, _ = _cube(rng, m, s)
+        add(f"paper cube, M={m}, sigma {s:g}, position sigma {ps:g}, P={k}",
+            g, noise(s, ps, e=min(2, m - 2)), k)
+    if fde:
+        for m, nf, e in [(6, 1, 1), (10, 2, 2), (20, 2, 3), (20, 4, 4),
+                         (32, 8, 8), (20, 1, 0)]:
+            add(f"M={m}, {nf} bearing(s) off by 0.3 rad, max_exclusions {e}",
+                _faulty(rng, m, 0.01, nf), noise(0.01, 0.0, 1e-3, e),
+                expect=st.ERR_UNTRUSTED if nf > e else None)
+        g, _ = _cube(rng, 20, 0.0316)
+        add("pfa 0.5 (the test fails often), M=20", g,
+            noise(0.0316, 0.0, 0.5, 8))
+        g, _ = _cube(rng, 20, 0.0316)
+        add("pfa 1e-30 (the far tail of the threshold), M=20", g,
+            noise(0.0316, 0.0, 1e-30, 2))
+        g, _ = _cube(rng, 4, 0.01)
+        add("M=4, max_exclusions 3 > M - 2", g, noise(0.01, 0.0, 1e-3, 3),
+            expect=st.ERR_EXCLUSIONS)
+        for pfa in (0.0, 1.0, np.nan):
+            g, _ = _cube(rng, 5, 0.01)
+            add(f"pfa {pfa:g}", g, noise(0.01, 0.0, pfa, 1), expect=st.ERR_PFA)
+        g, _ = _cube(rng, 5, 0.01)
+        add("P = 0", g, noise(0.01, 0.0), k=0, expect=st.ERR_ITERATIONS)
+    else:
+        g, _ = _cube(rng, 6, 0.01)
+        add("no sigma (unknown, estimated), P=1", g, None)
+        g, _ = _cube(rng, 6, 0.01)
+        add("P = 0 (MSD-LS with its sandwich covariance)", g, noise(0.01, 0.3), 0)
+    g, _ = _cube(rng, 5, 0.01)
+    add("NaN sigma_el", g, [0.01, np.nan, 0.0] + ([1e-3, 1] if fde else []),
+        expect=st.ERR_SIGMA)
+    g, _ = _cube(rng, 5, 0.01)
+    add("negative position sigma", g, [0.01, 0.01, -0.5] + ([1e-3, 1] if fde else []),
+        expect=st.ERR_SIGMA)
+    g, _ = _cube(rng, 4, 0.01)
+    pos, az, el = g
+    az = az.copy()
+    az[2] = np.nan
+    add("NaN azimuth (UAV 2)", (pos, az, el), noise(0.01, 0.0),
+        expect=st.ERR_NONFINITE)
+    return specs
+
+
 # ----------------------------------------------------------------------
 # computing and writing (the format itself: golden_format.py)
 
@@ -242,6 +311,9 @@ def _golden_values(f, value, prec):
 
 def _run_reference(est, pos, az, el, count, extra):
     """The reference estimator of the table entry, one case batched."""
+    if est.name in gf.FORMS:
+        return golden_forms.call(reference, est.name, pos, az, el, count,
+                                 extra)
     kw = {"on_error": "nan"}
     if est.count is not None:
         kw[est.count.name] = count
@@ -280,7 +352,9 @@ def generate():
     """{file name: text} for the six files."""
     files = {}
     for e_idx, estimator in enumerate(gf.ESTIMATORS):  # seed per table entry
-        specs = _specs(np.random.default_rng(SEED + e_idx), estimator)
+        rng = np.random.default_rng(SEED + e_idx)
+        specs = (_form_specs(rng, estimator) if estimator in gf.FORMS
+                 else _specs(rng, estimator))
         for prec in PRECISIONS:
             files[f"{estimator}_{prec}.txt"] = gf.file_text(
                 _case(f"{estimator}_{prec}_{i:03d}", estimator, prec, spec)

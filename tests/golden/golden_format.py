@@ -35,7 +35,8 @@ UPPER = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
 
 def _load_estimators():
-    """pyaoa/_estimators.py of this checkout, without importing pyaoa."""
+    """pyaoa/_estimators.py of this checkout (the module), without
+    importing pyaoa."""
     name = "_aoa3d_golden_estimators"
     if name not in sys.modules:
         spec = importlib.util.spec_from_file_location(
@@ -43,10 +44,14 @@ def _load_estimators():
         module = importlib.util.module_from_spec(spec)
         sys.modules[name] = module  # dataclasses look the module up by name
         spec.loader.exec_module(module)
-    return sys.modules[name].ESTIMATORS
+    return sys.modules[name]
 
 
-ESTIMATORS = _load_estimators()
+_TABLE = _load_estimators()
+#: the golden files' estimators: the table's, then the extra forms
+ESTIMATORS = {**_TABLE.ESTIMATORS, **_TABLE.GOLDEN_FORMS}
+#: the forms whose per-UAV inputs come from the extra line
+FORMS = tuple(_TABLE.GOLDEN_FORMS)
 
 
 class FormatError(ValueError):

@@ -84,6 +84,77 @@ static aoa_status SFX(call_msd_wls)(const SFX(golden_in) *in,
     return st;
 }
 
+/* The golden forms' per-UAV inputs from the extra line (golden_forms.py):
+ * UAV i gets sigma_az W[i % 4], sigma_el W[(i + 1) % 4] and position
+ * sigma s W[(i + 2) % 4], W = {1, 2, 0.5, 4} (exact scalings); s = 0:
+ * none.  Returns the position sigmas or NULL. */
+static T SFX(uav_sig)[AOA_MAX_UAVS][2], SFX(uav_pos_sig)[AOA_MAX_UAVS];
+static const T *SFX(uav_noise)(const SFX(golden_in) *in)
+{
+    static const T w[4] = {(T)1.0, (T)2.0, (T)0.5, (T)4.0};
+    size_t i;
+    for (i = 0; i < in->m; ++i) {
+        SFX(uav_sig)[i][0] = in->extra[0] * w[i % 4u];
+        SFX(uav_sig)[i][1] = in->extra[1] * w[(i + 1u) % 4u];
+        SFX(uav_pos_sig)[i] = in->extra[2] * w[(i + 2u) % 4u];
+    }
+    return in->extra[2] == (T)0.0 ? NULL : SFX(uav_pos_sig);
+}
+
+static aoa_status SFX(call_msd_wls_uav)(const SFX(golden_in) *in,
+                                        SFX(aoa_state) *solved, T *out)
+{
+    SFX(aoa_msd_wls_result) r;
+    const T(*sig)[2] = NULL;
+    const T *ps = NULL;
+    aoa_status st;
+    memset(&r, 0x5a, sizeof r);
+    if (in->extra != NULL) {
+        ps = SFX(uav_noise)(in);
+        sig = (const T(*)[2])SFX(uav_sig);
+    }
+    st = solved != NULL
+             ? SFX(aoa_solve_msd_wls_uav)(solved, in->count, sig, ps, &r)
+             : SFX(aoa_msd_wls_uav)(in->pos, in->az, in->el, in->m,
+                                    in->count, sig, ps, &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    memcpy(out + 3, r.covariance, sizeof r.covariance);
+    out[9] = r.sigma2;
+    return st;
+}
+
+static aoa_status SFX(call_fde)(const SFX(golden_in) *in,
+                                SFX(aoa_state) *solved, T *out)
+{
+    static SFX(aoa_fde_result) r;
+    const T *ps = SFX(uav_noise)(in);
+    const T(*sig)[2] = (const T(*)[2])SFX(uav_sig);
+    const unsigned e = (unsigned)in->extra[4];
+    aoa_status st;
+    size_t i;
+    unsigned k = 0;
+    memset(&r, 0x5a, sizeof r);
+    st = solved != NULL
+             ? SFX(aoa_solve_fde)(solved, in->count, sig, ps, e,
+                                  in->extra[3], &r)
+             : SFX(aoa_fde)(in->pos, in->az, in->el, in->m, in->count, sig,
+                            ps, e, in->extra[3], &SFX(work), &r);
+    memcpy(out, r.position, sizeof r.position);
+    memcpy(out + 3, r.covariance, sizeof r.covariance);
+    out[9] = r.statistic;
+    out[10] = r.threshold;
+    out[11] = (T)r.n_excluded;
+    for (i = 0; i < AOA_FDE_MAX_EXCLUSIONS; ++i) {
+        out[12 + i] = (T)-1.0;
+    }
+    for (i = 0; i < in->m && k < AOA_FDE_MAX_EXCLUSIONS; ++i) {
+        if (r.excluded[i] != 0u) {
+            out[12 + k++] = (T)i;
+        }
+    }
+    return st;
+}
+
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
                                        SFX(aoa_state) *, T *);
 #define GOLDEN_CALL_ENTRY(name) SFX(call_##name),

@@ -24,6 +24,7 @@ from pyaoa import reference  # noqa: E402
 GOLDEN = Path(__file__).resolve().parents[1] / "golden"
 sys.path.insert(0, str(GOLDEN))
 import golden_format as gf  # noqa: E402
+import golden_forms  # noqa: E402
 
 FILES = sorted(p.name for p in GOLDEN.glob("*.txt"))
 DTYPE = {"f32": np.float32, "f64": np.float64}
@@ -39,6 +40,12 @@ def run(module, case: gf.Case):
     """The case's call through ``module`` (pyaoa or pyaoa.reference)."""
     est = gf.ESTIMATORS[case.estimator]
     u = _values(case.uav, case.precision).reshape(case.m, 5)
+    if est.name in gf.FORMS:
+        extra = None if case.extra is None else _values(case.extra, case.precision)
+        return golden_forms.call(module, est.name,
+                                 *(np.ascontiguousarray(a) for a in
+                                   (u[:, :3], u[:, 3], u[:, 4])),
+                                 case.count, extra)
     args = [np.ascontiguousarray(a)[None] for a in (u[:, :3], u[:, 3], u[:, 4])]
     kw = {"on_error": "nan"}
     if est.count is not None:

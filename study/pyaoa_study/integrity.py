@@ -1,0 +1,223 @@
+"""Integrity for real swarms, the evidence: per-UAV noise, GPS error of the
+UAV positions, and faulty bearings detected and excluded (FDE).
+
+Monte Carlo on the paper's geometry (M = 20 UAVs uniform in a 50-cube
+around the source, sigma^2 = -30 dB on both angles unless stated); every
+point draws from its own generator ``default_rng([seed, 9, index])``.
+
+* ``hetero``: each UAV's {sigma_az, sigma_el} log-uniform over a decade and
+  a half around sigma (10^(+-0.75) sigma, independently per angle).
+  MSD-WLS with ``uav_sigma`` vs the CRLB with those sigmas; MSD-WLS told
+  one common sigma (the geometric mean) for contrast.
+* ``gps``: the bearings are measured from the true UAV positions, the
+  estimator gets positions with N(0, s^2) errors per axis (s = 0.5).
+  MSD-WLS with and without ``position_sigma = s`` vs the CRLB with the UAV
+  positions as Gaussian nuisance parameters (each UAV's 2x2 angle block
+  R + s^2 J J^T: J J^T is diagonal, 1/h^2 and 1/d^2).
+* ``faults``: a fraction of the UAVs (the first ones: positions are iid)
+  with bearing errors uniform in [a, b] rad, random sign, in both angles.
+  FDE (pfa, at most ``max_exclusions``) vs the clairvoyant CRLB (healthy
+  UAVs alone), MSD-WLS alone for contrast; fault-free trials give the
+  false-exclusion rate; a sweep of the fault size gives the detection
+  probability.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable, Dict, List, Optional
+
+import numpy as np
+
+import pyaoa
+
+from .crlb import angles_jacobian
+from .scenario import true_angles, wrap_angle
+from .stats import db, error_stats, paired_db_diff
+
+__all__ = ["integrity", "crlb_uav_trace", "INTEGRITY_M", "GPS_SIGMA",
+           "FAULT_FRACTIONS", "FAULT_SIZES", "PFA", "MAX_EXCLUSIONS"]
+
+INTEGRITY_M = 20
+SIGMA2_DB = -30.0
+SPREAD_DECADES = 1.5   # per-UAV sigmas: log-uniform over this many decades
+GPS_SIGMA = 0.5        # UAV position error per axis (length unit)
+FAULT_FRACTIONS = (0.1, 0.2, 0.3)
+FAULT_RANGE = (0.2, 0.5)  # rad, both angles
+#: fault sizes (rad, both angles, one value per point) of the detection sweep
+FAULT_SIZES = (0.03, 0.05, 0.08, 0.1, 0.15, 0.2, 0.3)
+PFA = 1e-3
+MAX_EXCLUSIONS = 8  # pyaoa.FDE_MAX_EXCLUSIONS: 30 % of 20 UAVs is 6
+_EXP = 9
+_NAN = float("nan")
+
+
+def _noop(*_a, **_k):
+    return None
+
+
+def crlb_uav_trace(positions, source, sigma, position_sigma=None, keep=None):
+    """Trace of the CRLB with per-UAV sigmas ``(..., M, 2)`` (rad), optional
+    per-UAV position sigmas ``(..., M)`` (Gaussian nuisance) and an optional
+    mask of the UAVs used ``(..., M)``; shape ``(...)``."""
+    jac = angles_jacobian(positions, source)
+    g_az, g_el = jac[..., 0, :], jac[..., 1, :]
+    v_az = np.square(sigma[..., 0])
+    v_el = np.square(sigma[..., 1])
+    if position_sigma is not None:
+        s2 = np.square(position_sigma)
+        v_az = v_az + s2 * np.einsum("...mi,...mi->...m", g_az, g_az)
+        v_el = v_el + s2 * np.einsum("...mi,...mi->...m", g_el, g_el)
+    w_az, w_el = 1.0 / v_az, 1.0 / v_el
+    if keep is not None:
+        w_az, w_el = w_az * keep, w_el * keep
+    fim = (np.einsum("...mi,...mj,...m->...ij", g_az, g_az, w_az)
+           + np.einsum("...mi,...mj,...m->...ij", g_el, g_el, w_el))
+    return np.trace(np.linalg.inv(fim), axis1=-2, axis2=-1)
+
+
+def _draw(rng, trials: int, m: int, sigma, cube=50.0):
+    """Positions around the source at the origin and noisy bearings with
+    per-UAV sigmas (trials, m, 2)."""
+    pos = rng.uniform(-0.5 * cube, 0.5 * cube, (trials, m, 3))
+    src = np.zeros((trials, 3))
+    az, el = true_angles(pos, src)
+    az = az + sigma[..., 0] * rng.standard_normal((trials, m))
+    el = el + sigma[..., 1] * rng.standard_normal((trials, m))
+    return pos, src, az, el
+
+
+def _finish(az, el):
+    return wrap_angle(az), np.clip(el, -0.5 * np.pi, 0.5 * np.pi)
+
+
+def _nees(res, src):
+    """Squared errors and NEES per trial (NaN where the case failed)."""
+    err = np.asarray(res.position, np.float64) - src
+    cov = np.asarray(res.covariance, np.float64)
+    bad = ~np.isfinite(err).all(-1) | ~np.isfinite(cov).all((-2, -1))
+    e0 = np.where(bad[:, None], 0.0, err)
+    c0 = np.where(bad[:, None, None], np.eye(3), cov)
+    nees = np.einsum("bi,bi->b", e0, np.linalg.solve(c0, e0[..., None])[..., 0])
+    sq = np.einsum("bi,bi->b", e0, e0)
+    return np.where(bad, np.nan, sq), np.where(bad, np.nan, nees)
+
+
+def _row(point: str, method: str, sq, nees, bound) -> Dict:
+    """One method at one point: MSE, gap to the bound, mean NEES (SEs)."""
+    st = error_stats(sq)
+    gap, gap_se = paired_db_diff(sq, bound)
+    ok = np.isfinite(nees)
+    n = int(ok.sum())
+    return dict(point=point, method=method, trials=int(np.size(sq)), n=st["n"],
+                n_fail=st["n_fail"], mse_db=st["mse_db"],
+                mse_se_db=st["mse_se_db"], median_db=st["median_db"],
+                bound_db=db(np.mean(bound)), gap_db=gap, gap_se_db=gap_se,
+                nees_mean=float(np.mean(nees[ok])) if n else _NAN,
+                nees_se=float(np.std(nees[ok], ddof=1) / math.sqrt(n))
+                if n > 1 else _NAN)
+
+
+def _hetero(rng, trials: int, m: int, sigma: float) -> List[Dict]:
+    half = 0.5 * SPREAD_DECADES
+    sig = sigma * 10.0 ** rng.uniform(-half, half, (trials, m, 2))
+    pos, src, az, el = _draw(rng, trials, m, sig)
+    az, el = _finish(az, el)
+    bound = crlb_uav_trace(pos, src, sig)
+    rows = []
+    for name, kw in (("MSD-WLS, per-UAV sigma", {"uav_sigma": sig}),
+                     ("MSD-WLS, one common sigma", {"sigma": sigma})):
+        r = pyaoa.msd_wls(pos, az, el, 1, on_error="nan", **kw)
+        rows.append(_row("hetero", name, *_nees(r, src), bound))
+    return rows
+
+
+def _gps(rng, trials: int, m: int, sigma: float) -> List[Dict]:
+    sig = np.full((trials, m, 2), sigma)
+    pos, src, az, el = _draw(rng, trials, m, sig)
+    az, el = _finish(az, el)
+    told = pos + GPS_SIGMA * rng.standard_normal(pos.shape)
+    bound = crlb_uav_trace(pos, src, sig, np.full((trials, m), GPS_SIGMA))
+    rows = []
+    for name, kw in (("MSD-WLS, position_sigma", {"position_sigma": GPS_SIGMA}),
+                     ("MSD-WLS, positions taken as exact", {})):
+        r = pyaoa.msd_wls(told, az, el, 1, sigma=sigma, on_error="nan", **kw)
+        rows.append(_row("gps", name, *_nees(r, src), bound))
+    return rows
+
+
+def _faulty(rng, trials, m, sigma, n_faulty, size):
+    """Trials with the first ``n_faulty`` UAVs off by ``size`` = (a, b) rad."""
+    sig = np.full((trials, m, 2), sigma)
+    pos, src, az, el = _draw(rng, trials, m, sig)
+    for ang in (az, el):
+        ang[:, :n_faulty] += (rng.choice([-1.0, 1.0], (trials, n_faulty))
+                              * rng.uniform(*size, (trials, n_faulty)))
+    az, el = _finish(az, el)
+    keep = np.ones((trials, m))
+    keep[:, :n_faulty] = 0.0
+    return pos, src, az, el, crlb_uav_trace(pos, src, sig, keep=keep)
+
+
+def _fde_stats(r, n_faulty: int) -> Dict:
+    """Exclusion counts of an FDE batch: ok, all faulty excluded, any
+    healthy excluded, any exclusion; fractions of all trials with SEs."""
+    t = r.status.size
+    ok = r.status == 0
+    caught = ok & r.excluded[:, :n_faulty].all(axis=1)
+    false = ok & r.excluded[:, n_faulty:].any(axis=1)
+    anyx = ok & (r.n_excluded > 0)
+    out = {"trials": t, "untrusted": int(np.sum(r.status == pyaoa.ERR_UNTRUSTED)),
+           "other_fail": int(np.sum(~ok & (r.status != pyaoa.ERR_UNTRUSTED)))}
+    for k, v in (("caught", caught), ("false_excl", false), ("any_excl", anyx)):
+        p = float(np.mean(v))
+        out[k] = p
+        out[k + "_se"] = math.sqrt(max(p * (1 - p), 1.0 / t) / t)
+    return out
+
+
+def _faults(rng, trials, m, sigma, frac, size=FAULT_RANGE, label=None):
+    n_faulty = int(round(frac * m))
+    pos, src, az, el, bound = _faulty(rng, trials, m, sigma, n_faulty, size)
+    point = label or f"faults {100 * frac:g} %"
+    f = pyaoa.fde(pos, az, el, sigma=sigma, pfa=PFA,
+                  max_exclusions=MAX_EXCLUSIONS, on_error="nan")
+    w = pyaoa.msd_wls(pos, az, el, 1, sigma=sigma, on_error="nan")
+    rows = [dict(_row(point, "FDE", *_nees(f, src), bound),
+                 **_fde_stats(f, n_faulty), n_faulty=n_faulty),
+            dict(_row(point, "MSD-WLS alone", *_nees(w, src), bound),
+                 n_faulty=n_faulty)]
+    return rows
+
+
+def integrity(trials: int = 2000, seed: int = 1, m: int = INTEGRITY_M,
+              sigma2_db: float = SIGMA2_DB, progress: Callable = _noop,
+              sizes=FAULT_SIZES) -> Dict:
+    """Every point of the evidence; ``rows`` (one per method and point) and
+    ``detect`` (FDE against the fault size, 10 % faulty UAVs)."""
+    sigma = math.sqrt(10.0 ** (sigma2_db / 10.0))
+    jobs = [("hetero", lambda g: _hetero(g, trials, m, sigma)),
+            ("gps", lambda g: _gps(g, trials, m, sigma)),
+            ("no faults", lambda g: _faults(g, trials, m, sigma, 0.0,
+                                            label="no faults"))]
+    jobs += [(f"faults {100 * fr:g} %",
+              (lambda fr: lambda g: _faults(g, trials, m, sigma, fr))(fr))
+             for fr in FAULT_FRACTIONS]
+    rows: List[Dict] = []
+    for i, (name, job) in enumerate(jobs):
+        progress(f"integrity: {name} ({i + 1}/{len(jobs) + len(sizes)})")
+        rows += job(np.random.default_rng([int(seed), _EXP, i]))
+    detect = []
+    for j, s in enumerate(sizes):
+        progress(f"integrity: fault size {s:g} rad "
+                 f"({len(jobs) + j + 1}/{len(jobs) + len(sizes)})")
+        g = np.random.default_rng([int(seed), _EXP, 100 + j])
+        r = _faults(g, trials, m, sigma, FAULT_FRACTIONS[0], size=(s, s),
+                    label=f"size {s:g}")
+        detect.append(dict(size=s, size_sigma=s / sigma, **r[0]))
+    return {"rows": rows, "detect": detect,
+            "params": {"trials": trials, "m": m, "sigma2_db": sigma2_db,
+                       "sigma": sigma, "spread_decades": SPREAD_DECADES,
+                       "gps_sigma": GPS_SIGMA, "pfa": PFA,
+                       "max_exclusions": MAX_EXCLUSIONS,
+                       "fault_range": FAULT_RANGE}}

@@ -1,0 +1,162 @@
+"""The integrity section of REPRODUCTION.md: tables, verdicts per target
+and the figure, from :func:`pyaoa_study.integrity.integrity`'s data.
+
+A target is *met* if the whole 95 % Monte Carlo interval (+- 1.96 SE) is
+inside it, *not met* if the whole interval is outside, *unresolved*
+otherwise (the convention of the MSD-WLS section).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Dict, List, Optional
+
+from .paths import mdrender
+from .textfmt import f as _f, pm as _pm
+
+__all__ = ["integrity_facts", "draw_integrity", "TARGETS"]
+
+#: (point, method, quantity, lower, upper, what): the issue's targets
+TARGETS = (
+    ("hetero", "MSD-WLS, per-UAV sigma", "gap_db", -math.inf, 0.3,
+     "MSD-WLS with per-UAV sigmas within 0.3 dB of its CRLB"),
+    ("gps", "MSD-WLS, position_sigma", "gap_db", -math.inf, 0.3,
+     "MSD-WLS with position_sigma within 0.3 dB of the CRLB with position "
+     "uncertainty"),
+    ("gps", "MSD-WLS, position_sigma", "nees_mean", 2.7, 3.3,
+     "its mean NEES within 10 % of 3"),
+    ("faults 10 %", "FDE", "gap_db", -math.inf, 1.0,
+     "FDE, 10 % faulty UAVs: within 1 dB of the clairvoyant CRLB"),
+    ("faults 10 %", "FDE", "caught", 0.95, 1.0,
+     "FDE, 10 % faulty UAVs: every faulty UAV excluded in >= 95 % of trials"),
+    ("no faults", "FDE", "any_excl", 0.0, 0.01,
+     "FDE, no faults: trials with any exclusion <= 1 % (pfa = 1e-3)"),
+)
+
+
+def _interval(v, se, lo, hi) -> str:
+    a, b = v - 1.96 * se, v + 1.96 * se
+    if a >= lo and b <= hi:
+        return "met"
+    if b < lo or a > hi:
+        return "not met"
+    return "unresolved"
+
+
+def _find(rows, point, method) -> Optional[Dict]:
+    return next((r for r in rows if r["point"] == point
+                 and r["method"] == method), None)
+
+
+def _se_of(r, q):
+    return r[{"gap_db": "gap_se_db", "nees_mean": "nees_se"}.get(q, q + "_se")]
+
+
+def _fmt(q, v, se):
+    return _pm(100 * v, 100 * se, 2) + " %" if q in ("caught", "any_excl") \
+        else _pm(v, se, 3 if q == "nees_mean" else 2)
+
+
+def _targets_table(rows) -> str:
+    body = []
+    for point, method, q, lo, hi, what in TARGETS:
+        r = _find(rows, point, method)
+        if r is None:
+            continue
+        v, se = r[q], _se_of(r, q)
+        body.append([what, _fmt(q, v, se), f"**{_interval(v, se, lo, hi)}**"])
+    return mdrender.table(["target", "measured (± SE)", "verdict"], body)
+
+
+def _rows_table(rows) -> str:
+    body = []
+    for r in rows:
+        fde = "caught" in r
+        body.append([r["point"], r["method"],
+                     f"{_pm(r['mse_db'], r['mse_se_db'])} ({_f(r['median_db'])})",
+                     _f(r["bound_db"]), _pm(r["gap_db"], r["gap_se_db"]),
+                     _pm(r["nees_mean"], r["nees_se"]),
+                     _fmt("caught", r["caught"], r["caught_se"]) if fde and r["n_faulty"] else "-",
+                     _fmt("any_excl", r["false_excl"], r["false_excl_se"]) if fde else "-",
+                     r["untrusted"] if fde else "-", r["n_fail"]])
+    return mdrender.table(
+        ["point", "method", "MSE dB (median)", "bound dB", "MSE - bound (dB)",
+         "mean NEES", "all faulty excluded", "a healthy UAV excluded",
+         "untrusted", "failures"], body)
+
+
+def _detect_table(det) -> str:
+    body = [[f"{d['size']:g} ({d['size_sigma']:.1f} sigma)",
+             _fmt("caught", d["caught"], d["caught_se"]),
+             _fmt("any_excl", d["any_excl"], d["any_excl_se"]),
+             _fmt("any_excl", d["false_excl"], d["false_excl_se"]),
+             _pm(d["gap_db"], d["gap_se_db"]), d["untrusted"]] for d in det]
+    return mdrender.table(
+        ["fault size, rad (both angles)", "all faulty excluded",
+         "test failed (any exclusion)", "a healthy UAV excluded",
+         "FDE MSE - clairvoyant CRLB (dB)", "untrusted"], body)
+
+
+def integrity_facts(it, figs, figure_facts) -> Dict:
+    """The template's integrity facts; ``figure_facts`` is the report's
+    figure helper (``_figure_facts``)."""
+    p = it["params"]
+    return {
+        **figure_facts(figs, "integrity", "integrity", "integrity"),
+        "int_m": p["m"], "int_trials": p["trials"],
+        "int_sigma2_db": f"{p['sigma2_db']:g}",
+        "int_spread": f"{p['spread_decades']:g}",
+        "int_gps": f"{p['gps_sigma']:g}", "int_pfa": f"{p['pfa']:g}",
+        "int_max_excl": p["max_exclusions"],
+        "int_fault_range": "{:g}-{:g}".format(*p["fault_range"]),
+        "int_targets_table": _targets_table(it["rows"]),
+        "int_rows_table": _rows_table(it["rows"]),
+        "int_detect_table": _detect_table(it["detect"]),
+    }
+
+
+def _gap_panel(ax, rows) -> None:
+    labels = [f"{r['point']}\n{r['method']}" for r in rows]
+    y = list(range(len(rows)))
+    ax.errorbar([r["gap_db"] for r in rows], y,
+                xerr=[1.96 * r["gap_se_db"] for r in rows], fmt="o", ms=4,
+                color="tab:blue", capsize=2)
+    ax.axvline(0.0, color="k", lw=1)
+    for x, ls in ((0.3, ":"), (1.0, "--")):
+        ax.axvline(x, color="tab:gray", ls=ls, lw=1)
+    ax.set_yticks(y)
+    ax.set_yticklabels(labels, fontsize=6)
+    ax.invert_yaxis()
+    ax.set_xscale("symlog", linthresh=1.0)
+    ax.set_xlabel("MSE - bound (dB), 95 % interval; lines at 0.3 and 1 dB")
+
+
+def _detect_panel(ax, det) -> None:
+    x = [d["size"] for d in det]
+    for key, label, mk in (("caught", "all faulty UAVs excluded", "o"),
+                           ("any_excl", "test failed", "s"),
+                           ("false_excl", "a healthy UAV excluded", "x")):
+        ax.errorbar(x, [d[key] for d in det],
+                    yerr=[1.96 * d[key + "_se"] for d in det], marker=mk,
+                    ms=4, capsize=2, label=label)
+    ax.set_xscale("log")
+    ax.set_xticks(x)
+    ax.set_xticklabels([f"{v:g}" for v in x])
+    ax.minorticks_off()
+    ax.set_xlabel("fault size (rad, both angles), 10 % faulty UAVs")
+    ax.set_ylabel("fraction of trials")
+    ax.axhline(0.95, color="tab:gray", ls=":", lw=1)
+    ax.legend(fontsize=7)
+
+
+def draw_integrity(plt, it):
+    """Gap to the bound per point and method; detection against fault size."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.8),
+                               gridspec_kw={"width_ratios": [1.2, 1]})
+    _gap_panel(a, it["rows"])
+    _detect_panel(b, it["detect"])
+    fig.suptitle(f"Integrity: M = {it['params']['m']}, sigma^2 = "
+                 f"{it['params']['sigma2_db']:g} dB, "
+                 f"{it['params']['trials']} trials per point")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,65 @@
+"""The golden forms beyond the estimator table (``GOLDEN_FORMS`` of
+pyaoa/_estimators.py): MSD-WLS with per-UAV sigmas and FDE, called through
+pyaoa or pyaoa.reference from a golden case's inputs.
+
+A case's per-UAV sigmas come from its extra line by one fixed pattern of
+powers of two (exact in both precisions, so C derives the same bits):
+UAV i gets ``sigma_az W[i % 4]``, ``sigma_el W[(i + 1) % 4]`` and position
+sigma ``s W[(i + 2) % 4]`` with ``W = (1, 2, 0.5, 4)``; a position sigma of
+0 in the extra line means none (NULL).  The C side is the adapters
+``call_msd_wls_uav`` / ``call_fde`` of golden_run.template.c.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+W = (1.0, 2.0, 0.5, 4.0)
+
+
+def uav_noise(extra, m: int):
+    """(uav_sigma (m, 2), position_sigma (m,) or None) from an extra line's
+    first three values, in its dtype."""
+    t = extra.dtype.type
+    i = np.arange(m)
+    w = np.array(W, extra.dtype)
+    sig = np.stack([extra[0] * w[i % 4], extra[1] * w[(i + 1) % 4]], -1)
+    ps = None if extra[2] == t(0) else extra[2] * w[(i + 2) % 4]
+    return sig, ps
+
+
+def excluded_index(excluded, width: int, dtype):
+    """Indices of the excluded UAVs, ascending, padded with -1."""
+    out = np.full(width, -1.0, dtype)
+    idx = np.flatnonzero(excluded)[:width]
+    out[:idx.size] = idx
+    return out
+
+
+def call(module, name: str, pos, az, el, count: int, extra, width: int = 8):
+    """One case (pos (M, 3), az, el (M,)) of form ``name`` through
+    ``module``; a result with the form's fields, batch of one."""
+    args = (pos[None], az[None], el[None])
+    m = az.shape[0]
+    if name == "msd_wls_uav":
+        if extra is None:
+            return module.msd_wls(*args, count, on_error="nan")
+        sig, ps = uav_noise(extra, m)
+        return module.msd_wls(*args, count, uav_sigma=sig[None],
+                              position_sigma=None if ps is None else ps[None],
+                              on_error="nan")
+    sig, ps = uav_noise(extra, m)
+    with np.errstate(invalid="ignore"):
+        e = int(extra[4]) if np.isfinite(extra[4]) and extra[4] >= 0 else 10 ** 6
+    r = module.fde(*args, uav_sigma=sig[None],
+                   position_sigma=None if ps is None else ps[None],
+                   max_exclusions=e, pfa=extra[3], passes=count,
+                   on_error="nan")
+    t = pos.dtype
+    return SimpleNamespace(
+        position=r.position, covariance=r.covariance, status=r.status,
+        statistic=r.statistic, threshold=r.threshold,
+        n_excluded=r.n_excluded.astype(t),
+        excluded_index=excluded_index(r.excluded[0], width, t)[None])
