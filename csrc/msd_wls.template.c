@@ -26,6 +26,12 @@
 #include "planes.template.c"
 #include "state.template.c"
 
+/* (The helpers below are always inlined: each entry point then gets its
+ * own copy with the noise it passes known at compile time, so MSD-WLS with
+ * one sigma pair pays nothing for the per-UAV, position-sigma and
+ * exclusion branches it does not take; out of line they cost it ~40 % of
+ * its Cortex-M4 instructions and 170 bytes of stack.) */
+
 /* What weights the planes: the angle variances, either one pair for every
  * UAV (va, ve; sig NULL) or per UAV (sig[i] = {sigma_az, sigma_el}, squared
  * where used: no per-UAV storage), the UAVs' position sigmas (psig, NULL:
@@ -39,7 +45,7 @@ typedef struct {
 } SFX(noise);
 
 /* UAV i is left out of the fit (FDE). */
-static inline int SFX(skipped)(const SFX(noise) *nz, size_t i)
+static AOA_ALWAYS_INLINE int SFX(skipped)(const SFX(noise) *nz, size_t i)
 {
     return nz->skip != NULL && nz->skip[i] != 0u;
 }
@@ -54,7 +60,7 @@ static inline int SFX(skipped)(const SFX(noise) *nz, size_t i)
  * is beyond the type.
  * (inline: called per UAV in every pass; out of line it costs ~35 Cortex-M4
  * instructions a call.) */
-static inline aoa_status SFX(plane_scales)(const STATE *s, size_t i,
+static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
                                            const T u[3],
                                            const SFX(noise) *nz, T *qa,
                                            T *qe)
@@ -137,7 +143,7 @@ static inline void SFX(scale_normals)(const STATE *s, size_t i, T wa, T we,
 /* The first UAV in the fit (0 unless FDE left it out; at least two
  * remain).  (A for loop with its bound: gcc turns an unbounded scan for
  * a zero byte into a call of strlen.) */
-static size_t SFX(first_in)(const STATE *s, const SFX(noise) *nz)
+static AOA_ALWAYS_INLINE size_t SFX(first_in)(const STATE *s, const SFX(noise) *nz)
 {
     size_t i;
     for (i = 0; i + 1u < s->m; ++i) {
@@ -154,7 +160,7 @@ static size_t SFX(first_in)(const STATE *s, const SFX(noise) *nz)
  * where rho2 = qe of the first UAV in the fit keeps N_w of order m whatever
  * the scene's scale (the covariance is rescaled by rho2 at the end).
  */
-static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3],
+static AOA_ALWAYS_INLINE aoa_status SFX(weighted_normal)(const STATE *s, const T u[3],
                                        const SFX(noise) *nz, T *rho2,
                                        T nrm[6], T rhs[3])
 {
@@ -186,7 +192,7 @@ static aoa_status SFX(weighted_normal)(const STATE *s, const T u[3],
 }
 
 /* sum_j e_j^2 / q_j: residuals at x, scales from the weighting point u. */
-static T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3],
+static AOA_ALWAYS_INLINE T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3],
                            const SFX(noise) *nz)
 {
     T sum = LIT(0.0), qa = LIT(1.0), qe = LIT(1.0);
@@ -213,7 +219,7 @@ static const unsigned char SFX(sym9)[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
  * equations, planes of unequal error.  Written to cov6 (upper triangle),
  * still to be scaled like the weighted case.
  */
-static aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
+static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
                                    const T u[3], const SFX(noise) *nz,
                                    T rho2, T cov6[6])
 {
@@ -321,7 +327,7 @@ static aoa_status SFX(uav_noise)(size_t m, const T sigma[][2],
  * builds once and keeps u.  The last pass's matrix is left in nw, its rhs
  * in rw, its scale in rho2.
  */
-static aoa_status SFX(wls_iterate)(const STATE *s, unsigned passes,
+static AOA_ALWAYS_INLINE aoa_status SFX(wls_iterate)(const STATE *s, unsigned passes,
                                    const SFX(noise) *nz, T u[3], T uw[3],
                                    T nw[6], T iw[6], T rw[3], T *rho2)
 {
@@ -369,7 +375,7 @@ static aoa_status SFX(cov_signs)(const T cov6[6])
 }
 
 /* The passes proper, once the inputs are checked. */
-static aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
+static AOA_ALWAYS_INLINE aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
                                const SFX(noise) *nz, WLS_RESULT *out)
 {
     T inv[6], u[3], uw[3], ur[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2,

@@ -158,14 +158,16 @@ def insns_table(r):
     rows = [["reset + M adds", ""] + [ins[m]["reset_plus_adds"] for m in ms]]
     forms = (("one_shot", "one-shot"), ("solve", "solve"), ("add_plus_solve", "adds + solve"))
     for e in _present(r):
-        if e.name not in ins[ms[0]]:
+        have = [m for m in ms if e.name in ins[m]]  # FDE: not at M = 4
+        if not have:
             continue
         for key, form in forms:
-            if key not in ins[ms[0]][e.name]:
+            if key not in ins[have[0]][e.name]:
                 continue
-            per_m = [dict(_counts(e, ins[m][e.name][key])) for m in ms]
-            for label in per_m[0]:
-                rows.append([label, form] + [x[label] for x in per_m])
+            per_m = [dict(_counts(e, ins[m][e.name][key])) if m in have else {}
+                     for m in ms]
+            for label in per_m[ms.index(have[0])]:
+                rows.append([label, form] + [x.get(label, "-") for x in per_m])
     return md.table(["estimator", "form"] + [f"M = {m}" for m in ms], rows,
                     "ll" + "r" * len(ms))
 

@@ -5,7 +5,8 @@
  *   FUZZ_NAME        the target's name, e.g. "msd_ls_f32" (for messages)
  * and exactly one of
  *   FUZZ_TARGET_MSD_LS, FUZZ_TARGET_CIS, FUZZ_TARGET_MSD_WLS,
- *   FUZZ_TARGET_INCREMENTAL, FUZZ_TARGET_SINCOS
+ *   FUZZ_TARGET_INCREMENTAL, FUZZ_TARGET_SINCOS, FUZZ_TARGET_FDE
+ *   (FDE's entry is fuzz_fde.part.c)
  * and then #includes this file.  Build (tests/fuzz/run_fuzz.sh does it):
  *   clang -std=c99 -O1 -g -ffp-contract=off \
  *     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
@@ -1589,6 +1590,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     return 0;
 }
 
+#elif defined(FUZZ_TARGET_FDE)
+#include "fuzz_fde.part.c" /* FDE: its own entry, the helpers above */
 #else
 #error "define one FUZZ_TARGET_..."
 #endif

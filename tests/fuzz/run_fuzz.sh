@@ -45,8 +45,9 @@ declare -A BUDGET=(
   [msd_wls_f32]=300000    [msd_wls_f64]=300000
   [incremental_f32]=70000  [incremental_f64]=70000
   [sincos_f32]=7000000    [sincos_f64]=7000000
+  [fde_f32]=100000        [fde_f64]=100000
 )
-ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64"
+ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64 fde_f32 fde_f64"
 
 skip_or_fail() {
   if [ "${CI:-}" = "true" ]; then
