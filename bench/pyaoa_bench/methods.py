@@ -103,11 +103,39 @@ def _estimator_rows(module, group: str,
     return out
 
 
-def pyaoa_methods(on_error: Dict[str, str]) -> List[Method]:
-    """pyaoa's three estimators, float32 and float64."""
+def integrity_methods(sigma: float) -> List[Method]:
+    """MSD-WLS with per-UAV sigmas and position sigmas, and FDE (no faults
+    in the bench's inputs: the cost of the test itself), each compared
+    with plain MSD-WLS P=1 of its dtype; on_error='nan' (FDE may report a
+    case untrusted)."""
     import pyaoa
 
-    return _estimator_rows(pyaoa, "pyaoa", on_error)
+    def wls_uav(p, a, e):
+        sig = np.full(a.shape[-1:] + (2,), sigma, a.dtype)
+        return pyaoa.msd_wls(p, a, e, P_WLS, uav_sigma=sig,
+                             position_sigma=0.5, on_error="nan").position
+
+    def fde(p, a, e):
+        return pyaoa.fde(p, a, e, sigma=sigma, max_exclusions=2, pfa=1e-3,
+                         passes=P_WLS, on_error="nan").position
+
+    return [Method(f"pyaoa.{key}.{sfx}", label, dt, f"pyaoa.msd_wls.{sfx}",
+                   "pyaoa", batch_fn=fn)
+            for dt, sfx in _SUFFIX.items()
+            for key, label, fn in (
+                ("msd_wls_uav", f"pyaoa.msd_wls P={P_WLS} per-UAV + position sigma", wls_uav),
+                ("fde", f"pyaoa.fde E<=2 P={P_WLS}", fde))]
+
+
+def pyaoa_methods(on_error: Dict[str, str]) -> List[Method]:
+    """pyaoa's three estimators, float32 and float64, then the per-UAV
+    MSD-WLS and FDE rows."""
+    import pyaoa
+
+    from .settings import SIGMA2_DB
+
+    sigma = float(np.sqrt(10.0 ** (SIGMA2_DB / 10.0)))
+    return _estimator_rows(pyaoa, "pyaoa", on_error) + integrity_methods(sigma)
 
 
 def other_methods(on_error: Dict[str, str], have_scipy: bool) -> List[Method]:
