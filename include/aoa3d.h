@@ -11,7 +11,10 @@
  *    bearing planes (a 3x3 linear least-squares problem, closed form);
  *  - **CIS**: the centre of the "inscribed sphere" of those planes, found by
  *    a fixed number K of fixed-point iterations, together with the sphere
- *    radius r and two estimates of the angle-noise variance.
+ *    radius r and two estimates of the angle-noise variance;
+ *  - beyond the paper: **MSD-WLS** (reweighted, with a covariance; per-UAV
+ *    sigmas and UAV position sigmas) and **FDE** (a chi-square test of its
+ *    residuals, excluding faulty UAVs one at a time).
  *
  * Design promises (what a flight-controller integrator can rely on):
  *  - C99, no heap, no recursion, no VLAs, no libc beyond `sqrt`/`sqrtf`.
@@ -55,7 +58,9 @@
  *  - result types:                `aoa_<estimator>_result_<p>`;
  *  - reserved for direction-vector input (not yet provided):
  *    `aoa_<estimator>_dir_<p>`, `aoa_add_dir_<p>`.
- * `<estimator>` is msd_ls, cis or msd_wls, always written whole.
+ * `<estimator>` is msd_ls, cis, msd_wls, msd_wls_uav (per-UAV sigmas and
+ * position sigmas) or fde (fault detection and exclusion), always written
+ * whole.
  *
  * Both precisions are in one build; a firmware link with
  * `-ffunction-sections -fdata-sections -Wl,--gc-sections` keeps only the

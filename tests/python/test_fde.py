@@ -196,3 +196,34 @@ def test_threshold_against_scipy(dt):
     z = fde_z(p, p.t(1e-3)), fde_z(p, p.HALF * p.t(1e-3))
     want = fde_threshold(p, np.array([37.0], p.t), *z)[0]
     assert same_bits(r.threshold[r.status == 0][:1], np.array([want]))
+
+
+def test_crlb_position_nuisance_is_the_schur_complement(rng):
+    """The study's bound with UAV positions as Gaussian nuisance parameters
+    (each UAV's angle block R + s^2 J J^T) equals the source block of the
+    inverse of the full Fisher information over (source, UAV positions)
+    with the Gaussian prior on the positions."""
+    integ = pytest.importorskip("pyaoa_study.integrity")
+    from pyaoa_study.crlb import angles_jacobian
+
+    m = 5
+    pos = rng.uniform(-25, 25, (m, 3))
+    src = rng.uniform(-5, 5, 3)
+    sig = rng.uniform(0.01, 0.05, (m, 2))
+    ps = rng.uniform(0.1, 2.0, m)
+    jac = angles_jacobian(pos, src)                  # d angles / d source
+    g = np.zeros((2 * m, 3 + 3 * m))
+    for i in range(m):
+        g[2 * i:2 * i + 2, :3] = jac[i]
+        g[2 * i:2 * i + 2, 3 + 3 * i:6 + 3 * i] = -jac[i]  # d / d UAV i
+    fim = g.T @ np.diag(1.0 / sig.reshape(-1) ** 2) @ g
+    fim[3:, 3:] += np.diag(np.repeat(1.0 / ps ** 2, 3))
+    want = np.trace(np.linalg.inv(fim)[:3, :3])
+    got = integ.crlb_uav_trace(pos, src, sig, ps)
+    np.testing.assert_allclose(got, want, rtol=1e-9)
+    # and with exact positions it is the ordinary per-UAV bound
+    keep = np.ones(m)
+    keep[0] = 0.0
+    sub = integ.crlb_uav_trace(pos[1:], src, sig[1:])
+    np.testing.assert_allclose(integ.crlb_uav_trace(pos, src, sig, keep=keep),
+                               sub, rtol=1e-12)
