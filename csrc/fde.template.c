@@ -254,9 +254,9 @@ static aoa_status SFX(fde_exclude)(const STATE *s, const SFX(noise) *nz,
 /* NaN-fill every float of out (when not NULL), no exclusions; return st. */
 static aoa_status SFX(fde_fail)(FDE_RESULT *out, aoa_status st)
 {
-    size_t i;
-    int k;
     if (out != NULL) {
+        size_t i;
+        int k;
         SFX(nan3)(out->position);
         for (k = 0; k < 6; ++k) out->covariance[k] = NAN_T;
         out->statistic = NAN_T;
