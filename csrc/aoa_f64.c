@@ -1,6 +1,8 @@
+/* SPDX-License-Identifier: MIT */
 /* Double-precision instantiation of the estimator templates: defines their
  * parameters, includes each estimator (each includes the helpers it
  * uses, in any order), then undefines the parameters. */
+#include "aoa_build_guard.h" /* first: flags that would change the bits */
 #include <stdint.h>
 
 #include "aoa_internal.h"
@@ -8,21 +10,26 @@
 #define T double
 #define SFX(name) name##_f64
 #define LIT(x) x
+#define LIT_X(dec, hex) AOA_EXACT_F64(hex) /* not shortened by -fsingle-precision-constant */
 #define SQRT sqrt
 #define RCOND_MIN AOA_RCOND_MIN_F64
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define UBITS uint64_t
-#define HALF_PI 1.5707963267948966 /* pi/2 rounded to double (down) */
+#define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0) /* pi/2 rounded to double (down) */
 #define NAN_T AOA_NAN_F64
 #define STATE aoa_state_f64
 #define CIS_RESULT aoa_cis_result_f64
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define FDE_RESULT aoa_fde_result_f64
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
+#define NORMAL_MIN AOA_EXACT_F64(0x1p-1022) /* smallest normal number, DBL_MIN */
 
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
 #include "fde.template.c" /* after msd_wls: uses its helpers */
+#include "dir.template.c"
 
 #include "params_undef.h"
+
+#include "aoa_build_guard.h" /* last: restores the includer's options; NOLINT(readability-duplicate-include) */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Private helpers shared by the core's translation units. */
 #ifndef AOA_INTERNAL_H
 #define AOA_INTERNAL_H
@@ -16,5 +17,8 @@
 #else
 #define AOA_ALWAYS_INLINE inline
 #endif
+
+/* aoa_state_*.magic of a state that aoa_init_* set up ("AOA3"). */
+#define AOA_STATE_MAGIC 0x414f4133u
 
 #endif /* AOA_INTERNAL_H */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * CIS (the centre of the "inscribed sphere" of the bearing planes, K
  * fixed-point iterations, with the radius and noise estimates), written
@@ -143,9 +144,8 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = s->m < AOA_MIN_UAVS               ? AOA_ERR_TOO_FEW
-             : iterations > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
-             : AOA_OK;
+        st = SFX(solvable)(s, iterations > AOA_MAX_ITERATIONS
+                                  ? AOA_ERR_ITERATIONS : AOA_OK);
     }
     if (st == AOA_OK && init != NULL &&
         (!SFX(finite)(init[0]) || !SFX(finite)(init[1]) ||
@@ -184,10 +184,11 @@ aoa_status SFX(aoa_solve_cis)(const STATE *s, unsigned iterations,
     return SFX(cis_solve)(AOA_OK, s, iterations, init, out);
 }
 
-aoa_status SFX(aoa_cis)(const T pos[][3], const T az[], const T el[],
-                        size_t m, unsigned iterations, const T init[3],
-                        STATE *work, CIS_RESULT *out)
+aoa_status SFX(aoa_cis_sized)(const T pos[][3], const T az[], const T el[],
+                              size_t m, unsigned iterations, const T init[3],
+                              STATE *work, CIS_RESULT *out, size_t capacity,
+                              size_t size)
 {
-    return SFX(cis_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
-                          iterations, init, out);
+    return SFX(cis_solve)(SFX(fill_state)(pos, az, el, m, work, out, capacity, size),
+                          work, iterations, init, out);
 }

@@ -5,8 +5,10 @@
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after
  * msd_wls.template.c, whose helpers (noise, plane_scales, weighted_normal,
  * weighted_rss, wls_iterate, scaled_cov, ...) it uses.  Needs T, SFX, LIT,
- * SQRT, NAN_T, STATE, FDE_RESULT from the instantiating file.  Defines no
- * macro of its own.
+ * LIT_X, SQRT, NAN_T, STATE, FDE_RESULT from the instantiating file
+ * (LIT_X(dec, hex): a constant not exact in float, its double form from
+ * the hex so that -fsingle-precision-constant cannot shorten it).  Defines
+ * no macro of its own.
  *
  * Why it works: with the right sigmas and no faulty bearing, the weighted
  * residual sum T = sum_j e_j^2 / q_j of the linearised fit is chi-square
@@ -20,9 +22,10 @@
  * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_fde.py
  * mirrors it).
  */
-#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SQRT) ||    \
-    !defined(NAN_T) || !defined(STATE) || !defined(FDE_RESULT)
-#error "fde.template.c needs T, SFX, LIT, SQRT, NAN_T, STATE and FDE_RESULT"
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(LIT_X) ||   \
+    !defined(SQRT) || !defined(NAN_T) || !defined(STATE) ||                \
+    !defined(FDE_RESULT)
+#error "fde.template.c needs T, SFX, LIT, LIT_X, SQRT, NAN_T, STATE and FDE_RESULT"
 #endif
 
 /* ------------------------------------------------------------------ */
@@ -44,38 +47,38 @@ static T SFX(fde_log)(T x)
         m = m * LIT(2.0);
         e = e - 1;
     }
-    if (m < LIT(0.70710678118654752)) {
+    if (m < LIT_X(0.70710678118654752, 0x1.6a09e667f3bcdp-1)) {
         m = m * LIT(2.0);
         e = e - 1;
     }
     s = (m - LIT(1.0)) / (m + LIT(1.0));
     s2 = s * s;
-    p = LIT(1.0) / LIT(17.0);
-    p = p * s2 + LIT(1.0) / LIT(15.0);
-    p = p * s2 + LIT(1.0) / LIT(13.0);
-    p = p * s2 + LIT(1.0) / LIT(11.0);
-    p = p * s2 + LIT(1.0) / LIT(9.0);
-    p = p * s2 + LIT(1.0) / LIT(7.0);
-    p = p * s2 + LIT(1.0) / LIT(5.0);
-    p = p * s2 + LIT(1.0) / LIT(3.0);
+    p = LIT_X(0.05882353, 0x1.e1e1e1e1e1e1ep-5); /* 1/17 */
+    p = p * s2 + LIT_X(0.06666667, 0x1.1111111111111p-4); /* 1/15 */
+    p = p * s2 + LIT_X(0.07692308, 0x1.3b13b13b13b14p-4); /* 1/13 */
+    p = p * s2 + LIT_X(0.09090909, 0x1.745d1745d1746p-4); /* 1/11 */
+    p = p * s2 + LIT_X(0.11111111, 0x1.c71c71c71c71cp-4); /* 1/9 */
+    p = p * s2 + LIT_X(0.14285715, 0x1.2492492492492p-3); /* 1/7 */
+    p = p * s2 + LIT_X(0.2, 0x1.999999999999ap-3); /* 1/5 */
+    p = p * s2 + LIT_X(0.33333334, 0x1.5555555555555p-2); /* 1/3 */
     p = p * s2 + LIT(1.0);
-    return (T)e * LIT(0.69314718055994531) + (LIT(2.0) * s) * p;
+    return (T)e * LIT_X(0.69314718055994531, 0x1.62e42fefa39efp-1) + (LIT(2.0) * s) * p;
 }
 
 /* Acklam's tail form: the lower-tail normal quantile of q < 0.02425. */
 static T SFX(fde_tail)(T q)
 {
     const T t = SQRT(LIT(-2.0) * SFX(fde_log)(q));
-    T num = LIT(-7.784894002430293e-03);
-    T den = LIT(7.784695709041462e-03);
-    num = num * t + LIT(-3.223964580411365e-01);
-    num = num * t + LIT(-2.400758277161838e+00);
-    num = num * t + LIT(-2.549732539343734e+00);
-    num = num * t + LIT(4.374664141464968e+00);
-    num = num * t + LIT(2.938163982698783e+00);
-    den = den * t + LIT(3.224671290700398e-01);
-    den = den * t + LIT(2.445134137142996e+00);
-    den = den * t + LIT(3.754408661907416e+00);
+    T num = LIT_X(-7.784894002430293e-03, -0x1.fe30d924acfe0p-8);
+    T den = LIT_X(7.784695709041462e-03, 0x1.fe2d857ac9fd4p-8);
+    num = num * t + LIT_X(-3.223964580411365e-01, -0x1.4a224c0e881b8p-2);
+    num = num * t + LIT_X(-2.400758277161838e+00, -0x1.334c0c1701758p+1);
+    num = num * t + LIT_X(-2.549732539343734e+00, -0x1.465da2c703a1ap+1);
+    num = num * t + LIT_X(4.374664141464968e+00, 0x1.17fa7f4ea4dc7p+2);
+    num = num * t + LIT_X(2.938163982698783e+00, 0x1.7815c1e3fcfa2p+1);
+    den = den * t + LIT_X(3.224671290700398e-01, 0x1.4a34d2b590364p-2);
+    den = den * t + LIT_X(2.445134137142996e+00, 0x1.38fa27c8ae616p+1);
+    den = den * t + LIT_X(3.754408661907416e+00, 0x1.e09076895b119p+1);
     den = den * t + LIT(1.0);
     return num / den;
 }
@@ -85,25 +88,25 @@ static T SFX(fde_tail)(T q)
 static T SFX(fde_z)(T pfa)
 {
     T r, r2, num, den;
-    if (pfa < LIT(0.02425)) {
+    if (pfa < LIT_X(0.02425, 0x1.8d4fdf3b645a2p-6)) {
         return -SFX(fde_tail)(pfa);
     }
-    if (pfa > LIT(0.97575)) {
+    if (pfa > LIT_X(0.97575, 0x1.f395810624dd3p-1)) {
         return SFX(fde_tail)(LIT(1.0) - pfa);
     }
     r = pfa - LIT(0.5);
     r2 = r * r;
-    num = LIT(-3.969683028665376e+01);
-    num = num * r2 + LIT(2.209460984245205e+02);
-    num = num * r2 + LIT(-2.759285104469687e+02);
-    num = num * r2 + LIT(1.383577518672690e+02);
-    num = num * r2 + LIT(-3.066479806614716e+01);
-    num = num * r2 + LIT(2.506628277459239e+00);
-    den = LIT(-5.447609879822406e+01);
-    den = den * r2 + LIT(1.615858368580409e+02);
-    den = den * r2 + LIT(-1.556989798598866e+02);
-    den = den * r2 + LIT(6.680131188771972e+01);
-    den = den * r2 + LIT(-1.328068155288572e+01);
+    num = LIT_X(-3.969683028665376e+01, -0x1.3d931bc1e0525p+5);
+    num = num * r2 + LIT_X(2.209460984245205e+02, 0x1.b9e467034039bp+7);
+    num = num * r2 + LIT_X(-2.759285104469687e+02, -0x1.13edb2dc53b99p+8);
+    num = num * r2 + LIT_X(1.383577518672690e+02, 0x1.14b72b40b401bp+7);
+    num = num * r2 + LIT_X(-3.066479806614716e+01, -0x1.eaa3034c08bcdp+4);
+    num = num * r2 + LIT_X(2.506628277459239e+00, 0x1.40d9320575479p+1);
+    den = LIT_X(-5.447609879822406e+01, -0x1.b3cf0ce3004c4p+5);
+    den = den * r2 + LIT_X(1.615858368580409e+02, 0x1.432bf2cf04277p+7);
+    den = den * r2 + LIT_X(-1.556989798598866e+02, -0x1.3765e0b02d8d2p+7);
+    den = den * r2 + LIT_X(6.680131188771972e+01, 0x1.0b348b1a7e9bep+6);
+    den = den * r2 + LIT_X(-1.328068155288572e+01, -0x1.a8fb57e147826p+3);
     den = den * r2 + LIT(1.0);
     return -((num * r) / den);
 }
@@ -117,7 +120,7 @@ static T SFX(fde_threshold)(T k, T z, T z1)
 {
     const T c = LIT(2.0) / (LIT(9.0) * k);
     const T b = (LIT(1.0) - c) + z * SQRT(c);
-    if (k == LIT(1.0)) {
+    if (k < LIT(2.0)) { /* k = 1 (k is odd): no == on floats */
         return z1 * z1;
     }
     if (!(b > LIT(0.0))) {
@@ -251,7 +254,9 @@ static aoa_status SFX(fde_exclude)(const STATE *s, const SFX(noise) *nz,
     return AOA_OK;
 }
 
-/* NaN-fill every float of out (when not NULL), no exclusions; return st. */
+/* NaN-fill every float of out (when not NULL), no exclusions; return st.
+ * After AOA_ERR_CAPACITY the caller's result has another AOA_MAX_UAVS
+ * than ours: its `excluded` is left alone (writing ours could overrun). */
 static aoa_status SFX(fde_fail)(FDE_RESULT *out, aoa_status st)
 {
     if (out != NULL) {
@@ -262,7 +267,9 @@ static aoa_status SFX(fde_fail)(FDE_RESULT *out, aoa_status st)
         out->statistic = NAN_T;
         out->threshold = NAN_T;
         out->n_excluded = 0u;
-        for (i = 0; i < AOA_MAX_UAVS; ++i) out->excluded[i] = 0u;
+        for (i = 0; st != AOA_ERR_CAPACITY && i < AOA_MAX_UAVS; ++i) {
+            out->excluded[i] = 0u;
+        }
     }
     return st;
 }
@@ -300,7 +307,8 @@ static aoa_status SFX(fde_run)(const STATE *s, unsigned passes,
         st = SFX(scaled_cov)(f.rho2, f.iw, out->covariance);
     }
     if (st == AOA_OK) {
-        st = SFX(cov_signs)(out->covariance);
+        /* A Kalman filter must receive a covariance it can factor. */
+        st = SFX(cov_check)(out->covariance);
     }
     return st == AOA_OK ? SFX(to_world)(s->origin, f.u, out->position) : st;
 }
@@ -333,21 +341,33 @@ static aoa_status SFX(fde_solve)(aoa_status st, const STATE *s,
     return st == AOA_OK ? st : SFX(fde_fail)(out, st);
 }
 
-aoa_status SFX(aoa_solve_fde)(const STATE *s, unsigned passes,
-                              const T sigma[][2], const T pos_sigma[],
-                              unsigned max_exclusions, T pfa,
-                              FDE_RESULT *out)
+/* The result's `excluded` has the caller's AOA_MAX_UAVS entries: a
+ * caller built with another one gets AOA_ERR_CAPACITY (its state size
+ * tells). */
+static aoa_status SFX(fde_capacity)(size_t capacity, size_t size)
 {
-    return SFX(fde_solve)(AOA_OK, s, passes, sigma, pos_sigma,
-                          max_exclusions, pfa, out);
+    return capacity != (size_t)AOA_MAX_UAVS || size != sizeof(STATE)
+               ? AOA_ERR_CAPACITY
+               : AOA_OK;
 }
 
-aoa_status SFX(aoa_fde)(const T pos[][3], const T az[], const T el[],
-                        size_t m, unsigned passes, const T sigma[][2],
-                        const T pos_sigma[], unsigned max_exclusions, T pfa,
-                        STATE *work, FDE_RESULT *out)
+aoa_status SFX(aoa_solve_fde_sized)(const STATE *s, unsigned passes,
+                                    const T sigma[][2], const T pos_sigma[],
+                                    unsigned max_exclusions, T pfa,
+                                    FDE_RESULT *out, size_t capacity,
+                                    size_t size)
 {
-    return SFX(fde_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
-                          passes, sigma, pos_sigma, max_exclusions, pfa,
-                          out);
+    return SFX(fde_solve)(SFX(fde_capacity)(capacity, size), s, passes,
+                          sigma, pos_sigma, max_exclusions, pfa, out);
+}
+
+aoa_status SFX(aoa_fde_sized)(const T pos[][3], const T az[], const T el[],
+                              size_t m, unsigned passes, const T sigma[][2],
+                              const T pos_sigma[], unsigned max_exclusions,
+                              T pfa, STATE *work, FDE_RESULT *out,
+                              size_t capacity, size_t size)
+{
+    return SFX(fde_solve)(
+        SFX(fill_state)(pos, az, el, m, work, out, capacity, size), work,
+        passes, sigma, pos_sigma, max_exclusions, pfa, out);
 }

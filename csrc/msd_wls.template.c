@@ -1,11 +1,12 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * MSD-WLS: MSD-LS reweighted by each plane's expected error, written once
  * for both precisions: from a state and one-shot.
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
  * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
- * NAN_T, STATE, WLS_RESULT, MIN_COS2 from the instantiating file (and what
- * those two need).  Defines no macro of its own.
+ * NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN from the instantiating
+ * file (and what those two need).  Defines no macro of its own.
  *
  * Why it works: a bearing error n moves a plane through UAV m by about
  * n * (range), so the plane distances have variances sigma_az^2 h_m^2
@@ -19,8 +20,9 @@
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
-    !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2)
-#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT and MIN_COS2"
+    !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2) ||       \
+    !defined(NORMAL_MIN)
+#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT, MIN_COS2 and NORMAL_MIN"
 #endif
 
 #include "planes.template.c"
@@ -258,6 +260,55 @@ static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s, const T inv
     return AOA_OK;
 }
 
+/*
+ * The covariance c (upper triangle) as a caller will factor it: AOA_OK only
+ * if a float64 Cholesky of it (a float one converted to double) succeeds,
+ * with room to spare.
+ *   - a variance below 0: AOA_ERR_ILL_CONDITIONED (rounding won over a
+ *     nearly singular geometry);
+ *   - a variance below the smallest normal number of T, 0 included:
+ *     AOA_ERR_DEGENERATE (the covariance underflowed: sigma2 = 0 from an
+ *     exact fit, or a scene so small that its squares leave the type);
+ *   - else the correlation matrix R = D^-1 C D^-1 (D = sqrt diag C), minus
+ *     RCOND_MIN I, is factored as L D L^T in T; a pivot not > 0 is
+ *     AOA_ERR_ILL_CONDITIONED (indefinite, or too close to singular).
+ * Why a success is a proof: R has a unit diagonal, forming it costs a
+ * relative error of 4 u per entry (u the unit roundoff of T), and the
+ * factorisation's backward error is below 3 gamma_4 |L| D |L^T| <= 12 u;
+ * so lambda_min(R) > RCOND_MIN - 25 u (8.5e-6 in float, 1e-10 in double),
+ * far above the 3 gamma_4 = 1.3e-15 a double Cholesky needs (Higham,
+ * "Accuracy and Stability of Numerical Algorithms", Thm 10.7; a float one
+ * needs 7e-7: met too).  Scale-free: the margin is relative to the
+ * variances, whatever the scene's size.  NaN fails every test.
+ */
+static aoa_status SFX(cov_check)(const T c[6])
+{
+    const T g = LIT(1.0) - RCOND_MIN;
+    T s0, s1, s2, r01, r02, r12, l10, l20, d1, t, d2;
+    if (c[0] < LIT(0.0) || c[3] < LIT(0.0) || c[5] < LIT(0.0)) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    if (!(c[0] >= NORMAL_MIN) || !(c[3] >= NORMAL_MIN) ||
+        !(c[5] >= NORMAL_MIN)) {
+        return AOA_ERR_DEGENERATE;
+    }
+    s0 = SQRT(c[0]);
+    s1 = SQRT(c[3]);
+    s2 = SQRT(c[5]);
+    r01 = (c[1] / s0) / s1;
+    r02 = (c[2] / s0) / s2;
+    r12 = (c[4] / s1) / s2;
+    l10 = r01 / g;
+    l20 = r02 / g;
+    d1 = g - l10 * r01;
+    if (!(d1 > LIT(0.0))) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    t = r12 - l20 * r01;
+    d2 = (g - l20 * r02) - (t / d1) * t;
+    return d2 > LIT(0.0) ? AOA_OK : AOA_ERR_ILL_CONDITIONED;
+}
+
 /* NaN-fill every output (when out is not NULL) and return st. */
 static aoa_status SFX(wls_fail)(WLS_RESULT *out, aoa_status st)
 {
@@ -364,16 +415,6 @@ static aoa_status SFX(scaled_cov)(T f, const T iw[6], T cov6[6])
     return AOA_OK;
 }
 
-/* A variance below 0 is rounding winning over a nearly singular
- * geometry: a Kalman filter must never receive it. */
-static aoa_status SFX(cov_signs)(const T cov6[6])
-{
-    if (cov6[0] < LIT(0.0) || cov6[3] < LIT(0.0) || cov6[5] < LIT(0.0)) {
-        return AOA_ERR_ILL_CONDITIONED;
-    }
-    return AOA_OK;
-}
-
 /* The passes proper, once the inputs are checked. */
 static AOA_ALWAYS_INLINE aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
                                const SFX(noise) *nz, WLS_RESULT *out)
@@ -411,7 +452,8 @@ static AOA_ALWAYS_INLINE aoa_status SFX(wls_run)(const STATE *s, unsigned passes
         st = AOA_ERR_OVERFLOW;
     }
     if (st == AOA_OK) {
-        st = SFX(cov_signs)(out->covariance);
+        /* A Kalman filter must receive a covariance it can factor. */
+        st = SFX(cov_check)(out->covariance);
     }
     if (st != AOA_OK) {
         return st;
@@ -420,7 +462,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(wls_run)(const STATE *s, unsigned passes
 }
 
 /* The checks every MSD-WLS entry point shares, after the caller's own
- * (st): pointers, UAV count, pass count. */
+ * (st): pointers, state, UAV count, pass count. */
 static aoa_status SFX(wls_checks)(aoa_status st, const STATE *s,
                                   unsigned passes, const void *out)
 {
@@ -428,9 +470,8 @@ static aoa_status SFX(wls_checks)(aoa_status st, const STATE *s,
         st = AOA_ERR_NULL;
     }
     if (st == AOA_OK) {
-        st = s->m < AOA_MIN_UAVS       ? AOA_ERR_TOO_FEW
-             : passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-                                       : AOA_OK;
+        st = SFX(solvable)(s, passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
+                                                     : AOA_OK);
     }
     return st;
 }
@@ -475,12 +516,13 @@ aoa_status SFX(aoa_solve_msd_wls)(const STATE *s, unsigned passes,
     return SFX(wls_solve)(AOA_OK, s, passes, sigma, out);
 }
 
-aoa_status SFX(aoa_msd_wls)(const T pos[][3], const T az[], const T el[],
-                            size_t m, unsigned passes, const T sigma[2],
-                            STATE *work, WLS_RESULT *out)
+aoa_status SFX(aoa_msd_wls_sized)(const T pos[][3], const T az[], const T el[],
+                                  size_t m, unsigned passes, const T sigma[2],
+                                  STATE *work, WLS_RESULT *out, size_t capacity,
+                                  size_t size)
 {
-    return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out), work,
-                          passes, sigma, out);
+    return SFX(wls_solve)(SFX(fill_state)(pos, az, el, m, work, out, capacity, size),
+                          work, passes, sigma, out);
 }
 
 aoa_status SFX(aoa_solve_msd_wls_uav)(const STATE *s, unsigned passes,
@@ -490,11 +532,13 @@ aoa_status SFX(aoa_solve_msd_wls_uav)(const STATE *s, unsigned passes,
     return SFX(wls_uav_solve)(AOA_OK, s, passes, sigma, pos_sigma, out);
 }
 
-aoa_status SFX(aoa_msd_wls_uav)(const T pos[][3], const T az[],
-                                const T el[], size_t m, unsigned passes,
-                                const T sigma[][2], const T pos_sigma[],
-                                STATE *work, WLS_RESULT *out)
+aoa_status SFX(aoa_msd_wls_uav_sized)(const T pos[][3], const T az[],
+                                      const T el[], size_t m, unsigned passes,
+                                      const T sigma[][2], const T pos_sigma[],
+                                      STATE *work, WLS_RESULT *out,
+                                      size_t capacity, size_t size)
 {
-    return SFX(wls_uav_solve)(SFX(fill_state)(pos, az, el, m, work, out),
-                              work, passes, sigma, pos_sigma, out);
+    return SFX(wls_uav_solve)(
+        SFX(fill_state)(pos, az, el, m, work, out, capacity, size), work,
+        passes, sigma, pos_sigma, out);
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Undefines the templates' parameters at the end of an instantiation
  * (aoa_f32.c, aoa_f64.c, each precision of sincos.c), so that none leaks
  * past the templates that use them.  The list is the one aoa_f32.c
@@ -5,6 +6,7 @@
 #undef T
 #undef SFX
 #undef LIT
+#undef LIT_X
 #undef UBITS
 #undef SQRT
 #undef RCOND_MIN
@@ -16,3 +18,4 @@
 #undef WLS_RESULT
 #undef FDE_RESULT
 #undef MIN_COS2
+#undef NORMAL_MIN

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * Portable sincos kernel, written once for both precisions: the same bits
  * on every IEEE-754 target (glibc, newlib and NumPy round sin/cos
@@ -88,7 +89,7 @@ void SFX(aoa_sincos)(T x, T *s, T *c)
         *c = NAN_T;
         return;
     }
-    if (x == LIT(0.0)) { /* sin(+-0) = +-0 exactly, as IEEE asks */
+    if (SFX(abs_bits)(x) == 0u) { /* +-0: sin(+-0) = +-0 exactly, as IEEE asks */
         *s = x;
         *c = LIT(1.0);
         return;

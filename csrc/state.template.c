@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * The estimation state (aoa_reset_*, aoa_add_*) and the checks and filling
  * that the one-shot entry points share, written once for both precisions.
@@ -15,16 +16,30 @@
 #error "state.template.c needs T, SFX, LIT and STATE"
 #endif
 
+#include <stdint.h> /* uint32_t */
 #include <string.h> /* memcpy */
 
 #include "planes.template.c"
+#include "bearing_dir.template.c" /* make_bearing_dir */
 
-aoa_status SFX(aoa_reset)(STATE *s)
+/* aoa_reset_f32 / _f64 (macros of aoa3d.h) call this with the caller's
+ * AOA_MAX_UAVS and sizeof(STATE): a caller compiled with another capacity
+ * than the library has another struct layout, so nothing past the fields
+ * that every layout shares (magic, capacity, m: first in the struct) may
+ * be touched.  Such a state is marked invalid, and every later call on it
+ * returns AOA_ERR_STATE. */
+aoa_status SFX(aoa_init)(STATE *s, size_t capacity, size_t size)
 {
     int k;
     if (s == NULL) {
         return AOA_ERR_NULL;
     }
+    if (capacity != (size_t)AOA_MAX_UAVS || size != sizeof(STATE)) {
+        s->magic = 0u;
+        return AOA_ERR_CAPACITY;
+    }
+    s->magic = AOA_STATE_MAGIC;
+    s->capacity = (uint32_t)AOA_MAX_UAVS;
     s->m = 0;
     for (k = 0; k < 3; ++k) {
         s->origin[k] = LIT(0.0);
@@ -34,6 +49,27 @@ aoa_status SFX(aoa_reset)(STATE *s)
         s->dd[k] = LIT(0.0);
     }
     return AOA_OK;
+}
+
+/* A state this library's aoa_init set up, with no more UAVs than its
+ * capacity (so no loop over s->m reads past the arrays).  s not NULL. */
+static inline aoa_status SFX(state_check)(const STATE *s)
+{
+    if (s->magic != AOA_STATE_MAGIC || s->capacity != (uint32_t)AOA_MAX_UAVS ||
+        s->m > (size_t)AOA_MAX_UAVS) {
+        return AOA_ERR_STATE;
+    }
+    return AOA_OK;
+}
+
+/* The checks of a solve on a state: state_check, then at least
+ * AOA_MIN_UAVS UAVs, then `next` (the solve's own first check). */
+static inline aoa_status SFX(solvable)(const STATE *s, aoa_status next)
+{
+    if (SFX(state_check)(s) != AOA_OK) {
+        return AOA_ERR_STATE;
+    }
+    return s->m < AOA_MIN_UAVS ? AOA_ERR_TOO_FEW : next;
 }
 
 /* Store UAV i's planes (what CIS and MSD-WLS iterate over):
@@ -58,27 +94,35 @@ static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(be
 
 /*
  * The one per-UAV loop of every path: build UAVs 0 .. m-1 (positions
- * relative to origin), add them to *acc and, when s is not NULL, store
- * their planes at s->m + i.  Stops at the first failing UAV and returns
- * its status (*acc then holds the sums up to it; callers discard them).
- * The sums live in locals through the loop and are written back once.
- * One copy serves aoa_add (m = 1), the one-shot MSD-LS (s NULL: nothing
- * stored) and the one-shot CIS and MSD-WLS.
+ * relative to origin) from their angles az, el, or from their direction
+ * vectors dir when dir is not NULL, add them to *acc and, when s is not
+ * NULL, store their planes at s->m + i.  Stops at the first failing UAV
+ * and returns its status (*acc then holds the sums up to it; callers
+ * discard them).  The sums live in locals through the loop and are
+ * written back once.  One copy serves aoa_add (m = 1), the one-shot
+ * MSD-LS (s NULL: nothing stored) and the one-shot CIS and MSD-WLS, from
+ * angles (sweep) and from directions (sweep_dir): inlined into each, so
+ * the choice costs nothing per UAV.
  */
-static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
-                             const T *az, const T *el, size_t m, STATE *s,
-                             SFX(sums) *acc)
+static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
+    const T origin[3], const T (*pos)[3], const T *az, const T *el,
+    const T (*dir)[3], size_t m, STATE *s, SFX(sums) *acc)
 {
     SFX(sums) a = *acc;
     SFX(bearing) b;
     size_t i;
     aoa_status st = AOA_OK;
     for (i = 0; i < m; ++i) {
-        st = SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
+        st = dir != NULL
+                 ? SFX(make_bearing_dir)(origin, pos[i], dir[i], &b)
+                 : SFX(make_bearing)(origin, pos[i], az[i], el[i], &b);
         if (st != AOA_OK) {
             break;
         }
         if (s != NULL) {
+            if (dir != NULL) {
+                SFX(dir_angles)(&b); /* the planes' sines and cosines */
+            }
             SFX(store_planes)(s, s->m + i, &b);
         }
         SFX(sums_add)(&a, &b);
@@ -87,13 +131,35 @@ static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
     return st;
 }
 
-aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
+static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
+                             const T *az, const T *el, size_t m, STATE *s,
+                             SFX(sums) *acc)
+{
+    return SFX(sweep_in)(origin, pos, az, el, NULL, m, s, acc);
+}
+
+static aoa_status SFX(sweep_dir)(const T origin[3], const T (*pos)[3],
+                                 const T (*dir)[3], size_t m, STATE *s,
+                                 SFX(sums) *acc)
+{
+    return SFX(sweep_in)(origin, pos, NULL, NULL, dir, m, s, acc);
+}
+
+/* aoa_add (az, el: pointers to its arguments) and aoa_add_dir (dir),
+ * inlined into each (dir a constant: neither carries the other's path). */
+static AOA_ALWAYS_INLINE aoa_status SFX(add_one)(STATE *s, const T pos[3],
+                                                 const T *az, const T *el,
+                                                 const T *dir)
 {
     SFX(sums) a;
-    T p1[1][3];
+    T p1[1][3], d1[1][3];
     aoa_status st;
-    if (s == NULL || pos == NULL) {
+    if (s == NULL || pos == NULL || (az == NULL && dir == NULL)) {
         return AOA_ERR_NULL;
+    }
+    st = SFX(state_check)(s);
+    if (st != AOA_OK) {
+        return st;
     }
     if (s->m >= AOA_MAX_UAVS) {
         return AOA_ERR_TOO_MANY;
@@ -104,8 +170,14 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     memcpy(a.dd, s->dd, sizeof a.dd);
     memcpy(a.rhs, s->rhs, sizeof a.rhs);
     memcpy(p1[0], pos, sizeof p1[0]);
-    st = SFX(sweep)(s->m == 0 ? pos : s->origin, (const T(*)[3])p1, &az,
-                    &el, 1u, s, &a);
+    if (dir != NULL) {
+        memcpy(d1[0], dir, sizeof d1[0]);
+    }
+    st = dir != NULL ? SFX(sweep_dir)(s->m == 0 ? pos : s->origin,
+                                      (const T(*)[3])p1, (const T(*)[3])d1,
+                                      1u, s, &a)
+                     : SFX(sweep)(s->m == 0 ? pos : s->origin,
+                                  (const T(*)[3])p1, az, el, 1u, s, &a);
     if (st != AOA_OK) {
         return st;
     }
@@ -120,9 +192,15 @@ aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
     return AOA_OK;
 }
 
-/* Checks shared by the one-shot forms, in the documented order. */
-static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
-                                    const T *el, size_t m)
+aoa_status SFX(aoa_add)(STATE *s, const T pos[3], T az, T el)
+{
+    return SFX(add_one)(s, pos, &az, &el, NULL);
+}
+
+/* Checks shared by the one-shot forms, in the documented order (the
+ * measurement arrays: az and el, or the directions passed as both). */
+static aoa_status SFX(check_arrays)(const void *pos, const void *az,
+                                    const void *el, size_t m)
 {
     if (pos == NULL || az == NULL || el == NULL) {
         return AOA_ERR_NULL;
@@ -137,23 +215,28 @@ static aoa_status SFX(check_arrays)(const T (*pos)[3], const T *az,
 }
 
 /* The one-shot forms that need a state: check the arrays, then fill the
- * state as aoa_add would, UAV by UAV (the same bits; the first failing UAV
- * decides the status). */
-static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
-                                  const T *el, size_t m, STATE *work,
-                                  const void *out)
+ * state as aoa_add (dir NULL) or aoa_add_dir would, UAV by UAV (the same
+ * bits; the first failing UAV decides the status).  capacity, size: the
+ * caller's AOA_MAX_UAVS and sizeof(STATE), as for aoa_init. */
+static AOA_ALWAYS_INLINE aoa_status SFX(fill_state_in)(
+    const T (*pos)[3], const T *az, const T *el, const T (*dir)[3],
+    size_t m, STATE *work, const void *out, size_t capacity, size_t size)
 {
     SFX(sums) a;
-    aoa_status st = SFX(check_arrays)(pos, az, el, m);
+    aoa_status st = dir != NULL ? SFX(check_arrays)(pos, dir, dir, m)
+                                : SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && (work == NULL || out == NULL)) {
         st = AOA_ERR_NULL;
+    }
+    if (st == AOA_OK) {
+        st = SFX(aoa_init)(work, capacity, size);
     }
     if (st != AOA_OK) {
         return st;
     }
-    (void)SFX(aoa_reset)(work);
     SFX(sums_zero)(&a);
-    st = SFX(sweep)(pos[0], pos, az, el, m, work, &a);
+    st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, work, &a)
+                     : SFX(sweep)(pos[0], pos, az, el, m, work, &a);
     if (st != AOA_OK) {
         return st;
     }
@@ -164,6 +247,23 @@ static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
     memcpy(work->dd, a.dd, sizeof work->dd);
     memcpy(work->rhs, a.rhs, sizeof work->rhs);
     return AOA_OK;
+}
+
+static aoa_status SFX(fill_state)(const T (*pos)[3], const T *az,
+                                  const T *el, size_t m, STATE *work,
+                                  const void *out, size_t capacity,
+                                  size_t size)
+{
+    return SFX(fill_state_in)(pos, az, el, NULL, m, work, out, capacity,
+                              size);
+}
+
+static aoa_status SFX(fill_state_dir)(const T (*pos)[3], const T (*dir)[3],
+                                      size_t m, STATE *work, const void *out,
+                                      size_t capacity, size_t size)
+{
+    return SFX(fill_state_in)(pos, NULL, NULL, dir, m, work, out, capacity,
+                              size);
 }
 
 #endif /* AOA_STATE_TEMPLATE_C */

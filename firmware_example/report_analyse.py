@@ -151,7 +151,7 @@ def stack_depths(link, roots):
 def stack_facts(link, present):
     roots = [s for p in PRECISIONS
              for s in [x for e in present for x in e.symbols(p)]
-             + [f"aoa_{x}_{p}" for x in ("add", "reset", "sincos")]]
+             + [f"aoa_{x}_{p}" for x in INCREMENTAL + ("sincos",)]]
     per_entry, estimated = stack_depths(link, [r for r in roots if r in link.sizes])
     per_est = {}
     for p in PRECISIONS:
@@ -241,7 +241,7 @@ def instruction_row(m, wins, present, core):
     windows, sincos per call, the painted stack of every window label."""
     add = wins.get("reset_add", m)
     row = {"reset_plus_adds": add["insns"],
-           "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_reset_f32", 0)) / m,
+           "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_init_f32", 0)) / m,
            "add_split": split(add["by_fn"], core)}
     msd = wins.get(ENTRY["msd_ls"].oneshot_window, m)
     if msd is not None:

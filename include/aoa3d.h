@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /**
  * @file aoa3d.h
  * @brief 3-D angle-of-arrival (AOA) localisation from multi-UAV bearings.
@@ -50,14 +51,58 @@
  *    plain `el + noise` gives) is the same bearing as (az + pi, pi - el):
  *    the same two planes up to sign, so the same estimate up to rounding.
  *
+ *
+ * Frames: from NED and compass headings (PX4, ArduPilot)
+ * -------------------------------------------------------
+ * The core is ENU-like (z up, azimuth counter-clockwise from +x).  From a
+ * NED position (north, east, down) and a bearing given as a compass
+ * heading psi (clockwise from north) and an elevation (positive up):
+ *     x = east = pos_ned[1],  y = north = pos_ned[0],  z = -down = -pos_ned[2];
+ *     az = pi/2 - psi  (any value: |az| <= 2 pi is accepted, no wrapping
+ *                       needed for psi in [-3 pi / 2, 5 pi / 2]);
+ *     el unchanged (a depression angle, positive down, is -el).
+ * The estimate comes back in the same x, y, z: north = y, east = x,
+ * down = -z; the covariance (upper triangle xx xy xz yy yz zz) in NED is
+ * nn = yy, ne = xy, nd = -yz, ee = xx, ed = -xz, dd = zz.
+ *
+ * Contracts
+ * ---------
+ *  - Aliasing: no output may overlap an input or the state (the `restrict`
+ *    contract, not written as the keyword so that the header stays valid
+ *    C++); inputs may overlap each other.  An output overlapping an input
+ *    is undefined.
+ *  - Alignment: every pointer must be naturally aligned for its type (a
+ *    float array on a 4-byte boundary, ...); a misaligned pointer is
+ *    undefined behaviour (it faults on some cores).  The Python layer
+ *    copies misaligned NumPy arrays before the call (pyaoa/_args.py,
+ *    np.require(..., "CA")).
+ *  - Threads and re-entrancy: the library has no global or static mutable
+ *    data and no locks; every call touches only its arguments.  Any number
+ *    of calls may run at once (threads, interrupts) as long as no two use
+ *    the same state or output buffer at the same time: one state per
+ *    thread or per task.  Calls on one state from several contexts need
+ *    the caller's own lock.
+ *  - Floating-point environment: round-to-nearest and no flush-to-zero
+ *    (the default on every target; -ffast-math's start-up code on x86
+ *    sets flush-to-zero, one reason the sources refuse -ffast-math).  The
+ *    sources themselves undo or refuse the compiler flags that would change
+ *    the bits (csrc/aoa_build_guard.h): -funsafe-math-optimizations and
+ *    contraction are undone by pragmas, -ffast-math, -ffinite-math-only
+ *    and x87 evaluation (FLT_EVAL_METHOD != 0) stop the build with an
+ *    #error; clang's -ffp-contract=fast ignores pragmas, so the build
+ *    descriptions also pass -ffp-contract=off.
+ *  - Capacity: the library and its callers must be built with the same
+ *    ::AOA_MAX_UAVS; a mismatch is a status (::AOA_ERR_CAPACITY), never an
+ *    overflow (see ::aoa_state_f32).
+ *
  * Naming scheme (every function exists as `_f32` and `_f64`; `<p>` below):
  *  - one-shot over arrays:        `aoa_<estimator>_<p>`  (aoa_msd_ls_f32,
  *    aoa_cis_f32, aoa_msd_wls_f32);
  *  - from a state:                `aoa_solve_<estimator>_<p>`;
  *  - state operations:            `aoa_reset_<p>`, `aoa_add_<p>`;
  *  - result types:                `aoa_<estimator>_result_<p>`;
- *  - reserved for direction-vector input (not yet provided):
- *    `aoa_<estimator>_dir_<p>`, `aoa_add_dir_<p>`.
+ *  - direction-vector input instead of angles:
+ *    `aoa_<estimator>_dir_<p>` (one-shot), `aoa_add_dir_<p>` (state).
  * `<estimator>` is msd_ls, cis, msd_wls, msd_wls_uav (per-UAV sigmas and
  * position sigmas) or fde (fault detection and exclusion), always written
  * whole.
@@ -98,6 +143,7 @@
 #define AOA3D_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #define AOA3D_VERSION_MAJOR 0
 #define AOA3D_VERSION_MINOR 1
@@ -116,6 +162,16 @@
 #define AOA_MAX_UAVS 256
 #endif
 
+/**
+ * A double constant that no compiler flag can shorten: `hex` is an exact
+ * hexadecimal floating constant of the double's value, read as long double
+ * (suffix L) and cast back, which is exact.  GCC's
+ * -fsingle-precision-constant (ArduPilot's flags) rounds every unsuffixed
+ * floating constant to float, hexadecimal ones included; suffixed ones it
+ * leaves alone.  Float constants carry their `f` suffix and are immune.
+ */
+#define AOA_EXACT_F64(hex) ((double)hex##L)
+
 /** Fewest UAVs for a unique fix: two non-collinear bearings give 4 planes. */
 #define AOA_MIN_UAVS 2
 
@@ -131,7 +187,7 @@
  * 1e5 * 6e-8 = 0.6 % in float, 1e10 * 1.1e-16 = 1.1e-6 in double.
  */
 #define AOA_RCOND_MIN_F32 1e-5f
-#define AOA_RCOND_MIN_F64 1e-10
+#define AOA_RCOND_MIN_F64 AOA_EXACT_F64(0x1.b7cdfd9d7bdbbp-34) /* 1e-10 */
 
 /** Largest MSD-WLS reweighting pass count accepted. */
 #define AOA_MAX_PASSES 100u
@@ -144,7 +200,7 @@
  * unbounded weight.  Equivalent to |cos el| >= 0.01.
  */
 #define AOA_WLS_MIN_COS2_F32 1e-4f
-#define AOA_WLS_MIN_COS2_F64 1e-4
+#define AOA_WLS_MIN_COS2_F64 AOA_EXACT_F64(0x1.a36e2eb1c432dp-14) /* 1e-4 */
 
 /**
  * Most UAVs aoa_fde_f32() / aoa_fde_f64() may exclude (bounds their
@@ -156,8 +212,8 @@
 /** Largest accepted |azimuth| and |elevation|, radians: 2 pi rounded to
  * the precision (float: up, 0x40C90FDB; double: down, 0x401921FB54442D18).
  * The same bound for both angles and for aoa_sincos_f32() / _f64(). */
-#define AOA_ANGLE_LIMIT_F32 6.28318548f
-#define AOA_ANGLE_LIMIT_F64 6.283185307179586
+#define AOA_ANGLE_LIMIT_F32 0x1.921fb6p+2f /* 6.28318548f */
+#define AOA_ANGLE_LIMIT_F64 AOA_EXACT_F64(0x1.921fb54442d18p+2) /* 6.283185307179586 */
 /** Former names of ::AOA_ANGLE_LIMIT_F32 / _F64 (the azimuth's bound). */
 #define AOA_AZ_LIMIT_F32 AOA_ANGLE_LIMIT_F32
 #define AOA_AZ_LIMIT_F64 AOA_ANGLE_LIMIT_F64
@@ -197,7 +253,9 @@ typedef enum aoa_status {
                                        (UAVs collinear with the source,
                                        identical bearings, a far source
                                        seen from a short baseline, ...):
-                                       rcond < AOA_RCOND_MIN */
+                                       rcond < AOA_RCOND_MIN, or MSD-WLS's
+                                       covariance is not safely positive
+                                       definite */
     AOA_ERR_ITERATIONS = -7,      /**< iteration count out of range (CIS
                                        K > ::AOA_MAX_ITERATIONS, MSD-WLS
                                        P > ::AOA_MAX_PASSES) */
@@ -207,20 +265,34 @@ typedef enum aoa_status {
                                        (its squared range is 0 in the
                                        type): MSD-WLS's weight would be
                                        infinite, or CIS's noise estimates
-                                       undefined */
+                                       undefined; or MSD-WLS's covariance
+                                       underflows (a scene too small for
+                                       the type, or sigma2 = 0) */
     AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
                                        positive number, or a position
                                        sigma not a finite number >= 0, or
                                        position sigmas without angle
                                        sigmas (MSD-WLS, FDE) */
-    AOA_ERR_UNTRUSTED = -11,      /**< FDE: the fit still fails its
+    AOA_ERR_DIRECTION = -11,      /**< a direction vector of zero length,
+                                       or one whose squared length
+                                       underflows or overflows the
+                                       precision */
+    AOA_ERR_CAPACITY = -12,       /**< the caller was compiled with another
+                                       ::AOA_MAX_UAVS (state size) than the
+                                       library: build both with the same
+                                       -DAOA_MAX_UAVS */
+    AOA_ERR_STATE = -13,          /**< the state was not set up by
+                                       aoa_reset_f32() / _f64() (or by a
+                                       reset that failed), or is corrupted
+                                       (more UAVs than its capacity) */
+    AOA_ERR_UNTRUSTED = -14,      /**< FDE: the fit still fails its
                                        consistency test after the allowed
                                        exclusions (more faulty bearings
                                        than max_exclusions, or sigmas too
                                        small): no position can be trusted */
-    AOA_ERR_EXCLUSIONS = -12,     /**< FDE: max_exclusions above M - 2 or
+    AOA_ERR_EXCLUSIONS = -15,     /**< FDE: max_exclusions above M - 2 or
                                        above ::AOA_FDE_MAX_EXCLUSIONS */
-    AOA_ERR_PFA = -13             /**< FDE: the false-alarm probability
+    AOA_ERR_PFA = -16             /**< FDE: the false-alarm probability
                                        is not in (0, 1) */
 } aoa_status;
 
@@ -235,15 +307,30 @@ const char *aoa_status_name(int status);
 
 /**
  * Estimation state: the UAVs added so far.  Caller-owned; declare it
- * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 64 bytes).
+ * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 72 bytes).
  * Fields are private: use the functions below.
+ *
+ * Capacity check: the layout depends on ::AOA_MAX_UAVS, so the caller and
+ * the library must agree on it.  aoa_reset_f32() is a macro that hands the
+ * library the caller's AOA_MAX_UAVS and sizeof(aoa_state_f32); on a
+ * mismatch it returns ::AOA_ERR_CAPACITY and touches nothing but `magic`
+ * (first in every layout), and every later call on that state returns
+ * ::AOA_ERR_STATE.  Every call that takes a state checks `magic`,
+ * `capacity` and m <= capacity before it reads a UAV, so a state that was
+ * never reset, or whose fields were overwritten, is a status, never an
+ * out-of-bounds access.  The one-shot CIS and MSD-WLS forms (angles and
+ * directions) pass the caller's values the same way for their `work`
+ * state.
  *
  * Positions are stored relative to the first UAV added (`origin`), which
  * keeps the plane offsets b small and the 3x3 solve accurate even for large
  * absolute coordinates.
  */
 typedef struct aoa_state_f32 {
-    size_t m;                     /**< UAVs added */
+    uint32_t magic;               /**< set by aoa_reset_f32(); checked by
+                                       every call */
+    uint32_t capacity;            /**< AOA_MAX_UAVS of the library */
+    size_t m;                     /**< UAVs added, <= capacity */
     float origin[3];              /**< first UAV's position */
     float dd[6];                  /**< sum of d d^T over the unit bearing
                                        directions d: xx xy xz yy yz zz
@@ -259,6 +346,8 @@ typedef struct aoa_state_f32 {
 
 /** Double-precision twin of ::aoa_state_f32. */
 typedef struct aoa_state_f64 {
+    uint32_t magic;
+    uint32_t capacity;
     size_t m;
     double origin[3];
     double dd[6];
@@ -348,20 +437,42 @@ typedef struct aoa_fde_result_f64 {
 /* Incremental API: reset, add one UAV at a time, solve.              */
 /* ------------------------------------------------------------------ */
 
-/**
- * Empty a state (float).
- * @param[out] s  state to clear (not NULL)
- * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
- */
-aoa_status aoa_reset_f32(aoa_state_f32 *s);
+/** The caller's capacity and state size, as aoa_init_f32() takes them. */
+#define AOA_CALLER_CAPACITY_F32 ((size_t)AOA_MAX_UAVS), sizeof(aoa_state_f32)
+/** Double-precision twin of ::AOA_CALLER_CAPACITY_F32. */
+#define AOA_CALLER_CAPACITY_F64 ((size_t)AOA_MAX_UAVS), sizeof(aoa_state_f64)
 
 /**
- * Empty a state (double).  Double-precision twin of the _f32 function
- * above.
+ * Empty a state (float): `aoa_reset_f32(&s)`, a macro for
+ * aoa_init_f32(&s, AOA_MAX_UAVS, sizeof(aoa_state_f32)) with the values the
+ * caller was compiled with.  Call it once before the first aoa_add_f32().
  * @param[out] s  state to clear (not NULL)
- * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written).
+ * @return ::AOA_OK; ::AOA_ERR_NULL (s NULL: nothing written),
+ *         ::AOA_ERR_CAPACITY (the caller's AOA_MAX_UAVS or state size is
+ *         not the library's: only `magic` is written, marking s invalid).
  */
-aoa_status aoa_reset_f64(aoa_state_f64 *s);
+#define aoa_reset_f32(s) aoa_init_f32((s), AOA_CALLER_CAPACITY_F32)
+
+/**
+ * Empty a state (double).  Double-precision twin of aoa_reset_f32().
+ * @param[out] s  state to clear (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_CAPACITY as aoa_reset_f32().
+ */
+#define aoa_reset_f64(s) aoa_init_f64((s), AOA_CALLER_CAPACITY_F64)
+
+/**
+ * What aoa_reset_f32() calls: empty s if capacity and size are this
+ * library's ::AOA_MAX_UAVS and sizeof(aoa_state_f32).  For bindings from
+ * other languages, which pass the size of the buffer they allocated.
+ * @param[out] s      state to clear (not NULL)
+ * @param[in] capacity  the caller's AOA_MAX_UAVS
+ * @param[in] size    the caller's sizeof(aoa_state_f32)
+ * @return as aoa_reset_f32().
+ */
+aoa_status aoa_init_f32(aoa_state_f32 *s, size_t capacity, size_t size);
+
+/** Double-precision twin of aoa_init_f32(). */
+aoa_status aoa_init_f64(aoa_state_f64 *s, size_t capacity, size_t size);
 
 /**
  * Add one UAV's bearing to a state (float).  Costs a sine and cosine per
@@ -476,6 +587,17 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  * from MSD-LS) when sigma is NULL, or s2 = 1 with the given sigmas.  For
  * P = 0 the covariance is the sandwich N^-1 A^T W^-1 A N^-1 of the
  * unweighted fit.
+ *
+ * With ::AOA_OK the covariance is finite, symmetric and positive definite
+ * with a margin: its correlation matrix R = D^-1 C D^-1 (D^2 = diag C)
+ * minus ::AOA_RCOND_MIN_F32 / _F64 times I has an L D L^T with positive
+ * pivots in the working precision, which proves lambda_min(R) > 8.5e-6
+ * (float) / 1e-10 (double): a Cholesky of it in double (a float result
+ * converted) or in float succeeds.  Otherwise ::AOA_ERR_ILL_CONDITIONED
+ * (indefinite or nearly so: rounding beats a nearly singular geometry,
+ * mostly the P = 0 sandwich) or, when a variance is below the smallest
+ * normal number (FLT_MIN / DBL_MIN, 0 included: a scene too small for the
+ * type, or sigma2 = 0 from an exact fit), ::AOA_ERR_DEGENERATE.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
  * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
@@ -485,10 +607,11 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  *                    is given)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
- *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
- *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
- *         (if not NULL) is NaN; the state is never written.
+ *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
+ *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
  */
 aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
                                  const float sigma[2],
@@ -506,10 +629,11 @@ aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
  *                    is given)
  * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
- *         ::AOA_ERR_ILL_CONDITIONED (also when rounding makes a variance
- *         of the covariance negative), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV), ::AOA_ERR_OVERFLOW.  After an error every field of out
- *         (if not NULL) is NaN; the state is never written.
+ *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
+ *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         After an error every field of out (if not NULL) is NaN; the
+ *         state is never written.
  */
 aoa_status aoa_solve_msd_wls_f64(const aoa_state_f64 *s, unsigned passes,
                                  const double sigma[2],
@@ -572,10 +696,19 @@ aoa_status aoa_msd_ls_f64(const double pos[][3], const double az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_cis_f32().  After an error
  *         every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_cis_f32(const float pos[][3], const float az[],
-                       const float el[], size_t m, unsigned iterations,
-                       const float init[3], aoa_state_f32 *work,
-                       aoa_cis_result_f32 *out);
+#define aoa_cis_f32(pos, az, el, m, iterations, init, work, out)              \
+    aoa_cis_sized_f32((pos), (az), (el), (m), (iterations), (init), (work),    \
+                      (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_cis_f32() calls, with the caller's AOA_MAX_UAVS and
+ * sizeof(aoa_state_f32) last (as aoa_init_f32()): a mismatch is
+ * ::AOA_ERR_CAPACITY, checked after the arrays and before work is
+ * written. */
+aoa_status aoa_cis_sized_f32(const float pos[][3], const float az[],
+                             const float el[], size_t m, unsigned iterations,
+                             const float init[3], aoa_state_f32 *work,
+                             aoa_cis_result_f32 *out, size_t capacity,
+                             size_t size);
 
 /**
  * CIS over arrays (double).  Double-precision twin of the _f32 function
@@ -595,10 +728,19 @@ aoa_status aoa_cis_f32(const float pos[][3], const float az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_cis_f64().  After an error
  *         every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_cis_f64(const double pos[][3], const double az[],
-                       const double el[], size_t m, unsigned iterations,
-                       const double init[3], aoa_state_f64 *work,
-                       aoa_cis_result_f64 *out);
+#define aoa_cis_f64(pos, az, el, m, iterations, init, work, out)              \
+    aoa_cis_sized_f64((pos), (az), (el), (m), (iterations), (init), (work),    \
+                      (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_cis_f64() calls, with the caller's AOA_MAX_UAVS and
+ * sizeof(aoa_state_f64) last (as aoa_init_f64()): a mismatch is
+ * ::AOA_ERR_CAPACITY, checked after the arrays and before work is
+ * written. */
+aoa_status aoa_cis_sized_f64(const double pos[][3], const double az[],
+                             const double el[], size_t m, unsigned iterations,
+                             const double init[3], aoa_state_f64 *work,
+                             aoa_cis_result_f64 *out, size_t capacity,
+                             size_t size);
 
 /**
  * MSD-WLS over arrays (float): reset + add each UAV +
@@ -617,10 +759,17 @@ aoa_status aoa_cis_f64(const double pos[][3], const double az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f32().  After an
  *         error every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
-                           const float el[], size_t m, unsigned passes,
-                           const float sigma[2], aoa_state_f32 *work,
-                           aoa_msd_wls_result_f32 *out);
+#define aoa_msd_wls_f32(pos, az, el, m, passes, sigma, work, out)             \
+    aoa_msd_wls_sized_f32((pos), (az), (el), (m), (passes), (sigma), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_f32() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_sized_f32(const float pos[][3], const float az[],
+                                 const float el[], size_t m, unsigned passes,
+                                 const float sigma[2], aoa_state_f32 *work,
+                                 aoa_msd_wls_result_f32 *out,
+                                 size_t capacity, size_t size);
 
 /**
  * MSD-WLS over arrays (double).  Double-precision twin of the _f32 function
@@ -640,10 +789,226 @@ aoa_status aoa_msd_wls_f32(const float pos[][3], const float az[],
  *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f64().  After an
  *         error every field of out (if not NULL) is NaN.
  */
-aoa_status aoa_msd_wls_f64(const double pos[][3], const double az[],
-                           const double el[], size_t m, unsigned passes,
-                           const double sigma[2], aoa_state_f64 *work,
-                           aoa_msd_wls_result_f64 *out);
+#define aoa_msd_wls_f64(pos, az, el, m, passes, sigma, work, out)             \
+    aoa_msd_wls_sized_f64((pos), (az), (el), (m), (passes), (sigma), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_f64() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f64(). */
+aoa_status aoa_msd_wls_sized_f64(const double pos[][3], const double az[],
+                                 const double el[], size_t m, unsigned passes,
+                                 const double sigma[2], aoa_state_f64 *work,
+                                 aoa_msd_wls_result_f64 *out,
+                                 size_t capacity, size_t size);
+
+/* ------------------------------------------------------------------ */
+/* Direction-vector input (instead of azimuth/elevation).             */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Many AOA front ends (interferometers, antenna arrays) deliver a bearing
+ * as a direction vector v = {v_x, v_y, v_z} in the frame of the positions.
+ * These entry points take it as is: any non-zero length (normalised inside:
+ * u = v / |v|), either sense (toward or away from the source: the same
+ * planes), no trigonometry.  The planes follow from u: cos el = h =
+ * |(u_x, u_y)|, sin el = u_z, cos az = u_x / h, sin az = u_y / h; a
+ * vertical vector (h^2 below the smallest normal number, h = 0 included)
+ * gets azimuth 0.  The vector with angles (az, el) is
+ * {cos el cos az, cos el sin az, sin el}: given that, the results equal
+ * the angle forms' to rounding (not bit for bit: no sine is computed).
+ *
+ * Accepted: finite components with |v|^2 a normal number of the precision,
+ * that is |v| in about [1.1e-19, 1.8e19] (float) or [1.5e-154, 1.3e154]
+ * (double).  Outside: ::AOA_ERR_DIRECTION (zero vector included); NaN or
+ * infinity in a component: ::AOA_ERR_NONFINITE.  Per UAV the checks come
+ * in the order NONFINITE (position or vector), DIRECTION, OVERFLOW, and
+ * the first failing UAV decides, as for angles.
+ *
+ * A state may mix UAVs added by aoa_add_*() and aoa_add_dir_*(); the
+ * solves (aoa_solve_msd_ls_*() etc.) do not care how a UAV came in.
+ */
+
+/**
+ * Add one UAV's bearing, given as a direction vector, to a state (float).
+ * As aoa_add_f32() with the bearing from dir: about 20 multiply-adds, two
+ * square roots and five divisions, no sine.
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
+ * @param[in] dir    bearing direction {x, y, z}, any non-zero length
+ *                   (not NULL, finite)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION, ::AOA_ERR_OVERFLOW
+ *         (the offset d . (pos - origin) overflows).  On error the state is
+ *         unchanged.
+ */
+aoa_status aoa_add_dir_f32(aoa_state_f32 *s, const float pos[3],
+                           const float dir[3]);
+
+/**
+ * Add one UAV's bearing, given as a direction vector, to a state (double).
+ * Double-precision twin of aoa_add_dir_f32().
+ * @param[in,out] s  state (not NULL)
+ * @param[in] pos    UAV position {x, y, z}, length unit (not NULL, finite)
+ * @param[in] dir    bearing direction {x, y, z}, any non-zero length
+ *                   (not NULL, finite)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_MANY (state full),
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION, ::AOA_ERR_OVERFLOW.  On
+ *         error the state is unchanged.
+ */
+aoa_status aoa_add_dir_f64(aoa_state_f64 *s, const double pos[3],
+                           const double dir[3]);
+
+/**
+ * MSD-LS over arrays of positions and direction vectors (float).  Needs no
+ * state; no plane is formed (the normal equations need only the unit
+ * directions): per UAV one square root, three divisions and about 25
+ * multiply-adds.  Same bits as reset + aoa_add_dir_f32() each UAV +
+ * aoa_solve_msd_ls_f32().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_TOO_MANY
+ *         (checked in that order), then the first failing UAV's
+ *         ::AOA_ERR_NONFINITE, ::AOA_ERR_DIRECTION or ::AOA_ERR_OVERFLOW,
+ *         then ::AOA_ERR_ILL_CONDITIONED, ::AOA_ERR_OVERFLOW.  After an
+ *         error out (if not NULL) is NaN.
+ */
+aoa_status aoa_msd_ls_dir_f32(const float pos[][3], const float dir[][3],
+                              size_t m, float out[3]);
+
+/**
+ * MSD-LS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_msd_ls_dir_f32(); same bits as reset +
+ * aoa_add_dir_f64() each UAV + aoa_solve_msd_ls_f64().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[out] out   position {x, y, z}, length unit (not NULL)
+ * @return as aoa_msd_ls_dir_f32().  After an error out (if not NULL) is
+ *         NaN.
+ */
+aoa_status aoa_msd_ls_dir_f64(const double pos[][3], const double dir[][3],
+                              size_t m, double out[3]);
+
+/**
+ * CIS over arrays of positions and direction vectors (float): reset +
+ * aoa_add_dir_f32() each UAV + aoa_solve_cis_f32(), into `work`, scratch
+ * the caller owns (its previous contents do not matter).
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f32()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f32()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_cis_f32().  After an error
+ *         every field of out (if not NULL) is NaN.
+ */
+#define aoa_cis_dir_f32(pos, dir, m, iterations, init, work, out)            \
+    aoa_cis_dir_sized_f32((pos), (dir), (m), (iterations), (init), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_cis_dir_f32() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f32(). */
+aoa_status aoa_cis_dir_sized_f32(const float pos[][3], const float dir[][3],
+                                 size_t m, unsigned iterations,
+                                 const float init[3], aoa_state_f32 *work,
+                                 aoa_cis_result_f32 *out, size_t capacity,
+                                 size_t size);
+
+/**
+ * CIS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_cis_dir_f32().
+ * @param[in] pos    m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir    m bearing directions {x, y, z}, any non-zero length
+ *                   (not NULL)
+ * @param[in] m      UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] iterations  K, as aoa_solve_cis_f64()
+ * @param[in] init   start point or NULL (MSD-LS), as aoa_solve_cis_f64()
+ * @param[out] work  scratch state (not NULL); holds the m UAVs on success,
+ *                   unspecified after an error
+ * @param[out] out   result (not NULL), as aoa_solve_cis_f64()
+ * @return as aoa_cis_dir_f32().  After an error every field of out (if
+ *         not NULL) is NaN.
+ */
+#define aoa_cis_dir_f64(pos, dir, m, iterations, init, work, out)            \
+    aoa_cis_dir_sized_f64((pos), (dir), (m), (iterations), (init), (work),   \
+                          (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_cis_dir_f64() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f64(). */
+aoa_status aoa_cis_dir_sized_f64(const double pos[][3], const double dir[][3],
+                                 size_t m, unsigned iterations,
+                                 const double init[3], aoa_state_f64 *work,
+                                 aoa_cis_result_f64 *out, size_t capacity,
+                                 size_t size);
+
+/**
+ * MSD-WLS over arrays of positions and direction vectors (float): reset +
+ * aoa_add_dir_f32() each UAV + aoa_solve_msd_wls_f32(), into `work`,
+ * scratch the caller owns.
+ * @param[in] pos     m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir     m bearing directions {x, y, z}, any non-zero length
+ *                    (not NULL)
+ * @param[in] m       UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f32()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f32() (the angular errors of the
+ *                    direction, in azimuth and elevation)
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_f32().  After an
+ *         error every field of out (if not NULL) is NaN.
+ */
+#define aoa_msd_wls_dir_f32(pos, dir, m, passes, sigma, work, out)           \
+    aoa_msd_wls_dir_sized_f32((pos), (dir), (m), (passes), (sigma), (work),  \
+                              (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_dir_f32() calls, with the caller's capacity and state
+ * size last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_dir_sized_f32(const float pos[][3],
+                                     const float dir[][3], size_t m,
+                                     unsigned passes, const float sigma[2],
+                                     aoa_state_f32 *work,
+                                     aoa_msd_wls_result_f32 *out,
+                                     size_t capacity, size_t size);
+
+/**
+ * MSD-WLS over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_msd_wls_dir_f32().
+ * @param[in] pos     m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir     m bearing directions {x, y, z}, any non-zero length
+ *                    (not NULL)
+ * @param[in] m       UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes  P, as aoa_solve_msd_wls_f64()
+ * @param[in] sigma   {sigma_az, sigma_el} in rad or NULL, as
+ *                    aoa_solve_msd_wls_f64()
+ * @param[out] work   scratch state (not NULL); holds the m UAVs on
+ *                    success, unspecified after an error
+ * @param[out] out    result (not NULL), as aoa_solve_msd_wls_f64()
+ * @return as aoa_msd_wls_dir_f32().  After an error every field of out
+ *         (if not NULL) is NaN.
+ */
+#define aoa_msd_wls_dir_f64(pos, dir, m, passes, sigma, work, out)           \
+    aoa_msd_wls_dir_sized_f64((pos), (dir), (m), (passes), (sigma), (work),  \
+                              (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_dir_f64() calls, with the caller's capacity and state
+ * size last, as aoa_cis_sized_f64(). */
+aoa_status aoa_msd_wls_dir_sized_f64(const double pos[][3],
+                                     const double dir[][3], size_t m,
+                                     unsigned passes, const double sigma[2],
+                                     aoa_state_f64 *work,
+                                     aoa_msd_wls_result_f64 *out,
+                                     size_t capacity, size_t size);
 
 /* ------------------------------------------------------------------ */
 /* Per-UAV noise, UAV position error, fault detection and exclusion.  */
@@ -685,19 +1050,38 @@ aoa_status aoa_solve_msd_wls_uav_f64(const aoa_state_f64 *s, unsigned passes,
  * @return as aoa_msd_wls_f32() for the arrays, then as
  *         aoa_solve_msd_wls_uav_f32().
  */
-aoa_status aoa_msd_wls_uav_f32(const float pos[][3], const float az[],
-                               const float el[], size_t m, unsigned passes,
-                               const float sigma[][2],
-                               const float pos_sigma[], aoa_state_f32 *work,
-                               aoa_msd_wls_result_f32 *out);
+#define aoa_msd_wls_uav_f32(pos, az, el, m, passes, sigma, pos_sigma, work, \
+                            out)                                           \
+    aoa_msd_wls_uav_sized_f32((pos), (az), (el), (m), (passes), (sigma),    \
+                              (pos_sigma), (work), (out),                  \
+                              AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_uav_f32() calls, with the caller's capacity and state
+ * size last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_uav_sized_f32(const float pos[][3], const float az[],
+                                     const float el[], size_t m,
+                                     unsigned passes, const float sigma[][2],
+                                     const float pos_sigma[],
+                                     aoa_state_f32 *work,
+                                     aoa_msd_wls_result_f32 *out,
+                                     size_t capacity, size_t size);
 
 /** Double-precision twin of aoa_msd_wls_uav_f32(). */
-aoa_status aoa_msd_wls_uav_f64(const double pos[][3], const double az[],
-                               const double el[], size_t m, unsigned passes,
-                               const double sigma[][2],
-                               const double pos_sigma[],
-                               aoa_state_f64 *work,
-                               aoa_msd_wls_result_f64 *out);
+#define aoa_msd_wls_uav_f64(pos, az, el, m, passes, sigma, pos_sigma, work, \
+                            out)                                           \
+    aoa_msd_wls_uav_sized_f64((pos), (az), (el), (m), (passes), (sigma),    \
+                              (pos_sigma), (work), (out),                  \
+                              AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_uav_f64() calls, as aoa_msd_wls_uav_sized_f32(). */
+aoa_status aoa_msd_wls_uav_sized_f64(const double pos[][3], const double az[],
+                                     const double el[], size_t m,
+                                     unsigned passes,
+                                     const double sigma[][2],
+                                     const double pos_sigma[],
+                                     aoa_state_f64 *work,
+                                     aoa_msd_wls_result_f64 *out,
+                                     size_t capacity, size_t size);
 
 /**
  * Fault detection and exclusion (float), receiver-autonomous-integrity
@@ -737,19 +1121,39 @@ aoa_status aoa_msd_wls_uav_f64(const double pos[][3], const double az[],
  *         aoa_solve_msd_wls_f32(), ::AOA_ERR_UNTRUSTED (still failing
  *         after E exclusions, or no UAV can be removed).  After an error
  *         every float of out (if not NULL) is NaN, n_excluded 0 and
- *         excluded all 0.
+ *         excluded all 0.  A macro: out->excluded has the caller's
+ *         ::AOA_MAX_UAVS entries, so the caller's capacity goes along
+ *         (a mismatch: ::AOA_ERR_CAPACITY first, excluded untouched).
  */
-aoa_status aoa_solve_fde_f32(const aoa_state_f32 *s, unsigned passes,
-                             const float sigma[][2], const float pos_sigma[],
-                             unsigned max_exclusions, float pfa,
-                             aoa_fde_result_f32 *out);
+#define aoa_solve_fde_f32(s, passes, sigma, pos_sigma, max_exclusions, pfa, \
+                          out)                                             \
+    aoa_solve_fde_sized_f32((s), (passes), (sigma), (pos_sigma),            \
+                            (max_exclusions), (pfa), (out),                 \
+                            AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_solve_fde_f32() calls, with the caller's capacity and state
+ * size last. */
+aoa_status aoa_solve_fde_sized_f32(const aoa_state_f32 *s, unsigned passes,
+                                   const float sigma[][2],
+                                   const float pos_sigma[],
+                                   unsigned max_exclusions, float pfa,
+                                   aoa_fde_result_f32 *out, size_t capacity,
+                                   size_t size);
 
 /** Double-precision twin of aoa_solve_fde_f32(). */
-aoa_status aoa_solve_fde_f64(const aoa_state_f64 *s, unsigned passes,
-                             const double sigma[][2],
-                             const double pos_sigma[],
-                             unsigned max_exclusions, double pfa,
-                             aoa_fde_result_f64 *out);
+#define aoa_solve_fde_f64(s, passes, sigma, pos_sigma, max_exclusions, pfa, \
+                          out)                                             \
+    aoa_solve_fde_sized_f64((s), (passes), (sigma), (pos_sigma),            \
+                            (max_exclusions), (pfa), (out),                 \
+                            AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_solve_fde_f64() calls, as aoa_solve_fde_sized_f32(). */
+aoa_status aoa_solve_fde_sized_f64(const aoa_state_f64 *s, unsigned passes,
+                                   const double sigma[][2],
+                                   const double pos_sigma[],
+                                   unsigned max_exclusions, double pfa,
+                                   aoa_fde_result_f64 *out, size_t capacity,
+                                   size_t size);
 
 /**
  * FDE over arrays (float): reset + add each UAV + aoa_solve_fde_f32(),
@@ -757,18 +1161,36 @@ aoa_status aoa_solve_fde_f64(const aoa_state_f64 *s, unsigned passes,
  * @return as aoa_msd_wls_f32() for the arrays, then as
  *         aoa_solve_fde_f32().
  */
-aoa_status aoa_fde_f32(const float pos[][3], const float az[],
-                       const float el[], size_t m, unsigned passes,
-                       const float sigma[][2], const float pos_sigma[],
-                       unsigned max_exclusions, float pfa,
-                       aoa_state_f32 *work, aoa_fde_result_f32 *out);
+#define aoa_fde_f32(pos, az, el, m, passes, sigma, pos_sigma,             \
+                    max_exclusions, pfa, work, out)                        \
+    aoa_fde_sized_f32((pos), (az), (el), (m), (passes), (sigma),            \
+                      (pos_sigma), (max_exclusions), (pfa), (work), (out),  \
+                      AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_fde_f32() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f32(). */
+aoa_status aoa_fde_sized_f32(const float pos[][3], const float az[],
+                             const float el[], size_t m, unsigned passes,
+                             const float sigma[][2], const float pos_sigma[],
+                             unsigned max_exclusions, float pfa,
+                             aoa_state_f32 *work, aoa_fde_result_f32 *out,
+                             size_t capacity, size_t size);
 
 /** Double-precision twin of aoa_fde_f32(). */
-aoa_status aoa_fde_f64(const double pos[][3], const double az[],
-                       const double el[], size_t m, unsigned passes,
-                       const double sigma[][2], const double pos_sigma[],
-                       unsigned max_exclusions, double pfa,
-                       aoa_state_f64 *work, aoa_fde_result_f64 *out);
+#define aoa_fde_f64(pos, az, el, m, passes, sigma, pos_sigma,             \
+                    max_exclusions, pfa, work, out)                        \
+    aoa_fde_sized_f64((pos), (az), (el), (m), (passes), (sigma),            \
+                      (pos_sigma), (max_exclusions), (pfa), (work), (out),  \
+                      AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_fde_f64() calls, as aoa_fde_sized_f32(). */
+aoa_status aoa_fde_sized_f64(const double pos[][3], const double az[],
+                             const double el[], size_t m, unsigned passes,
+                             const double sigma[][2],
+                             const double pos_sigma[],
+                             unsigned max_exclusions, double pfa,
+                             aoa_state_f64 *work, aoa_fde_result_f64 *out,
+                             size_t capacity, size_t size);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from typing import Optional
 
-from . import _core, _result
-from ._args import (ArrayLike, Prepared, check_count, check_on_error, prepare,
-                    prepare_sigma)
-from ._estimators import ESTIMATORS
+import numpy as np
+
+from . import _core
+from ._args import (ArrayLike, check_count, check_on_error, check_workers,
+                    prepare, prepare_sigma)
 from ._fde_result import FDEResult, prepare_fde
 from ._noise import prepare_noise
-from ._result import CISResult, MSDResult, WLSResult
 from ._status import raise_on_error
+from ._result import CISResult, MSDResult, WLSResult
 
 __all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 
@@ -26,7 +25,15 @@ _COMMON_PARAMS = """
         the source to the UAV or from the UAV to the source (``az + pi``,
         ``-el``): both define the same planes.
     elevation : array_like, shape (..., M)
-        Elevation of each bearing, radians, positive up; ``|el| <= pi/2``.
+        Elevation of each bearing, radians, positive up; ``|el| <= 2 pi``
+        (past the pole is the same bearing as ``(az + pi, pi - el)``).
+    directions : array_like, shape (..., M, 3), keyword-only
+        Instead of azimuth and elevation: each bearing as a direction vector
+        ``{x, y, z}`` of any non-zero length (normalised inside, either
+        sense), e.g. from an interferometer; no trigonometry is done.  Give
+        exactly one of the two forms (else ``TypeError``).  A zero vector,
+        or one whose squared length under- or overflows, gives
+        ``AOA_ERR_DIRECTION``.
 
     The leading ``...`` dimensions form a batch; they broadcast against each
     other NumPy-style (e.g. one set of positions shared by many sets of
@@ -34,45 +41,90 @@ _COMMON_PARAMS = """
     promoted to float32), the float64 core otherwise (integers become
     float64); complex or other dtypes raise ``TypeError``."""
 
+# Every estimator's docstring ends with these (the same paper for all).
+_REFERENCES = """
+    References
+    ----------
+    .. [1] Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
+       AOA-Cross Geometric Center Localization Methods via Multi-UAV
+       network"."""
 
-# upper triangle xx xy xz yy yz zz -> symmetric 3x3
-_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
-
-
-def _plan(name: str):
-    """The result class of estimator ``name`` and, per field of its table
-    entry, (name, shape, whether it is stored as an upper triangle)."""
-    e = ESTIMATORS[name]
-    return (getattr(_result, e.result_class),
-            tuple((f.name, f.shape, f.shape == (3, 3)) for f in e.fields))
-
-
-_PLANS = {name: _plan(name) for name in ESTIMATORS}
-
-
-def _estimate(name: str, p: Prepared, count: int, extra, on_error: str):
-    """Run estimator ``name`` of the table on a prepared batch and build its
-    result class, every field from the C result records."""
-    rec, status = _core.solve(name, p.pos, p.az, p.el, count, extra)
-    return _build(name, rec, status, p.batch_shape, on_error)
+# The scene of the Examples: three UAVs, an emitter at the origin and its
+# exact bearings (from the source to each UAV).
+_EXAMPLE_SCENE = """
+    >>> import numpy as np, pyaoa
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])  # (M, 3), m
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0])
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
 
 
-def _build(name: str, rec, status, b, on_error: str):
-    """The result class of estimator ``name`` from its C records."""
-    status = status.reshape(b)
-    if on_error == "raise":
-        raise_on_error(status)
-    cls, fields = _PLANS[name]
-    out = {"status": status}
-    for fname, shape, triangle in fields:
-        v = rec[fname]
-        v = v[:, _SYM] if triangle else v.copy()
-        out[fname] = v.reshape(b + shape)
-    return cls(**out)
+_WORKERS_PARAM = """workers : int, default 1, keyword-only
+        Threads for a large batch (like SciPy's ``workers``): ``-1`` means
+        every CPU this process may use.  The batch is cut into contiguous
+        chunks run with the GIL released; the results, statuses and errors
+        are bit for bit those of ``workers=1``.  Small batches (less than
+        ~2 ms of work per thread) use fewer threads, down to one."""
 
 
-def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
-           on_error: str = "raise") -> MSDResult:
+def _plain(positions, azimuth, elevation, directions):
+    return prepare(positions, azimuth, elevation,
+                   directions=directions), None
+
+
+def _prepared(name: str, positions, azimuth, elevation, count: int,
+              on_error: str, workers: int, prepare_extra=_plain,
+              directions=None):
+    """Estimator ``name`` of the table on inputs that need converting,
+    broadcasting or an extra input (``prepare_extra(positions, azimuth,
+    elevation, directions)`` returns the prepared batch and the extra
+    array): its result class, or the AOAError of the first failed case with
+    ``on_error="raise"``.  Bearings given as directions run the estimator's
+    ``_dir`` twin."""
+    workers = check_workers(workers)  # before the inputs, as on the fast path
+    p, extra = prepare_extra(positions, azimuth, elevation, directions)
+    if p.dirs is not None:  # the twin takes the directions as az and el
+        name, az, el = name + "_dir", p.dirs, p.dirs
+    else:
+        az, el = p.az, p.el
+    return _core.estimate(name, p.pos, az, el, count, extra, workers,
+                          p.batch_shape, on_error)
+
+
+def _fast(name: str, positions, azimuth, elevation, directions, count: int,
+          on_error: str, workers: int):
+    """``_core.estimate`` on the caller's own arrays (it checks
+    ``on_error`` and ``workers``): the result, or None when the inputs need
+    :func:`_prepared` (conversion, broadcasting, both bearing forms or
+    neither).  A single case costs ~2 us less than on :func:`_prepared`."""
+    if directions is None:
+        return _core.estimate(name, positions, azimuth, elevation, count,
+                              None, workers, None, on_error)
+    if azimuth is not None or elevation is not None:
+        return None  # _prepared raises the TypeError
+    return _core.estimate(name + "_dir", positions, directions, directions,
+                          count, None, workers, None, on_error)
+
+
+def _run(name: str, positions, azimuth, elevation, directions, count: int,
+         on_error: str, workers: int, prepare_extra=None):
+    """Estimator ``name`` on :func:`_fast` where it can (no extra input:
+    ``prepare_extra`` None), else on :func:`_prepared`."""
+    r = None
+    if prepare_extra is None:
+        r = _fast(name, positions, azimuth, elevation, directions, count,
+                  on_error, workers)
+    if r is None:
+        r = _prepared(name, positions, azimuth, elevation, count, on_error,
+                      workers, prepare_extra or _plain, directions)
+    return r
+
+
+def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+           elevation: Optional[ArrayLike] = None, *,
+           directions: Optional[ArrayLike] = None,
+           on_error: str = "raise", workers: int = 1) -> MSDResult:
     """MSD-LS estimate: the point with the least sum of squared distances to
     the 2M bearing planes (closed form, a 3x3 linear solve per case).
 
@@ -82,12 +134,16 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
         failing case.  ``"nan"``: return NaN for failing cases, with their
         status codes in ``result.status``.
+    {workers}
 
     Returns
     -------
     MSDResult
-        ``position`` of shape ``batch + (3,)`` and int32 ``status`` of shape
-        ``batch``, in the working dtype (float32 or float64).
+        ``position`` of shape ``batch + (3,)`` in the working dtype
+        (float32 or float64) and int32 ``status`` of shape ``batch``
+        (:class:`pyaoa.Status` codes).  Unpacks as ``position, status``;
+        ``r._asdict()`` converts it to a dict.  For a single case (no
+        batch dimensions) ``status`` is a NumPy scalar.
 
     Raises
     ------
@@ -99,23 +155,38 @@ def msd_ls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     ValueError, TypeError
         Malformed shapes or unsupported dtypes.
 
-    Examples
+    See Also
     --------
-    >>> import numpy as np, pyaoa
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
-    >>> np.allclose(pyaoa.msd_ls(pos, az, el).position, 0, atol=1e-9)
-    True
+    msd_wls : reweighted MSD-LS with a position covariance (recommended).
+    cis : the paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_ls : the bit-identical NumPy reference.
+{references}
+
+    Examples
+    --------{scene}
+    >>> position, status = pyaoa.msd_ls(pos, az, el)
+    >>> bool(np.allclose(position, src, atol=1e-9)), pyaoa.Status(int(status))
+    (True, <Status.OK: 0>)
+
+    A batch: leading dimensions broadcast; with ``on_error="nan"`` a
+    failing case gives NaN and its status instead of an exception.
+
+    >>> bad = np.stack([az, az + 10.0])     # 2nd case: azimuth beyond 2 pi
+    >>> r = pyaoa.msd_ls(pos, bad, el, on_error="nan")
+    >>> r.position.shape, r.ok.tolist()
+    ((2, 3), [True, False])
+    >>> [pyaoa.status_name(s) for s in r.status]
+    ['AOA_OK', 'AOA_ERR_RANGE']
     """
-    on_error = check_on_error(on_error)
-    return _estimate("msd_ls", prepare(positions, azimuth, elevation), 0,
-                     None, on_error)
+    return _run("msd_ls", positions, azimuth, elevation, directions, 0,
+                on_error, workers)
 
 
-def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-        iterations: int = 3, init: Optional[ArrayLike] = None, *,
-        on_error: str = "raise") -> CISResult:
+def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, iterations: int = 3,
+        init: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
+        on_error: str = "raise", workers: int = 1) -> CISResult:
     """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
     planes, by a fixed number of fixed-point iterations, with the sphere
     radius and two estimates of the angle-noise variance.
@@ -132,6 +203,7 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         the MSD-LS estimate.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -139,8 +211,11 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         ``position`` (batch + (3,)), ``status`` (int32, batch), ``radius``
         (mean distance of the estimate to the 2M planes), ``sigma2_paper``
         (the paper's noise-variance estimate, rad^2, about M times too
-        large) and ``sigma2`` (consistent angle-noise variance estimate,
-        rad^2), each of shape ``batch``, in the working dtype.
+        large) and ``sigma2`` (consistent angle-noise variance estimate:
+        the square of the standard deviation, rad^2), each of shape
+        ``batch``, in the working dtype.  Unpacks in that order
+        (``position, status, radius, sigma2_paper, sigma2``); for a single
+        case the scalar fields are NumPy scalars.
 
     Raises
     ------
@@ -151,27 +226,47 @@ def cis(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         Malformed shapes, unsupported dtypes, negative or non-integer
         ``iterations``.
 
-    Examples
+    See Also
     --------
-    >>> import numpy as np, pyaoa
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    msd_ls : the closed-form start point (``iterations=0``).
+    msd_wls : reweighted MSD-LS with a position covariance (recommended).
+    pyaoa.reference.cis : the bit-identical NumPy reference.
+
+    Notes
+    -----
+    The iterations make the estimate worse than its MSD-LS start on
+    noisy data (they pull the plane distances toward a common value while
+    the true distances grow with range); prefer :func:`msd_wls` unless
+    reproducing the paper.
+{references}
+
+    Examples
+    --------{scene}
     >>> r = pyaoa.cis(pos, az, el, iterations=5)
-    >>> np.allclose(r.position, 0, atol=1e-9), float(r.radius) < 1e-9
+    >>> position, status, radius, sigma2_paper, sigma2 = r
+    >>> bool(np.allclose(position, src, atol=1e-9)), float(radius) < 1e-9
     (True, True)
+    >>> list(r._asdict())
+    ['position', 'status', 'radius', 'sigma2_paper', 'sigma2']
     """
     on_error = check_on_error(on_error)
     it = check_count(iterations)
-    p = prepare(positions, azimuth, elevation, init)
-    return _estimate("cis", p, it, p.init, on_error)
+
+    def with_init(pos, az, el, dirs):
+        p = prepare(pos, az, el, init, directions=dirs)
+        return p, p.init
+
+    return _run("cis", positions, azimuth, elevation, directions, it,
+                on_error, workers, None if init is None else with_init)
 
 
-def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None, passes: int = 1,
+            sigma: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None,
             uav_sigma: Optional[ArrayLike] = None,
             position_sigma: Optional[ArrayLike] = None,
-            on_error: str = "raise") -> WLSResult:
+            on_error: str = "raise", workers: int = 1) -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
 
@@ -188,8 +283,9 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         covariance.  Counts above :data:`pyaoa.MAX_PASSES` give status
         ``AOA_ERR_ITERATIONS``.
     sigma : None, float or array_like of shape (..., 2), optional
-        ``{{sigma_az, sigma_el}}`` in radians (a scalar means both equal);
-        the leading dimensions broadcast with the batch.  ``None``
+        Known angle-noise standard deviation, radians (not a variance):
+        ``{{sigma_az, sigma_el}}``, or a scalar for both; the leading
+        dimensions broadcast with the batch.  ``None``
         (default): unknown and equal, estimated from the residuals.  Sigma
         does not choose the working dtype; it is converted to the dtype of
         the measurements.  Non-positive or non-finite values give status
@@ -206,15 +302,19 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
         ``AOA_ERR_SIGMA``).
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
     WLSResult
         ``position`` (batch + (3,)), ``status`` (int32, batch),
         ``covariance`` (batch + (3, 3), symmetric, length unit squared) and
-        ``sigma2`` (batch): the estimated angle-noise variance (rad^2) when
-        ``sigma`` is None, else the normalised residual variance (about 1
-        when the given sigmas are right).
+        ``sigma2`` (batch): the estimated angle-noise variance (the square
+        of the standard deviation, rad^2) when ``sigma`` is None, else the
+        normalised residual variance (about 1 when the given sigmas are
+        right).  Unpacks in the order ``position, status, covariance,
+        sigma2``; for a single case ``status`` and ``sigma2`` are NumPy
+        scalars.
 
     Raises
     ------
@@ -224,23 +324,96 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     ValueError, TypeError
         Malformed shapes, unsupported dtypes, negative or non-integer
         ``passes``.
+
+    See Also
+    --------
+    msd_ls : the unweighted start (``passes=0``).
+    cis : the paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_wls : the bit-identical NumPy reference.
+{references}
+
+    Examples
+    --------
+    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
+    noise (standard deviation) on each angle:
+
+    >>> import numpy as np, pyaoa
+    >>> rng = np.random.default_rng(7)
+    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
+    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
+    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
+    (True, (3, 3))
+
+    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
+    covariance is honest, so the normalised error is chi-square(3):
+
+    >>> bool(0.5e-4 < sigma2 < 2e-4)
+    True
+    >>> err = position - src
+    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
+    True
+
+    With the noise known (standard deviation in radians, one per angle or
+    one for both), ``sigma2`` is the normalised residual variance, about 1:
+
+    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
+    >>> bool(0.5 < r.sigma2 < 2)
+    True
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
+    if uav_sigma is not None or position_sigma is not None:
+        return _msd_wls_uav(positions, azimuth, elevation, npass, sigma,
+                            directions, uav_sigma, position_sigma, on_error,
+                            workers)
+
+    def with_sigma(pos, az, el, dirs):
+        return prepare_sigma(prepare(pos, az, el, directions=dirs), sigma)
+
+    return _run("msd_wls", positions, azimuth, elevation, directions, npass,
+                on_error, workers, None if sigma is None else with_sigma)
+
+
+# upper triangle xx xy xz yy yz zz -> symmetric 3x3
+_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
+
+
+def _no_directions(directions, what: str) -> None:
+    if directions is not None:
+        raise TypeError(f"{what} takes bearings as azimuth and elevation "
+                        f"(no direction-vector form yet)")
+
+
+def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
+                 uav_sigma, position_sigma, on_error, workers) -> WLSResult:
+    """msd_wls with per-UAV sigmas or position sigmas (aoa_msd_wls_uav_*)."""
+    _no_directions(directions, "msd_wls with uav_sigma or position_sigma")
+    workers = check_workers(workers)
     p = prepare(positions, azimuth, elevation)
-    if uav_sigma is None and position_sigma is None:
-        p, sig = prepare_sigma(p, sigma)
-        return _estimate("msd_wls", p, npass, sig, on_error)
     p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
     rec, status = _core.solve_uav("msd_wls", p.pos, p.az, p.el, npass, sig3,
-                                  psig)
-    return _build("msd_wls", rec, status, p.batch_shape, on_error)
+                                  psig, workers=workers)
+    b = p.batch_shape
+    status = status.reshape(b)
+    if on_error == "raise":
+        raise_on_error(status)
+    return WLSResult(position=rec["position"].reshape(b + (3,)),
+                     status=status,
+                     covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
+                     sigma2=rec["sigma2"].reshape(b))
 
 
 if msd_ls.__doc__:  # None under python -OO
-    msd_ls.__doc__ = msd_ls.__doc__.format(common=_COMMON_PARAMS)
-    cis.__doc__ = cis.__doc__.format(common=_COMMON_PARAMS)
-    msd_wls.__doc__ = msd_wls.__doc__.format(common=_COMMON_PARAMS)
+    for _f in (msd_ls, cis, msd_wls):
+        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS,
+                                       scene=_EXAMPLE_SCENE,
+                                       references=_REFERENCES,
+                                       workers=_WORKERS_PARAM)
+    del _f
 
 
 def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
@@ -248,7 +421,7 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         uav_sigma: Optional[ArrayLike] = None,
         position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
         pfa: float = 1e-3, passes: int = 1,
-        on_error: str = "raise") -> FDEResult:
+        on_error: str = "raise", workers: int = 1) -> FDEResult:
     """Fault detection and exclusion: MSD-WLS with a chi-square test of its
     weighted residuals, excluding faulty UAVs one at a time.
 
@@ -272,6 +445,7 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         MSD-WLS reweighting passes per fit, 1 .. :data:`pyaoa.MAX_PASSES`.
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
+    {workers}
 
     Returns
     -------
@@ -279,11 +453,13 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         ``position``, ``status``, ``covariance``, ``statistic``,
         ``threshold``, ``excluded`` (bool per UAV), ``n_excluded``.
     """
+    workers = check_workers(workers)
     p, sig3, psig, npass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
         max_exclusions, pfa, passes, on_error)
     rec, status = _core.solve_uav("fde", p.pos, p.az, p.el, npass, sig3,
-                                  psig, max_excl, float(pfa_t))
+                                  psig, max_excl, float(pfa_t),
+                                  workers=workers)
     b = p.batch_shape
     status = status.reshape(b)
     if on_error == "raise":
@@ -298,4 +474,5 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
 
 
 if fde.__doc__:
-    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS)
+    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS,
+                                     workers=_WORKERS_PARAM)

@@ -24,6 +24,9 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_OVERFLOW
         AOA_ERR_DEGENERATE
         AOA_ERR_SIGMA
+        AOA_ERR_DIRECTION
+        AOA_ERR_CAPACITY
+        AOA_ERR_STATE
         AOA_ERR_UNTRUSTED
         AOA_ERR_EXCLUSIONS
         AOA_ERR_PFA
@@ -59,7 +62,8 @@ cdef extern from "aoa3d.h" nogil:
         double covariance[6]
         double sigma2
 
-    # Incremental API
+    # Incremental API (aoa_reset_*, aoa_cis_*, aoa_msd_wls_* are macros of
+    # the header: they pass the capacity this module was compiled with)
     aoa_status aoa_reset_f32(aoa_state_f32 *s)
     aoa_status aoa_reset_f64(aoa_state_f64 *s)
     aoa_status aoa_add_f32(aoa_state_f32 *s, const float *pos, float az,
@@ -99,6 +103,36 @@ cdef extern from "aoa3d.h" nogil:
                                const double *sigma, aoa_state_f64 *work,
                                aoa_msd_wls_result_f64 *out)
 
+    # Direction-vector input (aoa_cis_dir_*, aoa_msd_wls_dir_* are macros
+    # too, as aoa_cis_* above)
+    aoa_status aoa_add_dir_f32(aoa_state_f32 *s, const float *pos,
+                               const float *dir)
+    aoa_status aoa_add_dir_f64(aoa_state_f64 *s, const double *pos,
+                               const double *dir)
+    aoa_status aoa_msd_ls_dir_f32(const float (*pos)[3],
+                                  const float (*dir)[3], size_t m, float *out)
+    aoa_status aoa_msd_ls_dir_f64(const double (*pos)[3],
+                                  const double (*dir)[3], size_t m,
+                                  double *out)
+    aoa_status aoa_cis_dir_f32(const float (*pos)[3], const float (*dir)[3],
+                               size_t m, unsigned iterations,
+                               const float *init, aoa_state_f32 *work,
+                               aoa_cis_result_f32 *out)
+    aoa_status aoa_cis_dir_f64(const double (*pos)[3],
+                               const double (*dir)[3], size_t m,
+                               unsigned iterations, const double *init,
+                               aoa_state_f64 *work, aoa_cis_result_f64 *out)
+    aoa_status aoa_msd_wls_dir_f32(const float (*pos)[3],
+                                   const float (*dir)[3], size_t m,
+                                   unsigned passes, const float *sigma,
+                                   aoa_state_f32 *work,
+                                   aoa_msd_wls_result_f32 *out)
+    aoa_status aoa_msd_wls_dir_f64(const double (*pos)[3],
+                                   const double (*dir)[3], size_t m,
+                                   unsigned passes, const double *sigma,
+                                   aoa_state_f64 *work,
+                                   aoa_msd_wls_result_f64 *out)
+
     ctypedef struct aoa_fde_result_f32:
         float position[3]
         float covariance[6]
@@ -115,7 +149,8 @@ cdef extern from "aoa3d.h" nogil:
         unsigned n_excluded
         unsigned char excluded[AOA_MAX_UAVS]
 
-    # Per-UAV noise, position sigmas, FDE (one-shot forms)
+    # Per-UAV noise, position sigmas, FDE (one-shot forms; macros, as
+    # aoa_cis_* above)
     aoa_status aoa_msd_wls_uav_f32(const float (*pos)[3], const float *az,
                                    const float *el, size_t m, unsigned passes,
                                    const float (*sigma)[2],

@@ -108,6 +108,30 @@ def _ls_sandwich(p: Prec, s: Planes, inv, u, nz: Noise, rho2):
     return tuple(cov), first_code(code_i)
 
 
+def _cov_check(p: Prec, c6):
+    """C cov_check: per case OK, or ILL_CONDITIONED (a variance below 0;
+    the correlation matrix minus RCOND_MIN I not positive definite in an
+    L D L^T), or DEGENERATE (a variance below the smallest normal)."""
+    c0, c1, c2, c3, c4, c5 = c6
+    g = p.ONE - p.RCOND_MIN
+    s0, s1, s2 = np.sqrt(c0), np.sqrt(c3), np.sqrt(c5)
+    r01 = (c1 / s0) / s1
+    r02 = (c2 / s0) / s2
+    r12 = (c4 / s1) / s2
+    l10 = r01 / g
+    l20 = r02 / g
+    d1 = g - l10 * r01
+    t = r12 - l20 * r01
+    d2 = (g - l20 * r02) - (t / d1) * t
+    neg = (c0 < p.ZERO) | (c3 < p.ZERO) | (c5 < p.ZERO)
+    tiny = ~((c0 >= p.NORMAL_MIN) & (c3 >= p.NORMAL_MIN)
+             & (c5 >= p.NORMAL_MIN))
+    code = np.where(~((d1 > p.ZERO) & (d2 > p.ZERO)), st.ERR_ILL_CONDITIONED,
+                    st.OK)
+    code = np.where(tiny, st.ERR_DEGENERATE, code)
+    return np.where(neg, st.ERR_ILL_CONDITIONED, code)
+
+
 def _wls_variances(p: Prec, sigma):
     """C wls_variances: (va, ve, ok) for sigma None or a pair (2,) / (..., 2)
     broadcast over the batch (an extension of the C API, per case)."""
@@ -161,14 +185,13 @@ def _wls_passes(p: Prec, s: Planes, status, n_pass: int, nz: Noise):
 
 def scaled_cov(p: Prec, status, f, iw, also_ok=True):
     """C scaled_cov (each element finite, else OVERFLOW; also_ok: C's
-    further finiteness checks), then cov_signs: (status, cov6)."""
+    further finiteness checks), then cov_check: (status, cov6)."""
     c6 = tuple(f * ck for ck in iw)
     ok = also_ok
     for ck in c6:
         ok = ok & finite(ck)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
-    neg = (c6[0] < p.ZERO) | (c6[3] < p.ZERO) | (c6[5] < p.ZERO)
-    return fail(status, st.ERR_ILL_CONDITIONED, neg), c6
+    return fail(status, _cov_check(p, c6)), c6
 
 
 def _wls_solve(p: Prec, s: Planes, status, n_pass: int, nz: Noise,
@@ -212,8 +235,10 @@ def _noise_of(p: Prec, sig, uav: bool):
     return Noise(va, ve), ok
 
 
-def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
-            passes: int = 1, sigma: Optional[ArrayLike] = None, *,
+def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+            elevation: Optional[ArrayLike] = None, passes: int = 1,
+            sigma: Optional[ArrayLike] = None, *,
+            directions: Optional[ArrayLike] = None,
             uav_sigma: Optional[ArrayLike] = None,
             position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
@@ -225,13 +250,19 @@ def msd_wls(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike,
     None (unknown, equal: estimated), a scalar, or ``(..., 2)`` =
     (sigma_az, sigma_el) in rad broadcast with the batch; ``uav_sigma``
     ``(..., M, 2)`` per UAV; ``position_sigma`` a scalar or ``(..., M)``
-    (as :func:`pyaoa.msd_wls`).  Other parameters as :func:`msd_ls`.
+    (as :func:`pyaoa.msd_wls`).  Other parameters as :func:`msd_ls`
+    (``directions``: ``aoa_msd_wls_dir_*``; not with ``uav_sigma`` or
+    ``position_sigma``).
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
-    pre = prepare(positions, azimuth, elevation)
+    pre = prepare(positions, azimuth, elevation, directions=directions)
     uav = uav_sigma is not None or position_sigma is not None
     if uav:
+        if directions is not None:
+            raise TypeError("msd_wls with uav_sigma or position_sigma takes "
+                            "bearings as azimuth and elevation (no "
+                            "direction-vector form yet)")
         pre, sig3, psig = prepare_noise(pre, sigma, uav_sigma, position_sigma)
         sig, given = (sig3, psig), sig3 is not None
     else:

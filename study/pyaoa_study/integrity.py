@@ -31,11 +31,11 @@ import numpy as np
 
 import pyaoa
 
-from .crlb import angles_jacobian
+from .crlb import crlb_uav_trace
 from .scenario import true_angles, wrap_angle
 from .stats import db, error_stats, paired_db_diff
 
-__all__ = ["integrity", "crlb_uav_trace", "INTEGRITY_M", "GPS_SIGMA",
+__all__ = ["integrity", "INTEGRITY_M", "GPS_SIGMA",
            "FAULT_FRACTIONS", "FAULT_SIZES", "PFA", "MAX_EXCLUSIONS"]
 
 INTEGRITY_M = 20
@@ -54,26 +54,6 @@ _NAN = float("nan")
 
 def _noop(*_a, **_k):
     return None
-
-
-def crlb_uav_trace(positions, source, sigma, position_sigma=None, keep=None):
-    """Trace of the CRLB with per-UAV sigmas ``(..., M, 2)`` (rad), optional
-    per-UAV position sigmas ``(..., M)`` (Gaussian nuisance) and an optional
-    mask of the UAVs used ``(..., M)``; shape ``(...)``."""
-    jac = angles_jacobian(positions, source)
-    g_az, g_el = jac[..., 0, :], jac[..., 1, :]
-    v_az = np.square(sigma[..., 0])
-    v_el = np.square(sigma[..., 1])
-    if position_sigma is not None:
-        s2 = np.square(position_sigma)
-        v_az = v_az + s2 * np.einsum("...mi,...mi->...m", g_az, g_az)
-        v_el = v_el + s2 * np.einsum("...mi,...mi->...m", g_el, g_el)
-    w_az, w_el = 1.0 / v_az, 1.0 / v_el
-    if keep is not None:
-        w_az, w_el = w_az * keep, w_el * keep
-    fim = (np.einsum("...mi,...mj,...m->...ij", g_az, g_az, w_az)
-           + np.einsum("...mi,...mj,...m->...ij", g_el, g_el, w_el))
-    return np.trace(np.linalg.inv(fim), axis1=-2, axis2=-1)
 
 
 def _draw(rng, trials: int, m: int, sigma, cube=50.0):

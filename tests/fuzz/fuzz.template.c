@@ -6,7 +6,8 @@
  * and exactly one of
  *   FUZZ_TARGET_MSD_LS, FUZZ_TARGET_CIS, FUZZ_TARGET_MSD_WLS,
  *   FUZZ_TARGET_INCREMENTAL, FUZZ_TARGET_SINCOS, FUZZ_TARGET_FDE
- *   (FDE's entry is fuzz_fde.part.c)
+ *   (FDE's entry is fuzz_fde.part.c),
+ *   FUZZ_TARGET_DIR (+ FUZZ_DIR_MSD_LS / _CIS / _MSD_WLS: fuzz_dir.template.c)
  * and then #includes this file.  Build (tests/fuzz/run_fuzz.sh does it):
  *   clang -std=c99 -O1 -g -ffp-contract=off \
  *     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
@@ -1590,6 +1591,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     return 0;
 }
 
+#elif defined(FUZZ_TARGET_DIR)
+/* the direction-vector entry points: a body of their own */
+#include "fuzz_dir.template.c"
 #elif defined(FUZZ_TARGET_FDE)
 #include "fuzz_fde.part.c" /* FDE: its own entry, the helpers above */
 #else

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generate the golden vectors of tests/golden/ from pyaoa.reference.
 
-    python tests/golden/generate.py            # rewrites the six files
+    python tests/golden/generate.py            # rewrites the files
     python tests/golden/generate.py --check    # exit 1 if a file would change
 
 Uses the pure-NumPy reference only (never the extension), loaded from this
@@ -57,6 +57,8 @@ class Spec:
         # the estimator's optional input (cis: init, msd_wls: sigma) or None
         self.extra = None if extra is None else np.asarray(extra, np.float64)
         self.expect = expect  # status the case is meant to produce, if fixed
+        self.dirs = None  # (m, 3) direction vectors (direction estimators)
+        self.dir_tweak = None  # dir_tweak(dirs, type): after rounding
         # tweak(pos, az, el, extra, fmax): edits after rounding to a precision
         # (values relative to the precision's largest finite number)
         self.tweak = None
@@ -212,6 +214,7 @@ def _specs(rng, estimator):
 
         bad("M=2 at one point: the estimate is on a UAV", st.ERR_DEGENERATE,
             on_uav, m=2, k=1)
+        _wls_covariance_cases(add, bad)
     if cis:
         bad("K = 1001", st.ERR_ITERATIONS, lambda s: None, k=1001)
         bad("NaN in init", st.ERR_NONFINITE,
@@ -292,6 +295,102 @@ def _form_specs(rng, name):
     return specs
 
 
+def _wls_covariance_cases(add, bad):
+    """MSD-WLS covariances that are not safely positive definite (added
+    last: the cases before them keep their IDs and bits)."""
+    # nearly collinear with the source (tests/python/test_wls_covariance.py
+    # found it): at P = 0 the sandwich covariance is indefinite in rounding
+    # in float64 (float32: the normal matrix is already too ill-conditioned)
+    pos = [[-201.58808605600908, 247.02808529376884, -166.54452288530885],
+           [248.61679142072603, -302.87877803624264, 205.5157485472008],
+           [-542.2160099358788, 663.0242335473514, -447.99226669789584],
+           [-256.2469003572829, 313.78400926609254, -211.7169973840954]]
+    az = [2.256847406818578, -0.8847733506541166, 2.2568871758128215,
+          2.2568559572022826]
+    el = [-0.482300637513374, 0.48227260221989654, -0.4822650035857544,
+          -0.4823054256527197]
+    add("nearly collinear with the source, P = 0: indefinite sandwich "
+        "covariance", (pos, az, el), k=0, expect=st.ERR_ILL_CONDITIONED)
+
+    def tiny(pos, az, el, init, fmax):  # coordinates ~1e-18 / ~1e-156
+        pos *= fmax ** pos.dtype.type(-0.51)
+
+    bad("tiny scene: the covariance underflows", st.ERR_DEGENERATE,
+        lambda s: setattr(s, "tweak", tiny), m=5, k=1)
+
+
+def _unit(az, el):
+    """The direction vector of angles (float64; cast later)."""
+    ce = np.cos(el)
+    return np.stack([ce * np.cos(az), ce * np.sin(az), np.sin(el)], axis=-1)
+
+
+def _dir_specs(rng, base):
+    """A direction twin's cases: its base's (bearings as vectors of varied
+    length, either sense; the angle-range errors left out: a vector has no
+    range), then the vector's own edge and error cases."""
+    specs = []
+    for sp in _specs(rng, base):
+        if sp.expect == st.ERR_RANGE:
+            continue
+        scale = rng.choice([1.0, 0.25, 3.0, 40.0, 1e3], len(sp.az))
+        with np.errstate(invalid="ignore"):
+            sp.dirs = _unit(sp.az, sp.el) * scale[:, None]
+        specs.append(sp)
+    k = 3 if base == "cis" else 1 if base == "msd_wls" else 0
+
+    def vec(desc, mutate, m=5, expect=None):
+        (pos, az, el), src = _cube(rng, m, 0.01)
+        sp = Spec(desc, pos, az, el, iterations=k, expect=expect)
+        sp.dirs = _unit(az, el) * rng.uniform(0.5, 2.0, (m, 1))
+        mutate(sp, src)
+        specs.append(sp)
+
+    def toward(sp, src):  # from the UAV to the source, unnormalised
+        sp.dirs = src - sp.pos
+
+    def vertical(sp, src):
+        sp.pos[0, :2] = src[:2]
+        sp.dirs[0] = [0.0, 0.0, 7.0]
+        sp.dirs[1] = [0.0, -0.0, -1e-3]
+
+    def setd(i, value):
+        def f(sp, src):
+            sp.dirs[i] = value
+        return f
+
+    vec("directions from the UAVs to the source, lengths = ranges", toward)
+    vec("vertical vectors (h = 0): UAV 0 straight above the source",
+        vertical)
+    vec("unit axis vectors and signed zeros",
+        lambda sp, src: (setd(1, [1.0, -0.0, 0.0])(sp, src),
+                         setd(2, [-0.0, 1.0, -0.0])(sp, src)))
+    vec("zero vector (UAV 2)", setd(2, [0.0, -0.0, 0.0]),
+        expect=st.ERR_DIRECTION)
+    vec("NaN in a vector (UAV 1)", setd(1, [1.0, np.nan, 0.0]),
+        expect=st.ERR_NONFINITE)
+    vec("infinite vector component (UAV 3)", setd(3, [0.0, 0.0, -np.inf]),
+        expect=st.ERR_NONFINITE)
+    def length(i, rel):  # |v| = rel * sqrt(the precision's limit)
+        def f(sp, src):
+            sp.dir_tweak = lambda dv, t: dv.__setitem__(
+                i, dv[i] * t(rel) * np.sqrt(
+                    np.finfo(t).tiny if rel < 1 else np.finfo(t).max, dtype=t))
+        return f
+
+    vec("squared length underflows: |v| = 0.5 sqrt(smallest normal)",
+        length(0, 0.5), expect=st.ERR_DIRECTION)
+    vec("squared length overflows: |v| = 1.5 sqrt(largest finite)",
+        length(4, 1.5), expect=st.ERR_DIRECTION)
+    vec("squared length just normal: |v| = 1.5 sqrt(smallest normal)",
+        length(2, 1.5))
+    vec("first failing UAV decides: DIRECTION at UAV 1 before NaN at UAV 2",
+        lambda sp, src: (setd(1, [0.0, 0.0, 0.0])(sp, src),
+                         setd(2, [np.nan, 0.0, 1.0])(sp, src)),
+        expect=st.ERR_DIRECTION)
+    return specs
+
+
 # ----------------------------------------------------------------------
 # computing and writing (the format itself: golden_format.py)
 
@@ -309,31 +408,39 @@ def _golden_values(f, value, prec):
     return _bits(value, prec)
 
 
-def _run_reference(est, pos, az, el, count, extra):
-    """The reference estimator of the table entry, one case batched."""
+def _run_reference(est, pos, bearings, count, extra):
+    """The reference estimator of the table entry, one case batched;
+    bearings: (az, el), or (dirs,) for an estimator with directions."""
     if est.name in gf.FORMS:
-        return golden_forms.call(reference, est.name, pos, az, el, count,
+        return golden_forms.call(reference, est.name, pos, *bearings, count,
                                  extra)
     kw = {"on_error": "nan"}
     if est.count is not None:
         kw[est.count.name] = count
     if est.extra is not None:
         kw[est.extra.name] = None if extra is None else extra[None]
-    return getattr(reference, est.name)(pos[None], az[None], el[None], **kw)
+    return getattr(reference, est.name)(pos[None],
+                                        *(b[None] for b in bearings), **kw)
 
 
 def _case(case_id, estimator, prec, spec):
     """The golden case of one spec at one precision, computed by the reference."""
     est = gf.ESTIMATORS[estimator]
     t = PRECISIONS[prec]
+    dirs = est.input == "directions"
     with np.errstate(all="ignore"):  # casting 3e38 etc. to float32
         pos = spec.pos.astype(t)
         az = spec.az.astype(t)
         el = spec.el.astype(t)
+        dv = spec.dirs.astype(t) if dirs else None
         extra = None if spec.extra is None else spec.extra.astype(t)
     if spec.tweak is not None:
         spec.tweak(pos, az, el, extra, np.finfo(t).max)
-    res = _run_reference(est, pos, az, el, spec.iterations, extra)
+    if spec.dir_tweak is not None:
+        with np.errstate(all="ignore"):
+            spec.dir_tweak(dv, t)
+    bearings = (dv,) if dirs else (az, el)
+    res = _run_reference(est, pos, bearings, spec.iterations, extra)
     status = int(res.status[0])
     if spec.expect is not None and status != spec.expect:
         raise AssertionError(f"{case_id} ({spec.desc}): status {status}, "
@@ -341,7 +448,9 @@ def _case(case_id, estimator, prec, spec):
     case = gf.Case(case_id, estimator, prec, len(az), spec.iterations,
                    0 if extra is None else 1, status=status,
                    extra=None if extra is None else _bits(extra, prec))
-    case.uav = [_bits([*pos[i], az[i], el[i]], prec) for i in range(len(az))]
+    case.uav = [_bits([*pos[i], *bearings[0][i]] if dirs
+                      else [*pos[i], az[i], el[i]], prec)
+                for i in range(len(az))]
     case.outputs = {f.name: _golden_values(f, getattr(res, f.name)[0], prec)
                     for f in est.fields}
     case.comment = spec.desc + (f" ({st.status_name(status)})" if status else "")
@@ -352,8 +461,10 @@ def generate():
     """{file name: text} for the six files."""
     files = {}
     for e_idx, estimator in enumerate(gf.ESTIMATORS):  # seed per table entry
+        e = gf.ESTIMATORS[estimator]
         rng = np.random.default_rng(SEED + e_idx)
         specs = (_form_specs(rng, estimator) if estimator in gf.FORMS
+                 else _dir_specs(rng, e.base) if e.input == "directions"
                  else _specs(rng, estimator))
         for prec in PRECISIONS:
             files[f"{estimator}_{prec}.txt"] = gf.file_text(

@@ -203,8 +203,8 @@ def test_crlb_position_nuisance_is_the_schur_complement(rng):
     (each UAV's angle block R + s^2 J J^T) equals the source block of the
     inverse of the full Fisher information over (source, UAV positions)
     with the Gaussian prior on the positions."""
-    integ = pytest.importorskip("pyaoa_study.integrity")
-    from pyaoa_study.crlb import angles_jacobian
+    crlb = pytest.importorskip("pyaoa_study.crlb")
+    angles_jacobian = crlb.angles_jacobian
 
     m = 5
     pos = rng.uniform(-25, 25, (m, 3))
@@ -219,11 +219,11 @@ def test_crlb_position_nuisance_is_the_schur_complement(rng):
     fim = g.T @ np.diag(1.0 / sig.reshape(-1) ** 2) @ g
     fim[3:, 3:] += np.diag(np.repeat(1.0 / ps ** 2, 3))
     want = np.trace(np.linalg.inv(fim)[:3, :3])
-    got = integ.crlb_uav_trace(pos, src, sig, ps)
+    got = crlb.crlb_uav_trace(pos, src, sig, ps)
     np.testing.assert_allclose(got, want, rtol=1e-9)
     # and with exact positions it is the ordinary per-UAV bound
     keep = np.ones(m)
     keep[0] = 0.0
-    sub = integ.crlb_uav_trace(pos[1:], src, sig[1:])
-    np.testing.assert_allclose(integ.crlb_uav_trace(pos, src, sig, keep=keep),
+    sub = crlb.crlb_uav_trace(pos[1:], src, sig[1:])
+    np.testing.assert_allclose(crlb.crlb_uav_trace(pos, src, sig, keep=keep),
                                sub, rtol=1e-12)
