@@ -10,6 +10,7 @@
 #define T float
 #define SFX(name) name##_f32
 #define LIT(x) x##f
+#define LIT_X(dec, hex) dec##f /* a constant not exact in float */
 #define SQRT sqrtf
 #define RCOND_MIN AOA_RCOND_MIN_F32
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
@@ -19,12 +20,14 @@
 #define STATE aoa_state_f32
 #define CIS_RESULT aoa_cis_result_f32
 #define WLS_RESULT aoa_msd_wls_result_f32
+#define FDE_RESULT aoa_fde_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
 #define NORMAL_MIN 0x1p-126f /* smallest normal number, FLT_MIN */
 
 #include "msd_ls.template.c"
 #include "cis.template.c"
 #include "msd_wls.template.c"
+#include "fde.template.c" /* after msd_wls: uses its helpers */
 #include "dir.template.c"
 
 #include "params_undef.h"

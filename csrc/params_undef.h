@@ -6,6 +6,7 @@
 #undef T
 #undef SFX
 #undef LIT
+#undef LIT_X
 #undef UBITS
 #undef SQRT
 #undef RCOND_MIN
@@ -15,5 +16,6 @@
 #undef STATE
 #undef CIS_RESULT
 #undef WLS_RESULT
+#undef FDE_RESULT
 #undef MIN_COS2
 #undef NORMAL_MIN

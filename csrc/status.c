@@ -22,6 +22,9 @@ const char *aoa_status_name(int status)
     case AOA_ERR_DIRECTION: return "AOA_ERR_DIRECTION";
     case AOA_ERR_CAPACITY: return "AOA_ERR_CAPACITY";
     case AOA_ERR_STATE: return "AOA_ERR_STATE";
+    case AOA_ERR_UNTRUSTED: return "AOA_ERR_UNTRUSTED";
+    case AOA_ERR_EXCLUSIONS: return "AOA_ERR_EXCLUSIONS";
+    case AOA_ERR_PFA: return "AOA_ERR_PFA";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

@@ -36,13 +36,16 @@ class Entry:
     has_solve_symbol: bool = True       # aoa_solve_<name>_<p> exists
     sized: bool = False         # the one-shot is a header macro passing the
                                 # caller's capacity to aoa_<name>_sized_<p>
+    solve_sized: bool = False   # the solve too (aoa_solve_<name>_sized_<p>)
 
     def oneshot(self, prec: str) -> str:
         """The one-shot's symbol (what the macro of aoa3d.h calls)."""
         return f"aoa_{self.name}{'_sized' if self.sized else ''}_{prec}"
 
     def solve(self, prec: str) -> Optional[str]:
-        return f"aoa_solve_{self.name}_{prec}" if self.has_solve_symbol else None
+        sized = "_sized" if self.solve_sized else ""
+        return (f"aoa_solve_{self.name}{sized}_{prec}" if self.has_solve_symbol
+                else None)
 
     def symbols(self, prec: str) -> Tuple[str, ...]:
         """Entry points of this estimator in one precision."""
@@ -60,6 +63,10 @@ ENTRIES: Tuple[Entry, ...] = (
           split_count=3, base=True, sized=True),
     Entry("msd_wls", "MSD-WLS", "wls_oneshot", "solve_msd_wls", count="P",
           counts=(0, 1, 2), split_count=1, sized=True),
+    # FDE: k= is the number of exclusions made (0, 1, 2; P = 1,
+    # max_exclusions = 2), on a scene with that many faulty bearings.
+    Entry("fde", "FDE", "fde_oneshot", "solve_fde", count="excl",
+          counts=(0, 1, 2), split_count=1, sized=True, solve_sized=True),
     # Direction-vector input: measured once aoa_msd_ls_dir_f32 exists and
     # bench_main.c has a "msd_dir_oneshot" window; the state form reuses
     # aoa_solve_msd_ls, so there is no solve symbol of its own.

@@ -12,7 +12,10 @@
  *    bearing planes (a 3x3 linear least-squares problem, closed form);
  *  - **CIS**: the centre of the "inscribed sphere" of those planes, found by
  *    a fixed number K of fixed-point iterations, together with the sphere
- *    radius r and two estimates of the angle-noise variance.
+ *    radius r and two estimates of the angle-noise variance;
+ *  - beyond the paper: **MSD-WLS** (reweighted, with a covariance; per-UAV
+ *    sigmas and UAV position sigmas) and **FDE** (a chi-square test of its
+ *    residuals, excluding faulty UAVs one at a time).
  *
  * Design promises (what a flight-controller integrator can rely on):
  *  - C99, no heap, no recursion, no VLAs, no libc beyond `sqrt`/`sqrtf`.
@@ -100,7 +103,9 @@
  *  - result types:                `aoa_<estimator>_result_<p>`;
  *  - direction-vector input instead of angles:
  *    `aoa_<estimator>_dir_<p>` (one-shot), `aoa_add_dir_<p>` (state).
- * `<estimator>` is msd_ls, cis or msd_wls, always written whole.
+ * `<estimator>` is msd_ls, cis, msd_wls, msd_wls_uav (per-UAV sigmas and
+ * position sigmas) or fde (fault detection and exclusion), always written
+ * whole.
  *
  * Both precisions are in one build; a firmware link with
  * `-ffunction-sections -fdata-sections -Wl,--gc-sections` keeps only the
@@ -197,6 +202,13 @@
 #define AOA_WLS_MIN_COS2_F32 1e-4f
 #define AOA_WLS_MIN_COS2_F64 AOA_EXACT_F64(0x1.a36e2eb1c432dp-14) /* 1e-4 */
 
+/**
+ * Most UAVs aoa_fde_f32() / aoa_fde_f64() may exclude (bounds their
+ * worst-case time: (1 + E) reweighted fits and E candidate scans, each
+ * O(M)).
+ */
+#define AOA_FDE_MAX_EXCLUSIONS 8u
+
 /** Largest accepted |azimuth| and |elevation|, radians: 2 pi rounded to
  * the precision (float: up, 0x40C90FDB; double: down, 0x401921FB54442D18).
  * The same bound for both angles and for aoa_sincos_f32() / _f64(). */
@@ -257,7 +269,10 @@ typedef enum aoa_status {
                                        underflows (a scene too small for
                                        the type, or sigma2 = 0) */
     AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
-                                       positive number (MSD-WLS) */
+                                       positive number, or a position
+                                       sigma not a finite number >= 0, or
+                                       position sigmas without angle
+                                       sigmas (MSD-WLS, FDE) */
     AOA_ERR_DIRECTION = -11,      /**< a direction vector of zero length,
                                        or one whose squared length
                                        underflows or overflows the
@@ -266,10 +281,19 @@ typedef enum aoa_status {
                                        ::AOA_MAX_UAVS (state size) than the
                                        library: build both with the same
                                        -DAOA_MAX_UAVS */
-    AOA_ERR_STATE = -13           /**< the state was not set up by
+    AOA_ERR_STATE = -13,          /**< the state was not set up by
                                        aoa_reset_f32() / _f64() (or by a
                                        reset that failed), or is corrupted
                                        (more UAVs than its capacity) */
+    AOA_ERR_UNTRUSTED = -14,      /**< FDE: the fit still fails its
+                                       consistency test after the allowed
+                                       exclusions (more faulty bearings
+                                       than max_exclusions, or sigmas too
+                                       small): no position can be trusted */
+    AOA_ERR_EXCLUSIONS = -15,     /**< FDE: max_exclusions above M - 2 or
+                                       above ::AOA_FDE_MAX_EXCLUSIONS */
+    AOA_ERR_PFA = -16             /**< FDE: the false-alarm probability
+                                       is not in (0, 1) */
 } aoa_status;
 
 /**
@@ -379,6 +403,35 @@ typedef struct aoa_msd_wls_result_f64 {
     double covariance[6];
     double sigma2;
 } aoa_msd_wls_result_f64;
+
+/**
+ * What FDE (fault detection and exclusion) returns: the MSD-WLS fit of the
+ * UAVs kept, its covariance, and which UAVs were excluded.
+ */
+typedef struct aoa_fde_result_f32 {
+    float position[3];   /**< MSD-WLS estimate from the UAVs kept */
+    float covariance[6]; /**< its covariance (given sigmas), length
+                              unit^2, upper triangle: xx xy xz yy yz zz */
+    float statistic;     /**< sum of the squared weighted residuals of
+                              the kept UAVs' planes (chi-square with
+                              2 M' - 3 degrees of freedom when the
+                              sigmas are right and no bearing is faulty) */
+    float threshold;     /**< the test's threshold for 2 M' - 3 degrees
+                              of freedom: statistic <= threshold passed */
+    unsigned n_excluded; /**< UAVs excluded, 0 .. max_exclusions */
+    unsigned char excluded[AOA_MAX_UAVS]; /**< 1 for an excluded UAV, in
+                              input order; entries past m are 0 */
+} aoa_fde_result_f32;
+
+/** Double-precision twin of ::aoa_fde_result_f32. */
+typedef struct aoa_fde_result_f64 {
+    double position[3];
+    double covariance[6];
+    double statistic;
+    double threshold;
+    unsigned n_excluded;
+    unsigned char excluded[AOA_MAX_UAVS];
+} aoa_fde_result_f64;
 
 /* ------------------------------------------------------------------ */
 /* Incremental API: reset, add one UAV at a time, solve.              */
@@ -956,6 +1009,188 @@ aoa_status aoa_msd_wls_dir_sized_f64(const double pos[][3],
                                      aoa_state_f64 *work,
                                      aoa_msd_wls_result_f64 *out,
                                      size_t capacity, size_t size);
+
+/* ------------------------------------------------------------------ */
+/* Per-UAV noise, UAV position error, fault detection and exclusion.  */
+/* ------------------------------------------------------------------ */
+
+/**
+ * MSD-WLS with per-UAV noise (float): as aoa_solve_msd_wls_f32(), with
+ * UAV i's planes weighted by 1 / (sigma[i][0]^2 h^2 + s_i^2) (azimuth) and
+ * 1 / (sigma[i][1]^2 d^2 + s_i^2) (elevation), s_i = pos_sigma[i] the
+ * standard deviation of UAV i's position per axis (a position error of s
+ * moves each plane by about s).  The covariance is N_w^-1 of those
+ * weights.  sigma all equal and pos_sigma NULL: the same bits as
+ * aoa_solve_msd_wls_f32() with that pair.
+ * @param[in] s          state (not NULL)
+ * @param[in] passes     P, 0 .. ::AOA_MAX_PASSES
+ * @param[in] sigma      s->m pairs {sigma_az, sigma_el}, rad, finite and
+ *                       > 0; or NULL (unknown and equal, estimated; then
+ *                       pos_sigma must be NULL)
+ * @param[in] pos_sigma  s->m position sigmas, length unit, finite and
+ *                       >= 0; or NULL (exact positions)
+ * @param[out] out       result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_solve_msd_wls_f32(); ::AOA_ERR_SIGMA also for a bad
+ *         pos_sigma or pos_sigma without sigma.
+ */
+aoa_status aoa_solve_msd_wls_uav_f32(const aoa_state_f32 *s, unsigned passes,
+                                     const float sigma[][2],
+                                     const float pos_sigma[],
+                                     aoa_msd_wls_result_f32 *out);
+
+/** Double-precision twin of aoa_solve_msd_wls_uav_f32(). */
+aoa_status aoa_solve_msd_wls_uav_f64(const aoa_state_f64 *s, unsigned passes,
+                                     const double sigma[][2],
+                                     const double pos_sigma[],
+                                     aoa_msd_wls_result_f64 *out);
+
+/**
+ * MSD-WLS with per-UAV noise over arrays (float): reset + add each UAV +
+ * aoa_solve_msd_wls_uav_f32(), into `work`.
+ * @return as aoa_msd_wls_f32() for the arrays, then as
+ *         aoa_solve_msd_wls_uav_f32().
+ */
+#define aoa_msd_wls_uav_f32(pos, az, el, m, passes, sigma, pos_sigma, work, \
+                            out)                                           \
+    aoa_msd_wls_uav_sized_f32((pos), (az), (el), (m), (passes), (sigma),    \
+                              (pos_sigma), (work), (out),                  \
+                              AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_uav_f32() calls, with the caller's capacity and state
+ * size last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_uav_sized_f32(const float pos[][3], const float az[],
+                                     const float el[], size_t m,
+                                     unsigned passes, const float sigma[][2],
+                                     const float pos_sigma[],
+                                     aoa_state_f32 *work,
+                                     aoa_msd_wls_result_f32 *out,
+                                     size_t capacity, size_t size);
+
+/** Double-precision twin of aoa_msd_wls_uav_f32(). */
+#define aoa_msd_wls_uav_f64(pos, az, el, m, passes, sigma, pos_sigma, work, \
+                            out)                                           \
+    aoa_msd_wls_uav_sized_f64((pos), (az), (el), (m), (passes), (sigma),    \
+                              (pos_sigma), (work), (out),                  \
+                              AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_uav_f64() calls, as aoa_msd_wls_uav_sized_f32(). */
+aoa_status aoa_msd_wls_uav_sized_f64(const double pos[][3], const double az[],
+                                     const double el[], size_t m,
+                                     unsigned passes,
+                                     const double sigma[][2],
+                                     const double pos_sigma[],
+                                     aoa_state_f64 *work,
+                                     aoa_msd_wls_result_f64 *out,
+                                     size_t capacity, size_t size);
+
+/**
+ * Fault detection and exclusion (float), receiver-autonomous-integrity
+ * style.  Fit MSD-WLS (P passes, per-UAV sigmas) to the M' UAVs kept
+ * (first all M); test statistic T = sum of the squared weighted residuals
+ * against the chi-square quantile for 2 M' - 3 degrees of freedom at
+ * false-alarm probability pfa.  While T > threshold and fewer than
+ * max_exclusions UAVs are excluded: exclude the UAV whose removal reduces
+ * T most (both of its planes; each candidate is a rank-2 downdate of the
+ * weighted normal equations, T' = T - e_i^T S_i^-1 e_i, O(1) a UAV), solve
+ * the downdated equations, then refit from there (P passes).
+ * Fixed worst-case time: at most (1 + E) fits and E candidate scans.
+ *
+ * The threshold for k = 2 M' - 3 degrees of freedom (odd): exact for
+ * k = 1 (z1^2, z1 the normal quantile of 1 - pfa/2), else Wilson-Hilferty,
+ * k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z the normal quantile of 1 - pfa;
+ * the quantiles by Acklam's rational approximation (relative error
+ * < 1.2e-9), its logarithm computed in the library (no libm).  Against
+ * the exact chi-square quantile for 1e-6 <= pfa <= 0.5 (measured in
+ * tests/python/test_fde.py): k = 1 within 3e-4 (float) / 1e-8 (double),
+ * k = 3 within 7 %, k >= 5 within 4.6 %, k >= 37 (M' >= 20) within
+ * 0.6 %.
+ *
+ * @param[in] s               state (not NULL)
+ * @param[in] passes          P, 1 .. ::AOA_MAX_PASSES
+ * @param[in] sigma           s->m pairs {sigma_az, sigma_el}, rad, finite
+ *                            and > 0 (not NULL: the test needs them)
+ * @param[in] pos_sigma       s->m position sigmas or NULL, as
+ *                            aoa_solve_msd_wls_uav_f32()
+ * @param[in] max_exclusions  E, 0 .. min(M - 2, ::AOA_FDE_MAX_EXCLUSIONS)
+ * @param[in] pfa             false-alarm probability, in (0, 1)
+ * @param[out] out            result (not NULL)
+ * @return ::AOA_OK (the test passed, after out->n_excluded exclusions);
+ *         ::AOA_ERR_NULL, ::AOA_ERR_TOO_FEW, ::AOA_ERR_ITERATIONS (P = 0
+ *         or too large), ::AOA_ERR_EXCLUSIONS, ::AOA_ERR_PFA,
+ *         ::AOA_ERR_SIGMA, then the fit's errors as
+ *         aoa_solve_msd_wls_f32(), ::AOA_ERR_UNTRUSTED (still failing
+ *         after E exclusions, or no UAV can be removed).  After an error
+ *         every float of out (if not NULL) is NaN, n_excluded 0 and
+ *         excluded all 0.  A macro: out->excluded has the caller's
+ *         ::AOA_MAX_UAVS entries, so the caller's capacity goes along
+ *         (a mismatch: ::AOA_ERR_CAPACITY first, excluded untouched).
+ */
+#define aoa_solve_fde_f32(s, passes, sigma, pos_sigma, max_exclusions, pfa, \
+                          out)                                             \
+    aoa_solve_fde_sized_f32((s), (passes), (sigma), (pos_sigma),            \
+                            (max_exclusions), (pfa), (out),                 \
+                            AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_solve_fde_f32() calls, with the caller's capacity and state
+ * size last. */
+aoa_status aoa_solve_fde_sized_f32(const aoa_state_f32 *s, unsigned passes,
+                                   const float sigma[][2],
+                                   const float pos_sigma[],
+                                   unsigned max_exclusions, float pfa,
+                                   aoa_fde_result_f32 *out, size_t capacity,
+                                   size_t size);
+
+/** Double-precision twin of aoa_solve_fde_f32(). */
+#define aoa_solve_fde_f64(s, passes, sigma, pos_sigma, max_exclusions, pfa, \
+                          out)                                             \
+    aoa_solve_fde_sized_f64((s), (passes), (sigma), (pos_sigma),            \
+                            (max_exclusions), (pfa), (out),                 \
+                            AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_solve_fde_f64() calls, as aoa_solve_fde_sized_f32(). */
+aoa_status aoa_solve_fde_sized_f64(const aoa_state_f64 *s, unsigned passes,
+                                   const double sigma[][2],
+                                   const double pos_sigma[],
+                                   unsigned max_exclusions, double pfa,
+                                   aoa_fde_result_f64 *out, size_t capacity,
+                                   size_t size);
+
+/**
+ * FDE over arrays (float): reset + add each UAV + aoa_solve_fde_f32(),
+ * into `work`.
+ * @return as aoa_msd_wls_f32() for the arrays, then as
+ *         aoa_solve_fde_f32().
+ */
+#define aoa_fde_f32(pos, az, el, m, passes, sigma, pos_sigma,             \
+                    max_exclusions, pfa, work, out)                        \
+    aoa_fde_sized_f32((pos), (az), (el), (m), (passes), (sigma),            \
+                      (pos_sigma), (max_exclusions), (pfa), (work), (out),  \
+                      AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_fde_f32() calls, with the caller's capacity and state size
+ * last, as aoa_cis_sized_f32(). */
+aoa_status aoa_fde_sized_f32(const float pos[][3], const float az[],
+                             const float el[], size_t m, unsigned passes,
+                             const float sigma[][2], const float pos_sigma[],
+                             unsigned max_exclusions, float pfa,
+                             aoa_state_f32 *work, aoa_fde_result_f32 *out,
+                             size_t capacity, size_t size);
+
+/** Double-precision twin of aoa_fde_f32(). */
+#define aoa_fde_f64(pos, az, el, m, passes, sigma, pos_sigma,             \
+                    max_exclusions, pfa, work, out)                        \
+    aoa_fde_sized_f64((pos), (az), (el), (m), (passes), (sigma),            \
+                      (pos_sigma), (max_exclusions), (pfa), (work), (out),  \
+                      AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_fde_f64() calls, as aoa_fde_sized_f32(). */
+aoa_status aoa_fde_sized_f64(const double pos[][3], const double az[],
+                             const double el[], size_t m, unsigned passes,
+                             const double sigma[][2],
+                             const double pos_sigma[],
+                             unsigned max_exclusions, double pfa,
+                             aoa_state_f64 *work, aoa_fde_result_f64 *out,
+                             size_t capacity, size_t size);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

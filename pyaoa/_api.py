@@ -4,12 +4,17 @@ from __future__ import annotations
 
 from typing import Optional
 
+import numpy as np
+
 from . import _core
 from ._args import (ArrayLike, check_count, check_on_error, check_workers,
                     prepare, prepare_sigma)
+from ._fde_result import FDEResult, prepare_fde
+from ._noise import prepare_noise
+from ._status import raise_on_error
 from ._result import CISResult, MSDResult, WLSResult
 
-__all__ = ["msd_ls", "cis", "msd_wls"]
+__all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 
 _COMMON_PARAMS = """
     positions : array_like, shape (..., M, 3)
@@ -259,6 +264,8 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             elevation: Optional[ArrayLike] = None, passes: int = 1,
             sigma: Optional[ArrayLike] = None, *,
             directions: Optional[ArrayLike] = None,
+            uav_sigma: Optional[ArrayLike] = None,
+            position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise", workers: int = 1) -> WLSResult:
     """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
     with the covariance of the position.
@@ -283,6 +290,16 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         does not choose the working dtype; it is converted to the dtype of
         the measurements.  Non-positive or non-finite values give status
         ``AOA_ERR_SIGMA``.
+    uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
+        One ``{{sigma_az, sigma_el}}`` pair per UAV (mixed sensors): each
+        UAV's planes are weighted by its own variances and the covariance
+        reflects them.  Not together with ``sigma``.
+    position_sigma : float or array_like of shape (..., M), keyword-only
+        Standard deviation of each UAV's position per axis (length unit,
+        >= 0; GPS error): added in quadrature to each plane's error (a
+        position error of s moves a plane by about s) and so to the
+        covariance.  Needs ``sigma`` or ``uav_sigma`` (else
+        ``AOA_ERR_SIGMA``).
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
     {workers}
@@ -349,12 +366,45 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
+    if uav_sigma is not None or position_sigma is not None:
+        return _msd_wls_uav(positions, azimuth, elevation, npass, sigma,
+                            directions, uav_sigma, position_sigma, on_error,
+                            workers)
 
     def with_sigma(pos, az, el, dirs):
         return prepare_sigma(prepare(pos, az, el, directions=dirs), sigma)
 
     return _run("msd_wls", positions, azimuth, elevation, directions, npass,
                 on_error, workers, None if sigma is None else with_sigma)
+
+
+# upper triangle xx xy xz yy yz zz -> symmetric 3x3
+_SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
+
+
+def _no_directions(directions, what: str) -> None:
+    if directions is not None:
+        raise TypeError(f"{what} takes bearings as azimuth and elevation "
+                        f"(no direction-vector form yet)")
+
+
+def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
+                 uav_sigma, position_sigma, on_error, workers) -> WLSResult:
+    """msd_wls with per-UAV sigmas or position sigmas (aoa_msd_wls_uav_*)."""
+    _no_directions(directions, "msd_wls with uav_sigma or position_sigma")
+    workers = check_workers(workers)
+    p = prepare(positions, azimuth, elevation)
+    p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
+    rec, status = _core.solve_uav("msd_wls", p.pos, p.az, p.el, npass, sig3,
+                                  psig, workers=workers)
+    b = p.batch_shape
+    status = status.reshape(b)
+    if on_error == "raise":
+        raise_on_error(status)
+    return WLSResult(position=rec["position"].reshape(b + (3,)),
+                     status=status,
+                     covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
+                     sigma2=rec["sigma2"].reshape(b))
 
 
 if msd_ls.__doc__:  # None under python -OO
@@ -364,3 +414,65 @@ if msd_ls.__doc__:  # None under python -OO
                                        references=_REFERENCES,
                                        workers=_WORKERS_PARAM)
     del _f
+
+
+def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+        sigma: Optional[ArrayLike] = None,
+        uav_sigma: Optional[ArrayLike] = None,
+        position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
+        pfa: float = 1e-3, passes: int = 1,
+        on_error: str = "raise", workers: int = 1) -> FDEResult:
+    """Fault detection and exclusion: MSD-WLS with a chi-square test of its
+    weighted residuals, excluding faulty UAVs one at a time.
+
+    Fit MSD-WLS to the UAVs kept; if the sum of squared weighted residuals
+    exceeds the chi-square quantile (2 M' - 3 degrees of freedom, false-
+    alarm probability ``pfa``), exclude the UAV whose removal reduces it
+    most (both of its planes) and refit; at most ``max_exclusions`` times.
+
+    Parameters
+    ----------{common}
+    sigma, uav_sigma, position_sigma : keyword-only
+        The noise, as in :func:`msd_wls`; ``sigma`` or ``uav_sigma`` is
+        required (the test needs absolute sigmas).
+    max_exclusions : int, default 2
+        E, at most ``min(M - 2, pyaoa.FDE_MAX_EXCLUSIONS)`` (else status
+        ``AOA_ERR_EXCLUSIONS``).
+    pfa : float, default 1e-3
+        False-alarm probability of each test, in (0, 1) (else
+        ``AOA_ERR_PFA``).
+    passes : int, default 1
+        MSD-WLS reweighting passes per fit, 1 .. :data:`pyaoa.MAX_PASSES`.
+    on_error : {{"raise", "nan"}}, keyword-only
+        As in :func:`msd_ls`.
+    {workers}
+
+    Returns
+    -------
+    FDEResult
+        ``position``, ``status``, ``covariance``, ``statistic``,
+        ``threshold``, ``excluded`` (bool per UAV), ``n_excluded``.
+    """
+    workers = check_workers(workers)
+    p, sig3, psig, npass, max_excl, pfa_t = prepare_fde(
+        positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
+        max_exclusions, pfa, passes, on_error)
+    rec, status = _core.solve_uav("fde", p.pos, p.az, p.el, npass, sig3,
+                                  psig, max_excl, float(pfa_t),
+                                  workers=workers)
+    b = p.batch_shape
+    status = status.reshape(b)
+    if on_error == "raise":
+        raise_on_error(status)
+    return FDEResult(
+        position=rec["position"].reshape(b + (3,)), status=status,
+        covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
+        statistic=rec["statistic"].reshape(b),
+        threshold=rec["threshold"].reshape(b),
+        excluded=rec["excluded"][:, :p.m].astype(bool).reshape(b + (p.m,)),
+        n_excluded=rec["n_excluded"].astype(np.int32).reshape(b))
+
+
+if fde.__doc__:
+    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS,
+                                     workers=_WORKERS_PARAM)

@@ -76,6 +76,8 @@ cdef enum:
     EST_MSD_LS_DIR   # the twins that take direction vectors
     EST_CIS_DIR
     EST_MSD_WLS_DIR
+    EST_MSD_WLS_UAV  # per-UAV sigmas (solve_uav): the _Job's sig, psig
+    EST_FDE
 
 _EST_CODE = {"msd_ls": EST_MSD_LS, "cis": EST_CIS, "msd_wls": EST_MSD_WLS,
              "msd_ls_dir": EST_MSD_LS_DIR, "cis_dir": EST_CIS_DIR,
@@ -177,7 +179,7 @@ cdef aoa_status _solve_one(int est, const real *pos, const real *az,
                            const real *extra, void *work,
                            char *out) noexcept nogil:
     """One case of one estimator, its result written to ``out``."""
-    if est >= EST_MSD_LS_DIR:
+    if est >= EST_MSD_LS_DIR:  # the per-UAV forms go to _solve_uav_one
         return _solve_one_dir(est, pos, az, m, count, extra, work, out)
     if real is float:
         if est == EST_MSD_LS:
@@ -284,6 +286,11 @@ cdef struct _Job:
     Py_ssize_t bw         # bearing values per UAV (_Spec.bw)
     Py_ssize_t step       # cases per stretch
     unsigned k
+    unsigned ck           # the count _case_cost sees (FDE: (E + 1) (P + 1))
+    const char *sig       # per-UAV forms: (N, M, 2) or NULL
+    const char *psig      # per-UAV forms: (N, M) or NULL
+    unsigned ex           # FDE: max_exclusions
+    double pfa            # FDE: false-alarm probability
     char *rec             # N records of `size` bytes
     int *st               # N statuses
     volatile int stop     # set by the calling thread when interrupted
@@ -297,12 +304,34 @@ cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     cdef const real *ext = <const real *>j.extra
     cdef const real *e = NULL
     cdef Py_ssize_t i, m = j.m, mb = j.m * j.bw
+    if j.est >= EST_MSD_WLS_UAV:
+        _run_uav_t(tag, j, a, b, work)
+        return
     for i in range(a, b):
         if ext != NULL:
             e = ext + i * j.width
         j.st[i] = <int>_solve_one(j.est, pos + i * m * 3, az + i * mb,
                                   el + i * mb, <size_t>m, j.k, e, work,
                                   j.rec + i * j.size)
+
+
+cdef void _run_uav_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
+                     void *work) noexcept nogil:
+    """_run_t of the per-UAV forms (MSD-WLS per UAV, FDE)."""
+    cdef const real *sig = <const real *>j.sig
+    cdef const real *psig = <const real *>j.psig
+    cdef const real *sg = NULL
+    cdef const real *ps = NULL
+    cdef Py_ssize_t i, m = j.m
+    for i in range(a, b):
+        if sig != NULL:
+            sg = sig + i * m * 2
+        if psig != NULL:
+            ps = psig + i * m
+        j.st[i] = <int>_solve_uav_one(
+            j.est == EST_FDE, <const real *>j.pos + i * m * 3,
+            <const real *>j.az + i * m, <const real *>j.el + i * m,
+            <size_t>m, j.k, sg, ps, j.ex, j.pfa, work, j.rec + i * j.size)
 
 
 cdef void _run(_Job *j, Py_ssize_t a, Py_ssize_t b, void *work) noexcept nogil:
@@ -320,7 +349,7 @@ cdef int _own_chunk(_Job *j, Py_ssize_t a, Py_ssize_t b,
     does for small arrays: releasing it would cost a third of a single
     MSD-LS case's overhead."""
     cdef Py_ssize_t s
-    if (b - a) * _case_cost(j.m, j.k) < _SMALL_WORK:
+    if (b - a) * _case_cost(j.m, j.ck) < _SMALL_WORK:
         _run(j, a, b, work)
         return 0
     while a < b:
@@ -347,7 +376,7 @@ cdef void *_new_work(_Job *j) except? NULL:
 
 cdef int _run_job(_Job *j, Py_ssize_t n, Py_ssize_t workers) except -1:
     """All n cases of the job, on up to ``workers`` threads."""
-    cdef Py_ssize_t nt = _threads(n, j.m, j.k, workers)
+    cdef Py_ssize_t nt = _threads(n, j.m, j.ck, workers)
     if nt > 1:
         return _Threads.create(j, nt).run(n)
     cdef void *work = _new_work(j)
@@ -509,7 +538,12 @@ cdef int _fill_job(_Job *j, _Spec sp, int typ, cnp.ndarray pos, az, el,
     if extra is not None:
         j.extra = <const char *>cnp.PyArray_DATA(<cnp.ndarray>extra)
     j.size = sp.size[j.f64]
+    j.ck = j.k
     j.step = _stretch(j.m, j.k)
+    j.sig = NULL
+    j.psig = NULL
+    j.ex = 0
+    j.pfa = 0.0
     j.rec = rec
     j.st = st
     j.stop = 0
@@ -721,3 +755,112 @@ def _sincos_flat(const real[::1] xv):
         start = stop
         PyErr_CheckSignals()
     return s_a, c_a
+
+
+# ------------------------------------------- per-UAV noise, FDE (issue 15)
+
+ctypedef float vec2_f32[2]
+ctypedef double vec2_f64[2]
+
+#: Most UAVs FDE may exclude (``AOA_FDE_MAX_EXCLUSIONS``)
+FDE_MAX_EXCLUSIONS = <int>AOA_FDE_MAX_EXCLUSIONS
+
+
+def fde_record_dtype(dtype):
+    """The structured dtype of ``aoa_fde_result_f32`` / ``_f64`` (C layout,
+    ``align=True``), checked against ``sizeof``."""
+    dt = np.dtype(dtype)
+    rec = np.dtype([("position", dt, (3,)), ("covariance", dt, (6,)),
+                    ("statistic", dt), ("threshold", dt),
+                    ("n_excluded", np.uint32),
+                    ("excluded", np.uint8, (AOA_MAX_UAVS,))], align=True)
+    size = (sizeof(aoa_fde_result_f32) if dt.itemsize == 4
+            else sizeof(aoa_fde_result_f64))
+    if rec.itemsize != size:  # pragma: no cover
+        raise RuntimeError(f"pyaoa._core: the FDE record is {rec.itemsize} "
+                           f"bytes, the C struct {size}")
+    return rec
+
+
+cdef aoa_status _solve_uav_one(bint fde, const real *pos, const real *az,
+                               const real *el, size_t m, unsigned count,
+                               const real *sig, const real *psig,
+                               unsigned max_excl, double pfa, void *work,
+                               char *out) noexcept nogil:
+    if real is float:
+        if fde:
+            return aoa_fde_f32(<const vec3_f32 *>pos, az, el, m, count,
+                               <const vec2_f32 *>sig, psig, max_excl,
+                               <float>pfa, <aoa_state_f32 *>work,
+                               <aoa_fde_result_f32 *>out)
+        return aoa_msd_wls_uav_f32(<const vec3_f32 *>pos, az, el, m, count,
+                                   <const vec2_f32 *>sig, psig,
+                                   <aoa_state_f32 *>work,
+                                   <aoa_msd_wls_result_f32 *>out)
+    else:
+        if fde:
+            return aoa_fde_f64(<const vec3_f64 *>pos, az, el, m, count,
+                               <const vec2_f64 *>sig, psig, max_excl, pfa,
+                               <aoa_state_f64 *>work,
+                               <aoa_fde_result_f64 *>out)
+        return aoa_msd_wls_uav_f64(<const vec3_f64 *>pos, az, el, m, count,
+                                   <const vec2_f64 *>sig, psig,
+                                   <aoa_state_f64 *>work,
+                                   <aoa_msd_wls_result_f64 *>out)
+
+
+def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
+              const real[:, ::1] el, count, const real[:, :, ::1] sigma,
+              const real[:, ::1] pos_sigma=None, max_exclusions=0,
+              double pfa=1e-3, Py_ssize_t workers=1):
+    """``kind`` "msd_wls" (``aoa_msd_wls_uav_*``) or "fde" (``aoa_fde_*``)
+    over N cases with per-UAV ``sigma (N, M, 2)`` (None: unknown; MSD-WLS
+    only) and optional ``pos_sigma (N, M)``, on :func:`solve`'s batch loop
+    (``workers`` threads, Ctrl-C between stretches).  Returns ``(records,
+    status)`` as :func:`solve` (FDE records: :func:`fde_record_dtype`)."""
+    cdef bint fde = kind == "fde"
+    if not fde and kind != "msd_wls":
+        raise ValueError(f"solve_uav: unknown kind {kind!r}")
+    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1]
+    _uav_shapes(n, m, az.shape, el.shape,
+                None if sigma is None else sigma.shape,
+                None if pos_sigma is None else pos_sigma.shape)
+    dt = _np_dtype(<real *>NULL)
+    rec_dt = fde_record_dtype(dt) if fde else record_dtype("msd_wls", dt)
+    rec_a = np.empty((n,), dtype=rec_dt)
+    st_a = np.empty((n,), dtype=np.int32)
+    if n == 0:
+        return rec_a, st_a
+    cdef _Job j
+    j.est = EST_FDE if fde else EST_MSD_WLS_UAV
+    j.f64 = real is double
+    j.pos = <const char *>&pos[0, 0, 0]
+    j.az = <const char *>&az[0, 0]
+    j.el = <const char *>&el[0, 0]
+    j.extra = NULL
+    j.m, j.width, j.bw, j.size = m, 0, 1, rec_dt.itemsize
+    j.k = _clamp_count(count, AOA_MAX_PASSES, "passes")
+    j.ex = _clamp_count(max_exclusions, AOA_FDE_MAX_EXCLUSIONS,
+                        "max_exclusions")
+    # FDE costs up to (1 + E) fits and E scans: count it as (E + 1) (P + 1)
+    j.ck = (j.k + 1u) * (j.ex + 1u) if fde else j.k
+    j.step = _stretch(m, j.ck)
+    j.sig = NULL if sigma is None else <const char *>&sigma[0, 0, 0]
+    j.psig = NULL if pos_sigma is None else <const char *>&pos_sigma[0, 0]
+    j.pfa = pfa
+    j.rec = <char *>cnp.PyArray_DATA(rec_a)
+    j.st = <int *>cnp.PyArray_DATA(st_a)
+    j.stop = 0
+    _run_job(&j, n, workers)
+    return rec_a, st_a
+
+
+def _uav_shapes(Py_ssize_t n, Py_ssize_t m, az, el, sig, psig):
+    """ValueError unless az, el are (N, M), sig (N, M, 2) or None, psig
+    (N, M) or None."""
+    if tuple(az)[:2] != (n, m) or tuple(el)[:2] != (n, m):
+        raise ValueError("solve_uav: shape mismatch")
+    if sig is not None and tuple(sig)[:3] != (n, m, 2):
+        raise ValueError("solve_uav: sigma must have shape (N, M, 2)")
+    if psig is not None and tuple(psig)[:2] != (n, m):
+        raise ValueError("solve_uav: pos_sigma must have shape (N, M)")

@@ -20,12 +20,16 @@ Status = IntEnum("Status", [
     ('ERR_DIRECTION', -11),
     ('ERR_CAPACITY', -12),
     ('ERR_STATE', -13),
+    ('ERR_UNTRUSTED', -14),
+    ('ERR_EXCLUSIONS', -15),
+    ('ERR_PFA', -16),
 ], module=__name__)
 
 # The same codes as plain ints (pyaoa.OK, pyaoa.ERR_*, as before the enum)
 (OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
  ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE, ERR_SIGMA,
- ERR_DIRECTION, ERR_CAPACITY, ERR_STATE) = (int(s) for s in Status)
+ ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED, ERR_EXCLUSIONS,
+ ERR_PFA) = (int(s) for s in Status)
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}
@@ -41,10 +45,13 @@ _MEANINGS = {  # member name -> the header's text for the entry
     'ERR_ITERATIONS': 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
     'ERR_OVERFLOW': 'a result overflowed (coordinates too large for the precision)',
     'ERR_DEGENERATE': "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
-    'ERR_SIGMA': 'a given noise sigma is not a finite positive number (MSD-WLS)',
+    'ERR_SIGMA': 'a given noise sigma is not a finite positive number, or a position sigma not a finite number >= 0, or position sigmas without angle sigmas (MSD-WLS, FDE)',
     'ERR_DIRECTION': 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
     'ERR_CAPACITY': 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
     'ERR_STATE': 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
+    'ERR_UNTRUSTED': 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
+    'ERR_EXCLUSIONS': 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
+    'ERR_PFA': 'FDE: the false-alarm probability is not in (0, 1)',
 }
 
 #: code -> what it means (the header's text for the entry)

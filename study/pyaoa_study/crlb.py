@@ -22,7 +22,8 @@ import numpy as np
 
 from .sigmas import angle_sigmas
 
-__all__ = ["angles_jacobian", "fisher_information", "crlb", "crlb_trace"]
+__all__ = ["angles_jacobian", "fisher_information", "crlb", "crlb_trace",
+           "crlb_uav_trace"]
 
 
 def angles_jacobian(positions, source):
@@ -116,3 +117,36 @@ def crlb_trace(positions, source, sigma=None, *legacy, sigma_az=None,
     return np.trace(crlb(positions, source, sigma, *legacy, sigma_az=sigma_az,
                          sigma_el=sigma_el), axis1=-2, axis2=-1)
 
+
+
+def crlb_uav_trace(positions, source, sigma, position_sigma=None, keep=None):
+    """Trace of the CRLB with UAV positions as Gaussian nuisance parameters
+    and an optional subset of the UAVs, shape (...,).
+
+    ``sigma`` as :func:`fisher_information` (radians; scalar, (..., 2) or
+    per UAV (..., M, 2)); ``position_sigma`` None or each UAV's position
+    standard deviation per axis, scalar or (..., M): integrating the
+    positions out turns UAV m's 2x2 angle block into R_m + s_m^2 J_m J_m^T,
+    diagonal here since the azimuth and elevation gradients are orthogonal
+    (its variances grow by s_m^2 |g|^2); ``keep`` None or a (..., M) mask
+    of the UAVs used (1 kept, 0 left out: the clairvoyant bound of the
+    healthy UAVs).
+    """
+    jac = angles_jacobian(positions, source)
+    ndim = max(np.ndim(positions), np.ndim(source) + 1)
+    s_az, s_el = angle_sigmas(sigma, ndim, where="crlb_uav_trace",
+                              required=True)
+    g_az, g_el = jac[..., 0, :], jac[..., 1, :]
+    v_az = np.square(s_az)
+    v_el = np.square(s_el)
+    if position_sigma is not None:
+        s2 = np.square(position_sigma)
+        v_az = v_az + s2 * np.einsum("...mi,...mi->...m", g_az, g_az)
+        v_el = v_el + s2 * np.einsum("...mi,...mi->...m", g_el, g_el)
+    w_az = np.broadcast_to(1.0 / v_az, jac.shape[:-2])
+    w_el = np.broadcast_to(1.0 / v_el, jac.shape[:-2])
+    if keep is not None:
+        w_az, w_el = w_az * keep, w_el * keep
+    fim = (np.einsum("...mi,...mj,...m->...ij", g_az, g_az, w_az)
+           + np.einsum("...mi,...mj,...m->...ij", g_el, g_el, w_el))
+    return np.trace(np.linalg.inv(fim), axis1=-2, axis2=-1)

@@ -24,6 +24,7 @@ from pyaoa import reference  # noqa: E402
 GOLDEN = Path(__file__).resolve().parents[1] / "golden"
 sys.path.insert(0, str(GOLDEN))
 import golden_format as gf  # noqa: E402
+import golden_forms  # noqa: E402
 
 FILES = sorted(p.name for p in GOLDEN.glob("*.txt"))
 DTYPE = {"f32": np.float32, "f64": np.float64}
@@ -40,6 +41,12 @@ def run(module, case: gf.Case):
     est = gf.ESTIMATORS[case.estimator]
     u = _values(case.uav, case.precision).reshape(case.m,
                                                   gf.uav_width(est.name))
+    if est.name in gf.FORMS:
+        extra = None if case.extra is None else _values(case.extra, case.precision)
+        return golden_forms.call(module, est.name,
+                                 *(np.ascontiguousarray(a) for a in
+                                   (u[:, :3], u[:, 3], u[:, 4])),
+                                 case.count, extra)
     kw = {"on_error": "nan"}
     if est.input == "directions":  # the base estimator with directions=
         args = [np.ascontiguousarray(u[:, :3])[None]]
