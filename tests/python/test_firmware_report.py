@@ -43,10 +43,11 @@ def test_direction_budget_not_built_is_null_and_not_met(facts):
 
 def test_direction_budget_picked_up_when_present(facts):
     budget = next(b for b in en.BUDGETS if b.key == _dir_key())
-    present = facts["estimators_present"] + ["msd_ls_dir"]
-    t = an.verdict(budget, facts, present)   # built, but no bench window yet
-    assert t["measured"] is None and not t["met"] and "msd_dir_oneshot" in t["note"]
+    present = sorted(set(facts["estimators_present"]) | {"msd_ls_dir"})
     f = copy.deepcopy(facts)
+    f["instructions_f32"][str(en.BUDGET_M)].pop("msd_ls_dir", None)
+    t = an.verdict(budget, f, present)   # built, but no bench window yet
+    assert t["measured"] is None and not t["met"] and "msd_dir_oneshot" in t["note"]
     f["instructions_f32"][str(en.BUDGET_M)]["msd_ls_dir"] = {"one_shot": 1999}
     assert an.verdict(budget, f, present) == {"measured": 1999, "target": 2000, "met": True}
     f["instructions_f32"][str(en.BUDGET_M)]["msd_ls_dir"] = {"one_shot": 2001}
@@ -85,6 +86,8 @@ def test_category():
 def test_render_every_placeholder_filled(facts):
     text = rd.report(facts) + rd.readme_section(facts)
     assert "$" not in text.replace("$$", "")
-    assert "entry point not present: aoa_msd_ls_dir_f32" in text
+    # every budget of the saved facts appears in the README section
+    for key in facts["targets"]:
+        assert key in text
     v = facts["instructions_f32"][str(en.BUDGET_M)]["msd_ls"]["one_shot"]
     assert f"| {v} |" in rd.readme_section(facts)
