@@ -160,6 +160,9 @@ run_set() {
   out=$(grep -oE '^golden: [0-9]+ passed, [0-9]+ failed' "$d/golden.log" | tail -1)
   if [ -z "$out" ]; then
     printf 'FOREIGN FAILURE\trunner ended without its summary (%s)\n' "$d/golden.log"
+  elif [[ $out =~ ^golden:\ 0\ passed ]]; then
+    # no case ran (no golden file found): that proves nothing
+    printf 'FOREIGN FAILURE\tno golden case ran (%s)\n' "$d/golden.log"
   elif [[ $out =~ \ 0\ failed$ ]]; then
     printf 'REPRODUCED\t%s\n' "${out#golden: }"
   else
@@ -171,7 +174,7 @@ run_set() {
 # directory with one output bit flipped.
 self_test() {
   local tmp=$B/selftest-golden want got detail fails=0
-  rm -rf "$tmp" && cp -r "$ROOT/tests/golden" "$tmp"
+  mkdir -p "$B" && rm -rf "$tmp" && cp -r "$ROOT/tests/golden" "$tmp"
   for want in "REPRODUCED:selftest-reproduced" "STOPPED BY #error:selftest-error" \
               "FOREIGN FAILURE:selftest-foreign"; do
     set_def "${want#*:}"
