@@ -68,6 +68,60 @@ _WORKERS_PARAM = """workers : int, default 1, keyword-only
         ~2 ms of work per thread) use fewer threads, down to one."""
 
 
+# The noise parameters of msd_wls: a known, per-UAV or position sigma.
+_WLS_NOISE_PARAMS = """sigma : None, float or array_like of shape (..., 2), optional
+        Known angle-noise standard deviation, radians (not a variance):
+        ``{sigma_az, sigma_el}``, or a scalar for both; the leading
+        dimensions broadcast with the batch.  ``None``
+        (default): unknown and equal, estimated from the residuals.  Sigma
+        does not choose the working dtype; it is converted to the dtype of
+        the measurements.  Non-positive or non-finite values give status
+        ``AOA_ERR_SIGMA``.
+    uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
+        One ``{sigma_az, sigma_el}`` pair per UAV (mixed sensors): each
+        UAV's planes are weighted by its own variances and the covariance
+        reflects them.  Not together with ``sigma``.
+    position_sigma : float or array_like of shape (..., M), keyword-only
+        Standard deviation of each UAV's position per axis (length unit,
+        >= 0; GPS error): added in quadrature to each plane's error (a
+        position error of s moves a plane by about s) and so to the
+        covariance.  Needs ``sigma`` or ``uav_sigma`` (else
+        ``AOA_ERR_SIGMA``)."""
+
+# msd_wls's Examples: noisy bearings, the covariance check, a known sigma.
+_WLS_EXAMPLES = """    Examples
+    --------
+    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
+    noise (standard deviation) on each angle:
+
+    >>> import numpy as np, pyaoa
+    >>> rng = np.random.default_rng(7)
+    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
+    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
+    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
+    (True, (3, 3))
+
+    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
+    covariance is honest, so the normalised error is chi-square(3):
+
+    >>> bool(0.5e-4 < sigma2 < 2e-4)
+    True
+    >>> err = position - src
+    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
+    True
+
+    With the noise known (standard deviation in radians, one per angle or
+    one for both), ``sigma2`` is the normalised residual variance, about 1:
+
+    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
+    >>> bool(0.5 < r.sigma2 < 2)
+    True"""
+
+
 def _plain(positions, azimuth, elevation, directions):
     return prepare(positions, azimuth, elevation,
                    directions=directions), None
@@ -282,24 +336,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         Reweighting passes P.  ``0`` returns MSD-LS (bit for bit) with its
         covariance.  Counts above :data:`pyaoa.MAX_PASSES` give status
         ``AOA_ERR_ITERATIONS``.
-    sigma : None, float or array_like of shape (..., 2), optional
-        Known angle-noise standard deviation, radians (not a variance):
-        ``{{sigma_az, sigma_el}}``, or a scalar for both; the leading
-        dimensions broadcast with the batch.  ``None``
-        (default): unknown and equal, estimated from the residuals.  Sigma
-        does not choose the working dtype; it is converted to the dtype of
-        the measurements.  Non-positive or non-finite values give status
-        ``AOA_ERR_SIGMA``.
-    uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
-        One ``{{sigma_az, sigma_el}}`` pair per UAV (mixed sensors): each
-        UAV's planes are weighted by its own variances and the covariance
-        reflects them.  Not together with ``sigma``.
-    position_sigma : float or array_like of shape (..., M), keyword-only
-        Standard deviation of each UAV's position per axis (length unit,
-        >= 0; GPS error): added in quadrature to each plane's error (a
-        position error of s moves a plane by about s) and so to the
-        covariance.  Needs ``sigma`` or ``uav_sigma`` (else
-        ``AOA_ERR_SIGMA``).
+    {wls_noise}
     on_error : {{"raise", "nan"}}, keyword-only
         As in :func:`msd_ls`.
     {workers}
@@ -332,37 +369,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     pyaoa.reference.msd_wls : the bit-identical NumPy reference.
 {references}
 
-    Examples
-    --------
-    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
-    noise (standard deviation) on each angle:
-
-    >>> import numpy as np, pyaoa
-    >>> rng = np.random.default_rng(7)
-    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
-    >>> src = np.zeros(3)
-    >>> d = pos - src
-    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
-    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
-    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
-    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
-    (True, (3, 3))
-
-    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
-    covariance is honest, so the normalised error is chi-square(3):
-
-    >>> bool(0.5e-4 < sigma2 < 2e-4)
-    True
-    >>> err = position - src
-    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
-    True
-
-    With the noise known (standard deviation in radians, one per angle or
-    one for both), ``sigma2`` is the normalised residual variance, about 1:
-
-    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
-    >>> bool(0.5 < r.sigma2 < 2)
-    True
+{wls_examples}
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
@@ -412,7 +419,9 @@ if msd_ls.__doc__:  # None under python -OO
         _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS,
                                        scene=_EXAMPLE_SCENE,
                                        references=_REFERENCES,
-                                       workers=_WORKERS_PARAM)
+                                       workers=_WORKERS_PARAM,
+                                       wls_noise=_WLS_NOISE_PARAMS,
+                                       wls_examples=_WLS_EXAMPLES)
     del _f
 
 
