@@ -77,6 +77,18 @@ class Estimator:
 
 
 _POSITION = Field("position", (3,), "estimated source position; NaN where status != 0")
+_COVARIANCE = Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric")
+_PASSES = Count("passes", 1, "AOA_MAX_PASSES")
+
+
+def _wls_fit(name: str, title: str, result_class: str,
+             more_fields: Tuple[Field, ...], extra: Extra) -> Estimator:
+    """An estimator whose answer is an MSD-WLS fit: position and covariance
+    first, then its own fields; P reweighting passes."""
+    return Estimator(name=name, title=title, result_class=result_class,
+                     fields=(_POSITION, _COVARIANCE) + more_fields,
+                     count=_PASSES, extra=extra)
+
 
 ESTIMATORS: Dict[str, Estimator] = {
     e.name: e
@@ -96,15 +108,10 @@ ESTIMATORS: Dict[str, Estimator] = {
             count=Count("iterations", 3, "AOA_MAX_ITERATIONS"),
             extra=Extra("init", 3),
         ),
-        Estimator(
-            name="msd_wls", title="MSD-WLS", result_class="WLSResult",
-            fields=(
-                _POSITION,
-                Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric"),
-                Field("sigma2", (), "estimated angle-noise variance, rad^2 (normalised residual variance when sigma is given)"),
-            ),
-            count=Count("passes", 1, "AOA_MAX_PASSES"),
-            extra=Extra("sigma", 2),
+        _wls_fit(
+            "msd_wls", "MSD-WLS", "WLSResult",
+            (Field("sigma2", (), "estimated angle-noise variance, rad^2 (normalised residual variance when sigma is given)"),),
+            Extra("sigma", 2),
         ),
     )
 }
@@ -141,22 +148,19 @@ GOLDEN_FORMS: Dict[str, Estimator] = {
             name="msd_wls_uav", title="MSD-WLS, per-UAV sigmas",
             result_class="WLSResult",
             fields=ESTIMATORS["msd_wls"].fields,
-            count=Count("passes", 1, "AOA_MAX_PASSES"),
+            count=_PASSES,
             extra=Extra("noise", 3),   # sigma_az, sigma_el, position sigma
         ),
-        Estimator(
-            name="fde", title="FDE", result_class="FDEResult",
-            fields=(
-                _POSITION,
-                Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric"),
+        _wls_fit(
+            "fde", "FDE", "FDEResult",
+            (
                 Field("statistic", (), "sum of squared weighted residuals of the kept UAVs"),
                 Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom"),
                 Field("n_excluded", (), "number of excluded UAVs"),
                 Field("excluded_index", (FDE_MAX_EXCLUSIONS,), "indices of the excluded UAVs, ascending, then -1"),
             ),
-            count=Count("passes", 1, "AOA_MAX_PASSES"),
             # sigma_az, sigma_el, position sigma, pfa, max_exclusions
-            extra=Extra("fde", 5),
+            Extra("fde", 5),
         ),
     )
 }
