@@ -576,17 +576,22 @@ for _w in ("position", "azimuth", "elevation"):
     case(f"nonfinite_{_w}")(lambda est, dt, _w=_w: _nonfinite(est, dt, _w))
 
 
-@case("azimuth_range")
-def _(est, dt):
+def _out_of_range(est, dt, which, uav):
+    """One angle of one UAV just past +-2 pi (either side) and well past."""
     out = []
     lim = AZ_LIMIT[dt]
     for v in (np.nextafter(lim, dt(10)), np.nextafter(-lim, dt(-10)),
               dt(7.0), dt(-7.0)):
         az, el = bearings(GOOD)
-        az[2] = v
+        (az if which == "azimuth" else el)[uav] = v
         out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
-                        what=f"az = {v!r}"))
+                        what=f"{which[:2]} = {v!r}"))
     return out
+
+
+for _w, _uav in (("azimuth", 2), ("elevation", 1)):
+    case(f"{_w}_range")(
+        lambda est, dt, _w=_w, _uav=_uav: _out_of_range(est, dt, _w, _uav))
 
 
 @case("azimuth_limit")
@@ -599,19 +604,6 @@ def _(est, dt):
         a[1, 0] = s * AZ_LIMIT[dt]
         out.append(Case(p, a, e, default_kw(est, dt), check=near_source(),
                         what=f"az = {s} * AZ_LIMIT"))
-    return out
-
-
-@case("elevation_range")
-def _(est, dt):
-    out = []
-    h = AZ_LIMIT[dt]
-    for v in (np.nextafter(h, dt(10)), np.nextafter(-h, dt(-10)),
-              dt(7.0), dt(-7.0)):
-        az, el = bearings(GOOD)
-        el[1] = v
-        out.append(Case(*pair(dt, GOOD, az, el), default_kw(est, dt),
-                        what=f"el = {v!r}"))
     return out
 
 
