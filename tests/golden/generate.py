@@ -99,6 +99,15 @@ def _specs(rng, estimator):
         specs.append(Spec(desc, *geom, iterations=k if (cis or wls) else 0,
                           extra=init, expect=expect))
 
+    _geometry_cases(rng, add, db)
+    _angle_edge_cases(rng, add, specs, cis)
+    _error_cases(rng, add, specs, cis, wls)
+    return specs
+
+
+def _geometry_cases(rng, add, db):
+    """Cases of _specs: the paper's cube, M = 2 and 32, far-away sources,
+    nearly collinear UAVs and large coordinates."""
     # the paper's cube, several M and noise levels
     for m, lvl in [(3, "-40 dB"), (4, "-20 dB"), (5, "0 dB"), (6, "-40 dB"),
                    (8, "-20 dB"), (10, "-40 dB"), (12, "0 dB"), (5, "-20 dB"),
@@ -135,6 +144,11 @@ def _specs(rng, estimator):
     for off in (1e5, 3e6):
         g, src = _cube(rng, 5, 0.01, offset=off)
         add(f"cube at offset {off:g}", g, src, with_init=off == 1e5)
+
+
+def _angle_edge_cases(rng, add, specs, cis):
+    """Cases of _specs: vertical, opposite and past-the-pole bearings,
+    signed zeros; for CIS the largest K and a far start point."""
     # edge values of the angles
     g, src = _cube(rng, 4, 0.01)
     pos, az, el = g
@@ -166,7 +180,9 @@ def _specs(rng, estimator):
         add("init far from the source", g, src, k=10, with_init=True)
         specs[-1].extra = src + np.array([500.0, -300.0, 200.0])
 
-    # error cases
+
+def _error_cases(rng, add, specs, cis, wls):
+    """Cases of _specs that fail, each with the status it must give."""
     def bad(desc, expect, mutate, m=4, k=3, with_init=False):
         g, src = _cube(rng, m, 0.01)
         pos, az, el = (x.copy() for x in g)
@@ -224,7 +240,6 @@ def _specs(rng, estimator):
 
         bad("huge start point: the radius overflows", st.ERR_OVERFLOW,
             lambda s: setattr(s, "tweak", huge_init), k=0, with_init=True)
-    return specs
 
 
 def _faulty(rng, m, sigma, n_faulty, size=0.3):
