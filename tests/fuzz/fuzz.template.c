@@ -345,13 +345,22 @@ static void fz_check_cis(const CIS_RESULT *r, int st, const char *fn)
     }
 }
 
-static void fz_check_wls(const WLS_RESULT *r, int st, const char *fn)
+/* The position and covariance (upper triangle) of an MSD-WLS fit (also
+ * FDE's): NaN unless st is AOA_OK, finite if it is. */
+static void fz_check_fit(const T *position, const T *covariance, int st,
+                         const char *fn)
 {
     char what[96];
     snprintf(what, sizeof what, "%s: position", fn);
-    fz_check_values(r->position, 3, st, what);
+    fz_check_values(position, 3, st, what);
     snprintf(what, sizeof what, "%s: covariance", fn);
-    fz_check_values(r->covariance, 6, st, what);
+    fz_check_values(covariance, 6, st, what);
+}
+
+static void fz_check_wls(const WLS_RESULT *r, int st, const char *fn)
+{
+    char what[96];
+    fz_check_fit(r->position, r->covariance, st, fn);
     snprintf(what, sizeof what, "%s: sigma2", fn);
     fz_check_values(&r->sigma2, 1, st, what);
     if (st == AOA_OK && r->sigma2 < (T)0.0) {
@@ -708,6 +717,26 @@ static int fz_expect_init(const T *init)
     return FZ_SOLVE;
 }
 
+/* The status a one-shot call's documented check order gives before its own
+ * arguments: pos, az or el NULL (nullc 1..3), M, work or out NULL
+ * (nullc >= 4), then each UAV; FZ_SOLVE when all of them pass. */
+static int fz_expect_oneshot(const fz_scene *sc, int nullc)
+{
+    if (nullc >= 1 && nullc <= 3) return AOA_ERR_NULL;
+    if (sc->m < AOA_MIN_UAVS) return AOA_ERR_TOO_FEW;
+    if (sc->m > AOA_MAX_UAVS) return AOA_ERR_TOO_MANY;
+    if (nullc >= 4) return AOA_ERR_NULL; /* work (or out) */
+    return fz_expect_uavs(sc);
+}
+
+/* After the UAVs: the count (K or P) against its limit, then the extra
+ * input (fz_expect_init or fz_expect_sigma). */
+static int fz_expect_count(unsigned count, unsigned limit,
+                           int (*expect_extra)(const T *), const T *extra)
+{
+    return count > limit ? AOA_ERR_ITERATIONS : expect_extra(extra);
+}
+
 /* expected: a status, FZ_SOLVE (then st must be in solve_set) or FZ_ANY. */
 static void fz_check_expected(int st, int expected, uint32_t solve_set,
                               const char *fn)
@@ -743,6 +772,16 @@ static T *fz_opt_vec(fz_src *s, int mode, int n, double typical)
         }
     }
     return v;
+}
+
+/* CIS's K and start point, or MSD-WLS's P and sigmas: the count (0 ..
+ * limit + 1), then the optional extra input of n values (NULL by mode). */
+static unsigned fz_count_extra(fz_src *s, int mode, unsigned limit, int n,
+                               double typical, T **extra)
+{
+    const unsigned count = fz_iterations(s, limit);
+    *extra = fz_opt_vec(s, mode, n, typical);
+    return count;
 }
 
 static int fz_state_equal_prefix(const STATE *a, const STATE *b, size_t m)
@@ -861,11 +900,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     nullc = fz_null_choice(&src);
     fz_scene_alloc(&sc, fz_count(&src));
 #if defined(FUZZ_TARGET_CIS)
-    iters = fz_iterations(&src, AOA_MAX_ITERATIONS);
-    init = fz_opt_vec(&src, mode, 3, 1000.0);
+    iters = fz_count_extra(&src, mode, AOA_MAX_ITERATIONS, 3, 1000.0, &init);
 #elif defined(FUZZ_TARGET_MSD_WLS)
-    passes = fz_iterations(&src, AOA_MAX_PASSES);
-    sigma = fz_opt_vec(&src, mode, 2, 0.01);
+    passes = fz_count_extra(&src, mode, AOA_MAX_PASSES, 2, 0.01, &sigma);
 #endif
     fz_scene_fill(&src, &sc, mode);
     bytes = sc.m * sizeof(T);
@@ -887,29 +924,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 #endif
     }
 
-    /* The status the documented check order gives. */
-    if (nullc >= 1 && nullc <= 3) {
-        expected = AOA_ERR_NULL;
-    } else if (sc.m < AOA_MIN_UAVS) {
-        expected = AOA_ERR_TOO_FEW;
-    } else if (sc.m > AOA_MAX_UAVS) {
-        expected = AOA_ERR_TOO_MANY;
-    } else if (nullc >= 4) {
-        expected = AOA_ERR_NULL; /* work (or out) */
-    } else {
-        expected = fz_expect_uavs(&sc);
+    expected = fz_expect_oneshot(&sc, nullc);
 #if defined(FUZZ_TARGET_CIS)
-        if (expected == FZ_SOLVE) {
-            expected = iters > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
-                                                  : fz_expect_init(init);
-        }
-#elif defined(FUZZ_TARGET_MSD_WLS)
-        if (expected == FZ_SOLVE) {
-            expected = passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-                                               : fz_expect_sigma(sigma);
-        }
-#endif
+    if (expected == FZ_SOLVE) {
+        expected = fz_expect_count(iters, AOA_MAX_ITERATIONS, fz_expect_init,
+                                   init);
     }
+#elif defined(FUZZ_TARGET_MSD_WLS)
+    if (expected == FZ_SOLVE) {
+        expected = fz_expect_count(passes, AOA_MAX_PASSES, fz_expect_sigma,
+                                   sigma);
+    }
+#endif
 
 #if defined(FUZZ_TARGET_MSD_LS)
     out = (T *)fz_galloc(3u * sizeof(T));

@@ -105,11 +105,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (fzd_dir == NULL) abort();
 #if defined(FUZZ_DIR_CIS)
     (void)count;
-    iters = fz_iterations(&src, AOA_MAX_ITERATIONS);
-    init = fz_opt_vec(&src, mode, 3, 1000.0);
+    iters = fz_count_extra(&src, mode, AOA_MAX_ITERATIONS, 3, 1000.0, &init);
 #elif defined(FUZZ_DIR_MSD_WLS)
-    passes = fz_iterations(&src, AOA_MAX_PASSES);
-    sigma = fz_opt_vec(&src, mode, 2, 0.01);
+    passes = fz_count_extra(&src, mode, AOA_MAX_PASSES, 2, 0.01, &sigma);
 #endif
     fz_scene_fill(&src, &sc, mode);
     fzd_vectors(&src, &sc, mode);
@@ -138,13 +136,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
 #if defined(FUZZ_DIR_CIS)
         if (expected == FZ_SOLVE) {
-            expected = iters > AOA_MAX_ITERATIONS ? AOA_ERR_ITERATIONS
-                                                  : fz_expect_init(init);
+            expected = fz_expect_count(iters, AOA_MAX_ITERATIONS,
+                                       fz_expect_init, init);
         }
 #elif defined(FUZZ_DIR_MSD_WLS)
         if (expected == FZ_SOLVE) {
-            expected = passes > AOA_MAX_PASSES ? AOA_ERR_ITERATIONS
-                                               : fz_expect_sigma(sigma);
+            expected = fz_expect_count(passes, AOA_MAX_PASSES,
+                                       fz_expect_sigma, sigma);
         }
 #endif
     }

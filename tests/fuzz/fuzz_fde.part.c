@@ -93,10 +93,7 @@ static void fz_check_fde(const FDE_RESULT *r, int st, unsigned e, size_t m,
     char what[96];
     unsigned n = 0;
     size_t i;
-    snprintf(what, sizeof what, "%s: position", fn);
-    fz_check_values(r->position, 3, st, what);
-    snprintf(what, sizeof what, "%s: covariance", fn);
-    fz_check_values(r->covariance, 6, st, what);
+    fz_check_fit(r->position, r->covariance, st, fn);
     snprintf(what, sizeof what, "%s: statistic, threshold", fn);
     fz_check_values(&r->statistic, 2, st, what);
     for (i = 0; i < AOA_MAX_UAVS; ++i) {
@@ -187,19 +184,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_dump_vec("sigma", sigma, sigma ? 2 * (int)sc.m : 0);
         fz_dump_vec("pos_sigma", psig, psig ? (int)sc.m : 0);
     }
-    if (nullc >= 1 && nullc <= 3) {
-        expected = AOA_ERR_NULL;
-    } else if (sc.m < AOA_MIN_UAVS) {
-        expected = AOA_ERR_TOO_FEW;
-    } else if (sc.m > AOA_MAX_UAVS) {
-        expected = AOA_ERR_TOO_MANY;
-    } else if (nullc >= 4) {
-        expected = AOA_ERR_NULL;
-    } else {
-        expected = fz_expect_uavs(&sc);
-        if (expected == FZ_SOLVE) {
-            expected = fz_expect_fde_args(passes, sigma, psig, e, pfa, sc.m);
-        }
+    expected = fz_expect_oneshot(&sc, nullc);
+    if (expected == FZ_SOLVE) {
+        expected = fz_expect_fde_args(passes, sigma, psig, e, pfa, sc.m);
     }
     out = (FDE_RESULT *)fz_galloc(sizeof *out);
     memset(out, 0x5a, sizeof *out);
