@@ -53,6 +53,20 @@ preflight() {
     command -v "$tool" >/dev/null 2>&1 || missing+=("$tool")
   done
   if [ "${#missing[@]}" -ne 0 ]; then
+    # In a virtual environment (a fresh venv: the README's setting) the
+    # Python requirements are installed for the user, said in one line;
+    # elsewhere (a system Python) nothing is installed behind their back.
+    if [ -z "${AOA3D_NO_INSTALL:-}" ] && [ "${_AOA3D_INSTALLED:-}" != 1 ] &&
+       "$PY" -c 'import sys; sys.exit(sys.prefix == sys.base_prefix)' 2>/dev/null; then
+      echo "tests/run_all.sh: missing: ${missing[*]}; installing into this venv: $fix"
+      if "$PY" -m pip install --quiet -r .ci/requirements.txt >/dev/null 2>&1; then
+        _AOA3D_INSTALLED=1
+        preflight
+        return
+      fi
+      echo "tests/run_all.sh: installing failed; run: $fix"
+      exit 2
+    fi
     echo "tests/run_all.sh: missing: ${missing[*]}; install with: $fix"
     exit 2
   fi
