@@ -9,15 +9,17 @@ generic golden format and batch loop do not carry it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar, Tuple
 
 import numpy as np
 
 from ._args import check_count, check_on_error, prepare
 from ._noise import prepare_noise
+from ._result import _Result
 
 
 @dataclass(frozen=True)
-class FDEResult:
+class FDEResult(_Result):
     """Result of :func:`pyaoa.fde` (fault detection and exclusion).
 
     Attributes
@@ -37,7 +39,14 @@ class FDEResult:
         True for every excluded UAV (all False where status != 0).
     n_excluded : ndarray of int32, shape (...)
         Number of excluded UAVs.
+
+    Like every result it unpacks in field order, converts with
+    ``_asdict()``, and holds NumPy scalars for a single case.
     """
+
+    _fields: ClassVar[Tuple[str, ...]] = (
+        "position", "status", "covariance", "statistic", "threshold",
+        "excluded", "n_excluded")
 
     position: np.ndarray
     status: np.ndarray
@@ -46,11 +55,6 @@ class FDEResult:
     threshold: np.ndarray
     excluded: np.ndarray
     n_excluded: np.ndarray
-
-    @property
-    def ok(self) -> np.ndarray:
-        """Boolean mask of the cases that succeeded."""
-        return self.status == 0
 
 
 def check_fde_args(max_exclusions, pfa, dtype):

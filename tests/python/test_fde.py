@@ -227,3 +227,24 @@ def test_crlb_position_nuisance_is_the_schur_complement(rng):
     sub = crlb.crlb_uav_trace(pos[1:], src, sig[1:])
     np.testing.assert_allclose(crlb.crlb_uav_trace(pos, src, sig, keep=keep),
                                sub, rtol=1e-12)
+
+
+def test_fde_result_behaves_like_every_result():
+    # the shared result base: unpacking in field order, _asdict, NumPy
+    # scalars for a single case, pickling
+    import pickle
+
+    pos = np.array([[500., 0, 100], [0, 400, 150], [-300, -200, 80],
+                    [200, -400, 120], [100, 100, 300]])
+    d = pos - np.array([10., 20, 5])
+    az = np.arctan2(d[:, 1], d[:, 0])
+    el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+    r = pyaoa.fde(pos, az, el, sigma=1e-2)
+    position, status, covariance, statistic, threshold, excluded, n = r
+    assert list(r._asdict()) == ["position", "status", "covariance",
+                                 "statistic", "threshold", "excluded",
+                                 "n_excluded"]
+    assert isinstance(status, np.int32) and status == 0 and r.ok
+    assert excluded.shape == (5,) and not excluded.any() and n == 0
+    back = pickle.loads(pickle.dumps(r))
+    assert all(np.array_equal(a, b) for a, b in zip(back, r))
