@@ -24,8 +24,8 @@
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(LIT_X) ||   \
     !defined(SQRT) || !defined(NAN_T) || !defined(STATE) ||                \
-    !defined(FDE_RESULT)
-#error "fde.template.c needs T, SFX, LIT, LIT_X, SQRT, NAN_T, STATE and FDE_RESULT"
+    !defined(FDE_RESULT) || !defined(NORMAL_MIN)
+#error "fde.template.c needs T, SFX, LIT, LIT_X, SQRT, NAN_T, STATE, FDE_RESULT and NORMAL_MIN"
 #endif
 
 /* ------------------------------------------------------------------ */
@@ -329,8 +329,9 @@ static aoa_status SFX(fde_solve)(aoa_status st, const STATE *s,
              : (max_excl > AOA_FDE_MAX_EXCLUSIONS ||
                 (size_t)max_excl > s->m - AOA_MIN_UAVS)
                  ? AOA_ERR_EXCLUSIONS
-             : !(pfa > LIT(0.0) && pfa < LIT(1.0))
-                 ? AOA_ERR_PFA
+             : !(pfa >= NORMAL_MIN && pfa < LIT(1.0))
+                 ? AOA_ERR_PFA /* below the smallest normal number, pfa/2
+                                  (the k = 1 quantile) would round to 0 */
                  : SFX(uav_noise)(s->m, sigma, pos_sigma, &nz);
     }
     if (st == AOA_OK) {

@@ -293,7 +293,8 @@ typedef enum aoa_status {
     AOA_ERR_EXCLUSIONS = -15,     /**< FDE: max_exclusions above M - 2 or
                                        above ::AOA_FDE_MAX_EXCLUSIONS */
     AOA_ERR_PFA = -16             /**< FDE: the false-alarm probability
-                                       is not in (0, 1) */
+                                       is not in [smallest normal number
+                                       of the precision, 1) */
 } aoa_status;
 
 /**

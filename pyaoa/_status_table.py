@@ -51,7 +51,7 @@ _MEANINGS = {  # member name -> the header's text for the entry
     'ERR_STATE': 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
     'ERR_UNTRUSTED': 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
     'ERR_EXCLUSIONS': 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
-    'ERR_PFA': 'FDE: the false-alarm probability is not in (0, 1)',
+    'ERR_PFA': 'FDE: the false-alarm probability is not in [smallest normal number of the precision, 1)',
 }
 
 #: code -> what it means (the header's text for the entry)

@@ -227,7 +227,7 @@ def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):
     status = fail(status, st.ERR_ITERATIONS, n_pass == 0 or n_pass > MAX_PASSES)
     status = fail(status, st.ERR_EXCLUSIONS,
                   max_excl > FDE_MAX_EXCLUSIONS or max_excl > m - 2)
-    return fail(status, st.ERR_PFA, not (pfa > p.ZERO and pfa < p.t(1.0)))
+    return fail(status, st.ERR_PFA, not (pfa >= p.NORMAL_MIN and pfa < p.t(1.0)))
 
 
 def _fill(p: Prec, out, good, world, c6, stat, thr, excl):

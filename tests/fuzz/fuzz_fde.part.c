@@ -76,7 +76,7 @@ static int fz_expect_fde_args(unsigned passes, const T *sigma,
     if (e > AOA_FDE_MAX_EXCLUSIONS || (size_t)e > m - AOA_MIN_UAVS) {
         return AOA_ERR_EXCLUSIONS;
     }
-    if (!(pfa > (T)0.0 && pfa < (T)1.0)) return AOA_ERR_PFA;
+    if (!(pfa >= (sizeof(T) == sizeof(float) ? (T)FLT_MIN : (T)DBL_MIN) && pfa < (T)1.0)) return AOA_ERR_PFA;
     for (i = 0; i < m; ++i) {
         if (fz_expect_sigma(&sigma[2u * i]) != FZ_SOLVE) return AOA_ERR_SIGMA;
         if (psig != NULL && (!fz_finite(psig[i] * psig[i]) ||

@@ -323,7 +323,9 @@ TABLE = [
         ERR_EXCLUSIONS, _RAISES.format(name="AOA_ERR_EXCLUSIONS") +
         " (every case)", estimators=("fde",)),
     Row("fde_pfa",
-        "FDE `pfa` 0, 1, -0.1, 1.5, NaN or inf",
+        "FDE `pfa` 0, 1, -0.1, 1.5, NaN or inf, or below the smallest "
+        "normal number of the dtype (its half would round to 0; found by "
+        "the fuzzer)",
         ERR_PFA, _RAISES.format(name="AOA_ERR_PFA") + " (every case)",
         estimators=("fde",)),
     Row("fde_passes",
@@ -1005,7 +1007,9 @@ def _(est, dt):
     p2, a2, e2 = pair(dt, *good(dt))
     return [Case(p2, a2, e2, {"sigma": 1e-3, "pfa": v}, bad=None,
                  what=f"pfa = {v}")
-            for v in (0.0, 1.0, -0.1, 1.5, np.nan, np.inf)]
+            for v in (0.0, 1.0, -0.1, 1.5, np.nan, np.inf,
+                      float(np.finfo(dt).smallest_subnormal),
+                      float(np.nextafter(np.finfo(dt).tiny, 0, dtype=dt)))]
 
 
 @case("fde_passes")
