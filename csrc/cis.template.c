@@ -21,57 +21,67 @@
 #include "planes.template.c"
 #include "state.template.c"
 
-/* Signed unit step as T: +1, -1, or 0 at exactly 0 (the paper's e/|e|,
- * which is undefined at 0; 0 drops that plane from the sum). */
-static T SFX(sign)(T e)
+/*
+ * One pass of CIS over the UAVs at u: the sum of |a.u - b| over the 2m
+ * planes (returned) and g = sum a sign(a.u - b) (the paper's e/|e|, 0 at
+ * exactly 0: that plane drops out).  sign(e) is not formed as a float:
+ * e > 0 adds a and e to g and the sum, e < 0 subtracts them, and e = 0
+ * skips the plane.  That is bit for bit g + a sign(e) and sum + |e|: a
+ * multiply by +-1 is exact, x - y is x + (-y), and adding +-0 changes
+ * nothing because neither accumulator can hold -0 (they start at +0, and
+ * a rounded sum is -0 only when both terms are).  A NaN residual (an
+ * iterate beyond the type's range) takes the subtracting branch, so the
+ * sum turns NaN as sum + |e| would, and the result fails its finite check.
+ * The plane data are read through running pointers, the sums stay in
+ * locals: this loop is most of CIS's cost.
+ */
+/* One plane's share of a pass: residual e, normal n (k = 2 or 3
+ * components) into sum and g0 .. g2 (locals of the caller: inlined). */
+static AOA_ALWAYS_INLINE void SFX(cis_plane)(T e, const T *n, int k, T *sum,
+                                             T *g0, T *g1, T *g2)
 {
-    return (T)(e > LIT(0.0)) - (T)(e < LIT(0.0));
+    if (e > LIT(0.0)) {
+        *sum = *sum + e;
+        *g0 = *g0 + n[0];
+        *g1 = *g1 + n[1];
+        if (k == 3) *g2 = *g2 + n[2];
+    } else if (!(e >= LIT(0.0))) {
+        *sum = *sum - e;
+        *g0 = *g0 - n[0];
+        *g1 = *g1 - n[1];
+        if (k == 3) *g2 = *g2 - n[2];
+    }
 }
 
-/* One CIS step: r = mean |a.u - b| over the 2m planes, and
- * u <- N^-1 (rhs + r * sum a sign(a.u - b)). */
-static void SFX(cis_step)(const STATE *s, const T inv[6], T u[3])
+static T SFX(cis_pass)(const STATE *s, const T u[3], T g[3])
 {
-    T sum = LIT(0.0), g[3] = {LIT(0.0), LIT(0.0), LIT(0.0)}, r, v[3];
-    size_t i;
-    for (i = 0; i < s->m; ++i) {
-        const T *a = s->az_n[i];
-        const T *e = s->el_n[i];
-        T ea, ee, sa, se;
-        SFX(residuals)(s, i, u, &ea, &ee);
-        sa = SFX(sign)(ea);
-        se = SFX(sign)(ee);
-        sum = sum + SFX(absval)(ea);
-        g[0] = g[0] + a[0] * sa;
-        g[1] = g[1] + a[1] * sa;
-        sum = sum + SFX(absval)(ee);
-        g[0] = g[0] + e[0] * se;
-        g[1] = g[1] + e[1] * se;
-        g[2] = g[2] + e[2] * se;
+    const T u0 = u[0], u1 = u[1], u2 = u[2];
+    const T(*an)[2] = s->az_n, (*en)[3] = s->el_n;
+    const T *ab = s->az_b, *eb = s->el_b, *end = s->az_b + s->m;
+    T sum = LIT(0.0), g0 = LIT(0.0), g1 = LIT(0.0), g2 = LIT(0.0);
+    for (; ab != end; ++ab, ++eb, ++an, ++en) {
+        const T *a = *an, *e = *en;
+        SFX(cis_plane)((a[0] * u0 + a[1] * u1) - *ab, a, 2, &sum, &g0, &g1,
+                       &g2);
+        SFX(cis_plane)(((e[0] * u0 + e[1] * u1) + e[2] * u2) - *eb, e, 3,
+                       &sum, &g0, &g1, &g2);
     }
-    r = sum / (T)(2u * s->m);
+    g[0] = g0;
+    g[1] = g1;
+    g[2] = g2;
+    return sum;
+}
+
+/* One CIS step from the pass's sums: r = sum / 2m, u <- N^-1 (rhs + r g). */
+static void SFX(cis_update)(const STATE *s, const T inv[6], T sum,
+                            const T g[3], T u[3])
+{
+    const T r = sum / (T)(2u * s->m);
+    T v[3];
     v[0] = s->rhs[0] + r * g[0];
     v[1] = s->rhs[1] + r * g[1];
     v[2] = s->rhs[2] + r * g[2];
     SFX(symv)(inv, v, u);
-}
-
-/* Squared distance from UAV i to u (relative coordinates). */
-static T SFX(dist2)(const STATE *s, size_t i, const T u[3])
-{
-    const T dx = u[0] - s->rel[i][0];
-    const T dy = u[1] - s->rel[i][1];
-    const T dz = u[2] - s->rel[i][2];
-    return (dx * dx + dy * dy) + dz * dz;
-}
-
-/* sum_j |a_j . u - b_j| over UAV i's two planes, added to *sum. */
-static void SFX(abs_residuals)(const STATE *s, size_t i, const T u[3], T *sum)
-{
-    T ea, ee;
-    SFX(residuals)(s, i, u, &ea, &ee);
-    *sum = *sum + SFX(absval)(ea);
-    *sum = *sum + SFX(absval)(ee);
 }
 
 /*
@@ -89,17 +99,24 @@ static void SFX(abs_residuals)(const STATE *s, size_t i, const T u[3], T *sum)
  * equal distances, which biases a moment estimate (docs/NOISE.md).
  */
 static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
-                                  const T v[3], CIS_RESULT *out)
+                                  const T v[3], T sv, CIS_RESULT *out)
 {
-    T su = LIT(0.0), sv = LIT(0.0), d1 = LIT(0.0), d2 = LIT(0.0);
+    const T u0 = u[0], u1 = u[1], u2 = u[2], v0 = v[0], v1 = v[1], v2 = v[2];
+    T su = LIT(0.0), d1 = LIT(0.0), d2 = LIT(0.0);
     T q, twom;
     size_t i;
     for (i = 0; i < s->m; ++i) {
-        const T c = SFX(absval)(s->el_n[i][2]); /* |cos el| */
-        SFX(abs_residuals)(s, i, u, &su);
-        SFX(abs_residuals)(s, i, v, &sv);
-        d2 = d2 + SFX(dist2)(s, i, u) * (c * c + LIT(1.0));
-        d1 = d1 + SQRT(SFX(dist2)(s, i, v)) * (c + LIT(1.0));
+        const T *a = s->az_n[i], *e = s->el_n[i], *r = s->rel[i];
+        const T c = SFX(absval)(e[2]); /* |cos el| */
+        const T ea = (a[0] * u0 + a[1] * u1) - s->az_b[i];
+        const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - s->el_b[i];
+        const T ux = u0 - r[0], uy = u1 - r[1], uz = u2 - r[2];
+        const T vx = v0 - r[0], vy = v1 - r[1], vz = v2 - r[2];
+        /* su + |e|, as in cis_pass (su is never -0) */
+        su = ea > LIT(0.0) ? su + ea : su - ea;
+        su = ee > LIT(0.0) ? su + ee : su - ee;
+        d2 = d2 + ((ux * ux + uy * uy) + uz * uz) * (c * c + LIT(1.0));
+        d1 = d1 + SQRT((vx * vx + vy * vy) + vz * vz) * (c + LIT(1.0));
     }
     twom = (T)(2u * s->m);
     out->radius = su / twom;
@@ -137,7 +154,7 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
                                  unsigned iterations, const T init[3],
                                  CIS_RESULT *out)
 {
-    T inv[6], u[3], ls[3];
+    T inv[6], u[3], ls[3], g[3], sv;
     unsigned k;
     aoa_status ranges;
     if (st == AOA_OK && (s == NULL || out == NULL)) {
@@ -162,10 +179,20 @@ static aoa_status SFX(cis_solve)(aoa_status st, const STATE *s,
     for (k = 0; k < 3u; ++k) {
         u[k] = init != NULL ? init[k] - s->origin[k] : ls[k];
     }
+    /* S_v, the finish's residual sum at the MSD-LS point: the first pass's
+     * sum when it starts there, else a pass of its own. */
+    sv = LIT(0.0);
     for (k = 0; k < iterations; ++k) {
-        SFX(cis_step)(s, inv, u);
+        const T sum = SFX(cis_pass)(s, u, g);
+        if (k == 0u) {
+            sv = sum;
+        }
+        SFX(cis_update)(s, inv, sum, g, u);
     }
-    ranges = SFX(cis_finish)(s, u, ls, out);
+    if (init != NULL || iterations == 0u) {
+        sv = SFX(cis_pass)(s, ls, g);
+    }
+    ranges = SFX(cis_finish)(s, u, ls, sv, out);
     st = SFX(to_world)(s->origin, u, out->position);
     if (st == AOA_OK) {
         st = ranges;
