@@ -102,21 +102,23 @@ static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
                                   const T v[3], T sv, CIS_RESULT *out)
 {
     const T u0 = u[0], u1 = u[1], u2 = u[2], v0 = v[0], v1 = v[1], v2 = v[2];
+    const T(*an)[2] = s->az_n, (*en)[3] = s->el_n, (*rl)[3] = s->rel;
+    const T *ab = s->az_b, *eb = s->el_b, *end = s->az_b + s->m;
     T su = LIT(0.0), d1 = LIT(0.0), d2 = LIT(0.0);
     T q, twom;
-    size_t i;
-    for (i = 0; i < s->m; ++i) {
-        const T *a = s->az_n[i], *e = s->el_n[i], *r = s->rel[i];
-        const T c = SFX(absval)(e[2]); /* |cos el| */
-        const T ea = (a[0] * u0 + a[1] * u1) - s->az_b[i];
-        const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - s->el_b[i];
+    for (; ab != end; ++ab, ++eb, ++an, ++en, ++rl) {
+        const T *a = *an, *e = *en, *r = *rl;
+        const T ea = (a[0] * u0 + a[1] * u1) - *ab;
+        const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - *eb;
         const T ux = u0 - r[0], uy = u1 - r[1], uz = u2 - r[2];
         const T vx = v0 - r[0], vy = v1 - r[1], vz = v2 - r[2];
-        /* su + |e|, as in cis_pass (su is never -0) */
+        /* su + |e| as in cis_pass (su is never -0); |cos el|^2 is
+         * e[2]^2, the same bits */
         su = ea > LIT(0.0) ? su + ea : su - ea;
         su = ee > LIT(0.0) ? su + ee : su - ee;
-        d2 = d2 + ((ux * ux + uy * uy) + uz * uz) * (c * c + LIT(1.0));
-        d1 = d1 + SQRT((vx * vx + vy * vy) + vz * vz) * (c + LIT(1.0));
+        d2 = d2 + ((ux * ux + uy * uy) + uz * uz) * (e[2] * e[2] + LIT(1.0));
+        d1 = d1 + SQRT((vx * vx + vy * vy) + vz * vz) *
+                      (SFX(absval)(e[2]) + LIT(1.0));
     }
     twom = (T)(2u * s->m);
     out->radius = su / twom;
