@@ -97,6 +97,8 @@ static void SFX(cis_update)(const STATE *s, const T inv[6], T sum,
  * the last factor for the three coordinates fitted to the same planes.
  * The least-squares point is used because CIS pulls the residuals toward
  * equal distances, which biases a moment estimate (docs/NOISE.md).
+ * S_v comes in as sv (a cis_pass sum at v: the first iteration's when it
+ * starts there, the same bits as summing it here).
  */
 static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
                                   const T v[3], T sv, CIS_RESULT *out)

@@ -48,7 +48,7 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
 
 def _cis_step(p: Prec, s: Planes, inv, rhs, u):
-    """One fixed-point step (C cis_step)."""
+    """One fixed-point step (C cis_pass + cis_update)."""
     ea, ee = residuals(s, u)  # (M, N)
     sa = sign(p, ea)
     se = sign(p, ee)
@@ -72,7 +72,8 @@ def _abs_residuals(s: Planes, u):
 
 
 def _cis_finish(p: Prec, s: Planes, u, v):
-    """Radius and noise estimates (C cis_finish)."""
+    """Radius and noise estimates (C cis_finish; S_v is summed here, C takes
+    it from the first pass: the same bits)."""
     c = absval(s.e2)  # |cos el|, (M, N)
     ua, ue = _abs_residuals(s, u)
     va, ve = _abs_residuals(s, v)
