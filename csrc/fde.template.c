@@ -4,7 +4,7 @@
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after
  * msd_wls.template.c, whose helpers (noise, plane_scales, weighted_normal,
- * weighted_rss, wls_iterate, scaled_cov, ...) it uses.  Needs T, SFX, LIT,
+ * wls_iterate, scaled_cov, ...) it uses.  Needs T, SFX, LIT,
  * LIT_X, SQRT, NAN_T, STATE, FDE_RESULT from the instantiating file
  * (LIT_X(dec, hex): a constant not exact in float, its double form from
  * the hex so that -fsingle-precision-constant cannot shorten it).  Defines
@@ -136,10 +136,8 @@ static T SFX(fde_threshold)(T k, T z, T z1)
 typedef struct {
     T u[3];   /* estimate (relative to the origin) */
     T uw[3];  /* the point its weights came from */
-    T nw[6];  /* weighted normal matrix, its inverse, its rhs, its scale */
-    T iw[6];
-    T rw[3];
-    T rho2;
+    SFX(wfit) w; /* the weighted sums at uw (normal matrix, g, scale) */
+    T iw[6];  /* the normal matrix's inverse */
     T stat;   /* sum_j e_j^2 / q_j at u */
 } SFX(fde_fit);
 
@@ -148,12 +146,11 @@ typedef struct {
 static aoa_status SFX(fde_refit)(const STATE *s, unsigned passes,
                                  const SFX(noise) *nz, SFX(fde_fit) *f)
 {
-    aoa_status st = SFX(wls_iterate)(s, passes, nz, f->u, f->uw, f->nw,
-                                     f->iw, f->rw, &f->rho2);
+    aoa_status st = SFX(wls_iterate)(s, passes, nz, f->u, f->uw, &f->w,
+                                     f->iw, &f->stat);
     if (st != AOA_OK) {
         return st;
     }
-    f->stat = SFX(weighted_rss)(s, f->uw, f->u, nz);
     return SFX(finite)(f->stat) ? AOA_OK : AOA_ERR_OVERFLOW;
 }
 
@@ -172,13 +169,14 @@ static int SFX(fde_reduction)(const STATE *s, const SFX(noise) *nz,
     const T a[3] = {s->az_n[i][0], s->az_n[i][1], LIT(0.0)};
     T ia[3], ie[3], qa = LIT(1.0), qe = LIT(1.0), ea, ee, haa, hae, hee, s00,
       s11, det;
-    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe); /* ok: fitted */
+    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe, NULL,
+                            NULL); /* ok: fitted */
     SFX(residuals)(s, i, f->u, &ea, &ee);
     SFX(symv)(f->iw, a, ia);
     SFX(symv)(f->iw, s->el_n[i], ie);
-    haa = f->rho2 * SFX(dot3)(a, ia);
-    hae = f->rho2 * SFX(dot3)(a, ie);
-    hee = f->rho2 * SFX(dot3)(s->el_n[i], ie);
+    haa = f->w.rho2 * SFX(dot3)(a, ia);
+    hae = f->w.rho2 * SFX(dot3)(a, ie);
+    hee = f->w.rho2 * SFX(dot3)(s->el_n[i], ie);
     s00 = qa - haa;
     s11 = qe - hee;
     det = s00 * s11 - hae * hae;
@@ -190,19 +188,21 @@ static int SFX(fde_reduction)(const STATE *s, const SFX(noise) *nz,
     return SFX(finite)(*red);
 }
 
-/* Subtract UAV i's two planes (weights from f->uw) from the normal
- * equations: the exact reverse of add_planes, term for term. */
+/* Subtract UAV i's two planes (weights and residuals from f->uw) from
+ * the fit's normal matrix and g: the exact reverse of add_planes, term
+ * for term. */
 static void SFX(fde_downdate)(const STATE *s, const SFX(noise) *nz,
                               const SFX(fde_fit) *f, size_t i, T nrm[6],
                               T rhs[3])
 {
-    T qa = LIT(1.0), qe = LIT(1.0), la[2], le[3];
+    T qa = LIT(1.0), qe = LIT(1.0), ea = LIT(0.0), ee = LIT(0.0), la[2],
+      le[3];
     const T *a = s->az_n[i], *e = s->el_n[i];
     int k;
-    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe);
-    SFX(scale_normals)(s, i, f->rho2 / qa, f->rho2 / qe, la, le);
-    for (k = 0; k < 6; ++k) nrm[k] = f->nw[k];
-    for (k = 0; k < 3; ++k) rhs[k] = f->rw[k];
+    (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe, &ea, &ee);
+    SFX(scale_normals)(s, i, f->w.rho2 / qa, f->w.rho2 / qe, la, le);
+    for (k = 0; k < 6; ++k) nrm[k] = f->w.nw[k];
+    for (k = 0; k < 3; ++k) rhs[k] = f->w.g[k];
     nrm[0] = nrm[0] - la[0] * a[0];
     nrm[1] = nrm[1] - la[0] * a[1];
     nrm[3] = nrm[3] - la[1] * a[1];
@@ -212,11 +212,11 @@ static void SFX(fde_downdate)(const STATE *s, const SFX(noise) *nz,
     nrm[3] = nrm[3] - le[1] * e[1];
     nrm[4] = nrm[4] - le[1] * e[2];
     nrm[5] = nrm[5] - le[2] * e[2];
-    rhs[0] = rhs[0] - la[0] * s->az_b[i];
-    rhs[1] = rhs[1] - la[1] * s->az_b[i];
-    rhs[0] = rhs[0] - le[0] * s->el_b[i];
-    rhs[1] = rhs[1] - le[1] * s->el_b[i];
-    rhs[2] = rhs[2] - le[2] * s->el_b[i];
+    rhs[0] = rhs[0] - la[0] * ea;
+    rhs[1] = rhs[1] - la[1] * ea;
+    rhs[0] = rhs[0] - le[0] * ee;
+    rhs[1] = rhs[1] - le[1] * ee;
+    rhs[2] = rhs[2] - le[2] * ee;
 }
 
 /*
@@ -228,8 +228,9 @@ static void SFX(fde_downdate)(const STATE *s, const SFX(noise) *nz,
 static aoa_status SFX(fde_exclude)(const STATE *s, const SFX(noise) *nz,
                                    SFX(fde_fit) *f, FDE_RESULT *out)
 {
-    T best_red = LIT(0.0), red, nrm[6], rhs[3], inv[6];
+    T best_red = LIT(0.0), red, nrm[6], rhs[3], inv[6], d[3];
     size_t i, best = s->m;
+    int k;
     for (i = 0; i < s->m; ++i) {
         if (out->excluded[i] != 0u || !SFX(fde_reduction)(s, nz, f, i, &red) ||
             !(best == s->m || red > best_red)) {
@@ -250,7 +251,8 @@ static aoa_status SFX(fde_exclude)(const STATE *s, const SFX(noise) *nz,
     (void)SFX(invert)(nrm, inv);
     out->excluded[best] = 1u;
     out->n_excluded = out->n_excluded + 1u;
-    SFX(symv)(inv, rhs, f->u);
+    SFX(symv)(inv, rhs, d); /* the downdated solution: uw - N^-1 g */
+    for (k = 0; k < 3; ++k) f->u[k] = f->uw[k] - d[k];
     return AOA_OK;
 }
 
@@ -304,7 +306,7 @@ static aoa_status SFX(fde_run)(const STATE *s, unsigned passes,
         }
     }
     if (st == AOA_OK) {
-        st = SFX(scaled_cov)(f.rho2, f.iw, out->covariance);
+        st = SFX(scaled_cov)(f.w.rho2, f.iw, out->covariance);
     }
     if (st == AOA_OK) {
         /* A Kalman filter must receive a covariance it can factor. */

@@ -59,13 +59,15 @@ static AOA_ALWAYS_INLINE int SFX(skipped)(const SFX(noise) *nz, size_t i)
  * term is not added, not even as 0, without position sigmas).
  * AOA_ERR_DEGENERATE when u is on the UAV (d^2 = 0, or squares below the
  * type's range): its weight would be infinite; AOA_ERR_OVERFLOW when d^2
- * is beyond the type.
+ * is beyond the type.  With ea not NULL also the plane residuals at u,
+ * ea = a . (u - rel), ee = e . (u - rel) (the residual a . u - b with b =
+ * a . rel, formed from the differences the ranges use).
  * (inline: called per UAV in every pass; out of line it costs ~35 Cortex-M4
  * instructions a call.) */
 static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
                                            const T u[3],
                                            const SFX(noise) *nz, T *qa,
-                                           T *qe)
+                                           T *qe, T *ea, T *ee)
 {
     const T dx = u[0] - s->rel[i][0];
     const T dy = u[1] - s->rel[i][1];
@@ -94,6 +96,11 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
         *qa = *qa + p2;
         *qe = *qe + p2;
     }
+    if (ea != NULL) { /* a . (u - rel): no large b to cancel */
+        const T *a = s->az_n[i], *e = s->el_n[i];
+        *ea = a[0] * dx + a[1] * dy;
+        *ee = (e[0] * dx + e[1] * dy) + e[2] * dz;
+    }
     return AOA_OK;
 }
 
@@ -101,7 +108,8 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
  * The one accumulation of a UAV's two planes into weighted normal
  * equations:  N += la a^T + le e^T,  rhs += la ab + le eb,
  * where la = w_a a and le = w_e e are the normals already multiplied by
- * their planes' weights.  Azimuth plane, then elevation plane.  N is
+ * their planes' weights (MSD-WLS passes the residuals at its weighting
+ * point as ab, eb: rhs is then its g).  Azimuth plane, then elevation plane.  N is
  * stored as its upper triangle: xx xy xz yy yz zz.  The azimuth normal has
  * no z component, so its zero terms are not added.  rhs may be NULL (a
  * normal matrix alone, as the P = 0 sandwich needs); the rhs sums are
@@ -157,83 +165,115 @@ static AOA_ALWAYS_INLINE size_t SFX(first_in)(const STATE *s, const SFX(noise) *
 }
 
 /*
- * Weighted normal equations with weights from point u:
- *   N_w = sum_j w_j a_j a_j^T,  r_w = sum_j w_j a_j b_j,  w_j = rho2 / q_j,
- * where rho2 = qe of the first UAV in the fit keeps N_w of order m whatever
- * the scene's scale (the covariance is rescaled by rho2 at the end).
+ * The weighted fit at a point u, with weights w_j = rho2 / q_j from u and
+ * the plane residuals e_j = e_j(u) at u itself:
+ *   N_w = sum_j w_j a_j a_j^T (upper triangle),  g = sum_j w_j a_j e_j,
+ *   ss = sum_j w_j e_j^2,
+ * where rho2 = qe of the first UAV in the fit keeps N_w of order m
+ * whatever the scene's scale (the covariance is rescaled by rho2 at the
+ * end).  The weighted solution is x = u - N_w^-1 g and, the residuals
+ * being linear in x, its weighted residual sum is ss - g . N_w^-1 g
+ * (wls_step): one pass over the UAVs gives both, and the sums are small
+ * residuals around u, not ranges b_j whose rounding would dominate.
  */
+typedef struct {
+    T nw[6];
+    T g[3];
+    T ss;
+    T rho2;
+} SFX(wfit);
+
+/* The sums of the weighted fit at u into *out (written only on success).
+ * (The sums are locals, kept in registers through the loop.) */
 static AOA_ALWAYS_INLINE aoa_status SFX(weighted_normal)(const STATE *s, const T u[3],
-                                       const SFX(noise) *nz, T *rho2,
-                                       T nrm[6], T rhs[3])
+                                       const SFX(noise) *nz, SFX(wfit) *out)
 {
+    SFX(wfit) w;
     size_t i;
     int k;
-    T qa, qe;
+    T qa, qe, ea, ee;
     aoa_status st;
-    for (k = 0; k < 6; ++k) nrm[k] = LIT(0.0);
-    for (k = 0; k < 3; ++k) rhs[k] = LIT(0.0);
-    st = SFX(plane_scales)(s, SFX(first_in)(s, nz), u, nz, &qa, &qe);
+    for (k = 0; k < 6; ++k) w.nw[k] = LIT(0.0);
+    for (k = 0; k < 3; ++k) w.g[k] = LIT(0.0);
+    w.ss = LIT(0.0);
+    st = SFX(plane_scales)(s, SFX(first_in)(s, nz), u, nz, &qa, &qe, NULL,
+                           NULL);
     if (st != AOA_OK) {
         return st;
     }
-    *rho2 = qe;
+    w.rho2 = qe;
     for (i = 0; i < s->m; ++i) {
-        T la[2], le[3];
+        T la[2], le[3], wa, we;
         if (SFX(skipped)(nz, i)) {
             continue;
         }
-        st = SFX(plane_scales)(s, i, u, nz, &qa, &qe);
+        st = SFX(plane_scales)(s, i, u, nz, &qa, &qe, &ea, &ee);
         if (st != AOA_OK) {
             return st;
         }
-        SFX(scale_normals)(s, i, *rho2 / qa, *rho2 / qe, la, le);
-        SFX(add_planes)(nrm, rhs, la, s->az_n[i], s->az_b[i], le, s->el_n[i],
-                        s->el_b[i]);
+        wa = w.rho2 / qa;
+        we = w.rho2 / qe;
+        SFX(scale_normals)(s, i, wa, we, la, le);
+        SFX(add_planes)(w.nw, w.g, la, s->az_n[i], ea, le, s->el_n[i], ee);
+        w.ss = w.ss + (wa * ea) * ea;
+        w.ss = w.ss + (we * ee) * ee;
     }
+    *out = w;
     return AOA_OK;
 }
 
-/* sum_j e_j^2 / q_j: residuals at x, scales from the weighting point u. */
-static AOA_ALWAYS_INLINE T SFX(weighted_rss)(const STATE *s, const T u[3], const T x[3],
-                           const SFX(noise) *nz)
+/*
+ * The weighted solution of the fit w at uw (iw = N_w^-1): x = uw - iw g
+ * when x is not NULL (x may be uw), and its weighted residual sum
+ * sum_j e_j(x)^2 / q_j = (ss - g . iw g) / rho2, returned.  The
+ * difference is floored at ss times the unit roundoff, the rounding error
+ * of the difference itself: an exact fit (noise-free bearings) then gives
+ * the rounding level, never a negative sum (NaN passes through).
+ */
+static AOA_ALWAYS_INLINE T SFX(wls_step)(const T iw[6], const SFX(wfit) *w,
+                                         const T uw[3], T x[3])
 {
-    T sum = LIT(0.0), qa = LIT(1.0), qe = LIT(1.0);
-    size_t i;
-    for (i = 0; i < s->m; ++i) {
-        T ea, ee;
-        if (SFX(skipped)(nz, i)) {
-            continue;
-        }
-        SFX(residuals)(s, i, x, &ea, &ee);
-        (void)SFX(plane_scales)(s, i, u, nz, &qa, &qe); /* ok here */
-        sum = sum + (ea * ea) / qa;
-        sum = sum + (ee * ee) / qe;
+    T d[3], r, lo;
+    int k;
+    SFX(symv)(iw, w->g, d);
+    if (x != NULL) {
+        for (k = 0; k < 3; ++k) x[k] = uw[k] - d[k];
     }
-    return sum;
+    r = w->ss - ((d[0] * w->g[0] + d[1] * w->g[1]) + d[2] * w->g[2]);
+    /* the unit roundoff of T (2^-24 float, 2^-53 double) */
+    lo = w->ss * (sizeof(T) == sizeof(float) ? LIT(0x1p-24) : LIT(0x1p-53));
+    if (r < lo) {
+        r = lo;
+    }
+    return r / w->rho2;
 }
 
 /* Element (r, c) of a symmetric 3x3 stored as 6 is s6[SYM9[3 r + c]]. */
 static const unsigned char SFX(sym9)[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
 
 /*
- * P = 0 keeps the MSD-LS position, whose covariance is not N^-1 but the
+ * P = 0 keeps the MSD-LS position, whose covariance is not N_w^-1 but the
  * sandwich N^-1 (sum_j (q_j / rho2) a_j a_j^T) N^-1: unweighted normal
  * equations, planes of unequal error.  Written to cov6 (upper triangle),
- * still to be scaled like the weighted case.
+ * still to be scaled like the weighted case.  inv: scratch, MSD-LS's
+ * inverse is formed there again (it inverted at the start: the same bits;
+ * not kept through the passes, whose stack is the firmware's worst case).
  */
-static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s, const T inv[6],
+static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s,
                                    const T u[3], const SFX(noise) *nz,
-                                   T rho2, T cov6[6])
+                                   T rho2, T inv[6], T cov6[6])
 {
     T mq[6] = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0)};
     const unsigned char *x = SFX(sym9);
-    T t[9];
+    T t[3];
     T qa, qe;
     size_t i;
     int r, c;
+    (void)SFX(ls_inverse)(s->m, s->dd, inv);
     for (i = 0; i < s->m; ++i) {
         T la[2], le[3];
-        const aoa_status st = SFX(plane_scales)(s, i, u, nz, &qa, &qe);
+        const aoa_status st =
+            SFX(plane_scales)(s, i, u, nz, &qa, &qe, NULL, NULL);
         if (st != AOA_OK) {
             return st;
         }
@@ -241,20 +281,18 @@ static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s, const T inv
         SFX(add_planes)(mq, NULL, la, s->az_n[i], LIT(0.0), le, s->el_n[i],
                         LIT(0.0));
     }
-    /* Full 3x3 products through the index table (no unpacked copies: the
-     * stack of this path is what the firmware's worst case is made of). */
-    for (r = 0; r < 3; ++r) { /* t = inv * mq */
+    /* Full 3x3 products through the index table, one row of t = inv mq
+     * at a time (no unpacked copies: little stack). */
+    for (r = 0; r < 3; ++r) {
         for (c = 0; c < 3; ++c) {
-            t[3 * r + c] = (inv[x[3 * r]] * mq[x[c]] +
-                            inv[x[3 * r + 1]] * mq[x[3 + c]]) +
-                           inv[x[3 * r + 2]] * mq[x[6 + c]];
+            t[c] = (inv[x[3 * r]] * mq[x[c]] +
+                    inv[x[3 * r + 1]] * mq[x[3 + c]]) +
+                   inv[x[3 * r + 2]] * mq[x[6 + c]];
         }
-    }
-    for (r = 0; r < 3; ++r) { /* cov = t * inv, upper triangle */
-        for (c = r; c < 3; ++c) {
+        for (c = r; c < 3; ++c) { /* cov = t inv, upper triangle */
             cov6[r == 0 ? c : (r == 1 ? 2 + c : 5)] =
-                (t[3 * r] * inv[x[c]] + t[3 * r + 1] * inv[x[3 + c]]) +
-                t[3 * r + 2] * inv[x[6 + c]];
+                (t[0] * inv[x[c]] + t[1] * inv[x[3 + c]]) +
+                t[2] * inv[x[6 + c]];
         }
     }
     return AOA_OK;
@@ -373,14 +411,17 @@ static aoa_status SFX(uav_noise)(size_t m, const T sigma[][2],
 
 /*
  * P reweighting passes from the start point u (relative; replaced by the
- * estimate): each pass builds the weighted normal equations at u (kept in
- * uw), inverts them (nw -> iw) and, for the first P, solves (u).  P = 0
- * builds once and keeps u.  The last pass's matrix is left in nw, its rhs
- * in rw, its scale in rho2.
+ * estimate): each pass builds the weighted fit at u (kept in uw, which
+ * may be u itself when the caller needs no copy), inverts
+ * it (w->nw -> iw) and, for the first P, steps to its solution (u).
+ * P = 0 builds once and keeps u.  The last pass's fit is left in *w, the
+ * weighted residual sum at its solution in *rss (for P = 0 the solution
+ * is not u: the weighted step is taken only for this, since residuals at
+ * the unweighted point would overstate sigma^2).
  */
 static AOA_ALWAYS_INLINE aoa_status SFX(wls_iterate)(const STATE *s, unsigned passes,
                                    const SFX(noise) *nz, T u[3], T uw[3],
-                                   T nw[6], T iw[6], T rw[3], T *rho2)
+                                   SFX(wfit) *w, T iw[6], T *rss)
 {
     const unsigned builds = passes > 0u ? passes : 1u;
     unsigned p;
@@ -388,21 +429,19 @@ static AOA_ALWAYS_INLINE aoa_status SFX(wls_iterate)(const STATE *s, unsigned pa
     aoa_status st;
     for (p = 0; p < builds; ++p) {
         for (k = 0; k < 3; ++k) uw[k] = u[k];
-        st = SFX(weighted_normal)(s, uw, nz, rho2, nw, rw);
+        st = SFX(weighted_normal)(s, uw, nz, w);
         if (st == AOA_OK) {
-            st = SFX(invert)(nw, iw);
+            st = SFX(invert)(w->nw, iw);
         }
         if (st != AOA_OK) {
             return st;
         }
-        if (p < passes) {
-            SFX(symv)(iw, rw, u);
-        }
+        *rss = SFX(wls_step)(iw, w, uw, p < passes ? u : NULL);
     }
     return AOA_OK;
 }
 
-/* cov6 = f * iw, each finite (else AOA_ERR_OVERFLOW). */
+/* cov6 = f * iw, each finite (else AOA_ERR_OVERFLOW); iw may be cov6. */
 static aoa_status SFX(scaled_cov)(T f, const T iw[6], T cov6[6])
 {
     int k;
@@ -419,35 +458,32 @@ static aoa_status SFX(scaled_cov)(T f, const T iw[6], T cov6[6])
 static AOA_ALWAYS_INLINE aoa_status SFX(wls_run)(const STATE *s, unsigned passes, int known,
                                const SFX(noise) *nz, WLS_RESULT *out)
 {
-    T inv[6], u[3], uw[3], ur[3], nw[6], rw[3], iw[6], rho2 = LIT(1.0), s2,
-        f;
-    int k;
-    aoa_status st = SFX(ls_inverse)(s->m, s->dd, inv);
+    SFX(wfit) w;
+    T u[3], iw[6], rss = LIT(0.0), s2, f;
+    aoa_status st;
+    /* MSD-LS, the first weighting point (its normal matrix and inverse in
+     * w.nw and iw until the first pass overwrites them: less stack) */
+    SFX(ls_normal)(s->m, s->dd, w.nw);
+    st = SFX(invert)(w.nw, iw);
     if (st != AOA_OK) {
         return st;
     }
-    SFX(symv)(inv, s->rhs, u); /* MSD-LS: the first weighting point */
-    st = SFX(wls_iterate)(s, passes, nz, u, uw, nw, iw, rw, &rho2);
+    SFX(symv)(iw, s->rhs, u);
+    /* u is its own weighting point: the step replaces it in place, and at
+     * P = 0, where the sandwich needs the weighting point, it stays. */
+    st = SFX(wls_iterate)(s, passes, nz, u, u, &w, iw, &rss);
+    if (st == AOA_OK && passes == 0u) {
+        /* the covariance of the MSD-LS point itself, unscaled, in place */
+        st = SFX(ls_sandwich)(s, u, nz, w.rho2, iw, out->covariance);
+    }
     if (st != AOA_OK) {
         return st;
     }
-    /* sigma^2 from the weighted residuals at the weighted solution: for
-     * P >= 1 that is u itself; for P = 0 the weighted step is solved only
-     * for this (u stays MSD-LS), since residuals at the unweighted point
-     * would overstate sigma^2. */
-    for (k = 0; k < 3; ++k) ur[k] = u[k];
-    if (passes == 0u) {
-        SFX(symv)(iw, rw, ur);
-        /* the covariance of the MSD-LS point itself */
-        st = SFX(ls_sandwich)(s, inv, uw, nz, rho2, iw);
-        if (st != AOA_OK) {
-            return st;
-        }
-    }
-    s2 = SFX(weighted_rss)(s, uw, ur, nz) / ((T)(2u * s->m) - LIT(3.0));
+    s2 = rss / ((T)(2u * s->m) - LIT(3.0));
     out->sigma2 = s2;
-    f = known ? rho2 : s2 * rho2;
-    st = SFX(scaled_cov)(f, iw, out->covariance);
+    f = known ? w.rho2 : s2 * w.rho2;
+    st = SFX(scaled_cov)(f, passes == 0u ? out->covariance : iw,
+                         out->covariance);
     if (st == AOA_OK && !SFX(finite)(s2)) {
         st = AOA_ERR_OVERFLOW;
     }

@@ -18,7 +18,7 @@ from .._fde_result import FDEResult, prepare_fde
 from ._planes import (Planes, fail, finish_status, input_status, invert,
                       masked, nan, residuals, sym_full, symv, to_world)
 from ._precision import MAX_PASSES, Prec, finite
-from ._wls import (Noise, _plane_scales, _weighted_rss, iterate, ls_start,
+from ._wls import (Noise, _plane_scales, _residuals_at, iterate, ls_start,
                    scaled_cov, uav_noise)
 
 FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
@@ -97,10 +97,10 @@ def _dot3(a, b):
 
 
 def _candidates(p: Prec, s: Planes, nz: Noise, f):
-    """C fde_reduction and fde_downdate for every UAV: (red, ok, inv, rhs),
-    (M, N) each (inv and rhs tuples of them).  ok: a candidate whose
+    """C fde_reduction and fde_downdate for every UAV: (red, ok, inv, g),
+    (M, N) each (inv and the downdated g tuples of them).  ok: a candidate whose
     reduction is valid and whose downdated matrix inverts."""
-    u, uw, nw, rw, iw, rho2 = f["u"], f["uw"], f["nw"], f["rw"], f["iw"], f["rho2"]
+    u, uw, nw, g, iw, rho2 = f["u"], f["uw"], f["nw"], f["g"], f["iw"], f["rho2"]
     zero = np.zeros_like(s.a0)
     a = (s.a0, s.a1, zero)
     e = (s.e0, s.e1, s.e2)
@@ -120,29 +120,30 @@ def _candidates(p: Prec, s: Planes, nz: Noise, f):
     n3 = (nw[3] - la1 * s.a1) - le1 * s.e1
     n4 = nw[4] - le1 * s.e2
     n5 = nw[5] - le2 * s.e2
-    r0 = (rw[0] - la0 * s.ab) - le0 * s.eb
-    r1 = (rw[1] - la1 * s.ab) - le1 * s.eb
-    r2 = rw[2] - le2 * s.eb
+    rea, ree = _residuals_at(s, uw)
+    r0 = (g[0] - la0 * rea) - le0 * ree
+    r1 = (g[1] - la1 * rea) - le1 * ree
+    r2 = g[2] - le2 * ree
     inv, inv_ok = invert(p, (n0, n1, n2, n3, n4, n5))
     return red, ok & inv_ok, inv, (r0, r1, r2)
 
 
 def _refit(p: Prec, s: Planes, status, u, n_pass, nz: Noise):
     """C fde_refit: (status, fit dict)."""
-    status, u, uw, nw, iw, rw, rho2 = iterate(p, s, status, u, n_pass, nz)
-    stat = _weighted_rss(p, s, uw, u, nz)
+    status, u, uw, nw, iw, g, rho2, stat = iterate(p, s, status, u, n_pass, nz)
     status = fail(status, st.ERR_OVERFLOW, ~finite(stat))
-    return status, dict(u=u, uw=uw, nw=nw, iw=iw, rw=rw, rho2=rho2, stat=stat)
+    return status, dict(u=u, uw=uw, nw=nw, iw=iw, g=g, rho2=rho2, stat=stat)
 
 
 def _exclude(p: Prec, s: Planes, nz: Noise, f, excluded):
     """C fde_exclude for every case: (best index, any candidate, new u)."""
-    red, ok, inv, rhs = _candidates(p, s, nz, f)
+    red, ok, inv, g = _candidates(p, s, nz, f)
     ok &= ~excluded
     best = np.argmax(np.where(ok, red, -np.inf), axis=0)
     cols = np.arange(best.shape[0])
-    u = symv(tuple(x[best, cols] for x in inv), tuple(x[best, cols] for x in rhs))
-    return best, ok.any(axis=0), u
+    d = symv(tuple(x[best, cols] for x in inv), tuple(x[best, cols] for x in g))
+    uw = f["uw"]
+    return best, ok.any(axis=0), (uw[0] - d[0], uw[1] - d[1], uw[2] - d[2])
 
 
 def _freeze(active, new, old):

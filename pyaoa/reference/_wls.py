@@ -14,7 +14,7 @@ from .._noise import prepare_noise
 from .._result import WLSResult
 from ._planes import (Planes, fail, finish_status, first_code, input_status,
                       invert, ls_normal_eq, masked, nan, plane_sums,
-                      residuals, sym_full, symv, to_world, uav_sums)
+                      sym_full, symv, to_world, uav_sums)
 from ._precision import MAX_PASSES, Prec, finite
 
 
@@ -67,25 +67,46 @@ def _first_in(nz: Noise):
     return np.argmax(c, axis=0)
 
 
+def _residuals_at(s: Planes, u):
+    """C plane_scales' residuals at u: ea = a . (u - rel), ee = e . (u -
+    rel), (M, N) each."""
+    dx = u[0] - s.r0
+    dy = u[1] - s.r1
+    dz = u[2] - s.r2
+    return s.a0 * dx + s.a1 * dy, (s.e0 * dx + s.e1 * dy) + s.e2 * dz
+
+
 def _weighted_normal(p: Prec, s: Planes, u, nz: Noise):
-    """C weighted_normal: (rho2, nrm6, rhs3, code)."""
+    """C weighted_normal: (rho2, nrm6, g3, ss, code): N_w, g = sum w a e(u)
+    and ss = sum w e(u)^2 with w = rho2 / q (C add_planes with the
+    residuals as b, then ss, per UAV azimuth plane first)."""
     qa, qe, code_i = _plane_scales(p, s, u, nz)
     # C returns at the first failing UAV (the first UAV in the fit is
     # checked first, for rho2, then all in order: the same first one).
     rho2 = (qe[0] if nz.skip is None
             else qe[_first_in(nz), np.arange(qe.shape[1])])
-    nrm, rhs = plane_sums(p, s, nz.keep(rho2 / qa), nz.keep(rho2 / qe))
-    return rho2, nrm, rhs, first_code(code_i)
+    wa, we = nz.keep(rho2 / qa), nz.keep(rho2 / qe)
+    ea, ee = (nz.keep(r) for r in _residuals_at(s, u))
+    la0, la1 = wa * s.a0, wa * s.a1
+    le0, le1, le2 = we * s.e0, we * s.e1, we * s.e2
+    az = [la0 * s.a0, la0 * s.a1, la1 * s.a1, la0 * ea, la1 * ea,
+          (wa * ea) * ea]  # an azimuth plane has no z
+    el = [le0 * s.e0, le0 * s.e1, le0 * s.e2, le1 * s.e1, le1 * s.e2,
+          le2 * s.e2, le0 * ee, le1 * ee, le2 * ee, (we * ee) * ee]
+    acc = uav_sums(p, az, el, [0, 1, 3, 6, 7, 9], list(range(10)))
+    return rho2, acc[:6], acc[6:9], acc[9], first_code(code_i)
 
 
-def _weighted_rss(p: Prec, s: Planes, u, x, nz: Noise):
-    """C weighted_rss: sum_j e_j^2 / q_j, residuals at x, scales from u."""
-    ea, ee = residuals(s, x)
-    qa, qe, _ = _plane_scales(p, s, u, nz)
-    ta = nz.keep((ea * ea) / qa)
-    te = nz.keep((ee * ee) / qe)
-    (total,) = uav_sums(p, [ta], [te])
-    return total
+def _step(p: Prec, iw, g, ss, rho2, uw):
+    """C wls_step: the weighted solution uw - iw g and its weighted
+    residual sum (ss - g . iw g) / rho2, floored at ss times the unit
+    roundoff."""
+    d = symv(iw, g)
+    x = (uw[0] - d[0], uw[1] - d[1], uw[2] - d[2])
+    r = ss - ((d[0] * g[0] + d[1] * g[1]) + d[2] * g[2])
+    lo = ss * p.t(2.0 ** -24 if p.t == np.float32 else 2.0 ** -53)
+    r = np.where(r < lo, lo, r)
+    return x, r / rho2
 
 
 def _ls_sandwich(p: Prec, s: Planes, inv, u, nz: Noise, rho2):
@@ -148,16 +169,18 @@ def _wls_variances(p: Prec, sigma):
 
 def iterate(p: Prec, s: Planes, status, u, n_pass: int, nz: Noise):
     """C wls_iterate: P passes from u (one build at P = 0).  Returns
-    (status, u, uw, nw, iw, rw, rho2)."""
+    (status, u, uw, nw, iw, g, rho2, rss): rss the weighted residual sum
+    at the last pass's weighted solution."""
     for k in range(max(n_pass, 1)):
         uw = u
-        rho2, nw, rw, code = _weighted_normal(p, s, uw, nz)
+        rho2, nw, g, ss, code = _weighted_normal(p, s, uw, nz)
         status = fail(status, code)
         iw, ok = invert(p, nw)
         status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
+        x, rss = _step(p, iw, g, ss, rho2, uw)
         if k < n_pass:
-            u = symv(iw, rw)
-    return status, u, uw, nw, iw, rw, rho2
+            u = x
+    return status, u, uw, nw, iw, g, rho2, rss
 
 
 def ls_start(p: Prec, s: Planes, status):
@@ -170,17 +193,15 @@ def ls_start(p: Prec, s: Planes, status):
 
 def _wls_passes(p: Prec, s: Planes, status, n_pass: int, nz: Noise):
     """The MSD-LS start, then P reweighting passes (one weighted build at
-    P = 0, for the sandwich covariance).  Returns (status, u, uw, ur, iw,
-    rho2): the estimate, the point the last weights came from, the point of
-    the residuals, the covariance's inverse matrix (unscaled)."""
+    P = 0, for the sandwich covariance).  Returns (status, u, iw, rho2,
+    rss): the estimate, the covariance's inverse matrix (unscaled), the
+    weighted residual sum at the weighted solution."""
     status, inv, u = ls_start(p, s, status)
-    status, u, uw, _, iw, rw, rho2 = iterate(p, s, status, u, n_pass, nz)
-    ur = u
+    status, u, uw, _, iw, _, rho2, rss = iterate(p, s, status, u, n_pass, nz)
     if n_pass == 0:
-        ur = symv(iw, rw)  # the weighted solution, for sigma^2 only
         iw, code = _ls_sandwich(p, s, inv, uw, nz, rho2)
         status = fail(status, code)
-    return status, u, uw, ur, iw, rho2
+    return status, u, iw, rho2, rss
 
 
 def scaled_cov(p: Prec, status, f, iw, also_ok=True):
@@ -198,8 +219,8 @@ def _wls_solve(p: Prec, s: Planes, status, n_pass: int, nz: Noise,
                given: bool):
     """aoa_solve_msd_wls after its argument checks: (status, (position,
     covariance upper triangle, sigma2))."""
-    status, u, uw, ur, iw, rho2 = _wls_passes(p, s, status, n_pass, nz)
-    s2 = _weighted_rss(p, s, uw, ur, nz) / (p.t(2 * s.m) - p.THREE)
+    status, u, iw, rho2, rss = _wls_passes(p, s, status, n_pass, nz)
+    s2 = rss / (p.t(2 * s.m) - p.THREE)
     f = rho2 if given else s2 * rho2
     status, c6 = scaled_cov(p, status, f, iw, finite(s2))
     out, ok = to_world(s, u)
