@@ -167,13 +167,19 @@ def stack_facts(link, present):
 # ---------------------------------------------------------- instructions --
 
 _CATEGORY = {
-    "aoa_sincos": "sincos", "make_uav": "checks+planes", "accumulate": "accumulate",
+    "aoa_sincos": "sincos",
+    **{b: "checks+planes" for b in ("sweep", "sweep_in", "sweep_dir", "make_bearing",
+                                    "make_bearing_dir", "store_planes", "fill_state",
+                                    "fill_state_in", "fill_state_dir")},
+    **{b: "accumulate" for b in ("sums_add", "sums_zero")},
     **{b: "solve 3x3" for b in ("invert", "symv", "to_world", "msd_core", "frob2", "nan3")},
-    **{b: "cis loops" for b in ("cis_solve", "cis_step", "cis_finish", "abs_residuals",
-                                "dist2", "sign")},
-    **{b: "wls passes" for b in ("wls_solve", "plane_scales", "weighted_normal",
-                                 "weighted_rss", "sym_full", "ls_sandwich", "wls_nan",
-                                 "wls_variances", "wls_run")},
+    **{b: "cis loops" for b in ("cis_solve", "cis_pass", "cis_plane", "cis_update",
+                                "cis_finish")},
+    **{b: "wls passes" for b in ("wls_solve", "wls_iterate", "wls_step", "wls_run",
+                                 "plane_scales", "scale_normals", "weighted_normal",
+                                 "ls_sandwich", "wls_variances", "wls_checks")},
+    **{b: "fde" for b in ("fde_solve", "fde_run", "fde_refit", "fde_downdate",
+                          "fde_exclude", "fde_reduction", "fde_threshold", "fde_tail")},
 }
 
 

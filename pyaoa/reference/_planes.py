@@ -138,26 +138,15 @@ def uav_sums(p: Prec, az_terms, el_terms, az_rows=None, el_rows=None):
     return tuple(acc)
 
 
-def plane_sums(p: Prec, s: Planes, wa=None, we=None, with_rhs=True):
-    """``sum_j w_j a_j a_j^T`` (and ``sum_j w_j a_j b_j``) over the 2M planes:
-    C ``add_planes`` from ``weighted_normal`` (w = rho2 / q) and
-    the middle of ``ls_sandwich`` (w = q / rho2, no right-hand side).  Each
-    term is ``(w a_k) a_l``, as C computes it.  Accumulators: N (xx xy xz
-    yy yz zz), then A^T b.  Returns (nrm6, rhs3 or None)."""
-    a0 = s.a0 if wa is None else wa * s.a0
-    a1 = s.a1 if wa is None else wa * s.a1
-    e0 = s.e0 if we is None else we * s.e0
-    e1 = s.e1 if we is None else we * s.e1
-    e2 = s.e2 if we is None else we * s.e2
+def plane_sums(p: Prec, s: Planes, wa, we):
+    """``sum_j w_j a_j a_j^T`` over the 2M planes: the middle of C
+    ``ls_sandwich`` (w = q / rho2).  Each term is ``(w a_k) a_l``, as C
+    computes it.  Returns N (xx xy xz yy yz zz)."""
+    a0, a1 = wa * s.a0, wa * s.a1
+    e0, e1, e2 = we * s.e0, we * s.e1, we * s.e2
     az = [a0 * s.a0, a0 * s.a1, a1 * s.a1]  # an azimuth plane has no z
     el = [e0 * s.e0, e0 * s.e1, e0 * s.e2, e1 * s.e1, e1 * s.e2, e2 * s.e2]
-    rows = [0, 1, 3]
-    if not with_rhs:
-        return uav_sums(p, az, el, rows), None
-    az += [a0 * s.ab, a1 * s.ab]
-    el += [e0 * s.eb, e1 * s.eb, e2 * s.eb]
-    acc = uav_sums(p, az, el, rows + [6, 7])
-    return acc[:6], acc[6:]
+    return uav_sums(p, az, el, [0, 1, 3])
 
 
 def _frob2(p: Prec, s6):

@@ -112,7 +112,7 @@ def _step(p: Prec, iw, g, ss, rho2, uw):
 def _ls_sandwich(p: Prec, s: Planes, inv, u, nz: Noise, rho2):
     """C ls_sandwich: N^-1 (sum (q/rho2) a a^T) N^-1, upper triangle; code."""
     qa, qe, code_i = _plane_scales(p, s, u, nz)
-    mq, _ = plane_sums(p, s, qa / rho2, qe / rho2, with_rhs=False)
+    mq = plane_sums(p, s, qa / rho2, qe / rho2)
     fi = sym_full(inv)
     fm = sym_full(mq)
     tt = [None] * 9

@@ -75,10 +75,11 @@ def test_a_new_entry_is_one_row():
 
 
 def test_category():
-    core = {"cis_solve_f32", "aoa_cis_f32", "fill_state_f32"}
+    core = {"cis_solve_f32", "aoa_cis_f32", "fill_state_f32", "cov_check_f32"}
     assert an.category("cis_solve_f32", core) == "cis loops"
     assert an.category("aoa_cis_f32", core) == "entry body"
-    assert an.category("fill_state_f32", core) == "other core"
+    assert an.category("fill_state_f32", core) == "checks+planes"
+    assert an.category("cov_check_f32", core) == "other core"
     assert an.category("__aeabi_dmul", core) == "runtime"
     assert an.category("other", core) == "caller/loop"
 
