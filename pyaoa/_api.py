@@ -49,6 +49,19 @@ _REFERENCES = """
        AOA-Cross Geometric Center Localization Methods via Multi-UAV
        network"."""
 
+
+# Every estimator raises the same way.
+_RAISES = """Raises
+    ------
+    AOAError
+        With ``on_error="raise"``, if any case fails (a status other than
+        ``AOA_OK``; :class:`pyaoa.Status` lists them).  The message names
+        the status and the batch index of the first failure.  ``AOAError``
+        is a ``ValueError``.
+    ValueError, TypeError
+        Malformed shapes, unsupported dtypes, a negative or non-integer
+        count."""
+
 # The scene of the Examples: three UAVs, an emitter at the origin and its
 # exact bearings (from the source to each UAV).
 _EXAMPLE_SCENE = """
@@ -60,7 +73,11 @@ _EXAMPLE_SCENE = """
     >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
 
 
-_WORKERS_PARAM = """workers : int, default 1, keyword-only
+_OPTIONS = """on_error : {"raise", "nan"}, keyword-only
+        ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
+        failing case.  ``"nan"``: return NaN for failing cases, with their
+        status codes in ``result.status``.
+    workers : int, default 1, keyword-only
         Threads for a large batch (like SciPy's ``workers``): ``-1`` means
         every CPU this process may use.  The batch is cut into contiguous
         chunks run with the GIL released; the results, statuses and errors
@@ -127,52 +144,38 @@ def _plain(positions, azimuth, elevation, directions):
                    directions=directions), None
 
 
-def _prepared(name: str, positions, azimuth, elevation, count: int,
-              on_error: str, workers: int, prepare_extra=_plain,
-              directions=None):
-    """Estimator ``name`` of the table on inputs that need converting,
-    broadcasting or an extra input (``prepare_extra(positions, azimuth,
-    elevation, directions)`` returns the prepared batch and the extra
-    array): its result class, or the AOAError of the first failed case with
-    ``on_error="raise"``.  Bearings given as directions run the estimator's
-    ``_dir`` twin."""
+def _run(name: str, positions, azimuth, elevation, directions, count: int,
+         on_error: str, workers: int, prepare_extra=None):
+    """Estimator ``name`` of the table: its result class, or the AOAError
+    of the first failed case with ``on_error="raise"``.
+
+    Without an extra input, first on the caller's own arrays (a single
+    case costs ~2 us less): ``_core.estimate`` checks ``on_error`` and
+    ``workers``, and returns None when the arrays need converting or
+    broadcasting.  Else on the batch that ``prepare_extra(positions,
+    azimuth, elevation, directions)`` prepares, with the extra array it
+    returns.  Bearings given as directions run the ``_dir`` twin, which
+    takes them as both az and el."""
+    if prepare_extra is None:
+        r = None  # both bearing forms given: prepare raises the TypeError
+        if directions is None:
+            r = _core.estimate(name, positions, azimuth, elevation, count,
+                               None, workers, None, on_error)
+        elif azimuth is None and elevation is None:
+            r = _core.estimate(name + "_dir", positions, directions,
+                               directions, count, None, workers, None,
+                               on_error)
+        if r is not None:
+            return r
     workers = check_workers(workers)  # before the inputs, as on the fast path
-    p, extra = prepare_extra(positions, azimuth, elevation, directions)
-    if p.dirs is not None:  # the twin takes the directions as az and el
+    p, extra = (prepare_extra or _plain)(positions, azimuth, elevation,
+                                         directions)
+    if p.dirs is not None:
         name, az, el = name + "_dir", p.dirs, p.dirs
     else:
         az, el = p.az, p.el
     return _core.estimate(name, p.pos, az, el, count, extra, workers,
                           p.batch_shape, on_error)
-
-
-def _fast(name: str, positions, azimuth, elevation, directions, count: int,
-          on_error: str, workers: int):
-    """``_core.estimate`` on the caller's own arrays (it checks
-    ``on_error`` and ``workers``): the result, or None when the inputs need
-    :func:`_prepared` (conversion, broadcasting, both bearing forms or
-    neither).  A single case costs ~2 us less than on :func:`_prepared`."""
-    if directions is None:
-        return _core.estimate(name, positions, azimuth, elevation, count,
-                              None, workers, None, on_error)
-    if azimuth is not None or elevation is not None:
-        return None  # _prepared raises the TypeError
-    return _core.estimate(name + "_dir", positions, directions, directions,
-                          count, None, workers, None, on_error)
-
-
-def _run(name: str, positions, azimuth, elevation, directions, count: int,
-         on_error: str, workers: int, prepare_extra=None):
-    """Estimator ``name`` on :func:`_fast` where it can (no extra input:
-    ``prepare_extra`` None), else on :func:`_prepared`."""
-    r = None
-    if prepare_extra is None:
-        r = _fast(name, positions, azimuth, elevation, directions, count,
-                  on_error, workers)
-    if r is None:
-        r = _prepared(name, positions, azimuth, elevation, count, on_error,
-                      workers, prepare_extra or _plain, directions)
-    return r
 
 
 def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
@@ -184,11 +187,7 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
     Parameters
     ----------{common}
-    on_error : {{"raise", "nan"}}, keyword-only
-        ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
-        failing case.  ``"nan"``: return NaN for failing cases, with their
-        status codes in ``result.status``.
-    {workers}
+    {options}
 
     Returns
     -------
@@ -196,18 +195,9 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         ``position`` of shape ``batch + (3,)`` in the working dtype
         (float32 or float64) and int32 ``status`` of shape ``batch``
         (:class:`pyaoa.Status` codes).  Unpacks as ``position, status``;
-        ``r._asdict()`` converts it to a dict.  For a single case (no
-        batch dimensions) ``status`` is a NumPy scalar.
+        ``r._asdict()`` gives a dict; a single case holds NumPy scalars.
 
-    Raises
-    ------
-    AOAError
-        With ``on_error="raise"``, if any case fails (too few or too many
-        UAVs, non-finite input, angle out of range, ill-conditioned
-        geometry, overflow).  The message names the status and the batch
-        index of the first failure.  ``AOAError`` is a ``ValueError``.
-    ValueError, TypeError
-        Malformed shapes or unsupported dtypes.
+    {raises}
 
     See Also
     --------
@@ -255,9 +245,7 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     init : array_like, shape (..., 3), optional
         Start point of the iteration; broadcast with the batch.  Default:
         the MSD-LS estimate.
-    on_error : {{"raise", "nan"}}, keyword-only
-        As in :func:`msd_ls`.
-    {workers}
+    {options}
 
     Returns
     -------
@@ -267,18 +255,9 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         (the paper's noise-variance estimate, rad^2, about M times too
         large) and ``sigma2`` (consistent angle-noise variance estimate:
         the square of the standard deviation, rad^2), each of shape
-        ``batch``, in the working dtype.  Unpacks in that order
-        (``position, status, radius, sigma2_paper, sigma2``); for a single
-        case the scalar fields are NumPy scalars.
+        ``batch``, in the working dtype; unpacks in that order.
 
-    Raises
-    ------
-    AOAError
-        With ``on_error="raise"``, if any case fails; names the status and
-        the first failing batch index.
-    ValueError, TypeError
-        Malformed shapes, unsupported dtypes, negative or non-integer
-        ``iterations``.
+    {raises}
 
     See Also
     --------
@@ -337,9 +316,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         covariance.  Counts above :data:`pyaoa.MAX_PASSES` give status
         ``AOA_ERR_ITERATIONS``.
     {wls_noise}
-    on_error : {{"raise", "nan"}}, keyword-only
-        As in :func:`msd_ls`.
-    {workers}
+    {options}
 
     Returns
     -------
@@ -349,18 +326,9 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         ``sigma2`` (batch): the estimated angle-noise variance (the square
         of the standard deviation, rad^2) when ``sigma`` is None, else the
         normalised residual variance (about 1 when the given sigmas are
-        right).  Unpacks in the order ``position, status, covariance,
-        sigma2``; for a single case ``status`` and ``sigma2`` are NumPy
-        scalars.
+        right).  Unpacks in that order.
 
-    Raises
-    ------
-    AOAError
-        With ``on_error="raise"``, if any case fails (also
-        ``AOA_ERR_DEGENERATE``: an estimate on a UAV, and ``AOA_ERR_SIGMA``).
-    ValueError, TypeError
-        Malformed shapes, unsupported dtypes, negative or non-integer
-        ``passes``.
+    {raises}
 
     See Also
     --------
@@ -416,12 +384,10 @@ def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
 
 if msd_ls.__doc__:  # None under python -OO
     for _f in (msd_ls, cis, msd_wls):
-        _f.__doc__ = _f.__doc__.format(common=_COMMON_PARAMS,
-                                       scene=_EXAMPLE_SCENE,
-                                       references=_REFERENCES,
-                                       workers=_WORKERS_PARAM,
-                                       wls_noise=_WLS_NOISE_PARAMS,
-                                       wls_examples=_WLS_EXAMPLES)
+        _f.__doc__ = _f.__doc__.format(
+            common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE, options=_OPTIONS,
+            references=_REFERENCES, raises=_RAISES,
+            wls_noise=_WLS_NOISE_PARAMS, wls_examples=_WLS_EXAMPLES)
     del _f
 
 
@@ -452,9 +418,7 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
         ``AOA_ERR_PFA``).
     passes : int, default 1
         MSD-WLS reweighting passes per fit, 1 .. :data:`pyaoa.MAX_PASSES`.
-    on_error : {{"raise", "nan"}}, keyword-only
-        As in :func:`msd_ls`.
-    {workers}
+    {options}
 
     Returns
     -------
@@ -483,5 +447,4 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
 
 
 if fde.__doc__:
-    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS,
-                                     workers=_WORKERS_PARAM)
+    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS, options=_OPTIONS)

@@ -1,19 +1,10 @@
 """Argument normalisation shared by the extension wrapper and the NumPy
 reference, so that both accept exactly the same inputs.
 
-Rules (the public contract, documented in the README):
-
-* ``positions`` has shape ``(..., M, 3)``; ``azimuth`` and ``elevation``
-  ``(..., M)``; an optional ``init`` ``(..., 3)``.  The leading ``...``
-  dimensions are a batch and broadcast NumPy-style against each other.
-* dtype: if every float input is float32 (or float16, either byte order)
-  the float32 core runs; otherwise float64.  Integers and bools are
-  converted to float64.  An ``init`` or ``sigma`` given as a Python scalar
-  or list takes the measurements' dtype.  Complex, object, string and long
-  double inputs raise ``TypeError``; masked arrays raise ``TypeError``
-  (their mask cannot be honoured).
-* Any layout is accepted (non-contiguous, read-only): inputs are copied into
-  contiguous arrays of the working dtype, never modified.
+The rules are the public contract: the ``Parameters`` of
+:func:`pyaoa.msd_ls` and the README's Batches and dtypes.  Inputs are
+copied into contiguous, aligned arrays of the working dtype when they need
+it, never modified.
 """
 
 from __future__ import annotations
@@ -21,31 +12,24 @@ from __future__ import annotations
 import math
 import os
 import sys
-from typing import Optional, Tuple
+from typing import NamedTuple, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 
-class Prepared:
-    """Inputs flattened to a C-contiguous batch of N cases.
+class Prepared(NamedTuple):
+    """Inputs flattened to a C-contiguous batch of N cases (``az``, ``el``
+    None when the bearings came as ``dirs``; ``batch_shape``: the caller's
+    leading dimensions)."""
 
-    ``pos (N, M, 3)``, ``az``/``el (N, M)`` (None when the bearings came as
-    directions), ``dirs (N, M, 3)`` or None, ``init (N, 3)`` or None,
-    ``batch_shape`` (the caller's leading dimensions), ``dtype``.
-    (A plain slotted class: a single-case call pays for its construction.)
-    """
-
-    __slots__ = ("pos", "az", "el", "init", "batch_shape", "dtype", "dirs")
-
-    def __init__(self, pos, az, el, init, batch_shape, dtype, dirs=None):
-        self.pos = pos
-        self.az = az
-        self.el = el
-        self.init = init
-        self.batch_shape = batch_shape
-        self.dtype = dtype
-        self.dirs = dirs
+    pos: np.ndarray                 # (N, M, 3)
+    az: Optional[np.ndarray]        # (N, M)
+    el: Optional[np.ndarray]
+    init: Optional[np.ndarray]      # (N, 3)
+    batch_shape: Tuple[int, ...]
+    dtype: np.dtype
+    dirs: Optional[np.ndarray] = None   # (N, M, 3)
 
     @property
     def n(self) -> int:
@@ -275,15 +259,20 @@ def prepare(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
                     dirs=flat("directions"))
 
 
-def check_count(value: int, name: str = "iterations") -> int:
-    """A CIS iteration count or an MSD-WLS pass count must be a
-    non-negative int; the upper limit is the core's check (so that an
-    out-of-range count gives AOA_ERR_ITERATIONS per case)."""
+def as_int(value, name: str) -> int:
+    """An int argument (a Python or NumPy integer, not a bool), else
+    ``TypeError``."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(
-        value, (int, np.integer)
-    ):
+            value, (int, np.integer)):
         raise TypeError(f"{name} must be an int, got {value!r}")
-    n = int(value)
+    return int(value)
+
+
+def check_count(value: int, name: str = "iterations") -> int:
+    """A CIS iteration count, an MSD-WLS pass count or the like must be a
+    non-negative int; the upper limit is the core's check (so that an
+    out-of-range count gives a status per case)."""
+    n = as_int(value, name)
     if n < 0:
         raise ValueError(f"{name} must be >= 0, got {n}")
     return n
@@ -303,10 +292,7 @@ def check_workers(workers: int) -> int:
     (:func:`cpu_count`).  Returns the thread count to allow."""
     if type(workers) is int and 0 < workers <= sys.maxsize:  # cheaply
         return workers
-    if isinstance(workers, (bool, np.bool_)) or not isinstance(
-            workers, (int, np.integer)):
-        raise TypeError(f"workers must be an int, got {workers!r}")
-    w = int(workers)
+    w = as_int(workers, "workers")
     if w == -1:
         return cpu_count()
     if w < 1:
@@ -320,48 +306,66 @@ def check_on_error(on_error: str) -> str:
     return on_error
 
 
-def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
-    """Normalise MSD-WLS's optional ``sigma`` against a prepared batch.
+def as_noise_array(name: str, x) -> np.ndarray:
+    """A sigma-like input as an array of a real dtype (its values are the
+    core's to check: AOA_ERR_SIGMA per case)."""
+    a = as_array(name, x)
+    if a.dtype.kind not in "iuf" or (
+            a.dtype == np.longdouble and np.longdouble != np.float64):
+        raise TypeError(f"{name}: unsupported dtype {a.dtype}")
+    return a
 
-    ``sigma`` is None, a scalar (both sigmas equal) or an array of shape
-    ``(..., 2)`` = (sigma_az, sigma_el) in radians that broadcasts with the
-    batch (it may add batch dimensions).  Returns ``(pre, sig)`` with ``sig``
-    None or a contiguous ``(N, 2)`` array of the working dtype; ``pre`` is
-    re-broadcast when sigma widened the batch.  The values are checked by the
-    core (AOA_ERR_SIGMA per case), not here.
-    """
-    if sigma is None:
-        return pre, None
-    s = as_array("sigma", sigma)
-    if s.dtype.kind not in "iuf" or (
-        s.dtype == np.longdouble and np.longdouble != np.float64
-    ):
-        raise TypeError(f"sigma: unsupported dtype {s.dtype}")
+
+def sigma_pairs(sigma) -> np.ndarray:
+    """``sigma`` as ``(..., 2)`` = (sigma_az, sigma_el): a scalar is both."""
+    s = as_noise_array("sigma", sigma)
     if s.ndim == 0:
         s = np.broadcast_to(s, (2,))
     if s.shape[-1] != 2:
         raise ValueError(f"sigma must be a scalar or have shape (..., 2), "
                          f"got {s.shape}")
-    check_batch_dims(sigma=s.shape[:-1])
+    return s
+
+
+def widen_for(pre: Prepared, message: str, **batches) -> Prepared:
+    """The prepared batch broadcast with the batch dimensions of extra
+    inputs (``name=shape``: a sigma may add dimensions); ValueError
+    ``message`` if they do not broadcast."""
+    for name, shape in batches.items():
+        check_batch_dims(**{name: shape})
     try:
-        batch = broadcast_shapes(pre.batch_shape, s.shape[:-1])
+        batch = broadcast_shapes(pre.batch_shape, *batches.values())
     except ValueError:
-        raise ValueError(
-            f"sigma {s.shape} does not broadcast with the batch "
-            f"{pre.batch_shape}") from None
-    if batch != pre.batch_shape:  # sigma adds batch dimensions
-        def widen(a, tail):
-            return np.broadcast_to(a.reshape(pre.batch_shape + tail),
-                                   batch + tail)
-        m = pre.m
-        if pre.dirs is not None:
-            pre = prepare(widen(pre.pos, (m, 3)),
-                          directions=widen(pre.dirs, (m, 3)))
-        else:
-            pre = prepare(widen(pre.pos, (m, 3)), widen(pre.az, (m,)),
-                          widen(pre.el, (m,)))
+        raise ValueError(message) from None
+    b, m = pre.batch_shape, pre.m
+    if batch == b:
+        return pre
+
+    def wide(a, tail):
+        return np.broadcast_to(a.reshape(b + tail), batch + tail)
+
+    if pre.dirs is not None:
+        return prepare(wide(pre.pos, (m, 3)), directions=wide(pre.dirs, (m, 3)))
+    return prepare(wide(pre.pos, (m, 3)), wide(pre.az, (m,)),
+                   wide(pre.el, (m,)))
+
+
+def per_case(pre: Prepared, a: np.ndarray, tail: Tuple[int, ...]) -> np.ndarray:
+    """An extra input that broadcasts with the batch of ``pre`` as a
+    C-contiguous, aligned ``(N,) + tail`` array of the working dtype."""
     with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
-        s = s.astype(pre.dtype, copy=False)
-    sig = np.require(np.broadcast_to(s, batch + (2,)).reshape(pre.n, 2),
-                     requirements="CA")
-    return pre, sig
+        a = a.astype(pre.dtype, copy=False)
+    return np.require(np.broadcast_to(a, pre.batch_shape + tail)
+                      .reshape((pre.n,) + tail), requirements="CA")
+
+
+def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
+    """Normalise MSD-WLS's optional ``sigma`` (None, a scalar or ``(...,
+    2)`` = (sigma_az, sigma_el), rad) against a prepared batch, which it
+    may widen: ``(pre, sig)`` with ``sig`` None or ``(N, 2)``."""
+    if sigma is None:
+        return pre, None
+    s = sigma_pairs(sigma)
+    pre = widen_for(pre, f"sigma {s.shape} does not broadcast with the "
+                    f"batch {pre.batch_shape}", sigma=s.shape[:-1])
+    return pre, per_case(pre, s, (2,))

@@ -8,17 +8,14 @@ generic golden format and batch loop do not carry it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import ClassVar, Tuple
-
 import numpy as np
 
 from ._args import check_count, check_on_error, prepare
 from ._noise import prepare_noise
-from ._result import _Result
+from ._result import _Result, result_class
 
 
-@dataclass(frozen=True)
+@result_class
 class FDEResult(_Result):
     """Result of :func:`pyaoa.fde` (fault detection and exclusion).
 
@@ -44,10 +41,6 @@ class FDEResult(_Result):
     ``_asdict()``, and holds NumPy scalars for a single case.
     """
 
-    _fields: ClassVar[Tuple[str, ...]] = (
-        "position", "status", "covariance", "statistic", "threshold",
-        "excluded", "n_excluded")
-
     position: np.ndarray
     status: np.ndarray
     covariance: np.ndarray
@@ -60,17 +53,13 @@ class FDEResult(_Result):
 def check_fde_args(max_exclusions, pfa, dtype):
     """``max_exclusions`` a non-negative int (its upper limits are the
     core's: AOA_ERR_EXCLUSIONS per case), ``pfa`` a real number (the core
-    checks 0 < pfa < 1: AOA_ERR_PFA), converted to the working dtype."""
-    if isinstance(max_exclusions, (bool, np.bool_)) or not isinstance(
-            max_exclusions, (int, np.integer)):
-        raise TypeError(f"max_exclusions must be an int, got {max_exclusions!r}")
-    if int(max_exclusions) < 0:
-        raise ValueError(f"max_exclusions must be >= 0, got {max_exclusions}")
+    checks its range: AOA_ERR_PFA), converted to the working dtype."""
+    max_excl = check_count(max_exclusions, "max_exclusions")
     if isinstance(pfa, (bool, np.bool_)) or not isinstance(
             pfa, (int, float, np.integer, np.floating)):
         raise TypeError(f"pfa must be a real number, got {pfa!r}")
     with np.errstate(over="ignore", under="ignore"):
-        return int(max_exclusions), np.dtype(dtype).type(pfa)
+        return max_excl, np.dtype(dtype).type(pfa)
 
 
 def prepare_fde(positions, azimuth, elevation, sigma, uav_sigma,

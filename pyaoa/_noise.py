@@ -1,17 +1,9 @@
-"""Per-UAV noise inputs of MSD-WLS and FDE, normalised against a prepared
-batch (shared by the extension wrapper and the NumPy reference, so both
-accept exactly the same inputs).
-
-* ``sigma``: None, a scalar or ``(..., 2)`` = {sigma_az, sigma_el} shared by
-  the M UAVs of a case (today's MSD-WLS input);
-* ``uav_sigma``: ``(..., M, 2)``, one pair per UAV (a separate keyword: a
-  ``(..., 2)`` sigma and a ``(..., M, 2)`` one cannot be told apart when a
-  batch dimension equals M);
-* ``position_sigma``: a scalar or ``(..., M)``, each UAV's position standard
-  deviation per axis (length unit); needs ``sigma`` or ``uav_sigma``.
-
-Leading dimensions broadcast with the batch (and may widen it).  Values
-are checked by the core (AOA_ERR_SIGMA per case), not here.
+"""Per-UAV noise inputs of MSD-WLS and FDE (``sigma``, ``uav_sigma``,
+``position_sigma``, as :func:`pyaoa.msd_wls` documents them), normalised
+against a prepared batch for the extension and the reference alike.
+``uav_sigma`` is its own keyword because a ``(..., 2)`` sigma and a
+``(..., M, 2)`` one cannot be told apart when a batch dimension equals M.
+Values are the core's to check (AOA_ERR_SIGMA per case).
 """
 
 from __future__ import annotations
@@ -20,16 +12,8 @@ from typing import Optional
 
 import numpy as np
 
-from ._args import (ArrayLike, Prepared, as_array, broadcast_shapes,
-                    check_batch_dims, prepare)
-
-
-def _real(name: str, x) -> np.ndarray:
-    a = as_array(name, x)
-    if a.dtype.kind not in "iuf" or (
-            a.dtype == np.longdouble and np.longdouble != np.float64):
-        raise TypeError(f"{name}: unsupported dtype {a.dtype}")
-    return a
+from ._args import (ArrayLike, Prepared, as_noise_array, per_case,
+                    sigma_pairs, widen_for)
 
 
 def _uav_pairs(sigma, uav_sigma, m: int) -> Optional[np.ndarray]:
@@ -38,42 +22,24 @@ def _uav_pairs(sigma, uav_sigma, m: int) -> Optional[np.ndarray]:
         raise ValueError("give sigma (one pair per case) or uav_sigma "
                          "(one pair per UAV), not both")
     if uav_sigma is not None:
-        s = _real("uav_sigma", uav_sigma)
+        s = as_noise_array("uav_sigma", uav_sigma)
         if s.ndim < 2 or s.shape[-1] != 2 or s.shape[-2] not in (1, m):
             raise ValueError(f"uav_sigma must have shape (..., M, 2) with "
                              f"M = {m}, got {s.shape}")
         return s
-    if sigma is None:
-        return None
-    s = _real("sigma", sigma)
-    if s.ndim == 0:
-        s = np.broadcast_to(s, (2,))
-    if s.shape[-1] != 2:
-        raise ValueError(f"sigma must be a scalar or have shape (..., 2), "
-                         f"got {s.shape}")
-    return s[..., None, :]
+    return None if sigma is None else sigma_pairs(sigma)[..., None, :]
 
 
 def _position_sigmas(position_sigma, m: int) -> Optional[np.ndarray]:
     if position_sigma is None:
         return None
-    s = _real("position_sigma", position_sigma)
+    s = as_noise_array("position_sigma", position_sigma)
     if s.ndim == 0:
         s = np.broadcast_to(s, (m,))
     if s.shape[-1] not in (1, m):
         raise ValueError(f"position_sigma must be a scalar or have shape "
                          f"(..., M) with M = {m}, got {s.shape}")
     return s
-
-
-def widen(pre: Prepared, batch) -> Prepared:
-    """The prepared batch broadcast to a wider batch shape."""
-    if tuple(batch) == pre.batch_shape:
-        return pre
-    b, m = pre.batch_shape, pre.m
-    return prepare(np.broadcast_to(pre.pos.reshape(b + (m, 3)), batch + (m, 3)),
-                   np.broadcast_to(pre.az.reshape(b + (m,)), batch + (m,)),
-                   np.broadcast_to(pre.el.reshape(b + (m,)), batch + (m,)))
 
 
 def prepare_noise(pre: Prepared, sigma: Optional[ArrayLike] = None,
@@ -85,26 +51,12 @@ def prepare_noise(pre: Prepared, sigma: Optional[ArrayLike] = None,
     m = pre.m
     sig = _uav_pairs(sigma, uav_sigma, m)
     ps = _position_sigmas(position_sigma, m)
-    shapes = [pre.batch_shape]
+    batches = {}
     if sig is not None:
-        check_batch_dims(sigma=sig.shape[:-2])
-        shapes.append(sig.shape[:-2])
+        batches["sigma"] = sig.shape[:-2]
     if ps is not None:
-        check_batch_dims(position_sigma=ps.shape[:-1])
-        shapes.append(ps.shape[:-1])
-    try:
-        batch = broadcast_shapes(*shapes)
-    except ValueError:
-        raise ValueError(
-            "sigma / uav_sigma / position_sigma do not broadcast with the "
-            f"batch {pre.batch_shape}") from None
-    pre = widen(pre, batch)
-
-    def flat(a, tail):
-        with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
-            a = a.astype(pre.dtype, copy=False)
-        return np.ascontiguousarray(np.broadcast_to(a, batch + tail)
-                                    .reshape((pre.n,) + tail))
-
-    return (pre, None if sig is None else flat(sig, (m, 2)),
-            None if ps is None else flat(ps, (m,)))
+        batches["position_sigma"] = ps.shape[:-1]
+    pre = widen_for(pre, "sigma / uav_sigma / position_sigma do not "
+                    f"broadcast with the batch {pre.batch_shape}", **batches)
+    return (pre, None if sig is None else per_case(pre, sig, (m, 2)),
+            None if ps is None else per_case(pre, ps, (m,)))

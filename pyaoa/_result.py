@@ -1,28 +1,20 @@
 """Result objects returned by the estimators (extension and reference alike).
 
-One frozen dataclass per estimator, generated from its entry in
-:data:`pyaoa._estimators.ESTIMATORS`: the fields of the table (``position``
-first) with ``status`` after the position, and an ``ok`` mask.
+One frozen dataclass per estimator: the fields of its entry in
+:data:`pyaoa._estimators.ESTIMATORS` (``position`` first) with ``status``
+after the position, its docstring generated from the entry, and an ``ok``
+mask.
 
-They behave like a named tuple of their fields, in that order:
-
-* unpacking: ``pos, status = pyaoa.msd_ls(...)``;
-  ``pos, status, radius, sigma2_paper, sigma2 = pyaoa.cis(...)``;
-  ``pos, status, covariance, sigma2 = pyaoa.msd_wls(...)``;
-* conversion: ``r._asdict()`` (a dict, field name -> value, in that order)
-  and ``r._fields`` (the names), as for :func:`collections.namedtuple`.
-
-A single case (no batch dimensions) holds NumPy scalars, not 0-d arrays,
-in its per-case scalar fields (``status`` as ``numpy.int32``, ``radius``,
-``sigma2`` ... in the working dtype); ``position`` and ``covariance`` stay
-arrays.  A batch holds arrays throughout (``status`` int32).  They pickle
+They behave like a named tuple of their fields, in that order (unpacking,
+``r._asdict()``, ``r._fields``); a single case (no batch dimensions) holds
+NumPy scalars, not 0-d arrays, in its per-case scalar fields.  They pickle
 and copy like any module-level dataclass.
 """
 
 from __future__ import annotations
 
-from dataclasses import field, make_dataclass
-from typing import TYPE_CHECKING, Any, ClassVar, Dict, Iterator, List, Tuple
+from dataclasses import dataclass, fields
+from typing import Any, ClassVar, Dict, Iterator, List, Tuple
 
 import numpy as np
 
@@ -95,54 +87,39 @@ def _doc(e: Estimator, names: List[_FieldDoc]) -> str:
     return "\n".join(doc)
 
 
-def _make(e: Estimator) -> type:
-    names = _field_list(e)
-    return make_dataclass(
-        e.result_class,
-        [(name, np.ndarray, field()) for name, _, _ in names],
-        bases=(_Result,),
-        namespace={"__module__": __name__, "__doc__": _doc(e, names),
-                   "_fields": tuple(n for n, _, _ in names)},
-        frozen=True,
-    )
+def result_class(cls: type) -> type:
+    """A frozen dataclass of the annotated fields, which are also its
+    ``_fields``.  A class of the table (``ESTIMATORS[...].result_class``)
+    gets its docstring from the table (tests/python/test_typing.py checks
+    that the fields are the table's, in order)."""
+    cls = dataclass(frozen=True)(cls)
+    cls._fields = tuple(f.name for f in fields(cls))
+    for e in ESTIMATORS.values():
+        if e.result_class == cls.__name__ and e.base is None:
+            cls.__doc__ = _doc(e, _field_list(e))
+    return cls
 
 
-if TYPE_CHECKING:
-    # What a type checker sees of the generated classes (it cannot run
-    # make_dataclass).  tests/python/test_typing.py checks that these
-    # declarations list the generated fields, in order.  Per-case scalar
-    # fields are ``Any``: an ndarray for a batch, a NumPy scalar otherwise.
-    class MSDResult(_Result):
-        position: np.ndarray
-        status: Any
+# Per-case scalar fields are ``Any``: an ndarray for a batch, a NumPy
+# scalar for a single case.
+@result_class
+class MSDResult(_Result):
+    position: np.ndarray
+    status: Any
 
-        def __init__(self, position: np.ndarray, status: Any) -> None: ...
 
-    class CISResult(_Result):
-        position: np.ndarray
-        status: Any
-        radius: Any
-        sigma2_paper: Any
-        sigma2: Any
+@result_class
+class CISResult(_Result):
+    position: np.ndarray
+    status: Any
+    radius: Any
+    sigma2_paper: Any
+    sigma2: Any
 
-        def __init__(self, position: np.ndarray, status: Any, radius: Any,
-                     sigma2_paper: Any, sigma2: Any) -> None: ...
 
-    class WLSResult(_Result):
-        position: np.ndarray
-        status: Any
-        covariance: np.ndarray
-        sigma2: Any
-
-        def __init__(self, position: np.ndarray, status: Any,
-                     covariance: np.ndarray, sigma2: Any) -> None: ...
-else:
-    for _e in ESTIMATORS.values():
-        if _e.base is None:  # a direction twin returns its base's class
-            globals()[_e.result_class] = _make(_e)
-    del _e
-
-    # the names, for readers and linters (the classes are the generated ones)
-    MSDResult = globals()["MSDResult"]
-    CISResult = globals()["CISResult"]
-    WLSResult = globals()["WLSResult"]
+@result_class
+class WLSResult(_Result):
+    position: np.ndarray
+    status: Any
+    covariance: np.ndarray
+    sigma2: Any

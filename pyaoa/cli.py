@@ -1,56 +1,19 @@
 """Command line of pyaoa: ``python -m pyaoa COMMAND ...``.
 
-Commands
---------
-``locate FILE``
-    One fix from a CSV of bearings (:mod:`pyaoa.cli_locate`), in the
-    library.
-``reproduce ...``, ``bench ...``
-    The paper study (package ``pyaoa_study``, ``study/`` of the source
-    checkout) and the benchmark harness (``pyaoa_bench``, ``bench/``): not
-    part of the library.  ``pyaoa`` passes the rest of the command line to
-    ``pyaoa_study.cli.main(argv)`` / ``pyaoa_bench.cli.main(argv)``, found
-    as an installed package if there is one, else in the checkout named by
-    ``$AOA3D_CHECKOUT``, else in the first of the current directory and
-    its parents that holds ``study/pyaoa_study/`` (``bench/pyaoa_bench/``);
-    that checkout's ``study/`` and ``bench/`` go on ``sys.path``.  Without
-    either: one error line saying so, exit 2.
+``locate FILE`` (one fix from a CSV of bearings) is in the library
+(:mod:`pyaoa.cli_locate`).  ``reproduce`` and ``bench`` are the paper study
+(``pyaoa_study``, ``study/`` of a source checkout) and the benchmark
+harness (``pyaoa_bench``, ``bench/``), outside the wheel: the rest of the
+command line goes to their ``cli.main(argv)``, found by
+:func:`load_external`.  Library subcommands are registered with
+:func:`add_subcommand`.
 
 Exit codes (every command): 0 success; 1 an estimation failed (a core
 status != 0); 2 unusable input (a file, an argument, a missing part);
 130 interrupted.  Errors are one line ``pyaoa: error: ...`` on stderr,
-never a traceback.
-
-``locate --format json`` schema (``"schema": "pyaoa.locate/1"``)
------------------------------------------------------------------
-::
-
-    {
-      "schema": "pyaoa.locate/1",
-      "input":   {"file": str ("-" = stdin), "uavs": int,
-                  "angles": "radians" | "degrees", "dtype": "float64" | "float32"},
-      "options": {"iterations": int, "passes": int,
-                  "sigma": null | [sigma_az, sigma_el]  (rad, standard deviations)},
-      "results": {                       # only the estimators asked for, in this order
-        "msd_ls":  {"title": "MSD-LS", "status": int, "status_name": str,
-                    "error": null | str, "position": [x, y, z]},
-        "cis":     {..., "radius": num, "sigma2_paper": num, "sigma2": num},
-        "msd_wls": {..., "covariance": [[3 x 3]], "sigma2": num}
-      }
-    }
-
-Numbers are JSON numbers in the working dtype's precision; a value that is
-not finite (every output of a failed estimator) is ``null``.  ``status``
-is the C status code (0 = ``AOA_OK``); ``error`` the message when it is
-not 0.  Angle-noise variances are in rad^2.  The field lists come from
-``pyaoa._estimators`` (one table per estimator).  ``--format csv`` writes
-the same results one row per estimator (columns: ``method, status,
-status_name, x, y, z``, then each further field of the estimators asked
-for; a covariance as ``cov_xx, cov_xy, cov_xz, cov_yy, cov_yz, cov_zz``;
-empty where an estimator has no such field or failed).
-
-Library-internal subcommands are registered with :func:`add_subcommand`
-(``setup(parser)`` adds arguments, ``run(args)`` returns an exit code).
+never a traceback.  The options, the input format and the JSON
+(``"schema": "pyaoa.locate/1"``) and CSV outputs of ``locate`` are
+documented in ``docs/CLI.md``.
 """
 
 from __future__ import annotations
@@ -64,8 +27,7 @@ from pathlib import Path
 from typing import Callable, Dict, List, Optional
 
 __all__ = ["add_subcommand", "build_parser", "main", "CLIError",
-           "EXIT_ESTIMATION", "EXIT_INPUT", "output_path_problem",
-           "find_checkout", "load_external"]
+           "EXIT_ESTIMATION", "EXIT_INPUT", "find_checkout", "load_external"]
 
 #: exit code of a failed estimate (core status != 0)
 EXIT_ESTIMATION = 1
@@ -149,8 +111,9 @@ def _import_cli(package: str):
 
 
 def load_external(command: str) -> Callable[[List[str]], int]:
-    """The ``main(argv) -> int`` of an external command (see the module
-    docstring for where it is looked for); CLIError if it is nowhere."""
+    """The ``main(argv) -> int`` of an external command: its installed
+    package, else the checkout :func:`find_checkout` finds (its ``study/``
+    and ``bench/`` go on ``sys.path``); CLIError if it is nowhere."""
     ext = _EXTERNAL[command]
     mod = _import_cli(ext.package)
     if mod is None:
@@ -170,32 +133,6 @@ def load_external(command: str) -> Callable[[List[str]], int]:
             raise CLIError(f"'{command}': {root / ext.folder} holds no "
                            f"importable {ext.package}.cli")
     return mod.main
-
-
-def output_path_problem(path: str) -> Optional[str]:
-    """Why ``path`` cannot be written, or None if it can: checked before
-    any work starts (a missing file is created and removed again, so a
-    read-only file system or a missing folder shows now, not at the end)."""
-    p = Path(path)
-    if p.is_dir():
-        return f"{path}: is a directory"
-    try:
-        if p.exists():
-            with open(p, "r+b"):
-                pass
-        else:
-            with open(p, "xb"):
-                pass
-            p.unlink()
-    except FileNotFoundError:
-        if p.parent.is_dir():  # e.g. /proc: a folder that takes no new file
-            return f"{path}: cannot create a file in {p.parent}"
-        return f"{path}: no such directory: {p.parent}"
-    except NotADirectoryError:
-        return f"{path}: {p.parent} is not a directory"
-    except OSError as e:
-        return f"{path}: cannot write: {e.strerror or e}"
-    return None
 
 
 _SUBCOMMAND_MODULES = ("cli_locate",)

@@ -1,20 +1,12 @@
 """``python -m pyaoa locate FILE``: one fix from a CSV of UAV bearings.
 
-Input: a CSV (UTF-8) with a header naming the columns
-``x,y,z,azimuth,elevation`` (any order, case-insensitive, ``az``/``el``
-accepted, extra columns ignored), one row per UAV; blank lines and lines
-starting with ``#`` are skipped.  ``-`` reads standard input.  What is read
-is bounded: at most :data:`MAX_BYTES` bytes and ``pyaoa.MAX_UAVS`` rows
-(a larger input, ``/dev/zero`` say, is refused after that many bytes).
-Every value is checked on reading: an error names the line and row at
-fault (not a number, NaN or infinite, angle out of range, one row too
-many) and exits with 2.
-
-Output: ``--format text`` (a table for people), ``json`` or ``csv`` (the
-schemas are in :mod:`pyaoa.cli`).  Each estimator asked for (``--method``)
-runs on its own: one failing is reported (status, message; exit 1) and does
-not hide the others' results.  NumPy floating-point warnings are never
-printed.
+The input (a CSV with a header naming ``x,y,z,azimuth,elevation``, one row
+per UAV, ``-`` for standard input), the options and the three output
+formats are described in ``docs/CLI.md``.  What is read is bounded (at
+most :data:`MAX_BYTES` bytes and ``pyaoa.MAX_UAVS`` rows), and every value
+is checked on reading: an error names the line and row at fault (exit 2).
+Each estimator asked for runs on its own: one failing is reported (exit 1)
+and does not hide the others' results.  NumPy warnings are never printed.
 """
 
 from __future__ import annotations
@@ -39,10 +31,9 @@ MAX_BYTES = 1 << 20
 #: required CSV columns; a header may also say az / el
 COLUMNS = ("x", "y", "z", "azimuth", "elevation")
 _ALIASES = {"az": "azimuth", "el": "elevation"}
-#: |angle| limits per unit: what the core accepts (2 pi for both angles: an
-#: elevation past the pole is a valid bearing)
-_LIMITS = {False: {"azimuth": 2 * math.pi, "elevation": 2 * math.pi},
-           True: {"azimuth": 360.0, "elevation": 360.0}}
+#: |angle| limit per unit (degrees?): what the core accepts for both angles
+#: (an elevation past the pole is a valid bearing)
+_ANGLE_LIMIT = {False: 2 * math.pi, True: 360.0}
 FORMATS = ("text", "json", "csv")
 
 
@@ -50,6 +41,11 @@ def _max_rows() -> int:
     from . import MAX_UAVS
 
     return int(MAX_UAVS)
+
+
+_READ_ERRORS = {FileNotFoundError: "no such file",
+                IsADirectoryError: "is a directory",
+                PermissionError: "permission denied"}
 
 
 def _read_text(path: str) -> str:
@@ -61,14 +57,9 @@ def _read_text(path: str) -> str:
         else:
             with open(path, "rb") as f:
                 data = f.read(MAX_BYTES + 1)
-    except FileNotFoundError:
-        raise CLIError(f"{name}: no such file") from None
-    except IsADirectoryError:
-        raise CLIError(f"{name}: is a directory") from None
-    except PermissionError:
-        raise CLIError(f"{name}: permission denied") from None
     except OSError as e:
-        raise CLIError(f"{name}: cannot read: {e.strerror or e}") from None
+        why = _READ_ERRORS.get(type(e), f"cannot read: {e.strerror or e}")
+        raise CLIError(f"{name}: {why}") from None
     if len(data) > MAX_BYTES:
         raise CLIError(f"{name}: more than {MAX_BYTES:,} bytes, the input "
                        f"limit of locate (at most {_max_rows()} UAV rows)")
@@ -109,8 +100,8 @@ def _value(where: str, c: str, s: str, degrees: bool) -> float:
         raise CLIError(f"{where}: column {c}: not a number: {s!r}") from None
     if not math.isfinite(v):
         raise CLIError(f"{where}: column {c}: {s!r} is not finite")
-    lim = _LIMITS[degrees].get(c)
-    if lim is not None and abs(v) > lim:
+    lim = _ANGLE_LIMIT[degrees]
+    if c in ("azimuth", "elevation") and abs(v) > lim:
         unit = "degrees" if degrees else "rad"
         raise CLIError(f"{where}: column {c}: {v!r} is out of range "
                        f"(|{c}| <= {lim:.10g} {unit})")
@@ -221,7 +212,7 @@ def _setup(p: argparse.ArgumentParser) -> None:
                    "float64)")
     p.add_argument("--format", "-f", choices=FORMATS, default="text",
                    help="output: text (default), json or csv (schemas: "
-                   "pyaoa.cli docstring, docs/CLI.md)")
+                   "docs/CLI.md)")
 
 
 # ---------------------------------------------------------------- estimation

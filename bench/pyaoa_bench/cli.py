@@ -52,9 +52,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _check(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
     """Every path the run will need, before it starts (parser.error exits)."""
-    from pyaoa.cli import output_path_problem
-
     from .core import find_source, is_executable
+    from .output_path import output_path_problem
 
     for option, path in (("--json", args.json), ("--markdown", args.markdown)):
         why = path and output_path_problem(path)

@@ -73,26 +73,8 @@ F64 = _prec(
          1.38888888888730564116e-3, 4.16666666666665929218e-2),
     rcond_min=1e-10, angle_limit=6.283185307179586,
     half_pi=1.5707963267948966)
-
-# Bit patterns of the float32 constants as gcc rounds the C literals (a
-# decimal -> double -> float conversion could in principle round twice).
-F32_BITS = {
-    "INV_PIO2": 0x3F22F983, "ROUND": 0x4B400000, "PIO2_1": 0x3FC90FD8,
-    "PIO2_2": 0x34A88858, "PIO2_3": 0x298C234C,
-    "S0": 0xB94CA1F9, "S1": 0x3C08839E, "S2": 0x3E2AAAA3,
-    "C0": 0x37CCF5CE, "C1": 0x3AB6061A, "C2": 0x3D2AAAA5,
-    "RCOND_MIN": 0x3727C5AC, "RCOND_MIN2": 0x2EDBE6FE,
-    "ANGLE_LIMIT": 0x40C90FDB, "HALF_PI": 0x3FC90FDB, "NAN": 0x7FC00000,
-    "MIN_COS2": 0x38D1B717,
-}
-for _name, _bits in F32_BITS.items():
-    _got = int(np.asarray(getattr(F32, _name)).view(np.uint32))
-    if _got != _bits:  # pragma: no cover - a NumPy rounding surprise
-        raise ImportError(f"pyaoa.reference: float32 constant {_name} is "
-                          f"{_got:#010x}, C has {_bits:#010x}")
-if int(np.asarray(F64.NAN).view(np.uint64)) != 0x7FF8000000000000:
-    raise ImportError("pyaoa.reference: NaN is not the C core's NAN")
-del _name, _bits, _got
+# (tests/python/test_bitexact.py checks the float32 bit patterns against
+# the C literals as gcc rounds them)
 
 
 def prec_of(dtype) -> Prec:

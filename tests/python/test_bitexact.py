@@ -422,3 +422,30 @@ def test_sincos_bitexact(dtype):
             pytest.fail(f"{name}: {int(bad.sum())} of {x.size} differ; first "
                         f"x = {float(x[i]).hex()} ({x[i]!r}): extension "
                         f"{float(a[i]).hex()}, reference {float(b[i]).hex()}")
+
+
+# Bit patterns of the float32 constants as gcc rounds the C literals (a
+# decimal -> double -> float conversion could in principle round twice).
+_F32_BITS = {
+    "INV_PIO2": 0x3F22F983, "ROUND": 0x4B400000, "PIO2_1": 0x3FC90FD8,
+    "PIO2_2": 0x34A88858, "PIO2_3": 0x298C234C,
+    "S0": 0xB94CA1F9, "S1": 0x3C08839E, "S2": 0x3E2AAAA3,
+    "C0": 0x37CCF5CE, "C1": 0x3AB6061A, "C2": 0x3D2AAAA5,
+    "RCOND_MIN": 0x3727C5AC, "RCOND_MIN2": 0x2EDBE6FE,
+    "ANGLE_LIMIT": 0x40C90FDB, "HALF_PI": 0x3FC90FDB, "NAN": 0x7FC00000,
+    "MIN_COS2": 0x38D1B717,
+}
+
+
+@pytest.mark.parametrize("name", sorted(_F32_BITS))
+def test_reference_float32_constants_are_the_c_ones(name):
+    from pyaoa.reference._precision import F32
+
+    got = int(np.asarray(getattr(F32, name)).view(np.uint32))
+    assert got == _F32_BITS[name], f"{name}: {got:#010x}, C has {_F32_BITS[name]:#010x}"
+
+
+def test_reference_nan_is_the_c_one():
+    from pyaoa.reference._precision import F64
+
+    assert int(np.asarray(F64.NAN).view(np.uint64)) == 0x7FF8000000000000

@@ -540,17 +540,20 @@ def test_help_lists_external_commands(tmp_path):
 
 
 def test_output_path_problem(tmp_path):
+    # the bench harness's check of its --json / --markdown paths
+    from pyaoa_bench.output_path import output_path_problem
+
     f = tmp_path / "f.txt"
     f.write_text("keep")
-    assert cli.output_path_problem(str(tmp_path / "new.json")) is None
+    assert output_path_problem(str(tmp_path / "new.json")) is None
     assert not (tmp_path / "new.json").exists()       # not left behind
-    assert cli.output_path_problem(str(f)) is None
+    assert output_path_problem(str(f)) is None
     assert f.read_text() == "keep"                   # not truncated
-    assert "is a directory" in cli.output_path_problem(str(tmp_path))
-    assert "no such directory" in cli.output_path_problem(str(tmp_path / "no" / "x"))
-    assert "not a directory" in cli.output_path_problem(str(f / "x"))
+    assert "is a directory" in output_path_problem(str(tmp_path))
+    assert "no such directory" in output_path_problem(str(tmp_path / "no" / "x"))
+    assert "not a directory" in output_path_problem(str(f / "x"))
     if os.path.isdir("/proc/self"):
-        assert "cannot create" in cli.output_path_problem("/proc/pyaoa-x.json")
+        assert "cannot create" in output_path_problem("/proc/pyaoa-x.json")
 
 
 def test_registered_name_of_an_external_command_is_ignored(capsys):

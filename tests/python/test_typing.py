@@ -1,6 +1,6 @@
 """Typing of the installed package: ``py.typed`` ships, every public function
 is annotated, the hand-written declarations a type checker reads (the
-``_core.pyi`` stub, the ``TYPE_CHECKING`` result classes) match what runs,
+``_core.pyi`` stub, the result classes' fields) match what runs,
 and mypy accepts typical user code."""
 
 import ast
@@ -83,21 +83,19 @@ def test_core_stub_matches_the_extension():
         assert stub == real, f"_core.pyi {name}{stub} vs the module's {real}"
 
 
-def _declared_results():
-    """Field names of the classes in _result.py's ``if TYPE_CHECKING:``."""
-    for node in _parse("_result.py").body:
-        if isinstance(node, ast.If) and getattr(node.test, "id", "") == "TYPE_CHECKING":
-            return {c.name: [a.target.id for a in c.body if isinstance(a, ast.AnnAssign)]
-                    for c in node.body if isinstance(c, ast.ClassDef)}
-    raise AssertionError("_result.py has no 'if TYPE_CHECKING:' block")
+def test_result_declarations_match_the_table():
+    # The annotated fields of the result dataclasses (what a type checker
+    # reads) are the estimator table's: position, status, then the rest.
+    from pyaoa._estimators import ESTIMATORS
 
-
-def test_result_declarations_match_the_generated_classes():
-    declared = _declared_results()
-    for cls in (pyaoa.MSDResult, pyaoa.CISResult, pyaoa.WLSResult):
+    for e in ESTIMATORS.values():
+        cls = getattr(pyaoa, e.result_class)
         fields = [f.name for f in dataclasses.fields(cls)]
-        assert declared.get(cls.__name__) == fields, (cls.__name__, declared)
+        want = [e.fields[0].name, "status"] + [f.name for f in e.fields[1:]]
+        assert fields == want, (cls.__name__, fields, want)
         assert list(cls._fields) == fields
+    assert list(pyaoa.FDEResult._fields) == [
+        f.name for f in dataclasses.fields(pyaoa.FDEResult)]
 
 
 _USER_CODE = '''
