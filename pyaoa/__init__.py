@@ -1,9 +1,10 @@
 """pyaoa: 3-D emitter localisation from multi-UAV azimuth/elevation bearings.
 
-A NumPy front end to the aoa3d C99 core (estimators MSD-LS and CIS of Shi et
-al., "Low-Complexity Three-Dimensional AOA-Cross Geometric Center
-Localization Methods via Multi-UAV network", and the reweighted MSD-WLS with
-a position covariance), bit-identical on every IEEE-754 target.
+A NumPy front end to the aoa3d C99 core (estimators MSD-LS and CIS of Shi,
+Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional AOA-Cross Geometric
+Center Localization Methods via Multi-UAV network", the reweighted MSD-WLS
+with a position covariance and FDE, fault detection and exclusion),
+bit-identical on every IEEE-754 target.
 
 Usage::
 

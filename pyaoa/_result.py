@@ -14,17 +14,13 @@ and copy like any module-level dataclass.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import Any, ClassVar, Dict, Iterator, List, Tuple
+from typing import Any, ClassVar, Dict, Iterator, Tuple
 
 import numpy as np
 
-from ._estimators import ESTIMATORS, Estimator
+from ._estimators import ESTIMATORS, Estimator, Field
 
 __all__ = ["MSDResult", "CISResult", "WLSResult"]
-
-_STATUS_DOC = ("per-case status code (0 = success; :class:`pyaoa.Status`, "
-               ":func:`pyaoa.status_name`)")
-
 
 class _Result:
     """What every result class adds to its generated fields."""
@@ -57,31 +53,24 @@ class _Result:
                 object.__setattr__(self, name, v[()])
 
 
-def _shape_doc(shape: Tuple[int, ...]) -> str:
-    return "(...)" if not shape else "(..., " + ", ".join(map(str, shape)) + ")"
+_STATUS = Field("status", (), "per-case status code (0 = success; "
+                ":class:`pyaoa.Status`, :func:`pyaoa.status_name`)")
 
 
-_FieldDoc = Tuple[str, Tuple[int, ...], str]
-
-
-def _field_list(e: Estimator) -> List[_FieldDoc]:
-    """(name, per-case shape, doc) of the result's fields, in order."""
+def _doc(e: Estimator) -> str:
+    """The class docstring: the table's fields, ``status`` second."""
     first, *rest = e.fields
-    return [(first.name, first.shape, first.doc),
-            ("status", (), _STATUS_DOC)] + [(f.name, f.shape, f.doc)
-                                            for f in rest]
-
-
-def _doc(e: Estimator, names: List[_FieldDoc]) -> str:
+    names = [first, _STATUS, *rest]
     doc = [f"Result of :func:`pyaoa.{e.name}` ({e.title}).", "",
-           "Unpacks as ``" + ", ".join(n for n, _, _ in names) + "``; "
+           "Unpacks as ``" + ", ".join(f.name for f in names) + "``; "
            "``_asdict()`` gives a dict in that order.  Per-case scalar fields "
            "are NumPy scalars for a single case, arrays for a batch.", "",
            "Attributes", "----------"]
-    for name, shape, text in names:
-        kind = "int32" if name == "status" else "float32 or float64"
-        doc += [f"{name} : ndarray of {kind}, shape {_shape_doc(shape)}",
-                f"    {text[0].upper()}{text[1:]}."]
+    for f in names:
+        kind = "int32" if f is _STATUS else "float32 or float64"
+        shape = "".join(f", {d}" for d in f.shape)
+        doc += [f"{f.name} : ndarray of {kind}, shape (...{shape})",
+                f"    {f.doc[0].upper()}{f.doc[1:]}."]
     doc += ["ok : ndarray of bool, shape (...)",
             "    The cases that succeeded (``status == 0``)."]
     return "\n".join(doc)
@@ -96,7 +85,7 @@ def result_class(cls: type) -> type:
     cls._fields = tuple(f.name for f in fields(cls))
     for e in ESTIMATORS.values():
         if e.result_class == cls.__name__ and e.base is None:
-            cls.__doc__ = _doc(e, _field_list(e))
+            cls.__doc__ = _doc(e)
     return cls
 
 

@@ -31,13 +31,6 @@ True
 """
 
 
-def as_status(code: int) -> Union[Status, int]:
-    """``Status(code)`` for a code of the table, the plain int otherwise
-    (a code this version does not know must not turn into another error)."""
-    c = int(code)
-    return Status(c) if c in STATUS_NAMES else c
-
-
 def status_name(code: int) -> str:
     """Name of a status code, e.g. ``status_name(-6) == 'AOA_ERR_ILL_CONDITIONED'``;
     ``'AOA_ERR_UNKNOWN'`` for any other integer."""
@@ -65,7 +58,10 @@ class AOAError(ValueError):
 
     def __init__(self, status: int, index: Optional[Tuple[int, ...]] = None,
                  detail: str = ""):
-        self.status: Union[Status, int] = as_status(status)
+        # a code this version does not know stays a plain int (it must not
+        # turn into another error)
+        c = int(status)
+        self.status: Union[Status, int] = Status(c) if c in STATUS_NAMES else c
         self.name = status_name(status)
         self.index = index
         self.detail = detail

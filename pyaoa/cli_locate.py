@@ -268,7 +268,7 @@ def _jsonable(a: np.ndarray):
 
 
 def format_json(out: List[dict], meta: dict) -> str:
-    """The ``pyaoa.locate/1`` document (schema in :mod:`pyaoa.cli`)."""
+    """The ``pyaoa.locate/1`` document (schema in docs/CLI.md)."""
     from . import status_name
 
     results = {}
@@ -299,7 +299,7 @@ def _csv_cells(field, v: np.ndarray) -> List[Optional[float]]:
 
 
 def format_csv(out: List[dict]) -> str:
-    """One row per estimator; columns described in :mod:`pyaoa.cli`."""
+    """One row per estimator (columns described in docs/CLI.md)."""
     from . import status_name
 
     fields = {}

@@ -1,10 +1,11 @@
 """Pure-NumPy reference of the C core: the same bits, independently.
 
-This package repeats ``csrc/sincos.template.c`` (constants in ``sincos.c``)
-and ``csrc/estimators.template.c`` operation for operation: the same
+This package repeats the C templates ``csrc/*.template.c`` (the sincos
+constants in ``csrc/sincos_consts.h``) operation for operation: the same
 constants rounded to the same type, the same association of every
-expression, the same sequential order of every sum (azimuth plane of UAV 0, elevation plane of UAV 0, azimuth plane of
-UAV 1, ...), float32 arithmetic in float32.  It imports nothing from the
+expression, the same sequential order of every sum (azimuth plane of UAV
+0, elevation plane of UAV 0, azimuth plane of UAV 1, ...), float32
+arithmetic in float32.  It imports nothing from the
 extension (``pyaoa._core``); the bit-for-bit tests
 (``tests/python/test_bitexact.py``, ``tests/golden/``) compare the two.
 
@@ -26,12 +27,9 @@ How the C code maps to NumPy
 
 Any change to the operation order in the C files must be made here too.
 
-Layout: ``_precision`` (the constants of each precision, the element-wise
-C idioms), ``_sincos``, ``_planes`` (planes, normal-equation sums, inverse,
-status bookkeeping shared by the estimators), ``_msd`` (MSD-LS, CIS),
-``_wls`` (MSD-WLS), ``_dir`` (bearings as direction vectors: the planes
-from a vector, and the ``*_dir`` twins; every estimator also takes
-``directions=`` instead of azimuth and elevation).
+Layout: ``_precision`` (constants, element-wise C idioms), ``_sincos``,
+``_planes`` (what the estimators share), ``_msd`` (MSD-LS, CIS), ``_wls``
+(MSD-WLS), ``_fde``, ``_dir`` (bearings as direction vectors).
 """
 
 from __future__ import annotations
