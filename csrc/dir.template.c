@@ -2,13 +2,15 @@
 /*
  * The entry points that take direction vectors instead of angles,
  * written once for both precisions: aoa_add_dir and the one-shot
- * aoa_msd_ls_dir, aoa_cis_dir, aoa_msd_wls_dir.  Each is its angle twin
+ * aoa_msd_ls_dir, aoa_cis_dir, aoa_msd_wls_dir, aoa_msd_wls_uav_dir and
+ * aoa_fde_dir.  Each is its angle twin
  * with the bearing built by make_bearing_dir (bearing_dir.template.c): the
  * same state, the same solves, the same checks and their order, with
  * AOA_ERR_DIRECTION where the twin has AOA_ERR_RANGE.
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after the
- * estimator templates, whose static solves it calls.  Needs T, SFX, STATE
+ * estimator templates (msd_wls and fde included), whose static solves it
+ * calls.  Needs T, SFX, STATE
  * from the instantiating file (the result types it names by SFX, as the
  * header does).  Its one macro, DIR_SIZED, is undefined at the end.
  */
@@ -54,3 +56,33 @@ DIR_SIZED(cis, cis_solve, iterations, init, 3)
 DIR_SIZED(msd_wls, wls_solve, passes, sigma, 2)
 
 #undef DIR_SIZED
+
+/* The per-UAV forms take two per-UAV arrays (and FDE its test options),
+ * too many for DIR_SIZED: written out, the same one line each. */
+aoa_status SFX(aoa_msd_wls_uav_dir_sized)(const T pos[][3], const T dir[][3],
+                                          size_t m, unsigned passes,
+                                          const T sigma[][2],
+                                          const T pos_sigma[], STATE *work,
+                                          WLS_RESULT *out, size_t capacity,
+                                          size_t size)
+{
+    return SFX(wls_uav_solve)(
+        SFX(fill_state_dir)(pos, dir, m, work, out, capacity, size), work,
+        passes, sigma, pos_sigma, out);
+}
+
+aoa_status SFX(aoa_fde_dir_sized)(const T pos[][3], const T dir[][3],
+                                  size_t m, unsigned passes,
+                                  const T sigma[][2], const T pos_sigma[],
+                                  unsigned max_exclusions, T pfa,
+                                  STATE *work, FDE_RESULT *out,
+                                  size_t capacity, size_t size)
+{
+    /* capacity first: every later failure writes out->excluded */
+    aoa_status st = SFX(fde_capacity)(capacity, size);
+    if (st == AOA_OK) {
+        st = SFX(fill_state_dir)(pos, dir, m, work, out, capacity, size);
+    }
+    return SFX(fde_solve)(st, work, passes, sigma, pos_sigma,
+                          max_exclusions, pfa, out);
+}

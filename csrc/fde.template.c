@@ -368,7 +368,12 @@ aoa_status SFX(aoa_fde_sized)(const T pos[][3], const T az[], const T el[],
                               T pfa, STATE *work, FDE_RESULT *out,
                               size_t capacity, size_t size)
 {
-    return SFX(fde_solve)(
-        SFX(fill_state)(pos, az, el, m, work, out, capacity, size), work,
-        passes, sigma, pos_sigma, max_exclusions, pfa, out);
+    /* capacity first: every later failure writes out->excluded, which
+     * has the caller's AOA_MAX_UAVS entries */
+    aoa_status st = SFX(fde_capacity)(capacity, size);
+    if (st == AOA_OK) {
+        st = SFX(fill_state)(pos, az, el, m, work, out, capacity, size);
+    }
+    return SFX(fde_solve)(st, work, passes, sigma, pos_sigma,
+                          max_exclusions, pfa, out);
 }

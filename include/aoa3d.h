@@ -1193,6 +1193,133 @@ aoa_status aoa_fde_sized_f64(const double pos[][3], const double az[],
                              aoa_state_f64 *work, aoa_fde_result_f64 *out,
                              size_t capacity, size_t size);
 
+/**
+ * MSD-WLS with per-UAV noise over arrays of positions and direction
+ * vectors (float): reset + aoa_add_dir_f32() each UAV +
+ * aoa_solve_msd_wls_uav_f32(), into `work`, scratch the caller owns.
+ * @param[in] pos        m UAV positions {x, y, z}, length unit (not NULL)
+ * @param[in] dir        m bearing directions {x, y, z}, any non-zero
+ *                       length (not NULL)
+ * @param[in] m          UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes     P, as aoa_solve_msd_wls_uav_f32()
+ * @param[in] sigma      m pairs {sigma_az, sigma_el} in rad or NULL, as
+ *                       aoa_solve_msd_wls_uav_f32() (the angular errors
+ *                       of each direction, in azimuth and elevation)
+ * @param[in] pos_sigma  m position sigmas or NULL, as
+ *                       aoa_solve_msd_wls_uav_f32()
+ * @param[out] work      scratch state (not NULL); holds the m UAVs on
+ *                       success, unspecified after an error
+ * @param[out] out       result (not NULL), as aoa_solve_msd_wls_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL), then as aoa_solve_msd_wls_uav_f32().  After an
+ *         error every field of out (if not NULL) is NaN.
+ */
+#define aoa_msd_wls_uav_dir_f32(pos, dir, m, passes, sigma, pos_sigma,    \
+                                work, out)                                 \
+    aoa_msd_wls_uav_dir_sized_f32((pos), (dir), (m), (passes), (sigma),   \
+                                  (pos_sigma), (work), (out),             \
+                                  AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_msd_wls_uav_dir_f32() calls, with the caller's capacity and
+ * state size last, as aoa_cis_sized_f32(). */
+aoa_status aoa_msd_wls_uav_dir_sized_f32(const float pos[][3],
+                                         const float dir[][3], size_t m,
+                                         unsigned passes,
+                                         const float sigma[][2],
+                                         const float pos_sigma[],
+                                         aoa_state_f32 *work,
+                                         aoa_msd_wls_result_f32 *out,
+                                         size_t capacity, size_t size);
+
+/**
+ * MSD-WLS with per-UAV noise over arrays of positions and direction
+ * vectors (double).  Double-precision twin of aoa_msd_wls_uav_dir_f32();
+ * same bits as reset + aoa_add_dir_f64() each UAV +
+ * aoa_solve_msd_wls_uav_f64().
+ * @return as aoa_msd_wls_uav_dir_f32().  After an error every field of
+ *         out (if not NULL) is NaN.
+ */
+#define aoa_msd_wls_uav_dir_f64(pos, dir, m, passes, sigma, pos_sigma,    \
+                                work, out)                                 \
+    aoa_msd_wls_uav_dir_sized_f64((pos), (dir), (m), (passes), (sigma),   \
+                                  (pos_sigma), (work), (out),             \
+                                  AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_msd_wls_uav_dir_f64() calls, as
+ * aoa_msd_wls_uav_dir_sized_f32(). */
+aoa_status aoa_msd_wls_uav_dir_sized_f64(const double pos[][3],
+                                         const double dir[][3], size_t m,
+                                         unsigned passes,
+                                         const double sigma[][2],
+                                         const double pos_sigma[],
+                                         aoa_state_f64 *work,
+                                         aoa_msd_wls_result_f64 *out,
+                                         size_t capacity, size_t size);
+
+/**
+ * FDE over arrays of positions and direction vectors (float): reset +
+ * aoa_add_dir_f32() each UAV + aoa_solve_fde_f32(), into `work`, scratch
+ * the caller owns.
+ * @param[in] pos             m UAV positions {x, y, z}, length unit (not
+ *                            NULL)
+ * @param[in] dir             m bearing directions {x, y, z}, any non-zero
+ *                            length (not NULL)
+ * @param[in] m               UAV count, ::AOA_MIN_UAVS .. ::AOA_MAX_UAVS
+ * @param[in] passes          P, 1 .. ::AOA_MAX_PASSES
+ * @param[in] sigma           m pairs {sigma_az, sigma_el}, rad (not NULL),
+ *                            as aoa_solve_fde_f32()
+ * @param[in] pos_sigma       m position sigmas or NULL, as
+ *                            aoa_solve_msd_wls_uav_f32()
+ * @param[in] max_exclusions  E, 0 .. min(M - 2, ::AOA_FDE_MAX_EXCLUSIONS)
+ * @param[in] pfa             false-alarm probability, in (0, 1)
+ * @param[out] work           scratch state (not NULL); holds the m UAVs
+ *                            on success, unspecified after an error
+ * @param[out] out            result (not NULL), as aoa_solve_fde_f32()
+ * @return as aoa_msd_ls_dir_f32() for the arrays (work or out NULL:
+ *         ::AOA_ERR_NULL; a caller built with another ::AOA_MAX_UAVS:
+ *         ::AOA_ERR_CAPACITY), then as aoa_solve_fde_f32().  After an
+ *         error every float of out (if not NULL) is NaN, n_excluded 0 and
+ *         excluded all 0 (after ::AOA_ERR_CAPACITY: untouched).
+ */
+#define aoa_fde_dir_f32(pos, dir, m, passes, sigma, pos_sigma,            \
+                        max_exclusions, pfa, work, out)                    \
+    aoa_fde_dir_sized_f32((pos), (dir), (m), (passes), (sigma),             \
+                          (pos_sigma), (max_exclusions), (pfa), (work),     \
+                          (out), AOA_CALLER_CAPACITY_F32)
+
+/** What aoa_fde_dir_f32() calls, with the caller's capacity and state
+ * size last, as aoa_cis_sized_f32(). */
+aoa_status aoa_fde_dir_sized_f32(const float pos[][3], const float dir[][3],
+                                 size_t m, unsigned passes,
+                                 const float sigma[][2],
+                                 const float pos_sigma[],
+                                 unsigned max_exclusions, float pfa,
+                                 aoa_state_f32 *work,
+                                 aoa_fde_result_f32 *out, size_t capacity,
+                                 size_t size);
+
+/**
+ * FDE over arrays of positions and direction vectors (double).
+ * Double-precision twin of aoa_fde_dir_f32(); same bits as reset +
+ * aoa_add_dir_f64() each UAV + aoa_solve_fde_f64().
+ * @return as aoa_fde_dir_f32().
+ */
+#define aoa_fde_dir_f64(pos, dir, m, passes, sigma, pos_sigma,            \
+                        max_exclusions, pfa, work, out)                    \
+    aoa_fde_dir_sized_f64((pos), (dir), (m), (passes), (sigma),             \
+                          (pos_sigma), (max_exclusions), (pfa), (work),     \
+                          (out), AOA_CALLER_CAPACITY_F64)
+
+/** What aoa_fde_dir_f64() calls, as aoa_fde_dir_sized_f32(). */
+aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
+                                 const double dir[][3], size_t m,
+                                 unsigned passes, const double sigma[][2],
+                                 const double pos_sigma[],
+                                 unsigned max_exclusions, double pfa,
+                                 aoa_state_f64 *work,
+                                 aoa_fde_result_f64 *out, size_t capacity,
+                                 size_t size);
+
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */
 /* ------------------------------------------------------------------ */

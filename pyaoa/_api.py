@@ -389,21 +389,28 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 _SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
 
 
-def _no_directions(directions, what: str) -> None:
-    if directions is not None:
-        raise TypeError(f"{what} takes bearings as azimuth and elevation "
-                        f"(no direction-vector form yet)")
+def _solve_uav(kind: str, p, npass: int, sig3, psig, workers: int,
+               max_excl: int = 0, pfa: float = 1e-3):
+    """``_core.solve_uav`` of the prepared batch ``p``: ``kind`` (msd_wls,
+    fde) on azimuth and elevation, or its ``_dir`` form on ``p.dirs``
+    (viewed as ``(N, 3 M)``)."""
+    if p.dirs is not None:
+        kind, az = kind + "_dir", p.dirs.reshape(p.n, 3 * p.m)
+        el = az
+    else:
+        az, el = p.az, p.el
+    return _core.solve_uav(kind, p.pos, az, el, npass, sig3, psig, max_excl,
+                           pfa, workers=workers)
 
 
 def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
                  uav_sigma, position_sigma, on_error, workers) -> WLSResult:
-    """msd_wls with per-UAV sigmas or position sigmas (aoa_msd_wls_uav_*)."""
-    _no_directions(directions, "msd_wls with uav_sigma or position_sigma")
+    """msd_wls with per-UAV sigmas or position sigmas (aoa_msd_wls_uav_*,
+    from directions aoa_msd_wls_uav_dir_*)."""
     workers = check_workers(workers)
-    p = prepare(positions, azimuth, elevation)
+    p = prepare(positions, azimuth, elevation, directions=directions)
     p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
-    rec, status = _core.solve_uav("msd_wls", p.pos, p.az, p.el, npass, sig3,
-                                  psig, workers=workers)
+    rec, status = _solve_uav("msd_wls", p, npass, sig3, psig, workers)
     b = p.batch_shape
     status = status.reshape(b)
     if on_error == "raise":
@@ -425,7 +432,9 @@ if msd_ls.__doc__:  # None under python -OO
     del _f
 
 
-def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
         sigma: Optional[ArrayLike] = None,
         uav_sigma: Optional[ArrayLike] = None,
         position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
@@ -465,10 +474,9 @@ def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
     workers = check_workers(workers)
     p, sig3, psig, npass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
-        max_exclusions, pfa, passes, on_error)
-    rec, status = _core.solve_uav("fde", p.pos, p.az, p.el, npass, sig3,
-                                  psig, max_excl, float(pfa_t),
-                                  workers=workers)
+        max_exclusions, pfa, passes, on_error, directions)
+    rec, status = _solve_uav("fde", p, npass, sig3, psig, workers, max_excl,
+                             float(pfa_t))
     b = p.batch_shape
     status = status.reshape(b)
     if on_error == "raise":

@@ -320,6 +320,23 @@ def check_on_error(on_error: str) -> str:
     return on_error
 
 
+def widen(pre: Prepared, batch: Tuple[int, ...]) -> Prepared:
+    """The prepared batch broadcast to a wider batch shape (a noise input
+    added batch dimensions), in the form its bearings came in."""
+    if tuple(batch) == pre.batch_shape:
+        return pre
+
+    def wide(a, tail):
+        return np.broadcast_to(a.reshape(pre.batch_shape + tail),
+                               tuple(batch) + tail)
+    m = pre.m
+    if pre.dirs is not None:
+        return prepare(wide(pre.pos, (m, 3)),
+                       directions=wide(pre.dirs, (m, 3)))
+    return prepare(wide(pre.pos, (m, 3)), wide(pre.az, (m,)),
+                   wide(pre.el, (m,)))
+
+
 def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
     """Normalise MSD-WLS's optional ``sigma`` against a prepared batch.
 
@@ -349,17 +366,7 @@ def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
         raise ValueError(
             f"sigma {s.shape} does not broadcast with the batch "
             f"{pre.batch_shape}") from None
-    if batch != pre.batch_shape:  # sigma adds batch dimensions
-        def widen(a, tail):
-            return np.broadcast_to(a.reshape(pre.batch_shape + tail),
-                                   batch + tail)
-        m = pre.m
-        if pre.dirs is not None:
-            pre = prepare(widen(pre.pos, (m, 3)),
-                          directions=widen(pre.dirs, (m, 3)))
-        else:
-            pre = prepare(widen(pre.pos, (m, 3)), widen(pre.az, (m,)),
-                          widen(pre.el, (m,)))
+    pre = widen(pre, batch)  # sigma may add batch dimensions
     with np.errstate(over="ignore"):  # 1e300 -> float32 inf: AOA_ERR_SIGMA
         s = s.astype(pre.dtype, copy=False)
     sig = np.require(np.broadcast_to(s, batch + (2,)).reshape(pre.n, 2),

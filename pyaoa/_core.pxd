@@ -173,6 +173,32 @@ cdef extern from "aoa3d.h" nogil:
                            const double (*sigma)[2], const double *pos_sigma,
                            unsigned max_exclusions, double pfa,
                            aoa_state_f64 *work, aoa_fde_result_f64 *out)
+    aoa_status aoa_msd_wls_uav_dir_f32(const float (*pos)[3],
+                                       const float (*dir)[3], size_t m,
+                                       unsigned passes,
+                                       const float (*sigma)[2],
+                                       const float *pos_sigma,
+                                       aoa_state_f32 *work,
+                                       aoa_msd_wls_result_f32 *out)
+    aoa_status aoa_msd_wls_uav_dir_f64(const double (*pos)[3],
+                                       const double (*dir)[3], size_t m,
+                                       unsigned passes,
+                                       const double (*sigma)[2],
+                                       const double *pos_sigma,
+                                       aoa_state_f64 *work,
+                                       aoa_msd_wls_result_f64 *out)
+    aoa_status aoa_fde_dir_f32(const float (*pos)[3], const float (*dir)[3],
+                               size_t m, unsigned passes,
+                               const float (*sigma)[2],
+                               const float *pos_sigma,
+                               unsigned max_exclusions, float pfa,
+                               aoa_state_f32 *work, aoa_fde_result_f32 *out)
+    aoa_status aoa_fde_dir_f64(const double (*pos)[3],
+                               const double (*dir)[3], size_t m,
+                               unsigned passes, const double (*sigma)[2],
+                               const double *pos_sigma,
+                               unsigned max_exclusions, double pfa,
+                               aoa_state_f64 *work, aoa_fde_result_f64 *out)
 
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)

@@ -322,15 +322,15 @@ cdef void _run_uav_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     cdef const real *psig = <const real *>j.psig
     cdef const real *sg = NULL
     cdef const real *ps = NULL
-    cdef Py_ssize_t i, m = j.m
+    cdef Py_ssize_t i, m = j.m, mb = j.m * j.bw
     for i in range(a, b):
         if sig != NULL:
             sg = sig + i * m * 2
         if psig != NULL:
             ps = psig + i * m
         j.st[i] = <int>_solve_uav_one(
-            j.est == EST_FDE, <const real *>j.pos + i * m * 3,
-            <const real *>j.az + i * m, <const real *>j.el + i * m,
+            j.est == EST_FDE, j.bw == 3, <const real *>j.pos + i * m * 3,
+            <const real *>j.az + i * mb, <const real *>j.el + i * mb,
             <size_t>m, j.k, sg, ps, j.ex, j.pfa, work, j.rec + i * j.size)
 
 
@@ -782,11 +782,15 @@ def fde_record_dtype(dtype):
     return rec
 
 
-cdef aoa_status _solve_uav_one(bint fde, const real *pos, const real *az,
-                               const real *el, size_t m, unsigned count,
-                               const real *sig, const real *psig,
-                               unsigned max_excl, double pfa, void *work,
+cdef aoa_status _solve_uav_one(bint fde, bint dirs, const real *pos,
+                               const real *az, const real *el, size_t m,
+                               unsigned count, const real *sig,
+                               const real *psig, unsigned max_excl,
+                               double pfa, void *work,
                                char *out) noexcept nogil:
+    if dirs:  # az: the m direction vectors
+        return _solve_uav_dir(fde, pos, az, m, count, sig, psig, max_excl,
+                              pfa, work, out)
     if real is float:
         if fde:
             return aoa_fde_f32(<const vec3_f32 *>pos, az, el, m, count,
@@ -809,6 +813,38 @@ cdef aoa_status _solve_uav_one(bint fde, const real *pos, const real *az,
                                    <aoa_msd_wls_result_f64 *>out)
 
 
+cdef aoa_status _solve_uav_dir(bint fde, const real *pos, const real *dirs,
+                               size_t m, unsigned count, const real *sig,
+                               const real *psig, unsigned max_excl,
+                               double pfa, void *work,
+                               char *out) noexcept nogil:
+    """_solve_uav_one of the direction forms (aoa_*_dir_*)."""
+    if real is float:
+        if fde:
+            return aoa_fde_dir_f32(<const vec3_f32 *>pos,
+                                   <const vec3_f32 *>dirs, m, count,
+                                   <const vec2_f32 *>sig, psig, max_excl,
+                                   <float>pfa, <aoa_state_f32 *>work,
+                                   <aoa_fde_result_f32 *>out)
+        return aoa_msd_wls_uav_dir_f32(<const vec3_f32 *>pos,
+                                       <const vec3_f32 *>dirs, m, count,
+                                       <const vec2_f32 *>sig, psig,
+                                       <aoa_state_f32 *>work,
+                                       <aoa_msd_wls_result_f32 *>out)
+    else:
+        if fde:
+            return aoa_fde_dir_f64(<const vec3_f64 *>pos,
+                                   <const vec3_f64 *>dirs, m, count,
+                                   <const vec2_f64 *>sig, psig, max_excl,
+                                   pfa, <aoa_state_f64 *>work,
+                                   <aoa_fde_result_f64 *>out)
+        return aoa_msd_wls_uav_dir_f64(<const vec3_f64 *>pos,
+                                       <const vec3_f64 *>dirs, m, count,
+                                       <const vec2_f64 *>sig, psig,
+                                       <aoa_state_f64 *>work,
+                                       <aoa_msd_wls_result_f64 *>out)
+
+
 def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
               const real[:, ::1] el, count, const real[:, :, ::1] sigma,
               const real[:, ::1] pos_sigma=None, max_exclusions=0,
@@ -817,12 +853,18 @@ def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
     over N cases with per-UAV ``sigma (N, M, 2)`` (None: unknown; MSD-WLS
     only) and optional ``pos_sigma (N, M)``, on :func:`solve`'s batch loop
     (``workers`` threads, Ctrl-C between stretches).  Returns ``(records,
-    status)`` as :func:`solve` (FDE records: :func:`fde_record_dtype`)."""
-    cdef bint fde = kind == "fde"
-    if not fde and kind != "msd_wls":
+    status)`` as :func:`solve` (FDE records: :func:`fde_record_dtype`).
+    ``kind`` + "_dir" (``aoa_msd_wls_uav_dir_*``, ``aoa_fde_dir_*``) takes
+    the ``(N, M, 3)`` direction vectors, viewed as ``(N, 3 M)``, as both
+    ``az`` and ``el``."""
+    cdef bint dirs = kind.endswith("_dir")
+    base = kind[:-4] if dirs else kind
+    cdef bint fde = base == "fde"
+    if not fde and base != "msd_wls":
         raise ValueError(f"solve_uav: unknown kind {kind!r}")
     cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1]
-    _uav_shapes(n, m, az.shape, el.shape,
+    cdef Py_ssize_t bw = 3 if dirs else 1
+    _uav_shapes(n, m, bw, az.shape, el.shape,
                 None if sigma is None else sigma.shape,
                 None if pos_sigma is None else pos_sigma.shape)
     dt = _np_dtype(<real *>NULL)
@@ -838,7 +880,7 @@ def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
     j.az = <const char *>&az[0, 0]
     j.el = <const char *>&el[0, 0]
     j.extra = NULL
-    j.m, j.width, j.bw, j.size = m, 0, 1, rec_dt.itemsize
+    j.m, j.width, j.bw, j.size = m, 0, bw, rec_dt.itemsize
     j.k = _clamp_count(count, AOA_MAX_PASSES, "passes")
     j.ex = _clamp_count(max_exclusions, AOA_FDE_MAX_EXCLUSIONS,
                         "max_exclusions")
@@ -855,10 +897,11 @@ def solve_uav(str kind, const real[:, :, ::1] pos, const real[:, ::1] az,
     return rec_a, st_a
 
 
-def _uav_shapes(Py_ssize_t n, Py_ssize_t m, az, el, sig, psig):
-    """ValueError unless az, el are (N, M), sig (N, M, 2) or None, psig
+def _uav_shapes(Py_ssize_t n, Py_ssize_t m, Py_ssize_t bw, az, el, sig,
+                psig):
+    """ValueError unless az, el are (N, M bw), sig (N, M, 2) or None, psig
     (N, M) or None."""
-    if tuple(az)[:2] != (n, m) or tuple(el)[:2] != (n, m):
+    if tuple(az)[:2] != (n, m * bw) or tuple(el)[:2] != (n, m * bw):
         raise ValueError("solve_uav: shape mismatch")
     if sig is not None and tuple(sig)[:3] != (n, m, 2):
         raise ValueError("solve_uav: sigma must have shape (N, M, 2)")

@@ -132,7 +132,7 @@ ESTIMATORS.update((e.name + "_dir", _direction_twin(e))
 
 
 #: Inputs the golden vectors carry beyond ESTIMATORS: the per-UAV form of
-#: MSD-WLS and FDE.  They are not entries of ESTIMATORS (no generic batch
+#: MSD-WLS and FDE, from angles and from directions.  They are not entries of ESTIMATORS (no generic batch
 #: loop or result class: their per-UAV inputs have no fixed width, and
 #: FDE's ``excluded`` has one value per UAV); a golden case derives the
 #: per-UAV sigmas from its extra line by a fixed pattern of powers of two
@@ -164,3 +164,8 @@ GOLDEN_FORMS: Dict[str, Estimator] = {
         ),
     )
 }
+#: and their direction-vector forms (aoa_msd_wls_uav_dir_*, aoa_fde_dir_*;
+#: Python: msd_wls / fde with directions=), after them: the files before
+#: keep their seeds
+GOLDEN_FORMS.update((e.name + "_dir", _direction_twin(e))
+                    for e in list(GOLDEN_FORMS.values()))

@@ -74,12 +74,15 @@ def check_fde_args(max_exclusions, pfa, dtype):
 
 
 def prepare_fde(positions, azimuth, elevation, sigma, uav_sigma,
-                position_sigma, max_exclusions, pfa, passes, on_error):
+                position_sigma, max_exclusions, pfa, passes, on_error,
+                directions=None):
     """Every argument check of :func:`pyaoa.fde` (extension and reference):
-    ``(pre, sig (N, M, 2), psig or None, passes, max_exclusions, pfa)``."""
+    ``(pre, sig (N, M, 2), psig or None, passes, max_exclusions, pfa)``;
+    the bearings as azimuth and elevation or as ``directions``
+    (``pre.dirs``), exactly one form."""
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
-    pre = prepare(positions, azimuth, elevation)
+    pre = prepare(positions, azimuth, elevation, directions=directions)
     max_excl, pfa_t = check_fde_args(max_exclusions, pfa, pre.dtype)
     pre, sig3, psig = prepare_noise(pre, sigma, uav_sigma, position_sigma)
     if sig3 is None:

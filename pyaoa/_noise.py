@@ -21,7 +21,7 @@ from typing import Optional
 import numpy as np
 
 from ._args import (ArrayLike, Prepared, as_array, broadcast_shapes,
-                    check_batch_dims, prepare)
+                    check_batch_dims, widen)
 
 
 def _real(name: str, x) -> np.ndarray:
@@ -64,16 +64,6 @@ def _position_sigmas(position_sigma, m: int) -> Optional[np.ndarray]:
         raise ValueError(f"position_sigma must be a scalar or have shape "
                          f"(..., M) with M = {m}, got {s.shape}")
     return s
-
-
-def widen(pre: Prepared, batch) -> Prepared:
-    """The prepared batch broadcast to a wider batch shape."""
-    if tuple(batch) == pre.batch_shape:
-        return pre
-    b, m = pre.batch_shape, pre.m
-    return prepare(np.broadcast_to(pre.pos.reshape(b + (m, 3)), batch + (m, 3)),
-                   np.broadcast_to(pre.az.reshape(b + (m,)), batch + (m,)),
-                   np.broadcast_to(pre.el.reshape(b + (m,)), batch + (m,)))
 
 
 def prepare_noise(pre: Prepared, sigma: Optional[ArrayLike] = None,

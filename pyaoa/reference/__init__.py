@@ -36,7 +36,7 @@ from a vector, and the ``*_dir`` twins; every estimator also takes
 
 from __future__ import annotations
 
-from ._dir import cis_dir, msd_ls_dir, msd_wls_dir
+from ._dir import cis_dir, fde_dir, msd_ls_dir, msd_wls_dir, msd_wls_uav_dir
 from ._msd import cis, msd_ls
 from ._precision import MAX_ITERATIONS, MAX_PASSES, MAX_UAVS, MIN_UAVS
 from ._sincos import sincos
@@ -45,4 +45,4 @@ from ._wls import msd_wls
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
            "msd_ls", "cis", "msd_wls", "msd_ls_dir", "cis_dir", "msd_wls_dir",
-           "fde"]
+           "fde", "msd_wls_uav_dir", "fde_dir"]

@@ -1,7 +1,8 @@
 """Bearings given as direction vectors (``csrc/bearing_dir.template.c``,
 ``csrc/dir.template.c``): every UAV's direction and planes from a vector,
 no trigonometry, and the reference twins of ``aoa_msd_ls_dir_*``,
-``aoa_cis_dir_*``, ``aoa_msd_wls_dir_*``.
+``aoa_cis_dir_*``, ``aoa_msd_wls_dir_*``, ``aoa_msd_wls_uav_dir_*`` and
+``aoa_fde_dir_*``.
 
 The vector is normalised, u = v / |v|; d = u is the direction the
 MSD-LS sums use, and the planes follow from it: cos el = h = |(u_x, u_y)|,
@@ -16,7 +17,9 @@ import numpy as np
 
 from .. import _status as st
 from .._args import ArrayLike
+from .._fde_result import FDEResult
 from .._result import CISResult, MSDResult, WLSResult
+from ._fde import fde
 from ._msd import cis, msd_ls
 from ._planes import Planes, first_code
 from ._precision import Prec, check_dtypes, finite
@@ -86,3 +89,21 @@ def msd_wls_dir(positions: ArrayLike, directions: ArrayLike,
     """``aoa_msd_wls_dir_*``: :func:`msd_wls` with ``directions=``."""
     return msd_wls(positions, passes=passes, sigma=sigma,
                    directions=directions, on_error=on_error)
+
+
+def msd_wls_uav_dir(positions: ArrayLike, directions: ArrayLike,
+                    passes: int = 1, *, uav_sigma: Optional[ArrayLike] = None,
+                    position_sigma: Optional[ArrayLike] = None,
+                    on_error: str = "raise") -> WLSResult:
+    """``aoa_msd_wls_uav_dir_*``: :func:`msd_wls` with ``directions=`` and
+    per-UAV sigmas."""
+    return msd_wls(positions, passes=passes, uav_sigma=uav_sigma,
+                   position_sigma=position_sigma, directions=directions,
+                   on_error=on_error)
+
+
+def fde_dir(positions: ArrayLike, directions: ArrayLike, **kwargs
+            ) -> FDEResult:
+    """``aoa_fde_dir_*``: :func:`fde` with ``directions=`` (the other
+    keywords as :func:`fde`)."""
+    return fde(positions, directions=directions, **kwargs)

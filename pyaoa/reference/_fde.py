@@ -184,17 +184,19 @@ def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
     return status, f, stat_o, thr_o, excluded
 
 
-def fde(positions: ArrayLike, azimuth: ArrayLike, elevation: ArrayLike, *,
+def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
+        elevation: Optional[ArrayLike] = None, *,
+        directions: Optional[ArrayLike] = None,
         sigma: Optional[ArrayLike] = None,
         uav_sigma: Optional[ArrayLike] = None,
         position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
         pfa: float = 1e-3, passes: int = 1,
         on_error: str = "raise") -> FDEResult:
-    """FDE, bit for bit as ``aoa_fde_f32``/``aoa_fde_f64``; parameters and
-    result as :func:`pyaoa.fde`."""
+    """FDE, bit for bit as ``aoa_fde_f32``/``aoa_fde_f64`` (``directions``:
+    ``aoa_fde_dir_*``); parameters and result as :func:`pyaoa.fde`."""
     pre, sig3, psig, n_pass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
-        max_exclusions, pfa, passes, on_error)
+        max_exclusions, pfa, passes, on_error, directions)
     n, m = pre.n, pre.m
     with np.errstate(all="ignore"):
         p, s, status = input_status(pre)

@@ -251,18 +251,14 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     (sigma_az, sigma_el) in rad broadcast with the batch; ``uav_sigma``
     ``(..., M, 2)`` per UAV; ``position_sigma`` a scalar or ``(..., M)``
     (as :func:`pyaoa.msd_wls`).  Other parameters as :func:`msd_ls`
-    (``directions``: ``aoa_msd_wls_dir_*``; not with ``uav_sigma`` or
-    ``position_sigma``).
+    (``directions``: ``aoa_msd_wls_dir_*``, with ``uav_sigma`` or
+    ``position_sigma`` ``aoa_msd_wls_uav_dir_*``).
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
     pre = prepare(positions, azimuth, elevation, directions=directions)
     uav = uav_sigma is not None or position_sigma is not None
     if uav:
-        if directions is not None:
-            raise TypeError("msd_wls with uav_sigma or position_sigma takes "
-                            "bearings as azimuth and elevation (no "
-                            "direction-vector form yet)")
         pre, sig3, psig = prepare_noise(pre, sigma, uav_sigma, position_sigma)
         sig, given = (sig3, psig), sig3 is not None
     else:

@@ -345,18 +345,23 @@ def _dir_specs(rng, base):
     length, either sense; the angle-range errors left out: a vector has no
     range), then the vector's own edge and error cases."""
     specs = []
-    for sp in _specs(rng, base):
+    form = base in gf.FORMS
+    for sp in _form_specs(rng, base) if form else _specs(rng, base):
         if sp.expect == st.ERR_RANGE:
             continue
         scale = rng.choice([1.0, 0.25, 3.0, 40.0, 1e3], len(sp.az))
         with np.errstate(invalid="ignore"):
             sp.dirs = _unit(sp.az, sp.el) * scale[:, None]
         specs.append(sp)
-    k = 3 if base == "cis" else 1 if base == "msd_wls" else 0
+    k = 3 if base == "cis" else 1 if base == "msd_wls" or form else 0
+    # a form's vector cases need its noise line (FDE: with pfa and E = 1)
+    extra = ([0.01, 0.015, 0.5] + ([1e-3, 1] if base == "fde" else [])
+             if form else None)
 
     def vec(desc, mutate, m=5, expect=None):
         (pos, az, el), src = _cube(rng, m, 0.01)
-        sp = Spec(desc, pos, az, el, iterations=k, expect=expect)
+        sp = Spec(desc, pos, az, el, iterations=k, extra=extra,
+                  expect=expect)
         sp.dirs = _unit(az, el) * rng.uniform(0.5, 2.0, (m, 1))
         mutate(sp, src)
         specs.append(sp)
@@ -388,8 +393,13 @@ def _dir_specs(rng, base):
         expect=st.ERR_NONFINITE)
     def length(i, rel):  # |v| = rel * sqrt(the precision's limit)
         def f(sp, src):
+            # the forms' vectors are made unit first (the older twins' are
+            # 0.5-2 long, which their files keep: their draws happened to
+            # give the meant status)
+            unit = (lambda v, t: v / np.linalg.norm(v).astype(t)) if form \
+                else (lambda v, t: v)
             sp.dir_tweak = lambda dv, t: dv.__setitem__(
-                i, dv[i] * t(rel) * np.sqrt(
+                i, unit(dv[i], t) * t(rel) * np.sqrt(
                     np.finfo(t).tiny if rel < 1 else np.finfo(t).max, dtype=t))
         return f
 
@@ -427,7 +437,7 @@ def _run_reference(est, pos, bearings, count, extra):
     """The reference estimator of the table entry, one case batched;
     bearings: (az, el), or (dirs,) for an estimator with directions."""
     if est.name in gf.FORMS:
-        return golden_forms.call(reference, est.name, pos, *bearings, count,
+        return golden_forms.call(reference, est.name, pos, bearings, count,
                                  extra)
     kw = {"on_error": "nan"}
     if est.count is not None:
@@ -478,8 +488,8 @@ def generate():
     for e_idx, estimator in enumerate(gf.ESTIMATORS):  # seed per table entry
         e = gf.ESTIMATORS[estimator]
         rng = np.random.default_rng(SEED + e_idx)
-        specs = (_form_specs(rng, estimator) if estimator in gf.FORMS
-                 else _dir_specs(rng, e.base) if e.input == "directions"
+        specs = (_dir_specs(rng, e.base) if e.input == "directions"
+                 else _form_specs(rng, estimator) if estimator in gf.FORMS
                  else _specs(rng, estimator))
         for prec in PRECISIONS:
             files[f"{estimator}_{prec}.txt"] = gf.file_text(

@@ -1,13 +1,15 @@
 """The golden forms beyond the estimator table (``GOLDEN_FORMS`` of
-pyaoa/_estimators.py): MSD-WLS with per-UAV sigmas and FDE, called through
-pyaoa or pyaoa.reference from a golden case's inputs.
+pyaoa/_estimators.py): MSD-WLS with per-UAV sigmas and FDE, from angles
+and from direction vectors (the ``_dir`` forms), called through pyaoa or
+pyaoa.reference from a golden case's inputs.
 
 A case's per-UAV sigmas come from its extra line by one fixed pattern of
 powers of two (exact in both precisions, so C derives the same bits):
 UAV i gets ``sigma_az W[i % 4]``, ``sigma_el W[(i + 1) % 4]`` and position
 sigma ``s W[(i + 2) % 4]`` with ``W = (1, 2, 0.5, 4)``; a position sigma of
 0 in the extra line means none (NULL).  The C side is the adapters
-``call_msd_wls_uav`` / ``call_fde`` of golden_run.template.c.
+``call_msd_wls_uav`` / ``call_fde`` (and their ``_dir`` twins) of
+golden_run.template.c.
 """
 
 from __future__ import annotations
@@ -38,25 +40,29 @@ def excluded_index(excluded, width: int, dtype):
     return out
 
 
-def call(module, name: str, pos, az, el, count: int, extra, width: int = 8):
-    """One case (pos (M, 3), az, el (M,)) of form ``name`` through
-    ``module``; a result with the form's fields, batch of one."""
-    args = (pos[None], az[None], el[None])
-    m = az.shape[0]
-    if name == "msd_wls_uav":
+def call(module, name: str, pos, bearings, count: int, extra, width: int = 8):
+    """One case (pos (M, 3); bearings (az, el) of (M,) each, or (dirs,) of
+    (M, 3) for a ``_dir`` form) of form ``name`` through ``module``; a
+    result with the form's fields, batch of one."""
+    args = (pos[None],) + (() if len(bearings) == 1
+                           else tuple(b[None] for b in bearings))
+    kw = {"on_error": "nan"}
+    if len(bearings) == 1:
+        kw["directions"] = bearings[0][None]
+    m = pos.shape[0]
+    if name.startswith("msd_wls_uav"):
         if extra is None:
-            return module.msd_wls(*args, count, on_error="nan")
+            return module.msd_wls(*args, passes=count, **kw)
         sig, ps = uav_noise(extra, m)
-        return module.msd_wls(*args, count, uav_sigma=sig[None],
+        return module.msd_wls(*args, passes=count, uav_sigma=sig[None],
                               position_sigma=None if ps is None else ps[None],
-                              on_error="nan")
+                              **kw)
     sig, ps = uav_noise(extra, m)
     with np.errstate(invalid="ignore"):
         e = int(extra[4]) if np.isfinite(extra[4]) and extra[4] >= 0 else 10 ** 6
     r = module.fde(*args, uav_sigma=sig[None],
                    position_sigma=None if ps is None else ps[None],
-                   max_exclusions=e, pfa=extra[3], passes=count,
-                   on_error="nan")
+                   max_exclusions=e, pfa=extra[3], passes=count, **kw)
     t = pos.dtype
     return SimpleNamespace(
         position=r.position, covariance=r.covariance, status=r.status,

@@ -124,6 +124,9 @@ static aoa_status SFX(call_msd_wls_uav)(const SFX(golden_in) *in,
     }
     st = solved != NULL
              ? SFX(aoa_solve_msd_wls_uav)(solved, in->count, sig, ps, &r)
+         : in->dir != NULL
+             ? SFX(aoa_msd_wls_uav_dir)(in->pos, in->dir, in->m, in->count,
+                                        sig, ps, &SFX(work), &r)
              : SFX(aoa_msd_wls_uav)(in->pos, in->az, in->el, in->m,
                                     in->count, sig, ps, &SFX(work), &r);
     memcpy(out, r.position, sizeof r.position);
@@ -146,6 +149,9 @@ static aoa_status SFX(call_fde)(const SFX(golden_in) *in,
     st = solved != NULL
              ? SFX(aoa_solve_fde)(solved, in->count, sig, ps, e,
                                   in->extra[3], &r)
+         : in->dir != NULL
+             ? SFX(aoa_fde_dir)(in->pos, in->dir, in->m, in->count, sig, ps,
+                                e, in->extra[3], &SFX(work), &r)
              : SFX(aoa_fde)(in->pos, in->az, in->el, in->m, in->count, sig,
                             ps, e, in->extra[3], &SFX(work), &r);
     memcpy(out, r.position, sizeof r.position);
@@ -184,6 +190,19 @@ static aoa_status SFX(call_msd_wls_dir)(const SFX(golden_in) *in,
                                         SFX(aoa_state) *solved, T *out)
 {
     return SFX(call_msd_wls)(in, solved, out);
+}
+
+/* The per-UAV forms from directions: the adapters above, likewise. */
+static aoa_status SFX(call_msd_wls_uav_dir)(const SFX(golden_in) *in,
+                                            SFX(aoa_state) *solved, T *out)
+{
+    return SFX(call_msd_wls_uav)(in, solved, out);
+}
+
+static aoa_status SFX(call_fde_dir)(const SFX(golden_in) *in,
+                                    SFX(aoa_state) *solved, T *out)
+{
+    return SFX(call_fde)(in, solved, out);
 }
 
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,

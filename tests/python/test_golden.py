@@ -43,9 +43,12 @@ def run(module, case: gf.Case):
                                                   gf.uav_width(est.name))
     if est.name in gf.FORMS:
         extra = None if case.extra is None else _values(case.extra, case.precision)
+        bearings = ((u[:, 3:],) if est.input == "directions"
+                    else (u[:, 3], u[:, 4]))
         return golden_forms.call(module, est.name,
-                                 *(np.ascontiguousarray(a) for a in
-                                   (u[:, :3], u[:, 3], u[:, 4])),
+                                 np.ascontiguousarray(u[:, :3]),
+                                 tuple(np.ascontiguousarray(b)
+                                       for b in bearings),
                                  case.count, extra)
     kw = {"on_error": "nan"}
     if est.input == "directions":  # the base estimator with directions=
