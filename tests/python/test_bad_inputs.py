@@ -55,6 +55,9 @@ from pyaoa._status import (
 )
 
 EST = ("msd_ls", "cis", "msd_wls")
+# the direction rows: FDE too, and MSD-WLS also with per-UAV noise
+DIR_EST = EST + ("fde",)
+_UAV_TOO = " (MSD-WLS also with `uav_sigma` and `position_sigma`)"
 LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE"}
 
 
@@ -219,24 +222,30 @@ TABLE = [
         _RAISES.format(name="AOA_ERR_RANGE")),
     # ------------------------------------------------ direction vectors
     Row("direction_zero",
-        "`directions=`: a zero vector (`[0, 0, 0]`, `[-0, 0, -0]`) for a UAV",
-        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+        "`directions=`: a zero vector (`[0, 0, 0]`, `[-0, 0, -0]`) for a UAV"
+        + _UAV_TOO,
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION"),
+        estimators=DIR_EST),
     Row("direction_nonfinite",
-        "`directions=`: NaN, +inf or -inf in a vector component",
-        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+        "`directions=`: NaN, +inf or -inf in a vector component" + _UAV_TOO,
+        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE"),
+        estimators=DIR_EST),
     Row("direction_length",
         "`directions=`: a squared length that underflows or overflows (|v| "
-        "= 0.5 sqrt(smallest normal), 2 sqrt(largest finite))",
-        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION")),
+        "= 0.5 sqrt(smallest normal), 2 sqrt(largest finite))" + _UAV_TOO,
+        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION"),
+        estimators=DIR_EST),
     Row("direction_any_length",
         "`directions=`: any other length (1e-3, 1e6, just normal squared "
-        "length), either sense, a vertical vector",
-        OK, "no error", note=" (accepted; the source within rounding)"),
+        "length), either sense, a vertical vector" + _UAV_TOO,
+        OK, "no error", note=" (accepted; the source within rounding)",
+        estimators=DIR_EST),
     Row("directions_shape",
         "`directions=` of shape `(..., M, 2)`, `(M,)` or M mismatched; both "
         "forms given (angles and `directions=`), or neither",
         None, "`ValueError`: directions must have shape (..., M, 3) / "
-        "mismatched UAV count; `TypeError` for both or neither form"),
+        "mismatched UAV count; `TypeError` for both or neither form",
+        estimators=DIR_EST),
     # ------------------------------------------------------------ Python only
     Row("positions_shape",
         "positions of shape `(M, 2)`, `(M, 4)`, `(3,)`, `(M,)` or a scalar",
@@ -977,6 +986,10 @@ def _(est, dt):
             out.append(Case(p2, a2, e2, {"sigma": 1e-3,
                                          "position_sigma": ps.astype(dt)},
                             what=f"position_sigma[1, 2] = {v}"))
+        # from direction vectors (aoa_msd_wls_uav_dir_*, aoa_fde_dir_*)
+        out.append(Case(**dir_pair(dt, unit(*bearings(GOOD))),
+                        kw={"uav_sigma": us.astype(dt)},
+                        what=f"directions=, uav_sigma[1, 3, 1] = {v}"))
     return out
 
 
@@ -1048,14 +1061,26 @@ def dir_pair(dt, dirs, pos=GOOD):
                 dirs=np.stack([gd, d]))
 
 
+def dir_kws(est, dt):
+    """The keywords a direction row runs with: the estimator's default, and
+    for MSD-WLS also per-UAV sigmas and position sigmas
+    (aoa_msd_wls_uav_dir_*)."""
+    kws = [default_kw(est, dt)]
+    if est == "msd_wls":
+        kws.append({"uav_sigma": np.full((2, 5, 2), 1e-3, dt),
+                    "position_sigma": 0.5})
+    return kws
+
+
 def _dir_cases(est, dt, values, uavs=(0, 3), check=None):
     out = []
     for v in values:
         for uav in uavs:
             d = unit(*bearings(GOOD))
             d[uav] = v(dt) if callable(v) else v
-            out.append(Case(**dir_pair(dt, d), kw=default_kw(est, dt),
-                            check=check, what=f"dir[{uav}] = {d[uav]}"))
+            out += [Case(**dir_pair(dt, d), kw=kw, check=check,
+                         what=f"dir[{uav}] = {d[uav]}, {sorted(kw)}")
+                    for kw in dir_kws(est, dt)]
     return out
 
 
@@ -1083,6 +1108,12 @@ def _(est, dt):
 
 @case("direction_any_length")
 def _(est, dt):
+    return [Case(c.pos, c.az, c.el, kw, check=c.check,
+                 what=f"{c.what}, {sorted(kw)}", dirs=c.dirs)
+            for c in _any_length(est, dt) for kw in dir_kws(est, dt)]
+
+
+def _any_length(est, dt):
     out = []
     g = unit(*bearings(GOOD))
     for what, d in (("scaled 1e-3, 1e6", g * np.array([1e-3, 1e6, 1, -2, 3])[:, None]),
