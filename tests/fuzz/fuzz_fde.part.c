@@ -17,7 +17,18 @@
  *    or past M; an error: every float NaN, no exclusion;
  *  - one-shot == reset + add + aoa_solve_fde (every byte of the result);
  *  - no exclusion: position and covariance == aoa_msd_wls_uav's (bits).
+ * With FUZZ_FDE_DIR (targets fde_dir_f32/_f64) the bearings are direction
+ * vectors (fuzz_dirvec.part.c, from the same scene, faults included):
+ * aoa_fde_dir_* against reset + aoa_add_dir + aoa_solve_fde_*, and
+ * aoa_msd_wls_uav_dir_* against reset + aoa_add_dir +
+ * aoa_solve_msd_wls_uav_* (status and bits).
  */
+#ifdef FUZZ_FDE_DIR
+#include "fuzz_dirvec.part.c"
+#define FZF_ADD_SET (SET_ADD | B(AOA_ERR_DIRECTION))
+#else
+#define FZF_ADD_SET SET_ADD
+#endif
 #define FDE_RESULT SFX(aoa_fde_result)
 
 #define SET_FDE_SOLVE (SET_WLS_SOLVE | B(AOA_ERR_UNTRUSTED))
@@ -117,6 +128,71 @@ static void fz_check_fde(const FDE_RESULT *r, int st, unsigned e, size_t m,
     }
 }
 
+/* Reset + add each UAV (as angles, or as vectors for the _dir form). */
+static int fzf_build(STATE *w, const fz_scene *sc)
+{
+#ifdef FUZZ_FDE_DIR
+    size_t i;
+    int st = SFX(aoa_reset)(w);
+    for (i = 0; st == AOA_OK && i < sc->m; ++i) {
+        st = SFX(aoa_add_dir)(w, sc->pos[i], fzd_dir[i]);
+    }
+    return st;
+#else
+    return fz_build(w, sc);
+#endif
+}
+
+/* The status the arrays decide (fz_expect_oneshot; per UAV the vector's
+ * checks for the _dir form: NULL choices 2 and 3 are both the vectors). */
+static int fzf_expect_oneshot(const fz_scene *sc, int nullc)
+{
+#ifdef FUZZ_FDE_DIR
+    size_t i;
+    int e = FZ_SOLVE;
+    if (nullc != 0 || sc->m < AOA_MIN_UAVS || sc->m > AOA_MAX_UAVS) {
+        return fz_expect_oneshot(sc, nullc);
+    }
+    for (i = 0; i < sc->m && e == FZ_SOLVE; ++i) e = fzd_expect_uav(sc, i);
+    return e;
+#else
+    return fz_expect_oneshot(sc, nullc);
+#endif
+}
+
+#ifdef FUZZ_FDE_DIR
+/* aoa_msd_wls_uav_dir == reset + aoa_add_dir + aoa_solve_msd_wls_uav. */
+static void fzf_wls_uav_dir(const fz_scene *sc, unsigned passes,
+                            const T *sigma, const T *psig)
+{
+    WLS_RESULT *out = (WLS_RESULT *)fz_galloc(sizeof *out);
+    WLS_RESULT *ref = (WLS_RESULT *)fz_galloc(sizeof *ref);
+    const T(*sg)[2] = (const T(*)[2])sigma;
+    int st, st2;
+    memset(out, 0x5a, sizeof *out);
+    st = SFX(aoa_msd_wls_uav_dir)((const T(*)[3])sc->pos,
+                                  (const T(*)[3])fzd_dir, sc->m, passes, sg,
+                                  psig, fz_work, out);
+    fz_check_status(st, SET_WLS | FZF_ADD_SET, "aoa_msd_wls_uav_dir");
+    fz_check_wls(out, st, "aoa_msd_wls_uav_dir");
+    st2 = fzf_build(fz_work2, sc);
+    if (st2 == AOA_OK) {
+        st2 = SFX(aoa_solve_msd_wls_uav)(fz_work2, passes, sg, psig, ref);
+    }
+    if (st2 != st) {
+        fz_fail("aoa_msd_wls_uav_dir gave %s, reset + add_dir + solve %s",
+                aoa_status_name(st), aoa_status_name(st2));
+    }
+    if (st == AOA_OK) {
+        fz_same_bits(out, ref, sizeof *out,
+                     "aoa_msd_wls_uav_dir vs reset + add_dir + solve");
+    }
+    fz_gcheck(out, sizeof *out, "msd_wls_uav_dir out");
+    fz_gfree(out);
+    fz_gfree(ref);
+}
+#endif
+
 /* The identities: one-shot == incremental; no exclusion == MSD-WLS. */
 static void fz_fde_identities(const fz_scene *sc, const FDE_RESULT *out,
                               int st, unsigned passes, const T *sigma,
@@ -125,7 +201,7 @@ static void fz_fde_identities(const fz_scene *sc, const FDE_RESULT *out,
     FDE_RESULT *ref = (FDE_RESULT *)fz_galloc(sizeof *ref);
     WLS_RESULT *w = (WLS_RESULT *)fz_galloc(sizeof *w);
     const T(*sg)[2] = (const T(*)[2])sigma;
-    int st2 = fz_build(fz_work2, sc);
+    int st2 = fzf_build(fz_work2, sc);
     if (st2 == AOA_OK) {
         st2 = SFX(aoa_solve_fde)(fz_work2, passes, sg, psig, e, pfa, ref);
     }
@@ -176,6 +252,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     psig = fz_uav_vec(&src, mode, sc.m, 1, 0.5, 0);
     fz_scene_fill(&src, &sc, mode);
     fz_faults(&src, &sc, mode);
+#ifdef FUZZ_FDE_DIR
+    fzd_dir = (T(*)[3])malloc(sc.m > 0u ? sc.m * sizeof *fzd_dir : 1u);
+    if (fzd_dir == NULL) abort();
+    fzd_vectors(&src, &sc, mode);
+#endif
     fz_dirty(fz_work, &src);
     if (fz_verbose) {
         fprintf(stderr, "[%s] mode %d, null %d, P %u, E %u, pfa " T_FMT "\n",
@@ -184,18 +265,28 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_dump_vec("sigma", sigma, sigma ? 2 * (int)sc.m : 0);
         fz_dump_vec("pos_sigma", psig, psig ? (int)sc.m : 0);
     }
-    expected = fz_expect_oneshot(&sc, nullc);
+    expected = fzf_expect_oneshot(&sc, nullc);
     if (expected == FZ_SOLVE) {
         expected = fz_expect_fde_args(passes, sigma, psig, e, pfa, sc.m);
     }
     out = (FDE_RESULT *)fz_galloc(sizeof *out);
     memset(out, 0x5a, sizeof *out);
+#ifdef FUZZ_FDE_DIR
+    st = SFX(aoa_fde_dir)(nullc == 1 ? NULL : (const T(*)[3])sc.pos,
+                          nullc == 2 || nullc == 3 ? NULL
+                                                   : (const T(*)[3])fzd_dir,
+                          sc.m, passes, (const T(*)[2])sigma, psig, e, pfa,
+                          nullc == 4 ? NULL : fz_work,
+                          nullc >= 5 ? NULL : out);
+#else
     st = SFX(aoa_fde)(nullc == 1 ? NULL : (const T(*)[3])sc.pos,
                       nullc == 2 ? NULL : sc.az, nullc == 3 ? NULL : sc.el,
                       sc.m, passes, (const T(*)[2])sigma, psig, e, pfa,
                       nullc == 4 ? NULL : fz_work, nullc >= 5 ? NULL : out);
-    VLOG("status %s\n", aoa_status_name(st));
-    fz_check_status(st, SET_FDE | SET_ADD, fn);
+#endif
+    VLOG("status %s, %u excluded\n", aoa_status_name(st),
+         nullc < 5 ? out->n_excluded : 0u);
+    fz_check_status(st, SET_FDE | FZF_ADD_SET, fn);
     fz_check_expected(st, expected, SET_FDE_SOLVE, fn);
     fz_gcheck(out, sizeof *out, "fde out");
     fz_gcheck(fz_work, sizeof(STATE), "fde work");
@@ -204,6 +295,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         sigma != NULL) {
         fz_fde_identities(&sc, out, st, passes, sigma, psig, e, pfa);
     }
+#ifdef FUZZ_FDE_DIR
+    if (nullc == 0 && sc.m >= AOA_MIN_UAVS && sc.m <= AOA_MAX_UAVS) {
+        fzf_wls_uav_dir(&sc, passes, sigma, psig);
+    }
+    free(fzd_dir);
+#endif
     fz_gfree(out);
     free(sigma);
     free(psig);

@@ -1,0 +1,11 @@
+/* libFuzzer target: aoa_fde_dir_f64 (FDE from direction vectors; also
+ * aoa_msd_wls_uav_dir_f64, aoa_solve_fde_f64 and
+ * aoa_solve_msd_wls_uav_f64 through the identities).  The harness is
+ * tests/fuzz/fuzz.template.c (FDE part: fuzz_fde.part.c, vectors:
+ * fuzz_dirvec.part.c); this file only selects the entry point and the
+ * precision. */
+#define FUZZ_PRECISION 64
+#define FUZZ_NAME "fde_dir_f64"
+#define FUZZ_TARGET_FDE
+#define FUZZ_FDE_DIR
+#include "fuzz.template.c"
