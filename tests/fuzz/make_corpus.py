@@ -129,6 +129,69 @@ def oneshot_seeds(entry, prec):
     return seeds
 
 
+def fde_seeds(prec, dirs=False):
+    """Seeds for aoa_fde (and, dirs, aoa_fde_dir): fuzz_fde.part.c reads
+    mode, NULL choice, m, P, max_exclusions (byte % 11), pfa (byte: < 160
+    picks 1e-3, 1e-2, 0.5 by b % 3; < 240 also 1e-30, 0.999, 0, 1, -0.1,
+    1.5 by b % 9), the per-UAV sigmas (byte, then per value), the position
+    sigmas, the scene, the fault count (byte % 4: that many bearings 0.3
+    rad off in scene modes), then (dirs) per UAV a length byte and a
+    vertical byte.  The scenes have bearing noise 1e-3 against sigmas of
+    0.01-0.02, so mostly the faults fail the test.  A name gives the
+    intended fault count; the decoded one can differ (the scene reads some
+    bytes the seed leaves to the PRNG).  Measured with FUZZ_VERBOSE=1 (it
+    prints the status and the exclusions): the seeds of either target end
+    with 0, 1, 2 and 3 exclusions, AOA_ERR_UNTRUSTED after the loop ran
+    out, and AOA_ERR_EXCLUSIONS, _PFA, _ITERATIONS, _NULL at the bounds of
+    E, pfa, P and the sigma pointer."""
+    pfa_byte = {1e-3: 0, 1e-2: 1, 0.5: 2, 1e-30: 165, 0.999: 166,
+                0.0: 167, 1.0: 168}
+
+    def seed(m, faults, e, pfa=1e-3, k=1, mode=SCENE, psig=False,
+             sigma=True, layout=0):
+        n = 256 if m == "max" else m  # AOA_MAX_UAVS of the fuzz build
+        sig = (b"\x03" + unit(0.5) * (2 * n)) if sigma else b"\x00"
+        ps = (b"\x03" + unit(0.0) * n) if psig else b"\x00"
+        tail = bytes([faults])
+        if dirs:  # length 1 (byte 0), not vertical (byte 1)
+            tail += b"\x00\x01" * n
+        return (bytes([mode, 0, M_BYTE.get(m, m), K_BYTE.get(k, k), e,
+                       pfa_byte[pfa]]) + sig + ps +
+                geom(noise=4, layout=layout) + uavs(n) + tail)
+
+    def uavs(n):
+        """fz_geom_uav's bytes per UAV: t, x, y, z, the height above the
+        source, the two bearing noises; spread UAVs (golden angle)."""
+        out = b""
+        for i in range(n):
+            a = 2.399963 * i
+            out += (unit(0.0) + unit(0.9 * math.cos(a)) +
+                    unit(0.9 * math.sin(a)) + unit(0.0) +
+                    unit(0.3 + 0.5 * ((i * 0.618) % 1.0)) +
+                    unit(0.5 * math.sin(3 * a)) + unit(0.5 * math.cos(5 * a)))
+        return out
+
+    seeds = {}
+    for m, f, e in ((5, 0, 2), (5, 1, 1), (8, 1, 2), (8, 2, 2), (8, 2, 3),
+                    (8, 3, 3), (8, 3, 2), (8, 2, 1), (5, 1, 0)):
+        seeds["scene_m%d_faults%d_e%d" % (m, f, e)] = seed(m, f, e)
+    seeds["scene_m10_faults3_e8_bound"] = seed(10, 3, 8)  # E = FDE max
+    seeds["scene_m10_e9_past_bound"] = seed(10, 1, 9)
+    seeds["scene_m5_e3_at_m_minus_2"] = seed(5, 2, 3)
+    seeds["scene_m5_e4_past_m_minus_2"] = seed(5, 1, 4)
+    seeds["scene_pfa_1e-30"] = seed(8, 2, 3, pfa=1e-30)
+    seeds["scene_pfa_0.999"] = seed(8, 1, 3, pfa=0.999)
+    seeds["scene_pfa_0.5"] = seed(8, 2, 2, pfa=0.5)
+    seeds["scene_pfa_0"] = seed(8, 1, 2, pfa=0.0)
+    seeds["scene_pfa_1"] = seed(8, 1, 2, pfa=1.0)
+    seeds["scene_psig_faults2"] = seed(8, 2, 2, psig=True, k=2)
+    seeds["scene_p0"] = seed(8, 1, 2, k=0)
+    seeds["scene_sigma_null"] = seed(8, 1, 2, sigma=False)
+    seeds["scene_m_max_faults3"] = seed("max", 3, 3)
+    seeds["scene_plus_faults2"] = seed(8, 2, 2, mode=SCENE_PLUS)
+    return seeds
+
+
 def incremental_seeds(prec):
     """Seeds for the reset / add / solve sequences.  Op bytes: code (b % 16:
     0 reset, 1-5 add, 6-7 bulk add, 8-10 msd, 11-12 cis, 13-14 wls, 15 all
@@ -210,6 +273,8 @@ def main():
             targets["%s_f%d" % (entry, prec)] = oneshot_seeds(entry, prec)
         targets["incremental_f%d" % prec] = incremental_seeds(prec)
         targets["sincos_f%d" % prec] = sincos_seeds(prec)
+        targets["fde_f%d" % prec] = fde_seeds(prec)
+        targets["fde_dir_f%d" % prec] = fde_seeds(prec, dirs=True)
     if os.path.isdir(OUT):
         shutil.rmtree(OUT)
     total = 0
