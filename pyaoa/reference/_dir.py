@@ -11,7 +11,7 @@ below the smallest normal number).  Every expression is in the C order."""
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import Any, Optional, Tuple
 
 import numpy as np
 
@@ -102,7 +102,7 @@ def msd_wls_uav_dir(positions: ArrayLike, directions: ArrayLike,
                    on_error=on_error)
 
 
-def fde_dir(positions: ArrayLike, directions: ArrayLike, **kwargs
+def fde_dir(positions: ArrayLike, directions: ArrayLike, **kwargs: Any
             ) -> FDEResult:
     """``aoa_fde_dir_*``: :func:`fde` with ``directions=`` (the other
     keywords as :func:`fde`)."""
