@@ -12,6 +12,7 @@
 #define LIT(x) x##f
 #define LIT_X(dec, hex) dec##f /* a constant not exact in float */
 #define SQRT sqrtf
+#define FABS fabsf /* inlined (vabs, a bit clear): no libm call */
 #define RCOND_MIN AOA_RCOND_MIN_F32
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
 #define UBITS uint32_t

@@ -12,6 +12,7 @@
 #define LIT(x) x
 #define LIT_X(dec, hex) AOA_EXACT_F64(hex) /* not shortened by -fsingle-precision-constant */
 #define SQRT sqrt
+#define FABS fabs /* inlined (vabs, a bit clear): no libm call */
 #define RCOND_MIN AOA_RCOND_MIN_F64
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define UBITS uint64_t

@@ -6,16 +6,16 @@
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
  * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
- * SQRT, HALF_PI, NAN_T, STATE, CIS_RESULT from the instantiating file (and
+ * SQRT, FABS, HALF_PI, NAN_T, STATE, CIS_RESULT from the instantiating file (and
  * what those two need).  Defines no macro of its own.
  *
  * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it;
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SQRT) ||    \
-    !defined(HALF_PI) || !defined(NAN_T) || !defined(STATE) ||             \
-    !defined(CIS_RESULT)
-#error "cis.template.c needs T, SFX, LIT, SQRT, HALF_PI, NAN_T, STATE and CIS_RESULT"
+    !defined(FABS) || !defined(HALF_PI) || !defined(NAN_T) ||              \
+    !defined(STATE) || !defined(CIS_RESULT)
+#error "cis.template.c needs T, SFX, LIT, SQRT, FABS, HALF_PI, NAN_T, STATE and CIS_RESULT"
 #endif
 
 #include "planes.template.c"
@@ -114,13 +114,15 @@ static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
         const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - *eb;
         const T ux = u0 - r[0], uy = u1 - r[1], uz = u2 - r[2];
         const T vx = v0 - r[0], vy = v1 - r[1], vz = v2 - r[2];
-        /* su + |e| as in cis_pass (su is never -0); |cos el|^2 is
-         * e[2]^2, the same bits */
-        su = ea > LIT(0.0) ? su + ea : su - ea;
-        su = ee > LIT(0.0) ? su + ee : su - ee;
+        /* su + |e|: the bits of cis_pass's conditional add/subtract
+         * (su is never -0, so |-0| = +0 adds nothing either way) in one
+         * FABS instead of a compare and two conditional operations; |cos
+         * el|^2 is e[2]^2, the same bits */
+        su = su + FABS(ea);
+        su = su + FABS(ee);
         d2 = d2 + ((ux * ux + uy * uy) + uz * uz) * (e[2] * e[2] + LIT(1.0));
         d1 = d1 + SQRT((vx * vx + vy * vy) + vz * vz) *
-                      (SFX(absval)(e[2]) + LIT(1.0));
+                      (FABS(e[2]) + LIT(1.0));
     }
     twom = (T)(2u * s->m);
     out->radius = su / twom;

@@ -9,6 +9,7 @@
 #undef LIT_X
 #undef UBITS
 #undef SQRT
+#undef FABS
 #undef RCOND_MIN
 #undef ANGLE_LIMIT
 #undef HALF_PI

@@ -79,11 +79,6 @@ static void SFX(nan3)(T out[3])
     }
 }
 
-static T SFX(absval)(T x)
-{
-    return x < LIT(0.0) ? -x : x;
-}
-
 /* Which check a rejected bearing failed, in the documented order:
  * NaN/inf anywhere, then an angle's range, else the offset overflowed.
  * Out of line: only a failing UAV comes here. */
