@@ -81,7 +81,7 @@ static void SFX(cis_update)(const STATE *s, const T inv[6], T sum,
     v[0] = s->rhs[0] + r * g[0];
     v[1] = s->rhs[1] + r * g[1];
     v[2] = s->rhs[2] + r * g[2];
-    SFX(symv)(inv, v, u);
+    SFX(symv_in)(inv, v, u);
 }
 
 /*

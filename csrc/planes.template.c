@@ -210,12 +210,19 @@ static aoa_status SFX(ls_inverse)(size_t m, const T dd[6], T inv[6])
     return SFX(invert)(nrm, inv);
 }
 
-/* x = S v for a symmetric S stored as 6. */
-static void SFX(symv)(const T s[6], const T v[3], T x[3])
+/* x = S v for a symmetric S stored as 6.  symv_in is the body, for a
+ * loop that wants it inlined (CIS's update: v and x stay in registers). */
+static AOA_ALWAYS_INLINE void SFX(symv_in)(const T s[6], const T v[3],
+                                           T x[3])
 {
     x[0] = (s[0] * v[0] + s[1] * v[1]) + s[2] * v[2];
     x[1] = (s[1] * v[0] + s[3] * v[1]) + s[4] * v[2];
     x[2] = (s[2] * v[0] + s[4] * v[1]) + s[5] * v[2];
+}
+
+static void SFX(symv)(const T s[6], const T v[3], T x[3])
+{
+    SFX(symv_in)(s, v, x);
 }
 
 /* out = rel + origin, checked: a success never carries inf or NaN. */
