@@ -12,7 +12,13 @@
 #define LIT(x) x##f
 #define LIT_X(dec, hex) dec##f /* a constant not exact in float */
 #define SQRT sqrtf
-#define FABS fabsf /* inlined (vabs, a bit clear): no libm call */
+/* gcc and clang: one vabs (a bit clear) even under -fno-builtin or
+ * -ffreestanding, where fabs would become a libm call. */
+#if defined(__GNUC__)
+#define FABS __builtin_fabsf
+#else
+#define FABS fabsf
+#endif
 #define RCOND_MIN AOA_RCOND_MIN_F32
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
 #define UBITS uint32_t

@@ -12,7 +12,13 @@
 #define LIT(x) x
 #define LIT_X(dec, hex) AOA_EXACT_F64(hex) /* not shortened by -fsingle-precision-constant */
 #define SQRT sqrt
-#define FABS fabs /* inlined (vabs, a bit clear): no libm call */
+/* gcc and clang: one vabs (a bit clear) even under -fno-builtin or
+ * -ffreestanding, where fabs would become a libm call. */
+#if defined(__GNUC__)
+#define FABS __builtin_fabs
+#else
+#define FABS fabs
+#endif
 #define RCOND_MIN AOA_RCOND_MIN_F64
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define UBITS uint64_t
