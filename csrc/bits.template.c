@@ -7,11 +7,15 @@
  * floats are ordered like their values, and NaN's and infinity's lie above
  * every finite one's, so "|x| <= limit" is "abs bits <= limit's bits".
  *
- * Needs T, SFX, UBITS (unsigned integer of T's width) and ANGLE_LIMIT.  No
+ * Needs T, SFX, UBITS (unsigned integer of T's width) and ANGLE_LIMIT,
+ * and AOA_BRANCHLESS_SELECT (aoa_internal.h).  No
  * include guard: included once per precision by sincos.template.c.
  */
 #if !defined(T) || !defined(SFX) || !defined(UBITS) || !defined(ANGLE_LIMIT)
 #error "bits.template.c needs T, SFX, UBITS and ANGLE_LIMIT"
+#endif
+#ifndef AOA_BRANCHLESS_SELECT
+#error "bits.template.c needs AOA_BRANCHLESS_SELECT (include aoa_internal.h)"
 #endif
 
 #include <math.h>   /* INFINITY */
@@ -36,3 +40,36 @@ static inline int SFX(angle_ok)(T x)
 {
     return SFX(abs_bits)(x) <= SFX(abs_bits)(ANGLE_LIMIT);
 }
+
+#if AOA_BRANCHLESS_SELECT
+/* AOA_SELECT and AOA_NEGATE_IF by the bit patterns (aoa_internal.h says
+ * why): pure moves and a sign flip, which is all IEEE negation does. */
+static inline UBITS SFX(bits_of)(T x)
+{
+    UBITS b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+static inline T SFX(of_bits)(UBITS b)
+{
+    T x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+/* take ? b : a (take 0 or 1). */
+static inline T SFX(select_bits)(unsigned take, T a, T b)
+{
+    const UBITS mask = (UBITS)0 - (UBITS)take;
+    const UBITS ab = SFX(bits_of)(a);
+    return SFX(of_bits)(ab ^ ((ab ^ SFX(bits_of)(b)) & mask));
+}
+
+/* flip ? -x : x (flip any value). */
+static inline T SFX(negate_bits)(unsigned flip, T x)
+{
+    const UBITS sign = (UBITS)(flip != 0u) << (sizeof(UBITS) * 8u - 1u);
+    return SFX(of_bits)(SFX(bits_of)(x) ^ sign);
+}
+#endif

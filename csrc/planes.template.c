@@ -114,9 +114,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(make_bearing)(const T origin[3], const T
 {
     const unsigned neg = SFX(sincos_line)(az, &b->sa, &b->ca);
     (void)SFX(sincos_line)(el, &b->se, &b->ce);
-    if (neg) { /* see "Signs" above */
-        b->ce = -b->ce;
-    }
+    b->ce = AOA_NEGATE_IF(neg, b->ce); /* see "Signs" above */
     b->rel[0] = pos[0] - origin[0];
     b->rel[1] = pos[1] - origin[1];
     b->rel[2] = pos[2] - origin[2];

@@ -61,8 +61,8 @@ static AOA_ALWAYS_INLINE unsigned SFX(sincos_line)(T x, T *s, T *c)
 {
     T sp, cp;
     const unsigned q = SFX(sincos_reduced)(x, &sp, &cp);
-    *s = (q & 1u) ? cp : sp;
-    *c = (q & 1u) ? -sp : cp;
+    *s = AOA_SELECT(q & 1u, sp, cp);
+    *c = AOA_SELECT(q & 1u, cp, -sp);
     return q & 2u;
 }
 
@@ -71,8 +71,8 @@ static inline void SFX(sincos_kernel)(T x, T *s, T *c)
 {
     T sl, cl;
     const unsigned neg = SFX(sincos_line)(x, &sl, &cl);
-    *s = neg ? -sl : sl;
-    *c = neg ? -cl : cl;
+    *s = AOA_NEGATE_IF(neg, sl);
+    *c = AOA_NEGATE_IF(neg, cl);
 }
 
 #ifdef AOA_SINCOS_PUBLIC
