@@ -19,28 +19,35 @@
 #endif
 
 /*
- * How the sincos quadrant and the "Signs" of planes.template.c pick a
- * value: AOA_SELECT(take, a, b) is take ? b : a, AOA_NEGATE_IF(flip, x)
- * flip ? -x : x (take 0 or 1, flip any value), the same bits either way.
- * On an out-of-order host (x86-64, AArch64) the quadrant of a noisy
- * bearing is random, so a branch there mispredicts about half the time,
- * and three per UAV cost more than the two sincos polynomials: with
- * AOA_BRANCHLESS_SELECT 1 they are bit masks on the IEEE patterns
- * (bits.template.c: select_bits, negate_bits; a few integer operations).
- * Elsewhere (the Cortex-M cores: short pipelines, FPU and integer
- * registers apart) 0 keeps the plain conditional, the very code with
- * which firmware_example/ measured its instruction counts.
- * -DAOA_BRANCHLESS_SELECT=0 or 1 overrides the choice.  (Macros of SFX,
- * expanded in each precision's template.)
+ * AOA_TUNE_OOO: 1 on a deep out-of-order host (x86-64, AArch64), 0
+ * elsewhere (the Cortex-M cores: short pipelines, FPU and integer
+ * registers apart, a 256-byte stack budget), where the plain code stays,
+ * the very code with which firmware_example/ measured its instruction
+ * counts.  -DAOA_TUNE_OOO=0 or 1 overrides the choice.  It changes how
+ * the work is scheduled, never a value (the same bits either way):
+ *
+ * - AOA_SELECT(take, a, b) is take ? b : a, AOA_NEGATE_IF(flip, x)
+ *   flip ? -x : x (take 0 or 1, flip any value): the sincos quadrant and
+ *   the "Signs" of planes.template.c.  The quadrant of a noisy bearing is
+ *   random, so a branch there mispredicts about half the time, and three
+ *   per UAV cost more than the two sincos polynomials; with AOA_TUNE_OOO
+ *   they are bit masks on the IEEE patterns (bits.template.c:
+ *   select_bits, negate_bits; IEEE negation flips the sign bit only).
+ * - The one-shot MSD-LS from angles builds its UAVs two at a time
+ *   (msd_ls.template.c: sweep_pairs), so that the two bearings' sincos
+ *   chains overlap; the sums still take them in index order.
+ *
+ * (AOA_SELECT and AOA_NEGATE_IF are macros of SFX, expanded in each
+ * precision's template.)
  */
-#ifndef AOA_BRANCHLESS_SELECT
+#ifndef AOA_TUNE_OOO
 #if defined(__x86_64__) || defined(__aarch64__)
-#define AOA_BRANCHLESS_SELECT 1
+#define AOA_TUNE_OOO 1
 #else
-#define AOA_BRANCHLESS_SELECT 0
+#define AOA_TUNE_OOO 0
 #endif
 #endif
-#if AOA_BRANCHLESS_SELECT
+#if AOA_TUNE_OOO
 #define AOA_SELECT(take, a, b) SFX(select_bits)((take), (a), (b))
 #define AOA_NEGATE_IF(flip, x) SFX(negate_bits)((flip), (x))
 #else

@@ -8,14 +8,14 @@
  * every finite one's, so "|x| <= limit" is "abs bits <= limit's bits".
  *
  * Needs T, SFX, UBITS (unsigned integer of T's width) and ANGLE_LIMIT,
- * and AOA_BRANCHLESS_SELECT (aoa_internal.h).  No
+ * and AOA_TUNE_OOO (aoa_internal.h).  No
  * include guard: included once per precision by sincos.template.c.
  */
 #if !defined(T) || !defined(SFX) || !defined(UBITS) || !defined(ANGLE_LIMIT)
 #error "bits.template.c needs T, SFX, UBITS and ANGLE_LIMIT"
 #endif
-#ifndef AOA_BRANCHLESS_SELECT
-#error "bits.template.c needs AOA_BRANCHLESS_SELECT (include aoa_internal.h)"
+#ifndef AOA_TUNE_OOO
+#error "bits.template.c needs AOA_TUNE_OOO (include aoa_internal.h)"
 #endif
 
 #include <math.h>   /* INFINITY */
@@ -41,7 +41,7 @@ static inline int SFX(angle_ok)(T x)
     return SFX(abs_bits)(x) <= SFX(abs_bits)(ANGLE_LIMIT);
 }
 
-#if AOA_BRANCHLESS_SELECT
+#if AOA_TUNE_OOO
 /* AOA_SELECT and AOA_NEGATE_IF by the bit patterns (aoa_internal.h says
  * why): pure moves and a sign flip, which is all IEEE negation does. */
 static inline UBITS SFX(bits_of)(T x)

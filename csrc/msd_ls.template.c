@@ -47,6 +47,55 @@ aoa_status SFX(aoa_solve_msd_ls)(const STATE *s, T out[3])
     return SFX(msd_core)(s->origin, s->m, s->dd, s->rhs, out);
 }
 
+#if AOA_TUNE_OOO
+/* sweep (s NULL) two UAVs at a time (AOA_TUNE_OOO, aoa_internal.h): both
+ * bearings are built before either is summed, the sums take them in
+ * index order, and the first failing UAV still decides (*acc is then
+ * left as it was: the caller discards it). */
+static aoa_status SFX(sweep_pairs)(const T (*pos)[3], const T *az,
+                                   const T *el, size_t m, SFX(sums) *acc)
+{
+    SFX(sums) a = *acc;
+    SFX(bearing) b0, b1;
+    aoa_status st0, st1;
+    size_t i;
+    for (i = 0; i + 1u < m; i += 2u) {
+        st0 = SFX(make_bearing)(pos[0], pos[i], az[i], el[i], &b0);
+        st1 = SFX(make_bearing)(pos[0], pos[i + 1u], az[i + 1u],
+                                el[i + 1u], &b1);
+        if (st0 != AOA_OK) {
+            return st0;
+        }
+        if (st1 != AOA_OK) {
+            return st1;
+        }
+        SFX(sums_add)(&a, &b0);
+        SFX(sums_add)(&a, &b1);
+    }
+    if (i < m) {
+        st0 = SFX(make_bearing)(pos[0], pos[i], az[i], el[i], &b0);
+        if (st0 != AOA_OK) {
+            return st0;
+        }
+        SFX(sums_add)(&a, &b0);
+    }
+    *acc = a;
+    return AOA_OK;
+}
+#endif
+
+/* The one-shot MSD-LS's sweep from angles. */
+static AOA_ALWAYS_INLINE aoa_status SFX(ls_sweep)(const T (*pos)[3],
+                                                  const T *az, const T *el,
+                                                  size_t m, SFX(sums) *acc)
+{
+#if AOA_TUNE_OOO
+    return SFX(sweep_pairs)(pos, az, el, m, acc);
+#else
+    return SFX(sweep)(pos[0], pos, az, el, m, NULL, acc);
+#endif
+}
+
 /* The one-shot MSD-LS from angles (dir NULL) or directions.  No state
  * needed: the sweep stores nothing and sums as aoa_add / aoa_add_dir would
  * (same bits).  Inlined into each entry point, so dir is a constant. */
@@ -63,7 +112,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(msd_oneshot)(
     if (st == AOA_OK) {
         SFX(sums_zero)(&a);
         st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, &a)
-                         : SFX(sweep)(pos[0], pos, az, el, m, NULL, &a);
+                         : SFX(ls_sweep)(pos, az, el, m, &a);
     }
     if (st != AOA_OK) {
         SFX(nan3)(out);

@@ -12,7 +12,8 @@
  *  3. sin r = r + r z Ps(z), cos r = (1 - z/2) + z^2 Pc(z), z = r^2,
  *     Cephes' minimax polynomials.
  *  4. Quadrant: swap (and negate sin r) when q is odd, then negate both
- *     when q & 2: selects, no branch.
+ *     when q & 2: selects (AOA_SELECT, AOA_NEGATE_IF: bit masks on an
+ *     out-of-order host, see aoa_internal.h).
  * Within 2 ulp for |x| <= 2 pi (tests/c/test_sincos.c measures it).
  * Plain + - * / in the order written: compile with -ffp-contract=off.
  * pyaoa/reference.py mirrors this file operation for operation.
