@@ -21,12 +21,15 @@ pyaoa measured in the same run:
   ``scipy.optimize.least_squares`` on the angle residuals, per case
   (skipped with a note without SciPy).
 
-Batch sizes 1, 100 and 100,000 (10,000 at M = 256), M = 4, 8, 20, 64, 256.
+Batch sizes 1, 100 and 100,000 (10,000 at M = 256), M = 4, 8, 20, 64, 256;
+at M = 20 also pyaoa's three estimators (float64) with ``workers=1`` and
+``workers=2`` on the big batch, passes alternated, with the load average.
 
 Modules, by what they hold: :mod:`.settings` (constants, run sizes),
 :mod:`.methods` (what is timed), :mod:`.timing` (how a figure is taken),
 :mod:`.core` (the C program), :mod:`.environment` (the machine),
 :mod:`.records` (the measurements), :mod:`.measure` (the run),
+:mod:`.threads` (``workers=`` 1 against 2 on the big batch),
 :mod:`.analysis` (scaling and targets), :mod:`.render` (the report, through
 ``docs/templates/BENCHMARKS.md.in``), :mod:`.cli` (the command line).
 

@@ -87,6 +87,21 @@ def _core_targets(t, m0: int, nb: int) -> List[dict]:
     return out
 
 
+def _workers_targets(res: Results) -> List[dict]:
+    """workers= (threads.py): identical bits, the speed-ups as measured."""
+    if not res.workers:
+        return []
+    w0, ws = res.workers[0], res.workers[0]["workers"]
+    names = " / ".join(w["label"].split(".", 1)[1] for w in res.workers)
+    return [_target(
+        f"workers={ws[-1]} vs workers={ws[0]}, {names} f64, M={w0['m']}, "
+        f"batch {w0['batch']:,}: speed-up",
+        " / ".join(f"{w['speedup']:.2f}x" for w in res.workers),
+        "same bits", all(w["same_bits"] for w in res.workers),
+        f"{res.env.get('cores_usable')} usable cores, load (1 min) "
+        + ", ".join(w["load"] for w in res.workers))]
+
+
 def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
     """Fill ``res.scaling`` and ``res.targets`` from the records."""
     keys = list(SCALING_KEYS)
@@ -101,7 +116,8 @@ def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
         r = res.find(m0, key, batch)
         return None if r is None else r.best_ns
 
-    res.targets = _speed_targets(t, m0, nb, have_scipy) + _core_targets(t, m0, nb)
+    res.targets = (_speed_targets(t, m0, nb, have_scipy)
+                   + _core_targets(t, m0, nb) + _workers_targets(res))
     for s in res.scaling:
         if s["key"] in SCALING_TARGETS:
             res.targets.append(_target(

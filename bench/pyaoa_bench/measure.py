@@ -21,6 +21,7 @@ from .environment import environment, loadavg
 from .methods import other_methods, pyaoa_methods
 from .records import Results, mse
 from .settings import K_CIS, P_WLS, SEED, SIGMA2_DB, Config
+from .threads import measure_workers
 from .timing import measure_batch_method, measure_loop_method
 
 
@@ -127,6 +128,8 @@ def _measure_m(m: int, cfg: Config, exe: Optional[Path], tmp: Path,
         how = measure_loop_method if meth.case_fn else measure_batch_method
         res.records += how(meth, d, nbig, m, cfg, outputs)
     _accuracy(res, m, nbig, outputs, sc.source)
+    if m == cfg.headline_m:
+        res.workers += measure_workers(data, m, cfg, log)
     note = _scipy_note(outputs, m)
     if note:
         res.notes.append(note)

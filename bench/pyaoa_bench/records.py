@@ -56,6 +56,7 @@ class Results:
     notes: List[str] = field(default_factory=list)
     scaling: List[dict] = field(default_factory=list)
     targets: List[dict] = field(default_factory=list)
+    workers: List[dict] = field(default_factory=list)  # threads.py
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:

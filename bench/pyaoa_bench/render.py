@@ -113,6 +113,25 @@ def _targets_table(md, res: Results) -> str:
                     "lrrll")
 
 
+def _workers_table(md, res: Results) -> str:
+    """workers= scaling (threads.py): time per solve and rate per thread
+    count, the speed-up, same bits, the load around the measurement."""
+    if not res.workers:
+        return "(not measured)"
+    ws = res.workers[0]["workers"]
+    hdr = ["method", "M", "batch"] + [f"workers={w} ns/solve" for w in ws]
+    hdr += ["threads used"]
+    hdr += [f"speed-up {ws[-1]} vs {ws[0]}", "bits", "passes",
+            "load (1 min) before -> after"]
+    rows = [[w["label"], w["m"], f"{w['batch']:,}"]
+            + [f"{t:.0f} ({fmt_rate(1e9 / t)}/s)" for t in w["best_ns"]]
+            + [" / ".join(map(str, w["threads"]))]
+            + [f"{w['speedup']:.2f}x",
+               "yes" if w["same_bits"] else "NO", w["reps"], w["load"]]
+            for w in res.workers]
+    return md.table(hdr, rows, "lrr" + "r" * len(ws) + "rrlrl")
+
+
 def _headline(res: Results) -> dict:
     """The figures the prose quotes: NumPy's slowdown, batch-of-1 cost."""
     ms = res.config["ms"]
@@ -146,6 +165,7 @@ def facts(res: Results, md) -> dict:
              scaling_ms=", ".join(map(str, ms)),
              big_batches=", ".join(f"{_big(cfg, m):,} at M={m}" for m in ms),
              targets_table=_targets_table(md, res),
+             workers_table=_workers_table(md, res),
              notes="\n".join(f"- {n}" for n in res.notes))
     s0 = res.scaling[0] if res.scaling else {"m_lo": "-", "m_hi": "-"}
     f.update(scaling_lo=s0["m_lo"], scaling_hi=s0["m_hi"], **_headline(res))
