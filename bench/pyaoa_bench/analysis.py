@@ -50,14 +50,29 @@ def _target(name: str, value: str, goal: str, met: Optional[bool],
     return dict(target=name, value=value, goal=goal, met=met, detail=detail)
 
 
-def _speed_targets(t, m0: int, nb: int, have_scipy: bool) -> List[dict]:
-    out = []
-    p64, tn, ts = t("pyaoa.msd_ls.f64"), t("numpy.msd_ls"), \
-        t("scipy.least_squares")
+def _numpy_target(t, m0: int, nb: int, paired: dict) -> List[dict]:
+    """pyaoa over vectorised NumPy: the alternated passes when measured
+    (measure._paired_numpy), else the two table rows."""
+    p64, tn = t("pyaoa.msd_ls.f64"), t("numpy.msd_ls")
+    rows = f"{tn / p64:.1f}x" if p64 and tn else "-"
+    name = (f"MSD-LS f64, M={m0}, batch {nb:,}: speed-up over vectorised "
+            "NumPy")
+    if paired:
+        r = paired["ratio"]
+        return [_target(name, f"{r:.1f}x", ">= 10x", r >= 10,
+                        f"passes alternated: pyaoa {paired['pyaoa_ns']:.0f} "
+                        f"ns, NumPy {paired['numpy_ns']:.0f} ns per solve, "
+                        f"median ratio {paired['median_ratio']:.1f}x, load "
+                        f"(1 min) {paired['load']}; table rows: {rows}")]
     if p64 and tn:
-        out.append(_target(f"MSD-LS f64, M={m0}, batch {nb:,}: speed-up over "
-                           "vectorised NumPy", f"{tn / p64:.1f}x", ">= 10x",
-                           tn / p64 >= 10))
+        return [_target(name, rows, ">= 10x", tn / p64 >= 10)]
+    return []
+
+
+def _speed_targets(t, m0: int, nb: int, have_scipy: bool,
+                   paired: dict) -> List[dict]:
+    out = _numpy_target(t, m0, nb, paired)
+    p64, ts = t("pyaoa.msd_ls.f64"), t("scipy.least_squares")
     if p64 and ts:
         out.append(_target(f"MSD-LS f64, M={m0}, batch {nb:,}: speed-up over "
                            "SciPy least_squares per case", f"{ts / p64:,.0f}x",
@@ -116,7 +131,7 @@ def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
         r = res.find(m0, key, batch)
         return None if r is None else r.best_ns
 
-    res.targets = (_speed_targets(t, m0, nb, have_scipy)
+    res.targets = (_speed_targets(t, m0, nb, have_scipy, res.paired)
                    + _core_targets(t, m0, nb) + _workers_targets(res))
     for s in res.scaling:
         if s["key"] in SCALING_TARGETS:

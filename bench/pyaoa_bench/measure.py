@@ -22,7 +22,7 @@ from .methods import other_methods, pyaoa_methods
 from .records import Results, mse
 from .settings import K_CIS, P_WLS, SEED, SIGMA2_DB, Config
 from .threads import measure_workers
-from .timing import measure_batch_method, measure_loop_method
+from .timing import alternated, measure_batch_method, measure_loop_method
 
 
 def check_statuses(data, data32) -> Tuple[Dict[str, str], List[str]]:
@@ -107,6 +107,28 @@ def _scipy_note(outputs: dict, m: int) -> Optional[str]:
             "above 1e-3 (cube side 50)")
 
 
+def _paired_numpy(data, m: int, cfg: Config, log: Callable) -> dict:
+    """pyaoa MSD-LS float64 and vectorised NumPy on the whole big batch,
+    passes alternated (timing.alternated): the ratio of the speed target,
+    which a load change between two separately timed rows would skew."""
+    import pyaoa
+
+    from .methods import numpy_msd_ls
+
+    log(f"M={m}: pyaoa.msd_ls and NumPy, passes alternated")
+    pos, az, el = data
+    calls = [lambda: pyaoa.msd_ls(pos, az, el, on_error="nan").position,
+             lambda: numpy_msd_ls(pos, az, el)]
+    load = loadavg()
+    best, med, reps, _ = alternated(calls, cfg)
+    n = az.shape[0]
+    return dict(m=m, batch=n, pyaoa_ns=best[0] / n * 1e9,
+                numpy_ns=best[1] / n * 1e9, ratio=best[1] / best[0],
+                median_ratio=med[1] / med[0], reps=reps,
+                load=f"{load[0] if load else 'unknown'} -> "
+                f"{loadavg()[0] if load else 'unknown'}")
+
+
 def _measure_m(m: int, cfg: Config, exe: Optional[Path], tmp: Path,
                have_scipy: bool, res: Results, log: Callable) -> None:
     nbig = cfg.big[m]
@@ -130,6 +152,7 @@ def _measure_m(m: int, cfg: Config, exe: Optional[Path], tmp: Path,
     _accuracy(res, m, nbig, outputs, sc.source)
     if m == cfg.headline_m:
         res.workers += measure_workers(data, m, cfg, log)
+        res.paired = _paired_numpy(data, m, cfg, log)
     note = _scipy_note(outputs, m)
     if note:
         res.notes.append(note)

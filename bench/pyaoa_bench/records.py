@@ -57,6 +57,7 @@ class Results:
     scaling: List[dict] = field(default_factory=list)
     targets: List[dict] = field(default_factory=list)
     workers: List[dict] = field(default_factory=list)  # threads.py
+    paired: dict = field(default_factory=dict)  # measure._paired_numpy
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:

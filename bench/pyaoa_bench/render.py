@@ -132,6 +132,13 @@ def _workers_table(md, res: Results) -> str:
     return md.table(hdr, rows, "lrr" + "r" * len(ws) + "rrlrl")
 
 
+def _numpy_slowdown(res: Results, p, n) -> str:
+    """NumPy's time over pyaoa's: passes alternated where measured."""
+    if res.paired:
+        return f"{res.paired['ratio']:.1f}x (passes alternated)"
+    return f"{n.best_ns / p.best_ns:.1f}x" if p and n else "(not measured)"
+
+
 def _headline(res: Results) -> dict:
     """The figures the prose quotes: NumPy's slowdown, batch-of-1 cost."""
     ms = res.config["ms"]
@@ -142,8 +149,7 @@ def _headline(res: Results) -> dict:
     p1, c1 = res.find(m0, "pyaoa.msd_ls.f64", 1), res.find(m0, "core.msd_ls.f64", 1)
     return dict(
         headline_m=m0, headline_batch=f"{nb:,}",
-        numpy_slowdown=f"{n.best_ns / p.best_ns:.1f}x" if p and n
-        else "(not measured)",
+        numpy_slowdown=_numpy_slowdown(res, p, n),
         overhead=f"{(p1.best_ns - c1.best_ns) / 1000:.1f} us" if p1 and c1
         else "(not measured: no C core)")
 

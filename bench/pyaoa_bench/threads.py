@@ -4,7 +4,6 @@ and the outputs compared bit for bit."""
 
 from __future__ import annotations
 
-import time
 from typing import Callable, List
 
 import numpy as np
@@ -12,6 +11,7 @@ import numpy as np
 from .environment import loadavg
 from .methods import estimator_label
 from .settings import K_CIS, P_WLS, Config
+from .timing import alternated
 
 #: the estimators timed, with their count argument (float64)
 ESTIMATORS = (("msd_ls", ()), ("cis", (K_CIS,)), ("msd_wls", (P_WLS,)))
@@ -23,27 +23,6 @@ def _cpu_load() -> str:
     """The 1-minute load average, or "unknown"."""
     la = loadavg()
     return "unknown" if la is None else f"{la[0]:.2f}"
-
-
-def _alternated(calls: List[Callable[[], object]], cfg: Config):
-    """Best and median wall seconds of each call, passes taken in turn
-    (1, 2, 1, 2, ...) after one warm-up each; returns (best, median, reps,
-    last outputs) lists."""
-    outs = [c() for c in calls]
-    times: List[List[float]] = [[] for _ in calls]
-    t_end = time.perf_counter() + cfg.big_min_time * len(calls)
-    while True:
-        for i, c in enumerate(calls):
-            t0 = time.perf_counter()
-            outs[i] = c()
-            times[i].append(time.perf_counter() - t0)
-        n = len(times[0])
-        if n >= cfg.max_reps or (n >= (2 if cfg.quick else 3)
-                                 and time.perf_counter() >= t_end):
-            break
-    best = [min(t) for t in times]
-    med = [sorted(t)[len(t) // 2] for t in times]
-    return best, med, len(times[0]), outs
 
 
 def _same_bits(a, b) -> bool:
@@ -68,7 +47,7 @@ def measure_workers(data, m: int, cfg: Config, log: Callable) -> List[dict]:
         used = [pyaoa._core.plan_threads(name, n, m, args[0] if args else 0, w)
                 for w in WORKERS]
         load_before = _cpu_load()
-        best, med, reps, outs = _alternated(calls, cfg)
+        best, med, reps, outs = alternated(calls, cfg)
         out.append(dict(
             estimator=name, label=estimator_label("pyaoa", name), m=m,
             batch=n, workers=list(WORKERS), threads=used,

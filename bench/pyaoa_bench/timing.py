@@ -74,6 +74,29 @@ def small_batch_pass(fn, data, n: int, nbig: int):
     return run, calls * n
 
 
+def alternated(calls: List[Callable[[], object]], cfg: Config):
+    """Best and median wall seconds of each call, passes taken in turn
+    (first, second, first, ...) after one warm-up each, so that a change
+    of the machine's load hits all of them alike (their ratio is what a
+    loaded shared machine can still measure); returns (best, median,
+    reps, last outputs) lists."""
+    outs = [c() for c in calls]
+    times: List[List[float]] = [[] for _ in calls]
+    t_end = time.perf_counter() + cfg.big_min_time * len(calls)
+    while True:
+        for i, c in enumerate(calls):
+            t0 = time.perf_counter()
+            outs[i] = c()
+            times[i].append(time.perf_counter() - t0)
+        n = len(times[0])
+        if n >= cfg.max_reps or (n >= (2 if cfg.quick else 3)
+                                 and time.perf_counter() >= t_end):
+            break
+    best = [min(t) for t in times]
+    med = [sorted(t)[len(t) // 2] for t in times]
+    return best, med, len(times[0]), outs
+
+
 def _record(meth: Method, m: int, batch: int, timed: int, figures,
             **kw) -> Record:
     best, med, reps, cpu = figures
