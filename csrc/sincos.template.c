@@ -12,7 +12,8 @@
  *  3. sin r = r + r z Ps(z), cos r = (1 - z/2) + z^2 Pc(z), z = r^2,
  *     Cephes' minimax polynomials.
  *  4. Quadrant: swap (and negate sin r) when q is odd, then negate both
- *     when q & 2: selects, no branch.
+ *     when q & 2: selects (AOA_SELECT, AOA_NEGATE_IF: bit masks on an
+ *     out-of-order host, see aoa_internal.h).
  * Within 2 ulp for |x| <= 2 pi (tests/c/test_sincos.c measures it).
  * Plain + - * / in the order written: compile with -ffp-contract=off.
  * pyaoa/reference.py mirrors this file operation for operation.
@@ -61,8 +62,8 @@ static AOA_ALWAYS_INLINE unsigned SFX(sincos_line)(T x, T *s, T *c)
 {
     T sp, cp;
     const unsigned q = SFX(sincos_reduced)(x, &sp, &cp);
-    *s = (q & 1u) ? cp : sp;
-    *c = (q & 1u) ? -sp : cp;
+    *s = AOA_SELECT(q & 1u, sp, cp);
+    *c = AOA_SELECT(q & 1u, cp, -sp);
     return q & 2u;
 }
 
@@ -71,8 +72,8 @@ static inline void SFX(sincos_kernel)(T x, T *s, T *c)
 {
     T sl, cl;
     const unsigned neg = SFX(sincos_line)(x, &sl, &cl);
-    *s = neg ? -sl : sl;
-    *c = neg ? -cl : cl;
+    *s = AOA_NEGATE_IF(neg, sl);
+    *c = AOA_NEGATE_IF(neg, cl);
 }
 
 #ifdef AOA_SINCOS_PUBLIC

@@ -56,6 +56,8 @@ class Results:
     notes: List[str] = field(default_factory=list)
     scaling: List[dict] = field(default_factory=list)
     targets: List[dict] = field(default_factory=list)
+    workers: List[dict] = field(default_factory=list)  # threads.py
+    paired: dict = field(default_factory=dict)  # measure._paired_numpy
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:
