@@ -64,13 +64,17 @@ PX4_MATH_FLAGS="-std=gnu11 -O2 -fomit-frame-pointer -funsafe-math-optimizations
 
 ALL_SETS="gcc-O2 clang-O2 px4 px4-math ardupilot ardupilot-werror gnu11-fma
  clang-unsafe-math gcc-fast-math clang-fast-math gcc-finite-math gcc-x87
- gcc-m32-sse2"
+ gcc-m32-sse2 gcc-plain clang-ooo-O3"
 
 # set_def NAME: sets CC_OF and FLAGS_OF for a set, or returns 1.
 set_def() {
   case $1 in
     gcc-O2) CC_OF=gcc FLAGS_OF="-O2" ;; # control: the default flags
     clang-O2) CC_OF=clang FLAGS_OF="-O2" ;;
+    # the scheduling switch of aoa_internal.h both ways: the plain code that
+    # the Cortex-M builds run, and the host's masks and paired UAVs at -O3
+    gcc-plain) CC_OF=gcc FLAGS_OF="-O2 -DAOA_TUNE_OOO=0" ;;
+    clang-ooo-O3) CC_OF=clang FLAGS_OF="-O3 -DAOA_TUNE_OOO=1" ;;
     px4) CC_OF=gcc FLAGS_OF=$PX4_FLAGS ;;
     px4-math) CC_OF=gcc FLAGS_OF=$PX4_MATH_FLAGS ;;
     ardupilot) CC_OF=gcc FLAGS_OF=$ARDUPILOT_FLAGS ;;
