@@ -1,12 +1,11 @@
 """Command line of pyaoa: ``python -m pyaoa COMMAND ...``.
 
-``locate FILE`` (one fix from a CSV of bearings) is in the library
-(:mod:`pyaoa.cli_locate`).  ``reproduce`` and ``bench`` are the paper study
-(``pyaoa_study``, ``study/`` of a source checkout) and the benchmark
-harness (``pyaoa_bench``, ``bench/``), outside the wheel: the rest of the
-command line goes to their ``cli.main(argv)``, found by
-:func:`load_external`.  Library subcommands are registered with
-:func:`add_subcommand`.
+``locate FILE`` (one fix from a CSV of bearings) is the library's one
+command (:mod:`pyaoa.cli_locate`).  ``reproduce`` and ``bench`` are the
+paper study (``pyaoa_study``, ``study/`` of a source checkout) and the
+benchmark harness (``pyaoa_bench``, ``bench/``), outside the wheel: the
+rest of the command line goes to their ``cli.main(argv)``, found by
+:func:`load_external`.
 
 Exit codes (every command): 0 success; 1 an estimation failed (a core
 status != 0); 2 unusable input (a file, an argument, a missing part);
@@ -26,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, List, Optional
 
-__all__ = ["add_subcommand", "build_parser", "main", "CLIError",
+__all__ = ["build_parser", "main", "CLIError",
            "EXIT_ESTIMATION", "EXIT_INPUT", "find_checkout", "load_external"]
 
 #: exit code of a failed estimate (core status != 0)
@@ -41,24 +40,6 @@ class CLIError(Exception):
     def __init__(self, message: str, code: int = EXIT_INPUT):
         super().__init__(message)
         self.code = code
-
-
-@dataclass(frozen=True)
-class _Subcommand:
-    name: str
-    help: str
-    setup: Callable[[argparse.ArgumentParser], None]
-    run: Callable[[argparse.Namespace], Optional[int]]
-
-
-_REGISTRY: Dict[str, _Subcommand] = {}
-
-
-def add_subcommand(name: str, help: str,
-                   setup_fn: Callable[[argparse.ArgumentParser], None],
-                   run_fn: Callable[[argparse.Namespace], Optional[int]]) -> None:
-    """Register subcommand ``name`` (the same name again replaces it)."""
-    _REGISTRY[name] = _Subcommand(name, help, setup_fn, run_fn)
 
 
 @dataclass(frozen=True)
@@ -135,17 +116,11 @@ def load_external(command: str) -> Callable[[List[str]], int]:
     return mod.main
 
 
-_SUBCOMMAND_MODULES = ("cli_locate",)
-
-
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser with every subcommand (external ones listed for
     --help; their own parsers are theirs)."""
-    from . import __version__
+    from . import __version__, cli_locate
 
-    pkg = __package__ or "pyaoa"
-    for name in _SUBCOMMAND_MODULES:
-        importlib.import_module(f"{pkg}.{name}")
     parser = argparse.ArgumentParser(
         prog="pyaoa",
         description="3-D emitter localisation from multi-UAV "
@@ -155,13 +130,11 @@ def build_parser() -> argparse.ArgumentParser:
                         version=f"pyaoa {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for cmd in _REGISTRY.values():
-        if cmd.name in _EXTERNAL:  # dispatched before argparse, see _dispatch
-            continue
-        p = sub.add_parser(cmd.name, help=cmd.help, description=cmd.help)
-        cmd.setup(p)
-        p.set_defaults(_run=cmd.run)
-    for name, ext in _EXTERNAL.items():
+    p = sub.add_parser("locate", help=cli_locate.HELP,
+                       description=cli_locate.HELP)
+    cli_locate.setup(p)
+    p.set_defaults(_run=cli_locate.run)
+    for name, ext in _EXTERNAL.items():  # dispatched before argparse
         sub.add_parser(name, help=ext.help, add_help=False)
     return parser
 

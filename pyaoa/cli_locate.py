@@ -23,7 +23,7 @@ from typing import Dict, List, Optional
 import numpy as np
 
 from ._estimators import ANGLE_ESTIMATORS as ESTIMATORS  # the CSV has angles
-from .cli import EXIT_ESTIMATION, CLIError, add_subcommand
+from .cli import EXIT_ESTIMATION, CLIError
 
 #: most bytes ``locate`` reads from its input (1 MiB: 256 UAV rows need
 #: about 20 kB; the rest is room for comments)
@@ -186,7 +186,13 @@ def _sigma(s: str) -> List[float]:
     return v * 2 if len(v) == 1 else v
 
 
-def _setup(p: argparse.ArgumentParser) -> None:
+#: the command's one-line description (``pyaoa --help``)
+HELP = ("locate one emitter from a CSV of UAV bearings (MSD-LS, CIS and "
+        "MSD-WLS)")
+
+
+def setup(p: argparse.ArgumentParser) -> None:
+    """The options of ``locate`` on its parser."""
     p.add_argument("file", metavar="FILE",
                    help="CSV with header x,y,z,azimuth,elevation, one row "
                    "per UAV ('#' comment lines allowed); '-' reads standard "
@@ -368,7 +374,8 @@ def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
 
 # ---------------------------------------------------------------- the command
 
-def _run(args: argparse.Namespace) -> int:
+def run(args: argparse.Namespace) -> int:
+    """Run ``locate`` as parsed; the exit code (CLIError on a failure)."""
     names = _selected(args)
     if args.sigma and "msd_wls" not in names:
         raise CLIError("argument --sigma: only MSD-WLS takes a known sigma, "
@@ -396,7 +403,3 @@ def _run(args: argparse.Namespace) -> int:
     if errors:
         raise CLIError("; ".join(errors), EXIT_ESTIMATION)
     return 0
-
-
-add_subcommand("locate", "locate one emitter from a CSV of UAV bearings "
-               "(MSD-LS, CIS and MSD-WLS)", _setup, _run)

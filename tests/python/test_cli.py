@@ -357,35 +357,6 @@ def test_version_and_help(tmp_path):
     assert r.returncode == 0 and "locate" in r.stdout
 
 
-# ------------------------------------------------------------------ registry
-
-def test_add_subcommand_registry(capsys):
-    seen = {}
-
-    def setup(p):
-        p.add_argument("--n", type=int, default=1)
-
-    def run(args):
-        seen["n"] = args.n
-        print("hello", args.n)
-        return 0 if args.n >= 0 else 1
-
-    def fail(args):
-        raise cli.CLIError("something bad", cli.EXIT_ESTIMATION)
-
-    cli.add_subcommand("_demo", "demo subcommand", setup, run)
-    cli.add_subcommand("_fail", "always fails", lambda p: None, fail)
-    try:
-        code, out, err = run_main(["_demo", "--n", "4"], capsys)
-        assert code == 0 and out == "hello 4\n" and seen == {"n": 4}
-        code, out, err = run_main(["_fail"], capsys)
-        assert_one_line_error(code, err, 1, "something bad")
-        assert "_demo" in cli.build_parser().format_help()
-    finally:
-        cli._REGISTRY.pop("_demo", None)
-        cli._REGISTRY.pop("_fail", None)
-
-
 # ------------------------------------------------------------------ output formats, --method, --sigma
 
 def test_json_example_subprocess(example_csv, tmp_path):
@@ -554,15 +525,3 @@ def test_output_path_problem(tmp_path):
     assert "not a directory" in output_path_problem(str(f / "x"))
     if os.path.isdir("/proc/self"):
         assert "cannot create" in output_path_problem("/proc/pyaoa-x.json")
-
-
-def test_registered_name_of_an_external_command_is_ignored(capsys):
-    """A library module still registering 'bench' or 'reproduce' (the old
-    plugin way) does not break the parser: the external command wins."""
-    cli.add_subcommand("bench", "old plugin", lambda p: None, lambda a: 5)
-    try:
-        assert "bench" in cli.build_parser().format_help()
-        code, out, err = run_main(["locate", cli_locate.__file__ + ".missing"], capsys)
-        assert_one_line_error(code, err, 2, "no such file")
-    finally:
-        cli._REGISTRY.pop("bench", None)
