@@ -50,8 +50,7 @@ from ._status_table import (  # noqa: F401
     ERR_SIGMA, ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED,
     ERR_EXCLUSIONS, ERR_PFA)
 from ._status import STATUS_NAMES, AOAError, Status
-from ._result import MSDResult, CISResult, WLSResult
-from ._fde_result import FDEResult
+from ._result import MSDResult, CISResult, WLSResult, FDEResult
 
 _CORE_IMPORT_ERROR: Optional[ImportError]
 try:

@@ -8,11 +8,9 @@ import numpy as np
 
 from . import _core
 from ._args import (ArrayLike, check_count, check_on_error, check_workers,
-                    prepare, prepare_sigma)
-from ._fde_result import FDEResult, prepare_fde
-from ._noise import prepare_noise
+                    prepare, prepare_fde, prepare_noise, prepare_sigma)
 from ._status import raise_on_error
-from ._result import CISResult, MSDResult, WLSResult
+from ._result import CISResult, FDEResult, MSDResult, WLSResult
 
 __all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 

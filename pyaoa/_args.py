@@ -369,3 +369,78 @@ def prepare_sigma(pre: Prepared, sigma: Optional[ArrayLike]):
     pre = widen_for(pre, f"sigma {s.shape} does not broadcast with the "
                     f"batch {pre.batch_shape}", sigma=s.shape[:-1])
     return pre, per_case(pre, s, (2,))
+
+
+# ---------------------------------------------------------------- per-UAV noise
+# MSD-WLS's and FDE's ``sigma``, ``uav_sigma``, ``position_sigma`` (as
+# pyaoa.msd_wls documents them).  ``uav_sigma`` is its own keyword because a
+# (..., 2) sigma and a (..., M, 2) one cannot be told apart when a batch
+# dimension equals M.  Values are the core's to check (AOA_ERR_SIGMA).
+def _uav_pairs(sigma, uav_sigma, m: int) -> Optional[np.ndarray]:
+    """The angle sigmas as an array of shape (..., M, 2), or None."""
+    if sigma is not None and uav_sigma is not None:
+        raise ValueError("give sigma (one pair per case) or uav_sigma "
+                         "(one pair per UAV), not both")
+    if uav_sigma is not None:
+        s = as_noise_array("uav_sigma", uav_sigma)
+        if s.ndim < 2 or s.shape[-1] != 2 or s.shape[-2] not in (1, m):
+            raise ValueError(f"uav_sigma must have shape (..., M, 2) with "
+                             f"M = {m}, got {s.shape}")
+        return s
+    return None if sigma is None else sigma_pairs(sigma)[..., None, :]
+
+
+def _position_sigmas(position_sigma, m: int) -> Optional[np.ndarray]:
+    if position_sigma is None:
+        return None
+    s = as_noise_array("position_sigma", position_sigma)
+    if s.ndim == 0:
+        s = np.broadcast_to(s, (m,))
+    if s.shape[-1] not in (1, m):
+        raise ValueError(f"position_sigma must be a scalar or have shape "
+                         f"(..., M) with M = {m}, got {s.shape}")
+    return s
+
+
+def prepare_noise(pre: Prepared, sigma: Optional[ArrayLike] = None,
+                  uav_sigma: Optional[ArrayLike] = None,
+                  position_sigma: Optional[ArrayLike] = None):
+    """``(pre, sig, psig)``: ``sig`` None or contiguous ``(N, M, 2)``,
+    ``psig`` None or ``(N, M)``, both of the working dtype; ``pre``
+    re-broadcast when they widen the batch."""
+    m = pre.m
+    sig = _uav_pairs(sigma, uav_sigma, m)
+    ps = _position_sigmas(position_sigma, m)
+    batches = {}
+    if sig is not None:
+        batches["sigma"] = sig.shape[:-2]
+    if ps is not None:
+        batches["position_sigma"] = ps.shape[:-1]
+    pre = widen_for(pre, "sigma / uav_sigma / position_sigma do not "
+                    f"broadcast with the batch {pre.batch_shape}", **batches)
+    return (pre, None if sig is None else per_case(pre, sig, (m, 2)),
+            None if ps is None else per_case(pre, ps, (m,)))
+
+
+def prepare_fde(positions, azimuth, elevation, sigma, uav_sigma,
+                position_sigma, max_exclusions, pfa, passes, on_error,
+                directions=None):
+    """Every argument check of :func:`pyaoa.fde` (extension and reference):
+    ``(pre, sig (N, M, 2), psig or None, passes, max_exclusions, pfa)``.
+    The limits of ``max_exclusions`` and the range of ``pfa`` (converted
+    to the working dtype) are the core's checks (AOA_ERR_EXCLUSIONS,
+    AOA_ERR_PFA per case)."""
+    check_on_error(on_error)
+    n_pass = check_count(passes, "passes")
+    pre = prepare(positions, azimuth, elevation, directions=directions)
+    max_excl = check_count(max_exclusions, "max_exclusions")
+    if isinstance(pfa, (bool, np.bool_)) or not isinstance(
+            pfa, (int, float, np.integer, np.floating)):
+        raise TypeError(f"pfa must be a real number, got {pfa!r}")
+    with np.errstate(over="ignore", under="ignore"):
+        pfa_t = pre.dtype.type(pfa)
+    pre, sig3, psig = prepare_noise(pre, sigma, uav_sigma, position_sigma)
+    if sig3 is None:
+        raise ValueError("fde needs sigma or uav_sigma (the test needs "
+                         "absolute angle sigmas)")
+    return pre, sig3, psig, n_pass, max_excl, pfa_t

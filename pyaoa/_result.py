@@ -3,7 +3,8 @@
 One frozen dataclass per estimator: the fields of its entry in
 :data:`pyaoa._estimators.ESTIMATORS` (``position`` first) with ``status``
 after the position, its docstring generated from the entry, and an ``ok``
-mask.
+mask; and :class:`FDEResult`, whose ``excluded`` has one value per UAV
+(no fixed width: FDE is not an entry of that table).
 
 They behave like a named tuple of their fields, in that order (unpacking,
 ``r._asdict()``, ``r._fields``); a single case (no batch dimensions) holds
@@ -20,7 +21,7 @@ import numpy as np
 
 from ._estimators import ESTIMATORS, Estimator, Field
 
-__all__ = ["MSDResult", "CISResult", "WLSResult"]
+__all__ = ["MSDResult", "CISResult", "WLSResult", "FDEResult"]
 
 class _Result:
     """What every result class adds to its generated fields."""
@@ -112,3 +113,38 @@ class WLSResult(_Result):
     status: Any
     covariance: np.ndarray
     sigma2: Any
+
+
+@result_class
+class FDEResult(_Result):
+    """Result of :func:`pyaoa.fde` (fault detection and exclusion).
+
+    Attributes
+    ----------
+    position : ndarray of float32 or float64, shape (..., 3)
+        MSD-WLS estimate from the UAVs kept; NaN where status != 0.
+    status : ndarray of int32, shape (...)
+        Per-case status code (0 = the consistency test passed, after
+        ``n_excluded`` exclusions; ``AOA_ERR_UNTRUSTED``: still failing).
+    covariance : ndarray, shape (..., 3, 3)
+        Covariance of position (given sigmas), symmetric.
+    statistic : ndarray, shape (...)
+        Sum of squared weighted residuals of the kept UAVs' planes.
+    threshold : ndarray, shape (...)
+        Chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``.
+    excluded : ndarray of bool, shape (..., M)
+        True for every excluded UAV (all False where status != 0).
+    n_excluded : ndarray of int32, shape (...)
+        Number of excluded UAVs.
+
+    Like every result it unpacks in field order, converts with
+    ``_asdict()``, and holds NumPy scalars for a single case.
+    """
+
+    position: np.ndarray
+    status: np.ndarray
+    covariance: np.ndarray
+    statistic: np.ndarray
+    threshold: np.ndarray
+    excluded: np.ndarray
+    n_excluded: np.ndarray

@@ -40,8 +40,6 @@ py.install_sources(
     '_api.py',
     '_args.py',
     '_estimators.py',
-    '_fde_result.py',
-    '_noise.py',
     '_result.py',
     '_status.py',
     '_status_table.py',

@@ -17,11 +17,10 @@ import numpy as np
 
 from .. import _status as st
 from .._args import ArrayLike
-from .._fde_result import FDEResult
-from .._result import CISResult, MSDResult, WLSResult
+from .._result import CISResult, FDEResult, MSDResult, WLSResult
 from ._fde import fde
 from ._msd import cis, msd_ls
-from ._planes import Planes, first_code
+from ._planes import Planes, columns, store_planes, uav_status
 from ._precision import Prec, check_dtypes, finite
 from ._wls import msd_wls
 
@@ -46,27 +45,16 @@ def make_planes_dir(p: Prec, pos, dirs) -> Tuple[Planes, np.ndarray]:
     """make_bearing_dir, dir_angles and store_planes for every UAV of every
     case; returns (Planes, status) with status the first failing UAV's code
     per case (0 if none).  ``pos``, ``dirs``: (N, M, 3)."""
-    px, py, pz = (np.ascontiguousarray(pos[:, :, k].T) for k in range(3))
-    v0, v1, v2 = (np.ascontiguousarray(dirs[:, :, k].T) for k in range(3))
-    ox, oy, oz = px[0], py[0], pz[0]  # origin: the first UAV
+    px, py, pz = columns(pos)
+    v0, v1, v2 = columns(dirs)
     nonfinite = ~(finite(px) & finite(py) & finite(pz) & finite(v0)
                   & finite(v1) & finite(v2))
     n2 = (v0 * v0 + v1 * v1) + v2 * v2
     n = np.sqrt(n2)
-    d0, d1, d2 = v0 / n, v1 / n, v2 / n
-    r0, r1, r2 = px - ox, py - oy, pz - oz
-    t = (d0 * r0 + d1 * r1) + d2 * r2
-    sa, ca, se, ce = _dir_angles(p, d0, d1, d2)
-    e0, e1 = se * ca, se * sa
-    ab = sa * r0 - ca * r1
-    eb = (e0 * r0 + e1 * r1) - ce * r2
-    check_dtypes(p, n2, d0, r0, t, sa, ca, ab, e0, eb)
-    code = np.where(nonfinite, st.ERR_NONFINITE,
-                    np.where(~_normal_ok(p, n2), st.ERR_DIRECTION,
-                             np.where(~finite(t), st.ERR_OVERFLOW, st.OK)))
-    s = Planes(ox, oy, oz, r0, r1, r2, sa, -ca, ab, e0, e1, -ce, eb,
-               d0, d1, d2, t)
-    return s, first_code(code).astype(np.int32)
+    d = (v0 / n, v1 / n, v2 / n)
+    check_dtypes(p, n2, *d)
+    s = store_planes(p, px, py, pz, d, *_dir_angles(p, *d))
+    return s, uav_status(s, nonfinite, ~_normal_ok(p, n2), st.ERR_DIRECTION)
 
 
 def msd_ls_dir(positions: ArrayLike, directions: ArrayLike, *,

@@ -13,10 +13,10 @@ from typing import Optional
 import numpy as np
 
 from .. import _status as st
-from .._args import ArrayLike
-from .._fde_result import FDEResult, prepare_fde
+from .._args import ArrayLike, prepare_fde
+from .._result import FDEResult
 from ._planes import (Planes, fail, finish_status, input_status, invert,
-                      masked, nan, residuals, sym_full, symv, to_world)
+                      masked, masked_fit, nan, residuals, symv, to_world)
 from ._precision import MAX_PASSES, Prec, finite
 from ._wls import (Noise, _plane_scales, _residuals_at, iterate, ls_start,
                    scaled_cov, uav_noise)
@@ -204,8 +204,8 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         status = _arg_status(p, status, n_pass, max_excl, pfa_t, m)
         nz, ok = uav_noise(p, sig3, psig)
         status = fail(status, st.ERR_SIGMA, ~np.asarray(ok))
-        out = dict(pos=nan(p, (n, 3)), cov=nan(p, (n, 3, 3)), stat=nan(p, n),
-                   thr=nan(p, n), excl=np.zeros((n, m), bool))
+        pos, cov = nan(p, (n, 3)), nan(p, (n, 3, 3))
+        stat, thr, excl = nan(p, n), nan(p, n), np.zeros((n, m), bool)
         if s is not None and n and (status == st.OK).any():
             z = (fde_z(p, pfa_t), fde_z(p, p.HALF * pfa_t))
             status, f, stat, thr, excl = _fde_run(p, s, status, n_pass, nz,
@@ -213,16 +213,17 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             status, c6 = scaled_cov(p, status, f["rho2"], f["iw"])
             world, okw = to_world(s, f["u"])
             status = fail(status, st.ERR_OVERFLOW, ~okw)
-            _fill(p, out, status == st.OK, world, c6, stat, thr, excl)
+            good = status == st.OK
+            pos, cov = masked_fit(p, good, world, c6)
+            stat, thr = masked(p, good, stat), masked(p, good, thr)
+            excl = excl.T & good[:, None]
     status = finish_status(status, pre, on_error)
     b = pre.batch_shape
-    return FDEResult(position=out["pos"].reshape(b + (3,)), status=status,
-                     covariance=out["cov"].reshape(b + (3, 3)),
-                     statistic=out["stat"].reshape(b),
-                     threshold=out["thr"].reshape(b),
-                     excluded=out["excl"].reshape(b + (m,)),
-                     n_excluded=out["excl"].sum(axis=1).astype(np.int32)
-                     .reshape(b))
+    return FDEResult(position=pos.reshape(b + (3,)), status=status,
+                     covariance=cov.reshape(b + (3, 3)),
+                     statistic=stat.reshape(b), threshold=thr.reshape(b),
+                     excluded=excl.reshape(b + (m,)),
+                     n_excluded=excl.sum(axis=1).astype(np.int32).reshape(b))
 
 
 def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):
@@ -231,14 +232,3 @@ def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):
     status = fail(status, st.ERR_EXCLUSIONS,
                   max_excl > FDE_MAX_EXCLUSIONS or max_excl > m - 2)
     return fail(status, st.ERR_PFA, not (pfa >= p.NORMAL_MIN and pfa < p.t(1.0)))
-
-
-def _fill(p: Prec, out, good, world, c6, stat, thr, excl):
-    for k in range(3):
-        out["pos"][:, k] = masked(p, good, world[k])
-    full = sym_full(c6)
-    for k in range(9):
-        out["cov"][:, k // 3, k % 3] = masked(p, good, full[k])
-    out["stat"][:] = masked(p, good, stat)
-    out["thr"][:] = masked(p, good, thr)
-    out["excl"][:] = excl.T & good[:, None]

@@ -68,40 +68,51 @@ def first_code(code):
                     st.OK)
 
 
+def columns(a):
+    """The (N, M, k) array ``a`` as k contiguous (M, N) arrays."""
+    return tuple(np.ascontiguousarray(a[:, :, k].T) for k in range(a.shape[2]))
+
+
+def store_planes(p: Prec, px, py, pz, d, sa, ca, se, ce) -> Planes:
+    """C store_planes for every UAV: the planes of the unit direction ``d``
+    (whose angles' sines and cosines are sa, ca, se, ce) through the UAV
+    positions, relative to the first UAV."""
+    r0, r1, r2 = px - px[0], py - py[0], pz - pz[0]
+    t = (d[0] * r0 + d[1] * r1) + d[2] * r2
+    e0, e1 = se * ca, se * sa
+    ab = sa * r0 - ca * r1
+    eb = (e0 * r0 + e1 * r1) - ce * r2
+    check_dtypes(p, r0, sa, ca, ab, e0, e1, ce, eb, d[0], t)
+    return Planes(px[0], py[0], pz[0], r0, r1, r2, sa, -ca, ab, e0, e1, -ce,
+                  eb, *d, t)
+
+
+def uav_status(s: Planes, nonfinite, bad, bad_code):
+    """Per case the first failing UAV's code (0 if none); per UAV, in C's
+    order of checks: NONFINITE, else ``bad_code`` where ``bad``, else
+    OVERFLOW where t is not finite."""
+    code = np.where(nonfinite, st.ERR_NONFINITE,
+                    np.where(bad, bad_code,
+                             np.where(~finite(s.t), st.ERR_OVERFLOW, st.OK)))
+    return first_code(code).astype(np.int32)
+
+
 def make_planes(p: Prec, pos, az, el) -> Tuple[Planes, np.ndarray]:
     """make_bearing and store_planes for every UAV of every case; returns
     (Planes, status) with status the first failing UAV's code per case (0
     if none)."""
-    px = np.ascontiguousarray(pos[:, :, 0].T)  # (M, N)
-    py = np.ascontiguousarray(pos[:, :, 1].T)
-    pz = np.ascontiguousarray(pos[:, :, 2].T)
+    px, py, pz = columns(pos)
     azt = np.ascontiguousarray(az.T)
     elt = np.ascontiguousarray(el.T)
-    ox, oy, oz = px[0], py[0], pz[0]  # origin: the first UAV
-
     nonfinite = ~(finite(px) & finite(py) & finite(pz) & finite(azt)
                   & finite(elt))
     out_of_range = ((absval(azt) > p.ANGLE_LIMIT)
                     | (absval(elt) > p.ANGLE_LIMIT))
-
     sa, ca, neg = sincos_line(p, azt)
     se, ce, _ = sincos_line(p, elt)
     ce = np.where(neg, -ce, ce)
-    r0, r1, r2 = px - ox, py - oy, pz - oz
-    d0, d1, d2 = ce * ca, ce * sa, se
-    t = (d0 * r0 + d1 * r1) + d2 * r2
-    overflow = ~finite(t)
-    e0, e1 = se * ca, se * sa
-    ab = sa * r0 - ca * r1
-    eb = (e0 * r0 + e1 * r1) - ce * r2
-    check_dtypes(p, r0, sa, ca, ab, e0, e1, ce, eb, d0, t)
-
-    code = np.where(nonfinite, st.ERR_NONFINITE,
-                    np.where(out_of_range, st.ERR_RANGE,
-                             np.where(overflow, st.ERR_OVERFLOW, st.OK)))
-    s = Planes(ox, oy, oz, r0, r1, r2, sa, -ca, ab, e0, e1, -ce, eb,
-               d0, d1, d2, t)
-    return s, first_code(code).astype(np.int32)
+    s = store_planes(p, px, py, pz, (ce * ca, ce * sa, se), sa, ca, se, ce)
+    return s, uav_status(s, nonfinite, out_of_range, st.ERR_RANGE)
 
 
 def ls_normal_eq(p: Prec, s: Planes):
@@ -205,11 +216,14 @@ def residuals(s: Planes, u):
     return ea, ee
 
 
+def offsets(s: Planes, u):
+    """u - rel for every UAV: (dx, dy, dz), (M, N) each."""
+    return u[0] - s.r0, u[1] - s.r1, u[2] - s.r2
+
+
 def dist2(s: Planes, u):
     """Squared distance of u to every UAV, (M, N)."""
-    dx = u[0] - s.r0
-    dy = u[1] - s.r1
-    dz = u[2] - s.r2
+    dx, dy, dz = offsets(s, u)
     return (dx * dx + dy * dy) + dz * dz
 
 
@@ -238,6 +252,14 @@ def nan(p: Prec, shape):
 def masked(p: Prec, good, values):
     """Per case: the value where the case succeeded, NAN elsewhere."""
     return np.where(good, values, p.NAN)
+
+
+def masked_fit(p: Prec, good, world, c6):
+    """An MSD-WLS fit's outputs: position (N, 3) and covariance (N, 3, 3)
+    from its upper triangle ``c6``, NAN where the case failed."""
+    pos = np.stack([masked(p, good, x) for x in world], axis=1)
+    cov = np.stack([masked(p, good, x) for x in sym_full(c6)], axis=1)
+    return pos, cov.reshape(-1, 3, 3)
 
 
 def finish_status(status, pre: Prepared, on_error: str) -> np.ndarray:

@@ -9,12 +9,12 @@ from typing import Optional
 import numpy as np
 
 from .. import _status as st
-from .._args import ArrayLike, check_count, check_on_error, prepare, prepare_sigma
-from .._noise import prepare_noise
+from .._args import (ArrayLike, check_count, check_on_error, prepare,
+                     prepare_noise, prepare_sigma)
 from .._result import WLSResult
 from ._planes import (Planes, fail, finish_status, first_code, input_status,
-                      invert, ls_normal_eq, masked, nan, plane_sums,
-                      sym_full, symv, to_world, uav_sums)
+                      invert, ls_normal_eq, masked, masked_fit, nan, offsets,
+                      plane_sums, sym_full, symv, to_world, uav_sums)
 from ._precision import MAX_PASSES, Prec, finite
 
 
@@ -42,9 +42,7 @@ def _plane_scales(p: Prec, s: Planes, u, nz: Noise):
     """C plane_scales for every UAV: (qa, qe, code), (M, N) arrays; code is
     OVERFLOW where d^2 is not finite, DEGENERATE where it is not > 0 (OK
     for UAVs left out)."""
-    dx = u[0] - s.r0
-    dy = u[1] - s.r1
-    dz = u[2] - s.r2
+    dx, dy, dz = offsets(s, u)
     h2 = dx * dx + dy * dy
     d2 = h2 + dz * dz
     floor2 = p.MIN_COS2 * d2
@@ -70,9 +68,7 @@ def _first_in(nz: Noise):
 def _residuals_at(s: Planes, u):
     """C plane_scales' residuals at u: ea = a . (u - rel), ee = e . (u -
     rel), (M, N) each."""
-    dx = u[0] - s.r0
-    dy = u[1] - s.r1
-    dz = u[2] - s.r2
+    dx, dy, dz = offsets(s, u)
     return s.a0 * dx + s.a1 * dy, (s.e0 * dx + s.e1 * dy) + s.e2 * dz
 
 
@@ -153,13 +149,8 @@ def _cov_check(p: Prec, c6):
     return np.where(neg, st.ERR_ILL_CONDITIONED, code)
 
 
-def _wls_variances(p: Prec, sigma):
-    """C wls_variances: (va, ve, ok) for sigma None or a pair (2,) / (..., 2)
-    broadcast over the batch (an extension of the C API, per case)."""
-    one = p.t(1.0)
-    if sigma is None:
-        return one, one, True
-    s0, s1 = sigma[..., 0], sigma[..., 1]
+def _variances(p: Prec, s0, s1):
+    """C's sigma check and squares: (va, ve, ok) element-wise."""
     ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
     va = s0 * s0
     ve = s1 * s1
@@ -234,11 +225,7 @@ def uav_noise(p: Prec, sig, psig):
     one = p.t(1.0)
     if sig is None:
         return Noise(one, one), psig is None
-    s0, s1 = sig[:, :, 0].T, sig[:, :, 1].T  # (M, N)
-    ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
-    va = s0 * s0
-    ve = s1 * s1
-    ok &= (va > p.ZERO) & (ve > p.ZERO) & finite(va) & finite(ve)
+    va, ve, ok = _variances(p, sig[:, :, 0].T, sig[:, :, 1].T)  # (M, N)
     p2 = None
     if psig is not None:
         pt = psig.T
@@ -248,11 +235,13 @@ def uav_noise(p: Prec, sig, psig):
 
 
 def _noise_of(p: Prec, sig, uav: bool):
-    """(Noise, ok per case): the scalar pair (sig (N, 2) or None) or the
-    per-UAV form (sig = (sig3, psig))."""
+    """(Noise, ok per case): the per-UAV form (sig = (sig3, psig)), or C
+    wls_variances for the scalar pair (sig (N, 2) or None: unknown)."""
     if uav:
         return uav_noise(p, *sig)
-    va, ve, ok = _wls_variances(p, sig)
+    if sig is None:
+        return Noise(p.t(1.0), p.t(1.0)), True
+    va, ve, ok = _variances(p, sig[:, 0], sig[:, 1])
     return Noise(va, ve), ok
 
 
@@ -288,9 +277,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     n = pre.n
     with np.errstate(all="ignore"):
         p, s, status = input_status(pre)
-        pos = nan(p, (n, 3))
-        cov = nan(p, (n, 3, 3))
-        s2o = nan(p, n)
+        pos, cov, s2o = nan(p, (n, 3)), nan(p, (n, 3, 3)), nan(p, n)
         if n_pass > MAX_PASSES:
             status = fail(status, st.ERR_ITERATIONS)
         nz, ok = _noise_of(p, sig, uav)
@@ -299,11 +286,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             status, (out, c6, s2) = _wls_solve(p, s, status, n_pass, nz,
                                                given)
             good = status == st.OK
-            for k in range(3):
-                pos[:, k] = masked(p, good, out[k])
-            full = sym_full(c6)
-            for k in range(9):
-                cov[:, k // 3, k % 3] = masked(p, good, full[k])
+            pos, cov = masked_fit(p, good, out, c6)
             s2o = masked(p, good, s2)
     status = finish_status(status, pre, on_error)
     b = pre.batch_shape
