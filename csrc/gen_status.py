@@ -66,10 +66,10 @@ def status_c(rows) -> str:
 
 def status_py(rows) -> str:
     """The table as data: the members (name, code) of the IntEnum, in a
-    literal that type checkers read, and the meanings by member name; the
-    plain ints and the two dicts are built from them."""
+    literal that type checkers read, and the meanings by code; the plain
+    ints and the names are built from the members."""
     members = "".join(f"    ({n[4:]!r}, {c}),\n" for c, n, _ in rows)
-    texts = "".join(f"    {n[4:]!r}: {t!r},\n" for _, n, t in rows)
+    texts = "".join(f"    {c}: {t!r},\n" for c, _, t in rows)
     consts = textwrap.fill(", ".join(n[4:] for _, n, _ in rows) + ")", 79,
                            initial_indent="(", subsequent_indent=" ",
                            break_long_words=False)
@@ -83,10 +83,8 @@ def status_py(rows) -> str:
             + consts + " = (int(s) for s in Status)\n\n"
             "#: code -> name, as ``aoa_status_name`` spells it\n"
             'STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}\n\n'
-            "_MEANINGS = {  # member name -> the header's text for the entry\n"
-            + texts + "}\n\n"
             "#: code -> what it means (the header's text for the entry)\n"
-            "STATUS_MEANINGS = {int(Status[n]): t for n, t in _MEANINGS.items()}\n")
+            "STATUS_MEANINGS = {\n" + texts + "}\n")
 
 
 def pxd_names(path: str = CORE_PXD) -> list[str]:

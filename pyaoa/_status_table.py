@@ -34,25 +34,23 @@ Status = IntEnum("Status", [
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}
 
-_MEANINGS = {  # member name -> the header's text for the entry
-    'OK': 'success; outputs are finite',
-    'ERR_NULL': 'a required pointer (Python: array) is NULL or missing',
-    'ERR_TOO_FEW': 'fewer than 2 UAVs (AOA_MIN_UAVS)',
-    'ERR_TOO_MANY': 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
-    'ERR_NONFINITE': 'NaN or infinity in an input',
-    'ERR_RANGE': 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
-    'ERR_ILL_CONDITIONED': "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
-    'ERR_ITERATIONS': 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
-    'ERR_OVERFLOW': 'a result overflowed (coordinates too large for the precision)',
-    'ERR_DEGENERATE': "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
-    'ERR_SIGMA': 'a given noise sigma is not a finite positive number, or a position sigma not a finite number >= 0, or position sigmas without angle sigmas (MSD-WLS, FDE)',
-    'ERR_DIRECTION': 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
-    'ERR_CAPACITY': 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
-    'ERR_STATE': 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
-    'ERR_UNTRUSTED': 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
-    'ERR_EXCLUSIONS': 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
-    'ERR_PFA': 'FDE: the false-alarm probability is not in [smallest normal number of the precision, 1)',
-}
-
 #: code -> what it means (the header's text for the entry)
-STATUS_MEANINGS = {int(Status[n]): t for n, t in _MEANINGS.items()}
+STATUS_MEANINGS = {
+    0: 'success; outputs are finite',
+    -1: 'a required pointer (Python: array) is NULL or missing',
+    -2: 'fewer than 2 UAVs (AOA_MIN_UAVS)',
+    -3: 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
+    -4: 'NaN or infinity in an input',
+    -5: 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
+    -6: "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
+    -7: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
+    -8: 'a result overflowed (coordinates too large for the precision)',
+    -9: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
+    -10: 'a given noise sigma is not a finite positive number, or a position sigma not a finite number >= 0, or position sigmas without angle sigmas (MSD-WLS, FDE)',
+    -11: 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
+    -12: 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
+    -13: 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
+    -14: 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
+    -15: 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
+    -16: 'FDE: the false-alarm probability is not in [smallest normal number of the precision, 1)',
+}
