@@ -103,39 +103,6 @@ _WLS_NOISE_PARAMS = """sigma : None, float or array_like of shape (..., 2), opti
         covariance.  Needs ``sigma`` or ``uav_sigma`` (else
         ``AOA_ERR_SIGMA``)."""
 
-# msd_wls's Examples: noisy bearings, the covariance check, a known sigma.
-_WLS_EXAMPLES = """    Examples
-    --------
-    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
-    noise (standard deviation) on each angle:
-
-    >>> import numpy as np, pyaoa
-    >>> rng = np.random.default_rng(7)
-    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
-    >>> src = np.zeros(3)
-    >>> d = pos - src
-    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
-    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
-    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
-    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
-    (True, (3, 3))
-
-    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
-    covariance is honest, so the normalised error is chi-square(3):
-
-    >>> bool(0.5e-4 < sigma2 < 2e-4)
-    True
-    >>> err = position - src
-    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
-    True
-
-    With the noise known (standard deviation in radians, one per angle or
-    one for both), ``sigma2`` is the normalised residual variance, about 1:
-
-    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
-    >>> bool(0.5 < r.sigma2 < 2)
-    True"""
-
 
 def _plain(positions, azimuth, elevation, directions):
     return prepare(positions, azimuth, elevation,
@@ -335,7 +302,37 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     pyaoa.reference.msd_wls : the bit-identical NumPy reference.
 {references}
 
-{wls_examples}
+    Examples
+    --------
+    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
+    noise (standard deviation) on each angle:
+
+    >>> import numpy as np, pyaoa
+    >>> rng = np.random.default_rng(7)
+    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
+    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
+    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
+    (True, (3, 3))
+
+    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
+    covariance is honest, so the normalised error is chi-square(3):
+
+    >>> bool(0.5e-4 < sigma2 < 2e-4)
+    True
+    >>> err = position - src
+    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
+    True
+
+    With the noise known (standard deviation in radians, one per angle or
+    one for both), ``sigma2`` is the normalised residual variance, about 1:
+
+    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
+    >>> bool(0.5 < r.sigma2 < 2)
+    True
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
@@ -356,17 +353,26 @@ _SYM = np.array([[0, 1, 2], [1, 3, 4], [2, 4, 5]])
 
 
 def _solve_uav(kind: str, p, npass: int, sig3, psig, workers: int,
-               max_excl: int = 0, pfa: float = 1e-3):
+               on_error: str, max_excl: int = 0, pfa: float = 1e-3):
     """``_core.solve_uav`` of the prepared batch ``p``: ``kind`` (msd_wls,
     fde) on azimuth and elevation, or its ``_dir`` form on ``p.dirs``
-    (viewed as ``(N, 3 M)``)."""
+    (viewed as ``(N, 3 M)``).  Returns the core's records and the fields
+    both results share (position, status, covariance) in the batch shape;
+    raises the first failure with ``on_error="raise"``."""
     if p.dirs is not None:
         kind, az = kind + "_dir", p.dirs.reshape(p.n, 3 * p.m)
         el = az
     else:
         az, el = p.az, p.el
-    return _core.solve_uav(kind, p.pos, az, el, npass, sig3, psig, max_excl,
-                           pfa, workers=workers)
+    rec, status = _core.solve_uav(kind, p.pos, az, el, npass, sig3, psig,
+                                  max_excl, pfa, workers=workers)
+    b = p.batch_shape
+    status = status.reshape(b)
+    if on_error == "raise":
+        raise_on_error(status)
+    return rec, dict(position=rec["position"].reshape(b + (3,)),
+                     status=status, covariance=rec["covariance"][:, _SYM]
+                     .reshape(b + (3, 3)))
 
 
 def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
@@ -376,24 +382,8 @@ def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
     workers = check_workers(workers)
     p = prepare(positions, azimuth, elevation, directions=directions)
     p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
-    rec, status = _solve_uav("msd_wls", p, npass, sig3, psig, workers)
-    b = p.batch_shape
-    status = status.reshape(b)
-    if on_error == "raise":
-        raise_on_error(status)
-    return WLSResult(position=rec["position"].reshape(b + (3,)),
-                     status=status,
-                     covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
-                     sigma2=rec["sigma2"].reshape(b))
-
-
-if msd_ls.__doc__:  # None under python -OO
-    for _f in (msd_ls, cis, msd_wls):
-        _f.__doc__ = _f.__doc__.format(
-            common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE, options=_OPTIONS,
-            references=_REFERENCES, raises=_RAISES,
-            wls_noise=_WLS_NOISE_PARAMS, wls_examples=_WLS_EXAMPLES)
-    del _f
+    rec, fit = _solve_uav("msd_wls", p, npass, sig3, psig, workers, on_error)
+    return WLSResult(**fit, sigma2=rec["sigma2"].reshape(p.batch_shape))
 
 
 def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
@@ -432,25 +422,39 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     FDEResult
         ``position``, ``status``, ``covariance``, ``statistic``,
         ``threshold``, ``excluded`` (bool per UAV), ``n_excluded``.
+
+    {raises}
+
+    See Also
+    --------
+    msd_wls : the fit FDE tests (without exclusions).
+    pyaoa.reference.fde : the bit-identical NumPy reference.
+{references}
+
+    Examples
+    --------{scene}
+    >>> r = pyaoa.fde(pos, az, el, sigma=0.01, max_exclusions=1)
+    >>> bool(np.allclose(r.position, src, atol=1e-9)), int(r.n_excluded)
+    (True, 0)
     """
     workers = check_workers(workers)
     p, sig3, psig, npass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
         max_exclusions, pfa, passes, on_error, directions)
-    rec, status = _solve_uav("fde", p, npass, sig3, psig, workers, max_excl,
-                             float(pfa_t))
+    rec, fit = _solve_uav("fde", p, npass, sig3, psig, workers, on_error,
+                          max_excl, float(pfa_t))
     b = p.batch_shape
-    status = status.reshape(b)
-    if on_error == "raise":
-        raise_on_error(status)
     return FDEResult(
-        position=rec["position"].reshape(b + (3,)), status=status,
-        covariance=rec["covariance"][:, _SYM].reshape(b + (3, 3)),
-        statistic=rec["statistic"].reshape(b),
+        **fit, statistic=rec["statistic"].reshape(b),
         threshold=rec["threshold"].reshape(b),
         excluded=rec["excluded"][:, :p.m].astype(bool).reshape(b + (p.m,)),
         n_excluded=rec["n_excluded"].astype(np.int32).reshape(b))
 
 
-if fde.__doc__:
-    fde.__doc__ = fde.__doc__.format(common=_COMMON_PARAMS, options=_OPTIONS)
+if msd_ls.__doc__:  # None under python -OO
+    for _f in (msd_ls, cis, msd_wls, fde):
+        _f.__doc__ = _f.__doc__.format(
+            common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE, options=_OPTIONS,
+            references=_REFERENCES, raises=_RAISES,
+            wls_noise=_WLS_NOISE_PARAMS)
+    del _f

@@ -123,8 +123,8 @@ def test_docstring_examples(mod):
         assert res.attempted >= 3
 
 
-@pytest.mark.parametrize("fn", [pyaoa.msd_ls, pyaoa.cis, pyaoa.msd_wls],
-                         ids=lambda f: f.__name__)
+@pytest.mark.parametrize("fn", [pyaoa.msd_ls, pyaoa.cis, pyaoa.msd_wls,
+                                pyaoa.fde], ids=lambda f: f.__name__)
 def test_estimator_docstrings_have_numpy_sections(fn):
     doc = fn.__doc__
     for section in ("Parameters", "Returns", "Raises", "See Also",
