@@ -252,17 +252,10 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             uav_sigma: Optional[ArrayLike] = None,
             position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
-    """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64`` (and
-    ``aoa_msd_wls_uav_*`` when ``uav_sigma`` or ``position_sigma`` is
-    given).
-
-    ``passes`` is P (0 .. 100; larger gives AOA_ERR_ITERATIONS); ``sigma``
-    None (unknown, equal: estimated), a scalar, or ``(..., 2)`` =
-    (sigma_az, sigma_el) in rad broadcast with the batch; ``uav_sigma``
-    ``(..., M, 2)`` per UAV; ``position_sigma`` a scalar or ``(..., M)``
-    (as :func:`pyaoa.msd_wls`).  Other parameters as :func:`msd_ls`
-    (``directions``: ``aoa_msd_wls_dir_*``, with ``uav_sigma`` or
-    ``position_sigma`` ``aoa_msd_wls_uav_dir_*``).
+    """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64``; with
+    ``uav_sigma`` or ``position_sigma`` as ``aoa_msd_wls_uav_*``, with
+    ``directions`` as their ``_dir_`` twins.  Parameters and result as
+    :func:`pyaoa.msd_wls` (P above 100: AOA_ERR_ITERATIONS).
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")
