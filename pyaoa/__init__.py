@@ -74,8 +74,6 @@ __all__ = [
 ] + [s.name for s in Status]  # OK, ERR_NULL, ...
 
 _SUBMODULES = ("reference", "cli")
-_NEEDS_CORE = ("msd_ls", "cis", "msd_wls", "fde", "MAX_UAVS",
-               "MAX_ITERATIONS", "MAX_PASSES", "MIN_UAVS", "FDE_MAX_EXCLUSIONS")
 
 
 def __getattr__(name: str) -> Any:
@@ -87,7 +85,8 @@ def __getattr__(name: str) -> Any:
         mod = importlib.import_module(f"{__name__}.{name}")
         globals()[name] = mod
         return mod
-    if name in _NEEDS_CORE and _CORE_IMPORT_ERROR is not None:
+    # a public name still missing is one the extension did not provide
+    if name in __all__ and _CORE_IMPORT_ERROR is not None:
         raise ImportError(
             f"pyaoa.{name} needs the compiled extension pyaoa._core, which "
             f"failed to import ({_CORE_IMPORT_ERROR}); install the package "

@@ -14,6 +14,7 @@ is stored as its upper triangle: 6 values).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import Dict, Optional, Tuple
 
@@ -29,12 +30,7 @@ class Field:
     @property
     def golden_width(self) -> int:
         """Values on this field's golden line (upper triangle for 3x3)."""
-        if self.shape == (3, 3):
-            return 6
-        n = 1
-        for d in self.shape:
-            n *= d
-        return n
+        return 6 if self.shape == (3, 3) else math.prod(self.shape)
 
 
 @dataclass(frozen=True)

@@ -8,6 +8,7 @@ failed, so no case sees another's arithmetic.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Optional
 
 import numpy as np
@@ -135,10 +136,11 @@ def _refit(p: Prec, s: Planes, status, u, n_pass, nz: Noise):
     return status, dict(u=u, uw=uw, nw=nw, iw=iw, g=g, rho2=rho2, stat=stat)
 
 
-def _exclude(p: Prec, s: Planes, nz: Noise, f, excluded):
-    """C fde_exclude for every case: (best index, any candidate, new u)."""
+def _exclude(p: Prec, s: Planes, nz: Noise, f):
+    """C fde_exclude for every case (``nz.skip``: the UAVs excluded so
+    far): (best index, any candidate, new u)."""
     red, ok, inv, g = _candidates(p, s, nz, f)
-    ok &= ~excluded
+    ok &= ~nz.skip
     best = np.argmax(np.where(ok, red, -np.inf), axis=0)
     cols = np.arange(best.shape[0])
     d = symv(tuple(x[best, cols] for x in inv), tuple(x[best, cols] for x in g))
@@ -159,7 +161,7 @@ def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
     excluded = np.zeros((s.m, n), bool)
     nex = np.zeros(n, np.int64)
     status, _, u = ls_start(p, s, status)
-    status, f = _refit(p, s, status, u, n_pass, Noise(nz.va, nz.ve, nz.p2, excluded))
+    status, f = _refit(p, s, status, u, n_pass, replace(nz, skip=excluded))
     active = status == st.OK
     stat_o, thr_o = f["stat"], f["stat"]
     for k in range(max_excl + 1):
@@ -170,15 +172,14 @@ def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
         if k == max_excl:
             status = fail(status, st.ERR_UNTRUSTED, active)
             break
-        best, found, u_new = _exclude(p, s, Noise(nz.va, nz.ve, nz.p2, excluded), f,
-                                      excluded)
+        best, found, u_new = _exclude(p, s, replace(nz, skip=excluded), f)
         status = fail(status, st.ERR_UNTRUSTED, active & ~found)
         active &= found
         excluded = excluded.copy()
         excluded[best, np.arange(n)] |= active
         nex = nex + active
         u = tuple(np.where(active, a, b) for a, b in zip(u_new, f["u"]))
-        st2, f2 = _refit(p, s, status, u, n_pass, Noise(nz.va, nz.ve, nz.p2, excluded))
+        st2, f2 = _refit(p, s, status, u, n_pass, replace(nz, skip=excluded))
         status = np.where(active, st2, status)
         f = _freeze(active, f2, f)  # cases that passed keep their fit
         active &= status == st.OK
