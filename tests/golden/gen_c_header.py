@@ -7,7 +7,7 @@ runner (golden_run.c) reads: the host test and the firmware image.
 Run at build time by meson; the header is never edited or committed.  The
 files are read by golden_format.py; the estimators, their outputs and
 their order come from the estimator table (pyaoa/_estimators.py), and the
-header says them to C as the X-macro GOLDEN_ESTIMATORS(X), the enum
+header says them to C as the X-macro GOLDEN_ESTIMATORS(X) (X(name, adapter)), the enum
 GOLDEN_EST_<name> and the table golden_estimators[].  Cases of estimators
 the table does not know are skipped with a note; so are cases with more
 UAVs than the build's AOA_MAX_UAVS (--max-m).
@@ -31,7 +31,10 @@ def _c_string(s):
 
 def _estimator_lines(counts):
     names = list(gf.ESTIMATORS)
-    out = ["#define GOLDEN_ESTIMATORS(X) " + " ".join(f"X({n})" for n in names),
+    # X(name, adapter): a direction twin shares its angle form's adapter,
+    # which takes the _dir one-shot when the case has direction vectors
+    out = ["#define GOLDEN_ESTIMATORS(X) " + " ".join(
+        f"X({n}, {n[:-4] if n.endswith('_dir') else n})" for n in names),
            "enum {"]
     out += [f"    GOLDEN_EST_{n} = {i}," for i, n in enumerate(names)]
     out += [f"    GOLDEN_N_ESTIMATORS = {len(names)}", "};"]

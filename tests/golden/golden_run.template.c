@@ -5,10 +5,11 @@
  * ("f32" / "f64"); golden_run.c's golden_compare() and golden_fail().
  *
  * The C side of the estimator table: one adapter SFX(call_<name>) per
- * estimator of GOLDEN_ESTIMATORS (generated from pyaoa/_estimators.py).
- * It makes the one-shot call (solved == NULL) or the solve on a state
- * filled by reset + add (solved != NULL) and writes the outputs in golden
- * order.  A new estimator adds its adapter here; the build fails until it
+ * estimator of GOLDEN_ESTIMATORS (generated from pyaoa/_estimators.py; a
+ * direction twin <name>_dir uses <name>'s adapter, which takes the _dir
+ * one-shot when in->dir is set).  It makes the one-shot call (solved ==
+ * NULL) or the solve on a state filled by reset + add (solved != NULL) and
+ * writes the outputs in golden order.  A new estimator adds its adapter here; the build fails until it
  * does.
  */
 #ifndef SFX
@@ -50,8 +51,9 @@ static uint64_t SFX(to_bits)(T x)
 static aoa_status SFX(call_msd_ls)(const SFX(golden_in) *in,
                                    SFX(aoa_state) *solved, T *out)
 {
-    return solved != NULL ? SFX(aoa_solve_msd_ls)(solved, out)
-                          : SFX(aoa_msd_ls)(in->pos, in->az, in->el, in->m, out);
+    return solved != NULL  ? SFX(aoa_solve_msd_ls)(solved, out)
+           : in->dir != NULL ? SFX(aoa_msd_ls_dir)(in->pos, in->dir, in->m, out)
+                             : SFX(aoa_msd_ls)(in->pos, in->az, in->el, in->m, out);
 }
 
 static aoa_status SFX(call_cis)(const SFX(golden_in) *in,
@@ -170,44 +172,9 @@ static aoa_status SFX(call_fde)(const SFX(golden_in) *in,
     return st;
 }
 
-/* The direction twins: the same solves on a state, the _dir one-shot. */
-static aoa_status SFX(call_msd_ls_dir)(const SFX(golden_in) *in,
-                                       SFX(aoa_state) *solved, T *out)
-{
-    return solved != NULL ? SFX(aoa_solve_msd_ls)(solved, out)
-                          : SFX(aoa_msd_ls_dir)(in->pos, in->dir, in->m, out);
-}
-
-/* CIS and MSD-WLS from directions: the adapters above, which take the
- * _dir one-shot when in->dir is set. */
-static aoa_status SFX(call_cis_dir)(const SFX(golden_in) *in,
-                                    SFX(aoa_state) *solved, T *out)
-{
-    return SFX(call_cis)(in, solved, out);
-}
-
-static aoa_status SFX(call_msd_wls_dir)(const SFX(golden_in) *in,
-                                        SFX(aoa_state) *solved, T *out)
-{
-    return SFX(call_msd_wls)(in, solved, out);
-}
-
-/* The per-UAV forms from directions: the adapters above, likewise. */
-static aoa_status SFX(call_msd_wls_uav_dir)(const SFX(golden_in) *in,
-                                            SFX(aoa_state) *solved, T *out)
-{
-    return SFX(call_msd_wls_uav)(in, solved, out);
-}
-
-static aoa_status SFX(call_fde_dir)(const SFX(golden_in) *in,
-                                    SFX(aoa_state) *solved, T *out)
-{
-    return SFX(call_fde)(in, solved, out);
-}
-
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
                                        SFX(aoa_state) *, T *);
-#define GOLDEN_CALL_ENTRY(name) SFX(call_##name),
+#define GOLDEN_CALL_ENTRY(name, adapter) SFX(call_##adapter),
 static const SFX(golden_call) SFX(golden_calls)[GOLDEN_N_ESTIMATORS] = {
     GOLDEN_ESTIMATORS(GOLDEN_CALL_ENTRY)};
 #undef GOLDEN_CALL_ENTRY

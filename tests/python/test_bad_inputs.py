@@ -79,29 +79,32 @@ class Row:
     note: str = ""  # appended to the C status cell
 
 
-_RAISES = "`AOAError` (`ValueError`) naming `{name}` and the batch index"
+def raises(code: int, tail: str = "") -> str:
+    """The Python column for a status that raises."""
+    return (f"`AOAError` (`ValueError`) naming `{STATUS_NAMES[code]}` and "
+            f"the batch index{tail}")
 
 TABLE = [
     # ------------------------------------------------------------ UAV count
     Row("m0", "M = 0 UAVs (positions `(..., 0, 3)`)", ERR_TOO_FEW,
-        _RAISES.format(name="AOA_ERR_TOO_FEW") + " (every case fails)"),
+        raises(ERR_TOO_FEW, " (every case fails)")),
     Row("m1", "M = 1 UAV", ERR_TOO_FEW,
-        _RAISES.format(name="AOA_ERR_TOO_FEW") + " (every case fails)"),
+        raises(ERR_TOO_FEW, " (every case fails)")),
     Row("too_many", "M = `pyaoa.MAX_UAVS + 1` (257 in the default build)",
         ERR_TOO_MANY,
-        _RAISES.format(name="AOA_ERR_TOO_MANY") + " (every case fails)"),
+        raises(ERR_TOO_MANY, " (every case fails)")),
     # ------------------------------------------------------------ non-finite
     Row("nonfinite_position", "NaN, +inf or -inf in a UAV coordinate (x, y or z)",
-        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+        ERR_NONFINITE, raises(ERR_NONFINITE)),
     Row("nonfinite_azimuth", "NaN, +inf or -inf in an azimuth",
-        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+        ERR_NONFINITE, raises(ERR_NONFINITE)),
     Row("nonfinite_elevation", "NaN, +inf or -inf in an elevation",
-        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE")),
+        ERR_NONFINITE, raises(ERR_NONFINITE)),
     # ------------------------------------------------------------ ranges
     Row("azimuth_range",
         "azimuth beyond +-2 pi: the next float after +-`AOA_ANGLE_LIMIT` of "
         "the dtype, and +-7",
-        ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
+        ERR_RANGE, raises(ERR_RANGE)),
     Row("azimuth_limit",
         "azimuth exactly +-`AOA_ANGLE_LIMIT` (2 pi rounded to the dtype) for "
         "a bearing along +x", OK, "no error",
@@ -109,7 +112,7 @@ TABLE = [
     Row("elevation_range",
         "elevation beyond +-2 pi: the next float after +-`AOA_ANGLE_LIMIT` "
         "of the dtype, and +-7 (degrees passed as radians)",
-        ERR_RANGE, _RAISES.format(name="AOA_ERR_RANGE")),
+        ERR_RANGE, raises(ERR_RANGE)),
     Row("elevation_past_pole",
         "elevation past the pole, pi/2 < |el| <= 2 pi: bearings given as "
         "(az -+ pi, +-pi - el), and el -+ 2 pi, for two of the UAVs",
@@ -123,7 +126,7 @@ TABLE = [
     # ------------------------------------------------------------ geometry
     Row("one_point_same_bearing",
         "all UAVs at one point with the same bearing", ERR_ILL_CONDITIONED,
-        _RAISES.format(name="AOA_ERR_ILL_CONDITIONED")),
+        raises(ERR_ILL_CONDITIONED)),
     Row("one_point_different_bearings",
         "all UAVs at one point with different bearings (the planes meet at "
         "that point only)",
@@ -134,7 +137,7 @@ TABLE = [
         "0/0; MSD-WLS: the estimate lies on the UAVs, infinite weight)"),
     Row("collinear",
         "UAVs on one line through the source (all bearings along it)",
-        ERR_ILL_CONDITIONED, _RAISES.format(name="AOA_ERR_ILL_CONDITIONED")),
+        ERR_ILL_CONDITIONED, raises(ERR_ILL_CONDITIONED)),
     Row("source_at_uav",
         "the source exactly at one UAV (noiseless bearings from the others, "
         "that UAV's own bearing arbitrary), for each of the 5 UAVs",
@@ -187,7 +190,7 @@ TABLE = [
         "test found): rounding makes the sandwich covariance of the MSD-LS "
         "point indefinite (smallest eigenvalue -6e-5 / -5e-9 of the "
         "largest)",
-        ERR_ILL_CONDITIONED, _RAISES.format(name="AOA_ERR_ILL_CONDITIONED"),
+        ERR_ILL_CONDITIONED, raises(ERR_ILL_CONDITIONED),
         estimators=("msd_wls",),
         note=" (the covariance's correlation matrix minus 1e-5 (float) / "
         "1e-10 (double) x I has no L D L^T with positive pivots; the same "
@@ -197,7 +200,7 @@ TABLE = [
         "CIS K = 1001 (`MAX_ITERATIONS + 1`), MSD-WLS P = 101 "
         "(`MAX_PASSES + 1`)",
         ERR_ITERATIONS,
-        _RAISES.format(name="AOA_ERR_ITERATIONS") + " (every case fails)",
+        raises(ERR_ITERATIONS, " (every case fails)"),
         estimators=("cis", "msd_wls")),
     Row("count_bad_type",
         "K or P negative (-1, `np.int64(-1)`) or not an integer (1.5, 3.0, "
@@ -207,33 +210,33 @@ TABLE = [
         estimators=("cis", "msd_wls")),
     Row("cis_init_nonfinite",
         "CIS start point `init` with NaN, +inf or -inf", ERR_NONFINITE,
-        _RAISES.format(name="AOA_ERR_NONFINITE"), estimators=("cis",)),
+        raises(ERR_NONFINITE), estimators=("cis",)),
     Row("sigma_invalid",
         "MSD-WLS `sigma` 0, negative, NaN, +-inf (either component, or a "
         "scalar); 1e-30 in float32 and 1e-200 in float64 (square underflows "
         "to 0); 1e20 in float32 and 1e160 in float64 (square overflows)",
-        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA"),
+        ERR_SIGMA, raises(ERR_SIGMA),
         estimators=("msd_wls",)),
     Row("first_fault_decides",
         "two faults in one case: the first failing UAV decides (UAV 0 RANGE "
         "before UAV 1 NaN), and input errors come before K/P, `init` and "
         "`sigma` errors",
         {"msd_ls": ERR_RANGE, "cis": ERR_RANGE, "msd_wls": ERR_RANGE},
-        _RAISES.format(name="AOA_ERR_RANGE")),
+        raises(ERR_RANGE)),
     # ------------------------------------------------ direction vectors
     Row("direction_zero",
         "`directions=`: a zero vector (`[0, 0, 0]`, `[-0, 0, -0]`) for a UAV"
         + _UAV_TOO,
-        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION"),
+        ERR_DIRECTION, raises(ERR_DIRECTION),
         estimators=DIR_EST),
     Row("direction_nonfinite",
         "`directions=`: NaN, +inf or -inf in a vector component" + _UAV_TOO,
-        ERR_NONFINITE, _RAISES.format(name="AOA_ERR_NONFINITE"),
+        ERR_NONFINITE, raises(ERR_NONFINITE),
         estimators=DIR_EST),
     Row("direction_length",
         "`directions=`: a squared length that underflows or overflows (|v| "
         "= 0.5 sqrt(smallest normal), 2 sqrt(largest finite))" + _UAV_TOO,
-        ERR_DIRECTION, _RAISES.format(name="AOA_ERR_DIRECTION"),
+        ERR_DIRECTION, raises(ERR_DIRECTION),
         estimators=DIR_EST),
     Row("direction_any_length",
         "`directions=`: any other length (1e-3, 1e6, just normal squared "
@@ -319,34 +322,25 @@ TABLE = [
     Row("uav_sigma_invalid",
         "MSD-WLS / FDE `uav_sigma` with one UAV's sigma 0, negative, NaN or "
         "inf; `position_sigma` negative, NaN or inf at one UAV",
-        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA"),
+        ERR_SIGMA, raises(ERR_SIGMA),
         estimators=("msd_wls", "fde")),
     Row("position_sigma_alone",
         "MSD-WLS `position_sigma` without `sigma` or `uav_sigma` (an unknown "
         "angle scale cannot be added to a known length)",
-        ERR_SIGMA, _RAISES.format(name="AOA_ERR_SIGMA") + " (every case)",
+        ERR_SIGMA, raises(ERR_SIGMA, " (every case)"),
         estimators=("msd_wls",)),
-    Row("fde_max_exclusions",
-        "FDE `max_exclusions` above M - 2 (M = 5: 4), or above "
-        "`pyaoa.FDE_MAX_EXCLUSIONS` (M = 20: 9)",
-        ERR_EXCLUSIONS, _RAISES.format(name="AOA_ERR_EXCLUSIONS") +
-        " (every case)", estimators=("fde",)),
-    Row("fde_pfa",
-        "FDE `pfa` 0, 1, -0.1, 1.5, NaN or inf, or below the smallest "
-        "normal number of the dtype (its half would round to 0; found by "
-        "the fuzzer)",
-        ERR_PFA, _RAISES.format(name="AOA_ERR_PFA") + " (every case)",
-        estimators=("fde",)),
-    Row("fde_passes",
-        "FDE `passes` 0 (the test needs a weighted fit) or above "
-        "`pyaoa.MAX_PASSES`",
-        ERR_ITERATIONS, _RAISES.format(name="AOA_ERR_ITERATIONS") +
-        " (every case)", estimators=("fde",)),
-    Row("fde_untrusted",
-        "FDE with two bearings off by 0.3 rad (M = 5, sigma 1e-3) and "
-        "`max_exclusions` 1",
-        ERR_UNTRUSTED, _RAISES.format(name="AOA_ERR_UNTRUSTED"),
-        estimators=("fde",)),
+    *(Row(f"fde_{name}", "FDE " + text, code, raises(code, tail),
+          estimators=("fde",)) for name, text, code, tail in (
+        ("max_exclusions", "`max_exclusions` above M - 2 (M = 5: 4), or above "
+         "`pyaoa.FDE_MAX_EXCLUSIONS` (M = 20: 9)", ERR_EXCLUSIONS,
+         " (every case)"),
+        ("pfa", "`pfa` 0, 1, -0.1, 1.5, NaN or inf, or below the smallest "
+         "normal number of the dtype (its half would round to 0; found by "
+         "the fuzzer)", ERR_PFA, " (every case)"),
+        ("passes", "`passes` 0 (the test needs a weighted fit) or above "
+         "`pyaoa.MAX_PASSES`", ERR_ITERATIONS, " (every case)"),
+        ("untrusted", "with two bearings off by 0.3 rad (M = 5, sigma 1e-3) "
+         "and `max_exclusions` 1", ERR_UNTRUSTED, ""))),
 ]
 
 # ----------------------------------------------------------------------
