@@ -20,6 +20,7 @@ from typing import List, Optional
 
 from .experiments import DEFAULT_TRIALS
 from .figures import FORMATS
+from .integrity import INTEGRITY_TRIAL_FACTOR
 from .reproduce import (FIGURES, check_outputs, default_out_dir, machine,
                         versions, write_outputs)
 
@@ -63,7 +64,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    metavar="N",
                    help=f"Monte Carlo trials per point, 2 to {MAX_TRIALS}"
                    f" (default {DEFAULT_TRIALS}, the paper's; {QUICK_TRIALS} "
-                   "with --quick)")
+                   "with --quick); the integrity section runs "
+                   f"{INTEGRITY_TRIAL_FACTOR} times as many")
     p.add_argument("--figure", choices=FIGURES + ("all",), default="all",
                    help="which experiment to run (default all)")
     p.add_argument("--out", metavar="DIR", default=None,

@@ -35,10 +35,14 @@ from .crlb import crlb_uav_trace
 from .scenario import true_angles, wrap_angle
 from .stats import db, error_stats, paired_db_diff
 
-__all__ = ["integrity", "INTEGRITY_M", "GPS_SIGMA",
+__all__ = ["integrity", "INTEGRITY_M", "INTEGRITY_TRIAL_FACTOR", "GPS_SIGMA",
            "FAULT_FRACTIONS", "FAULT_SIZES", "PFA", "MAX_EXCLUSIONS"]
 
 INTEGRITY_M = 20
+#: the integrity section runs this many times the other sections' trials:
+#: its per-UAV sigma point lies within 0.05-0.1 dB of its 0.3 dB target,
+#: which 8000 trials (SE ~0.05 dB) cannot resolve; 200,000 can (~0.01 dB)
+INTEGRITY_TRIAL_FACTOR = 25
 SIGMA2_DB = -30.0
 SPREAD_DECADES = 1.5   # per-UAV sigmas: log-uniform over this many decades
 GPS_SIGMA = 0.5        # UAV position error per axis (length unit)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from typing import Dict, List, Optional
 
+from .integrity import INTEGRITY_TRIAL_FACTOR
 from .paths import mdrender
 from .textfmt import f as _f, pm as _pm
 
@@ -104,6 +105,7 @@ def integrity_facts(it, figs, figure_facts) -> Dict:
     return {
         **figure_facts(figs, "integrity", "integrity", "integrity"),
         "int_m": p["m"], "int_trials": p["trials"],
+        "int_factor": INTEGRITY_TRIAL_FACTOR,
         "int_sigma2_db": f"{p['sigma2_db']:g}",
         "int_spread": f"{p['spread_decades']:g}",
         "int_gps": f"{p['gps_sigma']:g}", "int_pfa": f"{p['pfa']:g}",

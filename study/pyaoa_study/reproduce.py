@@ -30,7 +30,7 @@ from typing import Dict, List, Optional, Sequence
 from . import experiments as E
 from . import figures, report
 from .claims import evaluate_claims
-from .integrity import integrity
+from .integrity import INTEGRITY_TRIAL_FACTOR, integrity
 from .outdir import check_writable, default_out_dir
 
 __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
@@ -48,6 +48,16 @@ def _noop(_msg: str) -> None:
     return None
 
 
+def _trials_of(name: str, trials: int) -> int:
+    """An experiment's trials per point: the timing batch is capped, the
+    integrity section takes INTEGRITY_TRIAL_FACTOR times (at most 10**6)."""
+    if name == "timing":
+        return min(trials, E.TIMING_TRIALS)
+    if name == "integrity":
+        return min(trials * INTEGRITY_TRIAL_FACTOR, 10**6)
+    return trials
+
+
 def run_experiments(names: Sequence[str], trials: int, seed: int,
                     progress=None) -> Dict:
     """Run the named experiments; returns ``{name: result}`` plus
@@ -59,7 +69,7 @@ def run_experiments(names: Sequence[str], trials: int, seed: int,
     out, secs = {}, {}
     for name in FIGURES:
         if name in names:
-            n = min(trials, E.TIMING_TRIALS) if name == "timing" else trials
+            n = _trials_of(name, trials)
             t = time.perf_counter()
             out[name] = experiments[name](trials=n, seed=seed,
                                           progress=progress)
