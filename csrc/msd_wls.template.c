@@ -52,14 +52,26 @@ static AOA_ALWAYS_INLINE int SFX(skipped)(const SFX(noise) *nz, size_t i)
     return nz->skip != NULL && nz->skip[i] != 0u;
 }
 
+/* a and b, each >= 0 or NaN, both finite: exactly when a - b is (|a - b|
+ * <= max(a, b) cannot overflow; inf - x is infinite, inf - inf and NaN
+ * are NaN).  One subtraction and one test where two tests would cost ~4
+ * Cortex-M4F instructions a UAV more (a sum could overflow falsely). */
+static AOA_ALWAYS_INLINE int SFX(both_finite)(T a, T b)
+{
+    return SFX(finite)(a - b);
+}
+
 /* Squared error scales of UAV i's two planes seen from u (relative):
  * qa = va * max(h^2, MIN_COS2 d^2) + s^2, qe = ve * d^2 + s^2, with s the
  * UAV's position sigma (a position error of s moves each plane by about s,
  * independently for the two planes: their normals are orthogonal; the
  * term is not added, not even as 0, without position sigmas).
- * AOA_ERR_DEGENERATE when u is on the UAV (d^2 = 0, or squares below the
- * type's range): its weight would be infinite; AOA_ERR_OVERFLOW when d^2
- * is beyond the type.  With ea not NULL also the plane residuals at u,
+ * AOA_ERR_OVERFLOW when d^2, qa or qe is beyond the type (a large sigma
+ * times a large range: that plane's weight would round to 0, and with
+ * every weight 0 or NaN the normal matrix to "ill-conditioned"; checked
+ * first, so NaN is OVERFLOW too); AOA_ERR_DEGENERATE when u is on the UAV
+ * (d^2 = 0, or squares below the type's range): its weight would be
+ * infinite.  With ea not NULL also the plane residuals at u,
  * ea = a . (u - rel), ee = e . (u - rel) (the residual a . u - b with b =
  * a . rel, formed from the differences the ranges use).
  * (inline: called per UAV in every pass; out of line it costs ~35 Cortex-M4
@@ -76,12 +88,6 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
     const T d2 = h2 + dz * dz;
     const T floor2 = MIN_COS2 * d2;
     T va = nz->va, ve = nz->ve;
-    if (!SFX(finite)(d2)) {
-        return AOA_ERR_OVERFLOW;
-    }
-    if (!(d2 > LIT(0.0))) {
-        return AOA_ERR_DEGENERATE;
-    }
     if (h2 < floor2) {
         h2 = floor2; /* straight above/below: cap the azimuth weight */
     }
@@ -95,6 +101,13 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
         const T p2 = nz->psig[i] * nz->psig[i];
         *qa = *qa + p2;
         *qe = *qe + p2;
+    }
+    /* d^2 infinite makes qe infinite (ve >= the smallest normal) */
+    if (!SFX(both_finite)(*qa, *qe)) {
+        return AOA_ERR_OVERFLOW;
+    }
+    if (!(d2 > LIT(0.0))) {
+        return AOA_ERR_DEGENERATE;
     }
     if (ea != NULL) { /* a . (u - rel): no large b to cancel */
         const T *a = s->az_n[i], *e = s->el_n[i];
@@ -359,7 +372,12 @@ static aoa_status SFX(wls_fail)(WLS_RESULT *out, aoa_status st)
     return st;
 }
 
-/* Validate the optional sigmas; va, ve = their squares (1 if unknown). */
+/* Validate the optional sigmas; va, ve = their squares (1 if unknown).
+ * A sigma must be finite and > 0 and its square a normal number of T
+ * (>= the smallest normal, finite): a subnormal square has lost digits
+ * and would make the covariance underflow (AOA_ERR_DEGENERATE) although
+ * nothing is wrong with the geometry; the check is once a call, not per
+ * UAV. */
 static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
 {
     *va = LIT(1.0);
@@ -373,16 +391,28 @@ static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
     }
     *va = sigma[0] * sigma[0];
     *ve = sigma[1] * sigma[1];
-    if (!(*va > LIT(0.0)) || !(*ve > LIT(0.0)) || !SFX(finite)(*va) ||
+    if (!(*va >= NORMAL_MIN) || !(*ve >= NORMAL_MIN) || !SFX(finite)(*va) ||
         !SFX(finite)(*ve)) {
-        return AOA_ERR_SIGMA; /* squares underflow or overflow */
+        return AOA_ERR_SIGMA; /* squares subnormal, 0 or infinite */
     }
     return AOA_OK;
 }
 
+/* A position sigma is 0 (exact position) or > 0 with a square that is a
+ * normal finite number of T: not NaN, negative, nor so small or large that
+ * its square is subnormal or infinite. */
+static int SFX(pos_sigma_ok)(T ps)
+{
+    const T p2 = ps * ps;
+    /* not > 0 but >= 0: +-0 (no == on floats: -Wfloat-equal) */
+    return ps > LIT(0.0) ? p2 >= NORMAL_MIN && SFX(finite)(p2)
+                         : ps >= LIT(0.0);
+}
+
 /* Validate per-UAV sigmas (NULL: unknown, then no position sigmas
  * either: an unknown angle scale cannot be added to a known length) and
- * position sigmas (finite, >= 0, square finite); fill the noise. */
+ * position sigmas (0, or > 0 with a normal finite square, like the angle
+ * sigmas; -0 counts as 0); fill the noise. */
 static aoa_status SFX(uav_noise)(size_t m, const T sigma[][2],
                                  const T pos_sigma[], SFX(noise) *nz)
 {
@@ -400,10 +430,8 @@ static aoa_status SFX(uav_noise)(size_t m, const T sigma[][2],
         if (SFX(wls_variances)(sigma[i], &va, &ve) != AOA_OK) {
             return AOA_ERR_SIGMA;
         }
-        if (pos_sigma != NULL &&
-            (!SFX(finite)(pos_sigma[i] * pos_sigma[i]) ||
-             !(pos_sigma[i] >= LIT(0.0)))) {
-            return AOA_ERR_SIGMA; /* NaN, negative, or square overflows */
+        if (pos_sigma != NULL && !SFX(pos_sigma_ok)(pos_sigma[i])) {
+            return AOA_ERR_SIGMA;
         }
     }
     return AOA_OK;

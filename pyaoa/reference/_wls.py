@@ -40,20 +40,20 @@ class Noise:
 
 def _plane_scales(p: Prec, s: Planes, u, nz: Noise):
     """C plane_scales for every UAV: (qa, qe, code), (M, N) arrays; code is
-    OVERFLOW where d^2 is not finite, DEGENERATE where it is not > 0 (OK
-    for UAVs left out)."""
+    OVERFLOW where qa or qe is not finite (C: qa - qe; d^2 infinite makes
+    qe so), else DEGENERATE where d^2 is not > 0 (OK for UAVs left out)."""
     dx, dy, dz = offsets(s, u)
     h2 = dx * dx + dy * dy
     d2 = h2 + dz * dz
     floor2 = p.MIN_COS2 * d2
-    code = np.where(~finite(d2), st.ERR_OVERFLOW,
-                    np.where(~(d2 > p.ZERO), st.ERR_DEGENERATE, st.OK))
-    if nz.skip is not None:
-        code = np.where(nz.skip, st.OK, code)
     h2 = np.where(h2 < floor2, floor2, h2)
     qa, qe = nz.va * h2, nz.ve * d2
     if nz.p2 is not None:
         qa, qe = qa + nz.p2, qe + nz.p2
+    code = np.where(~finite(qa - qe), st.ERR_OVERFLOW,
+                    np.where(~(d2 > p.ZERO), st.ERR_DEGENERATE, st.OK))
+    if nz.skip is not None:
+        code = np.where(nz.skip, st.OK, code)
     return qa, qe, code
 
 
@@ -150,11 +150,13 @@ def _cov_check(p: Prec, c6):
 
 
 def _variances(p: Prec, s0, s1):
-    """C's sigma check and squares: (va, ve, ok) element-wise."""
+    """C's sigma check and squares: (va, ve, ok) element-wise (a sigma
+    finite and > 0, its square normal and finite)."""
     ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
     va = s0 * s0
     ve = s1 * s1
-    ok &= (va > p.ZERO) & (ve > p.ZERO) & finite(va) & finite(ve)
+    ok &= ((va >= p.NORMAL_MIN) & (ve >= p.NORMAL_MIN) & finite(va)
+           & finite(ve))
     return va, ve, ok
 
 
@@ -230,7 +232,9 @@ def uav_noise(p: Prec, sig, psig):
     if psig is not None:
         pt = psig.T
         p2 = pt * pt
-        ok &= finite(p2) & (pt >= p.ZERO)
+        # C pos_sigma_ok: +-0, or > 0 with a normal finite square
+        ok &= np.where(pt > p.ZERO, (p2 >= p.NORMAL_MIN) & finite(p2),
+                       pt >= p.ZERO)
     return Noise(va, ve, p2), ok.all(axis=0)
 
 
