@@ -260,7 +260,12 @@ typedef enum aoa_status {
                                        K > ::AOA_MAX_ITERATIONS, MSD-WLS
                                        P > ::AOA_MAX_PASSES) */
     AOA_ERR_OVERFLOW = -8,        /**< a result overflowed (coordinates
-                                       too large for the precision) */
+                                       too large for the precision), or
+                                       an MSD-WLS / FDE plane variance
+                                       (sigma^2 range^2 + position
+                                       sigma^2) is beyond the precision
+                                       (a large sigma times a large
+                                       range) */
     AOA_ERR_DEGENERATE = -9,      /**< an estimate coincides with a UAV
                                        (its squared range is 0 in the
                                        type): MSD-WLS's weight would be
@@ -268,11 +273,15 @@ typedef enum aoa_status {
                                        undefined; or MSD-WLS's covariance
                                        underflows (a scene too small for
                                        the type, or sigma2 = 0) */
-    AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a finite
-                                       positive number, or a position
-                                       sigma not a finite number >= 0, or
-                                       position sigmas without angle
-                                       sigmas (MSD-WLS, FDE) */
+    AOA_ERR_SIGMA = -10,          /**< a given noise sigma is not a
+                                       positive number whose square is a
+                                       normal finite number of the
+                                       precision (float 2^-63 .. 1.8e19,
+                                       double 2^-511 .. 1.3e154), or a
+                                       position sigma neither 0 nor such
+                                       a number, or position sigmas
+                                       without angle sigmas (MSD-WLS,
+                                       FDE) */
     AOA_ERR_DIRECTION = -11,      /**< a direction vector of zero length,
                                        or one whose squared length
                                        underflows or overflows the
@@ -601,8 +610,12 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  * type, or sigma2 = 0 from an exact fit), ::AOA_ERR_DEGENERATE.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
- * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
- *                    unknown and equal (estimated from the residuals)
+ * @param[in] sigma   {sigma_az, sigma_el}, rad, each > 0 with a square
+ *                    that is a normal finite number of the type (>=
+ *                    FLT_MIN / DBL_MIN: sigma in [2^-63, 1.8446743e19]
+ *                    in float, [2^-511, 1.3407807929942596e154] in
+ *                    double), else ::AOA_ERR_SIGMA; or NULL: unknown and
+ *                    equal (estimated from the residuals)
  * @param[out] out    result (not NULL): position (length unit), covariance
  *                    (length unit^2), sigma2 (rad^2; a ratio ~1 when sigma
  *                    is given)
@@ -610,7 +623,9 @@ aoa_status aoa_solve_cis_f64(const aoa_state_f64 *s, unsigned iterations,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
  *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
  *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW (also
+ *         when a plane variance sigma^2 h^2 or sigma^2 d^2 overflows the
+ *         type: a large sigma times a large range).
  *         After an error every field of out (if not NULL) is NaN; the
  *         state is never written.
  */
@@ -623,8 +638,12 @@ aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
  * _f32 function above.
  * @param[in] s       state (not NULL)
  * @param[in] passes  P, 0 .. ::AOA_MAX_PASSES
- * @param[in] sigma   {sigma_az, sigma_el}, rad, finite and > 0; or NULL:
- *                    unknown and equal (estimated from the residuals)
+ * @param[in] sigma   {sigma_az, sigma_el}, rad, each > 0 with a square
+ *                    that is a normal finite number of the type (>=
+ *                    FLT_MIN / DBL_MIN: sigma in [2^-63, 1.8446743e19]
+ *                    in float, [2^-511, 1.3407807929942596e154] in
+ *                    double), else ::AOA_ERR_SIGMA; or NULL: unknown and
+ *                    equal (estimated from the residuals)
  * @param[out] out    result (not NULL): position (length unit), covariance
  *                    (length unit^2), sigma2 (rad^2; a ratio ~1 when sigma
  *                    is given)
@@ -632,7 +651,9 @@ aoa_status aoa_solve_msd_wls_f32(const aoa_state_f32 *s, unsigned passes,
  *         ::AOA_ERR_ITERATIONS (P too large), ::AOA_ERR_SIGMA,
  *         ::AOA_ERR_ILL_CONDITIONED (also when the covariance is not
  *         safely positive definite), ::AOA_ERR_DEGENERATE (an estimate on
- *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW.
+ *         a UAV, or the covariance underflows), ::AOA_ERR_OVERFLOW (also
+ *         when a plane variance sigma^2 h^2 or sigma^2 d^2 overflows the
+ *         type: a large sigma times a large range).
  *         After an error every field of out (if not NULL) is NaN; the
  *         state is never written.
  */
@@ -1025,11 +1046,15 @@ aoa_status aoa_msd_wls_dir_sized_f64(const double pos[][3],
  * aoa_solve_msd_wls_f32() with that pair.
  * @param[in] s          state (not NULL)
  * @param[in] passes     P, 0 .. ::AOA_MAX_PASSES
- * @param[in] sigma      s->m pairs {sigma_az, sigma_el}, rad, finite and
- *                       > 0; or NULL (unknown and equal, estimated; then
- *                       pos_sigma must be NULL)
- * @param[in] pos_sigma  s->m position sigmas, length unit, finite and
- *                       >= 0; or NULL (exact positions)
+ * @param[in] sigma      s->m pairs {sigma_az, sigma_el}, rad, each as
+ *                       aoa_solve_msd_wls_f32()'s sigma (> 0, square
+ *                       normal and finite); or NULL (unknown and equal,
+ *                       estimated; then pos_sigma must be NULL)
+ * @param[in] pos_sigma  s->m position sigmas, length unit, each 0 (exact)
+ *                       or > 0 with a normal finite square, like sigma;
+ *                       or NULL (exact positions).  A plane variance
+ *                       sigma^2 range^2 + pos_sigma^2 that overflows the
+ *                       type is ::AOA_ERR_OVERFLOW
  * @param[out] out       result (not NULL), as aoa_solve_msd_wls_f32()
  * @return as aoa_solve_msd_wls_f32(); ::AOA_ERR_SIGMA also for a bad
  *         pos_sigma or pos_sigma without sigma.
@@ -1108,8 +1133,10 @@ aoa_status aoa_msd_wls_uav_sized_f64(const double pos[][3], const double az[],
  *
  * @param[in] s               state (not NULL)
  * @param[in] passes          P, 1 .. ::AOA_MAX_PASSES
- * @param[in] sigma           s->m pairs {sigma_az, sigma_el}, rad, finite
- *                            and > 0 (not NULL: the test needs them)
+ * @param[in] sigma           s->m pairs {sigma_az, sigma_el}, rad, as
+ *                            aoa_solve_msd_wls_uav_f32() (> 0, square
+ *                            normal and finite; not NULL: the test needs
+ *                            them)
  * @param[in] pos_sigma       s->m position sigmas or NULL, as
  *                            aoa_solve_msd_wls_uav_f32()
  * @param[in] max_exclusions  E, 0 .. min(M - 2, ::AOA_FDE_MAX_EXCLUSIONS)

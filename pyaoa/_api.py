@@ -90,15 +90,19 @@ _WLS_NOISE_PARAMS = """sigma : None, float or array_like of shape (..., 2), opti
         dimensions broadcast with the batch.  ``None``
         (default): unknown and equal, estimated from the residuals.  Sigma
         does not choose the working dtype; it is converted to the dtype of
-        the measurements.  Non-positive or non-finite values give status
-        ``AOA_ERR_SIGMA``.
+        the measurements.  Non-positive values, and values whose square
+        is not a normal finite number of that dtype (float32: outside
+        2**-63 .. 1.8e19; float64: outside 2**-511 .. 1.3e154), give
+        status ``AOA_ERR_SIGMA``; a sigma so large that sigma**2 times a
+        squared range overflows gives ``AOA_ERR_OVERFLOW``.
     uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
         One ``{sigma_az, sigma_el}`` pair per UAV (mixed sensors): each
         UAV's planes are weighted by its own variances and the covariance
         reflects them.  Not together with ``sigma``.
     position_sigma : float or array_like of shape (..., M), keyword-only
         Standard deviation of each UAV's position per axis (length unit,
-        >= 0; GPS error): added in quadrature to each plane's error (a
+        0 or with a normal finite square like ``sigma``; GPS error): added
+        in quadrature to each plane's error (a
         position error of s moves a plane by about s) and so to the
         covariance.  Needs ``sigma`` or ``uav_sigma`` (else
         ``AOA_ERR_SIGMA``)."""

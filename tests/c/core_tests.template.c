@@ -691,8 +691,131 @@ static void SFX(test_wls)(void)
 #undef EXPECT_WLS
 }
 
+/* A 10-UAV scene in a 50 m cube with bearing noise (uniform, +-0.005
+ * rad) in a state; the per-UAV sigmas 0.003 and position sigmas 0.5 that
+ * the sigma-edge tests then edit one entry of. */
+static void SFX(noisy_state)(SFX(scene) *sc, STATE *st, T sig[][2], T ps[])
+{
+    const double src[3] = {5.0, 8.0, -3.0};
+    size_t i;
+    SFX(cube_scene)(sc, 10, 50.0, src, src);
+    for (i = 0; i < sc->m; ++i) {
+        sc->az[i] = sc->az[i] + (T)(0.01 * (check_uniform() - 0.5));
+        sc->el[i] = sc->el[i] + (T)(0.01 * (check_uniform() - 0.5));
+        sig[i][0] = LIT(0.003);
+        sig[i][1] = LIT(0.003);
+        ps[i] = LIT(0.5);
+    }
+    CHECK(SFX(aoa_reset)(st) == AOA_OK);
+    for (i = 0; i < sc->m; ++i) {
+        CHECK(SFX(aoa_add)(st, sc->pos[i], sc->az[i], sc->el[i]) == AOA_OK);
+    }
+}
+
+/* MSD-WLS (P passes) and FDE (P = 1) with per-UAV sigmas sig and position
+ * sigmas ps (NULL: none) both return `code`; on success with finite
+ * positions, on failure with NaN ones (and the guards intact). */
+static void SFX(expect_uav)(const STATE *st, unsigned passes,
+                            const T sig[][2], const T ps[], aoa_status code,
+                            aoa_status fde_code, const char *what)
+{
+    SFX(outwls) w;
+    FDE_RESULT f;
+    aoa_status got;
+    SFX(armwls)(&w);
+    got = SFX(aoa_solve_msd_wls_uav)(st, passes, sig, ps, &w.r);
+    CHECK_MSG(got == code, "%s: msd_wls P=%u status %d", what, passes,
+              (int)got);
+    CHECK((code == AOA_OK) == (w.r.position[0] == w.r.position[0]));
+    CHECK(SFX(guard_ok)(w.guard));
+    if (passes != 1u) {
+        return;
+    }
+    got = SFX(aoa_solve_fde)(st, 1u, sig, ps, 2u, LIT(1e-3), &f);
+    CHECK_MSG(got == fde_code, "%s: fde status %d", what, (int)got);
+    CHECK((fde_code == AOA_OK) == (f.position[0] == f.position[0]));
+}
+
+/* The edges of the sigma rule (sigma > 0 with sigma^2 a normal finite
+ * number of T; a position sigma 0 or the same) and of the plane variances
+ * (sigma^2 range^2 finite, else AOA_ERR_OVERFLOW), just inside and just
+ * outside, for the pair, the per-UAV sigmas, the position sigmas, FDE. */
+static void SFX(test_sigma_edges)(void)
+{
+    static SFX(scene) sc;
+    static STATE st;
+    static T sig[MAXM][2], ps[MAXM];
+    const T pairs[4] = {SIGMA_LO, SIGMA_LO_BELOW, SIGMA_HI, SIGMA_HI_ABOVE};
+    const aoa_status want[4] = {AOA_OK, AOA_ERR_SIGMA, AOA_ERR_OVERFLOW,
+                                AOA_ERR_SIGMA};
+    double d2 = 0.0;
+    int k;
+    SFX(noisy_state)(&sc, &st, sig, ps);
+    for (k = 0; k < 4; ++k) { /* the pair; SIGMA_HI^2 times any d^2 > 1 */
+        SFX(outwls) w;
+        const T pr[2] = {pairs[k], pairs[k]};
+        SFX(armwls)(&w);
+        CHECK_MSG(SFX(aoa_solve_msd_wls)(&st, 1u, pr, &w.r) == want[k],
+                  "sigma pair %d", k);
+        CHECK((want[k] == AOA_OK) != SFX(wls_all_nan)(&w.r));
+    }
+    /* one UAV's sigma or position sigma outside: AOA_ERR_SIGMA */
+    sig[3][1] = SIGMA_LO_BELOW;
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, NULL, AOA_ERR_SIGMA,
+                    AOA_ERR_SIGMA, "sigma below");
+    sig[3][1] = SIGMA_HI_ABOVE;
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, NULL, AOA_ERR_SIGMA,
+                    AOA_ERR_SIGMA, "sigma above");
+    sig[3][1] = LIT(0.003);
+    ps[2] = SIGMA_LO_BELOW;
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, ps, AOA_ERR_SIGMA,
+                    AOA_ERR_SIGMA, "position sigma below");
+    ps[2] = SIGMA_HI_ABOVE;
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, ps, AOA_ERR_SIGMA,
+                    AOA_ERR_SIGMA, "position sigma above");
+    /* ... just inside (that UAV's planes then weigh nothing) */
+    {
+        const T inside[4] = {SIGMA_LO, SIGMA_HI, LIT(0.0), -LIT(0.0)};
+        for (k = 0; k < 4; ++k) {
+            ps[2] = inside[k];
+            SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, ps, AOA_OK, AOA_OK,
+                            "position sigma inside");
+        }
+        ps[2] = LIT(0.5);
+    }
+    /* every UAV's sigma at the lowest: MSD-WLS fine, FDE's test fails
+     * (the bearings are off by far more than 1e-19 rad) */
+    for (k = 0; k < 10; ++k) sig[k][0] = sig[k][1] = SIGMA_LO;
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, NULL, AOA_OK,
+                    AOA_ERR_UNTRUSTED, "every sigma lowest");
+    for (k = 0; k < 10; ++k) sig[k][0] = sig[k][1] = LIT(0.003);
+    /* UAV 4's elevation-plane variance sigma^2 d^2 10 % (in sigma) under
+     * and over the type's largest number, d from the source (the
+     * weighting point is within 1 % of it): OK (its weight ~0; P = 0's
+     * sandwich then overflows for the other reason) and AOA_ERR_OVERFLOW,
+     * not a silent weight of 0. */
+    for (k = 0; k < 3; ++k) {
+        const double dk = (double)sc.pos[4][k] - sc.src[k];
+        d2 += dk * dk;
+    }
+    sig[4][1] = (T)(sqrt((double)T_MAX / d2) / 1.1);
+    SFX(expect_uav)(&st, 1u, (const T(*)[2])sig, NULL, AOA_OK, AOA_OK,
+                    "variance just finite");
+    SFX(expect_uav)(&st, 2u, (const T(*)[2])sig, NULL, AOA_OK, AOA_OK,
+                    "variance just finite");
+    SFX(expect_uav)(&st, 0u, (const T(*)[2])sig, NULL, AOA_ERR_OVERFLOW,
+                    AOA_OK, "variance just finite");
+    sig[4][1] = (T)(sqrt((double)T_MAX / d2) * 1.1);
+    for (k = 0; k < 3; ++k) {
+        SFX(expect_uav)(&st, (unsigned)k, (const T(*)[2])sig, NULL,
+                        AOA_ERR_OVERFLOW, AOA_ERR_OVERFLOW,
+                        "variance overflows");
+    }
+}
+
 static void SFX(run_all)(void)
 {
+    SFX(test_sigma_edges)();
     SFX(test_wls)();
     SFX(test_geometries)();
     SFX(test_bearing_direction)();

@@ -1,4 +1,5 @@
 /* C unit tests of the estimators, both precisions (meson test: core). */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -17,6 +18,14 @@
 #define CIS_RESULT aoa_cis_result_f32
 #define WLS_RESULT aoa_msd_wls_result_f32
 #define TINY_SIGMA 1e-30f
+#define FDE_RESULT aoa_fde_result_f32
+/* the smallest sigma with a normal square (2^-63) and the float below it;
+ * the largest with a finite square and the float above it */
+#define SIGMA_LO 0x1p-63f
+#define SIGMA_LO_BELOW 0x1.fffffep-64f
+#define SIGMA_HI 0x1.fffffep+63f
+#define SIGMA_HI_ABOVE 0x1p+64f
+#define T_MAX FLT_MAX
 #define AZ_LIMIT AOA_AZ_LIMIT_F32
 #define HALF_PI 1.57079637f
 #define BIG 3.0e38f
@@ -30,6 +39,12 @@
 #undef CIS_RESULT
 #undef WLS_RESULT
 #undef TINY_SIGMA
+#undef FDE_RESULT
+#undef SIGMA_LO
+#undef SIGMA_LO_BELOW
+#undef SIGMA_HI
+#undef SIGMA_HI_ABOVE
+#undef T_MAX
 #undef AZ_LIMIT
 #undef HALF_PI
 #undef BIG
@@ -44,6 +59,12 @@
 #define CIS_RESULT aoa_cis_result_f64
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define TINY_SIGMA 1e-200
+#define FDE_RESULT aoa_fde_result_f64
+#define SIGMA_LO 0x1p-511
+#define SIGMA_LO_BELOW 0x1.fffffffffffffp-512
+#define SIGMA_HI 0x1.fffffffffffffp+511
+#define SIGMA_HI_ABOVE 0x1p+512
+#define T_MAX DBL_MAX
 #define AZ_LIMIT AOA_AZ_LIMIT_F64
 #define HALF_PI 1.5707963267948966
 #define BIG 1.7e308

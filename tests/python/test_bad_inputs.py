@@ -324,6 +324,39 @@ TABLE = [
         "inf; `position_sigma` negative, NaN or inf at one UAV",
         ERR_SIGMA, raises(ERR_SIGMA),
         estimators=("msd_wls", "fde")),
+    Row("sigma_square_not_normal",
+        "MSD-WLS / FDE `sigma`, one UAV's `uav_sigma` or `position_sigma`, "
+        "> 0, whose "
+        "square is not a normal finite number of the dtype: just below "
+        "2^-63 = 1.0842022e-19 (float32; also 1e-20) / 2^-511 = "
+        "1.4916681462400413e-154 (float64; also 1e-155), where the square "
+        "is subnormal, or just above sqrt(FLT_MAX) = 1.8446743e19 / "
+        "sqrt(DBL_MAX) = 1.3407807929942596e154, where it is infinite",
+        ERR_SIGMA, raises(ERR_SIGMA),
+        estimators=("msd_wls", "fde"),
+        note=" (a sigma must be > 0 with FLT_MIN / DBL_MIN <= sigma^2 < "
+        "inf; a position sigma 0 or the same; checked once, before the "
+        "fit)"),
+    Row("sigma_square_normal",
+        "MSD-WLS / FDE at the edges of the sigma rule, the 100-150 m scene: "
+        "`sigma` / `uav_sigma` exactly 2^-63 / 2^-511 (square: the "
+        "smallest normal number; not FDE, whose test then fails: bearings "
+        "rounded to the dtype are off by far more), 1e17 / 1e151 (largest "
+        "plane variance ~2.5e38 / ~2.5e306, still finite); "
+        "`position_sigma` 2^-63 / 2^-511 and 1.8446743e19 / "
+        "1.3407807929942596e154 (the largest with a finite square)",
+        OK, "no error", estimators=("msd_wls", "fde"),
+        note=" (the same position as with sigma 1e-3 within rounding, the "
+        "covariance scaled by sigma^2)"),
+    Row("plane_variance_overflow",
+        "MSD-WLS / FDE `sigma` or `uav_sigma` (every UAV's or one UAV's) "
+        "with a finite square but a plane variance sigma^2 x range^2 "
+        "beyond the dtype: 1e18 / 1e153 "
+        "and sqrt(FLT_MAX) / sqrt(DBL_MAX) in the 100-150 m scene "
+        "(MSD-WLS P = 0, 1, 2)",
+        ERR_OVERFLOW, raises(ERR_OVERFLOW), estimators=("msd_wls", "fde"),
+        note=" (that plane's weight would round to 0; with every weight 0 "
+        "or NaN the normal matrix looked ill-conditioned)"),
     Row("position_sigma_alone",
         "MSD-WLS `position_sigma` without `sigma` or `uav_sigma` (an unknown "
         "angle scale cannot be added to a known length)",
@@ -984,6 +1017,76 @@ def _(est, dt):
         out.append(Case(**dir_pair(dt, unit(*bearings(GOOD))),
                         kw={"uav_sigma": us.astype(dt)},
                         what=f"directions=, uav_sigma[1, 3, 1] = {v}"))
+    return out
+
+
+def _edge_sigma_cases(est, dt, values, noises, what):
+    """One case per value and noise form, the value in case 1: ``sigma``
+    (both angles), ``uav_sigma`` (every UAV's pair), ``uav_sigma_one``
+    (UAV 3's sigma_el) or ``position_sigma`` (UAV 2's, with sigma 1e-3)."""
+    p2, a2, e2 = pair(dt, *good(dt))
+    out = []
+    for v in values:
+        for form in noises:
+            kw = {"passes": 1} if est == "msd_wls" else {}
+            if form == "sigma":
+                sig = np.full((2, 2), 1e-3, dt)
+                sig[1] = v
+                kw["sigma"] = sig
+            elif form.startswith("uav_sigma"):
+                us = np.full((2, 5, 2), 1e-3, dt)
+                if form == "uav_sigma":
+                    us[1] = v
+                else:
+                    us[1, 3, 1] = v
+                kw["uav_sigma"] = us
+            else:
+                ps = np.full((2, 5), 0.5, dt)
+                ps[1, 2] = v
+                kw.update(sigma=1e-3, position_sigma=ps)
+            out.append(Case(p2, a2, e2, kw, what=f"{what}: {form} = {v!r}"))
+    return out
+
+
+def _sigma_edges(dt):
+    """(smallest sigma with a normal square, largest with a finite one)."""
+    fi = np.finfo(dt)
+    return np.sqrt(dt(fi.tiny)), np.sqrt(dt(fi.max))
+
+
+@case("sigma_square_not_normal")
+def _(est, dt):
+    lo, hi = _sigma_edges(dt)
+    values = (np.nextafter(lo, dt(0)), dt(1e-20 if dt == np.float32
+                                          else 1e-155),
+              np.nextafter(hi, dt(np.inf)))
+    return _edge_sigma_cases(est, dt, values,
+                             ("sigma", "uav_sigma_one", "position_sigma"),
+                             "square not normal")
+
+
+@case("sigma_square_normal")
+def _(est, dt):
+    lo, hi = _sigma_edges(dt)
+    big = dt(1e17 if dt == np.float32 else 1e151)
+    out = _edge_sigma_cases(est, dt, (lo, hi), ("position_sigma",),
+                            "inside")
+    out += _edge_sigma_cases(est, dt, (big,) if est == "fde" else (lo, big),
+                             ("sigma", "uav_sigma"), "inside")
+    return out
+
+
+@case("plane_variance_overflow")
+def _(est, dt):
+    _, hi = _sigma_edges(dt)
+    big = dt(1e18 if dt == np.float32 else 1e153)
+    out = _edge_sigma_cases(est, dt, (big, hi),
+                            ("sigma", "uav_sigma", "uav_sigma_one"),
+                            "variance overflows")
+    if est == "msd_wls":
+        for c in list(out):
+            out += [Case(c.pos, c.az, c.el, dict(c.kw, passes=n),
+                         what=f"{c.what}, P = {n}") for n in (0, 2)]
     return out
 
 
