@@ -701,7 +701,8 @@ static int fz_expect_sigma(const T *sigma)
     }
     va = sigma[0] * sigma[0];
     ve = sigma[1] * sigma[1];
-    if (!(va > (T)0.0) || !(ve > (T)0.0) || !fz_finite(va) ||
+    /* the squares must be normal numbers of T (include/aoa3d.h) */
+    if (!(va >= T_MIN) || !(ve >= T_MIN) || !fz_finite(va) ||
         !fz_finite(ve)) {
         return AOA_ERR_SIGMA;
     }

@@ -77,6 +77,13 @@ static void fz_faults(fz_src *s, fz_scene *sc, int mode)
     }
 }
 
+/* A position sigma: 0 (either sign) or > 0 with a normal finite square. */
+static int fz_pos_sigma_ok(T ps)
+{
+    const T p2 = ps * ps;
+    return ps > (T)0.0 ? p2 >= T_MIN && fz_finite(p2) : ps >= (T)0.0;
+}
+
 static int fz_expect_fde_args(unsigned passes, const T *sigma,
                               const T *psig, unsigned e, T pfa, size_t m)
 {
@@ -87,11 +94,10 @@ static int fz_expect_fde_args(unsigned passes, const T *sigma,
     if (e > AOA_FDE_MAX_EXCLUSIONS || (size_t)e > m - AOA_MIN_UAVS) {
         return AOA_ERR_EXCLUSIONS;
     }
-    if (!(pfa >= (sizeof(T) == sizeof(float) ? (T)FLT_MIN : (T)DBL_MIN) && pfa < (T)1.0)) return AOA_ERR_PFA;
+    if (!(pfa >= T_MIN && pfa < (T)1.0)) return AOA_ERR_PFA;
     for (i = 0; i < m; ++i) {
         if (fz_expect_sigma(&sigma[2u * i]) != FZ_SOLVE) return AOA_ERR_SIGMA;
-        if (psig != NULL && (!fz_finite(psig[i] * psig[i]) ||
-                             !(psig[i] >= (T)0.0))) {
+        if (psig != NULL && !fz_pos_sigma_ok(psig[i])) {
             return AOA_ERR_SIGMA;
         }
     }
