@@ -346,8 +346,7 @@ TABLE = [
         "`position_sigma` 2^-63 / 2^-511 and 1.8446743e19 / "
         "1.3407807929942596e154 (the largest with a finite square)",
         OK, "no error", estimators=("msd_wls", "fde"),
-        note=" (the same position as with sigma 1e-3 within rounding, the "
-        "covariance scaled by sigma^2)"),
+        note=" (the noiseless source within rounding)"),
     Row("plane_variance_overflow",
         "MSD-WLS / FDE `sigma` or `uav_sigma` (every UAV's or one UAV's) "
         "with a finite square but a plane variance sigma^2 x range^2 "
@@ -1020,7 +1019,7 @@ def _(est, dt):
     return out
 
 
-def _edge_sigma_cases(est, dt, values, noises, what):
+def _edge_sigma_cases(est, dt, values, noises, what, check=None):
     """One case per value and noise form, the value in case 1: ``sigma``
     (both angles), ``uav_sigma`` (every UAV's pair), ``uav_sigma_one``
     (UAV 3's sigma_el) or ``position_sigma`` (UAV 2's, with sigma 1e-3)."""
@@ -1044,7 +1043,8 @@ def _edge_sigma_cases(est, dt, values, noises, what):
                 ps = np.full((2, 5), 0.5, dt)
                 ps[1, 2] = v
                 kw.update(sigma=1e-3, position_sigma=ps)
-            out.append(Case(p2, a2, e2, kw, what=f"{what}: {form} = {v!r}"))
+            out.append(Case(p2, a2, e2, kw, check=check,
+                            what=f"{what}: {form} = {v!r}"))
     return out
 
 
@@ -1070,9 +1070,9 @@ def _(est, dt):
     lo, hi = _sigma_edges(dt)
     big = dt(1e17 if dt == np.float32 else 1e151)
     out = _edge_sigma_cases(est, dt, (lo, hi), ("position_sigma",),
-                            "inside")
+                            "inside", near_source())
     out += _edge_sigma_cases(est, dt, (big,) if est == "fde" else (lo, big),
-                             ("sigma", "uav_sigma"), "inside")
+                             ("sigma", "uav_sigma"), "inside", near_source())
     return out
 
 
