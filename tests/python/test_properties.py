@@ -204,10 +204,24 @@ def allowed_failure(status, rcond, dt, what):
         f"{what}: status {pyaoa.status_name(status)}")
     assert status != pyaoa.ERR_DEGENERATE or what.startswith("msd_wls"), what
     assert rcond < WELL * RCOND_MIN[dt], (
-        f"{what}: ILL_CONDITIONED although rcond_2 = {rcond:.3g}")
+        f"{what}: {pyaoa.status_name(status)} although rcond_2 = {rcond:.3g}")
 
 
 # ---------------------------------------------------------------- (a)
+
+def solve(est, p, az, el):
+    """``est`` on the scene, and a label suffix.  An MSD-WLS fit whose
+    residuals are exactly 0 (noiseless bearings, or noise that hypothesis
+    shrank to 0, with few UAVs) estimates sigma2 = 0, so its covariance
+    underflows (AOA_ERR_DEGENERATE by the header); it is then solved again
+    with the noise sigma given, which leaves the position as it is and must
+    pass."""
+    r = getattr(pyaoa, est)(p, az, el, **KW[est], on_error="nan")
+    if est == "msd_wls" and r.status == pyaoa.ERR_DEGENERATE:
+        return (pyaoa.msd_wls(p, az, el, **KW[est], sigma=1e-3, on_error="nan"),
+                " (sigma given)")
+    return r, ""
+
 
 @cases(300)
 def test_noiseless_recovery(dtype, data):
@@ -216,14 +230,8 @@ def test_noiseless_recovery(dtype, data):
     L = float(r_true.max()) + scale_of(p)
     for est in EST:
         k = kappa(est, az64, el64, p)
-        r = getattr(pyaoa, est)(p, az, el, **KW[est], on_error="nan")
-        what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} L={L:.3g}"
-        if est == "msd_wls" and r.status == pyaoa.ERR_DEGENERATE:
-            # noiseless: the residuals may be exactly 0, so the estimated
-            # sigma2 = 0 and the covariance underflows (AOA_ERR_DEGENERATE
-            # by the header); with the noise sigma given the case must pass
-            r = pyaoa.msd_wls(p, az, el, **KW[est], sigma=1e-3, on_error="nan")
-            what += " (sigma given)"
+        r, given = solve(est, p, az, el)
+        what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} L={L:.3g}{given}"
         if r.status != 0:
             allowed_failure(int(r.status), 1 / k, dtype, what)
             event(f"{est}: ill-conditioned near the threshold")
@@ -248,11 +256,10 @@ def check_moved(est, dtype, case, moved, label, expect, scales):
     (float64) to ``C_TOL kappa eps L``, L the scene's size plus the largest
     of ``scales`` and the first estimate (the rounding of the move)."""
     src, p, az, el, az64, el64 = case
-    fn = getattr(pyaoa, est)
-    r1 = fn(p, az, el, **KW[est], on_error="nan")
-    r2 = fn(*moved, **KW[est], on_error="nan")
+    r1, g1 = solve(est, p, az, el)
+    r2, g2 = solve(est, *moved)
     k = kappa(est, az64, el64, p)
-    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} {label}"
+    what = f"{est} {np.dtype(dtype).name} kappa={k:.3g} {label}{g1 or g2}"
     if r1.status != 0 or r2.status != 0:
         for s in (r1.status, r2.status):
             if s != 0:
