@@ -20,6 +20,7 @@
 #define FABS fabsf
 #endif
 #define RCOND_MIN AOA_RCOND_MIN_F32
+#define UNIT_ROUNDOFF 0x1p-24f /* 2^-24: half an ulp of 1 */
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
 #define UBITS uint32_t
 #define HALF_PI 1.57079637f /* pi/2 rounded to float (up) */

@@ -20,6 +20,7 @@
 #define FABS fabs
 #endif
 #define RCOND_MIN AOA_RCOND_MIN_F64
+#define UNIT_ROUNDOFF 0x1p-53 /* 2^-53: half an ulp of 1 */
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define UBITS uint64_t
 #define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0) /* pi/2 rounded to double (down) */

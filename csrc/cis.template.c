@@ -9,7 +9,7 @@
  * SQRT, FABS, HALF_PI, NAN_T, STATE, CIS_RESULT from the instantiating file (and
  * what those two need).  Defines no macro of its own.
  *
- * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it;
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_msd.py mirrors it;
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SQRT) ||    \

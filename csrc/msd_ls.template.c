@@ -8,7 +8,7 @@
  * STATE from the instantiating file (and what those two need).  Defines no
  * macro of its own.
  *
- * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it;
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_msd.py mirrors it;
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(STATE)

@@ -5,7 +5,7 @@
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
  * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
- * NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN from the instantiating
+ * NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF from the instantiating
  * file (and what those two need).  Defines no macro of its own.
  *
  * Why it works: a bearing error n moves a plane through UAV m by about
@@ -16,13 +16,13 @@
  * whose covariance is the inverse weighted normal matrix: to first order
  * the Cramer-Rao bound.  Ranges come from the previous estimate.
  *
- * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference.py mirrors it;
+ * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_wls.py mirrors it;
  * see planes.template.c).
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(NAN_T) ||   \
     !defined(STATE) || !defined(WLS_RESULT) || !defined(MIN_COS2) ||       \
-    !defined(NORMAL_MIN)
-#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT, MIN_COS2 and NORMAL_MIN"
+    !defined(NORMAL_MIN) || !defined(UNIT_ROUNDOFF)
+#error "msd_wls.template.c needs T, SFX, LIT, NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN and UNIT_ROUNDOFF"
 #endif
 
 #include "planes.template.c"
@@ -253,8 +253,7 @@ static AOA_ALWAYS_INLINE T SFX(wls_step)(const T iw[6], const SFX(wfit) *w,
         for (k = 0; k < 3; ++k) x[k] = uw[k] - d[k];
     }
     r = w->ss - ((d[0] * w->g[0] + d[1] * w->g[1]) + d[2] * w->g[2]);
-    /* the unit roundoff of T (2^-24 float, 2^-53 double) */
-    lo = w->ss * (sizeof(T) == sizeof(float) ? LIT(0x1p-24) : LIT(0x1p-53));
+    lo = w->ss * UNIT_ROUNDOFF; /* the subtraction's own rounding */
     if (r < lo) {
         r = lo;
     }

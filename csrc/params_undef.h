@@ -11,6 +11,7 @@
 #undef SQRT
 #undef FABS
 #undef RCOND_MIN
+#undef UNIT_ROUNDOFF
 #undef ANGLE_LIMIT
 #undef HALF_PI
 #undef NAN_T

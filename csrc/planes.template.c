@@ -35,7 +35,7 @@
  * exact and rounding symmetric), so this saves three of the four
  * negations a true sincos pair needs, and changes no result.
  *
- * OPERATION ORDER IS PART OF THE CONTRACT.  pyaoa/reference.py repeats every
+ * OPERATION ORDER IS PART OF THE CONTRACT.  pyaoa/reference/ repeats every
  * expression below in the same order and association, so any change here
  * must be made there too (the bit-for-bit tests will say so).  Sums run
  * sequentially over the UAVs in index order, each `x = x + y` below one

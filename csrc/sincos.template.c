@@ -16,7 +16,7 @@
  *     out-of-order host, see aoa_internal.h).
  * Within 2 ulp for |x| <= 2 pi (tests/c/test_sincos.c measures it).
  * Plain + - * / in the order written: compile with -ffp-contract=off.
- * pyaoa/reference.py mirrors this file operation for operation.
+ * pyaoa/reference/_sincos.py mirrors this file operation for operation.
  *
  * The kernel has no checks: the estimators call it on angles they have
  * validated (|x| <= AOA_ANGLE_LIMIT, finite), inlined.  With AOA_SINCOS_PUBLIC

@@ -2,7 +2,7 @@
 /*
  * Constants of the portable sincos (sincos.template.c), both precisions,
  * named NAME_f32 / NAME_f64 so that a template reaches its precision's
- * with SFX(NAME).  pyaoa/reference.py holds the same values.
+ * with SFX(NAME).  pyaoa/reference/_precision.py holds the same values.
  * Polynomial coefficients: Cephes sinf.c / cosf.c and sin.c / cos.c
  * (public facts); the pi/2 parts: pi/2 to 64 (float) / 146 (double) bits.
  */
