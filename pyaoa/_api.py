@@ -262,6 +262,40 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
                 on_error, workers, None if init is None else with_init)
 
 
+_WLS_EXAMPLES = """\
+    Examples
+    --------
+    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
+    noise (standard deviation) on each angle:
+
+    >>> import numpy as np, pyaoa
+    >>> rng = np.random.default_rng(7)
+    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
+    >>> src = np.zeros(3)
+    >>> d = pos - src
+    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
+    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
+    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
+    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
+    (True, (3, 3))
+
+    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
+    covariance is honest, so the normalised error is chi-square(3):
+
+    >>> bool(0.5e-4 < sigma2 < 2e-4)
+    True
+    >>> err = position - src
+    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
+    True
+
+    With the noise known (standard deviation in radians, one per angle or
+    one for both), ``sigma2`` is the normalised residual variance, about 1:
+
+    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
+    >>> bool(0.5 < r.sigma2 < 2)
+    True"""
+
+
 def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             elevation: Optional[ArrayLike] = None, passes: int = 1,
             sigma: Optional[ArrayLike] = None, *,
@@ -306,37 +340,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     pyaoa.reference.msd_wls : the bit-identical NumPy reference.
 {references}
 
-    Examples
-    --------
-    Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
-    noise (standard deviation) on each angle:
-
-    >>> import numpy as np, pyaoa
-    >>> rng = np.random.default_rng(7)
-    >>> pos = rng.uniform(-50, 50, (20, 3)) + [0, 0, 100]
-    >>> src = np.zeros(3)
-    >>> d = pos - src
-    >>> az = np.arctan2(d[:, 1], d[:, 0]) + rng.normal(0, 0.01, 20)
-    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1])) + rng.normal(0, 0.01, 20)
-    >>> position, status, covariance, sigma2 = pyaoa.msd_wls(pos, az, el)
-    >>> bool(np.linalg.norm(position - src) < 3.0), covariance.shape
-    (True, (3, 3))
-
-    ``sigma2`` estimates the noise variance (here 1e-4 rad^2); the
-    covariance is honest, so the normalised error is chi-square(3):
-
-    >>> bool(0.5e-4 < sigma2 < 2e-4)
-    True
-    >>> err = position - src
-    >>> bool(err @ np.linalg.solve(covariance, err) < 16.3)  # 99.9 % point
-    True
-
-    With the noise known (standard deviation in radians, one per angle or
-    one for both), ``sigma2`` is the normalised residual variance, about 1:
-
-    >>> r = pyaoa.msd_wls(pos, az, el, passes=2, sigma=(0.01, 0.01))
-    >>> bool(0.5 < r.sigma2 < 2)
-    True
+{wls_examples}
     """
     on_error = check_on_error(on_error)
     npass = check_count(passes, "passes")
@@ -460,5 +464,5 @@ if msd_ls.__doc__:  # None under python -OO
         _f.__doc__ = _f.__doc__.format(
             common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE, options=_OPTIONS,
             references=_REFERENCES, raises=_RAISES,
-            wls_noise=_WLS_NOISE_PARAMS)
+            wls_noise=_WLS_NOISE_PARAMS, wls_examples=_WLS_EXAMPLES)
     del _f

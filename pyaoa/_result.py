@@ -23,6 +23,7 @@ from ._estimators import ESTIMATORS, Estimator, Field
 
 __all__ = ["MSDResult", "CISResult", "WLSResult", "FDEResult"]
 
+
 class _Result:
     """What every result class adds to its generated fields."""
 
