@@ -26,8 +26,10 @@ def _cpu_load() -> str:
 
 
 def _same_bits(a, b) -> bool:
-    return bool(np.array_equal(np.ascontiguousarray(a).view(np.uint8),
-                               np.ascontiguousarray(b).view(np.uint8)))
+    """Every field of two results (position, status, ...) bit for bit."""
+    return all(np.array_equal(np.ascontiguousarray(x).view(np.uint8),
+                              np.ascontiguousarray(y).view(np.uint8))
+               for x, y in zip(a, b))
 
 
 def measure_workers(data, m: int, cfg: Config, log: Callable) -> List[dict]:
@@ -43,7 +45,7 @@ def measure_workers(data, m: int, cfg: Config, log: Callable) -> List[dict]:
         log(f"M={m}: workers= scaling, {name} float64")
         fn = getattr(pyaoa, name)
         calls = [lambda w=w: fn(pos, az, el, *args, on_error="nan",
-                                workers=w).position for w in WORKERS]
+                                workers=w) for w in WORKERS]
         used = [pyaoa._core.plan_threads(name, n, m, args[0] if args else 0, w)
                 for w in WORKERS]
         load_before = _cpu_load()
