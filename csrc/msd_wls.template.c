@@ -371,6 +371,15 @@ static aoa_status SFX(wls_fail)(WLS_RESULT *out, aoa_status st)
     return st;
 }
 
+/* *sq = x^2; x is a valid sigma: > 0 with a square that is a normal
+ * finite number of T (not NaN, and neither so small nor so large that the
+ * square is subnormal, 0 or infinite). */
+static int SFX(square_ok)(T x, T *sq)
+{
+    *sq = x * x;
+    return x > LIT(0.0) && *sq >= NORMAL_MIN && SFX(finite)(*sq);
+}
+
 /* Validate the optional sigmas; va, ve = their squares (1 if unknown).
  * A sigma must be finite and > 0 and its square a normal number of T
  * (>= the smallest normal, finite): a subnormal square has lost digits
@@ -384,28 +393,17 @@ static aoa_status SFX(wls_variances)(const T sigma[2], T *va, T *ve)
     if (sigma == NULL) {
         return AOA_OK;
     }
-    if (!SFX(finite)(sigma[0]) || !SFX(finite)(sigma[1]) ||
-        !(sigma[0] > LIT(0.0)) || !(sigma[1] > LIT(0.0))) {
-        return AOA_ERR_SIGMA;
-    }
-    *va = sigma[0] * sigma[0];
-    *ve = sigma[1] * sigma[1];
-    if (!(*va >= NORMAL_MIN) || !(*ve >= NORMAL_MIN) || !SFX(finite)(*va) ||
-        !SFX(finite)(*ve)) {
-        return AOA_ERR_SIGMA; /* squares subnormal, 0 or infinite */
-    }
-    return AOA_OK;
+    return SFX(square_ok)(sigma[0], va) && SFX(square_ok)(sigma[1], ve)
+               ? AOA_OK
+               : AOA_ERR_SIGMA;
 }
 
-/* A position sigma is 0 (exact position) or > 0 with a square that is a
- * normal finite number of T: not NaN, negative, nor so small or large that
- * its square is subnormal or infinite. */
+/* A position sigma is 0 (exact position) or a valid sigma (square_ok). */
 static int SFX(pos_sigma_ok)(T ps)
 {
-    const T p2 = ps * ps;
+    T p2;
     /* not > 0 but >= 0: +-0 (no == on floats: -Wfloat-equal) */
-    return ps > LIT(0.0) ? p2 >= NORMAL_MIN && SFX(finite)(p2)
-                         : ps >= LIT(0.0);
+    return ps > LIT(0.0) ? SFX(square_ok)(ps, &p2) : ps >= LIT(0.0);
 }
 
 /* Validate per-UAV sigmas (NULL: unknown, then no position sigmas
