@@ -26,6 +26,7 @@
 #define HALF_PI 1.57079637f /* pi/2 rounded to float (up) */
 #define NAN_T AOA_NAN_F32
 #define STATE aoa_state_f32
+#define UAV aoa_uav_f32
 #define CIS_RESULT aoa_cis_result_f32
 #define WLS_RESULT aoa_msd_wls_result_f32
 #define FDE_RESULT aoa_fde_result_f32

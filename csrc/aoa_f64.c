@@ -26,6 +26,7 @@
 #define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0) /* pi/2 rounded to double (down) */
 #define NAN_T AOA_NAN_F64
 #define STATE aoa_state_f64
+#define UAV aoa_uav_f64
 #define CIS_RESULT aoa_cis_result_f64
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define FDE_RESULT aoa_fde_result_f64

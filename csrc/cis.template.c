@@ -6,7 +6,7 @@
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it.  Includes
  * state.template.c (which includes planes.template.c).  Needs T, SFX, LIT,
- * SQRT, FABS, HALF_PI, NAN_T, STATE, CIS_RESULT from the instantiating file (and
+ * SQRT, FABS, HALF_PI, NAN_T, STATE, UAV, CIS_RESULT from the instantiating file (and
  * what those two need).  Defines no macro of its own.
  *
  * OPERATION ORDER IS PART OF THE CONTRACT (pyaoa/reference/_msd.py mirrors it;
@@ -14,8 +14,8 @@
  */
 #if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(SQRT) ||    \
     !defined(FABS) || !defined(HALF_PI) || !defined(NAN_T) ||              \
-    !defined(STATE) || !defined(CIS_RESULT)
-#error "cis.template.c needs T, SFX, LIT, SQRT, FABS, HALF_PI, NAN_T, STATE and CIS_RESULT"
+    !defined(STATE) || !defined(UAV) || !defined(CIS_RESULT)
+#error "cis.template.c needs T, SFX, LIT, SQRT, FABS, HALF_PI, NAN_T, STATE, UAV and CIS_RESULT"
 #endif
 
 #include "planes.template.c"
@@ -56,15 +56,14 @@ static AOA_ALWAYS_INLINE void SFX(cis_plane)(T e, const T *n, int k, T *sum,
 static T SFX(cis_pass)(const STATE *s, const T u[3], T g[3])
 {
     const T u0 = u[0], u1 = u[1], u2 = u[2];
-    const T(*an)[2] = s->az_n, (*en)[3] = s->el_n;
-    const T *ab = s->az_b, *eb = s->el_b, *end = s->az_b + s->m;
+    const UAV *p = s->uav, *end = s->uav + s->m;
     T sum = LIT(0.0), g0 = LIT(0.0), g1 = LIT(0.0), g2 = LIT(0.0);
-    for (; ab != end; ++ab, ++eb, ++an, ++en) {
-        const T *a = *an, *e = *en;
-        SFX(cis_plane)((a[0] * u0 + a[1] * u1) - *ab, a, 2, &sum, &g0, &g1,
-                       &g2);
-        SFX(cis_plane)(((e[0] * u0 + e[1] * u1) + e[2] * u2) - *eb, e, 3,
-                       &sum, &g0, &g1, &g2);
+    for (; p != end; ++p) {
+        SFX(cis_plane)((p->az_n[0] * u0 + p->az_n[1] * u1) - p->az_b,
+                       p->az_n, 2, &sum, &g0, &g1, &g2);
+        SFX(cis_plane)(((p->el_n[0] * u0 + p->el_n[1] * u1) +
+                        p->el_n[2] * u2) - p->el_b,
+                       p->el_n, 3, &sum, &g0, &g1, &g2);
     }
     g[0] = g0;
     g[1] = g1;
@@ -104,14 +103,13 @@ static aoa_status SFX(cis_finish)(const STATE *s, const T u[3],
                                   const T v[3], T sv, CIS_RESULT *out)
 {
     const T u0 = u[0], u1 = u[1], u2 = u[2], v0 = v[0], v1 = v[1], v2 = v[2];
-    const T(*an)[2] = s->az_n, (*en)[3] = s->el_n, (*rl)[3] = s->rel;
-    const T *ab = s->az_b, *eb = s->el_b, *end = s->az_b + s->m;
+    const UAV *p = s->uav, *end = s->uav + s->m;
     T su = LIT(0.0), d1 = LIT(0.0), d2 = LIT(0.0);
     T q, twom;
-    for (; ab != end; ++ab, ++eb, ++an, ++en, ++rl) {
-        const T *a = *an, *e = *en, *r = *rl;
-        const T ea = (a[0] * u0 + a[1] * u1) - *ab;
-        const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - *eb;
+    for (; p != end; ++p) {
+        const T *a = p->az_n, *e = p->el_n, *r = p->rel;
+        const T ea = (a[0] * u0 + a[1] * u1) - p->az_b;
+        const T ee = ((e[0] * u0 + e[1] * u1) + e[2] * u2) - p->el_b;
         const T ux = u0 - r[0], uy = u1 - r[1], uz = u2 - r[2];
         const T vx = v0 - r[0], vy = v1 - r[1], vz = v2 - r[2];
         /* su + |e|: the bits of cis_pass's conditional add/subtract

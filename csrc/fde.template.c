@@ -166,17 +166,17 @@ static T SFX(dot3)(const T a[3], const T b[3])
 static int SFX(fde_reduction)(const STATE *s, const SFX(noise) *nz,
                               const SFX(fde_fit) *f, size_t i, T *red)
 {
-    const T a[3] = {s->az_n[i][0], s->az_n[i][1], LIT(0.0)};
+    const T a[3] = {s->uav[i].az_n[0], s->uav[i].az_n[1], LIT(0.0)};
     T ia[3], ie[3], qa = LIT(1.0), qe = LIT(1.0), ea, ee, haa, hae, hee, s00,
       s11, det;
     (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe, NULL,
                             NULL); /* ok: fitted */
     SFX(residuals)(s, i, f->u, &ea, &ee);
     SFX(symv)(f->iw, a, ia);
-    SFX(symv)(f->iw, s->el_n[i], ie);
+    SFX(symv)(f->iw, s->uav[i].el_n, ie);
     haa = f->w.rho2 * SFX(dot3)(a, ia);
     hae = f->w.rho2 * SFX(dot3)(a, ie);
-    hee = f->w.rho2 * SFX(dot3)(s->el_n[i], ie);
+    hee = f->w.rho2 * SFX(dot3)(s->uav[i].el_n, ie);
     s00 = qa - haa;
     s11 = qe - hee;
     det = s00 * s11 - hae * hae;
@@ -197,7 +197,7 @@ static void SFX(fde_downdate)(const STATE *s, const SFX(noise) *nz,
 {
     T qa = LIT(1.0), qe = LIT(1.0), ea = LIT(0.0), ee = LIT(0.0), la[2],
       le[3];
-    const T *a = s->az_n[i], *e = s->el_n[i];
+    const T *a = s->uav[i].az_n, *e = s->uav[i].el_n;
     int k;
     (void)SFX(plane_scales)(s, i, f->uw, nz, &qa, &qe, &ea, &ee);
     SFX(scale_normals)(s, i, f->w.rho2 / qa, f->w.rho2 / qe, la, le);

@@ -81,9 +81,9 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
                                            const SFX(noise) *nz, T *qa,
                                            T *qe, T *ea, T *ee)
 {
-    const T dx = u[0] - s->rel[i][0];
-    const T dy = u[1] - s->rel[i][1];
-    const T dz = u[2] - s->rel[i][2];
+    const T dx = u[0] - s->uav[i].rel[0];
+    const T dy = u[1] - s->uav[i].rel[1];
+    const T dz = u[2] - s->uav[i].rel[2];
     T h2 = dx * dx + dy * dy;
     const T d2 = h2 + dz * dz;
     const T floor2 = MIN_COS2 * d2;
@@ -110,7 +110,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(plane_scales)(const STATE *s, size_t i,
         return AOA_ERR_DEGENERATE;
     }
     if (ea != NULL) { /* a . (u - rel): no large b to cancel */
-        const T *a = s->az_n[i], *e = s->el_n[i];
+        const T *a = s->uav[i].az_n, *e = s->uav[i].el_n;
         *ea = a[0] * dx + a[1] * dy;
         *ee = (e[0] * dx + e[1] * dy) + e[2] * dz;
     }
@@ -156,11 +156,11 @@ static inline void SFX(add_planes)(T nrm[6], T rhs[3], const T la[2],
 static inline void SFX(scale_normals)(const STATE *s, size_t i, T wa, T we,
                                       T la[2], T le[3])
 {
-    la[0] = wa * s->az_n[i][0];
-    la[1] = wa * s->az_n[i][1];
-    le[0] = we * s->el_n[i][0];
-    le[1] = we * s->el_n[i][1];
-    le[2] = we * s->el_n[i][2];
+    la[0] = wa * s->uav[i].az_n[0];
+    la[1] = wa * s->uav[i].az_n[1];
+    le[0] = we * s->uav[i].el_n[0];
+    le[1] = we * s->uav[i].el_n[1];
+    le[2] = we * s->uav[i].el_n[2];
 }
 
 /* The first UAV in the fit (0 unless FDE left it out; at least two
@@ -227,7 +227,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(weighted_normal)(const STATE *s, const T
         wa = w.rho2 / qa;
         we = w.rho2 / qe;
         SFX(scale_normals)(s, i, wa, we, la, le);
-        SFX(add_planes)(w.nw, w.g, la, s->az_n[i], ea, le, s->el_n[i], ee);
+        SFX(add_planes)(w.nw, w.g, la, s->uav[i].az_n, ea, le, s->uav[i].el_n, ee);
         w.ss = w.ss + (wa * ea) * ea;
         w.ss = w.ss + (we * ee) * ee;
     }
@@ -290,7 +290,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(ls_sandwich)(const STATE *s,
             return st;
         }
         SFX(scale_normals)(s, i, qa / rho2, qe / rho2, la, le);
-        SFX(add_planes)(mq, NULL, la, s->az_n[i], LIT(0.0), le, s->el_n[i],
+        SFX(add_planes)(mq, NULL, la, s->uav[i].az_n, LIT(0.0), le, s->uav[i].el_n,
                         LIT(0.0));
     }
     /* Full 3x3 products through the index table, one row of t = inv mq

@@ -16,6 +16,7 @@
 #undef HALF_PI
 #undef NAN_T
 #undef STATE
+#undef UAV
 #undef CIS_RESULT
 #undef WLS_RESULT
 #undef FDE_RESULT

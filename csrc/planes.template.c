@@ -242,10 +242,10 @@ static aoa_status SFX(to_world)(const T origin[3], const T rel[3], T out[3])
 static inline void SFX(residuals)(const STATE *s, size_t i, const T u[3],
                                   T *ea, T *ee)
 {
-    const T *a = s->az_n[i];
-    const T *e = s->el_n[i];
-    *ea = (a[0] * u[0] + a[1] * u[1]) - s->az_b[i];
-    *ee = ((e[0] * u[0] + e[1] * u[1]) + e[2] * u[2]) - s->el_b[i];
+    const T *a = s->uav[i].az_n;
+    const T *e = s->uav[i].el_n;
+    *ea = (a[0] * u[0] + a[1] * u[1]) - s->uav[i].az_b;
+    *ee = ((e[0] * u[0] + e[1] * u[1]) + e[2] * u[2]) - s->uav[i].el_b;
 }
 
 #endif /* AOA_PLANES_TEMPLATE_C */

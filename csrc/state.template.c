@@ -5,15 +5,16 @@
  *
  * Not compiled on its own: the estimator templates include it (include
  * guard: one copy per translation unit).  Includes planes.template.c.
- * Needs T, SFX, LIT, STATE from the instantiating file (and what
+ * Needs T, SFX, LIT, STATE, UAV from the instantiating file (and what
  * planes.template.c needs).  Defines no macro of its own (except its
  * include guard).
  */
 #ifndef AOA_STATE_TEMPLATE_C
 #define AOA_STATE_TEMPLATE_C
 
-#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(STATE)
-#error "state.template.c needs T, SFX, LIT and STATE"
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(STATE) ||    \
+    !defined(UAV)
+#error "state.template.c needs T, SFX, LIT, STATE and UAV"
 #endif
 
 #include <stdint.h> /* uint32_t */
@@ -79,17 +80,18 @@ static inline aoa_status SFX(solvable)(const STATE *s, aoa_status next)
 static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(bearing) *b)
 {
     const T *r = b->rel;
+    UAV *p = &s->uav[i];
     T e0 = b->se * b->ca, e1 = b->se * b->sa;
-    s->rel[i][0] = r[0];
-    s->rel[i][1] = r[1];
-    s->rel[i][2] = r[2];
-    s->az_n[i][0] = b->sa;
-    s->az_n[i][1] = -b->ca;
-    s->az_b[i] = b->sa * r[0] - b->ca * r[1];
-    s->el_n[i][0] = e0;
-    s->el_n[i][1] = e1;
-    s->el_n[i][2] = -b->ce;
-    s->el_b[i] = (e0 * r[0] + e1 * r[1]) - b->ce * r[2];
+    p->az_n[0] = b->sa;
+    p->az_n[1] = -b->ca;
+    p->az_b = b->sa * r[0] - b->ca * r[1];
+    p->el_n[0] = e0;
+    p->el_n[1] = e1;
+    p->el_n[2] = -b->ce;
+    p->el_b = (e0 * r[0] + e1 * r[1]) - b->ce * r[2];
+    p->rel[0] = r[0];
+    p->rel[1] = r[1];
+    p->rel[2] = r[2];
 }
 
 /*

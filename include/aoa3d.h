@@ -316,6 +316,30 @@ typedef enum aoa_status {
 const char *aoa_status_name(int status);
 
 /**
+ * One UAV of a state (private, like the state's other fields): its two
+ * bearing planes and its position.  One record per UAV, plane
+ * coefficients first, so that the loops of CIS, MSD-WLS and FDE read a
+ * UAV's seven plane numbers from consecutive addresses through one
+ * pointer (on the Cortex-M4F one base register for all of them).
+ */
+typedef struct aoa_uav_f32 {
+    float az_n[2]; /**< azimuth-plane normal (x, y; z is 0) */
+    float az_b;    /**< azimuth-plane offset */
+    float el_n[3]; /**< elevation-plane normal */
+    float el_b;    /**< elevation-plane offset */
+    float rel[3];  /**< UAV position minus origin */
+} aoa_uav_f32;
+
+/** Double-precision twin of ::aoa_uav_f32. */
+typedef struct aoa_uav_f64 {
+    double az_n[2];
+    double az_b;
+    double el_n[3];
+    double el_b;
+    double rel[3];
+} aoa_uav_f64;
+
+/**
  * Estimation state: the UAVs added so far.  Caller-owned; declare it
  * `static` on a microcontroller (float: 40 * AOA_MAX_UAVS + 72 bytes).
  * Fields are private: use the functions below.
@@ -347,11 +371,7 @@ typedef struct aoa_state_f32 {
                                        (MSD-LS's N = m I - dd) */
     float rhs[3];                 /**< right-hand side A^T b = sum of
                                        rel - d (d . rel) */
-    float rel[AOA_MAX_UAVS][3];   /**< UAV position minus origin */
-    float az_n[AOA_MAX_UAVS][2];  /**< azimuth-plane normal (x, y) */
-    float az_b[AOA_MAX_UAVS];     /**< azimuth-plane offset */
-    float el_n[AOA_MAX_UAVS][3];  /**< elevation-plane normal */
-    float el_b[AOA_MAX_UAVS];     /**< elevation-plane offset */
+    aoa_uav_f32 uav[AOA_MAX_UAVS]; /**< the UAVs added, in order */
 } aoa_state_f32;
 
 /** Double-precision twin of ::aoa_state_f32. */
@@ -362,11 +382,7 @@ typedef struct aoa_state_f64 {
     double origin[3];
     double dd[6];
     double rhs[3];
-    double rel[AOA_MAX_UAVS][3];
-    double az_n[AOA_MAX_UAVS][2];
-    double az_b[AOA_MAX_UAVS];
-    double el_n[AOA_MAX_UAVS][3];
-    double el_b[AOA_MAX_UAVS];
+    aoa_uav_f64 uav[AOA_MAX_UAVS];
 } aoa_state_f64;
 
 /** What CIS returns. */

@@ -677,14 +677,14 @@ static void SFX(test_wls)(void)
     SFX(arm3)(&o);
     CHECK(SFX(aoa_solve_msd_ls)(&st, o.v) == AOA_OK);
     memcpy(&edited, &st, sizeof st);
-    for (k = 0; k < 3; ++k) edited.rel[3][k] = o.v[k];
+    for (k = 0; k < 3; ++k) edited.uav[3].rel[k] = o.v[k];
     EXPECT_WLS(SFX(aoa_solve_msd_wls)(&edited, 1u, NULL, &w.r),
                AOA_ERR_DEGENERATE);
     EXPECT_WLS(SFX(aoa_solve_msd_wls)(&edited, 0u, NULL, &w.r),
                AOA_ERR_DEGENERATE);
     /* A UAV straight above the estimate: the azimuth weight is capped and
      * the solve succeeds with a finite answer. */
-    edited.rel[3][2] = o.v[2] + LIT(20.0);
+    edited.uav[3].rel[2] = o.v[2] + LIT(20.0);
     SFX(armwls)(&w);
     CHECK(SFX(aoa_solve_msd_wls)(&edited, 1u, NULL, &w.r) == AOA_OK);
     CHECK(w.r.position[0] == w.r.position[0] && SFX(guard_ok)(w.guard));

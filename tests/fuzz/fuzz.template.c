@@ -785,24 +785,10 @@ static unsigned fz_count_extra(fz_src *s, int mode, unsigned limit, int n,
     return count;
 }
 
+/* The first m UAV records bit for bit (a record is T's only: no padding). */
 static int fz_state_equal_prefix(const STATE *a, const STATE *b, size_t m)
 {
-    size_t i;
-    int k;
-    for (i = 0; i < m; ++i) {
-        for (k = 0; k < 3; ++k) {
-            if (memcmp(&a->rel[i][k], &b->rel[i][k], sizeof(T)) != 0 ||
-                memcmp(&a->el_n[i][k], &b->el_n[i][k], sizeof(T)) != 0) {
-                return 0;
-            }
-        }
-        if (memcmp(a->az_n[i], b->az_n[i], sizeof a->az_n[i]) != 0 ||
-            memcmp(&a->az_b[i], &b->az_b[i], sizeof(T)) != 0 ||
-            memcmp(&a->el_b[i], &b->el_b[i], sizeof(T)) != 0) {
-            return 0;
-        }
-    }
-    return 1;
+    return m == 0 || memcmp(a->uav, b->uav, m * sizeof a->uav[0]) == 0;
 }
 
 /* Shared state objects, allocated once (guarded heap blocks). */
