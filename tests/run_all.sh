@@ -95,6 +95,11 @@ PYTHON="$PY" bash tests/sdist_check.sh
 
 step "Firmware example under QEMU (Cortex-M4F)"
 bash firmware_example/run_qemu.sh
+# The per-instruction profile tool: it exits non-zero unless its counts add
+# up to the bench's own count for the window.
+if command -v arm-none-eabi-gcc >/dev/null && command -v qemu-system-arm >/dev/null; then
+  "$PY" firmware_example/profile.py cis_oneshot --k 3 --asm cis_pass_f32 >/dev/null
+fi
 
 step "Integration paths: CMake, Make, pkg-config consumers + golden vectors"
 bash tests/consumers/run_consumers.sh

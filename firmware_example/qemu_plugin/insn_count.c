@@ -11,6 +11,10 @@
  *             (function address ranges from nm)
  * out         where to write one line per window:
  *               window <n> insns <total> <name>=<count> ... other=<count>
+ * profile     optional window number n: for that window only, also write
+ *             one "pc <hex address> <count>" line per instruction of the
+ *             ranges that ran in it (the per-instruction profile that
+ *             firmware_example/profile.py joins with the disassembly)
  *
  * Method: every instruction gets an inline "counter += 1" (and, if it
  * lies in a range, "range counter += 1") at translation time; the
@@ -112,6 +116,12 @@ static uint64_t snap[1 + MAX_RANGES];
 static bool in_window;
 static unsigned n_windows, n_errors;
 
+/* Per-instruction counters over the ranges' span (Thumb: one slot per
+ * halfword), for the profiled window only; NULL when not asked for. */
+static long profile_window = -1;
+static uint64_t span_lo, *pc_count, *pc_snap;
+static size_t span_slots;
+
 static void on_begin(unsigned int vcpu, void *udata)
 {
     (void)vcpu;
@@ -120,6 +130,9 @@ static void on_begin(unsigned int vcpu, void *udata)
         ++n_errors; /* nested begin: the bench is wrong */
     }
     memcpy(snap, counter, sizeof counter);
+    if (pc_count != NULL && (long)n_windows == profile_window) {
+        memcpy(pc_snap, pc_count, span_slots * sizeof *pc_count);
+    }
     in_window = true;
 }
 
@@ -143,6 +156,15 @@ static void on_end(unsigned int vcpu, void *udata)
         }
     }
     fprintf(out, " other=%" PRIu64 "\n", counter[0] - snap[0] - inr);
+    if (pc_count != NULL && (long)n_windows - 1 == profile_window) {
+        size_t k;
+        for (k = 0; k < span_slots; ++k) {
+            if (pc_count[k] != pc_snap[k]) {
+                fprintf(out, "pc %" PRIx64 " %" PRIu64 "\n", span_lo + 2 * k,
+                        pc_count[k] - pc_snap[k]);
+            }
+        }
+    }
 }
 
 static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
@@ -167,6 +189,11 @@ static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
             if (pc >= ranges[r].lo && pc < ranges[r].hi) {
                 qemu_plugin_register_vcpu_insn_exec_inline(
                     insn, QEMU_PLUGIN_INLINE_ADD_U64, &counter[1 + r], 1);
+                if (pc_count != NULL) {
+                    qemu_plugin_register_vcpu_insn_exec_inline(
+                        insn, QEMU_PLUGIN_INLINE_ADD_U64,
+                        &pc_count[(pc - span_lo) / 2], 1);
+                }
                 break;
             }
         }
@@ -209,6 +236,30 @@ static int load_ranges(const char *path)
     return 0;
 }
 
+/* The per-instruction counters, spanning every range. */
+static int alloc_profile(void)
+{
+    uint64_t hi = 0;
+    int r;
+    if (n_ranges == 0) {
+        fprintf(stderr, "insn_count: profile= needs ranges=\n");
+        return -1;
+    }
+    span_lo = UINT64_MAX;
+    for (r = 0; r < n_ranges; ++r) {
+        span_lo = ranges[r].lo < span_lo ? ranges[r].lo : span_lo;
+        hi = ranges[r].hi > hi ? ranges[r].hi : hi;
+    }
+    span_slots = (size_t)((hi - span_lo) / 2 + 1);
+    pc_count = calloc(span_slots, sizeof *pc_count);
+    pc_snap = calloc(span_slots, sizeof *pc_snap);
+    if (pc_count == NULL || pc_snap == NULL) {
+        fprintf(stderr, "insn_count: out of memory for profile=\n");
+        return -1;
+    }
+    return 0;
+}
+
 QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id,
                                            const qemu_info_t *info, int argc,
                                            char **argv)
@@ -229,6 +280,8 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id,
             if (load_ranges(a + 7) != 0) {
                 return -1;
             }
+        } else if (strncmp(a, "profile=", 8) == 0) {
+            profile_window = strtol(a + 8, NULL, 0);
         } else if (strncmp(a, "out=", 4) == 0) {
             out = fopen(a + 4, "w");
             if (out == NULL) {
@@ -242,6 +295,9 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id,
     }
     if (begin_addr == UINT64_MAX || end_addr == UINT64_MAX) {
         fprintf(stderr, "insn_count: need begin= and end=\n");
+        return -1;
+    }
+    if (profile_window >= 0 && alloc_profile() != 0) {
         return -1;
     }
     qemu_plugin_register_vcpu_tb_trans_cb(id, tb_trans);
