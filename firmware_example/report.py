@@ -41,6 +41,21 @@ import report_render as rd
 FOOTPRINT = os.path.join(ms.HERE, "footprint.json")
 
 
+def profiles(link, win):
+    """Executed instructions by class and function of the windows in
+    report_analyse.PROFILED (one more QEMU run each)."""
+    asm = ms.disassembly(ms.elf("aoa3d_bench"))
+    out = {}
+    for what, m, k in an.PROFILED:
+        index = next(i for i, w in enumerate(win) if (w["what"], w["m"], w["k"]) == (what, m, k))
+        counts, total = ms.profile_window(link, index)
+        if total != win[index]["raw"]:
+            sys.exit(f"report.py: the profile of {what} counted {total}, "
+                     f"the bench {win[index]['raw']}")
+        out[what] = an.class_table(counts, asm)
+    return out
+
+
 def measure_all():
     """Every figure of the report, as the dict footprint.json holds."""
     ms.build()
@@ -59,6 +74,10 @@ def measure_all():
         "instructions_f64_m20": f64,
         "bench_window_overhead": overhead,
     })
+    facts["profiles"] = profiles(link, win)
+    facts["cis_arithmetic_bound"] = an.cis_arithmetic_bound(
+        facts["profiles"], next(w["insns"] for w in win if w["what"] == "msd_oneshot"
+                                and w["m"] == an.BUDGET_M))
     facts["targets"], facts["comparisons"] = an.verdicts(facts, facts["estimators_present"])
     facts["golden_run"] = ms.golden_run()
     return facts

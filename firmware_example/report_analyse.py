@@ -204,6 +204,60 @@ def split(by_fn, core):
     return dict(out)
 
 
+# ------------------------------------------------ instruction classes --
+
+CLASSES = ("fp-arith", "fp-cmp", "fp-mem", "fp-mov", "mem", "branch", "alu")
+_FP_ARITH = re.compile(r"^v(add|sub|mul|nmul|div|sqrt|neg|abs|cvt|mla|mls|fma|fms)")
+_BRANCH = re.compile(r"^(b|bl|blx|bx|cbz|cbnz|it[te]*|"
+                     r"b(eq|ne|cs|cc|hs|lo|mi|pl|vs|vc|hi|ls|ge|lt|gt|le|al))$")
+# The windows profile.py and the report break down by class: CIS K = 3
+# (the missed budget) and MSD-LS, the part of it that meets its own.
+PROFILED = (("cis_oneshot", BUDGET_M, 3), ("msd_oneshot", BUDGET_M, 0))
+
+
+def classify(mnemonic):
+    """The class of one Thumb-2 / FPv4 mnemonic (see profile.py)."""
+    m = mnemonic.split(".")[0]
+    if _FP_ARITH.match(m):
+        return "fp-arith"
+    if m in ("vcmp", "vcmpe", "vmrs"):
+        return "fp-cmp"
+    if re.match(r"^v(ldr|str|ldm|stm|push|pop)", m):
+        return "fp-mem"
+    if m.startswith("vmov"):
+        return "fp-mov"
+    if re.match(r"^(ldr|str|ldm|stm|push|pop)", m):
+        return "mem"
+    return "branch" if _BRANCH.match(m) else "alu"
+
+
+def class_table(counts, asm):
+    """function -> class -> executed instructions, from a profile
+    (address -> count) and the disassembly (address -> (fn, mnemonic, text))."""
+    by = defaultdict(lambda: defaultdict(int))
+    for pc, n in counts.items():
+        fn, mnem, _ = asm[pc]
+        by[fn][classify(mnem)] += n
+    return {fn: dict(v) for fn, v in by.items()}
+
+
+def _class_sum(table, cls):
+    return sum(v.get(cls, 0) for v in table.values())
+
+
+def cis_arithmetic_bound(profiles, msd_total):
+    """How far the floating-point work alone takes CIS K = 3: MSD-LS's own
+    one-shot (msd_total instructions, within its budget) plus the FP
+    arithmetic and compares CIS executes beyond MSD-LS's, before any load,
+    store, branch or loop counter of its own."""
+    cis, msd = profiles["cis_oneshot"], profiles["msd_oneshot"]
+    fp = _class_sum(cis, "fp-arith") - _class_sum(msd, "fp-arith")
+    cmp = _class_sum(cis, "fp-cmp") - _class_sum(msd, "fp-cmp")
+    return {"msd_ls": msd_total, "added_fp_arith": fp, "added_fp_cmp": cmp,
+            "bound": msd_total + fp + cmp,
+            "cis_fp_arith": _class_sum(cis, "fp-arith"), "cis_fp_cmp": _class_sum(cis, "fp-cmp")}
+
+
 class Windows:
     """The bench windows by (label, m, k)."""
 

@@ -280,16 +280,62 @@ def heap_symbols(link):
 
 # --------------------------------------------------------- instructions --
 
+def _bench_ranges(link, path):
+    """The ranges file of the plugin: every core function (and the runtime
+    helpers the core calls) by its address in the bench image."""
+    with open(path, "w", encoding="utf-8") as f:
+        for n, (a, s) in sorted(link.bench_addr.items(), key=lambda x: x[1]):
+            if n in link.core or n.startswith("__aeabi") or n in ("sqrt", "__ieee754_sqrt"):
+                f.write(f"{n} {a:x} {a + s:x}\n")
+    return path
+
+
+def profile_window(link, index):
+    """One more bench run with the plugin's profile= option: address ->
+    executed count of every core instruction in window `index`, and the
+    window's raw total (which must equal bench_windows' raw count)."""
+    plugin = os.path.join(BUILD, "insn_count.so")
+    ranges = _bench_ranges(link, os.path.join(BUILD, "profile_ranges.txt"))
+    out = os.path.join(BUILD, "profile_counts.txt")
+    begin, end = link.bench_addr["bench_begin"][0], link.bench_addr["bench_end"][0]
+    cmd = QEMU + ["-kernel", elf("aoa3d_bench"), "-plugin",
+                  f"{plugin},begin=0x{begin:x},end=0x{end:x},ranges={ranges},"
+                  f"out={out},profile={index}"]
+    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    counts, total = {}, None
+    with open(out, encoding="utf-8") as f:
+        for line in f:
+            parts = line.split()
+            if parts[0] == "pc":
+                counts[int(parts[1], 16)] = int(parts[2])
+            elif parts[0] == "window" and int(parts[1]) == index:
+                total = int(parts[3])
+    return counts, total
+
+
+def disassembly(path):
+    """address -> (function, mnemonic, text) of every instruction of an image."""
+    text = run(["arm-none-eabi-objdump", "-d", "--no-show-raw-insn", path])
+    head = re.compile(r"^([0-9a-f]+) <([^>]+)>:$")
+    ins = re.compile(r"^\s*([0-9a-f]+):\s+(\S+)(.*)$")
+    out, fn = {}, None
+    for line in text.splitlines():
+        h = head.match(line)
+        if h:
+            fn = h.group(2)
+            continue
+        i = ins.match(line)
+        if i and fn is not None and not i.group(2).startswith("."):
+            out[int(i.group(1), 16)] = (fn, i.group(2), (i.group(2) + i.group(3)).strip())
+    return out
+
+
 def bench_windows(link):
     """Every bench window, counted twice under QEMU (the counts must agree):
     [{what, m, k, stack, insns, by_fn}], insns without the marker overhead,
     and that overhead (the "empty" window)."""
     plugin = os.path.join(BUILD, "insn_count.so")
-    ranges_path = os.path.join(BUILD, "bench_ranges.txt")
-    with open(ranges_path, "w", encoding="utf-8") as f:
-        for n, (a, s) in sorted(link.bench_addr.items(), key=lambda x: x[1]):
-            if n in link.core or n.startswith("__aeabi") or n in ("sqrt", "__ieee754_sqrt"):
-                f.write(f"{n} {a:x} {a + s:x}\n")
+    ranges_path = _bench_ranges(link, os.path.join(BUILD, "bench_ranges.txt"))
     begin, end = link.bench_addr["bench_begin"][0], link.bench_addr["bench_end"][0]
     runs = [run_bench(plugin, ranges_path, os.path.join(BUILD, f"bench_counts_{i}.txt"),
                       begin, end) for i in (1, 2)]

@@ -13,6 +13,7 @@ import os
 import re
 import sys
 
+from report_analyse import CLASSES
 from report_entries import BUDGET_M, ENTRY, M_LIST, PRECISIONS
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -235,6 +236,31 @@ def f64_phrase(r):
             + " instructions.")
 
 
+def class_table_md(table):
+    """Executed instructions by function (rows, largest first) and class."""
+    rows = sorted(table.items(), key=lambda x: -sum(x[1].values()))
+    body = [[fn] + [v.get(c, 0) for c in CLASSES] + [sum(v.values())] for fn, v in rows]
+    body.append(["all core"] + [sum(v.get(c, 0) for v in table.values()) for c in CLASSES]
+                + [sum(sum(v.values()) for v in table.values())])
+    return md.table(["function"] + list(CLASSES) + ["total"], body,
+                    "l" + "r" * (len(CLASSES) + 1))
+
+
+def cis_bound_facts(r):
+    """The placeholders of the CIS paragraph (facts from report_analyse)."""
+    b = r["cis_arithmetic_bound"]
+    budget = next(t["target"] for k, t in r["targets"].items() if k.startswith("CIS K=3"))
+    gap = b["bound"] - budget
+    verdict = (f"{gap:,} over the {budget:,} budget before a single load, store, branch or "
+               "loop counter of CIS's own: out of reach for CIS as defined" if gap > 0 else
+               f"{-gap:,} under the {budget:,} budget, for every load, store, branch and "
+               "loop counter of CIS's own")
+    return {"cis_verdict": verdict,"cis_class_table": class_table_md(r["profiles"]["cis_oneshot"]),
+            "cis_fp_arith": f"{b['cis_fp_arith']:,}", "cis_fp_cmp": f"{b['cis_fp_cmp']:,}",
+            "cis_msd_ls": f"{b['msd_ls']:,}", "cis_added_fp": f"{b['added_fp_arith']:,}",
+            "cis_added_cmp": f"{b['added_fp_cmp']:,}", "cis_bound": f"{b['bound']:,}"}
+
+
 # --------------------------------------------------------------- budgets --
 
 def verdict_table(rows):
@@ -279,6 +305,7 @@ def facts(r):
            "comparisons_table": verdict_table(r["comparisons"]), "heap_row": heap_row(r)}
     out.update(ram_facts(r))
     out.update(msd_phrases(r))
+    out.update(cis_bound_facts(r))
     return out
 
 
