@@ -92,3 +92,31 @@ def test_render_every_placeholder_filled(facts):
         assert key in text
     v = facts["instructions_f32"][str(en.BUDGET_M)]["msd_ls"]["one_shot"]
     assert f"| {v} |" in rd.readme_section(facts)
+
+
+@pytest.mark.parametrize("mnemonic, cls", [
+    ("vmul.f32", "fp-arith"), ("vsqrt.f32", "fp-arith"), ("vcvt.f32.s32", "fp-arith"),
+    ("vcmpe.f32", "fp-cmp"), ("vmrs", "fp-cmp"), ("vldr", "fp-mem"), ("vldmia", "fp-mem"),
+    ("vpush", "fp-mem"), ("vmov.f32", "fp-mov"), ("ldr.w", "mem"), ("push", "mem"),
+    ("ble.n", "branch"), ("bl", "branch"), ("cbz", "branch"), ("itt", "branch"),
+    ("bic.w", "alu"), ("add.w", "alu"), ("cmp", "alu"), ("bfi", "alu")])
+def test_classify(mnemonic, cls):
+    assert an.classify(mnemonic) == cls
+
+
+def test_class_table_counts_every_executed_instruction():
+    asm = {0x10: ("f", "vadd.f32", ""), 0x14: ("f", "bne.n", ""), 0x20: ("g", "ldr", "")}
+    table = an.class_table({0x10: 20, 0x14: 20, 0x20: 1}, asm)
+    assert table == {"f": {"fp-arith": 20, "branch": 20}, "g": {"mem": 1}}
+
+
+def test_saved_cis_profile_adds_up_and_bound_is_recomputed(facts):
+    """The class profile of the CIS window covers the core's share of the
+    window (the bench's own call code is the rest), and the saved bound is
+    what the analysis computes from the saved profiles."""
+    prof = facts["profiles"]["cis_oneshot"]
+    insns = facts["instructions_f32"][str(en.BUDGET_M)]["cis"]["one_shot"]["3"]
+    core = sum(sum(v.values()) for v in prof.values())
+    assert insns - 40 < core <= insns
+    msd = facts["instructions_f32"][str(en.BUDGET_M)]["msd_ls"]["one_shot"]
+    assert an.cis_arithmetic_bound(facts["profiles"], msd) == facts["cis_arithmetic_bound"]
