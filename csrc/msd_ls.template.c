@@ -92,7 +92,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(ls_sweep)(const T (*pos)[3],
 #if AOA_TUNE_OOO
     return SFX(sweep_pairs)(pos, az, el, m, acc);
 #else
-    return SFX(sweep)(pos[0], pos, az, el, m, NULL, acc);
+    return SFX(sweep)(pos[0], pos, az, el, m, NULL, acc->dd, acc->rhs);
 #endif
 }
 
@@ -111,7 +111,7 @@ static AOA_ALWAYS_INLINE aoa_status SFX(msd_oneshot)(
     }
     if (st == AOA_OK) {
         SFX(sums_zero)(&a);
-        st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, &a)
+        st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, a.dd, a.rhs)
                          : SFX(ls_sweep)(pos, az, el, m, &a);
     }
     if (st != AOA_OK) {

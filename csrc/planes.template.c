@@ -130,6 +130,36 @@ static inline void SFX(sums_zero)(SFX(sums) *a)
     for (k = 0; k < 3; ++k) a->rhs[k] = LIT(0.0);
 }
 
+/* The sums from and to separate arrays, element by element (so that the
+ * compiler keeps a local copy in registers, which a memcpy can prevent). */
+static AOA_ALWAYS_INLINE void SFX(sums_get)(SFX(sums) *a, const T dd[6],
+                                            const T rhs[3])
+{
+    a->dd[0] = dd[0];
+    a->dd[1] = dd[1];
+    a->dd[2] = dd[2];
+    a->dd[3] = dd[3];
+    a->dd[4] = dd[4];
+    a->dd[5] = dd[5];
+    a->rhs[0] = rhs[0];
+    a->rhs[1] = rhs[1];
+    a->rhs[2] = rhs[2];
+}
+
+static AOA_ALWAYS_INLINE void SFX(sums_put)(const SFX(sums) *a, T dd[6],
+                                            T rhs[3])
+{
+    dd[0] = a->dd[0];
+    dd[1] = a->dd[1];
+    dd[2] = a->dd[2];
+    dd[3] = a->dd[3];
+    dd[4] = a->dd[4];
+    dd[5] = a->dd[5];
+    rhs[0] = a->rhs[0];
+    rhs[1] = a->rhs[1];
+    rhs[2] = a->rhs[2];
+}
+
 /* One UAV's terms of the MSD-LS sums. */
 static AOA_ALWAYS_INLINE void SFX(sums_add)(SFX(sums) *a, const SFX(bearing) *b)
 {

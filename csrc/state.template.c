@@ -95,25 +95,27 @@ static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(be
 }
 
 /*
- * The one per-UAV loop of every path: build UAVs 0 .. m-1 (positions
+ * The per-UAV loop of the one-shot paths: build UAVs 0 .. m-1 (positions
  * relative to origin) from their angles az, el, or from their direction
- * vectors dir when dir is not NULL, add them to *acc and, when s is not
- * NULL, store their planes at s->m + i.  Stops at the first failing UAV
- * and returns its status (*acc then holds the sums up to it; callers
- * discard them).  The sums live in locals through the loop and are
- * written back once.  One copy serves aoa_add (m = 1), the one-shot
- * MSD-LS (s NULL: nothing stored) and the one-shot CIS and MSD-WLS, from
- * angles (sweep) and from directions (sweep_dir): inlined into each, so
- * the choice costs nothing per UAV.
+ * vectors dir when dir is not NULL, add them to the sums dd, rhs and,
+ * when s is not NULL, store their planes at s->m + i.  Stops at the first
+ * failing UAV and returns its status (dd, rhs then hold the sums up to
+ * it: with one UAV, their own values).  The sums live in locals through
+ * the loop, read once and written back once.  One copy serves the one-shot MSD-LS (s NULL:
+ * nothing stored) and the one-shot CIS, MSD-WLS and FDE, from angles
+ * (sweep) and from directions (sweep_dir): inlined into each, so the
+ * choice costs nothing per UAV; aoa_add and aoa_add_dir call it for one
+ * UAV on the state's own sums.
  */
 static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
     const T origin[3], const T (*pos)[3], const T *az, const T *el,
-    const T (*dir)[3], size_t m, STATE *s, SFX(sums) *acc)
+    const T (*dir)[3], size_t m, STATE *s, T dd[6], T rhs[3])
 {
-    SFX(sums) a = *acc;
+    SFX(sums) a;
     SFX(bearing) b;
     size_t i;
     aoa_status st = AOA_OK;
+    SFX(sums_get)(&a, dd, rhs);
     for (i = 0; i < m; ++i) {
         st = dir != NULL
                  ? SFX(make_bearing_dir)(origin, pos[i], dir[i], &b)
@@ -129,22 +131,22 @@ static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
         }
         SFX(sums_add)(&a, &b);
     }
-    *acc = a;
+    SFX(sums_put)(&a, dd, rhs);
     return st;
 }
 
 static aoa_status SFX(sweep)(const T origin[3], const T (*pos)[3],
                              const T *az, const T *el, size_t m, STATE *s,
-                             SFX(sums) *acc)
+                             T dd[6], T rhs[3])
 {
-    return SFX(sweep_in)(origin, pos, az, el, NULL, m, s, acc);
+    return SFX(sweep_in)(origin, pos, az, el, NULL, m, s, dd, rhs);
 }
 
 static aoa_status SFX(sweep_dir)(const T origin[3], const T (*pos)[3],
                                  const T (*dir)[3], size_t m, STATE *s,
-                                 SFX(sums) *acc)
+                                 T dd[6], T rhs[3])
 {
-    return SFX(sweep_in)(origin, pos, NULL, NULL, dir, m, s, acc);
+    return SFX(sweep_in)(origin, pos, NULL, NULL, dir, m, s, dd, rhs);
 }
 
 /* aoa_add (az, el: pointers to its arguments) and aoa_add_dir (dir),
@@ -153,8 +155,8 @@ static AOA_ALWAYS_INLINE aoa_status SFX(add_one)(STATE *s, const T pos[3],
                                                  const T *az, const T *el,
                                                  const T *dir)
 {
-    SFX(sums) a;
-    T p1[1][3], d1[1][3];
+    T p1[1][3], d1[1][3]; /* one UAV's rows (a cast of pos would drop const
+                             under -Wcast-qual: C's const arrays) */
     aoa_status st;
     if (s == NULL || pos == NULL || (az == NULL && dir == NULL)) {
         return AOA_ERR_NULL;
@@ -166,20 +168,19 @@ static AOA_ALWAYS_INLINE aoa_status SFX(add_one)(STATE *s, const T pos[3],
     if (s->m >= AOA_MAX_UAVS) {
         return AOA_ERR_TOO_MANY;
     }
-    /* The first UAV defines the origin; sum into locals, commit last, so
-     * a rejected bearing leaves the state exactly as it was (the planes
-     * slot at s->m is written only for an accepted one). */
-    memcpy(a.dd, s->dd, sizeof a.dd);
-    memcpy(a.rhs, s->rhs, sizeof a.rhs);
+    /* The first UAV defines the origin.  A rejected bearing leaves the
+     * state as it was: the sweep adds nothing to the sums and stores no
+     * planes for it, and m, origin change only after. */
     memcpy(p1[0], pos, sizeof p1[0]);
     if (dir != NULL) {
         memcpy(d1[0], dir, sizeof d1[0]);
     }
     st = dir != NULL ? SFX(sweep_dir)(s->m == 0 ? pos : s->origin,
                                       (const T(*)[3])p1, (const T(*)[3])d1,
-                                      1u, s, &a)
+                                      1u, s, s->dd, s->rhs)
                      : SFX(sweep)(s->m == 0 ? pos : s->origin,
-                                  (const T(*)[3])p1, az, el, 1u, s, &a);
+                                  (const T(*)[3])p1, az, el, 1u, s, s->dd,
+                                  s->rhs);
     if (st != AOA_OK) {
         return st;
     }
@@ -188,8 +189,6 @@ static AOA_ALWAYS_INLINE aoa_status SFX(add_one)(STATE *s, const T pos[3],
         s->origin[1] = pos[1];
         s->origin[2] = pos[2];
     }
-    memcpy(s->dd, a.dd, sizeof s->dd);
-    memcpy(s->rhs, a.rhs, sizeof s->rhs);
     s->m = s->m + 1u;
     return AOA_OK;
 }
@@ -224,7 +223,6 @@ static AOA_ALWAYS_INLINE aoa_status SFX(fill_state_in)(
     const T (*pos)[3], const T *az, const T *el, const T (*dir)[3],
     size_t m, STATE *work, const void *out, size_t capacity, size_t size)
 {
-    SFX(sums) a;
     aoa_status st = dir != NULL ? SFX(check_arrays)(pos, dir, dir, m)
                                 : SFX(check_arrays)(pos, az, el, m);
     if (st == AOA_OK && (work == NULL || out == NULL)) {
@@ -236,9 +234,10 @@ static AOA_ALWAYS_INLINE aoa_status SFX(fill_state_in)(
     if (st != AOA_OK) {
         return st;
     }
-    SFX(sums_zero)(&a);
-    st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, work, &a)
-                     : SFX(sweep)(pos[0], pos, az, el, m, work, &a);
+    /* aoa_init zeroed the sums */
+    st = dir != NULL
+             ? SFX(sweep_dir)(pos[0], pos, dir, m, work, work->dd, work->rhs)
+             : SFX(sweep)(pos[0], pos, az, el, m, work, work->dd, work->rhs);
     if (st != AOA_OK) {
         return st;
     }
@@ -246,8 +245,6 @@ static AOA_ALWAYS_INLINE aoa_status SFX(fill_state_in)(
     work->origin[0] = pos[0][0];
     work->origin[1] = pos[0][1];
     work->origin[2] = pos[0][2];
-    memcpy(work->dd, a.dd, sizeof work->dd);
-    memcpy(work->rhs, a.rhs, sizeof work->rhs);
     return AOA_OK;
 }
 
