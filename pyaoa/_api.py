@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional
+from typing import Dict, Optional
 
 import numpy as np
 
@@ -10,11 +10,15 @@ from . import _core
 from ._args import (ArrayLike, check_count, check_on_error, check_workers,
                     prepare, prepare_fde, prepare_noise, prepare_sigma)
 from ._status import raise_on_error
-from ._result import CISResult, FDEResult, MSDResult, WLSResult
+from ._result import CISResult, FDEResult, MSDResult, WLSResult, returns_doc
 
 __all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 
-_COMMON_PARAMS = """
+# Each description the estimators share, written once: numpydoc text that
+# @_docfiller formats into their docstrings (the pattern of SciPy's
+# ndimage docfiller); each one's Returns comes from the result layout.
+_DOCS: Dict[str, str] = {}
+_DOCS["common"] = """
     positions : array_like, shape (..., M, 3)
         UAV positions {x, y, z}, any length unit, z up.
     azimuth : array_like, shape (..., M)
@@ -39,17 +43,14 @@ _COMMON_PARAMS = """
     promoted to float32), the float64 core otherwise (integers become
     float64); complex or other dtypes raise ``TypeError``."""
 
-# Every estimator's docstring ends with these (the same paper for all).
-_REFERENCES = """
+_DOCS["references"] = """
     References
     ----------
     .. [1] Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
        AOA-Cross Geometric Center Localization Methods via Multi-UAV
        network"."""
 
-
-# Every estimator raises the same way.
-_RAISES = """Raises
+_DOCS["raises"] = """Raises
     ------
     AOAError
         With ``on_error="raise"``, if any case fails (a status other than
@@ -60,9 +61,9 @@ _RAISES = """Raises
         Malformed shapes, unsupported dtypes, a negative or non-integer
         count."""
 
-# The scene of the Examples: three UAVs, an emitter at the origin and its
-# exact bearings (from the source to each UAV).
-_EXAMPLE_SCENE = """
+# the Examples' scene: three UAVs, an emitter at the origin, its exact
+# bearings (from the source to each UAV)
+_DOCS["scene"] = """
     >>> import numpy as np, pyaoa
     >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])  # (M, 3), m
     >>> src = np.zeros(3)
@@ -70,8 +71,7 @@ _EXAMPLE_SCENE = """
     >>> az = np.arctan2(d[:, 1], d[:, 0])
     >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
 
-
-_OPTIONS = """on_error : {"raise", "nan"}, keyword-only
+_DOCS["options"] = """on_error : {"raise", "nan"}, keyword-only
         ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
         failing case.  ``"nan"``: return NaN for failing cases, with their
         status codes in ``result.status``.
@@ -82,9 +82,8 @@ _OPTIONS = """on_error : {"raise", "nan"}, keyword-only
         are bit for bit those of ``workers=1``.  Small batches (less than
         ~2 ms of work per thread) use fewer threads, down to one."""
 
-
-# The noise parameters of msd_wls: a known, per-UAV or position sigma.
-_WLS_NOISE_PARAMS = """sigma : None, float or array_like of shape (..., 2), optional
+# msd_wls's noise: a known, per-UAV or position sigma
+_DOCS["wls_noise"] = """sigma : None, float or array_like of shape (..., 2), optional
         Known angle-noise standard deviation, radians (not a variance):
         ``{sigma_az, sigma_el}``, or a scalar for both; the leading
         dimensions broadcast with the batch.  ``None``
@@ -106,6 +105,15 @@ _WLS_NOISE_PARAMS = """sigma : None, float or array_like of shape (..., 2), opti
         position error of s moves a plane by about s) and so to the
         covariance.  Needs ``sigma`` or ``uav_sigma`` (else
         ``AOA_ERR_SIGMA``)."""
+
+
+def _docfiller(f):
+    """``f`` with :data:`_DOCS` and its Returns section formatted into its
+    docstring (None under ``python -OO``)."""
+    if f.__doc__:
+        f.__doc__ = f.__doc__.format_map(
+            {**_DOCS, "returns": returns_doc(f.__name__)})
+    return f
 
 
 def _plain(positions, azimuth, elevation, directions):
@@ -147,6 +155,7 @@ def _run(name: str, positions, azimuth, elevation, directions, count: int,
                           p.batch_shape, on_error)
 
 
+@_docfiller
 def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
            elevation: Optional[ArrayLike] = None, *,
            directions: Optional[ArrayLike] = None,
@@ -158,13 +167,7 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     ----------{common}
     {options}
 
-    Returns
-    -------
-    MSDResult
-        ``position`` of shape ``batch + (3,)`` in the working dtype
-        (float32 or float64) and int32 ``status`` of shape ``batch``
-        (:class:`pyaoa.Status` codes).  Unpacks as ``position, status``;
-        ``r._asdict()`` gives a dict; a single case holds NumPy scalars.
+    {returns}
 
     {raises}
 
@@ -195,6 +198,7 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
                 on_error, workers)
 
 
+@_docfiller
 def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         elevation: Optional[ArrayLike] = None, iterations: int = 3,
         init: Optional[ArrayLike] = None, *,
@@ -216,15 +220,7 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         the MSD-LS estimate.
     {options}
 
-    Returns
-    -------
-    CISResult
-        ``position`` (batch + (3,)), ``status`` (int32, batch), ``radius``
-        (mean distance of the estimate to the 2M planes), ``sigma2_paper``
-        (the paper's noise-variance estimate, rad^2, about M times too
-        large) and ``sigma2`` (consistent angle-noise variance estimate:
-        the square of the standard deviation, rad^2), each of shape
-        ``batch``, in the working dtype; unpacks in that order.
+    {returns}
 
     {raises}
 
@@ -262,7 +258,7 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
                 on_error, workers, None if init is None else with_init)
 
 
-_WLS_EXAMPLES = """\
+_DOCS["wls_examples"] = """\
     Examples
     --------
     Twenty UAVs above an emitter at the origin, bearings with 0.01 rad of
@@ -296,6 +292,7 @@ _WLS_EXAMPLES = """\
     True"""
 
 
+@_docfiller
 def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             elevation: Optional[ArrayLike] = None, passes: int = 1,
             sigma: Optional[ArrayLike] = None, *,
@@ -321,15 +318,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     {wls_noise}
     {options}
 
-    Returns
-    -------
-    WLSResult
-        ``position`` (batch + (3,)), ``status`` (int32, batch),
-        ``covariance`` (batch + (3, 3), symmetric, length unit squared) and
-        ``sigma2`` (batch): the estimated angle-noise variance (the square
-        of the standard deviation, rad^2) when ``sigma`` is None, else the
-        normalised residual variance (about 1 when the given sigmas are
-        right).  Unpacks in that order.
+    {returns}
 
     {raises}
 
@@ -394,6 +383,7 @@ def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
     return WLSResult(**fit, sigma2=rec["sigma2"].reshape(p.batch_shape))
 
 
+@_docfiller
 def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         elevation: Optional[ArrayLike] = None, *,
         directions: Optional[ArrayLike] = None,
@@ -425,11 +415,7 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         MSD-WLS reweighting passes per fit, 1 .. :data:`pyaoa.MAX_PASSES`.
     {options}
 
-    Returns
-    -------
-    FDEResult
-        ``position``, ``status``, ``covariance``, ``statistic``,
-        ``threshold``, ``excluded`` (bool per UAV), ``n_excluded``.
+    {returns}
 
     {raises}
 
@@ -458,11 +444,3 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         excluded=rec["excluded"][:, :p.m].astype(bool).reshape(b + (p.m,)),
         n_excluded=rec["n_excluded"].astype(np.int32).reshape(b))
 
-
-if msd_ls.__doc__:  # None under python -OO
-    for _f in (msd_ls, cis, msd_wls, fde):
-        _f.__doc__ = _f.__doc__.format(
-            common=_COMMON_PARAMS, scene=_EXAMPLE_SCENE, options=_OPTIONS,
-            references=_REFERENCES, raises=_RAISES,
-            wls_noise=_WLS_NOISE_PARAMS, wls_examples=_WLS_EXAMPLES)
-    del _f

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Dict, Optional, Tuple
+from typing import Dict, Optional, Tuple, Union
 
 
 @dataclass(frozen=True)
@@ -24,13 +24,15 @@ class Field:
     """One output of an estimator."""
 
     name: str
-    shape: Tuple[int, ...]
+    shape: Tuple[Union[int, str], ...]   # "M": one value per UAV
     doc: str
+    kind: str = "float32 or float64"     # the dtype, for the docs
 
     @property
     def golden_width(self) -> int:
-        """Values on this field's golden line (upper triangle for 3x3)."""
-        return 6 if self.shape == (3, 3) else math.prod(self.shape)
+        """Values on this field's golden line (upper triangle for 3x3; a
+        per-UAV field has none: ValueError)."""
+        return 6 if self.shape == (3, 3) else math.prod(map(int, self.shape))
 
 
 @dataclass(frozen=True)
@@ -99,14 +101,14 @@ ESTIMATORS: Dict[str, Estimator] = {
                 _POSITION,
                 Field("radius", (), "mean distance of the estimate to the 2M planes (the paper's r)"),
                 Field("sigma2_paper", (), "the paper's noise-variance estimate as printed, rad^2 (about M times too large)"),
-                Field("sigma2", (), "consistent angle-noise variance estimate, rad^2"),
+                Field("sigma2", (), "consistent angle-noise variance estimate (the square of the standard deviation), rad^2"),
             ),
             count=Count("iterations", 3, "AOA_MAX_ITERATIONS"),
             extra=Extra("init", 3),
         ),
         _wls_fit(
             "msd_wls", "MSD-WLS", "WLSResult",
-            (Field("sigma2", (), "estimated angle-noise variance, rad^2 (normalised residual variance when sigma is given)"),),
+            (Field("sigma2", (), "estimated angle-noise variance (the square of the standard deviation), rad^2, when no sigma is given; else the normalised residual variance (about 1 when the given sigmas are right)"),),
             Extra("sigma", 2),
         ),
     )
@@ -150,9 +152,9 @@ GOLDEN_FORMS: Dict[str, Estimator] = {
         _wls_fit(
             "fde", "FDE", "FDEResult",
             (
-                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs"),
-                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom"),
-                Field("n_excluded", (), "number of excluded UAVs"),
+                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs' planes"),
+                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``"),
+                Field("n_excluded", (), "number of excluded UAVs", "int32"),
                 Field("excluded_index", (FDE_MAX_EXCLUSIONS,), "indices of the excluded UAVs, ascending, then -1"),
             ),
             # sigma_az, sigma_el, position sigma, pfa, max_exclusions

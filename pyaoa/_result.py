@@ -2,9 +2,10 @@
 
 One frozen dataclass per estimator: the fields of its entry in
 :data:`pyaoa._estimators.ESTIMATORS` (``position`` first) with ``status``
-after the position, its docstring generated from the entry, and an ``ok``
-mask; and :class:`FDEResult`, whose ``excluded`` has one value per UAV
-(no fixed width: FDE is not an entry of that table).
+after the position, and an ``ok`` mask; and :class:`FDEResult`, whose
+``excluded`` has one value per UAV (no fixed width: FDE is not an entry of
+that table).  :data:`LAYOUTS` describes every class's fields; their
+docstrings and the estimators' Returns sections are generated from it.
 
 They behave like a named tuple of their fields, in that order (unpacking,
 ``r._asdict()``, ``r._fields``); a single case (no batch dimensions) holds
@@ -14,12 +15,13 @@ and copy like any module-level dataclass.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
-from typing import Any, ClassVar, Dict, Iterator, Tuple
+import textwrap
+from dataclasses import dataclass, fields, replace
+from typing import Any, ClassVar, Dict, Iterator, List, Tuple
 
 import numpy as np
 
-from ._estimators import ESTIMATORS, Estimator, Field
+from ._estimators import ESTIMATORS, GOLDEN_FORMS, Field
 
 __all__ = ["MSDResult", "CISResult", "WLSResult", "FDEResult"]
 
@@ -56,38 +58,70 @@ class _Result:
 
 
 _STATUS = Field("status", (), "per-case status code (0 = success; "
-                ":class:`pyaoa.Status`, :func:`pyaoa.status_name`)")
+                ":class:`pyaoa.Status`, :func:`pyaoa.status_name`)", "int32")
+_FDE = GOLDEN_FORMS["fde"].fields  # position, covariance, statistic, ...
+
+#: function name -> (result class, title, fields in unpacking order): the
+#: table's estimators, and FDE (its per-UAV ``excluded`` is bools here,
+#: indices in a golden file)
+LAYOUTS: Dict[str, Tuple[str, str, Tuple[Field, ...]]] = {
+    e.name: (e.result_class, e.title, (e.fields[0], _STATUS, *e.fields[1:]))
+    for e in ESTIMATORS.values() if e.base is None}
+LAYOUTS["fde"] = ("FDEResult", "fault detection and exclusion", (
+    replace(_FDE[0], doc="MSD-WLS estimate from the UAVs kept; NaN where "
+            "status != 0"),
+    replace(_STATUS, doc="per-case status code (0 = the consistency test "
+            "passed, after ``n_excluded`` exclusions; ``AOA_ERR_UNTRUSTED``: "
+            "still failing; :class:`pyaoa.Status`)"),
+    *_FDE[1:4],
+    Field("excluded", ("M",), "true for every excluded UAV (all False where "
+          "status != 0)", "bool"),
+    _FDE[4]))
 
 
-def _doc(e: Estimator) -> str:
-    """The class docstring: the table's fields, ``status`` second."""
-    first, *rest = e.fields
-    names = [first, _STATUS, *rest]
-    doc = [f"Result of :func:`pyaoa.{e.name}` ({e.title}).", "",
-           "Unpacks as ``" + ", ".join(f.name for f in names) + "``; "
-           "``_asdict()`` gives a dict in that order.  Per-case scalar fields "
-           "are NumPy scalars for a single case, arrays for a batch.", "",
-           "Attributes", "----------"]
-    for f in names:
-        kind = "int32" if f is _STATUS else "float32 or float64"
+def _wrap(text: str, indent: str, width: int) -> List[str]:
+    return textwrap.wrap(text, width, initial_indent=indent,
+                         subsequent_indent=indent)
+
+
+def _fields_doc(name: str, heading: Tuple[str, ...] = (),
+                width: int = 76) -> List[str]:
+    """How the result of ``pyaoa.<name>`` unpacks, ``heading``, a numpydoc
+    entry per field: what its class's and its function's docstrings say."""
+    fields = LAYOUTS[name][2]
+    doc = _wrap("Unpacks as ``" + ", ".join(f.name for f in fields) + "``; "
+                "``_asdict()`` gives a dict in that order.  Per-case scalar "
+                "fields are NumPy scalars for a single case, arrays for a "
+                "batch (``...``: the batch dimensions).", "", width)
+    doc += ["", *heading]
+    for f in fields:
         shape = "".join(f", {d}" for d in f.shape)
-        doc += [f"{f.name} : ndarray of {kind}, shape (...{shape})",
-                f"    {f.doc[0].upper()}{f.doc[1:]}."]
-    doc += ["ok : ndarray of bool, shape (...)",
-            "    The cases that succeeded (``status == 0``)."]
-    return "\n".join(doc)
+        doc.append(f"{f.name} : ndarray of {f.kind}, shape (...{shape})")
+        doc += _wrap(f"{f.doc[0].upper()}{f.doc[1:]}.", "    ", width)
+    return doc
+
+
+def returns_doc(name: str) -> str:
+    """The Returns section of ``pyaoa.<name>``'s docstring (indented 4)."""
+    lines = ["Returns", "-------", LAYOUTS[name][0]]
+    lines += [f"    {x}" if x else "" for x in _fields_doc(name, width=68)]
+    return "\n    ".join(lines).replace("\n    \n", "\n\n")
 
 
 def result_class(cls: type) -> type:
     """A frozen dataclass of the annotated fields, which are also its
-    ``_fields``.  A class of the table (``ESTIMATORS[...].result_class``)
-    gets its docstring from the table (tests/python/test_typing.py checks
-    that the fields are the table's, in order)."""
+    ``_fields``, with its docstring from :data:`LAYOUTS`
+    (tests/python/test_typing.py checks that the fields are the table's,
+    in order)."""
     cls = dataclass(frozen=True)(cls)
     cls._fields = tuple(f.name for f in fields(cls))
-    for e in ESTIMATORS.values():
-        if e.result_class == cls.__name__ and e.base is None:
-            cls.__doc__ = _doc(e)
+    for name, (cls_name, title, _) in LAYOUTS.items():
+        if cls_name == cls.__name__:
+            cls.__doc__ = "\n".join(
+                [f"Result of :func:`pyaoa.{name}` ({title}).", "",
+                 *_fields_doc(name, ("Attributes", "----------")),
+                 "ok : ndarray of bool, shape (...)",
+                 "    The cases that succeeded (``status == 0``)."])
     return cls
 
 
@@ -118,30 +152,6 @@ class WLSResult(_Result):
 
 @result_class
 class FDEResult(_Result):
-    """Result of :func:`pyaoa.fde` (fault detection and exclusion).
-
-    Attributes
-    ----------
-    position : ndarray of float32 or float64, shape (..., 3)
-        MSD-WLS estimate from the UAVs kept; NaN where status != 0.
-    status : ndarray of int32, shape (...)
-        Per-case status code (0 = the consistency test passed, after
-        ``n_excluded`` exclusions; ``AOA_ERR_UNTRUSTED``: still failing).
-    covariance : ndarray, shape (..., 3, 3)
-        Covariance of position (given sigmas), symmetric.
-    statistic : ndarray, shape (...)
-        Sum of squared weighted residuals of the kept UAVs' planes.
-    threshold : ndarray, shape (...)
-        Chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``.
-    excluded : ndarray of bool, shape (..., M)
-        True for every excluded UAV (all False where status != 0).
-    n_excluded : ndarray of int32, shape (...)
-        Number of excluded UAVs.
-
-    Like every result it unpacks in field order, converts with
-    ``_asdict()``, and holds NumPy scalars for a single case.
-    """
-
     position: np.ndarray
     status: np.ndarray
     covariance: np.ndarray
