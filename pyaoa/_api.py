@@ -10,7 +10,8 @@ from . import _core
 from ._args import (ArrayLike, check_count, check_on_error, check_workers,
                     prepare, prepare_fde, prepare_noise, prepare_sigma)
 from ._status import raise_on_error
-from ._result import CISResult, FDEResult, MSDResult, WLSResult, returns_doc
+from ._result import (CISResult, FDEResult, MSDResult, WLSResult, in_batch,
+                      returns_doc)
 
 __all__ = ["msd_ls", "cis", "msd_wls", "fde"]
 
@@ -354,7 +355,7 @@ def _solve_uav(kind: str, p, npass: int, sig3, psig, workers: int,
     """``_core.solve_uav`` of the prepared batch ``p``: ``kind`` (msd_wls,
     fde) on azimuth and elevation, or its ``_dir`` form on ``p.dirs``
     (viewed as ``(N, 3 M)``).  Returns the core's records and the fields
-    both results share (position, status, covariance) in the batch shape;
+    both results share (position, status, covariance) for ``in_batch``;
     raises the first failure with ``on_error="raise"``."""
     if p.dirs is not None:
         kind, az = kind + "_dir", p.dirs.reshape(p.n, 3 * p.m)
@@ -363,13 +364,10 @@ def _solve_uav(kind: str, p, npass: int, sig3, psig, workers: int,
         az, el = p.az, p.el
     rec, status = _core.solve_uav(kind, p.pos, az, el, npass, sig3, psig,
                                   max_excl, pfa, workers=workers)
-    b = p.batch_shape
-    status = status.reshape(b)
     if on_error == "raise":
-        raise_on_error(status)
-    return rec, dict(position=rec["position"].reshape(b + (3,)),
-                     status=status, covariance=rec["covariance"][:, _SYM]
-                     .reshape(b + (3, 3)))
+        raise_on_error(status.reshape(p.batch_shape))
+    return rec, dict(position=rec["position"], status=status,
+                     covariance=rec["covariance"][:, _SYM])
 
 
 def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
@@ -380,7 +378,7 @@ def _msd_wls_uav(positions, azimuth, elevation, npass, sigma, directions,
     p = prepare(positions, azimuth, elevation, directions=directions)
     p, sig3, psig = prepare_noise(p, sigma, uav_sigma, position_sigma)
     rec, fit = _solve_uav("msd_wls", p, npass, sig3, psig, workers, on_error)
-    return WLSResult(**fit, sigma2=rec["sigma2"].reshape(p.batch_shape))
+    return in_batch(WLSResult, p.batch_shape, **fit, sigma2=rec["sigma2"])
 
 
 @_docfiller
@@ -437,10 +435,8 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         max_exclusions, pfa, passes, on_error, directions)
     rec, fit = _solve_uav("fde", p, npass, sig3, psig, workers, on_error,
                           max_excl, float(pfa_t))
-    b = p.batch_shape
-    return FDEResult(
-        **fit, statistic=rec["statistic"].reshape(b),
-        threshold=rec["threshold"].reshape(b),
-        excluded=rec["excluded"][:, :p.m].astype(bool).reshape(b + (p.m,)),
-        n_excluded=rec["n_excluded"].astype(np.int32).reshape(b))
+    return in_batch(FDEResult, p.batch_shape, **fit,
+                    statistic=rec["statistic"], threshold=rec["threshold"],
+                    excluded=rec["excluded"][:, :p.m].astype(bool),
+                    n_excluded=rec["n_excluded"].astype(np.int32))
 

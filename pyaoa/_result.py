@@ -108,6 +108,12 @@ def returns_doc(name: str) -> str:
     return "\n    ".join(lines).replace("\n    \n", "\n\n")
 
 
+def in_batch(cls: type, batch: Tuple[int, ...], **flat: np.ndarray) -> Any:
+    """``cls`` of the outputs of N cases (``(N, ...)`` arrays), each
+    reshaped to ``batch + (...)``."""
+    return cls(**{k: v.reshape(batch + v.shape[1:]) for k, v in flat.items()})
+
+
 def result_class(cls: type) -> type:
     """A frozen dataclass of the annotated fields, which are also its
     ``_fields``, with its docstring from :data:`LAYOUTS`

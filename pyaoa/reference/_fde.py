@@ -16,11 +16,11 @@ import numpy as np
 from .. import _status as st
 from .._args import ArrayLike, prepare_fde
 from .._result import FDEResult
-from ._planes import (Planes, fail, finish_status, input_status, invert,
+from ._planes import (Planes, fail, finish, input_status, invert, ls_start,
                       masked, masked_fit, nan, residuals, symv, to_world)
 from ._precision import MAX_PASSES, Prec, finite
-from ._wls import (Noise, _plane_scales, _residuals_at, iterate, ls_start,
-                   scaled_cov, uav_noise)
+from ._wls import (Noise, _plane_scales, _residuals_at, iterate, scaled_cov,
+                   uav_noise)
 
 FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
 
@@ -218,13 +218,9 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             pos, cov = masked_fit(p, good, world, c6)
             stat, thr = masked(p, good, stat), masked(p, good, thr)
             excl = excl.T & good[:, None]
-    status = finish_status(status, pre, on_error)
-    b = pre.batch_shape
-    return FDEResult(position=pos.reshape(b + (3,)), status=status,
-                     covariance=cov.reshape(b + (3, 3)),
-                     statistic=stat.reshape(b), threshold=thr.reshape(b),
-                     excluded=excl.reshape(b + (m,)),
-                     n_excluded=excl.sum(axis=1).astype(np.int32).reshape(b))
+    return finish(FDEResult, pre, on_error, status, position=pos,
+                  covariance=cov, statistic=stat, threshold=thr,
+                  excluded=excl, n_excluded=excl.sum(axis=1).astype(np.int32))
 
 
 def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):

@@ -9,9 +9,9 @@ import numpy as np
 from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare
 from .._result import CISResult, MSDResult
-from ._planes import (Planes, dist2, fail, finish_status, input_status,
-                      invert, ls_normal_eq, masked, nan, residuals, symv,
-                      to_world, uav_sums)
+from ._planes import (Planes, dist2, fail, finish, input_status, invert,
+                      ls_normal_eq, ls_start, masked, masked_rows, nan,
+                      residuals, symv, to_world, uav_sums)
 from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
 
 
@@ -19,14 +19,9 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
            elevation: Optional[ArrayLike] = None, *,
            directions: Optional[ArrayLike] = None,
            on_error: str = "raise") -> MSDResult:
-    """MSD-LS, bit for bit as ``aoa_msd_ls_f32``/``aoa_msd_ls_f64``.
-
-    Parameters and result as :func:`pyaoa.msd_ls`: ``positions (..., M, 3)``,
-    ``azimuth``/``elevation (..., M)`` in radians; ``on_error`` ``"raise"``
-    (raise :class:`pyaoa.AOAError` for the first failing case) or ``"nan"``
-    (NaN outputs and a non-zero status for failing cases).  ``directions
-    (..., M, 3)`` instead of the angles: ``aoa_msd_ls_dir_*``.
-    """
+    """MSD-LS, bit for bit as ``aoa_msd_ls_f32``/``aoa_msd_ls_f64``
+    (``directions``: ``aoa_msd_ls_dir_*``); parameters and result as
+    :func:`pyaoa.msd_ls` (no ``workers``)."""
     check_on_error(on_error)
     pre = prepare(positions, azimuth, elevation, directions=directions)
     n = pre.n
@@ -34,17 +29,11 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         p, s, status = input_status(pre)
         pos = nan(p, (n, 3))
         if s is not None and n:
-            nrm, rhs = ls_normal_eq(p, s)
-            inv, ok = invert(p, nrm)
-            status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
-            out, ok = to_world(s, symv(inv, rhs))
+            status, _, u = ls_start(p, s, status)
+            out, ok = to_world(s, u)
             status = fail(status, st.ERR_OVERFLOW, ~ok)
-            good = status == st.OK
-            for k in range(3):
-                pos[:, k] = masked(p, good, out[k])
-    status = finish_status(status, pre, on_error)
-    return MSDResult(position=pos.reshape(pre.batch_shape + (3,)),
-                     status=status)
+            pos = masked_rows(p, status == st.OK, out)
+    return finish(MSDResult, pre, on_error, status, position=pos)
 
 
 def _cis_step(p: Prec, s: Planes, inv, rhs, u):
@@ -121,12 +110,9 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         init: Optional[ArrayLike] = None, *,
         directions: Optional[ArrayLike] = None,
         on_error: str = "raise") -> CISResult:
-    """CIS, bit for bit as ``aoa_cis_f32``/``aoa_cis_f64``.
-
-    ``iterations`` is K (0 .. 1000; larger gives AOA_ERR_ITERATIONS);
-    ``init (..., 3)`` the start point (default: the MSD-LS estimate).
-    Other parameters as :func:`msd_ls` (``directions``: ``aoa_cis_dir_*``).
-    """
+    """CIS, bit for bit as ``aoa_cis_f32``/``aoa_cis_f64`` (``directions``:
+    ``aoa_cis_dir_*``); parameters and result as :func:`pyaoa.cis` (no
+    ``workers``)."""
     check_on_error(on_error)
     k_iter = check_count(iterations, "iterations")
     pre = prepare(positions, azimuth, elevation, init,
@@ -147,13 +133,9 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             status, (out, r, sp_, sg) = _cis_solve(p, s, status, k_iter,
                                                    pre.init)
             good = status == st.OK
-            for k in range(3):
-                pos[:, k] = masked(p, good, out[k])
+            pos = masked_rows(p, good, out)
             radius = masked(p, good, r)
             sig_p = masked(p, good, sp_)
             sig = masked(p, good, sg)
-    status = finish_status(status, pre, on_error)
-    b = pre.batch_shape
-    return CISResult(position=pos.reshape(b + (3,)), status=status,
-                     radius=radius.reshape(b), sigma2_paper=sig_p.reshape(b),
-                     sigma2=sig.reshape(b))
+    return finish(CISResult, pre, on_error, status, position=pos,
+                  radius=radius, sigma2_paper=sig_p, sigma2=sig)

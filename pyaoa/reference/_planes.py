@@ -17,6 +17,7 @@ import numpy as np
 
 from .. import _status as st
 from .._args import Prepared
+from .._result import in_batch
 from ._precision import (MAX_UAVS, MIN_UAVS, Prec, absval, check_dtypes,
                          finite, prec_of)
 from ._sincos import sincos_line
@@ -208,6 +209,14 @@ def to_world(s: Planes, rel):
     return out, ok
 
 
+def ls_start(p: Prec, s: Planes, status):
+    """MSD-LS (and MSD-WLS's, FDE's start): (status, inverse, point)."""
+    nrm, rhs = ls_normal_eq(p, s)
+    inv, ok = invert(p, nrm)
+    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
+    return status, inv, symv(inv, rhs)
+
+
 def residuals(s: Planes, u):
     """C residuals: signed distances a . u - b to every azimuth and
     elevation plane, (M, N) each."""
@@ -254,17 +263,23 @@ def masked(p: Prec, good, values):
     return np.where(good, values, p.NAN)
 
 
+def masked_rows(p: Prec, good, values):
+    """The (N,) arrays ``values`` as the columns of an (N, k) array, NAN
+    where the case failed."""
+    return np.stack([masked(p, good, x) for x in values], axis=1)
+
+
 def masked_fit(p: Prec, good, world, c6):
     """An MSD-WLS fit's outputs: position (N, 3) and covariance (N, 3, 3)
     from its upper triangle ``c6``, NAN where the case failed."""
-    pos = np.stack([masked(p, good, x) for x in world], axis=1)
-    cov = np.stack([masked(p, good, x) for x in sym_full(c6)], axis=1)
-    return pos, cov.reshape(-1, 3, 3)
+    cov = masked_rows(p, good, sym_full(c6))
+    return masked_rows(p, good, world), cov.reshape(-1, 3, 3)
 
 
-def finish_status(status, pre: Prepared, on_error: str) -> np.ndarray:
-    """int32 statuses in the caller's batch shape; raise if asked to."""
-    status = status.astype(np.int32).reshape(pre.batch_shape)
+def finish(cls: type, pre: Prepared, on_error: str, status, **flat):
+    """The result ``cls`` of the (N, ...) outputs and statuses, in the
+    caller's batch shape; raise the first failure if asked to."""
+    status = status.astype(np.int32)
     if on_error == "raise":
-        st.raise_on_error(status)
-    return status
+        st.raise_on_error(status.reshape(pre.batch_shape))
+    return in_batch(cls, pre.batch_shape, status=status, **flat)

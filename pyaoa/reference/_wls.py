@@ -12,8 +12,8 @@ from .. import _status as st
 from .._args import (ArrayLike, check_count, check_on_error, prepare,
                      prepare_noise, prepare_sigma)
 from .._result import WLSResult
-from ._planes import (Planes, fail, finish_status, first_code, input_status,
-                      invert, ls_normal_eq, masked, masked_fit, nan, offsets,
+from ._planes import (Planes, fail, finish, first_code, input_status,
+                      invert, ls_start, masked, masked_fit, nan, offsets,
                       plane_sums, sym_full, symv, to_world, uav_sums)
 from ._precision import MAX_PASSES, Prec, finite
 
@@ -176,14 +176,6 @@ def iterate(p: Prec, s: Planes, status, u, n_pass: int, nz: Noise):
     return status, u, uw, nw, iw, g, rho2, rss
 
 
-def ls_start(p: Prec, s: Planes, status):
-    """MSD-LS, the first weighting point: (status, inverse, point)."""
-    nrm, rhs = ls_normal_eq(p, s)
-    inv, ok = invert(p, nrm)
-    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
-    return status, inv, symv(inv, rhs)
-
-
 def _wls_passes(p: Prec, s: Planes, status, n_pass: int, nz: Noise):
     """The MSD-LS start, then P reweighting passes (one weighted build at
     P = 0, for the sandwich covariance).  Returns (status, u, iw, rho2,
@@ -285,7 +277,5 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             good = status == st.OK
             pos, cov = masked_fit(p, good, out, c6)
             s2o = masked(p, good, s2)
-    status = finish_status(status, pre, on_error)
-    b = pre.batch_shape
-    return WLSResult(position=pos.reshape(b + (3,)), status=status,
-                     covariance=cov.reshape(b + (3, 3)), sigma2=s2o.reshape(b))
+    return finish(WLSResult, pre, on_error, status, position=pos,
+                  covariance=cov, sigma2=s2o)
