@@ -130,12 +130,10 @@ ESTIMATORS.update((e.name + "_dir", _direction_twin(e))
 
 
 #: Inputs the golden vectors carry beyond ESTIMATORS: the per-UAV form of
-#: MSD-WLS and FDE, from angles and from directions.  They are not entries of ESTIMATORS (no generic batch
-#: loop or result class: their per-UAV inputs have no fixed width, and
-#: FDE's ``excluded`` has one value per UAV); a golden case derives the
-#: per-UAV sigmas from its extra line by a fixed pattern of powers of two
-#: (``tests/golden/golden_forms.py``, and the C adapters of
-#: ``tests/golden/golden_run.template.c``), and stores FDE's exclusions as
+#: MSD-WLS and FDE, from angles and from directions.  Not entries of
+#: ESTIMATORS (their per-UAV inputs and FDE's ``excluded`` have no fixed
+#: width); ``tests/golden/golden_forms.py`` says how a golden case derives
+#: the per-UAV sigmas from its extra line.  FDE's exclusions are stored as
 #: the indices of the excluded UAVs, ascending, padded with -1.
 FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
 

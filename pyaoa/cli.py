@@ -62,8 +62,6 @@ _EXTERNAL: Dict[str, _External] = {
         "benchmark pyaoa against the C core, the NumPy reference, plain "
         "NumPy, the MLE and SciPy; from a source checkout"),
 }
-#: the checkout folders that go on sys.path together
-_CHECKOUT_FOLDERS = ("study", "bench")
 
 
 def find_checkout(marker: str, cwd: Optional[Path] = None) -> Optional[Path]:
@@ -105,7 +103,7 @@ def load_external(command: str) -> Callable[[List[str]], int]:
                 "is not installed here: run it from a source checkout of "
                 f"aoa3d (it lives in {ext.folder}/{ext.package}/), or set "
                 "AOA3D_CHECKOUT to one")
-        for folder in _CHECKOUT_FOLDERS:
+        for folder in (e.folder for e in _EXTERNAL.values()):  # together
             if str(root / folder) not in sys.path:
                 sys.path.insert(0, str(root / folder))
         importlib.invalidate_caches()

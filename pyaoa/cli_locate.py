@@ -34,7 +34,6 @@ _ALIASES = {"az": "azimuth", "el": "elevation"}
 #: |angle| limit per unit (degrees?): what the core accepts for both angles
 #: (an elevation past the pole is a valid bearing)
 _ANGLE_LIMIT = {False: 2 * math.pi, True: 360.0}
-FORMATS = ("text", "json", "csv")
 
 
 def _max_rows() -> int:
@@ -216,9 +215,9 @@ def setup(p: argparse.ArgumentParser) -> None:
     p.add_argument("--dtype", choices=("float32", "float64"),
                    default="float64", help="working precision (default "
                    "float64)")
-    p.add_argument("--format", "-f", choices=FORMATS, default="text",
-                   help="output: text (default), json or csv (schemas: "
-                   "docs/CLI.md)")
+    p.add_argument("--format", "-f", choices=tuple(_FORMATTERS),
+                   default="text", help="output: text (default), json or csv "
+                   "(schemas: docs/CLI.md)")
 
 
 # ---------------------------------------------------------------- estimation
@@ -273,7 +272,7 @@ def _jsonable(a: np.ndarray):
     return [_jsonable(x) for x in a]
 
 
-def format_json(out: List[dict], meta: dict) -> str:
+def format_json(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
     """The ``pyaoa.locate/1`` document (schema in docs/CLI.md)."""
     from . import status_name
 
@@ -304,7 +303,7 @@ def _csv_cells(field, v: np.ndarray) -> List[Optional[float]]:
     return [_num(float(x)) for x in np.ravel(v)]
 
 
-def format_csv(out: List[dict]) -> str:
+def format_csv(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
     """One row per estimator (columns described in docs/CLI.md)."""
     from . import status_name
 
@@ -372,6 +371,10 @@ def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
     return "\n".join(lines + _noise_rows(by))
 
 
+#: --format: the renderer, (results, metadata, options) -> text
+_FORMATTERS = {"text": format_text, "json": format_json, "csv": format_csv}
+
+
 # ---------------------------------------------------------------- the command
 
 def run(args: argparse.Namespace) -> int:
@@ -392,13 +395,7 @@ def run(args: argparse.Namespace) -> int:
                    dtype=dt.name),
         options=dict(iterations=args.iterations, passes=args.passes,
                      sigma=args.sigma))
-    if args.format == "json":
-        text = format_json(out, meta)
-    elif args.format == "csv":
-        text = format_csv(out)
-    else:
-        text = format_text(out, meta, args)
-    print(text, flush=True)
+    print(_FORMATTERS[args.format](out, meta, args), flush=True)
     errors = [o["error"] for o in out if o["error"]]
     if errors:
         raise CLIError("; ".join(errors), EXIT_ESTIMATION)

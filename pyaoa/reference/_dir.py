@@ -21,19 +21,14 @@ from .._result import CISResult, FDEResult, MSDResult, WLSResult
 from ._fde import fde
 from ._msd import cis, msd_ls
 from ._planes import Planes, columns, store_planes, uav_status
-from ._precision import Prec, check_dtypes, finite
+from ._precision import Prec, check_dtypes, finite, normal_ok
 from ._wls import msd_wls
-
-
-def _normal_ok(p: Prec, x):
-    """C normal_ok for x >= 0 or NaN: a normal finite number."""
-    return (x >= np.finfo(p.t).tiny) & (x < p.t(np.inf))
 
 
 def _dir_angles(p: Prec, d0, d1, d2):
     """C dir_angles: (sa, ca, se, ce) of the planes from the unit d."""
     h2 = d0 * d0 + d1 * d1
-    vertical = ~_normal_ok(p, h2)
+    vertical = ~normal_ok(p, h2)
     h = np.sqrt(h2)
     hq = np.where(vertical, p.ONE, h)
     ca = np.where(vertical, p.ONE, d0 / hq)
@@ -54,7 +49,7 @@ def make_planes_dir(p: Prec, pos, dirs) -> Tuple[Planes, np.ndarray]:
     d = (v0 / n, v1 / n, v2 / n)
     check_dtypes(p, n2, *d)
     s = store_planes(p, px, py, pz, d, *_dir_angles(p, *d))
-    return s, uav_status(s, nonfinite, ~_normal_ok(p, n2), st.ERR_DIRECTION)
+    return s, uav_status(s, nonfinite, ~normal_ok(p, n2), st.ERR_DIRECTION)
 
 
 def msd_ls_dir(positions: ArrayLike, directions: ArrayLike, *,

@@ -98,6 +98,11 @@ def finite(x):
     return (x - x) == 0
 
 
+def normal_ok(p: Prec, x):
+    """C normal_ok for x >= 0 or NaN: a normal finite number."""
+    return (x >= p.NORMAL_MIN) & (x < p.t(np.inf))
+
+
 def sign(p: Prec, e):
     """C ``(T)(e > 0) - (T)(e < 0)``."""
     return (e > p.ZERO).astype(p.t) - (e < p.ZERO).astype(p.t)

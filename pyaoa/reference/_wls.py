@@ -15,7 +15,7 @@ from .._result import WLSResult
 from ._planes import (Planes, fail, finish, first_code, input_status,
                       invert, ls_start, masked, masked_fit, nan, offsets,
                       plane_sums, sym_full, symv, to_world, uav_sums)
-from ._precision import MAX_PASSES, Prec, finite
+from ._precision import MAX_PASSES, Prec, finite, normal_ok
 
 
 @dataclass(frozen=True)
@@ -155,8 +155,7 @@ def _variances(p: Prec, s0, s1):
     ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
     va = s0 * s0
     ve = s1 * s1
-    ok &= ((va >= p.NORMAL_MIN) & (ve >= p.NORMAL_MIN) & finite(va)
-           & finite(ve))
+    ok &= normal_ok(p, va) & normal_ok(p, ve)
     return va, ve, ok
 
 
@@ -225,7 +224,7 @@ def uav_noise(p: Prec, sig, psig):
         pt = psig.T
         p2 = pt * pt
         # C pos_sigma_ok: +-0, or > 0 with a normal finite square
-        ok &= np.where(pt > p.ZERO, (p2 >= p.NORMAL_MIN) & finite(p2),
+        ok &= np.where(pt > p.ZERO, normal_ok(p, p2),
                        pt >= p.ZERO)
     return Noise(va, ve, p2), ok.all(axis=0)
 
