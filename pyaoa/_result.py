@@ -88,13 +88,13 @@ def _fields_doc(name: str, heading: Tuple[str, ...] = (),
                 width: int = 76) -> List[str]:
     """How the result of ``pyaoa.<name>`` unpacks, ``heading``, a numpydoc
     entry per field: what its class's and its function's docstrings say."""
-    fields = LAYOUTS[name][2]
-    doc = _wrap("Unpacks as ``" + ", ".join(f.name for f in fields) + "``; "
+    layout = LAYOUTS[name][2]
+    doc = _wrap("Unpacks as ``" + ", ".join(f.name for f in layout) + "``; "
                 "``_asdict()`` gives a dict in that order.  Per-case scalar "
                 "fields are NumPy scalars for a single case, arrays for a "
                 "batch (``...``: the batch dimensions).", "", width)
     doc += ["", *heading]
-    for f in fields:
+    for f in layout:
         shape = "".join(f", {d}" for d in f.shape)
         doc.append(f"{f.name} : ndarray of {f.kind}, shape (...{shape})")
         doc += _wrap(f"{f.doc[0].upper()}{f.doc[1:]}.", "    ", width)

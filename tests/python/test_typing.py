@@ -98,6 +98,18 @@ def test_result_declarations_match_the_table():
         f.name for f in dataclasses.fields(pyaoa.FDEResult)]
 
 
+def test_result_layouts_match_the_declarations():
+    # The layouts that write the result docstrings and the estimators'
+    # Returns sections (FDE's included) name the declared fields, in order.
+    from pyaoa._result import LAYOUTS
+
+    for name, (cls_name, _, layout) in LAYOUTS.items():
+        cls = getattr(pyaoa, cls_name)
+        assert [f.name for f in layout] == list(cls._fields), cls_name
+        assert cls.__doc__.startswith(f"Result of :func:`pyaoa.{name}`")
+        assert f"    {cls_name}\n" in getattr(pyaoa, name).__doc__
+
+
 _USER_CODE = '''
     import numpy as np
     import pyaoa
