@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Dict, Optional, Tuple
+from typing import Dict, Optional, Tuple, Union
 
 
 @dataclass(frozen=True)
@@ -24,13 +24,15 @@ class Field:
     """One output of an estimator."""
 
     name: str
-    shape: Tuple[int, ...]
+    shape: Tuple[Union[int, str], ...]   # "M": one value per UAV
     doc: str
+    kind: str = "float32 or float64"     # the dtype, for the docs
 
     @property
     def golden_width(self) -> int:
-        """Values on this field's golden line (upper triangle for 3x3)."""
-        return 6 if self.shape == (3, 3) else math.prod(self.shape)
+        """Values on this field's golden line (upper triangle for 3x3; a
+        per-UAV field has none: ValueError)."""
+        return 6 if self.shape == (3, 3) else math.prod(map(int, self.shape))
 
 
 @dataclass(frozen=True)
@@ -99,14 +101,14 @@ ESTIMATORS: Dict[str, Estimator] = {
                 _POSITION,
                 Field("radius", (), "mean distance of the estimate to the 2M planes (the paper's r)"),
                 Field("sigma2_paper", (), "the paper's noise-variance estimate as printed, rad^2 (about M times too large)"),
-                Field("sigma2", (), "consistent angle-noise variance estimate, rad^2"),
+                Field("sigma2", (), "consistent angle-noise variance estimate (the square of the standard deviation), rad^2"),
             ),
             count=Count("iterations", 3, "AOA_MAX_ITERATIONS"),
             extra=Extra("init", 3),
         ),
         _wls_fit(
             "msd_wls", "MSD-WLS", "WLSResult",
-            (Field("sigma2", (), "estimated angle-noise variance, rad^2 (normalised residual variance when sigma is given)"),),
+            (Field("sigma2", (), "estimated angle-noise variance (the square of the standard deviation), rad^2, when no sigma is given; else the normalised residual variance (about 1 when the given sigmas are right)"),),
             Extra("sigma", 2),
         ),
     )
@@ -128,12 +130,10 @@ ESTIMATORS.update((e.name + "_dir", _direction_twin(e))
 
 
 #: Inputs the golden vectors carry beyond ESTIMATORS: the per-UAV form of
-#: MSD-WLS and FDE, from angles and from directions.  They are not entries of ESTIMATORS (no generic batch
-#: loop or result class: their per-UAV inputs have no fixed width, and
-#: FDE's ``excluded`` has one value per UAV); a golden case derives the
-#: per-UAV sigmas from its extra line by a fixed pattern of powers of two
-#: (``tests/golden/golden_forms.py``, and the C adapters of
-#: ``tests/golden/golden_run.template.c``), and stores FDE's exclusions as
+#: MSD-WLS and FDE, from angles and from directions.  Not entries of
+#: ESTIMATORS (their per-UAV inputs and FDE's ``excluded`` have no fixed
+#: width); ``tests/golden/golden_forms.py`` says how a golden case derives
+#: the per-UAV sigmas from its extra line.  FDE's exclusions are stored as
 #: the indices of the excluded UAVs, ascending, padded with -1.
 FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
 
@@ -150,9 +150,9 @@ GOLDEN_FORMS: Dict[str, Estimator] = {
         _wls_fit(
             "fde", "FDE", "FDEResult",
             (
-                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs"),
-                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom"),
-                Field("n_excluded", (), "number of excluded UAVs"),
+                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs' planes"),
+                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``"),
+                Field("n_excluded", (), "number of excluded UAVs", "int32"),
                 Field("excluded_index", (FDE_MAX_EXCLUSIONS,), "indices of the excluded UAVs, ascending, then -1"),
             ),
             # sigma_az, sigma_el, position sigma, pfa, max_exclusions

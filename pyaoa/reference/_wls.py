@@ -12,10 +12,10 @@ from .. import _status as st
 from .._args import (ArrayLike, check_count, check_on_error, prepare,
                      prepare_noise, prepare_sigma)
 from .._result import WLSResult
-from ._planes import (Planes, fail, finish_status, first_code, input_status,
-                      invert, ls_normal_eq, masked, masked_fit, nan, offsets,
+from ._planes import (Planes, fail, finish, first_code, input_status,
+                      invert, ls_start, masked, masked_fit, nan, offsets,
                       plane_sums, sym_full, symv, to_world, uav_sums)
-from ._precision import MAX_PASSES, Prec, finite
+from ._precision import MAX_PASSES, Prec, finite, normal_ok
 
 
 @dataclass(frozen=True)
@@ -155,8 +155,7 @@ def _variances(p: Prec, s0, s1):
     ok = finite(s0) & finite(s1) & (s0 > p.ZERO) & (s1 > p.ZERO)
     va = s0 * s0
     ve = s1 * s1
-    ok &= ((va >= p.NORMAL_MIN) & (ve >= p.NORMAL_MIN) & finite(va)
-           & finite(ve))
+    ok &= normal_ok(p, va) & normal_ok(p, ve)
     return va, ve, ok
 
 
@@ -174,14 +173,6 @@ def iterate(p: Prec, s: Planes, status, u, n_pass: int, nz: Noise):
         if k < n_pass:
             u = x
     return status, u, uw, nw, iw, g, rho2, rss
-
-
-def ls_start(p: Prec, s: Planes, status):
-    """MSD-LS, the first weighting point: (status, inverse, point)."""
-    nrm, rhs = ls_normal_eq(p, s)
-    inv, ok = invert(p, nrm)
-    status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
-    return status, inv, symv(inv, rhs)
 
 
 def _wls_passes(p: Prec, s: Planes, status, n_pass: int, nz: Noise):
@@ -233,7 +224,7 @@ def uav_noise(p: Prec, sig, psig):
         pt = psig.T
         p2 = pt * pt
         # C pos_sigma_ok: +-0, or > 0 with a normal finite square
-        ok &= np.where(pt > p.ZERO, (p2 >= p.NORMAL_MIN) & finite(p2),
+        ok &= np.where(pt > p.ZERO, normal_ok(p, p2),
                        pt >= p.ZERO)
     return Noise(va, ve, p2), ok.all(axis=0)
 
@@ -285,7 +276,5 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             good = status == st.OK
             pos, cov = masked_fit(p, good, out, c6)
             s2o = masked(p, good, s2)
-    status = finish_status(status, pre, on_error)
-    b = pre.batch_shape
-    return WLSResult(position=pos.reshape(b + (3,)), status=status,
-                     covariance=cov.reshape(b + (3, 3)), sigma2=s2o.reshape(b))
+    return finish(WLSResult, pre, on_error, status, position=pos,
+                  covariance=cov, sigma2=s2o)
