@@ -168,6 +168,25 @@ static int reset_and_add(unsigned m)
     return st;
 }
 
+/* The public aoa_sincos_f32 (with its checks) on 8 angles, one in each
+ * octant of [-pi, pi]: the "sincos" window, labelled m = 8 calls.  (The
+ * estimators inline the kernel without the checks; their sincos cost is
+ * inside the plane build's count.) */
+static float sincos_sink;
+static int sincos_calls(void)
+{
+    static const float x[8] = {-3.0f, -2.0f, -1.2f, -0.3f,
+                               0.3f, 1.2f, 2.0f, 3.0f};
+    float s, c, acc = 0.0f;
+    unsigned i;
+    for (i = 0; i < 8u; ++i) {
+        aoa_sincos_f32(x[i], &s, &c);
+        acc = acc + (s + c);
+    }
+    sincos_sink = acc;
+    return AOA_OK;
+}
+
 /* One measured call.  stack_used() runs before label(), whose own frame
  * would overwrite the paint. */
 #define WINDOW(what, m, k, call)                                            \
@@ -259,6 +278,7 @@ int main(void)
     unsigned mi, ki, i, k;
 
     WINDOW("empty", 0u, 0u, AOA_OK);
+    WINDOW("sincos", 8u, 0u, sincos_calls());
 
     for (mi = 0; mi < sizeof m_list / sizeof m_list[0]; ++mi) {
         const unsigned m = m_list[mi];

@@ -303,9 +303,9 @@ def instruction_row(m, wins, present, core):
     row = {"reset_plus_adds": add["insns"],
            "add_per_uav": (add["insns"] - add["by_fn"].get("aoa_init_f32", 0)) / m,
            "add_split": split(add["by_fn"], core)}
-    msd = wins.get(ENTRY["msd_ls"].oneshot_window, m)
-    if msd is not None:
-        row["sincos_per_call"] = msd["by_fn"].get("aoa_sincos_f32", 0) / (2 * m)
+    sc = wins.get("sincos", 8)  # 8 calls of the public aoa_sincos_f32
+    if sc is not None:
+        row["sincos_per_call"] = sc["insns"] / 8
     for e in present:
         r = entry_row(e, m, wins, add, core)
         if r is not None:

@@ -215,7 +215,6 @@ def msd_phrases(r):
     it = (cis["5"] - cis["1"]) / (4 * BUDGET_M)
     return {"msd_split": parts, "sincos_per_call": f"{v['sincos_per_call']:.1f}",
             "msd_per_uav": f"{per_uav / BUDGET_M:.0f}",
-            "sincos_share": f"{100 * sp.get('sincos', 0) / per_uav:.0f}",
             "add_per_uav": f"{v['add_per_uav']:.0f}", "solve_msd_ls": v["msd_ls"]["solve"],
             "cis_iter_per_uav": f"{it:.0f}",
             "cis_rest_per_uav": f"{(cis['1'] - it * BUDGET_M) / BUDGET_M:.0f}"}
