@@ -111,8 +111,9 @@ static AOA_ALWAYS_INLINE aoa_status SFX(msd_oneshot)(
     }
     if (st == AOA_OK) {
         SFX(sums_zero)(&a);
-        st = dir != NULL ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, a.dd, a.rhs)
-                         : SFX(ls_sweep)(pos, az, el, m, &a);
+        st = dir != NULL
+                 ? SFX(sweep_dir)(pos[0], pos, dir, m, NULL, a.dd, a.rhs)
+                 : SFX(ls_sweep)(pos, az, el, m, &a);
     }
     if (st != AOA_OK) {
         SFX(nan3)(out);

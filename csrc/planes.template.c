@@ -130,8 +130,10 @@ static inline void SFX(sums_zero)(SFX(sums) *a)
     for (k = 0; k < 3; ++k) a->rhs[k] = LIT(0.0);
 }
 
-/* The sums from and to separate arrays, element by element (so that the
- * compiler keeps a local copy in registers, which a memcpy can prevent). */
+/* The sums from and to separate arrays, one assignment per element: so
+ * written, gcc keeps the local copy in registers through the sweep; a
+ * memcpy or a loop keeps it in memory (measured on the M4F: +10 to +17
+ * instructions per UAV). */
 static AOA_ALWAYS_INLINE void SFX(sums_get)(SFX(sums) *a, const T dd[6],
                                             const T rhs[3])
 {

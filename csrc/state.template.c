@@ -101,11 +101,11 @@ static AOA_ALWAYS_INLINE void SFX(store_planes)(STATE *s, size_t i, const SFX(be
  * when s is not NULL, store their planes at s->m + i.  Stops at the first
  * failing UAV and returns its status (dd, rhs then hold the sums up to
  * it: with one UAV, their own values).  The sums live in locals through
- * the loop, read once and written back once.  One copy serves the one-shot MSD-LS (s NULL:
- * nothing stored) and the one-shot CIS, MSD-WLS and FDE, from angles
- * (sweep) and from directions (sweep_dir): inlined into each, so the
- * choice costs nothing per UAV; aoa_add and aoa_add_dir call it for one
- * UAV on the state's own sums.
+ * the loop, read once and written back once.  One copy serves the
+ * one-shot MSD-LS (s NULL: nothing stored) and the one-shot CIS, MSD-WLS
+ * and FDE, from angles (sweep) and from directions (sweep_dir): inlined
+ * into each, so the choice costs nothing per UAV; aoa_add and aoa_add_dir
+ * call it for one UAV on the state's own sums.
  */
 static AOA_ALWAYS_INLINE aoa_status SFX(sweep_in)(
     const T origin[3], const T (*pos)[3], const T *az, const T *el,
