@@ -47,7 +47,10 @@ def profiles(link, win):
     asm = ms.disassembly(ms.elf("aoa3d_bench"))
     out = {}
     for what, m, k in an.PROFILED:
-        index = next(i for i, w in enumerate(win) if (w["what"], w["m"], w["k"]) == (what, m, k))
+        index = next((i for i, w in enumerate(win)
+                      if (w["what"], w["m"], w["k"]) == (what, m, k)), None)
+        if index is None:  # that estimator is not built
+            continue
         counts, total = ms.profile_window(link, index)
         if total != win[index]["raw"]:
             sys.exit(f"report.py: the profile of {what} counted {total}, "
@@ -76,8 +79,8 @@ def measure_all():
     })
     facts["profiles"] = profiles(link, win)
     facts["cis_arithmetic_bound"] = an.cis_arithmetic_bound(
-        facts["profiles"], next(w["insns"] for w in win if w["what"] == "msd_oneshot"
-                                and w["m"] == an.BUDGET_M))
+        facts["profiles"], next((w["insns"] for w in win if w["what"] == "msd_oneshot"
+                                 and w["m"] == an.BUDGET_M), None))
     facts["targets"], facts["comparisons"] = an.verdicts(facts, facts["estimators_present"])
     facts["golden_run"] = ms.golden_run()
     return facts

@@ -249,7 +249,10 @@ def cis_arithmetic_bound(profiles, msd_total):
     """How far the floating-point work alone takes CIS K = 3: MSD-LS's own
     one-shot (msd_total instructions, within its budget) plus the FP
     arithmetic and compares CIS executes beyond MSD-LS's, before any load,
-    store, branch or loop counter of its own."""
+    store, branch or loop counter of its own.  None unless both were
+    measured."""
+    if msd_total is None or not {"cis_oneshot", "msd_oneshot"} <= profiles.keys():
+        return None
     cis, msd = profiles["cis_oneshot"], profiles["msd_oneshot"]
     fp = _class_sum(cis, "fp-arith") - _class_sum(msd, "fp-arith")
     cmp = _class_sum(cis, "fp-cmp") - _class_sum(msd, "fp-cmp")

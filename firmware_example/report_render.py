@@ -247,7 +247,11 @@ def class_table_md(table):
 
 def cis_bound_facts(r):
     """The placeholders of the CIS paragraph (facts from report_analyse)."""
-    b = r["cis_arithmetic_bound"]
+    b = r.get("cis_arithmetic_bound")
+    if b is None:
+        return {k: "(not measured: CIS or MSD-LS not built)" for k in (
+            "cis_verdict", "cis_class_table", "cis_fp_arith", "cis_fp_cmp", "cis_msd_ls",
+            "cis_added_fp", "cis_added_cmp", "cis_bound")}
     budget = next(t["target"] for k, t in r["targets"].items() if k.startswith("CIS K=3"))
     gap = b["bound"] - budget
     verdict = (f"{gap:,} over the {budget:,} budget before a single load, store, branch or "

@@ -120,3 +120,13 @@ def test_saved_cis_profile_adds_up_and_bound_is_recomputed(facts):
     assert insns - 40 < core <= insns
     msd = facts["instructions_f32"][str(en.BUDGET_M)]["msd_ls"]["one_shot"]
     assert an.cis_arithmetic_bound(facts["profiles"], msd) == facts["cis_arithmetic_bound"]
+
+
+def test_cis_paragraph_without_profiles(facts):
+    """A build without CIS (or MSD-LS) has no profile: the paragraph says
+    so instead of failing."""
+    f = copy.deepcopy(facts)
+    f["profiles"].pop("cis_oneshot")
+    f["cis_arithmetic_bound"] = an.cis_arithmetic_bound(f["profiles"], 1)
+    assert f["cis_arithmetic_bound"] is None
+    assert "not measured" in rd.readme_section(f)
