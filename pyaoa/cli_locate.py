@@ -254,7 +254,7 @@ def _estimate(name: str, pos, az, el, args: argparse.Namespace) -> dict:
     r = getattr(pyaoa, name)(pos, az, el, on_error="nan", **kw)
     status = int(r.status)
     return dict(
-        name=name, status=status,
+        name=name, label=_label(name, args), status=status,
         error=None if status == 0 else f"{est.title}: {pyaoa.AOAError(status)}",
         values={f.name: np.asarray(getattr(r, f.name), dtype=np.float64)
                 for f in est.fields})
@@ -272,7 +272,7 @@ def _jsonable(a: np.ndarray):
     return [_jsonable(x) for x in a]
 
 
-def format_json(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
+def format_json(out: List[dict], meta: dict) -> str:
     """The ``pyaoa.locate/1`` document (schema in docs/CLI.md)."""
     from . import status_name
 
@@ -303,7 +303,7 @@ def _csv_cells(field, v: np.ndarray) -> List[Optional[float]]:
     return [_num(float(x)) for x in np.ravel(v)]
 
 
-def format_csv(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
+def format_csv(out: List[dict], meta: dict) -> str:
     """One row per estimator (columns described in docs/CLI.md)."""
     from . import status_name
 
@@ -347,7 +347,7 @@ def _noise_rows(by: Dict[str, dict]) -> List[str]:
             f"{'sigma (deg)':>13}"] + rows
 
 
-def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
+def format_text(out: List[dict], meta: dict) -> str:
     """The table for people."""
     inp = meta["input"]
     lines = [f"{inp['file']}: {inp['uavs']} UAVs, angles in {inp['angles']}, "
@@ -355,7 +355,7 @@ def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
              f"{'estimator':<16}{'x':>14}{'y':>14}{'z':>14}"]
     by = {o["name"]: o for o in out}
     for o in out:
-        label = _label(o["name"], args)
+        label = o["label"]
         if o["status"]:
             lines.append(f"{label:<16}  failed: {o['error']}")
             continue
@@ -371,7 +371,7 @@ def format_text(out: List[dict], meta: dict, args: argparse.Namespace) -> str:
     return "\n".join(lines + _noise_rows(by))
 
 
-#: --format: the renderer, (results, metadata, options) -> text
+#: --format: the renderer, (results, metadata) -> text
 _FORMATTERS = {"text": format_text, "json": format_json, "csv": format_csv}
 
 
@@ -395,7 +395,7 @@ def run(args: argparse.Namespace) -> int:
                    dtype=dt.name),
         options=dict(iterations=args.iterations, passes=args.passes,
                      sigma=args.sigma))
-    print(_FORMATTERS[args.format](out, meta, args), flush=True)
+    print(_FORMATTERS[args.format](out, meta), flush=True)
     errors = [o["error"] for o in out if o["error"]]
     if errors:
         raise CLIError("; ".join(errors), EXIT_ESTIMATION)
