@@ -3,8 +3,9 @@
 
     python3 firmware_example/profile.py cis_oneshot [--m 20] [--k 3] [--asm FN ...]
 
-Builds the cross project like report.py, runs the bench image once under
-QEMU with the insn_count plugin's profile= option for the chosen window
+Builds the cross project like report.py, runs the bench under QEMU as
+report.py does (for the windows and their counts), then once more with
+the insn_count plugin's profile= option for the chosen window
 (a window label of bench_main.c: msd_oneshot, cis_oneshot, wls_oneshot,
 fde_oneshot, solve_cis, ...; k is K, P or the exclusions, as in
 report.py), and joins the executed count of every instruction with the
@@ -13,7 +14,7 @@ executed instructions fall into each class:
 
   fp-arith   vadd vsub vmul vdiv vsqrt vneg vabs vcvt ...: the arithmetic
              the pinned operation order asks for (one instruction each;
-             under -ffp-contract=off there is no vmla / vfma)
+             under -ffp-contract=off gcc emits neither vfma nor vmla)
   fp-cmp     vcmp / vcmpe and the vmrs that moves their flags
   fp-mem     vldr vstr vldm vstm vpush vpop
   fp-mov     vmov (register moves, constants, core <-> FP)
