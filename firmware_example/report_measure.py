@@ -149,9 +149,15 @@ def su_frames():
 
 
 
-def run_bench(plugin, ranges_path, out_path, begin, end):
+def run_bench(link, ranges_path, out_path, extra=""):
+    """One QEMU run of the bench image under the insn_count plugin (extra:
+    more plugin options, e.g. ",profile=N"): its window labels and the
+    plugin's output text."""
+    plugin = os.path.join(BUILD, "insn_count.so")
+    begin, end = link.bench_addr["bench_begin"][0], link.bench_addr["bench_end"][0]
     cmd = QEMU + ["-kernel", elf("aoa3d_bench"), "-plugin",
-                  f"{plugin},begin=0x{begin:x},end=0x{end:x},ranges={ranges_path},out={out_path}"]
+                  f"{plugin},begin=0x{begin:x},end=0x{end:x},ranges={ranges_path},"
+                  f"out={out_path}{extra}"]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     if p.returncode != 0:
         sys.exit(f"report.py: bench failed ({p.returncode}):\n{p.stdout}{p.stderr}")
@@ -294,22 +300,16 @@ def profile_window(link, index):
     """One more bench run with the plugin's profile= option: address ->
     executed count of every core instruction in window `index`, and the
     window's raw total (which must equal bench_windows' raw count)."""
-    plugin = os.path.join(BUILD, "insn_count.so")
     ranges = _bench_ranges(link, os.path.join(BUILD, "profile_ranges.txt"))
-    out = os.path.join(BUILD, "profile_counts.txt")
-    begin, end = link.bench_addr["bench_begin"][0], link.bench_addr["bench_end"][0]
-    cmd = QEMU + ["-kernel", elf("aoa3d_bench"), "-plugin",
-                  f"{plugin},begin=0x{begin:x},end=0x{end:x},ranges={ranges},"
-                  f"out={out},profile={index}"]
-    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    _, text = run_bench(link, ranges, os.path.join(BUILD, "profile_counts.txt"),
+                        f",profile={index}")
     counts, total = {}, None
-    with open(out, encoding="utf-8") as f:
-        for line in f:
-            parts = line.split()
-            if parts[0] == "pc":
-                counts[int(parts[1], 16)] = int(parts[2])
-            elif parts[0] == "window" and int(parts[1]) == index:
-                total = int(parts[3])
+    for line in text.splitlines():
+        parts = line.split()
+        if parts[0] == "pc":
+            counts[int(parts[1], 16)] = int(parts[2])
+        elif parts[0] == "window" and int(parts[1]) == index:
+            total = int(parts[3])
     return counts, total
 
 
@@ -334,11 +334,9 @@ def bench_windows(link):
     """Every bench window, counted twice under QEMU (the counts must agree):
     [{what, m, k, stack, insns, by_fn}], insns without the marker overhead,
     and that overhead (the "empty" window)."""
-    plugin = os.path.join(BUILD, "insn_count.so")
     ranges_path = _bench_ranges(link, os.path.join(BUILD, "bench_ranges.txt"))
-    begin, end = link.bench_addr["bench_begin"][0], link.bench_addr["bench_end"][0]
-    runs = [run_bench(plugin, ranges_path, os.path.join(BUILD, f"bench_counts_{i}.txt"),
-                      begin, end) for i in (1, 2)]
+    runs = [run_bench(link, ranges_path, os.path.join(BUILD, f"bench_counts_{i}.txt"))
+            for i in (1, 2)]
     if runs[0] != runs[1]:
         sys.exit("report.py: instruction counts differ between two runs")
     win = parse_counts(*runs[0])
