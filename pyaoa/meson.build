@@ -55,7 +55,6 @@ py.install_sources(
 py.install_sources(
   [
     'reference/__init__.py',
-    'reference/_dir.py',
     'reference/_msd.py',
     'reference/_planes.py',
     'reference/_precision.py',

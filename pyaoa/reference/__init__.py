@@ -27,14 +27,17 @@ How the C code maps to NumPy
 
 Any change to the operation order in the C files must be made here too.
 
+The functions take the arguments of their :mod:`pyaoa` namesakes (bearings
+as angles or ``directions=``), less ``workers``.
+
 Layout: ``_precision`` (constants, element-wise C idioms), ``_sincos``,
-``_planes`` (what the estimators share), ``_msd`` (MSD-LS, CIS), ``_wls``
-(MSD-WLS), ``_fde``, ``_dir`` (bearings as direction vectors).
+``_planes`` (what the estimators share: planes from angles or direction
+vectors, sums, inverse), ``_msd`` (MSD-LS, CIS), ``_wls`` (MSD-WLS),
+``_fde``.
 """
 
 from __future__ import annotations
 
-from ._dir import cis_dir, fde_dir, msd_ls_dir, msd_wls_dir, msd_wls_uav_dir
 from ._msd import cis, msd_ls
 from ._precision import MAX_ITERATIONS, MAX_PASSES, MAX_UAVS, MIN_UAVS
 from ._sincos import sincos
@@ -42,5 +45,4 @@ from ._fde import fde
 from ._wls import msd_wls
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
-           "msd_ls", "cis", "msd_wls", "msd_ls_dir", "cis_dir", "msd_wls_dir",
-           "fde", "msd_wls_uav_dir", "fde_dir"]
+           "msd_ls", "cis", "msd_wls", "fde"]

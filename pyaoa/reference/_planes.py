@@ -1,7 +1,14 @@
 """What the estimators share (``csrc/planes.template.c``,
-``csrc/state.template.c``): every UAV's direction and planes
-(``make_bearing``, ``store_planes``), the normal-equation sums, the 3x3
-inverse, residuals, and the per-case status bookkeeping.
+``csrc/state.template.c``, ``csrc/bearing_dir.template.c``): every UAV's
+direction and planes from angles (``make_bearing``) or from a direction
+vector (``make_bearing_dir``: no trigonometry), ``store_planes``, the
+normal-equation sums, the 3x3 inverse, residuals, and the per-case status
+bookkeeping.
+
+A direction vector is normalised, u = v / |v|; d = u is the direction the
+MSD-LS sums use, and the planes follow from it: cos el = h = |(u_x, u_y)|,
+sin el = u_z, cos az = u_x / h, sin az = u_y / h (azimuth 0 when h^2 is
+below the smallest normal number).
 
 As in C, sines and cosines are taken up to sign (``sincos_line``) and the
 azimuth's sign moves to cos el, so directions and planes may come out
@@ -19,7 +26,7 @@ from .. import _status as st
 from .._args import Prepared
 from .._result import in_batch
 from ._precision import (MAX_UAVS, MIN_UAVS, Prec, absval, check_dtypes,
-                         finite, prec_of)
+                         finite, normal_ok, prec_of)
 from ._sincos import sincos_line
 
 
@@ -114,6 +121,33 @@ def make_planes(p: Prec, pos, az, el) -> Tuple[Planes, np.ndarray]:
     ce = np.where(neg, -ce, ce)
     s = store_planes(p, px, py, pz, (ce * ca, ce * sa, se), sa, ca, se, ce)
     return s, uav_status(s, nonfinite, out_of_range, st.ERR_RANGE)
+
+
+def _dir_angles(p: Prec, d0, d1, d2):
+    """C dir_angles: (sa, ca, se, ce) of the planes from the unit d."""
+    h2 = d0 * d0 + d1 * d1
+    vertical = ~normal_ok(p, h2)
+    h = np.sqrt(h2)
+    hq = np.where(vertical, p.ONE, h)
+    ca = np.where(vertical, p.ONE, d0 / hq)
+    sa = np.where(vertical, p.ZERO, d1 / hq)
+    return sa, ca, d2, h
+
+
+def make_planes_dir(p: Prec, pos, dirs) -> Tuple[Planes, np.ndarray]:
+    """make_bearing_dir, dir_angles and store_planes for every UAV of every
+    case; returns (Planes, status) with status the first failing UAV's code
+    per case (0 if none).  ``pos``, ``dirs``: (N, M, 3)."""
+    px, py, pz = columns(pos)
+    v0, v1, v2 = columns(dirs)
+    nonfinite = ~(finite(px) & finite(py) & finite(pz) & finite(v0)
+                  & finite(v1) & finite(v2))
+    n2 = (v0 * v0 + v1 * v1) + v2 * v2
+    n = np.sqrt(n2)
+    d = (v0 / n, v1 / n, v2 / n)
+    check_dtypes(p, n2, *d)
+    s = store_planes(p, px, py, pz, d, *_dir_angles(p, *d))
+    return s, uav_status(s, nonfinite, ~normal_ok(p, n2), st.ERR_DIRECTION)
 
 
 def ls_normal_eq(p: Prec, s: Planes):
@@ -246,7 +280,6 @@ def input_status(pre: Prepared) -> Tuple[Prec, Optional[Planes], np.ndarray]:
     if m > MAX_UAVS:
         return p, None, np.full(n, st.ERR_TOO_MANY, np.int32)
     if pre.dirs is not None:  # bearings as direction vectors
-        from ._dir import make_planes_dir  # (_dir imports this module)
         s, status = make_planes_dir(p, pre.pos, pre.dirs)
     else:
         s, status = make_planes(p, pre.pos, pre.az, pre.el)

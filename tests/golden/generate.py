@@ -440,12 +440,17 @@ def _run_reference(est, pos, bearings, count, extra):
         return golden_forms.call(reference, est.name, pos, bearings, count,
                                  extra)
     kw = {"on_error": "nan"}
+    args = [pos[None]]
+    if est.input == "directions":  # the base estimator with directions=
+        kw["directions"] = bearings[0][None]
+        est = gf.ESTIMATORS[est.base]
+    else:
+        args += [b[None] for b in bearings]
     if est.count is not None:
         kw[est.count.name] = count
     if est.extra is not None:
         kw[est.extra.name] = None if extra is None else extra[None]
-    return getattr(reference, est.name)(pos[None],
-                                        *(b[None] for b in bearings), **kw)
+    return getattr(reference, est.name)(*args, **kw)
 
 
 def _case(case_id, estimator, prec, spec):
