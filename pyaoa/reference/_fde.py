@@ -16,8 +16,8 @@ import numpy as np
 from .. import _status as st
 from .._args import ArrayLike, prepare_fde
 from .._result import FDEResult
-from ._planes import (Planes, fail, finish, input_status, invert, ls_start,
-                      masked, masked_fit, nan, residuals, symv, to_world)
+from ._planes import (Planes, fail, invert, ls_start, residuals, run_cases,
+                      symv, to_world)
 from ._precision import MAX_PASSES, Prec, finite
 from ._wls import (Noise, _plane_scales, _residuals_at, iterate, scaled_cov,
                    uav_noise)
@@ -199,28 +199,23 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     pre, sig3, psig, n_pass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
         max_exclusions, pfa, passes, on_error, directions)
-    n, m = pre.n, pre.m
-    with np.errstate(all="ignore"):
-        p, s, status = input_status(pre)
-        status = _arg_status(p, status, n_pass, max_excl, pfa_t, m)
+
+    def solve(p: Prec, s: Planes, status):
+        status = _arg_status(p, status, n_pass, max_excl, pfa_t, pre.m)
         nz, ok = uav_noise(p, sig3, psig)
         status = fail(status, st.ERR_SIGMA, ~np.asarray(ok))
-        pos, cov = nan(p, (n, 3)), nan(p, (n, 3, 3))
-        stat, thr, excl = nan(p, n), nan(p, n), np.zeros((n, m), bool)
-        if s is not None and n and (status == st.OK).any():
-            z = (fde_z(p, pfa_t), fde_z(p, p.HALF * pfa_t))
-            status, f, stat, thr, excl = _fde_run(p, s, status, n_pass, nz,
-                                                   max_excl, z)
-            status, c6 = scaled_cov(p, status, f["rho2"], f["iw"])
-            world, okw = to_world(s, f["u"])
-            status = fail(status, st.ERR_OVERFLOW, ~okw)
-            good = status == st.OK
-            pos, cov = masked_fit(p, good, world, c6)
-            stat, thr = masked(p, good, stat), masked(p, good, thr)
-            excl = excl.T & good[:, None]
-    return finish(FDEResult, pre, on_error, status, position=pos,
-                  covariance=cov, statistic=stat, threshold=thr,
-                  excluded=excl, n_excluded=excl.sum(axis=1).astype(np.int32))
+        if not (status == st.OK).any():
+            return status, {}
+        z = (fde_z(p, pfa_t), fde_z(p, p.HALF * pfa_t))
+        status, f, stat, thr, excl = _fde_run(p, s, status, n_pass, nz,
+                                               max_excl, z)
+        status, c6 = scaled_cov(p, status, f["rho2"], f["iw"])
+        world, ok = to_world(s, f["u"])
+        return fail(status, st.ERR_OVERFLOW, ~ok), dict(
+            position=world, covariance=c6, statistic=stat, threshold=thr,
+            excluded=excl, n_excluded=excl.sum(axis=0).astype(np.int32))
+
+    return run_cases("fde", pre, on_error, solve)
 
 
 def _arg_status(p: Prec, status, n_pass, max_excl, pfa, m):

@@ -9,9 +9,8 @@ import numpy as np
 from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare
 from .._result import CISResult, MSDResult
-from ._planes import (Planes, dist2, fail, finish, input_status, invert,
-                      ls_normal_eq, ls_start, masked, masked_rows, nan,
-                      residuals, symv, to_world, uav_sums)
+from ._planes import (Planes, dist2, fail, invert, ls_normal_eq, ls_start,
+                      residuals, run_cases, symv, to_world, uav_sums)
 from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
 
 
@@ -24,16 +23,13 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     :func:`pyaoa.msd_ls` (no ``workers``)."""
     check_on_error(on_error)
     pre = prepare(positions, azimuth, elevation, directions=directions)
-    n = pre.n
-    with np.errstate(all="ignore"):
-        p, s, status = input_status(pre)
-        pos = nan(p, (n, 3))
-        if s is not None and n:
-            status, _, u = ls_start(p, s, status)
-            out, ok = to_world(s, u)
-            status = fail(status, st.ERR_OVERFLOW, ~ok)
-            pos = masked_rows(p, status == st.OK, out)
-    return finish(MSDResult, pre, on_error, status, position=pos)
+
+    def solve(p: Prec, s: Planes, status):
+        status, _, u = ls_start(p, s, status)
+        out, ok = to_world(s, u)
+        return fail(status, st.ERR_OVERFLOW, ~ok), dict(position=out)
+
+    return run_cases("msd_ls", pre, on_error, solve)
 
 
 def _cis_step(p: Prec, s: Planes, inv, rhs, u):
@@ -84,8 +80,13 @@ def _cis_finish(p: Prec, s: Planes, u, v):
 
 def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
                init: Optional[np.ndarray]):
-    """aoa_solve_cis after its argument checks: (status, outputs) with the
-    outputs position (3 arrays), radius, sigma2_paper, sigma2."""
+    """aoa_solve_cis: (status, outputs)."""
+    # its checks: iterations, then init, then the inverse
+    if k_iter > MAX_ITERATIONS:
+        return fail(status, st.ERR_ITERATIONS), {}
+    if init is not None:
+        ok = finite(init[:, 0]) & finite(init[:, 1]) & finite(init[:, 2])
+        status = fail(status, st.ERR_NONFINITE, ~ok)
     nrm, rhs = ls_normal_eq(p, s)
     inv, ok = invert(p, nrm)
     status = fail(status, st.ERR_ILL_CONDITIONED, ~ok)
@@ -102,7 +103,7 @@ def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
     status = fail(status, ranges)
     ok = finite(r) & finite(sp_) & finite(sg)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
-    return status, (out, r, sp_, sg)
+    return status, dict(position=out, radius=r, sigma2_paper=sp_, sigma2=sg)
 
 
 def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
@@ -117,25 +118,5 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     k_iter = check_count(iterations, "iterations")
     pre = prepare(positions, azimuth, elevation, init,
                   directions=directions)
-    n = pre.n
-    with np.errstate(all="ignore"):
-        p, s, status = input_status(pre)
-        pos = nan(p, (n, 3))
-        radius, sig_p, sig = nan(p, n), nan(p, n), nan(p, n)
-        # aoa_solve_cis: iterations, then init, then the inverse
-        if k_iter > MAX_ITERATIONS:
-            status = fail(status, st.ERR_ITERATIONS)
-        if pre.init is not None:
-            ini = pre.init
-            ok = finite(ini[:, 0]) & finite(ini[:, 1]) & finite(ini[:, 2])
-            status = fail(status, st.ERR_NONFINITE, ~ok)
-        if s is not None and n and k_iter <= MAX_ITERATIONS:
-            status, (out, r, sp_, sg) = _cis_solve(p, s, status, k_iter,
-                                                   pre.init)
-            good = status == st.OK
-            pos = masked_rows(p, good, out)
-            radius = masked(p, good, r)
-            sig_p = masked(p, good, sp_)
-            sig = masked(p, good, sg)
-    return finish(CISResult, pre, on_error, status, position=pos,
-                  radius=radius, sigma2_paper=sig_p, sigma2=sig)
+    return run_cases("cis", pre, on_error, lambda p, s, status: _cis_solve(
+        p, s, status, k_iter, pre.init))

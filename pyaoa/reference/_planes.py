@@ -23,8 +23,9 @@ from typing import Optional, Tuple
 import numpy as np
 
 from .. import _status as st
+from .. import _result
 from .._args import Prepared
-from .._result import in_batch
+from .._result import LAYOUTS, in_batch
 from ._precision import (MAX_UAVS, MIN_UAVS, Prec, absval, check_dtypes,
                          finite, normal_ok, prec_of)
 from ._sincos import sincos_line
@@ -286,33 +287,44 @@ def input_status(pre: Prepared) -> Tuple[Prec, Optional[Planes], np.ndarray]:
     return p, s, status
 
 
-def nan(p: Prec, shape):
-    """The C core's NAN in every element."""
-    return np.full(shape, p.NAN, p.t)
+def _masked(p: Prec, good, f, v, n: int, m: int):
+    """Output field ``f`` of a result layout for N cases: the solve's value
+    ``v`` (a tuple of (N,) components for a vector, the upper triangle for
+    a 3x3, (M, N) flags for a per-UAV bool) where the case succeeded, the C
+    core's NAN (0, False) elsewhere and everywhere when ``v`` is None."""
+    if f.kind == "bool":
+        return np.zeros((n, m), bool) if v is None else v.T & good[:, None]
+    if f.kind == "int32":
+        return np.zeros(n, np.int32) if v is None else np.where(good, v, 0)
+    if v is None:
+        return np.full((n,) + tuple(f.shape), p.NAN, p.t)
+    if not f.shape:
+        return np.where(good, v, p.NAN)
+    if f.shape == (3, 3):
+        v = sym_full(v)
+    return np.stack([np.where(good, x, p.NAN) for x in v],
+                    axis=1).reshape((n,) + tuple(f.shape))
 
 
-def masked(p: Prec, good, values):
-    """Per case: the value where the case succeeded, NAN elsewhere."""
-    return np.where(good, values, p.NAN)
-
-
-def masked_rows(p: Prec, good, values):
-    """The (N,) arrays ``values`` as the columns of an (N, k) array, NAN
-    where the case failed."""
-    return np.stack([masked(p, good, x) for x in values], axis=1)
-
-
-def masked_fit(p: Prec, good, world, c6):
-    """An MSD-WLS fit's outputs: position (N, 3) and covariance (N, 3, 3)
-    from its upper triangle ``c6``, NAN where the case failed."""
-    cov = masked_rows(p, good, sym_full(c6))
-    return masked_rows(p, good, world), cov.reshape(-1, 3, 3)
-
-
-def finish(cls: type, pre: Prepared, on_error: str, status, **flat):
-    """The result ``cls`` of the (N, ...) outputs and statuses, in the
-    caller's batch shape; raise the first failure if asked to."""
+def run_cases(name: str, pre: Prepared, on_error: str, solve):
+    """Reference estimator ``name`` (its result layout in
+    ``pyaoa._result.LAYOUTS``) on a prepared batch: the input checks, then
+    ``solve(p, planes, status) -> (status, {field: value})`` if any case is
+    still OK (it runs its own argument checks first: ``fail`` keeps each
+    case's first fault, so the order is C's), every output NAN where its
+    case failed; the result in the caller's batch shape, the first failure
+    raised if asked."""
+    cls_name, _, layout = LAYOUTS[name]
+    with np.errstate(all="ignore"):
+        p, s, status = input_status(pre)
+        out = {}
+        if s is not None and (status == st.OK).any():
+            status, out = solve(p, s, status)
+        good = status == st.OK
+        values = {f.name: _masked(p, good, f, out.get(f.name), pre.n, pre.m)
+                  for f in layout if f.name != "status"}
     status = status.astype(np.int32)
     if on_error == "raise":
         st.raise_on_error(status.reshape(pre.batch_shape))
-    return in_batch(cls, pre.batch_shape, status=status, **flat)
+    return in_batch(getattr(_result, cls_name), pre.batch_shape,
+                    status=status, **values)

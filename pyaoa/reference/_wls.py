@@ -12,9 +12,9 @@ from .. import _status as st
 from .._args import (ArrayLike, check_count, check_on_error, prepare,
                      prepare_noise, prepare_sigma)
 from .._result import WLSResult
-from ._planes import (Planes, fail, finish, first_code, input_status,
-                      invert, ls_start, masked, masked_fit, nan, offsets,
-                      plane_sums, sym_full, symv, to_world, uav_sums)
+from ._planes import (Planes, fail, first_code, invert, ls_start, offsets,
+                      plane_sums, run_cases, sym_full, symv, to_world,
+                      uav_sums)
 from ._precision import MAX_PASSES, Prec, finite, normal_ok
 
 
@@ -201,15 +201,14 @@ def scaled_cov(p: Prec, status, f, iw, also_ok=True):
 
 def _wls_solve(p: Prec, s: Planes, status, n_pass: int, nz: Noise,
                given: bool):
-    """aoa_solve_msd_wls after its argument checks: (status, (position,
-    covariance upper triangle, sigma2))."""
+    """aoa_solve_msd_wls after its argument checks: (status, outputs)."""
     status, u, iw, rho2, rss = _wls_passes(p, s, status, n_pass, nz)
     s2 = rss / (p.t(2 * s.m) - p.THREE)
     f = rho2 if given else s2 * rho2
     status, c6 = scaled_cov(p, status, f, iw, finite(s2))
     out, ok = to_world(s, u)
     status = fail(status, st.ERR_OVERFLOW, ~ok)
-    return status, (out, c6, s2)
+    return status, dict(position=out, covariance=c6, sigma2=s2)
 
 
 def uav_noise(p: Prec, sig, psig):
@@ -262,19 +261,12 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     else:
         pre, sig = prepare_sigma(pre, sigma)
         given = sig is not None
-    n = pre.n
-    with np.errstate(all="ignore"):
-        p, s, status = input_status(pre)
-        pos, cov, s2o = nan(p, (n, 3)), nan(p, (n, 3, 3)), nan(p, n)
+
+    def solve(p: Prec, s: Planes, status):
         if n_pass > MAX_PASSES:
-            status = fail(status, st.ERR_ITERATIONS)
+            return fail(status, st.ERR_ITERATIONS), {}
         nz, ok = _noise_of(p, sig, uav)
         status = fail(status, st.ERR_SIGMA, ~np.asarray(ok))
-        if s is not None and n and n_pass <= MAX_PASSES:
-            status, (out, c6, s2) = _wls_solve(p, s, status, n_pass, nz,
-                                               given)
-            good = status == st.OK
-            pos, cov = masked_fit(p, good, out, c6)
-            s2o = masked(p, good, s2)
-    return finish(WLSResult, pre, on_error, status, position=pos,
-                  covariance=cov, sigma2=s2o)
+        return _wls_solve(p, s, status, n_pass, nz, given)
+
+    return run_cases("msd_wls", pre, on_error, solve)
