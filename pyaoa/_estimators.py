@@ -76,16 +76,6 @@ class Estimator:
 
 _POSITION = Field("position", (3,), "estimated source position; NaN where status != 0")
 _COVARIANCE = Field("covariance", (3, 3), "covariance of position (length unit squared), symmetric")
-_PASSES = Count("passes", 1, "AOA_MAX_PASSES")
-
-
-def _wls_fit(name: str, title: str, result_class: str,
-             more_fields: Tuple[Field, ...], extra: Extra) -> Estimator:
-    """An estimator whose answer is an MSD-WLS fit: position and covariance
-    first, then its own fields; P reweighting passes."""
-    return Estimator(name=name, title=title, result_class=result_class,
-                     fields=(_POSITION, _COVARIANCE) + more_fields,
-                     count=_PASSES, extra=extra)
 
 
 ESTIMATORS: Dict[str, Estimator] = {
@@ -106,16 +96,20 @@ ESTIMATORS: Dict[str, Estimator] = {
             count=Count("iterations", 3, "AOA_MAX_ITERATIONS"),
             extra=Extra("init", 3),
         ),
-        _wls_fit(
-            "msd_wls", "MSD-WLS", "WLSResult",
-            (Field("sigma2", (), "estimated angle-noise variance (the square of the standard deviation), rad^2, when no sigma is given; else the normalised residual variance (about 1 when the given sigmas are right)"),),
-            Extra("sigma", 2),
+        Estimator(
+            name="msd_wls", title="MSD-WLS", result_class="WLSResult",
+            fields=(
+                _POSITION, _COVARIANCE,
+                Field("sigma2", (), "estimated angle-noise variance (the square of the standard deviation), rad^2, when no sigma is given; else the normalised residual variance (about 1 when the given sigmas are right)"),
+            ),
+            count=Count("passes", 1, "AOA_MAX_PASSES"),
+            extra=Extra("sigma", 2),
         ),
     )
 }
 
 
-def _direction_twin(e: Estimator) -> Estimator:
+def direction_twin(e: Estimator) -> Estimator:
     """The direction-vector entry point of an angle estimator: the same
     outputs, count and extra input (C aoa_<name>_dir_<p>)."""
     return replace(e, name=e.name + "_dir", title=e.title + " (directions)",
@@ -125,43 +119,16 @@ def _direction_twin(e: Estimator) -> Estimator:
 #: the estimators as Python exposes them (bearings as angles; each takes
 #: directions= too)
 ANGLE_ESTIMATORS: Dict[str, Estimator] = dict(ESTIMATORS)
-ESTIMATORS.update((e.name + "_dir", _direction_twin(e))
+ESTIMATORS.update((e.name + "_dir", direction_twin(e))
                   for e in ANGLE_ESTIMATORS.values())
 
 
-#: Inputs the golden vectors carry beyond ESTIMATORS: the per-UAV form of
-#: MSD-WLS and FDE, from angles and from directions.  Not entries of
-#: ESTIMATORS (their per-UAV inputs and FDE's ``excluded`` have no fixed
-#: width); ``tests/golden/golden_forms.py`` says how a golden case derives
-#: the per-UAV sigmas from its extra line.  FDE's exclusions are stored as
-#: the indices of the excluded UAVs, ascending, padded with -1.
-FDE_MAX_EXCLUSIONS = 8  # AOA_FDE_MAX_EXCLUSIONS
-
-GOLDEN_FORMS: Dict[str, Estimator] = {
-    e.name: e
-    for e in (
-        Estimator(
-            name="msd_wls_uav", title="MSD-WLS, per-UAV sigmas",
-            result_class="WLSResult",
-            fields=ESTIMATORS["msd_wls"].fields,
-            count=_PASSES,
-            extra=Extra("noise", 3),   # sigma_az, sigma_el, position sigma
-        ),
-        _wls_fit(
-            "fde", "FDE", "FDEResult",
-            (
-                Field("statistic", (), "sum of squared weighted residuals of the kept UAVs' planes"),
-                Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``"),
-                Field("n_excluded", (), "number of excluded UAVs", "int32"),
-                Field("excluded_index", (FDE_MAX_EXCLUSIONS,), "indices of the excluded UAVs, ascending, then -1"),
-            ),
-            # sigma_az, sigma_el, position sigma, pfa, max_exclusions
-            Extra("fde", 5),
-        ),
-    )
-}
-#: and their direction-vector forms (aoa_msd_wls_uav_dir_*, aoa_fde_dir_*;
-#: Python: msd_wls / fde with directions=), after them: the files before
-#: keep their seeds
-GOLDEN_FORMS.update((e.name + "_dir", _direction_twin(e))
-                    for e in list(GOLDEN_FORMS.values()))
+#: FDE's outputs besides ``status`` and its per-UAV ``excluded`` (which
+#: have no fixed width: FDE is not an entry of ESTIMATORS; the result class
+#: and the golden format add their own): an MSD-WLS fit and its test
+FDE_FIELDS: Tuple[Field, ...] = (
+    _POSITION, _COVARIANCE,
+    Field("statistic", (), "sum of squared weighted residuals of the kept UAVs' planes"),
+    Field("threshold", (), "chi-square threshold for 2 M' - 3 degrees of freedom at ``pfa``"),
+    Field("n_excluded", (), "number of excluded UAVs", "int32"),
+)

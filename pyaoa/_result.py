@@ -21,7 +21,7 @@ from typing import Any, ClassVar, Dict, Iterator, List, Tuple
 
 import numpy as np
 
-from ._estimators import ESTIMATORS, GOLDEN_FORMS, Field
+from ._estimators import ESTIMATORS, FDE_FIELDS, Field
 
 __all__ = ["MSDResult", "CISResult", "WLSResult", "FDEResult"]
 
@@ -59,7 +59,7 @@ class _Result:
 
 _STATUS = Field("status", (), "per-case status code (0 = success; "
                 ":class:`pyaoa.Status`, :func:`pyaoa.status_name`)", "int32")
-_FDE = GOLDEN_FORMS["fde"].fields  # position, covariance, statistic, ...
+_FDE = FDE_FIELDS  # position, covariance, statistic, threshold, n_excluded
 
 #: function name -> (result class, title, fields in unpacking order): the
 #: table's estimators, and FDE (its per-UAV ``excluded`` is bools here,

@@ -49,10 +49,44 @@ def _load_estimators():
 
 
 _TABLE = _load_estimators()
+#: most exclusions of FDE (AOA_FDE_MAX_EXCLUSIONS): the width of its
+#: golden ``excluded_index`` line
+FDE_MAX_EXCLUSIONS = 8
+
+
+def _forms():
+    """The golden forms beyond the table: MSD-WLS with per-UAV sigmas and
+    FDE (not entries of it: their per-UAV inputs and FDE's ``excluded``
+    have no fixed width; golden_forms.py says how a case derives the
+    per-UAV sigmas from its extra line), then their direction-vector forms
+    (after them: the files before keep their seeds).  A case stores FDE's
+    exclusions as the indices of the excluded UAVs, ascending, padded
+    with -1."""
+    t = _TABLE
+    wls = t.ESTIMATORS["msd_wls"]
+    forms = {e.name: e for e in (
+        t.Estimator(name="msd_wls_uav", title="MSD-WLS, per-UAV sigmas",
+                    result_class="WLSResult", fields=wls.fields,
+                    count=wls.count,
+                    # sigma_az, sigma_el, position sigma
+                    extra=t.Extra("noise", 3)),
+        t.Estimator(name="fde", title="FDE", result_class="FDEResult",
+                    fields=t.FDE_FIELDS + (t.Field(
+                        "excluded_index", (FDE_MAX_EXCLUSIONS,),
+                        "indices of the excluded UAVs, ascending, then -1"),),
+                    count=wls.count,
+                    # sigma_az, sigma_el, position sigma, pfa, max_exclusions
+                    extra=t.Extra("fde", 5)))}
+    forms.update((n + "_dir", t.direction_twin(e))
+                 for n, e in list(forms.items()))
+    return forms
+
+
+_FORMS = _forms()
 #: the golden files' estimators: the table's, then the extra forms
-ESTIMATORS = {**_TABLE.ESTIMATORS, **_TABLE.GOLDEN_FORMS}
+ESTIMATORS = {**_TABLE.ESTIMATORS, **_FORMS}
 #: the forms whose per-UAV inputs come from the extra line
-FORMS = tuple(_TABLE.GOLDEN_FORMS)
+FORMS = tuple(_FORMS)
 
 
 class FormatError(ValueError):

@@ -1,5 +1,5 @@
-"""The golden forms beyond the estimator table (``GOLDEN_FORMS`` of
-pyaoa/_estimators.py): MSD-WLS with per-UAV sigmas and FDE, from angles
+"""The golden forms beyond the estimator table (``FORMS`` of
+golden_format.py): MSD-WLS with per-UAV sigmas and FDE, from angles
 and from direction vectors (the ``_dir`` forms), called through pyaoa or
 pyaoa.reference from a golden case's inputs.
 
