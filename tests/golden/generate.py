@@ -433,26 +433,6 @@ def _golden_values(f, value, prec):
     return _bits(value, prec)
 
 
-def _run_reference(est, pos, bearings, count, extra):
-    """The reference estimator of the table entry, one case batched;
-    bearings: (az, el), or (dirs,) for an estimator with directions."""
-    if est.name in gf.FORMS:
-        return golden_forms.call(reference, est.name, pos, bearings, count,
-                                 extra)
-    kw = {"on_error": "nan"}
-    args = [pos[None]]
-    if est.input == "directions":  # the base estimator with directions=
-        kw["directions"] = bearings[0][None]
-        est = gf.ESTIMATORS[est.base]
-    else:
-        args += [b[None] for b in bearings]
-    if est.count is not None:
-        kw[est.count.name] = count
-    if est.extra is not None:
-        kw[est.extra.name] = None if extra is None else extra[None]
-    return getattr(reference, est.name)(*args, **kw)
-
-
 def _case(case_id, estimator, prec, spec):
     """The golden case of one spec at one precision, computed by the reference."""
     est = gf.ESTIMATORS[estimator]
@@ -470,7 +450,8 @@ def _case(case_id, estimator, prec, spec):
         with np.errstate(all="ignore"):
             spec.dir_tweak(dv, t)
     bearings = (dv,) if dirs else (az, el)
-    res = _run_reference(est, pos, bearings, spec.iterations, extra)
+    res = golden_forms.call(reference, est, pos, bearings, spec.iterations,
+                             extra)
     status = int(res.status[0])
     if spec.expect is not None and status != spec.expect:
         raise AssertionError(f"{case_id} ({spec.desc}): status {status}, "

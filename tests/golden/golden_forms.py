@@ -1,7 +1,9 @@
-"""The golden forms beyond the estimator table (``FORMS`` of
-golden_format.py): MSD-WLS with per-UAV sigmas and FDE, from angles
-and from direction vectors (the ``_dir`` forms), called through pyaoa or
-pyaoa.reference from a golden case's inputs.
+"""How a golden case is called: :func:`call` runs one case of any golden
+estimator through pyaoa or pyaoa.reference (the generator computes the
+files with it, tests/python/test_golden.py checks them with it), and the
+forms beyond the estimator table (``FORMS`` of golden_format.py: MSD-WLS
+with per-UAV sigmas and FDE, from angles and from direction vectors)
+take their per-UAV inputs from the case's extra line.
 
 A case's per-UAV sigmas come from its extra line by one fixed pattern of
 powers of two (exact in both precisions, so C derives the same bits):
@@ -17,6 +19,8 @@ from __future__ import annotations
 from types import SimpleNamespace
 
 import numpy as np
+
+import golden_format as gf
 
 W = (1.0, 2.0, 0.5, 4.0)
 
@@ -40,10 +44,31 @@ def excluded_index(excluded, width: int, dtype):
     return out
 
 
-def call(module, name: str, pos, bearings, count: int, extra, width: int = 8):
-    """One case (pos (M, 3); bearings (az, el) of (M,) each, or (dirs,) of
-    (M, 3) for a ``_dir`` form) of form ``name`` through ``module``; a
-    result with the form's fields, batch of one."""
+def call(module, est, pos, bearings, count: int, extra):
+    """One case of golden estimator ``est`` (an entry of
+    ``golden_format.ESTIMATORS``: pos (M, 3); bearings (az, el) of (M,)
+    each, or (dirs,) of (M, 3) for a direction form; ``extra`` its
+    optional line or None) through ``module`` (pyaoa or pyaoa.reference);
+    a result with its fields, batch of one.  The generator and the test
+    both call through here."""
+    if est.name in gf.FORMS:
+        return _call_form(module, est.name, pos, bearings, count, extra)
+    kw = {"on_error": "nan"}
+    args = [pos[None]]
+    if est.input == "directions":  # the base estimator with directions=
+        kw["directions"] = bearings[0][None]
+        est = gf.ESTIMATORS[est.base]
+    else:
+        args += [b[None] for b in bearings]
+    if est.count is not None:
+        kw[est.count.name] = count
+    if est.extra is not None:
+        kw[est.extra.name] = None if extra is None else extra[None]
+    return getattr(module, est.name)(*args, **kw)
+
+
+def _call_form(module, name: str, pos, bearings, count: int, extra):
+    """:func:`call` for a form beyond the table (per-UAV MSD-WLS, FDE)."""
     args = (pos[None],) + (() if len(bearings) == 1
                            else tuple(b[None] for b in bearings))
     kw = {"on_error": "nan"}
@@ -68,4 +93,5 @@ def call(module, name: str, pos, bearings, count: int, extra, width: int = 8):
         position=r.position, covariance=r.covariance, status=r.status,
         statistic=r.statistic, threshold=r.threshold,
         n_excluded=r.n_excluded.astype(t),
-        excluded_index=excluded_index(r.excluded[0], width, t)[None])
+        excluded_index=excluded_index(r.excluded[0], gf.FDE_MAX_EXCLUSIONS,
+                                      t)[None])

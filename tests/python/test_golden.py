@@ -41,29 +41,13 @@ def run(module, case: gf.Case):
     est = gf.ESTIMATORS[case.estimator]
     u = _values(case.uav, case.precision).reshape(case.m,
                                                   gf.uav_width(est.name))
-    if est.name in gf.FORMS:
-        extra = None if case.extra is None else _values(case.extra, case.precision)
-        bearings = ((u[:, 3:],) if est.input == "directions"
-                    else (u[:, 3], u[:, 4]))
-        return golden_forms.call(module, est.name,
-                                 np.ascontiguousarray(u[:, :3]),
-                                 tuple(np.ascontiguousarray(b)
-                                       for b in bearings),
-                                 case.count, extra)
-    kw = {"on_error": "nan"}
-    if est.input == "directions":  # the base estimator with directions=
-        args = [np.ascontiguousarray(u[:, :3])[None]]
-        kw["directions"] = np.ascontiguousarray(u[:, 3:])[None]
-        est = gf.ESTIMATORS[est.base]
-    else:
-        args = [np.ascontiguousarray(a)[None]
-                for a in (u[:, :3], u[:, 3], u[:, 4])]
-    if est.count is not None:
-        kw[est.count.name] = case.count
-    if est.extra is not None:
-        kw[est.extra.name] = (None if case.extra is None
-                              else _values(case.extra, case.precision)[None])
-    return getattr(module, est.name)(*args, **kw)
+    bearings = ((u[:, 3:],) if est.input == "directions"
+                else (u[:, 3], u[:, 4]))
+    extra = (None if case.extra is None
+             else _values(case.extra, case.precision))
+    return golden_forms.call(module, est, np.ascontiguousarray(u[:, :3]),
+                             tuple(np.ascontiguousarray(b) for b in bearings),
+                             case.count, extra)
 
 
 def _field_bits(f, got, prec, out):
