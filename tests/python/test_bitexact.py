@@ -244,6 +244,23 @@ def test_max_uavs_agrees():
         f"pyaoa.reference assumes {reference.MAX_UAVS}")
 
 
+def test_limits_agree():
+    """The reference's and the golden format's copies of the core's other
+    limits (they cannot import the extension)."""
+    import sys
+    from pathlib import Path
+
+    from pyaoa.reference import _fde
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "golden"))
+    import golden_format as gf
+
+    for name in ("MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES"):
+        assert getattr(core, name) == getattr(reference, name), name
+    assert core.FDE_MAX_EXCLUSIONS == _fde.FDE_MAX_EXCLUSIONS
+    assert core.FDE_MAX_EXCLUSIONS == gf.FDE_MAX_EXCLUSIONS
+
+
 @pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
 def test_bitexact_random(dtype):
     counts = {"msd_ls": 0, "cis": 0}
