@@ -3,7 +3,10 @@
 #
 #   bash tests/hardening.sh
 #
-#  1. static analysis   tests/static/run_static.sh   (cppcheck, clang-tidy)
+#  1. static analysis   tests/static/run_static.sh   (cppcheck, clang-tidy,
+#                                                     clang --analyze, and
+#                                                     their planted-defect
+#                                                     self-test)
 #  2. sanitizers        tests/sanitize.sh            (ASan+UBSan meson test,
 #                                                     valgrind memcheck)
 #  3. fuzzing           tests/fuzz/run_fuzz.sh       (libFuzzer, bounded: ~3
