@@ -33,6 +33,9 @@ TIDY=${CLANG_TIDY:-clang-tidy}
 CLANG=${CLANG:-clang}
 UNITS="csrc/aoa_f32.c csrc/aoa_f64.c csrc/sincos.c csrc/status.c"
 DEFS="-std=c99 -Iinclude -DAOA_MAX_UAVS=256"
+# both code paths of the core: the in-order one (Cortex-M) and the
+# out-of-order hosts' one (csrc/aoa_internal.h)
+VARIANTS="-DAOA_TUNE_OOO=0 -DAOA_TUNE_OOO=1"
 fail=0
 ran=0
 
@@ -53,34 +56,43 @@ have() { command -v "$1" >/dev/null 2>&1; }
 check_cppcheck() {
   # FLT_EVAL_METHOD: what <float.h> says on every supported target (see
   # above); AOA_MAX_UAVS as the build's default.
-  cppcheck --enable=warning,style,performance,portability --std=c99 \
-    --error-exitcode=1 --inline-suppr -Iinclude --quiet \
-    -DFLT_EVAL_METHOD=0 -DAOA_MAX_UAVS=256 \
-    --suppressions-list=tests/static/cppcheck.supp \
-    $(for t in csrc/*.template.c; do printf -- '-i %s ' "$t"; done) \
-    csrc/
+  local v rc=0
+  for v in $VARIANTS; do
+    # shellcheck disable=SC2046
+    cppcheck --enable=warning,style,performance,portability --std=c99 \
+      --error-exitcode=1 --inline-suppr -Iinclude --quiet \
+      -DFLT_EVAL_METHOD=0 -DAOA_MAX_UAVS=256 "$v" \
+      --suppressions-list=tests/static/cppcheck.supp \
+      $(for t in csrc/*.template.c; do printf -- '-i %s ' "$t"; done) \
+      csrc/ || rc=1
+  done
+  return "$rc"
 }
 
 check_tidy() {
-  local f rc=0
-  for f in $UNITS; do
-    # (clang-tidy's "N warnings generated." counts the disabled checks too:
-    # dropped; every real finding is an error line.)
-    # shellcheck disable=SC2086
-    "$TIDY" --quiet "$f" -- $DEFS \
-      2> >(grep -v '^[0-9]* warnings\? generated\.$' >&2) || rc=1
+  local f v rc=0
+  for v in $VARIANTS; do
+    for f in $UNITS; do
+      # (clang-tidy's "N warnings generated." counts the disabled checks
+      # too: dropped; every real finding is an error line.)
+      # shellcheck disable=SC2086
+      "$TIDY" --quiet "$f" -- $DEFS "$v" \
+        2> >(grep -v '^[0-9]* warnings\? generated\.$' >&2) || rc=1
+    done
   done
   return "$rc"
 }
 
 check_analyzer() {
-  local f rc=0
-  for f in $UNITS; do
-    # -analyzer-opt-analyze-headers: functions of included files (the
-    # templates) are entry points too
-    # shellcheck disable=SC2086
-    "$CLANG" --analyze -Xclang -analyzer-opt-analyze-headers \
-      -Xclang -analyzer-werror $DEFS "$f" -o /dev/null || rc=1
+  local f v rc=0
+  for v in $VARIANTS; do
+    for f in $UNITS; do
+      # -analyzer-opt-analyze-headers: functions of included files (the
+      # templates) are entry points too
+      # shellcheck disable=SC2086
+      "$CLANG" --analyze -Xclang -analyzer-opt-analyze-headers \
+        -Xclang -analyzer-werror $DEFS "$v" "$f" -o /dev/null || rc=1
+    done
   done
   return "$rc"
 }
