@@ -69,33 +69,36 @@ check_cppcheck() {
   return "$rc"
 }
 
-check_tidy() {
+# "$@" FILE VARIANT for each translation unit and variant; non-zero if
+# any run failed
+each_unit() {
   local f v rc=0
   for v in $VARIANTS; do
     for f in $UNITS; do
-      # (clang-tidy's "N warnings generated." counts the disabled checks
-      # too: dropped; every real finding is an error line.)
-      # shellcheck disable=SC2086
-      "$TIDY" --quiet "$f" -- $DEFS "$v" \
-        2> >(grep -v '^[0-9]* warnings\? generated\.$' >&2) || rc=1
+      "$@" "$f" "$v" || rc=1
     done
   done
   return "$rc"
 }
 
-check_analyzer() {
-  local f v rc=0
-  for v in $VARIANTS; do
-    for f in $UNITS; do
-      # -analyzer-opt-analyze-headers: functions of included files (the
-      # templates) are entry points too
-      # shellcheck disable=SC2086
-      "$CLANG" --analyze -Xclang -analyzer-opt-analyze-headers \
-        -Xclang -analyzer-werror $DEFS "$v" "$f" -o /dev/null || rc=1
-    done
-  done
-  return "$rc"
+tidy_one() {
+  # (clang-tidy's "N warnings generated." counts the disabled checks too:
+  # dropped; every real finding is an error line.)
+  # shellcheck disable=SC2086
+  "$TIDY" --quiet "$1" -- $DEFS "$2" \
+    2> >(grep -v '^[0-9]* warnings\? generated\.$' >&2)
 }
+
+analyze_one() {
+  # -analyzer-opt-analyze-headers: functions of included files (the
+  # templates) are entry points too
+  # shellcheck disable=SC2086
+  "$CLANG" --analyze -Xclang -analyzer-opt-analyze-headers \
+    -Xclang -analyzer-werror $DEFS "$2" "$1" -o /dev/null
+}
+
+check_tidy() { each_unit tidy_one; }
+check_analyzer() { each_unit analyze_one; }
 
 # name, program, check function
 TOOLS=("cppcheck cppcheck check_cppcheck"
