@@ -51,15 +51,15 @@ def call(module, est, pos, bearings, count: int, extra):
     optional line or None) through ``module`` (pyaoa or pyaoa.reference);
     a result with its fields, batch of one.  The generator and the test
     both call through here."""
-    if est.name in gf.FORMS:
-        return _call_form(module, est.name, pos, bearings, count, extra)
-    kw = {"on_error": "nan"}
-    args = [pos[None]]
+    args, kw = [pos[None]], {"on_error": "nan"}
     if est.input == "directions":  # the base estimator with directions=
         kw["directions"] = bearings[0][None]
-        est = gf.ESTIMATORS[est.base]
     else:
         args += [b[None] for b in bearings]
+    if est.name in gf.FORMS:
+        return _call_form(module, est.name, pos, args, kw, count, extra)
+    if est.base is not None:
+        est = gf.ESTIMATORS[est.base]
     if est.count is not None:
         kw[est.count.name] = count
     if est.extra is not None:
@@ -67,13 +67,9 @@ def call(module, est, pos, bearings, count: int, extra):
     return getattr(module, est.name)(*args, **kw)
 
 
-def _call_form(module, name: str, pos, bearings, count: int, extra):
-    """:func:`call` for a form beyond the table (per-UAV MSD-WLS, FDE)."""
-    args = (pos[None],) + (() if len(bearings) == 1
-                           else tuple(b[None] for b in bearings))
-    kw = {"on_error": "nan"}
-    if len(bearings) == 1:
-        kw["directions"] = bearings[0][None]
+def _call_form(module, name: str, pos, args, kw, count: int, extra):
+    """:func:`call` for a form beyond the table (per-UAV MSD-WLS, FDE),
+    with the batched bearing arguments ``args``, ``kw`` that call built."""
     m = pos.shape[0]
     if name.startswith("msd_wls_uav"):
         if extra is None:
