@@ -6,7 +6,8 @@
  * aoa3d locates one radio emitter from the azimuth/elevation bearings that
  * M UAVs at known positions measure.  It implements the geometric-centre
  * estimators of Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
- * AOA-Cross Geometric Center Localization Methods via Multi-UAV network":
+ * AOA-Cross Geometric Center Localization Methods via Multi-UAV Network",
+ * Drones 2023, 7(5), 318, doi:10.3390/drones7050318:
  *
  *  - **MSD-LS**: the point with the least sum of squared distances to the 2M
  *    bearing planes (a 3x3 linear least-squares problem, closed form);

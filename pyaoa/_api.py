@@ -48,9 +48,10 @@ _DOCS["common"] = """
 _DOCS["references"] = """
     References
     ----------
-    .. [1] Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional
-       AOA-Cross Geometric Center Localization Methods via Multi-UAV
-       network"."""
+    .. [1] B. Shi, Y. Li, G. Wu, S. Yan and F. Shu, "Low-Complexity
+       Three-Dimensional AOA-Cross Geometric Center Localization Methods
+       via Multi-UAV Network", *Drones* 7(5), 318, 2023,
+       doi:10.3390/drones7050318."""
 
 _DOCS["raises"] = """Raises
     ------

@@ -2,7 +2,8 @@
 
 Reruns the simulations of Shi, Li, Wu, Yan and Shu, "Low-Complexity
 Three-Dimensional AOA-Cross Geometric Center Localization Methods via
-Multi-UAV network" (Section V: Figs. 3-5, the noise-level estimate), adds
+Multi-UAV Network", Drones 2023, 7(5), 318, doi:10.3390/drones7050318
+(Section V: Figs. 3-5, the noise-level estimate), adds
 the evidence for MSD-WLS, decides the paper's claims C1-C7 from the
 measurements, and writes ``docs/REPRODUCTION.md``.  It uses only the public
 API of ``pyaoa`` (``msd_ls``, ``cis``, ``msd_wls``, the status codes).

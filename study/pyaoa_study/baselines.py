@@ -91,8 +91,9 @@ def conventional_ls(positions, azimuth, elevation):
 
     References
     ----------
-    Shi et al., "Low-Complexity Three-Dimensional AOA-Cross Geometric Center
-    Localization Methods via Multi-UAV network", eqs. `plane1`, `plane2`.
+    Shi, Li, Wu, Yan and Shu, "Low-Complexity Three-Dimensional AOA-Cross
+    Geometric Center Localization Methods via Multi-UAV Network", Drones
+    2023, 7(5), 318, doi:10.3390/drones7050318, eqs. `plane1`, `plane2`.
     """
     pos, az, el, batch = as_batch(positions, azimuth, elevation)
     tt, tp = np.tan(az), np.tan(el)

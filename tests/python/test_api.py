@@ -80,6 +80,31 @@ def test_versions_agree():
     assert {k: v for k, v in found.items() if v != version} == {}, version
 
 
+def test_paper_cited_in_full():
+    """Every tracked file that names the paper cites it whole: journal,
+    volume, article number and DOI, not authors and title alone (and
+    CITATION.cff gives it as the preferred citation)."""
+    import subprocess
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[2]
+    try:
+        files = subprocess.run(["git", "ls-files"], cwd=repo, check=True,
+                               capture_output=True, text=True).stdout.split()
+    except (OSError, subprocess.CalledProcessError):
+        pytest.skip("not a git checkout")
+    title = "Geometric Center"
+    naming = [f for f in files if (repo / f).is_file()
+              and title in (repo / f).read_text(encoding="utf-8", errors="replace")]
+    assert "README.md" in naming and "include/aoa3d.h" in naming, naming
+    doi = "10.3390/drones7050318"
+    bad = [f for f in naming
+           if doi not in (repo / f).read_text(encoding="utf-8", errors="replace")]
+    assert bad == [], f"name the paper without its DOI: {bad}"
+    cff = (repo / "CITATION.cff").read_text(encoding="utf-8")
+    assert "preferred-citation:" in cff and "journal: Drones" in cff
+
+
 def test_package_exports():
     assert pyaoa.MAX_UAVS == _core.MAX_UAVS >= 2
     assert pyaoa.MAX_ITERATIONS == 1000
