@@ -1,7 +1,8 @@
 """Command line of pyaoa: ``python -m pyaoa COMMAND ...``.
 
-``locate FILE`` (one fix from a CSV of bearings) is the library's one
-command (:mod:`pyaoa.cli_locate`).  ``reproduce`` and ``bench`` are the
+``locate FILE`` (one fix from a CSV of bearings, :mod:`pyaoa.cli_locate`)
+and ``selftest`` (the C core's boot-time known-answer test,
+:func:`pyaoa.selftest`) are the library's commands.  ``reproduce`` and ``bench`` are the
 paper study (``pyaoa_study``, ``study/`` of a source checkout) and the
 benchmark harness (``pyaoa_bench``, ``bench/``), outside the wheel: the
 rest of the command line goes to their ``cli.main(argv)``, found by
@@ -178,6 +179,28 @@ def load_external(command: str) -> Callable[[List[str]], int]:
     return mod.main
 
 
+_SELFTEST_HELP = (
+    "run the C core's boot-time self-test: embedded golden cases through "
+    "every estimator, every status and output bit compared with the known "
+    "answers; exit 0 when this build computes the golden bits, 1 (and the "
+    "first mismatching case) when it does not")
+
+
+def _run_selftest(args: argparse.Namespace) -> int:
+    """``selftest``: :func:`pyaoa.selftest` per precision, one line each;
+    a mismatch is an :class:`~pyaoa.AOAError` (exit 1, one error line)."""
+    import numpy as np
+
+    from ._api import SELFTEST_CASES, selftest
+
+    names = ("float32", "float64") if args.dtype == "both" else (args.dtype,)
+    for name in names:
+        selftest(np.dtype(name))
+        write_out(f"selftest {name}: OK ({len(SELFTEST_CASES)} cases, "
+                  "bit-exact)\n")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser with every subcommand (external ones listed for
     --help; their own parsers are theirs)."""
@@ -199,6 +222,12 @@ def build_parser() -> argparse.ArgumentParser:
                        description=cli_locate.HELP)
     cli_locate.setup(p)
     p.set_defaults(_run=cli_locate.run)
+    p = sub.add_parser("selftest", help=_SELFTEST_HELP,
+                       description=_SELFTEST_HELP)
+    p.add_argument("--dtype", choices=("float32", "float64", "both"),
+                   default="both",
+                   help="the precision to test (default: both, float32 first)")
+    p.set_defaults(_run=_run_selftest)
     for name, ext in _EXTERNAL.items():  # dispatched before argparse
         sub.add_parser(name, help=ext.help, add_help=False)
     return parser

@@ -102,6 +102,7 @@ PLAN: Dict[str, Plan] = {
         f"python -m pyaoa locate --method msd_ls,fde --sigma 0.0035 --pfa 0.01 {_FILE}",
         "FILE stands for the user's file"),
     "python -m pyaoa locate --degrees --sigma 0.2 DEGREES.csv": RUN,
+    "python -m pyaoa selftest": RUN,
     "cat FILE | python -m pyaoa locate -": Variant(
         f"cat {_FILE} | python -m pyaoa locate -",
         "FILE stands for the user's file"),

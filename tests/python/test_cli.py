@@ -896,6 +896,7 @@ def _command_parsers():
     sub = next(a for a in cli.build_parser()._actions
                if isinstance(a, __import__("argparse")._SubParsersAction))
     return {"locate": sub.choices["locate"],
+            "selftest": sub.choices["selftest"],
             "reproduce": pyaoa_study.cli.build_parser(),
             "bench": pyaoa_bench.cli.build_parser()}, set(sub.choices)
 
@@ -979,3 +980,44 @@ def test_bench_core_bench_probe_accepts_a_bench_core(tmp_path):
     assert exe is not None, how
     assert core_bench_problem(str(exe), tmp_path) is None
     assert core_bench_problem(str(tmp_path / "nothing"), tmp_path) == "not an executable file"
+
+
+# ---------------------------------------------------------------- selftest
+
+def test_selftest_command(tmp_path):
+    r = run_module(["selftest"], tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""
+    n = len(pyaoa._api.SELFTEST_CASES)
+    assert r.stdout.splitlines() == [
+        f"selftest float32: OK ({n} cases, bit-exact)",
+        f"selftest float64: OK ({n} cases, bit-exact)"]
+
+
+def test_selftest_command_one_precision(capsys):
+    code, out, err = run_main(["selftest", "--dtype", "float64"], capsys)
+    assert (code, err) == (0, "")
+    assert out.startswith("selftest float64: OK") and "float32" not in out
+
+
+def test_selftest_command_reports_a_mismatch(monkeypatch, capsys):
+    """A core that does not compute the golden bits: exit 1, one line naming
+    the precision and the first mismatching case; float64 is not reached
+    after a float32 failure."""
+    calls = []
+
+    class FailingCore:
+        def selftest_core(self, f64):
+            calls.append(f64)
+            return pyaoa.Status.ERR_SELFTEST, 2
+
+    monkeypatch.setattr(pyaoa._api, "_core", FailingCore())
+    code, out, err = run_main(["selftest"], capsys)
+    assert_one_line_error(code, err, 1, "AOA_ERR_SELFTEST")
+    assert "float32 self-test, case 2 (cis)" in err
+    assert out == "" and calls == [False]
+
+
+def test_selftest_command_bad_dtype(capsys):
+    code, out, err = run_main(["selftest", "--dtype", "float16"], capsys)
+    assert_one_line_error(code, err, 2, "--dtype")
