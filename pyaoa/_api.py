@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Dict, Optional
+from typing import Optional
 
 import numpy as np
 from numpy.typing import DTypeLike
@@ -11,112 +11,10 @@ from . import _core
 from ._args import (ArrayLike, check_count, check_on_error, check_workers,
                     prepare, prepare_fde, prepare_noise, prepare_sigma)
 from ._status import AOAError, raise_on_error
-from ._result import (CISResult, FDEResult, MSDResult, WLSResult, in_batch,
-                      returns_doc)
+from ._docs import _DOCS, docfiller as _docfiller
+from ._result import CISResult, FDEResult, MSDResult, WLSResult, in_batch
 
 __all__ = ["msd_ls", "cis", "msd_wls", "fde"]
-
-# Each description the estimators share, written once: numpydoc text that
-# @_docfiller formats into their docstrings (the pattern of SciPy's
-# ndimage docfiller); each one's Returns comes from the result layout.
-_DOCS: Dict[str, str] = {}
-_DOCS["common"] = """
-    positions : array_like, shape (..., M, 3)
-        UAV positions {x, y, z}, any length unit, z up.
-    azimuth : array_like, shape (..., M)
-        Azimuth of each bearing, radians, measured in the horizontal plane
-        from +x toward +y; ``|azimuth| <= 2 pi``.  The bearing may point from
-        the source to the UAV or from the UAV to the source (``az + pi``,
-        ``-el``): both define the same planes.
-    elevation : array_like, shape (..., M)
-        Elevation of each bearing, radians, positive up; ``|el| <= 2 pi``
-        (past the pole is the same bearing as ``(az + pi, pi - el)``).
-    directions : array_like, shape (..., M, 3), keyword-only
-        Instead of azimuth and elevation: each bearing as a direction vector
-        ``{x, y, z}`` of any non-zero length (normalised inside, either
-        sense), e.g. from an interferometer; no trigonometry is done.  Give
-        exactly one of the two forms (else ``TypeError``).  A zero vector,
-        or one whose squared length under- or overflows, gives
-        ``AOA_ERR_DIRECTION``.
-
-    The leading ``...`` dimensions form a batch; they broadcast against each
-    other NumPy-style (e.g. one set of positions shared by many sets of
-    angles).  The float32 core runs when every input is float32 (float16 is
-    promoted to float32), the float64 core otherwise (integers become
-    float64); complex or other dtypes raise ``TypeError``."""
-
-_DOCS["references"] = """
-    References
-    ----------
-    .. [1] B. Shi, Y. Li, G. Wu, S. Yan and F. Shu, "Low-Complexity
-       Three-Dimensional AOA-Cross Geometric Center Localization Methods
-       via Multi-UAV Network", *Drones* 7(5), 318, 2023,
-       doi:10.3390/drones7050318."""
-
-_DOCS["raises"] = """Raises
-    ------
-    AOAError
-        With ``on_error="raise"``, if any case fails (a status other than
-        ``AOA_OK``; :class:`pyaoa.Status` lists them).  The message names
-        the status and the batch index of the first failure.  ``AOAError``
-        is a ``ValueError``.
-    ValueError, TypeError
-        Malformed shapes, unsupported dtypes, a negative or non-integer
-        count."""
-
-# the Examples' scene: three UAVs, an emitter at the origin, its exact
-# bearings (from the source to each UAV)
-_DOCS["scene"] = """
-    >>> import numpy as np, pyaoa
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])  # (M, 3), m
-    >>> src = np.zeros(3)
-    >>> d = pos - src
-    >>> az = np.arctan2(d[:, 1], d[:, 0])
-    >>> el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))"""
-
-_DOCS["options"] = """on_error : {"raise", "nan"}, keyword-only
-        ``"raise"`` (default): raise :class:`pyaoa.AOAError` for the first
-        failing case.  ``"nan"``: return NaN for failing cases, with their
-        status codes in ``result.status``.
-    workers : int, default 1, keyword-only
-        Threads for a large batch (like SciPy's ``workers``): ``-1`` means
-        every CPU this process may use.  The batch is cut into contiguous
-        chunks run with the GIL released; the results, statuses and errors
-        are bit for bit those of ``workers=1``.  Small batches (less than
-        ~2 ms of work per thread) use fewer threads, down to one."""
-
-# msd_wls's noise: a known, per-UAV or position sigma
-_DOCS["wls_noise"] = """sigma : None, float or array_like of shape (..., 2), optional
-        Known angle-noise standard deviation, radians (not a variance):
-        ``{sigma_az, sigma_el}``, or a scalar for both; the leading
-        dimensions broadcast with the batch.  ``None``
-        (default): unknown and equal, estimated from the residuals.  Sigma
-        does not choose the working dtype; it is converted to the dtype of
-        the measurements.  Non-positive values, and values whose square
-        is not a normal finite number of that dtype (float32: outside
-        2**-63 .. 1.8e19; float64: outside 2**-511 .. 1.3e154), give
-        status ``AOA_ERR_SIGMA``; a sigma so large that sigma**2 times a
-        squared range overflows gives ``AOA_ERR_OVERFLOW``.
-    uav_sigma : array_like of shape (..., M, 2), keyword-only, optional
-        One ``{sigma_az, sigma_el}`` pair per UAV (mixed sensors): each
-        UAV's planes are weighted by its own variances and the covariance
-        reflects them.  Not together with ``sigma``.
-    position_sigma : float or array_like of shape (..., M), keyword-only
-        Standard deviation of each UAV's position per axis (length unit,
-        0 or with a normal finite square like ``sigma``; GPS error): added
-        in quadrature to each plane's error (a
-        position error of s moves a plane by about s) and so to the
-        covariance.  Needs ``sigma`` or ``uav_sigma`` (else
-        ``AOA_ERR_SIGMA``)."""
-
-
-def _docfiller(f):
-    """``f`` with :data:`_DOCS` and its Returns section formatted into its
-    docstring (None under ``python -OO``)."""
-    if f.__doc__:
-        f.__doc__ = f.__doc__.format_map(
-            {**_DOCS, "returns": returns_doc(f.__name__)})
-    return f
 
 
 def _plain(positions, azimuth, elevation, directions):
@@ -163,11 +61,14 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
            elevation: Optional[ArrayLike] = None, *,
            directions: Optional[ArrayLike] = None,
            on_error: str = "raise", workers: int = 1) -> MSDResult:
-    """MSD-LS estimate: the point with the least sum of squared distances to
-    the 2M bearing planes (closed form, a 3x3 linear solve per case).
+    """MSD-LS estimate: the least-squares point of the 2M bearing planes.
+
+    The point with the least sum of squared distances to the planes, in
+    closed form: a 3x3 linear solve per case.
 
     Parameters
     ----------{common}
+    {directions}
     {options}
 
     {returns}
@@ -176,9 +77,12 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
     See Also
     --------
-    msd_wls : reweighted MSD-LS with a position covariance (recommended).
-    cis : the paper's iterated "inscribed sphere" estimate.
-    pyaoa.reference.msd_ls : the bit-identical NumPy reference.
+    msd_wls : Reweighted MSD-LS with a position covariance (recommended).
+    cis : The paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_ls : The bit-identical NumPy reference.
+
+    Notes
+    -----{batch_notes}
 {references}
 
     Examples
@@ -207,9 +111,10 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         init: Optional[ArrayLike] = None, *,
         directions: Optional[ArrayLike] = None,
         on_error: str = "raise", workers: int = 1) -> CISResult:
-    """CIS estimate: the centre of the sphere "inscribed" in the 2M bearing
-    planes, by a fixed number of fixed-point iterations, with the sphere
-    radius and two estimates of the angle-noise variance.
+    """CIS estimate: the centre of the sphere "inscribed" in the 2M planes.
+
+    A fixed number of fixed-point iterations, returning the sphere's centre,
+    its radius and two estimates of the angle-noise variance.
 
     Parameters
     ----------{common}
@@ -221,6 +126,7 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     init : array_like, shape (..., 3), optional
         Start point of the iteration; broadcast with the batch.  Default:
         the MSD-LS estimate.
+    {directions}
     {options}
 
     {returns}
@@ -229,12 +135,13 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
     See Also
     --------
-    msd_ls : the closed-form start point (``iterations=0``).
-    msd_wls : reweighted MSD-LS with a position covariance (recommended).
-    pyaoa.reference.cis : the bit-identical NumPy reference.
+    msd_ls : The closed-form start point (``iterations=0``).
+    msd_wls : Reweighted MSD-LS with a position covariance (recommended).
+    pyaoa.reference.cis : The bit-identical NumPy reference.
 
     Notes
-    -----
+    -----{batch_notes}
+
     The iterations make the estimate worse than its MSD-LS start on
     noisy data (they pull the plane distances toward a common value while
     the true distances grow with range); prefer :func:`msd_wls` unless
@@ -303,10 +210,9 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             uav_sigma: Optional[ArrayLike] = None,
             position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise", workers: int = 1) -> WLSResult:
-    """MSD-WLS estimate: MSD-LS reweighted by the planes' expected error,
-    with the covariance of the position.
+    """MSD-WLS estimate: MSD-LS reweighted, with the position covariance.
 
-    A bearing error moves a plane by about the error times the range (the
+    MSD-LS reweighted by the planes' expected error.  A bearing error moves a plane by about the error times the range (the
     horizontal range for the azimuth plane, the 3-D range for the elevation
     plane); each pass weights the planes by ``1 / (sigma_az^2 h^2)`` and
     ``1 / (sigma_el^2 d^2)`` with ranges from the previous estimate and
@@ -319,6 +225,8 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         covariance.  Counts above :data:`pyaoa.MAX_PASSES` give status
         ``AOA_ERR_ITERATIONS``.
     {wls_noise}
+    {directions}
+    {uav_noise}
     {options}
 
     {returns}
@@ -327,9 +235,12 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
     See Also
     --------
-    msd_ls : the unweighted start (``passes=0``).
-    cis : the paper's iterated "inscribed sphere" estimate.
-    pyaoa.reference.msd_wls : the bit-identical NumPy reference.
+    msd_ls : The unweighted start (``passes=0``).
+    cis : The paper's iterated "inscribed sphere" estimate.
+    pyaoa.reference.msd_wls : The bit-identical NumPy reference.
+
+    Notes
+    -----{batch_notes}
 {references}
 
 {wls_examples}
@@ -392,16 +303,17 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
         pfa: float = 1e-3, passes: int = 1,
         on_error: str = "raise", workers: int = 1) -> FDEResult:
-    """Fault detection and exclusion: MSD-WLS with a chi-square test of its
-    weighted residuals, excluding faulty UAVs one at a time.
+    """Fault detection and exclusion (FDE) on MSD-WLS's weighted residuals.
 
-    Fit MSD-WLS to the UAVs kept; if the sum of squared weighted residuals
+    A chi-square test of the residuals, excluding faulty UAVs one at a
+    time.  Fit MSD-WLS to the UAVs kept; if the sum of squared weighted residuals
     exceeds the chi-square quantile (2 M' - 3 degrees of freedom, false-
     alarm probability ``pfa``), exclude the UAV whose removal reduces it
     most (both of its planes) and refit; at most ``max_exclusions`` times.
 
     Parameters
     ----------{common}
+    {directions}
     sigma, uav_sigma, position_sigma : keyword-only
         The noise, as in :func:`msd_wls`; ``sigma`` or ``uav_sigma`` is
         required (the test needs absolute sigmas).
@@ -421,11 +333,12 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
 
     See Also
     --------
-    msd_wls : the fit FDE tests (without exclusions).
-    pyaoa.reference.fde : the bit-identical NumPy reference.
+    msd_wls : The fit FDE tests (without exclusions).
+    pyaoa.reference.fde : The bit-identical NumPy reference.
 
     Notes
-    -----
+    -----{batch_notes}
+
     A residual test sees only the part of a fault that the fit does not
     absorb, so FDE misses faults on UAVs of high leverage (the trace of the
     UAV's 2x2 block of the hat matrix of the linearised angle model; the

@@ -47,8 +47,27 @@ CORE_VERSION = AOA3D_VERSION_STRING.decode("ascii")
 
 
 def status_name(code):
-    """Name of a status code as the C core spells it (``aoa_status_name``);
-    ``"AOA_ERR_UNKNOWN"`` for any other integer, however large."""
+    """Name of a status code, as the C core spells it (``aoa_status_name``).
+
+    Parameters
+    ----------
+    code : int
+        A status code (a :class:`pyaoa.Status` member or a plain int).
+
+    Returns
+    -------
+    str
+        ``'AOA_OK'``, ``'AOA_ERR_NULL'``, ...; ``'AOA_ERR_UNKNOWN'`` for
+        any other integer, however large.
+
+    Examples
+    --------
+    >>> import pyaoa
+    >>> pyaoa.status_name(-6)
+    'AOA_ERR_ILL_CONDITIONED'
+    >>> pyaoa.status_name(pyaoa.Status.OK), pyaoa.status_name(2**70)
+    ('AOA_OK', 'AOA_ERR_UNKNOWN')
+    """
     c = int(code)
     if c < -2147483648 or c > 2147483647:  # compared as Python ints
         return "AOA_ERR_UNKNOWN"

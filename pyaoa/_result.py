@@ -156,6 +156,28 @@ def in_batch(cls: type, batch: Tuple[int, ...], **flat: np.ndarray) -> Any:
     return cls(**{k: v.reshape(batch + v.shape[1:]) for k, v in flat.items()})
 
 
+# the arguments of each estimator's call in its result class's Examples
+_EXAMPLE_ARGS = {"msd_ls": "", "cis": ", iterations=3",
+                 "msd_wls": ", sigma=0.01",
+                 "fde": ", sigma=0.01, max_exclusions=1"}
+
+
+def _example_doc(name: str, cls_name: str) -> List[str]:
+    """The Examples of a result class: one case, unpacked in field order."""
+    layout = LAYOUTS[name][2]
+    return [
+        ">>> import numpy as np, pyaoa",
+        ">>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])",
+        ">>> az = np.arctan2(pos[:, 1], pos[:, 0])     # source at the origin",
+        ">>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))",
+        f">>> r = pyaoa.{name}(pos, az, el{_EXAMPLE_ARGS[name]})",
+        f">>> type(r).__name__, r._fields == {tuple(f.name for f in layout)!r}",
+        f"('{cls_name}', True)",
+        f">>> {', '.join(f.name for f in layout)} = r",
+        ">>> bool(r.ok), pyaoa.status_name(status)",
+        "(True, 'AOA_OK')"]
+
+
 def result_class(cls: type) -> type:
     """A frozen dataclass of the annotated fields, which are also its
     ``_fields``, with its docstring from :data:`LAYOUTS`
@@ -169,9 +191,12 @@ def result_class(cls: type) -> type:
         if cls_name == cls.__name__:
             cls.__doc__ = "\n".join(
                 [f"Result of :func:`pyaoa.{name}` ({title}).", "",
-                 *_fields_doc(name, ("Attributes", "----------")),
+                 *_fields_doc(name, ("Parameters", "----------")), "",
+                 "Attributes", "----------",
                  "ok : ndarray of bool, shape (...)",
-                 "    The cases that succeeded (``status == 0``)."])
+                 "    The cases that succeeded (``status == 0``).", "",
+                 "Examples", "--------", *_example_doc(name, cls.__name__),
+                 ""])
     return cls
 
 

@@ -32,13 +32,42 @@ True
 
 
 def status_name(code: int) -> str:
-    """Name of a status code, e.g. ``status_name(-6) == 'AOA_ERR_ILL_CONDITIONED'``;
-    ``'AOA_ERR_UNKNOWN'`` for any other integer."""
+    """Name of a status code, as spelt in the C enum ``aoa_status``.
+
+    Parameters
+    ----------
+    code : int
+        A status code (a :class:`Status` member or a plain int).
+
+    Returns
+    -------
+    str
+        ``'AOA_OK'``, ``'AOA_ERR_NULL'``, ...; ``'AOA_ERR_UNKNOWN'`` for
+        any other integer (the C ``aoa_status_name`` does the same).
+
+    Examples
+    --------
+    >>> import pyaoa
+    >>> pyaoa.status_name(-6)
+    'AOA_ERR_ILL_CONDITIONED'
+    >>> pyaoa.status_name(pyaoa.Status.OK), pyaoa.status_name(99)
+    ('AOA_OK', 'AOA_ERR_UNKNOWN')
+    """
     return STATUS_NAMES.get(int(code), "AOA_ERR_UNKNOWN")
 
 
 class AOAError(ValueError):
-    """An estimate failed.
+    """An estimate failed: a C status other than ``AOA_OK``.
+
+    Parameters
+    ----------
+    status : int
+        The C status code (negative).
+    index : tuple of int, optional
+        Batch index of the first failing case (``None``, the default, for
+        a single case).
+    detail : str, default ""
+        Extra text appended to the message.
 
     Attributes
     ----------
@@ -52,8 +81,21 @@ class AOAError(ValueError):
     detail : str
         Extra text appended to the message (may be empty).
 
+    Notes
+    -----
     It pickles and copies with its attributes (so a failing case in a
-    process pool reaches the parent as the ``AOAError`` it is).
+    process pool reaches the parent as the ``AOAError`` it is).  It is a
+    ``ValueError``.
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa
+    >>> pos = np.array([[0., 0, 0], [10, 0, 0], [20, 0, 0]])   # on one line
+    >>> try:
+    ...     pyaoa.msd_ls(pos, np.zeros(3), np.zeros(3))     # ... looking along it
+    ... except pyaoa.AOAError as e:
+    ...     print(e.name, e.status == pyaoa.Status.ERR_ILL_CONDITIONED, e.index)
+    AOA_ERR_ILL_CONDITIONED True None
     """
 
     def __init__(self, status: int, index: Optional[Tuple[int, ...]] = None,

@@ -39,6 +39,7 @@ py.install_sources(
     '__main__.py',
     '_api.py',
     '_args.py',
+    '_docs.py',
     '_estimators.py',
     '_result.py',
     '_status.py',

@@ -18,6 +18,7 @@ NEEDED = {
     "pytest": ("pytest", None),
     "hypothesis": ("hypothesis", None),
     "mpmath": ("mpmath", None),
+    "numpydoc": ("numpydoc", "1.6"),
     "build": ("build", None),
 }
 OLDEST_PYTHON = (3, 9)

@@ -15,6 +15,7 @@ import numpy as np
 
 from .. import _status as st
 from .._args import ArrayLike, prepare_fde
+from .._docs import docfiller
 from .._result import FDEResult
 from ._planes import (Planes, fail, invert, ls_start, residuals, run_cases,
                       symv, to_world)
@@ -186,6 +187,7 @@ def _fde_run(p: Prec, s: Planes, status, n_pass, nz: Noise, max_excl, z):
     return status, f, stat_o, thr_o, excluded
 
 
+@docfiller
 def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         elevation: Optional[ArrayLike] = None, *,
         directions: Optional[ArrayLike] = None,
@@ -194,8 +196,45 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         position_sigma: Optional[ArrayLike] = None, max_exclusions: int = 2,
         pfa: float = 1e-3, passes: int = 1,
         on_error: str = "raise") -> FDEResult:
-    """FDE, bit for bit as ``aoa_fde_f32``/``aoa_fde_f64`` (``directions``:
-    ``aoa_fde_dir_*``); parameters and result as :func:`pyaoa.fde`."""
+    """FDE in NumPy, bit for bit as the C core's ``aoa_fde_*``.
+
+    ``aoa_fde_f32`` / ``aoa_fde_f64`` (with ``directions``:
+    ``aoa_fde_dir_*``), as :func:`pyaoa.fde` calls them.
+
+    Parameters
+    ----------{common}
+    {directions}
+    sigma, uav_sigma, position_sigma : keyword-only
+        The noise, as in :func:`pyaoa.fde` (``sigma`` or ``uav_sigma`` is
+        required).
+    max_exclusions : int, default 2
+        At most this many UAVs excluded, as in :func:`pyaoa.fde`.
+    pfa : float, default 1e-3
+        False-alarm probability of each test, in (0, 1).
+    passes : int, default 1
+        MSD-WLS reweighting passes per fit.
+    {ref_options}
+
+    {returns}
+
+    See Also
+    --------
+    pyaoa.fde : The C core through the extension.
+
+    {ref_notes}
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
+    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    >>> ref = pyaoa.reference.fde(pos, az, el, sigma=0.02, max_exclusions=1)
+    >>> core = pyaoa.fde(pos, az, el, sigma=0.02, max_exclusions=1)
+    >>> all(np.asarray(a).tobytes() == np.asarray(b).tobytes() for a, b in zip(ref, core))
+    True
+    """
     pre, sig3, psig, n_pass, max_excl, pfa_t = prepare_fde(
         positions, azimuth, elevation, sigma, uav_sigma, position_sigma,
         max_exclusions, pfa, passes, on_error, directions)

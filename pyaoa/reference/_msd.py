@@ -8,19 +8,47 @@ import numpy as np
 
 from .. import _status as st
 from .._args import ArrayLike, check_count, check_on_error, prepare
+from .._docs import docfiller
 from .._result import CISResult, MSDResult
 from ._planes import (Planes, dist2, fail, invert, ls_normal_eq, ls_start,
                       residuals, run_cases, symv, to_world, uav_sums)
 from ._precision import MAX_ITERATIONS, Prec, absval, check_dtypes, finite, sign
 
 
+@docfiller
 def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
            elevation: Optional[ArrayLike] = None, *,
            directions: Optional[ArrayLike] = None,
            on_error: str = "raise") -> MSDResult:
-    """MSD-LS, bit for bit as ``aoa_msd_ls_f32``/``aoa_msd_ls_f64``
-    (``directions``: ``aoa_msd_ls_dir_*``); parameters and result as
-    :func:`pyaoa.msd_ls` (no ``workers``)."""
+    """MSD-LS in NumPy, bit for bit as the C core's ``aoa_msd_ls_*``.
+
+    ``aoa_msd_ls_f32`` / ``aoa_msd_ls_f64`` (with ``directions``:
+    ``aoa_msd_ls_dir_*``), as :func:`pyaoa.msd_ls` calls them.
+
+    Parameters
+    ----------{common}
+    {directions}
+    {ref_options}
+
+    {returns}
+
+    See Also
+    --------
+    pyaoa.msd_ls : The C core through the extension.
+
+    {ref_notes}
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
+    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    >>> ref, core = pyaoa.reference.msd_ls(pos, az, el), pyaoa.msd_ls(pos, az, el)
+    >>> ref.position.tobytes() == core.position.tobytes()   # the same bits
+    True
+    """
     check_on_error(on_error)
     pre = prepare(positions, azimuth, elevation, directions=directions)
 
@@ -106,14 +134,46 @@ def _cis_solve(p: Prec, s: Planes, status, k_iter: int,
     return status, dict(position=out, radius=r, sigma2_paper=sp_, sigma2=sg)
 
 
+@docfiller
 def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
         elevation: Optional[ArrayLike] = None, iterations: int = 3,
         init: Optional[ArrayLike] = None, *,
         directions: Optional[ArrayLike] = None,
         on_error: str = "raise") -> CISResult:
-    """CIS, bit for bit as ``aoa_cis_f32``/``aoa_cis_f64`` (``directions``:
-    ``aoa_cis_dir_*``); parameters and result as :func:`pyaoa.cis` (no
-    ``workers``)."""
+    """CIS in NumPy, bit for bit as the C core's ``aoa_cis_*``.
+
+    ``aoa_cis_f32`` / ``aoa_cis_f64`` (with ``directions``:
+    ``aoa_cis_dir_*``), as :func:`pyaoa.cis` calls them.
+
+    Parameters
+    ----------{common}
+    iterations : int, default 3
+        Fixed-point iterations K, as in :func:`pyaoa.cis`.
+    init : array_like, shape (..., 3), optional
+        Start point (default: the MSD-LS estimate).
+    {directions}
+    {ref_options}
+
+    {returns}
+
+    See Also
+    --------
+    pyaoa.cis : The C core through the extension.
+
+    {ref_notes}
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
+    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    >>> ref = pyaoa.reference.cis(pos, az, el, iterations=5)
+    >>> core = pyaoa.cis(pos, az, el, iterations=5)
+    >>> all(np.asarray(a).tobytes() == np.asarray(b).tobytes() for a, b in zip(ref, core))
+    True
+    """
     check_on_error(on_error)
     k_iter = check_count(iterations, "iterations")
     pre = prepare(positions, azimuth, elevation, init,

@@ -57,12 +57,36 @@ def sincos_prec(p: Prec, x: np.ndarray):
 
 
 def sincos(x: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    """sin and cos of ``x`` with the bits of ``aoa_sincos_f32``/``_f64``.
+    """Sine and cosine with the bits of the C core's ``aoa_sincos_*``.
 
-    float32 (and float16) input runs the float32 algorithm, anything else
-    float64.  Returns ``(s, c)``, arrays of the shape of ``x`` (0-d for a
-    scalar).  NaN, +-inf and ``|x|`` beyond ``AOA_ANGLE_LIMIT`` (2 pi
-    rounded to the precision) give NaN in both.
+    The estimators' own sincos (a Cody-Waite reduction and minimax
+    polynomials, within 2 ulp), so that bearings become the same planes
+    in NumPy as in C on every machine (NumPy's ``np.sin`` is not bit-stable
+    across CPUs).
+
+    Parameters
+    ----------
+    x : array_like
+        Angles, radians.  float32 (and float16) input runs the float32
+        algorithm (``aoa_sincos_f32``), anything else float64.
+
+    Returns
+    -------
+    s : ndarray
+        Sine, of the shape of ``x`` (0-d for a scalar).  NaN, +-inf and
+        ``|x|`` beyond ``AOA_ANGLE_LIMIT`` (2 pi rounded to the precision)
+        give NaN.
+    c : ndarray
+        Cosine, likewise.
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa.reference
+    >>> s, c = pyaoa.reference.sincos(np.float32(0.5))
+    >>> s.dtype, bool(abs(s - np.sin(0.5)) < 1e-7), bool(abs(c - np.cos(0.5)) < 1e-7)
+    (dtype('float32'), True, True)
+    >>> pyaoa.reference.sincos(np.array([0.0, np.nan]))[1]
+    array([ 1., nan])
     """
     a = np.asarray(x)
     if a.dtype == np.float16:

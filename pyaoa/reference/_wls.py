@@ -11,6 +11,7 @@ import numpy as np
 from .. import _status as st
 from .._args import (ArrayLike, check_count, check_on_error, prepare,
                      prepare_noise, prepare_sigma)
+from .._docs import docfiller
 from .._result import WLSResult
 from ._planes import (Planes, fail, first_code, invert, ls_start, offsets,
                       plane_sums, run_cases, sym_full, symv, to_world,
@@ -239,6 +240,7 @@ def _noise_of(p: Prec, sig, uav: bool):
     return Noise(va, ve), ok
 
 
+@docfiller
 def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             elevation: Optional[ArrayLike] = None, passes: int = 1,
             sigma: Optional[ArrayLike] = None, *,
@@ -246,10 +248,41 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
             uav_sigma: Optional[ArrayLike] = None,
             position_sigma: Optional[ArrayLike] = None,
             on_error: str = "raise") -> WLSResult:
-    """MSD-WLS, bit for bit as ``aoa_msd_wls_f32``/``aoa_msd_wls_f64``; with
-    ``uav_sigma`` or ``position_sigma`` as ``aoa_msd_wls_uav_*``, with
-    ``directions`` as their ``_dir_`` twins.  Parameters and result as
-    :func:`pyaoa.msd_wls` (P above 100: AOA_ERR_ITERATIONS).
+    """MSD-WLS in NumPy, bit for bit as the C core's ``aoa_msd_wls_*``.
+
+    ``aoa_msd_wls_f32`` / ``aoa_msd_wls_f64``; with ``uav_sigma`` or
+    ``position_sigma`` ``aoa_msd_wls_uav_*``; with ``directions`` their
+    ``_dir_`` twins, as :func:`pyaoa.msd_wls` calls them.
+
+    Parameters
+    ----------{common}
+    passes : int, default 1
+        Reweighting passes P, as in :func:`pyaoa.msd_wls` (above
+        :data:`pyaoa.MAX_PASSES`: ``AOA_ERR_ITERATIONS``).
+    {wls_noise}
+    {directions}
+    {uav_noise}
+    {ref_options}
+
+    {returns}
+
+    See Also
+    --------
+    pyaoa.msd_wls : The C core through the extension.
+
+    {ref_notes}
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
+    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    >>> ref = pyaoa.reference.msd_wls(pos, az, el, sigma=0.02)
+    >>> core = pyaoa.msd_wls(pos, az, el, sigma=0.02)
+    >>> all(np.asarray(a).tobytes() == np.asarray(b).tobytes() for a, b in zip(ref, core))
+    True
     """
     check_on_error(on_error)
     n_pass = check_count(passes, "passes")

@@ -217,7 +217,7 @@ def test_estimator_docstrings_have_numpy_sections(fn):
     for section in ("Parameters", "Returns", "Raises", "See Also",
                     "References", "Examples"):
         assert f"\n    {section}\n    {'-' * len(section)}\n" in doc, section
-    assert "Low-Complexity Three-Dimensional" in doc and "Shi, Li, Wu, Yan and Shu" in doc
+    assert "Low-Complexity Three-Dimensional" in doc and "doi:10.3390/drones7050318" in doc
     assert not re.search(r"\{[a-z_]+\}", doc), "a template placeholder is left"
     if fn is pyaoa.msd_wls:
         assert "standard deviation, radians" in doc
