@@ -60,6 +60,12 @@ class Covered(NamedTuple):
 RUN = "run"
 Plan = Union[str, Variant, Covered]
 
+#: commands that need a tool outside Python: without it they are SKIPPED
+#: with a message, except under CI=true, where they run (and fail)
+NEEDS_TOOLS: Dict[str, Tuple[str, ...]] = {
+    "python -m sphinx -W -n --keep-going -b html docs build/docs": ("doxygen",),
+}
+
 #: placeholders of the docs and what stands for them ({prefix} is a scratch
 #: folder standing for an install prefix)
 SUBSTITUTIONS = {
@@ -103,6 +109,10 @@ PLAN: Dict[str, Plan] = {
         "FILE stands for the user's file"),
     "python -m pyaoa locate --degrees --sigma 0.2 DEGREES.csv": RUN,
     "python -m pyaoa selftest": RUN,
+    # docs/getting_started.md
+    "python -m pip install .": RUN,
+    "python -m pip install '.[docs]'": RUN,
+    "python -m sphinx -W -n --keep-going -b html docs build/docs": RUN,
     "cat FILE | python -m pyaoa locate -": Variant(
         f"cat {_FILE} | python -m pyaoa locate -",
         "FILE stands for the user's file"),
@@ -329,6 +339,11 @@ def script_for(doc: str, rows, root: Path, prefix: Path) -> str:
         if b.doc != doc or isinstance(plan, Covered):
             continue
         run = plan.cmd if isinstance(plan, Variant) else cmd
+        lacking = [t for t in NEEDS_TOOLS.get(cmd, ()) if shutil.which(t) is None]
+        if lacking and os.environ.get("CI") != "true":
+            why = f"SKIPPED {b.doc}:{b.line}: needs {' '.join(lacking)}: {cmd}"
+            lines.append(f"echo {shlex.quote(why)}")
+            continue
         for old, new in SUBSTITUTIONS.items():
             run = run.replace(old, new.format(prefix=prefix, root=root))
         here = parent if run.startswith(FROM_PARENT) else root

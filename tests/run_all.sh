@@ -16,8 +16,10 @@
 #     with a message if cmake is missing, except under CI=true).
 #  6. Every command the README and docs/ tell a user to type, run as typed
 #     in a copy of the checkout (tests/doc_commands.py): the main job, the
-#     installs, the quick tier, the integration recipes, the tools, and the
-#     target matrix (firmware_example/run_matrix.py --readme: the golden
+#     installs, the quick tier, the integration recipes, the tools, the
+#     documentation site's build (Sphinx with -W -n: no warning, every
+#     reference resolved; the C API page from Doxygen; docs/conf.py), and
+#     the target matrix (firmware_example/run_matrix.py --readme: the golden
 #     vectors on Cortex-M3 (soft float), M4F, M7 (double FPU), M33 and M55
 #     under QEMU, and on the host with gcc and clang at several -O levels;
 #     then the core built by clang for Arm under -freciprocal-math,

@@ -57,3 +57,20 @@ def test_commands_join_continuations_and_drop_comments():
     dc = _module()
     b = dc.Block("X.md", 1, "sh", "# a comment\nfoo \\\n    --bar 'a # b'  # trailing\n\nbaz\n")
     assert dc.commands(b) == ["foo --bar 'a # b'", "baz"]
+
+
+def test_a_command_whose_tool_is_missing_is_skipped_but_not_in_ci(monkeypatch, tmp_path):
+    """NEEDS_TOOLS: without the tool a command is SKIPPED with a message,
+    except under CI=true, where it runs (and so fails)."""
+    dc = _module()
+    cmd = next(iter(dc.NEEDS_TOOLS))
+    rows = [(dc.Block("D.md", 3, "sh", cmd), cmd, dc.RUN)]
+    monkeypatch.setattr(dc.shutil, "which", lambda tool: None)
+    monkeypatch.setenv("CI", "false")
+    script = dc.script_for("D.md", rows, tmp_path / "r", tmp_path / "p")
+    assert "SKIPPED D.md:3: needs" in script and f"\n{cmd}\n" not in script
+    monkeypatch.setenv("CI", "true")
+    script = dc.script_for("D.md", rows, tmp_path / "r", tmp_path / "p")
+    assert f"\n{cmd}\n" in script and "SKIPPED" not in script
+    # every command that needs a tool is a documented one
+    assert set(dc.NEEDS_TOOLS) <= set(dc.PLAN)

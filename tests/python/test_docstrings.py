@@ -62,3 +62,33 @@ def _modules_with_examples():
 def test_examples_run(mod):
     res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS, verbose=False)
     assert res.failed == 0 and res.attempted >= 1, mod.__name__
+
+
+def test_api_page_lists_every_public_name():
+    """docs/api/python.md documents every name of ``pyaoa.__all__`` and
+    ``pyaoa.reference.__all__`` (a new public function needs its entry)."""
+    import re
+    from pathlib import Path
+
+    page = Path(__file__).resolve().parents[2] / "docs" / "api" / "python.md"
+    if not page.is_file():
+        pytest.skip("not a source checkout")
+    text = page.read_text(encoding="utf-8")
+    documented = {}
+    module = "pyaoa"
+    for line in text.splitlines():
+        m = re.match(r"\.\. (?:currentmodule|py:module|automodule):: (\S+)", line)
+        if m:
+            module = m.group(1)
+            continue
+        m = re.match(r"\.\. (?:autofunction|autoclass|autoexception|data):: (\w+)", line)
+        if m:
+            documented.setdefault(module, set()).add(m.group(1))
+    codes = {n for n in pyaoa.__all__ if n == "OK" or n.startswith("ERR_")}
+    want = {"pyaoa": set(pyaoa.__all__) - {"__version__"} - codes,
+            "pyaoa.reference": set(pyaoa.reference.__all__)
+            - {"MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES"}}
+    missing = {mod: sorted(names - documented.get(mod, set()))
+               for mod, names in want.items()}
+    assert missing == {"pyaoa": [], "pyaoa.reference": []}
+    assert "OK" in documented["pyaoa"]  # the codes, as one entry
