@@ -17,7 +17,7 @@ Status.__doc__ = """Status codes of the C core (``aoa_status``) as an :class:`en
 
 Members compare equal to the C codes and to the plain ints ``pyaoa.OK``,
 ``pyaoa.ERR_*`` (``Status.ERR_RANGE == pyaoa.ERR_RANGE == -5``).
-:attr:`AOAError.status` is a member.  A result's ``status`` field stays
+``AOAError.status`` is a member.  A result's ``status`` field stays
 an int32 array (a NumPy scalar for a single case): convert one code with
 ``Status(int(r.status))``, or compare the array with the members.
 
