@@ -38,11 +38,13 @@ extensions = [
     "sphinx.ext.intersphinx",
     "sphinx.ext.mathjax",
     "breathe",
+    "sphinx_gallery.gen_gallery",
 ]
 
 # The Markdown pages; the study's templates and data are not pages.
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
-exclude_patterns = ["templates", "data", "_build", "**/.ipynb_checkpoints"]
+exclude_patterns = ["templates", "data", "_build", "**/.ipynb_checkpoints",
+                    "tutorials/README.rst"]
 myst_enable_extensions = ["colon_fence", "dollarmath"]
 myst_heading_anchors = 4
 
@@ -65,6 +67,26 @@ autosummary_generate = False
 # No network: intersphinx has no inventories to fetch (links to Python and
 # NumPy stay plain text).
 intersphinx_mapping: dict = {}
+
+# The tutorials: docs/tutorials/*.py, executed at every build (an error in
+# one fails the build); their pages, figures, scripts and notebooks are
+# generated into docs/auto_tutorials/ (not committed).
+sphinx_gallery_conf = {
+    "examples_dirs": str(DOCS / "tutorials"),
+    "gallery_dirs": str(DOCS / "auto_tutorials"),
+    "filename_pattern": r"/plot_",
+    "abort_on_example_error": True,
+    "only_warn_on_example_error": False,
+    "download_all_examples": False,
+    "within_subsection_order": "FileNameSortKey",
+    "matplotlib_animations": False,
+    "image_scrapers": ("matplotlib",),
+    "remove_config_comments": True,
+    "show_memory": False,
+    "line_numbers": False,
+    "reference_url": {},
+    "backreferences_dir": None,
+}
 
 nitpicky = True
 # Types from the C library and NumPy that have no page here.
