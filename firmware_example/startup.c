@@ -29,6 +29,13 @@ extern uint32_t __stack_top[];
 
 void Reset_Handler(void);
 void Fault_Handler(void);
+/* The three handlers an RTOS port provides (firmware_example/rtos/: the
+ * FreeRTOS ARM_CM4F port's, renamed to these in its FreeRTOSConfig.h);
+ * where none does, they are Unhandled_Exception: the fault handler. */
+void Unhandled_Exception(void);
+void SVC_Handler(void) __attribute__((weak, alias("Unhandled_Exception")));
+void PendSV_Handler(void) __attribute__((weak, alias("Unhandled_Exception")));
+void SysTick_Handler(void) __attribute__((weak, alias("Unhandled_Exception")));
 
 /* Plain word loops; the attribute keeps gcc from turning them into
  * memcpy/memset calls (harmless here, but startup should not need libc). */
@@ -59,6 +66,11 @@ __attribute__((noreturn)) void Fault_Handler(void)
     plat_exit(99);
 }
 
+void Unhandled_Exception(void)
+{
+    Fault_Handler();
+}
+
 /* The 16 Cortex-M system vectors; no device interrupts are enabled, so
  * the external vectors are left out. */
 __attribute__((section(".vectors"), used))
@@ -71,9 +83,9 @@ static void (*const vector_table[16])(void) = {
     Fault_Handler,                          /* 5: BusFault */
     Fault_Handler,                          /* 6: UsageFault */
     0, 0, 0, 0,                             /* 7-10: reserved */
-    Fault_Handler,                          /* 11: SVCall */
+    SVC_Handler,                            /* 11: SVCall */
     Fault_Handler,                          /* 12: DebugMonitor */
     0,                                      /* 13: reserved */
-    Fault_Handler,                          /* 14: PendSV */
-    Fault_Handler,                          /* 15: SysTick */
+    PendSV_Handler,                         /* 14: PendSV */
+    SysTick_Handler,                        /* 15: SysTick */
 };

@@ -36,6 +36,19 @@
 #                   image RUN under qemu-system-arm on the M4F (mps2-an386)
 #                   and M7 (mps2-an500), every case bit for bit; and
 #                   without the define the core's #error
+#   rtos_cmake, rtos_make  the FreeRTOS example (firmware_example/rtos/:
+#                   the vendored kernel, static allocation, a feeder task
+#                   on a queue of golden bearings, one solver task per call,
+#                   a tick-woken FPU task preempting them) built with the
+#                   CMake package under the toolchain file and with
+#                   aoa3d.mk, both at -O2 (the firmware report's level),
+#                   RUN under qemu-system-arm -M mps2-an386 -icount: every
+#                   solve bit for bit, each solver task's stack high-water
+#                   mark within 4 B under the static bound (the report's
+#                   call stack + the task's frames + the 208 B FPU
+#                   context), and what each call needs equal to
+#                   firmware_example/rtos/stack_measured.json (the figures
+#                   of docs/INTEGRATION.md); about 10 s each
 #   flag_matrix_self_test  flag_matrix.sh classifies a planted case of each
 #                   verdict correctly
 #   flag_matrix     every flag set of flag_matrix.sh reproduces the golden
@@ -90,7 +103,7 @@ consumer() {
   local log=$B/$1.log
   rm -rf "${B:?}/$1"
   if "$2" >"$log" 2>&1; then
-    echo "ok   $name  ($(grep -oE 'golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed|flag_matrix: [0-9]+ sets.*' "$log" | tail -1 || true))"
+    echo "ok   $name  ($(grep -oE 'golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed|flag_matrix: [0-9]+ sets.*|rtos_stacks: [0-9]+ tasks ok' "$log" | tail -1 || true))"
     passed=$((passed + 1))
   else
     echo "FAIL $name (log: $log)"
@@ -251,6 +264,31 @@ betaflight() {
 for BF_CPU in m4f m7; do
   name=betaflight_$BF_CPU
   if have make arm-none-eabi-gcc qemu-system-arm; then consumer $name betaflight; fi
+done
+
+# The FreeRTOS example, built by CMake (RTOS_BUILD=cmake) or Make, run
+# under QEMU by ctest / `make run`, then its stacks checked.
+rtos_image() {
+  local fw=firmware_example/rtos log=$B/$name/run.log su rc
+  mkdir -p "$B/$name"
+  if [ "$RTOS_BUILD" = cmake ]; then
+    cmake -S $fw -B "$B/$name" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_FLAGS_RELEASE=-O2 \
+          -DCMAKE_TOOLCHAIN_FILE="$ROOT/cmake/arm-none-eabi-cortex-m4f.cmake" &&
+      cmake --build "$B/$name" || return 1
+    ctest --test-dir "$B/$name" --output-on-failure -V >"$log" 2>&1; rc=$?
+    su=$B/$name/CMakeFiles/rtos_image.dir/rtos_main.c.su
+  else
+    make -C $fw BUILD="$B/$name" all || return 1
+    make -s -C $fw BUILD="$B/$name" run >"$log" 2>&1; rc=$?
+    su=$B/$name/app/rtos_main.su
+  fi
+  cat "$log"
+  echo "QEMU run: exit status $rc"
+  "${PYTHON:-python3}" $fw/rtos_stacks.py "$log" --su "$su" --check && [ "$rc" -eq 0 ]
+}
+for RTOS_BUILD in cmake make; do
+  name=rtos_$RTOS_BUILD
+  if have $RTOS_BUILD arm-none-eabi-gcc qemu-system-arm timeout; then consumer $name rtos_image; fi
 done
 
 # The flag-set matrix's verdicts (flag_matrix.sh; the matrix itself is run

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""Check the FreeRTOS example's run (rtos_main.c under QEMU) and its task
+stacks against the static bound and the saved measurement.
+
+    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --check
+    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --write
+
+LOG is the image's output (QEMU's semihosting; a ctest -V log too: lines
+may carry a prefix), RTOS_MAIN_SU the -fstack-usage file of rtos_main.c
+(the solver tasks' own frames).  For each solver task the static bound is
+
+    4 (the word the port leaves above the initial frame, for alignment)
+    + solver_main's frame + the call's wrapper frame (rtos_main.su)
+    + the call's worst-case stack (firmware_example/footprint.json,
+      stack.per_entry: the firmware report's, -O2)
+    + 208 (FreeRTOS ARM_CM4F context with the FPU frame: the hardware's
+      extended frame 26 words + 4 bytes of alignment, and the port's
+      r4-r11, r14, s16-s31: 25 words)
+
+and the measured stack (given - high-water mark) must lie in
+[bound - 4, bound]: never above the bound, and within the 4 bytes of
+frame alignment below it (the preemptions reached the call's deepest
+point).  Every task's verdict must be "ok".  What a call needs of a
+task's stack, measured, is the used stack less the task's own frames
+(they differ between builds: CMake and Make give this example's own code
+other flags); --check: these and the result sizes equal
+firmware_example/rtos/stack_measured.json (what docs/INTEGRATION.md
+shows; tests/python/test_firmware_report.py checks the two agree), for
+the Make and the CMake build alike; --write: save them there.  Exit
+status 0 when every check passed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SAVED = HERE / "stack_measured.json"
+FOOTPRINT = HERE.parent / "footprint.json"
+
+#: FreeRTOS ARM_CM4F: extended exception frame (26 words) + 4 bytes of
+#: alignment + the port's r4-r11, r14, s16-s31 (25 words)
+CM4F_CONTEXT = 26 * 4 + 4 + 25 * 4
+#: the word pxPortInitialiseStack leaves above the initial frame
+PORT_TOP = 4
+#: the core entry each solver task calls, by task
+ENTRY = {
+    "msd_ls_f32": "aoa_solve_msd_ls_f32", "msd_wls_f32": "aoa_solve_msd_wls_f32",
+    "fde_f32": "aoa_solve_fde_sized_f32", "msd_ls_f64": "aoa_solve_msd_ls_f64",
+    "msd_wls_f64": "aoa_solve_msd_wls_f64", "fde_f64": "aoa_solve_fde_sized_f64",
+}
+
+TASK = re.compile(
+    r"rtos: task (?P<name>\S+) \((?P<call>[^)]*)\): stack given (?P<given>\d+) B, "
+    r"high-water mark (?P<free>\d+) B free, used (?P<used>\d+) B"
+    r"(?:; deepest preempted sample (?P<sample>\d+) B; (?P<cases>\d+) cases, "
+    r"(?P<solves>\d+) solves, (?P<mismatches>\d+) mismatches, preempted inside the "
+    r"call (?P<preempted>\d+) times \((?P<fpu>\d+) with the FPU frame\))?: (?P<verdict>\w+)")
+SIZES = re.compile(r"rtos: sizeof (.*) B$")
+SUMMARY = re.compile(r"rtos: (\d+) tasks ok, (\d+) failed")
+
+
+def parse(text):
+    tasks, sizes, summary = {}, {}, None
+    for line in text.splitlines():
+        m = TASK.search(line)
+        if m:
+            d = {k: (int(v) if v is not None and v.isdigit() else v)
+                 for k, v in m.groupdict().items()}
+            tasks[d.pop("name")] = d
+        m = SIZES.search(line)
+        if m:
+            for part in m.group(1).split(", "):
+                name, value = part.rsplit(" ", 1)
+                sizes[name] = int(value)
+        m = SUMMARY.search(line)
+        if m:
+            summary = (int(m.group(1)), int(m.group(2)))
+    return tasks, sizes, summary
+
+
+def su_frames(path):
+    """{function: bytes} of a gcc -fstack-usage file."""
+    out = {}
+    for line in Path(path).read_text(encoding="utf-8").splitlines():
+        parts = line.split("\t")
+        if len(parts) >= 2:
+            out[parts[0].rsplit(":", 1)[-1]] = int(parts[1])
+    return out
+
+
+def analyse(tasks, frames, per_entry):
+    """{task: {given, used, bound, ...}} and the list of failed checks."""
+    rows, errors = {}, []
+    for name, t in tasks.items():
+        if t["verdict"] != "ok":
+            errors.append(f"task {name}: verdict {t['verdict']}")
+        row = {"given": t["given"], "used": t["used"]}
+        if name in ENTRY:
+            own = PORT_TOP + frames["solver_main"] + frames[f"solve_{name}"]
+            call = per_entry[ENTRY[name]]["bytes"]
+            bound = own + call + CM4F_CONTEXT
+            row.update(call=call, task_frames=own, bound=bound,
+                       sample=t["sample"], preempted=t["fpu"], entry=ENTRY[name],
+                       measured=t["used"] - own)
+            if not bound - 4 <= t["used"] <= bound:
+                errors.append(f"task {name}: used {t['used']} B outside "
+                              f"[bound - 4, bound] = [{bound - 4}, {bound}] (bound: "
+                              f"{own} task + {call} call + {CM4F_CONTEXT} context)")
+        rows[name] = row
+    missing = sorted(set(ENTRY) - set(tasks))
+    if missing:
+        errors.append(f"no line for task(s) {', '.join(missing)}")
+    return rows, errors
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("log", type=Path)
+    ap.add_argument("--su", type=Path, required=True, help="rtos_main.c's .su file")
+    ap.add_argument("--footprint", type=Path, default=FOOTPRINT)
+    ap.add_argument("--saved", type=Path, default=SAVED)
+    mode = ap.add_mutually_exclusive_group()
+    mode.add_argument("--check", action="store_true", help="compare with --saved")
+    mode.add_argument("--write", action="store_true", help="write --saved")
+    a = ap.parse_args(argv)
+
+    tasks, sizes, summary = parse(a.log.read_text(encoding="utf-8", errors="replace"))
+    errors = []
+    if summary is None:
+        errors.append("no 'rtos: N tasks ok, M failed' line (the run did not finish)")
+    elif summary[1] != 0:
+        errors.append(f"{summary[1]} task(s) failed")
+    per_entry = json.loads(a.footprint.read_text(encoding="utf-8"))["stack"]["per_entry"]
+    rows, more = analyse(tasks, su_frames(a.su), per_entry)
+    errors += more
+    print(f"{'task':<12} {'given':>6} {'used':>6} {'bound':>6}  (task + call + context)"
+          "  call's need, measured (used - task)")
+    for name, r in rows.items():
+        if "bound" in r:
+            print(f"{name:<12} {r['given']:>6} {r['used']:>6} {r['bound']:>6}  "
+                  f"({r['task_frames']} + {r['call']} + {CM4F_CONTEXT})  {r['measured']}")
+        else:
+            print(f"{name:<12} {r['given']:>6} {r['used']:>6}")
+    facts = {"context": CM4F_CONTEXT, "result_sizes": sizes,
+             "calls": {n: {k: r[k] for k in ("entry", "call", "measured")}
+                       for n, r in rows.items() if "bound" in r}}
+    if a.write and not errors:
+        a.saved.write_text(json.dumps(facts, indent=1, sort_keys=True) + "\n",
+                           encoding="utf-8")
+        print(f"rtos_stacks: wrote {a.saved}")
+    if a.check:
+        saved = json.loads(a.saved.read_text(encoding="utf-8"))
+        if saved != facts:
+            for name in sorted(set(saved["calls"]) | set(facts["calls"])):
+                if saved["calls"].get(name) != facts["calls"].get(name):
+                    errors.append(f"task {name}: measured {facts['calls'].get(name)}, "
+                                  f"saved {saved['calls'].get(name)}")
+            if saved.get("result_sizes") != sizes:
+                errors.append(f"result sizes {sizes}, saved {saved.get('result_sizes')}")
+            errors.append(f"the run differs from {a.saved.name}: re-measure with --write "
+                          "and update docs/INTEGRATION.md")
+    for e in errors:
+        print(f"rtos_stacks: FAIL: {e}")
+    if not errors:
+        print(f"rtos_stacks: {len(rows)} tasks ok, every solver within 4 B under its bound"
+              + (", as saved" if a.check else ""))
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
