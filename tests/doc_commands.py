@@ -130,6 +130,9 @@ PLAN: Dict[str, Plan] = {
     "cc $(pkg-config --cflags aoa3d) -c app.c": RUN,
     "cc app.o $(pkg-config --libs aoa3d) -o app": RUN,
     "python3 tests/c/check_pedantic_callers.py": RUN,
+    "bash tests/consumers/run_consumers.sh rtos_cmake rtos_make": Covered(
+        "tests/consumers/run_consumers.sh", "for RTOS_BUILD in cmake make; do",
+        "the consumers step of the test command builds and runs both"),
     "make -C tests/consumers/betaflight CPU=m4f check error-check": RUN,
     "make -C tests/consumers/betaflight CPU=m7 check": RUN,
     # firmware_example/README.md

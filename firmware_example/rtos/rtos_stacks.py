@@ -2,8 +2,8 @@
 """Check the FreeRTOS example's run (rtos_main.c under QEMU) and its task
 stacks against the static bound and the saved measurement.
 
-    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --check
-    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --write
+    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --build make --check
+    python3 firmware_example/rtos/rtos_stacks.py LOG --su RTOS_MAIN_SU --build make --write
 
 LOG is the image's output (QEMU's semihosting; a ctest -V log too: lines
 may carry a prefix), RTOS_MAIN_SU the -fstack-usage file of rtos_main.c
@@ -26,7 +26,9 @@ task's stack, measured, is the used stack less the task's own frames
 other flags); --check: these and the result sizes equal
 firmware_example/rtos/stack_measured.json (what docs/INTEGRATION.md
 shows; tests/python/test_firmware_report.py checks the two agree), for
-the Make and the CMake build alike; --write: save them there.  Exit
+the Make and the CMake build alike, and the solver tasks' own frames equal
+the saved ones of the build named by --build; --write: save them there
+(the other build's frames kept).  Exit
 status 0 when every check passed.
 """
 
@@ -124,6 +126,8 @@ def main(argv=None):
     ap.add_argument("--su", type=Path, required=True, help="rtos_main.c's .su file")
     ap.add_argument("--footprint", type=Path, default=FOOTPRINT)
     ap.add_argument("--saved", type=Path, default=SAVED)
+    ap.add_argument("--build", choices=("make", "cmake"), required=True,
+                    help="which build made the image (its task frames are saved apart)")
     mode = ap.add_mutually_exclusive_group()
     mode.add_argument("--check", action="store_true", help="compare with --saved")
     mode.add_argument("--write", action="store_true", help="write --saved")
@@ -149,17 +153,24 @@ def main(argv=None):
     facts = {"context": CM4F_CONTEXT, "result_sizes": sizes,
              "calls": {n: {k: r[k] for k in ("entry", "call", "measured")}
                        for n, r in rows.items() if "bound" in r}}
+    saved = json.loads(a.saved.read_text(encoding="utf-8")) if a.saved.exists() else {}
+    facts["task_frames"] = dict(saved.get("task_frames", {}))
+    facts["task_frames"][a.build] = {n: r["task_frames"] for n, r in rows.items()
+                                     if "bound" in r}
     if a.write and not errors:
         a.saved.write_text(json.dumps(facts, indent=1, sort_keys=True) + "\n",
                            encoding="utf-8")
         print(f"rtos_stacks: wrote {a.saved}")
     if a.check:
-        saved = json.loads(a.saved.read_text(encoding="utf-8"))
         if saved != facts:
             for name in sorted(set(saved["calls"]) | set(facts["calls"])):
                 if saved["calls"].get(name) != facts["calls"].get(name):
                     errors.append(f"task {name}: measured {facts['calls'].get(name)}, "
                                   f"saved {saved['calls'].get(name)}")
+            if saved.get("task_frames", {}).get(a.build) != facts["task_frames"][a.build]:
+                errors.append(f"{a.build} build's task frames "
+                              f"{facts['task_frames'][a.build]}, saved "
+                              f"{saved.get('task_frames', {}).get(a.build)}")
             if saved.get("result_sizes") != sizes:
                 errors.append(f"result sizes {sizes}, saved {saved.get('result_sizes')}")
             errors.append(f"the run differs from {a.saved.name}: re-measure with --write "

@@ -284,7 +284,7 @@ rtos_image() {
   fi
   cat "$log"
   echo "QEMU run: exit status $rc"
-  "${PYTHON:-python3}" $fw/rtos_stacks.py "$log" --su "$su" --check && [ "$rc" -eq 0 ]
+  "${PYTHON:-python3}" $fw/rtos_stacks.py "$log" --su "$su" --build "$RTOS_BUILD" --check && [ "$rc" -eq 0 ]
 }
 for RTOS_BUILD in cmake make; do
   name=rtos_$RTOS_BUILD

@@ -4,6 +4,7 @@ the saved firmware_example/footprint.json is the input (report.py
 
 import copy
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -263,3 +264,68 @@ def test_firmware_example_runs_the_selftest_before_estimating():
     bench = (FW / "bench_main.c").read_text(encoding="utf-8")
     for label in an.SELFTEST_WINDOWS.values():
         assert f'WINDOW("{label}"' in bench
+
+
+RTOS = FW / "rtos"
+#: docs/INTEGRATION.md's RTOS rows: the call and the example's task name
+RTOS_CALLS = {"aoa_solve_msd_ls_f32": "msd_ls_f32", "aoa_solve_msd_wls_f32": "msd_wls_f32",
+              "aoa_solve_fde_f32": "fde_f32", "aoa_solve_msd_ls_f64": "msd_ls_f64",
+              "aoa_solve_msd_wls_f64": "msd_wls_f64", "aoa_solve_fde_f64": "fde_f64"}
+
+
+@pytest.fixture
+def rtos():
+    return json.loads((RTOS / "stack_measured.json").read_text(encoding="utf-8"))
+
+
+def test_integration_rtos_table_is_the_measured_freertos_stacks(facts, rtos):
+    """docs/INTEGRATION.md's "Measured under FreeRTOS" rows: the report's
+    call stack, + the CM4F context (computed), and what the FreeRTOS
+    example measured (stack_measured.json, which the rtos_cmake / rtos_make
+    consumers check a fresh run against); measured within the 4 B of frame
+    alignment under computed."""
+    import re
+
+    per_entry = facts["stack"]["per_entry"]
+    text = _integration_md()
+    assert rtos["context"] == FREERTOS_CM4F_CONTEXT
+    assert set(rtos["calls"]) == set(RTOS_CALLS.values())
+    for call, task in RTOS_CALLS.items():
+        row = re.search(rf"^\| `{call}` \| (\d+) \| (\d+) \| (\d+) \|$", text, re.M)
+        assert row, f"INTEGRATION.md has no FreeRTOS row for {call}"
+        core, computed, measured = map(int, row.groups())
+        saved = rtos["calls"][task]
+        assert core == per_entry[saved["entry"]]["bytes"] == saved["call"], call
+        assert computed == core + FREERTOS_CM4F_CONTEXT, call
+        assert measured == saved["measured"], call
+        assert computed - 4 <= measured <= computed, call
+
+
+def test_integration_rtos_sizing_figures(rtos):
+    """The task frames, result sizes and the worked FDE sizing example of
+    INTEGRATION.md are the saved measurement's."""
+    text = " ".join(_integration_md().split())
+    make, cmake = rtos["task_frames"]["make"], rtos["task_frames"]["cmake"]
+    assert (f"in the Make build {make['msd_ls_f32']} B, {make['fde_f32']} B for FDE"
+            in text)
+    assert {make[t] - cmake[t] for t in make} == {8} and "8 B less in the CMake build" in text
+    sizes = rtos["result_sizes"]
+    for name, size in sizes.items():
+        assert f"`{name}` {'is ' if name == 'aoa_fde_result_f32' else ''}{size} B" in text, name
+    for prec in ("f32", "f64"):
+        need = rtos["calls"][f"fde_{prec}"]["measured"]
+        frames = make[f"fde_{prec}"]
+        total = need + frames + sizes[f"aoa_fde_result_{prec}"]
+        assert f"{need:,} + " in text and f"= {total:,} B" in text, prec
+
+
+def test_vendored_freertos_file_list_is_the_folder():
+    """VENDORED.md names exactly the files vendored (and no heap file)."""
+    kernel = RTOS / "FreeRTOS-Kernel"
+    text = (kernel / "VENDORED.md").read_text(encoding="utf-8")
+    listed = set(text.split("```text\n", 1)[1].split("```", 1)[0].split())
+    present = {p.relative_to(kernel).as_posix() for p in kernel.rglob("*")
+               if p.is_file() and p.name != "VENDORED.md"}
+    assert listed == present
+    assert not any("heap_" in p for p in present)
+    assert re.search(r"Commit: `[0-9a-f]{40}`", text)
