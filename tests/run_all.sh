@@ -12,7 +12,8 @@
 #     missing, except under CI=true where that is a failure).
 #  5. The integration consumers (tests/consumers/run_consumers.sh): CMake
 #     add_subdirectory and installed package, aoa3d.mk, pkg-config, the M4F
-#     CMake cross-build (no vfma); the host ones run the golden vectors (skipped
+#     CMake cross-build (no vfma), the FreeRTOS example under QEMU (task
+#     stacks); the host ones run the golden vectors (skipped
 #     with a message if cmake is missing, except under CI=true).
 #  6. Every command the README and docs/ tell a user to type, run as typed
 #     in a copy of the checkout (tests/doc_commands.py): the main job, the
