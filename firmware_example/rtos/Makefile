@@ -4,7 +4,8 @@
 #
 #   make -C firmware_example/rtos BUILD=$PWD/build/rtos-make run
 #
-# BUILD: output directory (default: build/ here); QEMU_TIMEOUT: seconds
+# BUILD: output directory (default: build/ here); OPT (default -O2),
+# EXTRA_CFLAGS: compiler flags of every file; QEMU_TIMEOUT: seconds
 # (default 300); PYTHON: the interpreter that writes golden_data.h.
 # `run` exits with the image's status (0: every task's verdict ok).
 HERE := $(dir $(lastword $(MAKEFILE_LIST)))
@@ -22,7 +23,9 @@ GOLDEN := $(HERE)../../tests/golden
 CC := arm-none-eabi-gcc
 ARCH := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 OPT ?= -O2
-CFLAGS := $(ARCH) $(OPT) -std=c99 -Wall -Wextra -ffunction-sections -fdata-sections
+EXTRA_CFLAGS ?=
+CFLAGS := $(ARCH) $(OPT) -std=c99 -Wall -Wextra -ffunction-sections -fdata-sections \
+	$(EXTRA_CFLAGS)
 CPPFLAGS := $(AOA3D_DEFINES) $(AOA3D_INCLUDES) -I$(HERE) -I$(KERNEL)/include \
 	-I$(KERNEL)/portable/GCC/ARM_CM4F -I$(FW) -I$(GOLDEN) -I$(BUILD)/golden
 LDFLAGS := $(ARCH) -nostartfiles -T$(FW)/mps2_an386.ld -L$(FW) -Wl,--gc-sections \

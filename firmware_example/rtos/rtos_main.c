@@ -12,7 +12,9 @@
  *   solver   (3)  one task per call (aoa_solve_msd_ls, _msd_wls, _fde in
  *                 float, and in double for the record): waits for "state
  *                 ready", makes its one call, says "done".  Its stack
- *                 high-water mark measures that call, preempted.
+ *                 high-water mark measures that call, preempted.  And
+ *                 the integrator's task (any_f32): one task that makes
+ *                 all three float calls, each case's own.
  *   feeder   (2)  takes bearings from a queue and folds them into the state
  *                 (aoa_reset / aoa_add); at the end of a round it wakes the
  *                 round's solver.
@@ -39,8 +41,12 @@
 #include "platform.h"
 
 /* A solve is repeated (on the same state) until ticks have preempted it
- * mid-call PREEMPTIONS_PER_CASE times, at most REPEAT_CAP times a case. */
+ * mid-call PREEMPTIONS_PER_CASE times, at most REPEAT_CAP times a case
+ * (-DPREEMPTIONS_PER_CASE=64: more samples of each call's depth; the run
+ * takes about 5 times longer). */
+#ifndef PREEMPTIONS_PER_CASE
 #define PREEMPTIONS_PER_CASE 8u
+#endif
 #define REPEAT_CAP 4000u
 /* Per task: at least this many preemptions inside the call, each with the
  * FPU frame stacked, or the run fails (a measurement without them would
@@ -48,6 +54,11 @@
 #define MIN_FPU_PREEMPTIONS 100u
 
 enum { MSG_RESET, MSG_BEARING, MSG_END };
+
+#define NOINLINE __attribute__((noinline))
+/* job.estimator of the task that solves every MSD-LS, MSD-WLS and FDE
+ * case (the golden estimators are 0 .. GOLDEN_N_ESTIMATORS - 1) */
+#define EST_ANY 0xffu
 
 typedef struct {
     uint8_t kind, prec;
@@ -75,6 +86,7 @@ struct job {
     void (*solve)(job *);
     StaticTask_t tcb;
     TaskHandle_t task;
+    const golden_case *current; /* the case being solved */
     aoa_status status; /* of the last solve */
     /* counted by the radio task */
     uint32_t cases, solves, mismatches;
@@ -123,9 +135,41 @@ static int report_mismatch(const job *j, const golden_case *c,
 #define RADIO_WORDS 512u
 #define PREEMPT_WORDS 256u
 
-static StackType_t stack_msd_ls_f32[SOLVER_WORDS], stack_msd_wls_f32[SOLVER_WORDS],
+/* 8-byte aligned, an even number of words: the kernel starts each task's
+ * initial frame at the last 8-byte aligned word below the top, minus one,
+ * so the top 8 bytes are never written (rtos_stacks.py counts them).
+ * Without the alignment that is 4 or 8 bytes, depending on where the
+ * linker put the array. */
+#define STACK_ALIGN __attribute__((aligned(8)))
+static StackType_t STACK_ALIGN stack_msd_ls_f32[SOLVER_WORDS], stack_msd_wls_f32[SOLVER_WORDS],
     stack_fde_f32[SOLVER_WORDS], stack_msd_ls_f64[SOLVER64_WORDS],
-    stack_msd_wls_f64[SOLVER64_WORDS], stack_fde_f64[SOLVER64_WORDS];
+    stack_msd_wls_f64[SOLVER64_WORDS], stack_fde_f64[SOLVER64_WORDS],
+    stack_any_f32[SOLVER_WORDS];
+
+/* The integrator's solver task: the case's own float call. */
+static NOINLINE void solve_any_f32(job *j)
+{
+    switch (j->current->estimator) {
+    case GOLDEN_EST_msd_ls:
+        solve_msd_ls_f32(j);
+        break;
+    case GOLDEN_EST_msd_wls:
+        solve_msd_wls_f32(j);
+        break;
+    default:
+        solve_fde_f32(j);
+        break;
+    }
+}
+
+static int job_takes(const job *j, const golden_case *c)
+{
+    if (j->estimator == EST_ANY) {
+        return c->estimator == GOLDEN_EST_msd_ls || c->estimator == GOLDEN_EST_msd_wls ||
+               c->estimator == GOLDEN_EST_fde;
+    }
+    return c->estimator == j->estimator;
+}
 
 #define JOB(est, p, precision, words)                                   \
     {.name = #est "_" #p, .call = "aoa_solve_" #est "_" #p,                \
@@ -136,11 +180,14 @@ static job jobs[] = {
     JOB(msd_ls, f32, 0, SOLVER_WORDS),    JOB(msd_wls, f32, 0, SOLVER_WORDS),
     JOB(fde, f32, 0, SOLVER_WORDS),       JOB(msd_ls, f64, 1, SOLVER64_WORDS),
     JOB(msd_wls, f64, 1, SOLVER64_WORDS), JOB(fde, f64, 1, SOLVER64_WORDS),
+    {.name = "any_f32", .call = "aoa_solve_msd_ls_f32, _msd_wls_f32, _fde_f32",
+     .prec = 0, .estimator = EST_ANY, .stack_words = SOLVER_WORDS,
+     .stack = stack_any_f32, .solve = solve_any_f32},
 };
 #undef JOB
 #define N_JOBS (sizeof jobs / sizeof jobs[0])
 
-static StackType_t stack_feeder[FEEDER_WORDS], stack_radio[RADIO_WORDS],
+static StackType_t STACK_ALIGN stack_feeder[FEEDER_WORDS], stack_radio[RADIO_WORDS],
     stack_preempt[PREEMPT_WORDS];
 static StaticTask_t tcb_feeder, tcb_radio, tcb_preempt;
 static TaskHandle_t task_feeder, task_preempt;
@@ -309,10 +356,11 @@ static void radio_main(void *arg)
         for (ci = 0; ci < n; ++ci) {
             const golden_case *c = &cases[ci];
             uint32_t before, reps = 0u;
-            if (c->estimator != j->estimator || c->m == 0u) {
+            if (!job_takes(j, c) || c->m == 0u) {
                 continue;
             }
             j->cases++;
+            j->current = c;
             if (j->prec) {
                 load_inputs_f64(c);
                 send_case_f64(c, (uint16_t)ji);

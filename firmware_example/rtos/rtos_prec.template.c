@@ -48,19 +48,21 @@ static aoa_status SFX(feed)(const bearing_msg *msg)
                         msg->SFX(u).el);
 }
 
-/* Solver tasks: the one call each task measures. */
-static void SFX(solve_msd_ls)(job *j)
+/* Solver tasks: the one call each task measures (noinline: the
+ * integrator's task, solve_any_f32, calls them too, and rtos_stacks.py
+ * reads each one's frame from rtos_main.su). */
+static NOINLINE void SFX(solve_msd_ls)(job *j)
 {
     j->status = SFX(aoa_solve_msd_ls)(&SFX(state), SFX(msd_out));
 }
 
-static void SFX(solve_msd_wls)(job *j)
+static NOINLINE void SFX(solve_msd_wls)(job *j)
 {
     j->status = SFX(aoa_solve_msd_wls)(&SFX(state), SFX(passes),
                                        SFX(sigma_arg), &SFX(wls_out));
 }
 
-static void SFX(solve_fde)(job *j)
+static NOINLINE void SFX(solve_fde)(job *j)
 {
     j->status = SFX(aoa_solve_fde)(&SFX(state), SFX(passes),
                                    (const T(*)[2])SFX(uav_sig),

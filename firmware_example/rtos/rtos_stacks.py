@@ -9,7 +9,9 @@ LOG is the image's output (QEMU's semihosting; a ctest -V log too: lines
 may carry a prefix), RTOS_MAIN_SU the -fstack-usage file of rtos_main.c
 (the solver tasks' own frames).  For each solver task the static bound is
 
-    4 (the word the port leaves above the initial frame, for alignment)
+    8 (the two words above the initial frame: tasks.c aligns the top
+      down to 8 bytes and the port starts one word below; the stacks are
+      8-byte aligned arrays of an even number of words)
     + solver_main's frame + the call's wrapper frame (rtos_main.su)
     + the call's worst-case stack (firmware_example/footprint.json,
       stack.per_entry: the firmware report's, -O2)
@@ -18,18 +20,20 @@ may carry a prefix), RTOS_MAIN_SU the -fstack-usage file of rtos_main.c
       r4-r11, r14, s16-s31: 25 words)
 
 and the measured stack (given - high-water mark) must lie in
-[bound - 4, bound]: never above the bound, and within the 4 bytes of
-frame alignment below it (the preemptions reached the call's deepest
-point).  Every task's verdict must be "ok".  What a call needs of a
-task's stack, measured, is the used stack less the task's own frames
-(they differ between builds: CMake and Make give this example's own code
-other flags); --check: these and the result sizes equal
+[bound - 8, bound]: never above the bound, and at most 8 bytes below it
+(4 of them the frame's alignment pad, which the hardware pushes only when
+the stack pointer is not 8-byte aligned at the preemption): the
+preemptions came within a few bytes of the call's deepest point.  Every
+task's verdict must be "ok".  What a call needs of a task's stack,
+measured, is the used stack less the task's own frames (they differ
+between builds: CMake and Make give this example's own code other
+flags).  --check: these, the task frames and the result sizes equal
 firmware_example/rtos/stack_measured.json (what docs/INTEGRATION.md
-shows; tests/python/test_firmware_report.py checks the two agree), for
-the Make and the CMake build alike, and the solver tasks' own frames equal
-the saved ones of the build named by --build; --write: save them there
-(the other build's frames kept).  Exit
-status 0 when every check passed.
+shows; tests/python/test_firmware_report.py checks the two agree), each
+build (--build make|cmake) against its own saved figures: the two builds
+lay the code out differently, so the ticks land on other instructions and
+a double call's figure may differ by a few bytes.  --write: save the
+build's figures there (the other build's are kept).  Exit status 0 when every check passed.
 """
 
 from __future__ import annotations
@@ -47,14 +51,20 @@ FOOTPRINT = HERE.parent / "footprint.json"
 #: FreeRTOS ARM_CM4F: extended exception frame (26 words) + 4 bytes of
 #: alignment + the port's r4-r11, r14, s16-s31 (25 words)
 CM4F_CONTEXT = 26 * 4 + 4 + 25 * 4
-#: the word pxPortInitialiseStack leaves above the initial frame
-PORT_TOP = 4
+#: the bytes above the initial frame of an 8-byte aligned stack of an even
+#: number of words: tasks.c rounds &stack[N - 1] down to 8 bytes (one word)
+#: and pxPortInitialiseStack starts one word below that
+PORT_TOP = 8
+#: how far under its bound a solver task's measured stack may stay
+SLACK = 8
 #: the core entry each solver task calls, by task
 ENTRY = {
     "msd_ls_f32": "aoa_solve_msd_ls_f32", "msd_wls_f32": "aoa_solve_msd_wls_f32",
     "fde_f32": "aoa_solve_fde_sized_f32", "msd_ls_f64": "aoa_solve_msd_ls_f64",
     "msd_wls_f64": "aoa_solve_msd_wls_f64", "fde_f64": "aoa_solve_fde_sized_f64",
 }
+#: the integrator's task: all three float calls, through solve_any_f32
+ANY = {"any_f32": ("msd_ls_f32", "msd_wls_f32", "fde_f32")}
 
 TASK = re.compile(
     r"rtos: task (?P<name>\S+) \((?P<call>[^)]*)\): stack given (?P<given>\d+) B, "
@@ -102,19 +112,26 @@ def analyse(tasks, frames, per_entry):
         if t["verdict"] != "ok":
             errors.append(f"task {name}: verdict {t['verdict']}")
         row = {"given": t["given"], "used": t["used"]}
-        if name in ENTRY:
-            own = PORT_TOP + frames["solver_main"] + frames[f"solve_{name}"]
-            call = per_entry[ENTRY[name]]["bytes"]
+        if name in ENTRY or name in ANY:
+            # the deepest of the task's calls (its wrapper's frame + the
+            # call's stack); the integrator's task adds its dispatch frame
+            calls = [(frames[f"solve_{c}"] + per_entry[ENTRY[c]]["bytes"],
+                      frames[f"solve_{c}"], ENTRY[c]) for c in ANY.get(name, (name,))]
+            _, wrapper, entry = max(calls)
+            call = per_entry[entry]["bytes"]
+            own = PORT_TOP + frames["solver_main"] + wrapper
+            if name in ANY:
+                own += frames[f"solve_{name}"]
             bound = own + call + CM4F_CONTEXT
             row.update(call=call, task_frames=own, bound=bound,
-                       sample=t["sample"], preempted=t["fpu"], entry=ENTRY[name],
+                       sample=t["sample"], preempted=t["fpu"], entry=entry,
                        measured=t["used"] - own)
-            if not bound - 4 <= t["used"] <= bound:
-                errors.append(f"task {name}: used {t['used']} B outside "
-                              f"[bound - 4, bound] = [{bound - 4}, {bound}] (bound: "
+            if not bound - SLACK <= t["used"] <= bound:
+                errors.append(f"task {name}: used {t['used']} B outside [bound - {SLACK}, "
+                              f"bound] = [{bound - SLACK}, {bound}] (bound: "
                               f"{own} task + {call} call + {CM4F_CONTEXT} context)")
         rows[name] = row
-    missing = sorted(set(ENTRY) - set(tasks))
+    missing = sorted((set(ENTRY) | set(ANY)) - set(tasks))
     if missing:
         errors.append(f"no line for task(s) {', '.join(missing)}")
     return rows, errors
@@ -150,35 +167,35 @@ def main(argv=None):
                   f"({r['task_frames']} + {r['call']} + {CM4F_CONTEXT})  {r['measured']}")
         else:
             print(f"{name:<12} {r['given']:>6} {r['used']:>6}")
-    facts = {"context": CM4F_CONTEXT, "result_sizes": sizes,
-             "calls": {n: {k: r[k] for k in ("entry", "call", "measured")}
-                       for n, r in rows.items() if "bound" in r}}
+    this = {"measured": {n: r["measured"] for n, r in rows.items() if "bound" in r},
+            "task_frames": {n: r["task_frames"] for n, r in rows.items() if "bound" in r}}
     saved = json.loads(a.saved.read_text(encoding="utf-8")) if a.saved.exists() else {}
-    facts["task_frames"] = dict(saved.get("task_frames", {}))
-    facts["task_frames"][a.build] = {n: r["task_frames"] for n, r in rows.items()
-                                     if "bound" in r}
+    facts = {"context": CM4F_CONTEXT, "result_sizes": sizes,
+             "calls": {n: {k: r[k] for k in ("entry", "call")}
+                       for n, r in rows.items() if "bound" in r},
+             "builds": dict(saved.get("builds", {}))}
+    facts["builds"][a.build] = this
     if a.write and not errors:
         a.saved.write_text(json.dumps(facts, indent=1, sort_keys=True) + "\n",
                            encoding="utf-8")
         print(f"rtos_stacks: wrote {a.saved}")
     if a.check:
-        if saved != facts:
-            for name in sorted(set(saved["calls"]) | set(facts["calls"])):
-                if saved["calls"].get(name) != facts["calls"].get(name):
-                    errors.append(f"task {name}: measured {facts['calls'].get(name)}, "
-                                  f"saved {saved['calls'].get(name)}")
-            if saved.get("task_frames", {}).get(a.build) != facts["task_frames"][a.build]:
-                errors.append(f"{a.build} build's task frames "
-                              f"{facts['task_frames'][a.build]}, saved "
-                              f"{saved.get('task_frames', {}).get(a.build)}")
-            if saved.get("result_sizes") != sizes:
-                errors.append(f"result sizes {sizes}, saved {saved.get('result_sizes')}")
+        for key in ("context", "result_sizes", "calls"):
+            if saved.get(key) != facts[key]:
+                errors.append(f"{key}: {facts[key]}, saved {saved.get(key)}")
+        old = saved.get("builds", {}).get(a.build, {})
+        for key in ("measured", "task_frames"):
+            for name in sorted(set(old.get(key, {})) | set(this[key])):
+                if old.get(key, {}).get(name) != this[key].get(name):
+                    errors.append(f"{a.build} build, task {name}: {key} "
+                                  f"{this[key].get(name)}, saved {old.get(key, {}).get(name)}")
+        if errors:
             errors.append(f"the run differs from {a.saved.name}: re-measure with --write "
-                          "and update docs/INTEGRATION.md")
+                          "(both builds) and update docs/INTEGRATION.md")
     for e in errors:
         print(f"rtos_stacks: FAIL: {e}")
     if not errors:
-        print(f"rtos_stacks: {len(rows)} tasks ok, every solver within 4 B under its bound"
+        print(f"rtos_stacks: {len(rows)} tasks ok, every solver within {SLACK} B under its bound"
               + (", as saved" if a.check else ""))
     return 1 if errors else 0
 

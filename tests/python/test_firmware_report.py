@@ -267,10 +267,11 @@ def test_firmware_example_runs_the_selftest_before_estimating():
 
 
 RTOS = FW / "rtos"
-#: docs/INTEGRATION.md's RTOS rows: the call and the example's task name
-RTOS_CALLS = {"aoa_solve_msd_ls_f32": "msd_ls_f32", "aoa_solve_msd_wls_f32": "msd_wls_f32",
-              "aoa_solve_fde_f32": "fde_f32", "aoa_solve_msd_ls_f64": "msd_ls_f64",
-              "aoa_solve_msd_wls_f64": "msd_wls_f64", "aoa_solve_fde_f64": "fde_f64"}
+#: docs/INTEGRATION.md's RTOS rows: the row's first cell and the example's task
+RTOS_ROWS = {"`aoa_solve_msd_ls_f32`": "msd_ls_f32", "`aoa_solve_msd_wls_f32`": "msd_wls_f32",
+             "`aoa_solve_fde_f32`": "fde_f32", "`aoa_solve_msd_ls_f64`": "msd_ls_f64",
+             "`aoa_solve_msd_wls_f64`": "msd_wls_f64", "`aoa_solve_fde_f64`": "fde_f64",
+             "the three float calls in one task": "any_f32"}
 
 
 @pytest.fixture
@@ -281,42 +282,50 @@ def rtos():
 def test_integration_rtos_table_is_the_measured_freertos_stacks(facts, rtos):
     """docs/INTEGRATION.md's "Measured under FreeRTOS" rows: the report's
     call stack, + the CM4F context (computed), and what the FreeRTOS
-    example measured (stack_measured.json, which the rtos_cmake / rtos_make
-    consumers check a fresh run against); measured within the 4 B of frame
-    alignment under computed."""
-    import re
-
+    example measured in each build (stack_measured.json, which the
+    rtos_cmake / rtos_make consumers check a fresh run against): never
+    above the computed figure, at most 8 B under it."""
     per_entry = facts["stack"]["per_entry"]
     text = _integration_md()
     assert rtos["context"] == FREERTOS_CM4F_CONTEXT
-    assert set(rtos["calls"]) == set(RTOS_CALLS.values())
-    for call, task in RTOS_CALLS.items():
-        row = re.search(rf"^\| `{call}` \| (\d+) \| (\d+) \| (\d+) \|$", text, re.M)
-        assert row, f"INTEGRATION.md has no FreeRTOS row for {call}"
-        core, computed, measured = map(int, row.groups())
+    assert set(rtos["calls"]) == set(RTOS_ROWS.values())
+    assert set(rtos["builds"]) == {"make", "cmake"}
+    for label, task in RTOS_ROWS.items():
+        row = re.search(rf"^\| {re.escape(label)} \| (\d+) \| (\d+) \| (\d+) \| (\d+) \|$",
+                        text, re.M)
+        assert row, f"INTEGRATION.md has no FreeRTOS row for {label}"
+        core, computed, make, cmake = map(int, row.groups())
         saved = rtos["calls"][task]
-        assert core == per_entry[saved["entry"]]["bytes"] == saved["call"], call
-        assert computed == core + FREERTOS_CM4F_CONTEXT, call
-        assert measured == saved["measured"], call
-        assert computed - 4 <= measured <= computed, call
+        assert core == per_entry[saved["entry"]]["bytes"] == saved["call"], label
+        assert computed == core + FREERTOS_CM4F_CONTEXT, label
+        assert (make, cmake) == (rtos["builds"]["make"]["measured"][task],
+                                 rtos["builds"]["cmake"]["measured"][task]), label
+        assert computed - 8 <= min(make, cmake) and max(make, cmake) <= computed, label
+    # the one-task row is the deepest of its three calls
+    assert rtos["calls"]["any_f32"] == rtos["calls"]["fde_f32"]
 
 
-def test_integration_rtos_sizing_figures(rtos):
+def test_integration_rtos_sizing_figures(facts, rtos):
     """The task frames, result sizes and the worked FDE sizing example of
-    INTEGRATION.md are the saved measurement's."""
+    INTEGRATION.md are the saved measurement's and the report's."""
     text = " ".join(_integration_md().split())
-    make, cmake = rtos["task_frames"]["make"], rtos["task_frames"]["cmake"]
+    make = rtos["builds"]["make"]["task_frames"]
+    cmake = rtos["builds"]["cmake"]["task_frames"]
     assert (f"in the Make build {make['msd_ls_f32']} B, {make['fde_f32']} B for FDE"
             in text)
     assert {make[t] - cmake[t] for t in make} == {8} and "8 B less in the CMake build" in text
     sizes = rtos["result_sizes"]
     for name, size in sizes.items():
         assert f"`{name}` {'is ' if name == 'aoa_fde_result_f32' else ''}{size} B" in text, name
+    assert f"its own frames ({make['fde_f32']} B" in text
     for prec in ("f32", "f64"):
-        need = rtos["calls"][f"fde_{prec}"]["measured"]
-        frames = make[f"fde_{prec}"]
-        total = need + frames + sizes[f"aoa_fde_result_{prec}"]
-        assert f"{need:,} + " in text and f"= {total:,} B" in text, prec
+        computed = (facts["stack"]["per_entry"][f"aoa_solve_fde_sized_{prec}"]["bytes"]
+                    + FREERTOS_CM4F_CONTEXT)
+        total = computed + make[f"fde_{prec}"] + sizes[f"aoa_fde_result_{prec}"]
+        assert f"{computed:,} + " in text and f"= {total:,} B" in text, prec
+        # + 25 %, at least 256 B, in KB to one decimal
+        sized = round(max(total * 1.25, total + 256) / 1000, 1)
+        assert f"= {total:,} B, sized at {sized} KB" in text, prec
 
 
 def test_vendored_freertos_file_list_is_the_folder():
