@@ -74,6 +74,7 @@ typedef struct {
         } u_f64;
     } u;
 } bearing_msg;
+/* msg.SFX(u) in rtos_prec.template.c names the precision's member */
 #define u_f32 u.u_f32
 #define u_f64 u.u_f64
 
@@ -99,9 +100,14 @@ static TaskHandle_t radio_task;
 static volatile aoa_status add_status; /* the feeder's first failed add */
 static job *volatile solving; /* the job inside its call, or NULL */
 
+/* Prints the first few mismatches of a task (a solve is repeated, and
+ * so would be its mismatch); returns 0. */
 static int report_mismatch(const job *j, const golden_case *c,
                            const char *what, int k)
 {
+    if (j->mismatches >= 10u) {
+        return 0;
+    }
     plat_puts("rtos: MISMATCH ");
     plat_puts(j->name);
     plat_puts(" case ");

@@ -46,9 +46,9 @@
 #                   solve bit for bit, each solver task's stack high-water
 #                   mark within 8 B under the static bound (the report's
 #                   call stack + the task's frames + the 208 B FPU
-#                   context), and what each call needs equal to
-#                   firmware_example/rtos/stack_measured.json (the figures
-#                   of docs/INTEGRATION.md); about 15 s each
+#                   context), the call stacks and task frames equal to
+#                   firmware_example/rtos/stack_measured.json (the recorded
+#                   run of docs/INTEGRATION.md); about 15 s each
 #   flag_matrix_self_test  flag_matrix.sh classifies a planted case of each
 #                   verdict correctly
 #   flag_matrix     every flag set of flag_matrix.sh reproduces the golden
