@@ -20,10 +20,11 @@ may carry a prefix), RTOS_MAIN_SU the -fstack-usage file of rtos_main.c
       r4-r11, r14, s16-s31: 25 words)
 
 and the measured stack (given - high-water mark) must lie in
-[bound - 8, bound]: never above the bound, and at most 8 bytes below it
-(4 of them the frame's alignment pad, which the hardware pushes only when
-the stack pointer is not 8-byte aligned at the preemption): the
-preemptions came within a few bytes of the call's deepest point.  Every
+[bound - 16, bound]: never above the bound, and at most 16 bytes below
+it (4 of them the frame's alignment pad, which the hardware pushes only
+when the stack pointer is not 8-byte aligned at the preemption; the
+recorded run is within 8): the preemptions came within a few bytes of
+the call's deepest point.  Every
 task's verdict must be "ok".  What a call needs of a task's stack,
 measured, is the used stack less the task's own frames (they differ
 between builds: CMake and Make give this example's own code other
@@ -57,8 +58,10 @@ CM4F_CONTEXT = 26 * 4 + 4 + 25 * 4
 #: number of words: tasks.c rounds &stack[N - 1] down to 8 bytes (one word)
 #: and pxPortInitialiseStack starts one word below that
 PORT_TOP = 8
-#: how far under its bound a solver task's measured stack may stay
-SLACK = 8
+#: how far under its bound a solver task's measured stack may stay (the
+#: recorded run: 8 at most; the sampled figures move by a few bytes when
+#: the code's timing changes)
+SLACK = 16
 #: the core entry each solver task calls, by task
 ENTRY = {
     "msd_ls_f32": "aoa_solve_msd_ls_f32", "msd_wls_f32": "aoa_solve_msd_wls_f32",

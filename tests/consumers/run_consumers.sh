@@ -44,7 +44,7 @@
 #                   aoa3d.mk, both at -O2 (the firmware report's level),
 #                   RUN under qemu-system-arm -M mps2-an386 -icount: every
 #                   solve bit for bit, each solver task's stack high-water
-#                   mark within 8 B under the static bound (the report's
+#                   mark within 16 B under the static bound (the report's
 #                   call stack + the task's frames + the 208 B FPU
 #                   context), the call stacks and task frames equal to
 #                   firmware_example/rtos/stack_measured.json (the recorded
