@@ -399,9 +399,20 @@ static void radio_main(void *arg)
     plat_puts("rtos: FreeRTOS " tskKERNEL_VERSION_NUMBER ", aoa3d " AOA3D_VERSION_STRING
               ", AOA_MAX_UAVS ");
     print_uint(AOA_MAX_UAVS);
-    plat_puts(", FreeRTOS CM4F port, lazy FPU stacking, tick ");
+    plat_puts(", FreeRTOS CM4F port, tick ");
     print_uint(configTICK_RATE_HZ);
     plat_puts(" Hz\n");
+    {
+        /* FPCCR bits 31 (ASPEN: the FPU state is stacked automatically)
+         * and 30 (LSPEN: lazily), which the port sets at start */
+        const uint32_t fpccr = *(volatile const uint32_t *)0xE000EF34u;
+        const int lazy = (fpccr >> 30) == 3u;
+        plat_puts("rtos: FPCCR ");
+        print_hex32(fpccr);
+        plat_puts(lazy ? ": FPU context stacked, lazily (ASPEN, LSPEN set)\n"
+                       : ": ASPEN/LSPEN NOT both set\n");
+        n_fail += !lazy;
+    }
     /* what a task adds when it keeps a result on its stack (this one keeps
      * them static) */
     plat_puts("rtos: sizeof aoa_msd_wls_result_f32 ");
