@@ -180,24 +180,28 @@ def main(argv=None):
                        for n, r in rows.items() if "bound" in r},
              "builds": dict(saved.get("builds", {}))}
     facts["builds"][a.build] = this
-    if a.write and not errors:
-        a.saved.write_text(json.dumps(facts, indent=1, sort_keys=True) + "\n",
-                           encoding="utf-8")
-        print(f"rtos_stacks: wrote {a.saved}")
+    if a.write:
+        if errors:
+            print(f"rtos_stacks: not writing {a.saved.name}: the run failed its checks")
+        else:
+            a.saved.write_text(json.dumps(facts, indent=1, sort_keys=True) + "\n",
+                               encoding="utf-8")
+            print(f"rtos_stacks: wrote {a.saved}")
     if a.check:
+        differ = []
         for key in ("context", "result_sizes", "calls"):
             if saved.get(key) != facts[key]:
-                errors.append(f"{key}: {facts[key]}, saved {saved.get(key)}")
+                differ.append(f"{key}: {facts[key]}, saved {saved.get(key)}")
         old = saved.get("builds", {}).get(a.build, {})
         if old.get("task_frames") != this["task_frames"]:
-            errors.append(f"{a.build} build: task frames {this['task_frames']}, saved "
+            differ.append(f"{a.build} build: task frames {this['task_frames']}, saved "
                           f"{old.get('task_frames')}")
         if set(old.get("measured", {})) != set(this["measured"]):
-            errors.append(f"{a.build} build: tasks {sorted(this['measured'])}, saved "
+            differ.append(f"{a.build} build: tasks {sorted(this['measured'])}, saved "
                           f"{sorted(old.get('measured', {}))}")
-        if errors:
-            errors.append(f"the run differs from {a.saved.name}: re-measure with --write "
-                          "(both builds) and update docs/INTEGRATION.md")
+        if differ:
+            errors += differ + [f"the run differs from {a.saved.name}: re-measure with "
+                                "--write (both builds) and update docs/INTEGRATION.md"]
         # The sampled figures move by a few bytes whenever the code's timing
         # changes (the ticks land on other instructions); the window above
         # is the check, a difference from the recorded run only a note.
