@@ -10,6 +10,14 @@ message), or an output directory that cannot be written (``--out`` a
 regular file, an unwritable path) or must not be (a partial run into a
 directory holding a full run's ``REPRODUCTION.md``), checked before any
 experiment runs (one line ``pyaoa: error: --out ...``), 130 interrupted.  ``python -m pyaoa_study`` runs it too.
+
+After writing, the run compares its curves and claims with the committed
+results (:mod:`pyaoa_study.compare`; ``--compare-with DIR`` for others) and
+prints a verdict per figure and claim and, last, whether the committed
+results were reproduced (exit 0 either way: the verdict is the output).
+The full default run writes into its own directory
+(``build/reproduction`` from the repository root); ``--update-docs``
+writes the committed ``docs/`` instead.
 """
 
 from __future__ import annotations
@@ -21,6 +29,7 @@ import time
 from pathlib import Path
 from typing import List, Optional
 
+from . import compare as C
 from .experiments import DEFAULT_TRIALS
 from .figures import FORMATS
 from .integrity import INTEGRITY_TRIAL_FACTOR
@@ -79,13 +88,22 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="which experiment to run (default all)")
     p.add_argument("--out", metavar="DIR", default=None,
                    help="output directory (default, from the repository "
-                   "root: docs for the full default run, build/"
-                   "reproduce-scratch for a --quick, partial or re-seeded "
-                   "one; elsewhere ./aoa-reproduction or "
+                   "root: build/reproduction for the full default run, "
+                   "build/reproduce-scratch for a --quick, partial or "
+                   "re-seeded one; elsewhere ./aoa-reproduction or "
                    "./aoa-reproduction-scratch). A partial run (--figure "
                    "X) refuses (exit 2) a directory holding a full run's "
                    "REPRODUCTION.md: it would overwrite the data that "
                    "report cites")
+    p.add_argument("--update-docs", action="store_true",
+                   help="write into the checkout's committed docs/ (its "
+                   "REPRODUCTION.md, data/ and figures/) instead of --out; "
+                   "only for the full default run (no --quick, --trials "
+                   "other than the default, --seed or --figure)")
+    p.add_argument("--compare-with", metavar="DIR", default=None,
+                   help="the results to compare this run with (a directory "
+                   "holding data/*.csv; default: the checkout's committed "
+                   "docs/)")
     p.add_argument("--seed", type=_int_from(0), default=1, metavar="S",
                    help="base seed of every experiment's generators "
                    "(default 1)")
@@ -132,6 +150,8 @@ def _command(args: argparse.Namespace) -> str:
         cmd += ["--figure", args.figure]
     if args.out:
         cmd += ["--out", args.out]
+    if args.update_docs:
+        cmd += ["--update-docs"]
     if args.seed != 1:
         cmd += ["--seed", str(args.seed)]
     if args.quick:
@@ -166,11 +186,25 @@ def run(args: argparse.Namespace) -> int:
         QUICK_TRIALS if args.quick else DEFAULT_TRIALS)
     names = list(FIGURES) if args.figure == "all" else [args.figure]
     formats = list(dict.fromkeys(args.formats))
-    out = (Path(args.out) if args.out
-           else default_out_dir(canonical=_canonical(args)))
+    if args.update_docs:
+        if args.out:
+            raise StudyError("--update-docs writes the committed docs/: "
+                             "not with --out", code=2)
+        if not _canonical(args):
+            raise StudyError("--update-docs: only the full default run "
+                             "writes the committed results (no --quick, "
+                             "--trials, --seed or --figure)", code=2)
+        out = C.default_reference()
+    else:
+        out = (Path(args.out) if args.out
+               else default_out_dir(canonical=_canonical(args)))
     why = check_outputs(out, names, formats)  # before minutes of work
     if why:
         raise StudyError(f"--out: {why}", code=2)
+    ref_dir = (Path(args.compare_with) if args.compare_with
+               else C.default_reference())
+    # read before the run: --update-docs (or --out docs) replaces them
+    reference = C.load_tables(ref_dir / "data")
     progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
              f"seed {args.seed}; output {out}")
     res = run_experiments(names, trials, args.seed, progress)
@@ -182,9 +216,15 @@ def run(args: argparse.Namespace) -> int:
             "wall": time.perf_counter() - t0}
     written = write_outputs(res, out, meta, progress, formats)
     for c in written["claims"]:
-        print(f"{c['claim']}: {c['verdict']}")
+        print(f"{C.claim_name(c['claim'])}: {c['verdict']}")
     progress(f"done in {time.perf_counter() - t0:.1f} s; outputs in {out}"
              f" (report: {written['markdown'].name})")
+    result = C.compare(C.load_tables(out / "data"), reference, names)
+    print(f"comparison with {ref_dir / 'data'} (|d| <= {C.Z_MAX:g} combined "
+          "Monte Carlo SE per value; wall-clock times not compared):")
+    for line in C.report_lines(result):
+        print(line)
+    print(C.final_line(result, ref_dir / "data"))
     return 0
 
 

@@ -1,6 +1,11 @@
 """One drawing function per figure of the study: ``DRAW[experiment](plt,
 result) -> Figure``, from the plain data the experiments return.
 
+Sizes, fonts and the rule that tells series apart in greyscale are those
+of :mod:`pyaoa_study.figstyle`: a figure with panels side by side is a
+page wide, any other a column wide; no title (the caption is in the
+report); every series of an axis has its own (marker, line style) pair.
+
 The overlapping curves of the efficient methods (CRLB, MLE, BR-PLE,
 MSD-WLS) differ by hundredths of a dB at low noise: each gets its own
 marker shape, size, fill and line style, and Figs. 3 and 4 have a lower
@@ -18,31 +23,34 @@ from matplotlib.ticker import MaxNLocator
 from .claims import paired
 from .integrity_report import draw_integrity
 from .figures import (MSE_LABEL, SIGMA2_LABEL, _mark_off_scale, minus)
+from .figstyle import COLUMN, LEVEL_LINES, LEVEL_MARKERS, PAGE, panel_tag
 
 __all__ = ["DRAW", "STYLE"]
 
 #: method -> line and marker style; hollow markers of decreasing size
 #: keep every curve visible where they coincide
+#: (every marker differs, and so does every (marker, line style) pair)
 STYLE = {
-    "CRLB": dict(color="k", ls="-", lw=2.4, marker="", zorder=1),
-    "LS": dict(color="tab:gray", ls="--", marker="x", ms=6),
-    "MSD-LS": dict(color="tab:blue", ls="-", marker="o", ms=4),
-    "CIS K=3": dict(color="tab:orange", ls="-", marker="s", ms=4),
-    "CIS K=20": dict(color="tab:orange", ls=":", marker="s", ms=5, mfc="none"),
-    "BR-PLE": dict(color="tab:green", ls="-.", marker="o", ms=10, mfc="none"),
-    "MLE": dict(color="tab:red", ls=(0, (5, 2)), marker="^", ms=7, mfc="none"),
-    "MSD-WLS P=1": dict(color="tab:purple", ls="-", marker="D", ms=3.5),
-    "MSD-WLS P=2": dict(color="tab:purple", ls=":", marker="+", ms=8),
+    "CRLB": dict(color="k", ls="-", lw=1.8, marker="", zorder=1),
+    "LS": dict(color="tab:gray", ls="--", marker="x", ms=4.5),
+    "MSD-LS": dict(color="tab:blue", ls="-", marker="o", ms=3),
+    "CIS K=3": dict(color="tab:orange", ls="-", marker="s", ms=3),
+    "CIS K=20": dict(color="tab:orange", ls=":", marker="v", ms=4, mfc="none"),
+    "BR-PLE": dict(color="tab:green", ls="-.", marker="h", ms=7, mfc="none"),
+    "MLE": dict(color="tab:red", ls=(0, (5, 2)), marker="^", ms=5.5, mfc="none"),
+    "MSD-WLS P=1": dict(color="tab:purple", ls=(0, (1, 1)), marker="D", ms=2.5),
+    "MSD-WLS P=2": dict(color="tab:purple", ls=(0, (3, 1, 1, 1)), marker="+",
+                        ms=6),
 }
-_LEVEL_MARKERS = ("o", "s", "^", "D", "v")
-_LEVEL_LINES = ("-", "--", "-.", ":", "-")
+_LEVEL_MARKERS = LEVEL_MARKERS
+_LEVEL_LINES = LEVEL_LINES
 
 
 def _style(name: str) -> Dict:
     s = dict(STYLE.get(name, dict(color=None, ls="-", marker=".")))
     return {"color": s.pop("color"), "linestyle": s.pop("ls"),
             "marker": s.pop("marker"), "markersize": s.pop("ms", 4),
-            "markerfacecolor": s.pop("mfc", None), "linewidth": s.pop("lw", 1.3),
+            "markerfacecolor": s.pop("mfc", None), "linewidth": s.pop("lw", 0.9),
             "zorder": s.pop("zorder", 2)}
 
 
@@ -58,7 +66,7 @@ def _errorbar(ax, x, y, e, name):
     st = _style(name)
     if st["markerfacecolor"] is None:
         st.pop("markerfacecolor")
-    ax.errorbar(x, y, yerr=e, capsize=2, elinewidth=0.8, label=name, **st)
+    ax.errorbar(x, y, yerr=e, capsize=1.5, elinewidth=0.6, label=name, **st)
 
 
 # --------------------------------------------------------------------------
@@ -89,52 +97,45 @@ def _gap_panel(ax, res, xkey, xfmt) -> None:
         _errorbar(ax, xs, [v for v, _ in d],
                   [1.96 * se if math.isfinite(se) else 0.0 for _, se in d], mth)
         series[mth] = {x: v for x, (v, _) in zip(xs, d)}
-    ax.axhline(0.0, color="k", lw=2.4, zorder=1)
+    ax.axhline(0.0, color="k", lw=1.8, zorder=1)
     _mark_off_scale(ax, series, xfmt, _colors())
-    ax.set_ylabel("MSE $-$ CRLB (dB, paired)")
+    ax.set_ylabel("MSE $-$ CRLB (dB)")
 
 
-def _sweep_figure(plt, res, xkey, xlabel, xfmt, title):
+def _sweep_figure(plt, res, xkey, xlabel, xfmt):
+    """A column wide: MSE on top, the paired gap to the CRLB below, the
+    legend under both."""
     fig, (top, low) = plt.subplots(
-        2, 1, figsize=(9.0, 7.4), sharex=True,
+        2, 1, figsize=(COLUMN, 5.0), sharex=True, layout="constrained",
         gridspec_kw={"height_ratios": [3, 2]})
     _mse_panel(top, res, xkey, xfmt)
     _gap_panel(low, res, xkey, xfmt)
     low.set_xlabel(xlabel)
     for ax in (top, low):
         ax.grid(True, alpha=0.3)
-    top.set_title(title, fontsize=10)
-    top.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
-               title="bars: 95 % MC interval", title_fontsize=7.5)
-    fig.tight_layout()
+    panel_tag(top, "a")
+    panel_tag(low, "b")
+    h, lab = top.get_legend_handles_labels()
+    fig.legend(h, lab, loc="outside lower center", ncol=3,
+               handlelength=2.6, columnspacing=1.0, frameon=False)
     return fig
 
 
 def draw_fig3(plt, f3):
-    p = f3["params"]
-    return _sweep_figure(
-        plt, f3, "sigma2_db", SIGMA2_LABEL,
-        lambda s: rf"$\sigma^2$ = {minus(s)} dB",
-        f"Fig. 3: MSE vs noise level, M = {p['m']} UAVs, {p['trials']} "
-        "trials per level")
+    return _sweep_figure(plt, f3, "sigma2_db", SIGMA2_LABEL,
+                         lambda s: rf"$\sigma^2$ = {minus(s)} dB")
 
 
 def draw_fig4(plt, f4):
-    p = f4["params"]
-    fig = _sweep_figure(
-        plt, f4, "m", "number of UAVs $M$", lambda m: f"M = {m}",
-        f"Fig. 4: MSE vs number of UAVs, noise fixed at "
-        rf"$\sigma^2$ = {minus(p['sigma2_db'])} dB re 1 rad$^2$, "
-        f"{p['trials']} trials per M")
-    return fig
+    return _sweep_figure(plt, f4, "m", "number of UAVs $M$",
+                         lambda m: f"M = {m}")
 
 
 # --------------------------------------------------------------------------
 # Fig. 5: CIS against its iteration count, three starts
 
-_FIG5_PANELS = {"random": "(a) random start in the cube",
-                "ls": "(b) MSD-LS start",
-                "conv-ls": "(c) conventional-LS start"}
+#: start -> panel tag, in the report's caption's order
+_FIG5_PANELS = {"random": "a", "ls": "b", "conv-ls": "c"}
 
 
 def _fig5_panel(ax, f5, init) -> None:
@@ -143,12 +144,13 @@ def _fig5_panel(ax, f5, init) -> None:
         rs = [r for r in f5["rows"] if r["init"] == init and r["sigma2_db"] == sd]
         label = rf"$\sigma^2$ = {minus(sd)} dB"
         ax.plot([r["k"] for r in rs], [r["mse_db"] for r in rs],
-                marker=_LEVEL_MARKERS[i % 5], linestyle=_LEVEL_LINES[i % 5],
-                markersize=3.5, label=label)
+                marker=_LEVEL_MARKERS[i % 6], linestyle=_LEVEL_LINES[i % 6],
+                markersize=3, markerfacecolor="none" if i % 2 else None,
+                label=label)
         series[label] = {r["k"]: r["mse_db"] for r in rs}
     colors = {ln.get_label(): ln.get_color() for ln in ax.get_lines()}
     _mark_off_scale(ax, series, lambda k: f"K = {k}", colors)
-    ax.set_title(_FIG5_PANELS.get(init, init), fontsize=10)
+    panel_tag(ax, _FIG5_PANELS.get(init, init))
     ax.set_xlabel("CIS iterations $K$")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True, steps=[1, 2, 5, 10]))
     ax.set_ylabel(MSE_LABEL)
@@ -161,23 +163,22 @@ def draw_fig5(plt, f5):
     # own y scale per panel: the conventional-LS start sits higher than the
     # others (and was ~300 dB off at -10 dB while the study clipped
     # elevations); a curve off the scale gets an arrow, not the scale
-    fig, axes = plt.subplots(1, len(inits), figsize=(4.4 * len(inits), 4.6),
-                             squeeze=False)
+    fig, axes = plt.subplots(1, len(inits), figsize=(PAGE, 2.5),
+                             squeeze=False, layout="constrained")
     for ax, init in zip(axes[0], inits):
         _fig5_panel(ax, f5, init)
-    axes[0][0].legend(fontsize=8, loc="upper right")
-    fig.suptitle(f"Fig. 5: CIS convergence, M = {p['m']} UAVs, {p['trials']} "
-                 "trials per level (K = 0 is the start)", fontsize=10)
-    fig.tight_layout()
+    for ax in axes[0][1:]:
+        ax.set_ylabel("")
+    axes[0][0].legend(loc="upper right")
     return fig
 
 
 # --------------------------------------------------------------------------
 # noise-level estimates
 
-_NOISE = (("CIS sigma2_paper", "paper's formula (CIS, sigma2_paper)"),
-          ("CIS sigma2", "consistent, CIS residuals (sigma2)"),
-          ("MSD-WLS sigma2", "MSD-WLS (sigma2)"))
+_NOISE = (("CIS sigma2_paper", "paper's formula (CIS)"),
+          ("CIS sigma2", "consistent (CIS residuals)"),
+          ("MSD-WLS sigma2", "MSD-WLS"))
 
 
 def _ratio_panel(ax, nz, sweep, xkey) -> None:
@@ -186,9 +187,11 @@ def _ratio_panel(ax, nz, sweep, xkey) -> None:
               and r["estimator"] == est]
         x = [r[xkey] for r in rs]
         (ln,) = ax.plot(x, [r["mean_ratio"] for r in rs],
-                        marker=_LEVEL_MARKERS[i], label=f"{label}: mean")
-        ax.plot(x, [r["median_ratio"] for r in rs], marker=".",
-                linestyle=":", color=ln.get_color(), label="median")
+                        marker=_LEVEL_MARKERS[i], markersize=3.5,
+                        linestyle=_LEVEL_LINES[i], label=f"{label}: mean")
+        ax.plot(x, [r["median_ratio"] for r in rs], marker=_LEVEL_MARKERS[i],
+                markersize=3.5, markerfacecolor="none", linestyle=(0, (1, 2)),
+                linewidth=0.8, color=ln.get_color(), label=f"{label}: median")
     ax.axhline(1.0, color="k", linewidth=0.8)
     ax.set_yscale("log")
     ax.set_ylabel(r"estimate / true $\sigma^2$ (ratio)")
@@ -199,22 +202,20 @@ def draw_noise(plt, nz):
     p = nz["params"]
     with_m = any(r["sweep"] == "m" for r in nz["rows"])
     fig, axes = plt.subplots(1, 2 if with_m else 1,
-                             figsize=(11.0 if with_m else 6.5, 4.6),
-                             squeeze=False)
+                             figsize=(PAGE if with_m else COLUMN, 3.2),
+                             squeeze=False, layout="constrained")
     a = axes[0][0]
     _ratio_panel(a, nz, "sigma2", "sigma2_db")
     a.set_xlabel(r"true " + SIGMA2_LABEL)
-    a.set_title(f"(a) against the noise level, M = {p['m']} UAVs", fontsize=10)
-    a.legend(fontsize=7)
     if with_m:
+        panel_tag(a, "a")
         b = axes[0][1]
         _ratio_panel(b, nz, "m", "m")
         b.set_xlabel("number of UAVs $M$")
-        b.set_title(rf"(b) against M, $\sigma^2$ = "
-                    f"{minus(p['m_sigma2_db'])} dB re 1 rad$^2$", fontsize=10)
-    fig.suptitle(rf"Noise-level estimates $\hat{{\sigma}}^2$, {p['trials']} "
-                 "trials per point", fontsize=10)
-    fig.tight_layout()
+        panel_tag(b, "b")
+    h, lab = a.get_legend_handles_labels()
+    fig.legend(h, lab, loc="outside lower center", ncol=3 if with_m else 1,
+               handlelength=2.6, frameon=False)
     return fig
 
 
@@ -222,7 +223,7 @@ def draw_noise(plt, nz):
 # MSD-WLS NEES histograms
 
 _NEES_MAX = 16.0
-_MODE = {"true": "given (true)", "estimated": "estimated"}
+_MODE = {"true": "given", "estimated": "estimated"}
 
 
 def _nees_refs(m: int, x):
@@ -244,6 +245,7 @@ def _nees_panel(ax, wl, sd, x) -> None:
 
     chi2, f3, d2 = _nees_refs(wl["params"]["m"], x)
     width = _NEES_MAX / 40
+    hist_ls = {"true": "-", "estimated": "-."}
     for (s, p, mode), ne in wl["nees"].items():
         if s != sd or p != 1:
             continue
@@ -254,32 +256,31 @@ def _nees_panel(ax, wl, sd, x) -> None:
         ax.hist(ne[ne <= _NEES_MAX], bins=40, range=(0, _NEES_MAX),
                 weights=np.full(np.count_nonzero(ne <= _NEES_MAX),
                                 1.0 / (max(ne.size, 1) * width)),
-                histtype="step", linewidth=1.2,
-                label=rf"$\sigma$ {_MODE.get(mode, mode)} "
-                f"({above:.1f} % > {_NEES_MAX:g}, not shown)")
-    ax.plot(x, chi2, "k-", linewidth=1, label=r"$\chi^2(3)$ ($\sigma$ given)")
-    ax.plot(x, f3, "k--", linewidth=1,
-            label=rf"$3\,F(3, {d2})$ ($\sigma$ estimated)")
-    ax.set_title(rf"$\sigma^2$ = {minus(sd)} dB re 1 rad$^2$", fontsize=10)
-    ax.set_xlabel(r"NEES $e^{\mathsf{T}} C^{-1} e$, $e = \hat{u}-u_0$")
+                histtype="step", linewidth=1.1, linestyle=hist_ls.get(mode, ":"),
+                label=rf"$\sigma$ {_MODE.get(mode, mode)}: {above:.1f} % "
+                f"> {_NEES_MAX:g}")
+    ax.plot(x, chi2, "k:", linewidth=1, label=r"$\chi^2(3)$")
+    ax.plot(x, f3, "k--", linewidth=1, label=rf"$3\,F(3, {d2})$")
+    ax.set_xlabel(r"NEES $e^{\mathsf{T}} C^{-1} e$")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6.5, loc="upper right")
 
 
 def draw_nees(plt, wl):
     import numpy as np
 
     sds = sorted({k[0] for k in wl["nees"] if k[1] == 1})
-    fig, axes = plt.subplots(1, len(sds), figsize=(4.4 * len(sds), 4.4),
-                             sharey=True, squeeze=False)
+    fig, axes = plt.subplots(1, len(sds), figsize=(
+        PAGE if len(sds) > 1 else COLUMN, 2.6), sharey=True, squeeze=False,
+        layout="constrained")
     x = np.linspace(0.01, _NEES_MAX, 400)
-    for ax, sd in zip(axes[0], sds):
+    for i, (ax, sd) in enumerate(zip(axes[0], sds)):
         _nees_panel(ax, wl, sd, x)
+        if len(sds) > 1:
+            panel_tag(ax, "abcdefgh"[i % 8])
     axes[0][0].set_ylabel("probability density")
-    fig.suptitle(f"MSD-WLS covariance calibration (P = 1): NEES, M = "
-                 f"{wl['params']['m']} UAVs, {wl['params']['trials']} trials "
-                 "per level", fontsize=10)
-    fig.tight_layout()
+    lo, hi = axes[0][0].get_ylim()
+    axes[0][0].set_ylim(0.0, 1.3 * hi)  # room for the legends
     return fig
 
 

@@ -19,19 +19,22 @@ import math
 from pathlib import Path
 from typing import Callable, Dict, List, Optional, Sequence
 
+from . import figstyle
+
 __all__ = ["FORMATS", "DPI", "MISSING", "available", "file_names",
            "write_figures"]
 
 #: file formats of ``--format``
 FORMATS = ("png", "svg", "pdf")
-#: PNG resolution (print: 200 dpi and more)
-DPI = 200
+#: PNG resolution (print: 300 dpi; the figures are print-sized, see
+#: :mod:`pyaoa_study.figstyle`)
+DPI = figstyle.DPI
 #: the one line of the progress stream when matplotlib is missing
 MISSING = ("not drawn: matplotlib is not installed (pip install matplotlib, "
            "or the plot extra: pip install '.[plot]')")
 
-#: y label of every MSE axis
-MSE_LABEL = r"MSE, mean $\|\hat{u}-u_0\|^2$ (dB re 1 m$^2$)"
+#: y label of every MSE axis (the report defines the MSE)
+MSE_LABEL = r"MSE (dB re 1 m$^2$)"
 #: x label of every noise-level axis
 SIGMA2_LABEL = r"$\sigma^2$ (dB re 1 rad$^2$)"
 #: a value this many dB above the median of the series at the same x is
@@ -120,8 +123,8 @@ def _free_spot(ax, pts, lines: List[str]):
 
     w_pt = ax.bbox.width / ax.figure.dpi * 72
     h_pt = ax.bbox.height / ax.figure.dpi * 72
-    w = min(0.95, max(len(t) for t in lines) * 4.6 / w_pt + 0.02)
-    h = len(lines) * 11.0 / h_pt + 0.03
+    w = min(0.95, max(len(t) for t in lines) * 4.0 / w_pt + 0.02)
+    h = len(lines) * 9.5 / h_pt + 0.03
     best = None
     for top in (0.96, 0.80, 0.64):
         for cx in (0.5, 0.27, 0.73):
@@ -156,7 +159,7 @@ def _mark_off_scale(ax, series: Dict[str, Dict], xfmt: Callable,
         color = colors.get(name, "k")
         ax.annotate("\n".join(lines), xy=(x, rng[1]), xycoords="data",
                     xytext=(cx, top), textcoords="axes fraction",
-                    fontsize=8, ha="center", va="top", color=color,
+                    fontsize=7, ha="center", va="top", color=color,
                     bbox={"boxstyle": "round,pad=0.25", "fc": "white",
                           "ec": color, "lw": 0.6, "alpha": 0.9},
                     arrowprops={"arrowstyle": "->", "color": color, "lw": 1.0})
@@ -183,13 +186,16 @@ def file_names(names: Sequence[str], formats: Sequence[str] = ("png",)) -> List[
 def save(plt, fig, figdir: Path, stem: str, formats: Sequence[str]) -> List[str]:
     """Write ``fig`` as ``stem.<fmt>`` for each format; the file names.
     Fixed metadata (no creation date) so that a rerun with the same data
-    writes the same SVG and PDF bytes."""
+    writes the same SVG and PDF bytes; fonts as TrueType (Type 42) in PDF
+    and PS whatever the caller's rcParams."""
     made = []
     for fmt in formats:
         meta = {"png": {"Software": None}, "svg": {"Date": None},
                 "pdf": {"CreationDate": None}}[fmt]
-        fig.savefig(figdir / f"{stem}.{fmt}", dpi=DPI, format=fmt,
-                    metadata=meta)
+        with plt.rc_context({"pdf.fonttype": 42, "ps.fonttype": 42,
+                             "svg.hashsalt": "pyaoa"}):
+            fig.savefig(figdir / f"{stem}.{fmt}", dpi=DPI, format=fmt,
+                        metadata=meta)
         made.append(f"{stem}.{fmt}")
     plt.close(fig)
     return made
@@ -209,7 +215,7 @@ def write_figures(res: Dict, figdir: Path,
         raise ValueError(f"figure format {bad[0]!r}: not one of {FORMATS}")
     figdir.mkdir(parents=True, exist_ok=True)
     made = []
-    with plt.rc_context({"svg.hashsalt": "pyaoa", "font.size": 9}):
+    with plt.rc_context(figstyle.RC):
         for exp, stem in STEMS:
             if exp in res:
                 fig = figplots.DRAW[exp](plt, res[exp])

@@ -15,7 +15,8 @@ from .integrity import INTEGRITY_TRIAL_FACTOR
 from .paths import mdrender
 from .textfmt import f as _f, pm as _pm
 
-__all__ = ["integrity_facts", "draw_integrity", "TARGETS"]
+__all__ = ["integrity_facts", "draw_integrity", "row_label", "TARGETS",
+           "POINT_WORDS", "METHOD_WORDS"]
 
 #: (point, method, quantity, lower, upper, what): the issue's targets
 TARGETS = (
@@ -164,48 +165,73 @@ def integrity_facts(it, figs, figure_facts) -> Dict:
     }
 
 
+#: the figure's words for the points and methods of the integrity rows
+#: (their CSV names are the study's internal ones)
+POINT_WORDS = {"hetero": "unequal UAV noise", "gps": "UAV position error",
+               "no faults": "no faulty UAV"}
+METHOD_WORDS = {"MSD-WLS, per-UAV sigma": "MSD-WLS, each UAV's $\\sigma$",
+                "MSD-WLS, one common sigma": "MSD-WLS, one common $\\sigma$",
+                "MSD-WLS, position_sigma": "MSD-WLS, position error given",
+                "MSD-WLS, positions taken as exact":
+                    "MSD-WLS, positions taken as exact",
+                "MSD-WLS alone": "MSD-WLS, no exclusion",
+                "FDE": "FDE (detect and exclude)"}
+
+
+def row_label(r) -> str:
+    """A row of the integrity figure in words: ``case: method``."""
+    point = POINT_WORDS.get(r["point"], r["point"])
+    if point.startswith("faults "):
+        point = point[len("faults "):] + " faulty UAVs"
+    return f"{point}: {METHOD_WORDS.get(r['method'], r['method'])}"
+
+
 def _gap_panel(ax, rows) -> None:
-    labels = [f"{r['point']}\n{r['method']}" for r in rows]
     y = list(range(len(rows)))
     ax.errorbar([r["gap_db"] for r in rows], y,
-                xerr=[1.96 * r["gap_se_db"] for r in rows], fmt="o", ms=4,
-                color="tab:blue", capsize=2)
-    ax.axvline(0.0, color="k", lw=1)
+                xerr=[1.96 * r["gap_se_db"] for r in rows], fmt="o", ms=3,
+                color="k", capsize=1.5, linestyle="none", label="_gap")
+    ax.axvline(0.0, color="k", lw=0.8)
     for x, ls in ((0.3, ":"), (1.0, "--")):
-        ax.axvline(x, color="tab:gray", ls=ls, lw=1)
+        ax.axvline(x, color="tab:gray", ls=ls, lw=0.8)
     ax.set_yticks(y)
-    ax.set_yticklabels(labels, fontsize=6)
+    ax.set_yticklabels([row_label(r) for r in rows], fontsize=7)
     ax.invert_yaxis()
-    ax.set_xscale("symlog", linthresh=1.0)
-    ax.set_xlabel("MSE - bound (dB), 95 % interval; lines at 0.3 and 1 dB")
+    ax.set_xlabel("MSE $-$ bound (dB); lines at 0.3 and 1 dB")
+    ax.grid(True, axis="x", alpha=0.3)
 
 
 def _detect_panel(ax, det) -> None:
     x = [d["size"] for d in det]
-    for key, label, mk in (("caught", "all faulty UAVs excluded", "o"),
-                           ("any_excl", "test failed", "s"),
-                           ("false_excl", "a healthy UAV excluded", "x")):
+    for key, label, mk, ls in (
+            ("caught", "all faulty UAVs excluded", "o", "-"),
+            ("any_excl", "test failed (any exclusion)", "s", "--"),
+            ("false_excl", "a healthy UAV excluded", "x", ":")):
         ax.errorbar(x, [d[key] for d in det],
                     yerr=[1.96 * d[key + "_se"] for d in det], marker=mk,
-                    ms=4, capsize=2, label=label)
+                    ms=3.5, capsize=1.5, linestyle=ls, label=label,
+                    markerfacecolor="none" if mk == "s" else None)
     ax.set_xscale("log")
-    ax.set_xticks(x)
-    ax.set_xticklabels([f"{v:g}" for v in x])
+    ticks = [v for v in x if v in (0.03, 0.05, 0.1, 0.2, 0.3)] or x
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([f"{v:g}" for v in ticks])
     ax.minorticks_off()
-    ax.set_xlabel("fault size (rad, both angles), 10 % faulty UAVs")
+    ax.set_xlabel("fault size (rad, both angles)")
     ax.set_ylabel("fraction of trials")
-    ax.axhline(0.95, color="tab:gray", ls=":", lw=1)
-    ax.legend(fontsize=7)
+    ax.axhline(0.95, color="tab:gray", ls=":", lw=0.8)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper left")
 
 
 def draw_integrity(plt, it):
-    """Gap to the bound per point and method; detection against fault size."""
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.8),
-                               gridspec_kw={"width_ratios": [1.2, 1]})
+    """(a) gap to the bound per case and method, 95 % intervals, on a
+    linear dB axis; (b) detection against the fault size.  A page wide."""
+    from .figstyle import PAGE, panel_tag
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(PAGE, 2.9), layout="constrained",
+                               gridspec_kw={"width_ratios": [1.25, 1]})
     _gap_panel(a, it["rows"])
     _detect_panel(b, it["detect"])
-    fig.suptitle(f"Integrity: M = {it['params']['m']}, sigma^2 = "
-                 f"{it['params']['sigma2_db']:g} dB, "
-                 f"{it['params']['trials']} trials per point")
-    fig.tight_layout()
+    panel_tag(a, "a")
+    panel_tag(b, "b")
     return fig

@@ -1,9 +1,10 @@
 """Where a run writes, and the check that it can, before any work starts.
 
-Only the *canonical* run (every experiment, the paper's trial count, the
-default seed) writes into the repository's committed ``docs/`` by default:
-a quick, partial or re-seeded run goes to a scratch directory, so that it
-never replaces the committed 8000-trial outputs.  ``--out`` always chooses,
+No run writes the committed ``docs/`` unless told to (``--update-docs``,
+or ``--out docs``): the *canonical* run (every experiment, the paper's
+trial count, the default seed) writes ``build/reproduction`` of the
+checkout, and a quick, partial or re-seeded run a scratch directory, so
+that it never replaces a canonical run's outputs.  ``--out`` always chooses,
 with one exception: a partial run (``--figure X``) refuses, exit 2, a
 directory that holds a full run's ``REPRODUCTION.md``, whose data files it
 would overwrite (:func:`pyaoa_study.reproduce.full_run_clash`).  An output
@@ -17,9 +18,11 @@ import tempfile
 from pathlib import Path
 from typing import Iterable, Optional
 
-__all__ = ["SCRATCH", "OUTSIDE", "repo_root", "default_out_dir",
+__all__ = ["CANONICAL", "SCRATCH", "OUTSIDE", "repo_root", "default_out_dir",
            "check_writable"]
 
+#: directory of the canonical run, inside the repository root
+CANONICAL = Path("build") / "reproduction"
 #: scratch directory of a non-canonical run, inside the repository root
 SCRATCH = Path("build") / "reproduce-scratch"
 #: default directory outside a repository (canonical run; scratch runs add
@@ -36,13 +39,13 @@ def repo_root(cwd: Path) -> bool:
 def default_out_dir(cwd: Optional[Path] = None, canonical: bool = True) -> Path:
     """The output directory when ``--out`` is not given.
 
-    From the repository root: ``docs`` for the canonical run, else
-    ``build/reproduce-scratch``.  Elsewhere: ``./aoa-reproduction``, or
+    From the repository root: ``build/reproduction`` for the canonical
+    run, else ``build/reproduce-scratch``.  Elsewhere: ``./aoa-reproduction``, or
     ``./aoa-reproduction-scratch`` for a non-canonical run.
     """
     cwd = Path.cwd() if cwd is None else Path(cwd)
     if repo_root(cwd):
-        return cwd / "docs" if canonical else cwd / SCRATCH
+        return cwd / (CANONICAL if canonical else SCRATCH)
     return cwd / (OUTSIDE if canonical else OUTSIDE + "-scratch")
 
 
