@@ -75,12 +75,18 @@ def _offset(ax, dx_pt: float, dy_pt: float):
     return ScaledTranslation(dx_pt / 72, dy_pt / 72, ax.figure.dpi_scale_trans)
 
 
-def _norm_ls(ls) -> str:
-    """A line style as a comparable string ('-', '--', or the dash tuple)."""
-    from matplotlib.lines import _get_dash_pattern  # type: ignore
+def _norm_ls(artist) -> str:
+    """The line style of a line or patch as a comparable string: "none",
+    "solid" or its dash pattern (``get_linestyle`` says "--" for any custom
+    dash tuple, so the pattern itself is read)."""
+    ls = artist.get_linestyle()
     if ls in ("None", "none", " ", "", None):
         return "none"
-    off, dashes = _get_dash_pattern(ls)
+    pattern = getattr(artist, "_unscaled_dash_pattern", None)
+    if pattern is None:
+        from matplotlib.lines import _get_dash_pattern  # type: ignore
+        pattern = _get_dash_pattern(ls)
+    dashes = pattern[1]
     return "solid" if not dashes else str(tuple(round(d, 2) for d in dashes))
 
 
@@ -105,7 +111,7 @@ def series_styles(ax) -> Dict[str, Tuple[str, str, bool]]:
     for p in ax.patches:
         lab = p.get_label()
         if lab and not lab.startswith("_"):
-            out[lab] = ("", _norm_ls(p.get_linestyle()), False)
+            out[lab] = ("", _norm_ls(p), False)
     return out
 
 
@@ -115,4 +121,4 @@ def _line_style(ln) -> Tuple[str, str, bool]:
     fc = ln.get_markerfacecolor()
     filled = bool(m) and fc not in ("none", "None") and not (
         isinstance(fc, tuple) and len(fc) == 4 and fc[3] == 0)
-    return (m, _norm_ls(ln.get_linestyle()), filled)
+    return (m, _norm_ls(ln), filled)

@@ -159,6 +159,15 @@ def integrity_facts(it, figs, figure_facts) -> Dict:
         "int_max_excl": p["max_exclusions"],
         "int_fault_range": "{:g}-{:g}".format(*p["fault_range"]),
         "int_targets_table": _targets_table(it["rows"]),
+        "int_caption": (
+            f"Integrity, M = {p['m']} UAVs, sigma^2 = {p['sigma2_db']:g} dB "
+            f"re 1 rad^2, {p['trials']} trials per point. (a) MSE minus its "
+            "bound per case and method (linear dB axis; bars: 95 % "
+            "intervals; dotted and dashed lines: the 0.3 and 1 dB targets). "
+            "(b) FDE against the size of the fault, 10 % faulty UAVs off in "
+            "both angles: trials where every faulty UAV was excluded, where "
+            "the test failed (any exclusion), and where a healthy UAV was "
+            "excluded; the dotted line is 95 %."),
         "int_rows_table": _rows_table(it["rows"]),
         "int_detect_table": _detect_table(it["detect"]),
         **_limits_facts(it),

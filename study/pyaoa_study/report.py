@@ -261,10 +261,37 @@ def _noise_facts(nz, figs) -> Dict:
             [[e] + [_ratio_cell(idx[(s, e)]) for s in xs]
              for e in _NOISE_ESTIMATORS]),
         "noise_m_sigma2_db": f"{p['m_sigma2_db']:g}",
+        "noise_caption": _noise_caption(nz),
         "noise_m_sweep": "; ".join(
             f"M = {r['m']}: {_pm(r['mean_ratio'], r['mean_ratio_se'], 2)}"
             f" (ratio / M = {r['mean_ratio'] / r['m']:.2f})" for r in ms),
     }
+
+
+def _noise_caption(nz) -> str:
+    p = nz["params"]
+    with_m = any(r["sweep"] == "m" for r in nz["rows"])
+    where = (f"(a) against the noise level at M = {p['m']} UAVs, (b) against "
+             f"the number of UAVs M at sigma^2 = {p['m_sigma2_db']:g} dB re 1 "
+             "rad^2" if with_m else
+             f"against the noise level at M = {p['m']} UAVs")
+    return (f"Noise-level estimates over the true sigma^2 (log scale), {where}"
+            f"; {p['trials']} trials per point. Filled markers: the mean; "
+            "hollow markers on a dotted line: the median. The line at 1 is "
+            "a calibrated estimator.")
+
+
+def _wls_caption(wl) -> str:
+    sds = sorted({k[0] for k in wl["nees"] if k[1] == 1})
+    panels = ", ".join(f"({'abcdefgh'[i % 8]}) {_lvl(sd)} dB"
+                       for i, sd in enumerate(sds)) if len(sds) > 1 else \
+        ", ".join(f"{_lvl(sd)} dB" for sd in sds)
+    return (f"MSD-WLS covariance calibration (P = 1): density of the NEES "
+            f"over {wl['params']['trials']} trials, M = {wl['params']['m']} "
+            f"UAVs, at sigma^2 = {panels} re 1 rad^2. Solid step: sigma "
+            "given; dash-dot step: sigma estimated from the residuals; "
+            "dotted: the chi2(3) density, dashed: 3 F(3, 2M - 3). The "
+            "legend gives the share of trials above 16, left out.")
 
 
 def _interval(lo, hi, a, b) -> str:
@@ -354,6 +381,7 @@ def _wls_facts(wl, figs) -> Dict:
         "wls_nees_table": _wls_nees_table(wl),
         "wls_dof": d2, "wls_f_mean": f"{3 * d2 / (d2 - 2):.3f}",
         "wls_hist": bool(hist), "wls_hist_table": hist,
+        "wls_caption": _wls_caption(wl),
     }
 
 

@@ -317,7 +317,8 @@ def test_default_out_dir(tmp_path):
         tmp_path / "aoa-reproduction-scratch"
     (tmp_path / "docs").mkdir()
     (tmp_path / "pyproject.toml").write_text("")
-    assert R.default_out_dir(tmp_path) == tmp_path / "docs"
+    # in a checkout: its own folder, never the committed docs/
+    assert R.default_out_dir(tmp_path) == tmp_path / "build" / "reproduction"
     assert R.default_out_dir(tmp_path, canonical=False) == \
         tmp_path / "build" / "reproduce-scratch"
 
@@ -445,8 +446,16 @@ def test_main_quick_in_process(tmp_path, capsys):
     out = tmp_path / "out"
     assert CLI.main(["--quick", "--trials", "40", "--out", str(out)]) == 0
     cap = capsys.readouterr()
-    assert [ln.split(":")[0] for ln in cap.out.splitlines()] == \
+    lines = cap.out.splitlines()
+    # the claims, named in words, then the comparison (not comparable:
+    # 40 trials against the committed 8000), and the verdict last
+    assert [ln.split(" (")[0] for ln in lines[:7]] == \
         [f"C{i}" for i in range(1, 8)]
+    assert lines[4].startswith("C5 (CIS converges from any initial value")
+    assert lines[-1].startswith("Committed results (") and \
+        "not compared" in lines[-1]
+    assert any(ln.startswith("fig3 (Fig. 3, MSE vs noise level): not "
+                             "compared: 40 trials") for ln in lines)
     _check_quick_outputs(out, cap.err)
 
 
@@ -613,15 +622,17 @@ def test_png_resolution_and_off_scale_arrow(tmp_path):
     conv = {r["sigma2_db"]: r["mse_db"] for r in f5["rows"]
             if r["init"] == "conv-ls" and r["k"] == 0}
     assert conv[-30.0] < hi < conv[-10.0]  # the other curve sets the scale
-    notes = [t.get_text() for t in ax_c.texts]
+    from pyaoa_study.figstyle import PANEL_TAG
+    notes = [t.get_text() for t in ax_c.texts if t.get_gid() != PANEL_TAG]
     assert len(notes) == 1 and "off scale" in notes[0], notes
     assert f"{conv[-10.0]:.0f} dB at K = 0" in notes[0]
-    assert len(fig.axes[1].texts) == 0  # nothing off scale in (b)
+    # nothing off scale in (b): its one text is the panel tag
+    assert [t.get_text() for t in fig.axes[1].texts] == ["(b)"]
     names = FIG.save(plt, fig, tmp_path, "f", ["png"])
     png = (tmp_path / names[0]).read_bytes()
     i = png.index(b"pHYs")
     ppm = struct.unpack(">I", png[i + 4:i + 8])[0]
-    assert ppm * 0.0254 >= 199.5  # dpi
+    assert ppm * 0.0254 >= 299.5  # dpi
 
 
 @pytest.mark.slow
