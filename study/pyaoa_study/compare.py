@@ -240,6 +240,10 @@ def compare_figure(exp: str, new: Tables, ref: Tables) -> Dict:
     bad = [d for d in diffs if not d.ok]
     worst = max(diffs, key=lambda d: d.z, default=None)
     n = len(diffs)
+    if not bad and not problems and diffs and all(d.d == 0 for d in diffs):
+        return {"exp": exp, "status": "reproduced", "details": [],
+                "line": f"{label}: reproduced: {n} values, every one equal "
+                        "to the committed one"}
     if not bad and not problems:
         w = (f"largest: {worst.text()}" if worst
              else "no value with an error")
