@@ -8,8 +8,10 @@ heavy-tailed figures such as conventional LS's MSE).  The difference d of
 the two runs' values agrees if ``|d| <= Z_MAX * SE_d``, SE_d the combined
 standard error ``sqrt(SE_run^2 + SE_ref^2)``: two independent runs (another
 seed) agree at 4 SE except with probability about 6e-5 per Gaussian point,
-and a rerun with the same seed on another machine (the last digits differ)
-agrees by far.  A count (the MLE's runs at its iteration cap, failures) is
+so over the ~1100 values of a full run a re-seeded run is flagged once in
+about 15 (fewer: the values of a curve are correlated); the default run
+uses the committed seed, and a rerun with it on another machine (the last
+digits differ) agrees by far.  A count (the MLE's runs at its iteration cap, failures) is
 compared as a rate k/n with its binomial error (variance k(n - k)/n, at
 least 1/2, so that 0 against 3 of 8000 agrees and 0 against 30 does not).
 Values without an error (the trial count, a bin's edges) must be equal;
