@@ -188,11 +188,12 @@ METHOD_WORDS = {"MSD-WLS, per-UAV sigma": "MSD-WLS, each UAV's $\\sigma$",
 
 
 def row_label(r) -> str:
-    """A row of the integrity figure in words: ``case: method``."""
+    """A row of the integrity figure in words: ``case:`` and, on a second
+    line, the method."""
     point = POINT_WORDS.get(r["point"], r["point"])
     if point.startswith("faults "):
         point = point[len("faults "):] + " faulty UAVs"
-    return f"{point}: {METHOD_WORDS.get(r['method'], r['method'])}"
+    return f"{point}:\n{METHOD_WORDS.get(r['method'], r['method'])}"
 
 
 def _gap_panel(ax, rows) -> None:
@@ -204,18 +205,19 @@ def _gap_panel(ax, rows) -> None:
     for x, ls in ((0.3, ":"), (1.0, "--")):
         ax.axvline(x, color="tab:gray", ls=ls, lw=0.8)
     ax.set_yticks(y)
-    ax.set_yticklabels([row_label(r) for r in rows], fontsize=7)
+    ax.set_yticklabels([row_label(r) for r in rows], fontsize=7,
+                       linespacing=1.0)
     ax.invert_yaxis()
-    ax.set_xlabel("MSE $-$ bound (dB); lines at 0.3 and 1 dB")
+    ax.set_xlabel("MSE $-$ bound (dB)")
     ax.grid(True, axis="x", alpha=0.3)
 
 
 def _detect_panel(ax, det) -> None:
     x = [d["size"] for d in det]
     for key, label, mk, ls in (
-            ("caught", "all faulty UAVs excluded", "o", "-"),
-            ("any_excl", "test failed (any exclusion)", "s", "--"),
-            ("false_excl", "a healthy UAV excluded", "x", ":")):
+            ("caught", "all faulty UAVs\nexcluded", "o", "-"),
+            ("any_excl", "test failed\n(any exclusion)", "s", "--"),
+            ("false_excl", "a healthy UAV\nexcluded", "x", ":")):
         ax.errorbar(x, [d[key] for d in det],
                     yerr=[1.96 * d[key + "_se"] for d in det], marker=mk,
                     ms=3.5, capsize=1.5, linestyle=ls, label=label,
@@ -225,11 +227,13 @@ def _detect_panel(ax, det) -> None:
     ax.set_xticks(ticks)
     ax.set_xticklabels([f"{v:g}" for v in ticks])
     ax.minorticks_off()
-    ax.set_xlabel("fault size (rad, both angles)")
+    ax.set_xlabel("fault size (rad)")
     ax.set_ylabel("fraction of trials")
     ax.axhline(0.95, color="tab:gray", ls=":", lw=0.8)
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper left")
+    # beside the panel: inside, it would cover a curve
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), handlelength=1.8,
+              labelspacing=0.6, frameon=False)
 
 
 def draw_integrity(plt, it):
@@ -237,8 +241,8 @@ def draw_integrity(plt, it):
     linear dB axis; (b) detection against the fault size.  A page wide."""
     from .figstyle import PAGE, panel_tag
 
-    fig, (a, b) = plt.subplots(1, 2, figsize=(PAGE, 2.9), layout="constrained",
-                               gridspec_kw={"width_ratios": [1.25, 1]})
+    fig, (a, b) = plt.subplots(1, 2, figsize=(PAGE, 3.6), layout="constrained",
+                               gridspec_kw={"width_ratios": [1.0, 1.0]})
     _gap_panel(a, it["rows"])
     _detect_panel(b, it["detect"])
     panel_tag(a, "a")
