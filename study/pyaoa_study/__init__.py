@@ -5,7 +5,8 @@ Three-Dimensional AOA-Cross Geometric Center Localization Methods via
 Multi-UAV Network", Drones 2023, 7(5), 318, doi:10.3390/drones7050318
 (Section V: Figs. 3-5, the noise-level estimate), adds
 the evidence for MSD-WLS, decides the paper's claims C1-C7 from the
-measurements, and writes ``docs/REPRODUCTION.md``.  It uses only the public
+measurements, writes ``REPRODUCTION.md`` (into ``docs/`` with
+``--update-docs``) and says whether the committed results were reproduced.  It uses only the public
 API of ``pyaoa`` (``msd_ls``, ``cis``, ``msd_wls``, the status codes).
 
 Modules, by what they hold:
@@ -24,12 +25,16 @@ Modules, by what they hold:
 * :mod:`~pyaoa_study.claims`: criteria and verdicts of C1-C7;
 * :mod:`~pyaoa_study.figures`: figure files, formats, y range and
   off-scale notes (matplotlib, optional); :mod:`~pyaoa_study.figplots`:
-  the drawing of each figure;
+  the drawing of each figure; :mod:`~pyaoa_study.figstyle`: their one
+  look (print sizes, fonts, greyscale-distinct series);
 * :mod:`~pyaoa_study.report`: the facts of REPRODUCTION.md, rendered from
   ``docs/templates/REPRODUCTION.md.in``;
 * :mod:`~pyaoa_study.reproduce`: run, then write CSVs, figures, report;
-* :mod:`~pyaoa_study.outdir`: the default output directory (scratch for
-  any run but the canonical one) and the write check before the work;
+* :mod:`~pyaoa_study.compare`: this run against the committed results,
+  within Monte Carlo error, a verdict per figure and claim;
+* :mod:`~pyaoa_study.outdir`: the default output directory
+  (``build/reproduction``, scratch for any run but the canonical one) and
+  the write check before the work;
 * :mod:`~pyaoa_study.cli`: the ``reproduce`` subcommand, ``main(argv)``.
 
 Run from a checkout with ``<repo>/study`` on ``sys.path`` (``python -m
