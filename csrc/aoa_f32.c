@@ -38,6 +38,7 @@
 #include "msd_wls.template.c"
 #include "fde.template.c" /* after msd_wls: uses its helpers */
 #include "dir.template.c"
+#include "frames.template.c" /* body frame and attitude into ENU */
 
 #include "params_undef.h"
 

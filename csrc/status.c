@@ -26,6 +26,7 @@ const char *aoa_status_name(int status)
     case AOA_ERR_EXCLUSIONS: return "AOA_ERR_EXCLUSIONS";
     case AOA_ERR_PFA: return "AOA_ERR_PFA";
     case AOA_ERR_SELFTEST: return "AOA_ERR_SELFTEST";
+    case AOA_ERR_ATTITUDE: return "AOA_ERR_ATTITUDE";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

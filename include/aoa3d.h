@@ -64,6 +64,10 @@
  * The estimate comes back in the same x, y, z: north = y, east = x,
  * down = -z; the covariance (upper triangle xx xy xz yy yz zz) in NED is
  * nn = yy, ne = xy, nd = -yz, ee = xx, ed = -xz, dd = zz.
+ * A bearing measured in the body or antenna frame, with the attitude
+ * quaternion of PX4 / ArduPilot (body FRD to NED): aoa_body_to_enu_f32()
+ * and aoa_body_azel_to_enu_f32() give the ENU direction for the _dir
+ * forms (and the recipe for attitude error as extra bearing sigma).
  *
  * Contracts
  * ---------
@@ -306,13 +310,18 @@ typedef enum aoa_status {
     AOA_ERR_PFA = -16,            /**< FDE: the false-alarm probability
                                        is not in [smallest normal number
                                        of the precision, 1) */
-    AOA_ERR_SELFTEST = -17        /**< the boot-time self-test
+    AOA_ERR_SELFTEST = -17,       /**< the boot-time self-test
                                        (aoa_selftest_f32() / _f64())
                                        computed other bits than the
                                        embedded known answers: the
                                        compiler, its flags or the FPU
                                        mode changed the arithmetic; do
                                        not trust any estimate */
+    AOA_ERR_ATTITUDE = -18        /**< an attitude or mount quaternion
+                                       whose squared length is not
+                                       within ::AOA_QUAT_NORM2_TOL of 1
+                                       (a zero or garbage quaternion;
+                                       aoa_body_to_enu_f32() / _f64()) */
 } aoa_status;
 
 /**
@@ -1405,6 +1414,101 @@ void aoa_sincos_f32(float x, float *s, float *c);
  * @param[out] c  cos x
  */
 void aoa_sincos_f64(double x, double *s, double *c);
+
+/* ------------------------------------------------------------------ */
+/* Frames: a body-frame bearing and the attitude into ENU.            */
+/* ------------------------------------------------------------------ */
+
+/** How far |q|^2 of an attitude or mount quaternion may be from 1:
+ * 2^-8 (exact in both precisions).  Beyond: ::AOA_ERR_ATTITUDE. */
+#define AOA_QUAT_NORM2_TOL 0.00390625
+
+/**
+ * A direction measured in the UAV's body frame (or an antenna frame
+ * mounted on it), turned into the ENU direction the core's _dir forms
+ * take (aoa_add_dir_f32(), aoa_msd_ls_dir_f32(), ...), by the attitude
+ * quaternion the flight stack gives.
+ *
+ * Frames.  q = {w, x, y, z} (Hamilton, scalar first) rotates body FRD
+ * (x forward, y right, z down) into earth NED (north, east, down): PX4's
+ * vehicle_attitude.q and ArduPilot's AP_AHRS::get_quat_body_to_ned(), as
+ * they come, no conversion.  mount = {w, x, y, z} rotates the antenna
+ * frame into body FRD (the antenna's fixed installation; NULL: the
+ * antenna frame is the body frame).  The result is in the core's frame,
+ * ENU: out = {east, north, up} of R(q) R(mount) dir_body.
+ *
+ * Length.  No sqrt, no division: the rotation is the homogeneous form
+ * (w^2 - u.u) v + 2 (u.v) u + 2 w (u x v) of p = q (x) mount, exact in
+ * direction for a quaternion a little off unit length; out has length
+ * |q|^2 |mount|^2 |dir_body|, not 1: the _dir forms take any non-zero
+ * length (normalise it yourself where a unit vector is needed).  q and
+ * mount must have |q|^2 within ::AOA_QUAT_NORM2_TOL (2^-8) of 1, a check
+ * that only rejects what is no attitude quaternion (zeros, a buffer not
+ * filled); a flight stack's normalised float quaternion is within a few
+ * 1e-7.
+ *
+ * Cost (counted in csrc/frames.template.c, the squares of q shared by
+ * the check and the rotation): 25 multiplications, 20 additions, 1
+ * negation and 2 comparisons without a mount; a mount adds the Hamilton
+ * product and its own check, 24 multiplications and 18 additions.  No
+ * loop, no branch but the NULL tests and the one on the result.
+ *
+ * Attitude error as bearing sigma.  With the attitude known to small
+ * angles sigma_r, sigma_p, sigma_y (rad, one sigma, rotations about the
+ * body x, y, z axes, independent), the ENU direction d = out / |out| of
+ * azimuth az and elevation el moves by delta x d, delta = R(q) (body
+ * rotation).  To first order its azimuth and elevation errors are
+ *     delta_az = (delta . e_el) / cos el,   delta_el = -(delta . e_az),
+ *     e_az = (-sin az, cos az, 0),  e_el = (-sin el cos az, -sin el sin az, cos el),
+ * so with S = R diag(sigma_r^2, sigma_p^2, sigma_y^2) R^T (ENU):
+ *     sigma_az,att^2 = e_el^T S e_el / cos^2 el,   sigma_el,att^2 = e_az^T S e_az,
+ * and the sigma pair to give MSD-WLS / FDE is the direction finder's own
+ * combined in quadrature: sigma_az = sqrt(sigma_az,df^2 + sigma_az,att^2),
+ * the same for el.  (Level flight, yaw error only: sigma_az,att =
+ * sigma_y, sigma_el,att = 0.)  pyaoa.attitude_sigma() computes it;
+ * tests/python/test_frames.py checks it against a Monte Carlo.
+ *
+ * @param[in] q         attitude, {w, x, y, z}, body FRD to NED
+ * @param[in] mount     antenna to body FRD, {w, x, y, z}; NULL: none
+ * @param[in] dir_body  the bearing in the antenna frame (any non-zero length)
+ * @param[out] out      ENU direction {east, north, up}
+ * @return ::AOA_OK; ::AOA_ERR_NULL (q, dir_body or out NULL),
+ *         ::AOA_ERR_NONFINITE (NaN or inf in q, mount or dir_body),
+ *         ::AOA_ERR_ATTITUDE (| |q|^2 - 1 | or | |mount|^2 - 1 | above
+ *         ::AOA_QUAT_NORM2_TOL), ::AOA_ERR_DIRECTION (|out|^2 zero,
+ *         subnormal or overflowing: dir_body of zero or tiny or huge
+ *         length), checked in that order.  On error out (if not NULL) is
+ *         NaN, as everywhere in the library.
+ */
+aoa_status aoa_body_to_enu_f32(const float q[4], const float mount[4],
+                               const float dir_body[3], float out[3]);
+
+/** Double-precision twin of aoa_body_to_enu_f32(). */
+aoa_status aoa_body_to_enu_f64(const double q[4], const double mount[4],
+                               const double dir_body[3], double out[3]);
+
+/**
+ * aoa_body_to_enu_f32() with the bearing given as angles in the antenna
+ * frame (FRD-like: x boresight/forward, y right, z down): azimuth az from
+ * the forward axis toward the right (clockwise seen from above, as a
+ * heading), elevation el up from the x-y plane (toward -z), so
+ *     dir_body = (cos el cos az, cos el sin az, -sin el),
+ * sines and cosines by the library's own aoa_sincos_f32() kernel.
+ * |az|, |el| <= ::AOA_ANGLE_LIMIT_F32, as for aoa_add_f32().  Note the
+ * core's own angles (ENU) run counter-clockwise from east: do not pass
+ * body angles to aoa_add_f32().  Cost: two sincos kernels and 2
+ * multiplications more than aoa_body_to_enu_f32().
+ * @return ::AOA_OK; ::AOA_ERR_NULL (q or out NULL),
+ *         ::AOA_ERR_NONFINITE (NaN or inf in q, mount, az or el),
+ *         ::AOA_ERR_RANGE (|az| or |el| beyond the limit),
+ *         ::AOA_ERR_ATTITUDE, in that order.  On error out is NaN.
+ */
+aoa_status aoa_body_azel_to_enu_f32(const float q[4], const float mount[4],
+                                    float az, float el, float out[3]);
+
+/** Double-precision twin of aoa_body_azel_to_enu_f32(). */
+aoa_status aoa_body_azel_to_enu_f64(const double q[4], const double mount[4],
+                                    double az, double el, double out[3]);
 
 /* ------------------------------------------------------------------ */
 /* Boot-time self-test (known answers).                               */

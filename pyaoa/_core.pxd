@@ -31,6 +31,7 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_EXCLUSIONS
         AOA_ERR_PFA
         AOA_ERR_SELFTEST
+        AOA_ERR_ATTITUDE
 
     const char *aoa_status_name(int status)
 
@@ -209,3 +210,13 @@ cdef extern from "aoa3d.h" nogil:
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)
     void aoa_sincos_f64(double x, double *s, double *c)
+
+    # Frames: a body-frame bearing and the attitude into ENU (issue 24)
+    aoa_status aoa_body_to_enu_f32(const float *q, const float *mount,
+                                   const float *dir_body, float *out)
+    aoa_status aoa_body_to_enu_f64(const double *q, const double *mount,
+                                   const double *dir_body, double *out)
+    aoa_status aoa_body_azel_to_enu_f32(const float *q, const float *mount,
+                                        float az, float el, float *out)
+    aoa_status aoa_body_azel_to_enu_f64(const double *q, const double *mount,
+                                        double az, double el, double *out)

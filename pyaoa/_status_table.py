@@ -24,13 +24,14 @@ Status = IntEnum("Status", [
     ('ERR_EXCLUSIONS', -15),
     ('ERR_PFA', -16),
     ('ERR_SELFTEST', -17),
+    ('ERR_ATTITUDE', -18),
 ], module=__name__)
 
 # The same codes as plain ints (pyaoa.OK, pyaoa.ERR_*, as before the enum)
 (OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
  ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE, ERR_SIGMA,
  ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED, ERR_EXCLUSIONS,
- ERR_PFA, ERR_SELFTEST) = (int(s) for s in Status)
+ ERR_PFA, ERR_SELFTEST, ERR_ATTITUDE) = (int(s) for s in Status)
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}
@@ -55,4 +56,5 @@ STATUS_MEANINGS = {
     -15: 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
     -16: 'FDE: the false-alarm probability is not in [smallest normal number of the precision, 1)',
     -17: 'the boot-time self-test (aoa_selftest_f32() / _f64()) computed other bits than the embedded known answers: the compiler, its flags or the FPU mode changed the arithmetic; do not trust any estimate',
+    -18: 'an attitude or mount quaternion whose squared length is not within AOA_QUAT_NORM2_TOL of 1 (a zero or garbage quaternion; aoa_body_to_enu_f32() / _f64())',
 }

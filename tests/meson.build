@@ -20,6 +20,11 @@ test_sincos = executable('test_sincos', 'c/test_sincos.c',
   c_args: test_args, override_options: ['werror=true'])
 test('sincos', test_sincos, suite: 'c', timeout: 120)
 
+test_frames = executable('test_frames', 'c/test_frames.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('frames', test_frames, suite: 'c')
+
 # The boot-time self-test passes; and it must be able to fail: two
 # variants compile their own csrc/selftest.c with one expected bit pattern
 # changed (the last value of FDE's case by one ulp; the sign of MSD-LS's
