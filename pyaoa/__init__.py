@@ -51,9 +51,11 @@ from ._status_table import (  # noqa: F401
     OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
     ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE,
     ERR_SIGMA, ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED,
-    ERR_EXCLUSIONS, ERR_PFA, ERR_SELFTEST)
+    ERR_EXCLUSIONS, ERR_PFA, ERR_SELFTEST, ERR_ATTITUDE)
 from ._status import STATUS_NAMES, AOAError, Status
 from ._result import MSDResult, CISResult, WLSResult, FDEResult
+from ._frames import (FrameResult, attitude_sigma, body_azel_to_enu,  # noqa: F401
+                      body_to_enu)
 
 _CORE_IMPORT_ERROR: Optional[ImportError]
 try:
@@ -74,6 +76,7 @@ __all__ = [
     "FDEResult", "FDE_MAX_EXCLUSIONS", "MSDResult", "CISResult", "WLSResult",
     "MAX_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "MIN_UAVS", "status_name",
     "STATUS_NAMES", "selftest",
+    "body_to_enu", "body_azel_to_enu", "attitude_sigma", "FrameResult",
 ] + [s.name for s in Status]  # OK, ERR_NULL, ...
 
 _SUBMODULES = ("reference", "cli")

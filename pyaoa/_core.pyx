@@ -931,3 +931,67 @@ def selftest_core(bint f64):
     finally:
         PyMem_RawFree(w)
     return int(st), int(failed)
+
+
+# ------------------------------------ frames: body bearing into ENU (issue 24)
+
+def body_to_enu(const real[:, ::1] q, const real[:, ::1] mount,
+                const real[:, ::1] v):
+    """``aoa_body_to_enu_*`` over N cases: q (N, 4), mount (N, 4) or
+    (0, 4) for none, v (N, 3).  Returns (out (N, 3), status (N,) int32);
+    failed cases' outputs are NaN (written by the core)."""
+    cdef Py_ssize_t n = q.shape[0], i, start = 0, stop
+    cdef bint has_mount = mount.shape[0] != 0
+    if v.shape[0] != n or (has_mount and mount.shape[0] != n) or \
+            q.shape[1] != 4 or mount.shape[1] != 4 or v.shape[1] != 3:
+        raise ValueError("body_to_enu: inconsistent shapes")
+    out_a = np.empty((n, 3), dtype=_np_dtype(<real *>NULL))
+    st_a = np.empty((n,), dtype=np.int32)
+    cdef real[:, ::1] out = out_a
+    cdef int[::1] st = st_a
+    while start < n:  # in stretches, for Ctrl-C (see _WORK)
+        stop = min(n, start + _WORK)
+        with nogil:
+            for i in range(start, stop):
+                if real is float:
+                    st[i] = aoa_body_to_enu_f32(
+                        &q[i, 0], &mount[i, 0] if has_mount else NULL,
+                        &v[i, 0], &out[i, 0])
+                else:
+                    st[i] = aoa_body_to_enu_f64(
+                        &q[i, 0], &mount[i, 0] if has_mount else NULL,
+                        &v[i, 0], &out[i, 0])
+        start = stop
+        PyErr_CheckSignals()
+    return out_a, st_a
+
+
+def body_azel_to_enu(const real[:, ::1] q, const real[:, ::1] mount,
+                     const real[::1] az, const real[::1] el):
+    """``aoa_body_azel_to_enu_*`` over N cases: q (N, 4), mount (N, 4) or
+    (0, 4), az and el (N,).  Returns (out (N, 3), status (N,) int32)."""
+    cdef Py_ssize_t n = q.shape[0], i, start = 0, stop
+    cdef bint has_mount = mount.shape[0] != 0
+    if az.shape[0] != n or el.shape[0] != n or \
+            (has_mount and mount.shape[0] != n) or q.shape[1] != 4 or \
+            mount.shape[1] != 4:
+        raise ValueError("body_azel_to_enu: inconsistent shapes")
+    out_a = np.empty((n, 3), dtype=_np_dtype(<real *>NULL))
+    st_a = np.empty((n,), dtype=np.int32)
+    cdef real[:, ::1] out = out_a
+    cdef int[::1] st = st_a
+    while start < n:
+        stop = min(n, start + _WORK)
+        with nogil:
+            for i in range(start, stop):
+                if real is float:
+                    st[i] = aoa_body_azel_to_enu_f32(
+                        &q[i, 0], &mount[i, 0] if has_mount else NULL,
+                        az[i], el[i], &out[i, 0])
+                else:
+                    st[i] = aoa_body_azel_to_enu_f64(
+                        &q[i, 0], &mount[i, 0] if has_mount else NULL,
+                        az[i], el[i], &out[i, 0])
+        start = stop
+        PyErr_CheckSignals()
+    return out_a, st_a

@@ -40,6 +40,7 @@ py.install_sources(
     '_api.py',
     '_args.py',
     '_estimators.py',
+    '_frames.py',
     '_result.py',
     '_status.py',
     '_status_table.py',
@@ -61,6 +62,7 @@ py.install_sources(
     'reference/_sincos.py',
     'reference/_wls.py',
     'reference/_fde.py',
+    'reference/_frames.py',
   ],
   subdir: 'pyaoa/reference',
 )
