@@ -37,6 +37,7 @@ import numpy as np
 
 # Pure Python: importable without the extension (for --table).
 from pyaoa._status import (
+    ERR_ATTITUDE,
     ERR_DEGENERATE,
     ERR_DIRECTION,
     ERR_EXCLUSIONS,
@@ -58,7 +59,10 @@ EST = ("msd_ls", "cis", "msd_wls")
 # the direction rows: FDE too, and MSD-WLS also with per-UAV noise
 DIR_EST = EST + ("fde",)
 _UAV_TOO = " (MSD-WLS also with `uav_sigma` and `position_sigma`)"
-LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE"}
+LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE",
+         "body_to_enu": "`body_to_enu`", "body_azel_to_enu": "`body_azel_to_enu`"}
+# the frames helper (issue 24): not an estimator, its rows are CHECKS
+FRAMES = ("body_to_enu", "body_azel_to_enu")
 
 
 @dataclass(frozen=True)
@@ -406,6 +410,32 @@ TABLE = [
          "`pyaoa.MAX_PASSES`", ERR_ITERATIONS, " (every case)"),
         ("untrusted", "with two bearings off by 0.3 rad (M = 5, sigma 1e-3) "
          "and `max_exclusions` 1", ERR_UNTRUSTED, ""))),
+    # ------------------------------------------------ frames (body to ENU)
+    Row("frames_nonfinite",
+        "`body_to_enu` / `body_azel_to_enu`: NaN, +inf or -inf in `q`, "
+        "`mount`, `dir_body`, `az` or `el` (also with a zero `q`: NONFINITE "
+        "is checked first)", ERR_NONFINITE, raises(ERR_NONFINITE),
+        estimators=FRAMES),
+    Row("frames_range",
+        "`body_azel_to_enu`: `az` or `el` beyond +-2 pi (+-7, the next float "
+        "after `AOA_ANGLE_LIMIT`; also with a zero `q`: RANGE before "
+        "ATTITUDE)", ERR_RANGE, raises(ERR_RANGE),
+        estimators=("body_azel_to_enu",)),
+    Row("frames_attitude",
+        "`q` or `mount` with \\|q\\|^2 more than 2^-8 from 1: zeros, "
+        "1.1 x a unit quaternion, (1, 0.0625, 0, 0.001); (1, 0.0625, 0, 0) "
+        "(\\|q\\|^2 = 1 + 2^-8 exactly) is accepted", ERR_ATTITUDE,
+        raises(ERR_ATTITUDE), estimators=FRAMES),
+    Row("frames_direction",
+        "`body_to_enu`: `dir_body` zero, or of a squared length below the "
+        "smallest normal number or beyond the largest finite one (after "
+        "the rotation)", ERR_DIRECTION, raises(ERR_DIRECTION),
+        estimators=("body_to_enu",)),
+    Row("frames_shape",
+        "`q` not of shape (..., 4), `dir_body` or `mount` not (..., 3) / "
+        "(..., 4), batch dimensions that do not broadcast", None,
+        "`ValueError` naming the argument, before the core runs",
+        estimators=FRAMES),
     Row("fde_pfa_type",
         "FDE `pfa` not a real number: a bool, a str, None, a list, a 0-d "
         "array, a NumPy long double wider than double (`np.longdouble` "
@@ -1695,6 +1725,132 @@ def _(est, dt):
 
 
 # ---------------------------------------------------------------- the test
+
+# ---------------------------------------------------- frames (issue 24)
+
+_UNIT_Q = np.array([0.5, 0.5, -0.5, 0.5])  # a unit quaternion, exact
+
+
+def _frames_run(impl, est, dt, q, mount=None, v=(1.0, 2.0, -0.5), az=0.3,
+                el=-0.2):
+    """The frames call of est on a batch of two: the good case (index 0)
+    and (q, mount, v or az/el) (index 1); on_error="nan"."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        qq = np.stack([_UNIT_Q, np.asarray(q, np.float64)]).astype(dt)
+        mm = None if mount is None else np.stack(
+            [_UNIT_Q, np.asarray(mount, np.float64)]).astype(dt)
+        if est == "body_to_enu":
+            vv = np.stack([[1.0, 2.0, -0.5], np.asarray(v, np.float64)]).astype(dt)
+            return impl.body_to_enu(qq, vv, mount=mm, on_error="nan")
+        aa = np.array([0.3, az]).astype(dt)
+        ee = np.array([-0.2, el]).astype(dt)
+        return impl.body_azel_to_enu(qq, aa, ee, mount=mm, on_error="nan")
+
+
+def _frames_expect(est, dt, want, **kw):
+    """Both implementations: case 1 has status want and NaN, case 0 is OK
+    and finite, the same bits; on_error="raise" raises the status at (1,)."""
+    res = [_frames_run(impl, est, dt, **kw) for _, impl in IMPLS]
+    for r in res:
+        assert r.status.tolist() == [OK, want], (est, kw, r.status)
+        assert np.isfinite(r.direction[0]).all()
+        assert np.isnan(r.direction[1]).all()
+        assert r.direction.dtype == dt
+    assert same_bits(res[0].direction, res[1].direction)
+    if want != OK:
+        _frames_raise(est, dt, want, **kw)
+
+
+def _frames_raise(est, dt, want, q, mount=None, v=(1.0, 2.0, -0.5), az=0.3,
+                  el=-0.2):
+    for _, impl in IMPLS:
+        with np.errstate(over="ignore", invalid="ignore"):
+            qq = np.stack([_UNIT_Q, np.asarray(q, np.float64)]).astype(dt)
+            mm = None if mount is None else np.stack(
+                [_UNIT_Q, np.asarray(mount, np.float64)]).astype(dt)
+        with pytest.raises(AOAError) as ei:
+            if est == "body_to_enu":
+                vv = np.stack([[1.0, 2.0, -0.5],
+                               np.asarray(v, np.float64)]).astype(dt)
+                impl.body_to_enu(qq, vv, mount=mm)
+            else:
+                impl.body_azel_to_enu(qq, np.array([0.3, az]).astype(dt),
+                                      np.array([-0.2, el]).astype(dt), mount=mm)
+        assert ei.value.status == want and ei.value.index == (1,)
+        assert STATUS_NAMES[want] in str(ei.value)
+
+
+def _next_after_limit(dt, sign):
+    lim = AZ_LIMIT[dt]
+    return np.nextafter(lim, dt(np.inf)) * dt(sign)
+
+
+@check("frames_nonfinite")
+def _(est, dt):
+    for bad in (np.nan, np.inf, -np.inf):
+        _frames_expect(est, dt, ERR_NONFINITE, q=[1.0, 0, bad, 0])
+        _frames_expect(est, dt, ERR_NONFINITE, q=_UNIT_Q, mount=[bad, 0, 0, 1.0])
+        _frames_expect(est, dt, ERR_NONFINITE, q=np.zeros(4), mount=[bad, 0, 0, 1.0])
+        if est == "body_to_enu":
+            _frames_expect(est, dt, ERR_NONFINITE, q=_UNIT_Q, v=[0, bad, 0])
+            _frames_expect(est, dt, ERR_NONFINITE, q=np.zeros(4), v=[0, 0, bad])
+        else:
+            _frames_expect(est, dt, ERR_NONFINITE, q=_UNIT_Q, az=bad)
+            _frames_expect(est, dt, ERR_NONFINITE, q=np.zeros(4), el=bad)
+
+
+@check("frames_range")
+def _(est, dt):
+    for a in (7.0, -7.0, _next_after_limit(dt, 1), _next_after_limit(dt, -1)):
+        _frames_expect(est, dt, ERR_RANGE, q=_UNIT_Q, az=a)
+        _frames_expect(est, dt, ERR_RANGE, q=np.zeros(4), el=a)
+    # exactly the limit: accepted
+    for impl in (pyaoa, reference):
+        r = impl.body_azel_to_enu(_UNIT_Q.astype(dt), AZ_LIMIT[dt], -AZ_LIMIT[dt])
+        assert r.status == OK
+
+
+@check("frames_attitude")
+def _(est, dt):
+    for q in (np.zeros(4), 1.1 * _UNIT_Q, [1.0, 0.0625, 0, 0.001]):
+        _frames_expect(est, dt, ERR_ATTITUDE, q=q)
+        _frames_expect(est, dt, ERR_ATTITUDE, q=_UNIT_Q, mount=q)
+    edge = [1.0, 0.0625, 0.0, 0.0]  # |q|^2 = 1 + 2^-8 exactly: accepted
+    for impl in (pyaoa, reference):
+        fn = getattr(impl, est)
+        args = ([[1.0, 0, 0]] if est == "body_to_enu" else [0.0, 0.0])
+        assert fn(np.asarray(edge, dt), *args).status == OK
+        assert fn(np.asarray(edge, dt), *args, mount=np.asarray(edge, dt)).status == OK
+
+
+@check("frames_direction")
+def _(est, dt):
+    fi = np.finfo(dt)
+    tiny = float(np.sqrt(fi.tiny)) * 0.5
+    big = float(np.sqrt(fi.max)) * 2
+    for v in ([0.0, 0, 0], [-0.0, 0, -0.0], [tiny, 0, 0], [0, big, 0]):
+        _frames_expect(est, dt, ERR_DIRECTION, q=_UNIT_Q, v=v)
+    # NONFINITE and ATTITUDE come first
+    _frames_expect(est, dt, ERR_ATTITUDE, q=np.zeros(4), v=[0.0, 0, 0])
+
+
+@check("frames_shape")
+def _(est, dt):
+    q = _UNIT_Q.astype(dt)
+    for impl in (pyaoa, reference):
+        fn = getattr(impl, est)
+        tail = ([np.ones(3, dt)] if est == "body_to_enu"
+                else [np.zeros((), dt), np.zeros((), dt)])
+        with pytest.raises(ValueError, match="q"):
+            fn(q[:3], *tail)
+        with pytest.raises(ValueError, match="mount"):
+            fn(q, *tail, mount=np.ones(3, dt))
+        with pytest.raises(ValueError, match="broadcast"):
+            fn(np.stack([q, q, q]), *[np.stack([t, t]) for t in tail])
+        if est == "body_to_enu":
+            with pytest.raises(ValueError, match="dir_body"):
+                fn(q, np.ones(4, dt))
+
 
 PARAMS = [
     pytest.param(row, est, dt, id=f"{row.id}-{est}-{np.dtype(dt).name}")
