@@ -505,6 +505,127 @@ def _dir_specs(rng, base):
 
 
 # ----------------------------------------------------------------------
+# the frames helper (issue 24): one conversion per case
+
+
+def _axis_quat(angle, axis):
+    """(cos a/2, sin a/2 axis) for a coordinate axis 0, 1, 2 (x, y, z)."""
+    q = [_cos1(angle / 2), 0.0, 0.0, 0.0]
+    q[1 + axis] = _sin1(angle / 2)
+    return q
+
+
+def _qmul(a, b):
+    """Hamilton product in float64 (IEEE operations: machine-independent)."""
+    return [a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+            a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+            a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+            a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]]
+
+
+def _rand_quat(rng):
+    """A random unit quaternion, normalised in a fixed order."""
+    q = rng.normal(size=4)
+    n = math.sqrt(((q[0] * q[0] + q[1] * q[1]) + q[2] * q[2]) + q[3] * q[3])
+    return [float(x / n) for x in q]
+
+
+def _frames_specs(rng, name):
+    """The cases of one frames form: known rotations, random attitudes and
+    mounts, quaternions off unit length within the tolerance, signed
+    zeros, and every status.  (No case with a bad quaternion and a bad
+    bearing: the runner's incremental pass adds the bearing first, and
+    aoa_add would report the bearing's fault before the quaternion's.)"""
+    dirs = name == "body_to_enu"
+    specs = []
+    ident = [1.0, 0.0, 0.0, 0.0]
+
+    def add(desc, q, bearing, mount=None, expect=None, tweak=None):
+        extra = list(q) + (list(mount) if mount is not None else [0.0] * 4) \
+            + [1.0 if mount is not None else 0.0]
+        if dirs:
+            sp = Spec(desc, [0.0, 0.0, 0.0], [0.0], [0.0], extra=extra,
+                      expect=expect)
+            sp.dirs = np.asarray(bearing, np.float64).reshape(1, 3)
+            sp.dir_tweak = tweak
+        else:
+            sp = Spec(desc, [0.0, 0.0, 0.0], [bearing[0]], [bearing[1]],
+                      extra=extra, expect=expect)
+            sp.tweak = tweak
+        specs.append(sp)
+
+    half = math.pi / 2
+    yaw90, pitch30 = _axis_quat(half, 2), _axis_quat(math.pi / 6, 1)
+    roll45 = _axis_quat(-math.pi / 4, 0)
+    look_right, look_down = _axis_quat(half, 2), _axis_quat(-half, 1)
+    ypr = _qmul(_qmul(_axis_quat(2.0, 2), _axis_quat(0.3, 1)),
+                _axis_quat(-0.2, 0))
+
+    def b(v, az, el):  # the bearing of the form: a vector or angles
+        return v if dirs else (az, el)
+
+    add("identity, forward", ident, b([1.0, 0.0, 0.0], 0.0, 0.0))
+    add("identity, right", ident, b([0.0, 2.0, 0.0], half, 0.0))
+    add("identity, down / up", ident, b([0.0, 0.0, 0.5], 0.0, half))
+    add("yaw 90 deg, forward", yaw90, b([1.0, 0.0, 0.0], 0.0, 0.0))
+    add("pitch 30 deg, forward", pitch30, b([3.0, 0.0, 0.0], 0.0, -0.1))
+    add("roll -45 deg, right", roll45, b([0.0, 1.0, 0.0], half, 0.2))
+    add("yaw 2, pitch 0.3, roll -0.2, a general bearing", ypr,
+        b([0.3, -0.7, 0.2], -2.5, 0.6))
+    add("antenna mounted looking right", ident, b([1.0, 0.0, 0.0], 0.0, 0.0),
+        mount=look_right)
+    add("antenna looking down, yaw 90 deg", yaw90,
+        b([1.0, 0.5, 0.0], 0.4, 0.3), mount=look_down)
+    for i in range(8):
+        q = _rand_quat(rng)
+        m = _rand_quat(rng) if i % 2 else None
+        v = rng.normal(size=3) * (1e-3, 0.1, 1.0, 30.0, 1e3)[i % 5]
+        az, el = rng.uniform(-2 * math.pi, 2 * math.pi, 2)
+        add(f"random attitude {i}" + (" with a random mount" if m else ""),
+            q, b(v, az, el), mount=m)
+    for k in (3e-3, -3e-3):
+        q = [x * math.sqrt(1 + k) for x in ypr]
+        add(f"|q|^2 = 1 {k:+g}: accepted, scales the result", q,
+            b([1.0, 1.0, 1.0], 1.0, -0.5), mount=ypr)
+    add("|q|^2 = 1 + 2^-8 exactly: the tolerance, accepted",
+        [1.0, 0.0625, 0.0, 0.0], b([0.0, 0.0, 1.0], 0.0, -half))
+    add("q = -identity, signed zeros", [-1.0, -0.0, 0.0, -0.0],
+        b([-0.0, 0.0, -1.0], -0.0, -0.0))
+    add("zero quaternion", [0.0] * 4, b([1.0, 0.0, 0.0], 0.0, 0.0),
+        expect=st.ERR_ATTITUDE)
+    add("|q|^2 just past 1 + 2^-8", [1.0, 0.0625, 0.0, 0.001],
+        b([1.0, 0.0, 0.0], 0.0, 0.0), expect=st.ERR_ATTITUDE)
+    add("zero mount", ident, b([1.0, 0.0, 0.0], 0.0, 0.0), mount=[0.0] * 4,
+        expect=st.ERR_ATTITUDE)
+    add("NaN in q", [1.0, float("nan"), 0.0, 0.0], b([1.0, 0.0, 0.0], 0.0, 0.0),
+        expect=st.ERR_NONFINITE)
+    add("inf in the mount", ident, b([1.0, 0.0, 0.0], 0.0, 0.0),
+        mount=[1.0, 0.0, float("inf"), 0.0], expect=st.ERR_NONFINITE)
+    if dirs:
+        add("NaN in the vector", ypr, [0.0, float("nan"), 1.0],
+            expect=st.ERR_NONFINITE)
+        add("zero vector", ypr, [0.0, -0.0, 0.0], expect=st.ERR_DIRECTION)
+
+        def big(dv, t):  # |v|^2 overflows the precision
+            dv[0] = [np.sqrt(np.finfo(t).max, dtype=t) * t(2), t(0), t(0)]
+
+        add("squared length overflows", ident, [1.0, 0.0, 0.0],
+            expect=st.ERR_DIRECTION, tweak=big)
+    else:
+        add("NaN elevation", ypr, (0.5, float("nan")), expect=st.ERR_NONFINITE)
+        add("azimuth 7 (beyond 2 pi)", ypr, (7.0, 0.1), expect=st.ERR_RANGE)
+
+        def at_limit(pos, az, el, extra, fmax):  # AOA_ANGLE_LIMIT of the type
+            t = az.dtype.type
+            az[0] = t(6.28318548) if t is np.float32 else t(6.283185307179586)
+            el[0] = -az[0]
+
+        add("azimuth and elevation at +-AOA_ANGLE_LIMIT: accepted", ypr,
+            (0.0, 0.0), tweak=at_limit)
+    return specs
+
+
+# ----------------------------------------------------------------------
 # computing and writing (the format itself: golden_format.py)
 
 
@@ -562,7 +683,8 @@ def generate():
     for e_idx, estimator in enumerate(gf.ESTIMATORS):  # seed per table entry
         e = gf.ESTIMATORS[estimator]
         rng = np.random.default_rng(SEED + e_idx)
-        specs = (_dir_specs(rng, e.base) if e.input == "directions"
+        specs = (_frames_specs(rng, estimator) if estimator in gf.FRAMES
+                 else _dir_specs(rng, e.base) if e.input == "directions"
                  else _form_specs(rng, estimator) if estimator in gf.FORMS
                  else _specs(rng, estimator))
         for prec in PRECISIONS:

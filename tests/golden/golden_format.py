@@ -79,10 +79,23 @@ def _forms():
                     extra=t.Extra("fde", 5)))}
     forms.update((n + "_dir", t.direction_twin(e))
                  for n, e in list(forms.items()))
+    # The frames helper (issue 24), last (the files before keep their
+    # seeds): one conversion per case, m = 1, the UAV line's position
+    # unused (0) and its bearing the antenna-frame vector (body_to_enu) or
+    # angles (body_azel_to_enu); the extra line q (w x y z), mount
+    # (w x y z), has_mount (1: the mount is given, 0: NULL).
+    direction = t.Field("direction", (3,), "ENU direction (east, north, up)")
+    for name, inp in (("body_to_enu", "directions"),
+                      ("body_azel_to_enu", "angles")):
+        forms[name] = t.Estimator(
+            name=name, title=f"frames: {name}", result_class="FrameResult",
+            fields=(direction,), extra=t.Extra("attitude", 9), input=inp)
     return forms
 
 
 _FORMS = _forms()
+#: the frames forms (their calls: golden_forms._call_frames)
+FRAMES = ("body_to_enu", "body_azel_to_enu")
 #: the golden files' estimators: the table's, then the extra forms
 ESTIMATORS = {**_TABLE.ESTIMATORS, **_FORMS}
 #: the forms whose per-UAV inputs come from the extra line

@@ -51,6 +51,8 @@ def call(module, est, pos, bearings, count: int, extra):
     optional line or None) through ``module`` (pyaoa or pyaoa.reference);
     a result with its fields, batch of one.  The generator and the test
     both call through here."""
+    if est.name in gf.FRAMES:
+        return _call_frames(module, est.name, bearings, extra)
     args, kw = [pos[None]], {"on_error": "nan"}
     if est.input == "directions":  # the base estimator with directions=
         kw["directions"] = bearings[0][None]
@@ -91,3 +93,16 @@ def _call_form(module, name: str, pos, args, kw, count: int, extra):
         n_excluded=r.n_excluded.astype(t),
         excluded_index=excluded_index(r.excluded[0], gf.FDE_MAX_EXCLUSIONS,
                                       t)[None])
+
+
+def _call_frames(module, name: str, bearings, extra):
+    """A frames case (golden_format.FRAMES): the one UAV line's bearing
+    turned into ENU by the extra line's q and (if its flag is set) mount."""
+    q, mount = extra[0:4], (extra[4:8] if extra[8] != 0 else None)
+    if name == "body_to_enu":
+        r = module.body_to_enu(q, bearings[0][0], mount=mount, on_error="nan")
+    else:
+        r = module.body_azel_to_enu(q, bearings[0][0], bearings[1][0],
+                                    mount=mount, on_error="nan")
+    return SimpleNamespace(direction=r.direction[None],
+                           status=np.asarray(r.status)[None])

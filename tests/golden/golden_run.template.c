@@ -172,6 +172,35 @@ static aoa_status SFX(call_fde)(const SFX(golden_in) *in,
     return st;
 }
 
+/* The frames helper (golden_format.FRAMES): the extra line is q, mount,
+ * has_mount; the one UAV line's bearing is the antenna-frame vector or
+ * angles.  No state: the incremental pass (after the runner's add of that
+ * bearing at the origin, which the cases keep valid or failing with the
+ * same status) repeats the call. */
+static aoa_status SFX(call_body_to_enu)(const SFX(golden_in) *in,
+                                        SFX(aoa_state) *solved, T *out)
+{
+    (void)solved;
+    if (in->extra == NULL || in->dir == NULL) {
+        return AOA_ERR_NULL;
+    }
+    return SFX(aoa_body_to_enu)(in->extra,
+                                in->extra[8] != (T)0.0 ? in->extra + 4 : NULL,
+                                in->dir[0], out);
+}
+
+static aoa_status SFX(call_body_azel_to_enu)(const SFX(golden_in) *in,
+                                             SFX(aoa_state) *solved, T *out)
+{
+    (void)solved;
+    if (in->extra == NULL) {
+        return AOA_ERR_NULL;
+    }
+    return SFX(aoa_body_azel_to_enu)(
+        in->extra, in->extra[8] != (T)0.0 ? in->extra + 4 : NULL, in->az[0],
+        in->el[0], out);
+}
+
 typedef aoa_status (*SFX(golden_call))(const SFX(golden_in) *,
                                        SFX(aoa_state) *, T *);
 #define GOLDEN_CALL_ENTRY(name, adapter) SFX(call_##adapter),
