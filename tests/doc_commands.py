@@ -77,6 +77,7 @@ PLAN: Dict[str, Plan] = {
         ".ci/run", "bash tests/run_all.sh", "CI's entry point is this command"),
     # README.md: tools
     "python -m pyaoa locate pyaoa/data/example.csv": RUN,
+    "pip install pymap3d": RUN,  # README, frames: the geodetic example's extra
     "python3 firmware_example/report.py --readme": RUN,
     "python3 firmware_example/run_matrix.py --readme": RUN,
     "python3 firmware_example/profile.py cis_oneshot": RUN,
