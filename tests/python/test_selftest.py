@@ -55,7 +55,10 @@ def test_selftest_failure_raises_aoaerror_naming_the_case(monkeypatch):
 
 def test_status_is_last_and_named():
     assert int(pyaoa.Status.ERR_SELFTEST) == -17 == pyaoa.ERR_SELFTEST
-    assert min(int(s) for s in pyaoa.Status) == -17
+    # appended after it (AOA_ERR_ATTITUDE, -18, ...) keeps -17 and the
+    # codes contiguous
+    assert sorted(int(s) for s in pyaoa.Status) == list(
+        range(min(int(s) for s in pyaoa.Status), 1))
     assert pyaoa.status_name(-17) == "AOA_ERR_SELFTEST"
 
 
