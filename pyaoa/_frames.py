@@ -24,11 +24,24 @@ from ._status import raise_on_error
 
 
 class FrameResult(NamedTuple):
-    """ENU direction(s) from :func:`body_to_enu` / :func:`body_azel_to_enu`.
+    """ENU directions from :func:`body_to_enu` or :func:`body_azel_to_enu`.
 
-    ``direction`` has shape ``(..., 3)`` (east, north, up; NaN where the
-    case failed), ``status`` shape ``(...)`` (int32, ``pyaoa.OK`` or an
-    ``ERR_*`` code).  Unpacks: ``d, status = pyaoa.body_to_enu(q, v)``.
+    A named tuple: it unpacks as ``d, status = pyaoa.body_to_enu(q, v)``.
+
+    Parameters
+    ----------
+    direction : numpy.ndarray
+        Shape ``(..., 3)``: (east, north, up), NaN where the case failed.
+    status : numpy.ndarray
+        Shape ``(...)``, int32: ``pyaoa.OK`` or an ``ERR_*`` code (a NumPy
+        scalar for a single case).
+
+    Examples
+    --------
+    >>> import pyaoa
+    >>> r = pyaoa.body_to_enu([1.0, 0, 0, 0], [0, 1.0, 0])
+    >>> r.direction.tolist(), int(r.status)
+    ([1.0, 0.0, -0.0], 0)
     """
     direction: np.ndarray
     status: np.ndarray
@@ -95,25 +108,30 @@ def _finish(out: np.ndarray, st: np.ndarray, batch, on_error: str):
 def body_to_enu(q: ArrayLike, dir_body: ArrayLike, *,
                 mount: Optional[ArrayLike] = None,
                 on_error: str = "raise") -> FrameResult:
-    """A direction measured in the body (or antenna) frame, as the ENU
-    direction the estimators take (``directions=``).
+    """Turn a direction in the body or antenna frame into ENU.
+
+    The result is the direction the estimators take as ``directions=``:
+    ``R(q) R(mount) dir_body`` with NED turned into ENU, by the C core's
+    ``aoa_body_to_enu_f32`` / ``_f64`` (no sqrt, no division).
 
     Parameters
     ----------
-    q : array_like, shape (..., 4)
-        Attitude ``(w, x, y, z)``, rotating body FRD (x forward, y right,
-        z down) into NED: PX4 ``vehicle_attitude.q``, ArduPilot
-        ``get_quat_body_to_ned()``, as they come.  ``|q|^2`` within
-        ``2**-8`` of 1, else ``ERR_ATTITUDE``; a quaternion a little off
-        unit length rotates as its normalised self.
-    dir_body : array_like, shape (..., 3)
-        The bearing in the antenna frame (any non-zero length).
-    mount : array_like, shape (..., 4), optional
-        ``(w, x, y, z)`` rotating the antenna frame into body FRD (the
-        antenna's installation); ``None``: the antenna frame is the body.
-    on_error : {"raise", "nan"}, keyword-only
-        ``"raise"``: :class:`AOAError` for the first failed case;
-        ``"nan"``: NaN directions and per-case statuses.
+    q : array_like
+        Shape ``(..., 4)``: the attitude ``(w, x, y, z)`` rotating body FRD
+        (x forward, y right, z down) into NED, as PX4's
+        ``vehicle_attitude.q`` and ArduPilot's ``get_quat_body_to_ned()``
+        give it.  ``|q|^2`` within ``2**-8`` of 1, else ``ERR_ATTITUDE``; a
+        quaternion a little off unit length rotates as its normalised self.
+    dir_body : array_like
+        Shape ``(..., 3)``: the bearing in the antenna frame (any non-zero
+        length).
+    mount : array_like, optional
+        Shape ``(..., 4)``: ``(w, x, y, z)`` rotating the antenna frame into
+        body FRD (the antenna's installation); ``None``: the antenna frame
+        is the body frame.
+    on_error : {"raise", "nan"}
+        ``"raise"``: :class:`AOAError` for the first failed case; ``"nan"``:
+        NaN directions and per-case statuses.
 
     Returns
     -------
@@ -121,8 +139,18 @@ def body_to_enu(q: ArrayLike, dir_body: ArrayLike, *,
         ``direction`` (..., 3): (east, north, up), of length
         ``|q|^2 |mount|^2 |dir_body|``; ``status`` (...).  Leading
         dimensions of q, dir_body and mount broadcast; float32 inputs run
-        the float32 core.  Bit-identical to
-        ``pyaoa.reference.body_to_enu``.
+        the float32 core.  Bit-identical to ``pyaoa.reference.body_to_enu``.
+
+    Raises
+    ------
+    AOAError
+        With ``on_error="raise"``, for the first failed case:
+        ``ERR_NONFINITE``, ``ERR_ATTITUDE`` or ``ERR_DIRECTION``.
+
+    See Also
+    --------
+    body_azel_to_enu : The same from antenna-frame angles.
+    attitude_sigma : The bearing sigma an attitude error adds.
 
     Examples
     --------
@@ -142,14 +170,48 @@ def body_to_enu(q: ArrayLike, dir_body: ArrayLike, *,
 def body_azel_to_enu(q: ArrayLike, az: ArrayLike, el: ArrayLike, *,
                      mount: Optional[ArrayLike] = None,
                      on_error: str = "raise") -> FrameResult:
-    """:func:`body_to_enu` with the bearing as angles in the antenna frame:
-    azimuth ``az`` from the forward axis toward the right (clockwise seen
-    from above, like a heading), elevation ``el`` up from the frame's x-y
-    plane, so ``dir_body = (cos el cos az, cos el sin az, -sin el)`` (the
-    library's own sincos).  Radians, ``|az|, |el| <= 2 pi`` (else
-    ``ERR_RANGE``).  Not the estimators' ENU angles (counter-clockwise from
+    """Turn antenna-frame azimuth and elevation into an ENU direction.
+
+    :func:`body_to_enu` of ``dir_body = (cos el cos az, cos el sin az,
+    -sin el)`` (the library's own sincos), by ``aoa_body_azel_to_enu_f32``
+    / ``_f64``.  Not the estimators' ENU angles (counter-clockwise from
     east): pass the result as ``directions=``.
 
+    Parameters
+    ----------
+    q : array_like
+        Shape ``(..., 4)``: the attitude, as for :func:`body_to_enu`.
+    az : array_like
+        Shape ``(...)``: azimuth in radians from the forward axis toward
+        the right (clockwise seen from above, like a heading);
+        ``|az| <= 2 pi``, else ``ERR_RANGE``.
+    el : array_like
+        Shape ``(...)``: elevation in radians up from the antenna frame's
+        x-y plane; ``|el| <= 2 pi``.
+    mount : array_like, optional
+        Shape ``(..., 4)``: the antenna's mount, as for :func:`body_to_enu`.
+    on_error : {"raise", "nan"}
+        As for :func:`body_to_enu`.
+
+    Returns
+    -------
+    FrameResult
+        ``direction`` (..., 3) of length ``|q|^2 |mount|^2`` and
+        ``status`` (...); bit-identical to
+        ``pyaoa.reference.body_azel_to_enu``.
+
+    Raises
+    ------
+    AOAError
+        With ``on_error="raise"``: ``ERR_NONFINITE``, ``ERR_RANGE`` or
+        ``ERR_ATTITUDE`` for the first failed case.
+
+    See Also
+    --------
+    body_to_enu : The same from an antenna-frame vector.
+
+    Examples
+    --------
     >>> import pyaoa
     >>> d, st = pyaoa.body_azel_to_enu([1.0, 0, 0, 0], 0.5, 0.0)  # level, north
     >>> bool(d[0] > 0 and d[1] > 0 and d[2] == 0)   # 0.5 rad right of north
@@ -182,32 +244,44 @@ _NED_TO_ENU = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 
 def attitude_sigma(q: ArrayLike, direction: ArrayLike,
                    sigma: ArrayLike) -> np.ndarray:
-    """The bearing sigma pair an attitude error adds, to first order.
+    """Compute the bearing sigma pair an attitude error adds.
+
+    To first order: with ``delta = R(q) (rotation vector)`` in ENU,
+    ``S = R diag(sigma^2) R^T``, ``e_az = (-sin az, cos az, 0)`` and
+    ``e_el = (-sin el cos az, -sin el sin az, cos el)`` at the bearing's ENU
+    azimuth and elevation, ``sigma_az^2 = e_el' S e_el / cos^2 el`` and
+    ``sigma_el^2 = e_az' S e_az``.  Combine it with the direction finder's
+    own sigma in quadrature, ``np.hypot(df_sigma, attitude_sigma(...))``,
+    and pass that as ``uav_sigma=`` to :func:`msd_wls` or :func:`fde`.
+    Plain float64 NumPy (no bit contract).
 
     Parameters
     ----------
-    q : array_like, shape (..., 4)
-        The attitude (as for :func:`body_to_enu`; normalised here).
-    direction : array_like, shape (..., 3)
-        The bearing's ENU direction (:func:`body_to_enu`'s output; any
-        length), not within ~1e-6 rad of the vertical.
-    sigma : array_like, shape (..., 3)
-        One-sigma attitude errors in radians, as small independent
-        rotations about the body x (roll), y (pitch) and z (yaw) axes.
+    q : array_like
+        Shape ``(..., 4)``: the attitude, as for :func:`body_to_enu`
+        (normalised here).
+    direction : array_like
+        Shape ``(..., 3)``: the bearing's ENU direction (the output of
+        :func:`body_to_enu`; any length), not within ~1e-6 rad of the
+        vertical.
+    sigma : array_like
+        Shape ``(..., 3)``: one-sigma attitude errors in radians, small
+        independent rotations about the body x (roll), y (pitch) and z
+        (yaw) axes.
 
     Returns
     -------
-    ndarray, shape (..., 2), float64
-        ``(sigma_az, sigma_el)`` in radians, of the bearing's ENU azimuth
-        and elevation (the angles the estimators' sigma pairs are in).
-        With ``delta = R(q) (rotation vector)`` in ENU, ``S = R diag(sigma^2)
-        R^T``, ``e_az = (-sin az, cos az, 0)``, ``e_el = (-sin el cos az,
-        -sin el sin az, cos el)``: ``sigma_az^2 = e_el' S e_el / cos^2 el``,
-        ``sigma_el^2 = e_az' S e_az``.  Combine with the direction finder's
-        own sigma in quadrature, ``np.hypot(df_sigma, attitude_sigma(...))``,
-        and pass that as ``uav_sigma=`` to :func:`msd_wls` / :func:`fde`.
-        Plain float64 NumPy (no bit contract).
+    numpy.ndarray
+        Shape ``(..., 2)``, float64: ``(sigma_az, sigma_el)`` in radians,
+        of the bearing's ENU azimuth and elevation (the angles of the
+        estimators' sigma pairs).
 
+    See Also
+    --------
+    body_to_enu : The direction this sigma belongs to.
+
+    Examples
+    --------
     >>> import numpy as np, pyaoa
     >>> s = pyaoa.attitude_sigma([1.0, 0, 0, 0], [0, 1.0, 0], [0.01, 0.01, 0.02])
     >>> np.round(s, 6) + 0.0      # level, looking north: yaw -> az, pitch -> el

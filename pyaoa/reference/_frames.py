@@ -109,7 +109,35 @@ def body_azel_to_enu_flat(q, m, az, el):
 def body_to_enu(q: ArrayLike, dir_body: ArrayLike, *,
                 mount: Optional[ArrayLike] = None,
                 on_error: str = "raise") -> FrameResult:
-    """:func:`pyaoa.body_to_enu` in NumPy, the same bits."""
+    """Turn a body-frame direction into ENU: :func:`pyaoa.body_to_enu` in NumPy.
+
+    The same operations in the same order as ``csrc/frames.template.c``,
+    so the same bits, statuses and NaNs as the extension.
+
+    Parameters
+    ----------
+    q : array_like
+        Shape ``(..., 4)``: the attitude ``(w, x, y, z)``, body FRD to NED.
+    dir_body : array_like
+        Shape ``(..., 3)``: the bearing in the antenna frame.
+    mount : array_like, optional
+        Shape ``(..., 4)``: antenna frame to body FRD; ``None``: none.
+    on_error : {"raise", "nan"}
+        As for :func:`pyaoa.body_to_enu`.
+
+    Returns
+    -------
+    pyaoa.FrameResult
+        ``direction`` (..., 3) and ``status`` (...).
+
+    Examples
+    --------
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> q, v = [0.5, 0.5, -0.5, 0.5], [1.0, 2.0, -0.5]
+    >>> a, b = pyaoa.body_to_enu(q, v), pyaoa.reference.body_to_enu(q, v)
+    >>> a.direction.tobytes() == b.direction.tobytes()
+    True
+    """
     on_error = check_on_error(on_error)
     _, batch, qf, mf, vf = prepare(q, mount, dir_body=dir_body)
     out, status = body_to_enu_flat(qf, mf, vf)
@@ -119,7 +147,37 @@ def body_to_enu(q: ArrayLike, dir_body: ArrayLike, *,
 def body_azel_to_enu(q: ArrayLike, az: ArrayLike, el: ArrayLike, *,
                      mount: Optional[ArrayLike] = None,
                      on_error: str = "raise") -> FrameResult:
-    """:func:`pyaoa.body_azel_to_enu` in NumPy, the same bits."""
+    """Turn antenna-frame angles into ENU: :func:`pyaoa.body_azel_to_enu` in NumPy.
+
+    The same operations in the same order as ``csrc/frames.template.c``
+    (the project's own sincos), so the same bits as the extension.
+
+    Parameters
+    ----------
+    q : array_like
+        Shape ``(..., 4)``: the attitude ``(w, x, y, z)``, body FRD to NED.
+    az : array_like
+        Shape ``(...)``: azimuth, radians, from forward toward the right.
+    el : array_like
+        Shape ``(...)``: elevation, radians, up.
+    mount : array_like, optional
+        Shape ``(..., 4)``: antenna frame to body FRD; ``None``: none.
+    on_error : {"raise", "nan"}
+        As for :func:`pyaoa.body_azel_to_enu`.
+
+    Returns
+    -------
+    pyaoa.FrameResult
+        ``direction`` (..., 3) and ``status`` (...).
+
+    Examples
+    --------
+    >>> import pyaoa.reference
+    >>> d, st = pyaoa.reference.body_azel_to_enu([1.0, 0, 0, 0], 7.0, 0.0,
+    ...                                          on_error="nan")
+    >>> int(st) == pyaoa.ERR_RANGE
+    True
+    """
     on_error = check_on_error(on_error)
     _, batch, qf, mf, af, ef = prepare(q, mount, az=az, el=el)
     out, status = body_azel_to_enu_flat(qf, mf, af, ef)
