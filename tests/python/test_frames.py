@@ -296,26 +296,36 @@ MC_N = 20000
 MC_RTOL = 0.04
 
 
-@pytest.mark.parametrize("case", range(6))
-def test_attitude_sigma_matches_monte_carlo(case):
+MC_ATT = [(0.0, 0.0, 0.0), (1.0, 0.2, -0.1), (-2.5, -0.3, 0.4),
+          (0.7, 0.6, 0.0), (2.0, 0.0, 0.8), (-0.4, 0.1, 0.2)]
+MC_SIG = [(0.01, 0.01, 0.02), (0.02, 0.01, 0.005), (0.005, 0.02, 0.01),
+          (0.01, 0.03, 0.01), (0.02, 0.02, 0.02), (0.0, 0.0, 0.03)]
+
+
+def monte_carlo(case):
+    """(the recipe's (sigma_az, sigma_el), the empirical one, q, d0) of
+    one case: MC_N attitudes perturbed in the body axes."""
     rng = np.random.default_rng(100 + case)
-    att = [(0.0, 0.0, 0.0), (1.0, 0.2, -0.1), (-2.5, -0.3, 0.4),
-           (0.7, 0.6, 0.0), (2.0, 0.0, 0.8), (-0.4, 0.1, 0.2)][case]
-    sig = [(0.01, 0.01, 0.02), (0.02, 0.01, 0.005), (0.005, 0.02, 0.01),
-           (0.01, 0.03, 0.01), (0.02, 0.02, 0.02), (0.0, 0.0, 0.03)][case]
     baz, bel = rng.uniform(-np.pi, np.pi), rng.uniform(-0.8, 0.8)
-    q = euler_quat(*att)
+    q = euler_quat(*MC_ATT[case])
     v = [np.cos(bel) * np.cos(baz), np.cos(bel) * np.sin(baz), -np.sin(bel)]
     d0, _ = pyaoa.body_to_enu(q, v)
-    want = pyaoa.attitude_sigma(q, d0, sig)
-    assert want.shape == (2,)
+    want = pyaoa.attitude_sigma(q, d0, MC_SIG[case])
     # perturb in the body axes: q' = q (x) dq(rotation vector ~ N(0, sig^2))
-    rv = rng.normal(size=(MC_N, 3)) * sig
+    rv = rng.normal(size=(MC_N, 3)) * MC_SIG[case]
     qs = qmul(np.broadcast_to(q, (MC_N, 4)), small_rotation(rv + 1e-300))
     d, st = pyaoa.body_to_enu(qs, v)
+    assert (st == 0).all()
     az0, el0 = enu_angles(d0)
     az, el = enu_angles(d)
     got = np.array([np.std(wrap(az - az0)), np.std(el - el0)])
+    return want, got, q, d0
+
+
+@pytest.mark.parametrize("case", range(6))
+def test_attitude_sigma_matches_monte_carlo(case):
+    want, got, q, d0 = monte_carlo(case)
+    assert want.shape == (2,)
     np.testing.assert_allclose(got, want, rtol=MC_RTOL, atol=1e-5)
     # the total sigma for the estimators: in quadrature with the DF's
     total = np.hypot(0.01, want)
@@ -329,3 +339,14 @@ def test_attitude_sigma_level_yaw_only():
     d = np.stack([np.cos(az), np.sin(az), np.zeros(7)], -1)
     s = pyaoa.attitude_sigma([1.0, 0, 0, 0], d, [0, 0, 0.02])
     np.testing.assert_allclose(s, np.tile([0.02, 0.0], (7, 1)), atol=1e-15)
+
+
+if __name__ == "__main__":  # the figures: python tests/python/test_frames.py
+    worst = 0.0
+    for c in range(len(MC_ATT)):
+        w, g, _, _ = monte_carlo(c)
+        dev = g / w - 1
+        worst = max(worst, float(np.abs(dev[w > 1e-4]).max()))
+        print(f"case {c}: recipe {np.round(w, 5)}, Monte Carlo {np.round(g, 5)}, "
+              f"relative difference {np.round(dev, 4)}")
+    print(f"worst relative difference: {worst:.4f} (tolerance {MC_RTOL})")
