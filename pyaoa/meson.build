@@ -41,6 +41,7 @@ py.install_sources(
     '_args.py',
     '_docs.py',
     '_estimators.py',
+    '_frames.py',
     '_result.py',
     '_status.py',
     '_status_table.py',
@@ -62,6 +63,7 @@ py.install_sources(
     'reference/_sincos.py',
     'reference/_wls.py',
     'reference/_fde.py',
+    'reference/_frames.py',
   ],
   subdir: 'pyaoa/reference',
 )
