@@ -504,6 +504,68 @@ def _dir_specs(rng, base):
     return specs
 
 
+def _subnormal_specs(estimator, template):
+    """Subnormal inputs, appended after an estimator's other cases (their
+    own generator, so that no earlier case changes): a UAV plane z = 0
+    with elevations (or vector z components) of 2^-3 and 2^-5 times the
+    precision's smallest normal, whose products with the positions keep
+    the estimate's z subnormal (flush-to-zero gives other bits); and
+    subnormal position coordinates.  template: the estimator's first case
+    (its iterations and its extra line, rescaled to this geometry where
+    it is a start point)."""
+    rng = np.random.default_rng(SEED + 7919 + sorted(gf.ESTIMATORS).index(estimator))
+    dirs = gf.ESTIMATORS[estimator].input == "directions"
+    specs = []
+
+    def plane(m):
+        src = np.array([*rng.uniform(-20, 20, 2), 0.0])
+        pos = src + np.column_stack([rng.uniform(-25, 25, (m, 2)), np.zeros(m)])
+        d = src - pos
+        az = _atan2(d[:, 1], d[:, 0])
+        return pos, np.pi - np.mod(np.pi - az, 2 * np.pi), np.zeros(m), src
+
+    def add(desc, m, fix):
+        pos, az, el, src = plane(m)
+        extra = template.extra
+        if estimator == "cis" and extra is not None:
+            extra = src + np.array([3.0, -2.0, 1.0])
+        sp = Spec(desc, pos, az, el, iterations=template.iterations,
+                  extra=extra)
+        if dirs:
+            sp.dirs = _unit(az, el) * rng.uniform(0.5, 2.0, (m, 1))
+        fix(sp)
+        specs.append(sp)
+
+    def tiny_el(sp):
+        sign = np.where(np.arange(len(sp.az)) % 2 == 0, 1.0, -1.0)
+        scale = np.where(np.arange(len(sp.az)) % 3 == 0, 2.0 ** -5, 2.0 ** -3)
+
+        def angles(pos, az, el, extra, fmax):
+            t = el.dtype.type
+            el[:] = (sign * scale).astype(t) * np.finfo(t).tiny
+
+        def vectors(dv, t):
+            dv[:, 2] = (sign * scale).astype(t) * np.finfo(t).tiny
+        if dirs:
+            sp.dir_tweak = vectors
+        else:
+            sp.tweak = angles
+
+    def tiny_pos(sp):
+        def coords(pos, az, el, extra, fmax):
+            t = pos.dtype.type
+            pos[0, 2] = t(2.0 ** -4) * np.finfo(t).tiny
+            pos[1, 0] = -t(2.0 ** -2) * np.finfo(t).tiny
+            pos[2, 2] = -t(2.0 ** -6) * np.finfo(t).tiny
+        sp.tweak = coords
+
+    add("subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and "
+        "source in z = 0: subnormal estimate z", 5, tiny_el)
+    add("subnormal elevations, M=8", 8, tiny_el)
+    add("subnormal position coordinates (UAVs 0-2), z = 0 plane", 6, tiny_pos)
+    return specs
+
+
 # ----------------------------------------------------------------------
 # computing and writing (the format itself: golden_format.py)
 
@@ -565,6 +627,7 @@ def generate():
         specs = (_dir_specs(rng, e.base) if e.input == "directions"
                  else _form_specs(rng, estimator) if estimator in gf.FORMS
                  else _specs(rng, estimator))
+        specs += _subnormal_specs(estimator, specs[0])
         for prec in PRECISIONS:
             files[f"{estimator}_{prec}.txt"] = gf.file_text(
                 _case(f"{estimator}_{prec}_{i:03d}", estimator, prec, spec)
