@@ -23,7 +23,7 @@ enum aoa_selftest_kind {
     AOA_SELFTEST_N_KINDS
 };
 
-#define AOA_SELFTEST_N_CASES 6u
+#define AOA_SELFTEST_N_CASES 7u
 
 typedef struct aoa_selftest_case {
     uint8_t kind;           /* enum aoa_selftest_kind */
@@ -42,7 +42,7 @@ typedef struct aoa_selftest_case {
     uint32_t excluded;      /* FDE: bit i set: UAV i excluded */
 } aoa_selftest_case;
 
-static const float aoa_selftest_pos_f32[27][3] = {
+static const float aoa_selftest_pos_f32[32][3] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     {0x1.62fb14p+3f, -0x1.028fp+5f, 0x1.33b116p+5f},
     {0x1.7acac4p+4f, -0x1.571418p+4f, 0x1.25025p+5f},
@@ -76,6 +76,12 @@ static const float aoa_selftest_pos_f32[27][3] = {
     {0x1.705ca2p+4f, 0x1.0e6442p+3f, 0x1.f89d72p+2f},
     {0x1.0d6fcep+4f, 0x1.a7abep+2f, -0x1.cb490ap+3f},
     {0x1.9b5ad6p+1f, -0x1.d495d6p+3f, -0x1.930ae6p+3f},
+    /* msd_ls_f32_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-0x1.e8354p+4f, 0x1.c53822p+4f, 0x0p+0f},
+    {0x1.851434p-1f, 0x1.e61cfep+2f, 0x0p+0f},
+    {-0x1.9ea4d4p+3f, 0x1.44e4c2p+4f, 0x0p+0f},
+    {-0x1.f10f4p+4f, 0x1.3cad4ep+4f, 0x0p+0f},
+    {-0x1.f28d18p+3f, -0x1.a76eacp+2f, 0x0p+0f},
 };
 static const float aoa_selftest_dir_f32[9][3] = {
     /* msd_ls_dir_f32_001: paper cube, M=4, sigma^2 = -20 dB */
@@ -90,7 +96,7 @@ static const float aoa_selftest_dir_f32[9][3] = {
     {0x1.271ab4p-3f, 0x1.9845bap-1f, -0x1.2c064cp-1f},
     {-0x1.18abecp+1f, 0x1.5081e2p+0f, -0x1.91d8b8p+0f},
 };
-static const float aoa_selftest_ang_f32[36] = {
+static const float aoa_selftest_ang_f32[46] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     -0x1.2c64e6p+0f, -0x1.9a4756p-3f, 0x1.1d237ep+1f,
     -0x1.19741cp+1f, 0x1.6bc0ccp-1f, 0x1.4b9ad2p-1f,
@@ -108,6 +114,11 @@ static const float aoa_selftest_ang_f32[36] = {
     0x1.2920ap-1f, 0x1.388a04p+1f, -0x1.1dde2p+1f,
     -0x1.ae527ep-2f, -0x1.003f7cp+0f, 0x1.6c07fep-1f,
     0x1.324cap+0f, -0x1.4eeb22p+0f, -0x1.fb20e2p-3f,
+    /* msd_ls_f32_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    -0x1.973782p-1f, 0x1.838f66p+1f, -0x1.72e522p+0f,
+    -0x1.02c808p-1f, 0x1.51d53ap+0f, 0x1p-131f,
+    -0x1p-129f, 0x1p-129f, -0x1p-131f,
+    0x1p-129f,
 };
 static const float aoa_selftest_sig_f32[11][2] = {
     /* msd_wls_uav_dir_f32_001: paper cube, M=5, sigma 0.01, position sigma 0.5, P=2 */
@@ -135,7 +146,7 @@ static const float aoa_selftest_val_f32[11] = {
     /* fde_f32_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     0x1.0624dep-10f,
 };
-static const uint32_t aoa_selftest_out_f32[43] = {
+static const uint32_t aoa_selftest_out_f32[46] = {
     /* msd_ls_f32_001 */
     0x405a2adcu, 0xc17fbf36u, 0x41b20121u,
     /* msd_ls_dir_f32_001 */
@@ -155,6 +166,8 @@ static const uint32_t aoa_selftest_out_f32[43] = {
     0x41931bd8u, 0x40a9ea82u, 0xc0cf0219u, 0x3bd0fe6fu,
     0xbba0f867u, 0xba0c7a6au, 0x3b914578u, 0x39f8d939u,
     0x3cdc0056u, 0x4112d818u, 0x41c43772u,
+    /* msd_ls_f32_039 */
+    0xc1392782u, 0x41101364u, 0x0034245fu,
 };
 static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f32_001 */
@@ -163,9 +176,10 @@ static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS, 4u, 1u, 0u, 12u, 4u, 16u, 0u, 3u, 12u, 10u, 0u, 0x0u}, /* msd_wls_f32_001 */
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f32_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f32_007 */
+    {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f32_039 */
 };
 
-static const double aoa_selftest_pos_f64[27][3] = {
+static const double aoa_selftest_pos_f64[32][3] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     {AOA_EXACT_F64(0x1.62fb137356bd4p+3), -AOA_EXACT_F64(0x1.028eff877d234p+5), AOA_EXACT_F64(0x1.33b116dd68f7p+5)},
     {AOA_EXACT_F64(0x1.7acac359688e8p+4), -AOA_EXACT_F64(0x1.571417e686c22p+4), AOA_EXACT_F64(0x1.2502503240f21p+5)},
@@ -199,6 +213,12 @@ static const double aoa_selftest_pos_f64[27][3] = {
     {AOA_EXACT_F64(0x1.705ca16653fc9p+4), AOA_EXACT_F64(0x1.0e6442f94c642p+3), AOA_EXACT_F64(0x1.f89d71083c718p+2)},
     {AOA_EXACT_F64(0x1.0d6fced0b3f16p+4), AOA_EXACT_F64(0x1.a7abdf4932d34p+2), -AOA_EXACT_F64(0x1.cb490ace7fcc4p+3)},
     {AOA_EXACT_F64(0x1.9b5ad537dbac8p+1), -AOA_EXACT_F64(0x1.d495d6f6ee5b4p+3), -AOA_EXACT_F64(0x1.930ae5066120cp+3)},
+    /* msd_ls_f64_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-AOA_EXACT_F64(0x1.e83540905fd14p+4), AOA_EXACT_F64(0x1.c53821b296924p+4), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.8514337bf717p-1), AOA_EXACT_F64(0x1.e61cfdf51404cp+2), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.9ea4d3a4c9945p+3), AOA_EXACT_F64(0x1.44e4c16cf2434p+4), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.f10f4060703cp+4), AOA_EXACT_F64(0x1.3cad4ea42b57p+4), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.f28d189b88fb5p+3), -AOA_EXACT_F64(0x1.a76eab93b59dcp+2), AOA_EXACT_F64(0x0p+0)},
 };
 static const double aoa_selftest_dir_f64[9][3] = {
     /* msd_ls_dir_f64_001: paper cube, M=4, sigma^2 = -20 dB */
@@ -213,7 +233,7 @@ static const double aoa_selftest_dir_f64[9][3] = {
     {AOA_EXACT_F64(0x1.271ab4b6f1eb8p-3), AOA_EXACT_F64(0x1.9845ba2eb29c2p-1), -AOA_EXACT_F64(0x1.2c064c22a2528p-1)},
     {-AOA_EXACT_F64(0x1.18abecbe47d9p+1), AOA_EXACT_F64(0x1.5081e103c3aa9p+0), -AOA_EXACT_F64(0x1.91d8b8b2b8bbep+0)},
 };
-static const double aoa_selftest_ang_f64[36] = {
+static const double aoa_selftest_ang_f64[46] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     -AOA_EXACT_F64(0x1.2c64e5f7c7718p+0), -AOA_EXACT_F64(0x1.9a47568f251p-3), AOA_EXACT_F64(0x1.1d237d58f8a7ep+1),
     -AOA_EXACT_F64(0x1.19741cc3cf54ap+1), AOA_EXACT_F64(0x1.6bc0ccfef8e3fp-1), AOA_EXACT_F64(0x1.4b9ad29a66de8p-1),
@@ -231,6 +251,11 @@ static const double aoa_selftest_ang_f64[36] = {
     AOA_EXACT_F64(0x1.2920a01ad7c4cp-1), AOA_EXACT_F64(0x1.388a0384b1758p+1), -AOA_EXACT_F64(0x1.1dde1f5dc067p+1),
     -AOA_EXACT_F64(0x1.ae527d1522d2ap-2), -AOA_EXACT_F64(0x1.003f7b49ef471p+0), AOA_EXACT_F64(0x1.6c07fd500bc78p-1),
     AOA_EXACT_F64(0x1.324ca08bb1152p+0), -AOA_EXACT_F64(0x1.4eeb22e1d09c7p+0), -AOA_EXACT_F64(0x1.fb20e2e28ddafp-3),
+    /* msd_ls_f64_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    -AOA_EXACT_F64(0x1.973781a5dd864p-1), AOA_EXACT_F64(0x1.838f66f7b42a7p+1), -AOA_EXACT_F64(0x1.72e522b369c88p+0),
+    -AOA_EXACT_F64(0x1.02c8073b6402p-1), AOA_EXACT_F64(0x1.51d53a7fa3825p+0), AOA_EXACT_F64(0x0.08p-1022),
+    -AOA_EXACT_F64(0x0.2p-1022), AOA_EXACT_F64(0x0.2p-1022), -AOA_EXACT_F64(0x0.08p-1022),
+    AOA_EXACT_F64(0x0.2p-1022),
 };
 static const double aoa_selftest_sig_f64[11][2] = {
     /* msd_wls_uav_dir_f64_001: paper cube, M=5, sigma 0.01, position sigma 0.5, P=2 */
@@ -258,7 +283,7 @@ static const double aoa_selftest_val_f64[11] = {
     /* fde_f64_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     AOA_EXACT_F64(0x1.0624dd2f1a9fcp-10),
 };
-static const uint64_t aoa_selftest_out_f64[43] = {
+static const uint64_t aoa_selftest_out_f64[46] = {
     /* msd_ls_f64_001 */
     0x400b455be0999316ull, 0xc02ff7e70bfc7316ull, 0x4036402477a6b08cull,
     /* msd_ls_dir_f64_001 */
@@ -278,6 +303,8 @@ static const uint64_t aoa_selftest_out_f64[43] = {
     0x4032637b0f8c5816ull, 0x40153d505ff786c8ull, 0xc019e043190724a4ull, 0x3f7a1fcdd7062a44ull,
     0xbf741f0cd16dd120ull, 0xbf418f4e210b9267ull, 0x3f7228af05319764ull, 0x3f3f1b2877fe2f09ull,
     0x3f9b800aa35527bfull, 0x40225b08d4e1355dull, 0x403886ee3828a41dull,
+    /* msd_ls_f64_039 */
+    0xc02724f066cc9f02ull, 0x4022026c8ad550b6ull, 0x0006848c58c0a0e6ull,
 };
 static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f64_001 */
@@ -286,6 +313,7 @@ static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS, 4u, 1u, 0u, 12u, 4u, 16u, 0u, 3u, 12u, 10u, 0u, 0x0u}, /* msd_wls_f64_001 */
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f64_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f64_007 */
+    {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f64_039 */
 };
 
 #endif /* AOA_SELFTEST_VECTORS_H */

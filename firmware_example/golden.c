@@ -57,10 +57,24 @@ static int selftest_line(const char *prec, aoa_status st, unsigned failed)
     return st != AOA_OK;
 }
 
+#if defined(GOLDEN_FLUSH_TO_ZERO) && defined(GOLDEN_HAVE_FPSCR)
+/* The image variant with FPSCR.FZ (bit 24, flush-to-zero) set before
+ * anything runs, as crtfastmath.o's constructor or a vendor's start code
+ * would: the golden cases with subnormal inputs or results then differ
+ * in float32 (float64 is soft-float, FPSCR does not reach it), and the
+ * float self-test must say so. */
+#define FPSCR_FZ (1u << 24)
+#endif
+
 int main(void)
 {
     unsigned failed32 = 0u, failed64 = 0u;
-    int rc = golden_run_all();
+    int rc;
+#ifdef FPSCR_FZ
+    fpscr_set(fpscr_get() | FPSCR_FZ);
+    plat_puts("golden: FPSCR.FZ set (flush-to-zero)\n");
+#endif
+    rc = golden_run_all();
     const aoa_status st32 = aoa_selftest_f32(&work_f32, &failed32);
     const aoa_status st64 = aoa_selftest_f64(&work_f64, &failed64);
     int bad;

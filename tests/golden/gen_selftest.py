@@ -46,6 +46,10 @@ CASES = (
     ("MSD_WLS", "msd_wls", 1),          # aoa_msd_wls_*, M=4, P=1, sigma
     ("MSD_WLS_UAV_DIR", "msd_wls_uav_dir", 1),  # M=5, P=2, per-UAV + position sigmas
     ("FDE", "fde", 7),                  # aoa_fde_*, M=6, one UAV excluded
+    # subnormal elevations in a z = 0 plane, M=5: the estimate's z is
+    # subnormal, so flush-to-zero (FPSCR.FZ, crtfastmath.o) gives 0 here
+    # (none of the cases above sees it: fc_flags.py --ftz measured AOA_OK)
+    ("MSD_LS", "msd_ls", 39),
 )
 KINDS = tuple(dict.fromkeys(k for k, _, _ in CASES))
 
