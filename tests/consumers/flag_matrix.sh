@@ -10,6 +10,18 @@
 #   STOPPED BY #error  the build of the core stopped at an #error directive of
 #                      the core's own sources or header (a named refusal)
 #   SILENT DIFFERENCE  the core built and ran, and golden cases differ
+#   FLUSH-TO-ZERO BY LINK
+#                      golden cases differ only because the set's flags on
+#                      the LINK line pulled in crtfastmath.o (its constructor
+#                      sets flush-to-zero and denormals-are-zero for the
+#                      whole process: the subnormal golden cases differ):
+#                      the runner holds set_fast_math, the same objects
+#                      linked without the flags reproduce every case, and
+#                      the boot-time self-test built and linked with the
+#                      set's flags (selftest_probe.c) returns
+#                      AOA_ERR_SELFTEST in both precisions; not a failure
+#                      (a program that calls the self-test refuses to run),
+#                      a SILENT DIFFERENCE if any of the three does not hold
 #   FOREIGN FAILURE    anything else: configure failed, a warning made an
 #                      error, a compiler error, the runner failed to build
 #                      or crashed
@@ -31,46 +43,14 @@ case $(uname -m) in
   *) FMA_FLAGS="" ;; # AArch64, RISC-V with D: FMA is in the base ISA
 esac
 
-# PX4's common C flags (cmake/px4_add_common_flags.cmake, GCC branch, C
-# only; less -include visibility.h and the colour flags), in the C mode
-# PX4's NuttX builds use.
-PX4_FLAGS="-std=gnu11 -O2 -g -fdata-sections -ffunction-sections
- -fomit-frame-pointer -funsafe-math-optimizations -fno-strict-aliasing
- -fno-math-errno -fvisibility=hidden -Wall -Wextra -Werror -Warray-bounds
- -Wcast-align -Wdisabled-optimization -Wdouble-promotion -Wfatal-errors
- -Wfloat-equal -Wformat-security -Winit-self -Wlogical-op -Wpointer-arith
- -Wshadow -Wuninitialized -Wunknown-pragmas -Wunused-variable
- -Wno-missing-field-initializers -Wno-missing-include-dirs
- -Wno-unused-parameter -fno-builtin-printf -fno-strength-reduce -Wformat=1
- -Wunused-but-set-variable -Wno-format-truncation -fno-common
- -Wbad-function-cast -Wnested-externs -Wstrict-prototypes"
-
-# ArduPilot's C flags for GCC (Tools/ardupilotwaf/boards.py, configure_env),
-# at -O2; ardupilot-werror adds the set of its --Werror option.
-ARDUPILOT_FLAGS="-O2 -ffunction-sections -fdata-sections -fsigned-char -Wall
- -Wextra -Werror=format -Wpointer-arith -Wcast-align
- -Wno-missing-field-initializers -Wno-unused-parameter -Wno-redundant-decls
- -Wno-unknown-pragmas -Wno-trigraphs -Werror=shadow -Werror=return-type
- -Werror=unused-result -Werror=unused-variable -Werror=narrowing
- -Werror=attributes -Werror=overflow -Werror=parentheses
- -Werror=format-extra-args -Werror=ignored-qualifiers -Werror=undef
- -DARDUPILOT_BUILD -Wno-format-contains-nul -fsingle-precision-constant"
-ARDUPILOT_WERROR="-Werror -Werror=missing-declarations -Werror=float-equal -Werror=undef"
-
-# INAV's flags for an STM32F4 (Cortex-M4F) release build, less the -m
-# options of the target (the host compiles here; arm-none-eabi-gcc with
-# them gives the same zero warnings): CMakeLists.txt (CMAKE_C_STANDARD 99
-# with CMAKE_C_EXTENSIONS ON: gnu99; WARNINGS_AS_ERRORS adds -Werror, in
-# cmake/stm32.cmake), cmake/arm-none-eabi.cmake (default build type
-# RelWithDebInfo: -ggdb3 -DNDEBUG), cmake/stm32f4.cmake (OPTIMIZATION -O2),
-# cmake/main.cmake (MAIN_COMPILE_OPTIONS, firmware branch),
-# cmake/stm32.cmake (STM32_COMPILE_OPTIONS), cmake/cortex-m4f.cmake
-# (CORTEX_M4F_COMMON_OPTIONS: -fsingle-precision-constant
-# -Wdouble-promotion); read from iNavFlight/inav master, INAV 9.0.1.
-INAV_FLAGS="-std=gnu99 -O2 -ggdb3 -DNDEBUG -Wall -Wextra
- -Wunsafe-loop-optimizations -Wdouble-promotion -Wstrict-prototypes
- -Werror=switch -ffunction-sections -fdata-sections -fno-common
- -fsingle-precision-constant -Werror"
+# PX4's, ArduPilot's and INAV's sets come from the one place that holds
+# them with their provenance, tests/consumers/fc_flags.py (which runs them
+# on their CPUs under QEMU): here their flags less the target options
+# (-m..., --specs), on the host.  px4: PX4 main (its fp subset, -Os),
+# ardupilot: the ChibiOS F4 set, ardupilot-werror: the H7 set with
+# --Werror, inav: the STM32F4 set (-fsingle-precision-constant
+# -Wdouble-promotion -Werror).
+fc_flags() { "${PYTHON:-python3}" "$ROOT/tests/consumers/fc_flags.py" --host-flags "$1"; }
 
 # PX4's code-generation flags alone (no warnings): what its
 # -funsafe-math-optimizations does once the warning set passes.
@@ -90,11 +70,11 @@ set_def() {
     # the Cortex-M builds run, and the host's masks and paired UAVs at -O3
     gcc-plain) CC_OF=gcc FLAGS_OF="-O2 -DAOA_TUNE_OOO=0" ;;
     clang-ooo-O3) CC_OF=clang FLAGS_OF="-O3 -DAOA_TUNE_OOO=1" ;;
-    px4) CC_OF=gcc FLAGS_OF=$PX4_FLAGS ;;
+    px4) CC_OF=gcc FLAGS_OF=$(fc_flags px4-fmu-v4) ;;
     px4-math) CC_OF=gcc FLAGS_OF=$PX4_MATH_FLAGS ;;
-    ardupilot) CC_OF=gcc FLAGS_OF=$ARDUPILOT_FLAGS ;;
-    ardupilot-werror) CC_OF=gcc FLAGS_OF="$ARDUPILOT_FLAGS $ARDUPILOT_WERROR" ;;
-    inav) CC_OF=gcc FLAGS_OF=$INAV_FLAGS ;;
+    ardupilot) CC_OF=gcc FLAGS_OF=$(fc_flags ardupilot-f4) ;;
+    ardupilot-werror) CC_OF=gcc FLAGS_OF=$(fc_flags ardupilot-h7-werror) ;;
+    inav) CC_OF=gcc FLAGS_OF=$(fc_flags inav-f4) ;;
     # --self-test only: each must give its verdict whatever the sources do
     selftest-reproduced) CC_OF=gcc FLAGS_OF="-O0" ;;
     selftest-error) CC_OF=gcc FLAGS_OF="-O2 -DAOA_MAX_UAVS=1" ;; # the header's range #error
@@ -189,9 +169,30 @@ run_set() {
     printf 'FOREIGN FAILURE\tno golden case ran (%s)\n' "$d/golden.log"
   elif [[ $out =~ \ 0\ failed$ ]]; then
     printf 'REPRODUCED\t%s\n' "${out#golden: }"
+  elif detail=$(link_flush_to_zero "$d"); then
+    printf 'FLUSH-TO-ZERO BY LINK\t%s; %s\n' "${out#golden: }" "$detail"
   else
     printf 'SILENT DIFFERENCE\t%s\n' "${out#golden: }"
   fi
+}
+
+# link_flush_to_zero DIR: the three conditions of FLUSH-TO-ZERO BY LINK
+# (see the top); prints what it measured.
+link_flush_to_zero() {
+  local d=$1 objs relinked probe
+  nm "$d/build/golden_runner" 2>/dev/null | grep -qw set_fast_math || return 1
+  mapfile -t objs < <(find "$d/build/CMakeFiles/golden_runner.dir" -name '*.o' | sort)
+  "$CC_OF" "${objs[@]}" "$d/build/aoa3d/libaoa3d.a" -lm -o "$d/runner-plain-link" \
+    >"$d/relink.log" 2>&1 || return 1
+  relinked=$("$d/runner-plain-link" 2>&1 | grep -oE '^golden: [0-9]+ passed, 0 failed$') ||
+    return 1
+  # shellcheck disable=SC2086  # the set's flags are words
+  "$CC_OF" $FLAGS_OF -w -I"$ROOT/include" "$ROOT/tests/consumers/selftest_probe.c" \
+    "$d/build/aoa3d/libaoa3d.a" -lm -o "$d/selftest-probe" >"$d/probe.log" 2>&1 || return 1
+  probe=$("$d/selftest-probe" 2>&1)
+  [ "$probe" = "selftest_probe: f32 AOA_ERR_SELFTEST, f64 AOA_ERR_SELFTEST" ] || return 1
+  printf 'crtfastmath.o linked; without the flags at the link: %s; %s' \
+    "${relinked#golden: }" "${probe#selftest_probe: }" | sed 's/, f64/ and f64/; s/f32 AOA/self-test f32 AOA/'
 }
 
 # --self-test: one set per verdict, the silent difference from a golden
