@@ -1412,14 +1412,15 @@ void aoa_sincos_f64(double x, double *s, double *c);
 
 /**
  * Known-answer self-test (float), like the power-up tests of a FIPS 140
- * cryptographic module: six embedded golden cases (M = 4 to 6) run
+ * cryptographic module: seven embedded golden cases (M = 4 to 6) run
  * through the public entry points of every estimator, MSD-LS from angles
  * (aoa_msd_ls_f32()) and from direction vectors (aoa_msd_ls_dir_f32()),
  * CIS with a start point (aoa_cis_f32(), K = 1), MSD-WLS with sigma
  * (aoa_msd_wls_f32(), P = 1), per-UAV MSD-WLS from directions with
  * position sigmas (aoa_msd_wls_uav_dir_f32(), P = 2) and FDE excluding
- * one faulty UAV (aoa_fde_f32()); the bearings pass through the
- * library's sine and cosine.  Every status, every output float and FDE's
+ * one faulty UAV (aoa_fde_f32()), and MSD-LS once more on subnormal
+ * elevations whose estimate is subnormal (flush-to-zero changes it); the
+ * bearings pass through the library's sine and cosine.  Every status, every output float and FDE's
  * exclusions are compared with the expected values by their bit
  * patterns, so one ulp, a NaN or a -0 for a +0 is a failure.
  *
@@ -1435,13 +1436,13 @@ void aoa_sincos_f64(double x, double *s, double *c);
  * first estimate), and after anything that may change the FPU mode.
  * Not in the control loop.  Cost on the Cortex-M4F (-O2, AOA_MAX_UAVS
  * 32; measured by firmware_example/report.py, "Boot-time self-test" in
- * firmware_example/README.md): float about 13600 instructions (19000
- * to 22000 cycles by the report's Cortex-M4 model, about 0.13 ms at
+ * firmware_example/README.md): float about 14500 instructions (20000
+ * to 23000 cycles by the report's Cortex-M4 model, about 0.14 ms at
  * 168 MHz with zero wait states), 680 bytes of stack
- * (the FDE case; its own frame about 220), 1.7 kB of its own code and
- * tables; double (soft-float) about 500000 instructions and 1640 bytes
+ * (the FDE case; its own frame about 220), 1.8 kB of its own code and
+ * tables; double (soft-float) about 533000 instructions and 1640 bytes
  * of stack.  Flash: it calls every estimator, so a firmware that
- * otherwise links only MSD-LS and CIS grows by about 11.6 kB (float).
+ * otherwise links only MSD-LS and CIS grows by about 11.8 kB (float).
  * The expected values are generated from the golden vectors
  * (tests/golden/gen_selftest.py writes csrc/selftest_vectors.h; the
  * tests check the file is up to date).
@@ -1470,7 +1471,7 @@ void aoa_sincos_f64(double x, double *s, double *c);
 aoa_status aoa_selftest_sized_f32(aoa_state_f32 *work, unsigned *failed,
                                   size_t capacity, size_t size);
 
-/** Known-answer self-test (double): the same six cases in double
+/** Known-answer self-test (double): the same seven cases in double
  * precision through the _f64 entry points, as aoa_selftest_f32(). */
 #define aoa_selftest_f64(work, failed) \
     aoa_selftest_sized_f64((work), (failed), AOA_CALLER_CAPACITY_F64)

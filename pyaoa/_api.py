@@ -481,9 +481,10 @@ SELFTEST_CASES = ("msd_ls", "msd_ls_dir", "cis", "msd_wls",
 def selftest(dtype: DTypeLike = None) -> None:
     """Run the C core's boot-time known-answer self-test.
 
-    ``aoa_selftest_f32`` / ``aoa_selftest_f64`` run six embedded golden
+    ``aoa_selftest_f32`` / ``aoa_selftest_f64`` run seven embedded golden
     cases (MSD-LS from angles and from directions, CIS, MSD-WLS, per-UAV
-    MSD-WLS from directions, FDE with one exclusion) through the core and
+    MSD-WLS from directions, FDE with one exclusion, MSD-LS on subnormal
+    elevations: flush-to-zero changes its bits) through the core and
     compare every status and output bit pattern with the known answers,
     which tests/golden/gen_selftest.py takes from the golden vectors of
     ``pyaoa.reference``.

@@ -80,6 +80,11 @@ PLAN: Dict[str, Plan] = {
     "python3 firmware_example/report.py --readme": RUN,
     "python3 firmware_example/run_matrix.py --readme": RUN,
     "python3 firmware_example/profile.py cis_oneshot": RUN,
+    # docs/INTEGRATION.md: the flight-controller flag sets on their CPUs
+    "python3 tests/consumers/fc_flags.py --quick": Covered(
+        "tests/consumers/run_consumers.sh", "$C/fc_flags.py --quick; }",
+        "the consumers step runs the bounded form (consumer fc_flags)"),
+    "python3 tests/consumers/fc_flags.py --doc": RUN,
     "bash tests/consumers/flag_matrix.sh": Covered(
         "tests/consumers/run_consumers.sh", "bash $C/flag_matrix.sh; }",
         "the consumers step runs the whole flag matrix"),

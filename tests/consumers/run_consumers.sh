@@ -40,6 +40,15 @@
 #                   verdict correctly
 #   flag_matrix     every flag set of flag_matrix.sh reproduces the golden
 #                   bits or stops at the core's own #error
+#   fc_flags_self_test  fc_flags.py classifies a planted set of each verdict
+#                   (and one with warnings) correctly
+#   fc_flags        fc_flags.py --quick: PX4 FMU-v5, ArduPilot H7 --Werror,
+#                   Betaflight F4, INAV F4 on their CPUs under QEMU, gcc and
+#                   clang for Arm, copy-the-files and aoa3d.mk routes: the
+#                   golden bits (or the #error under clang -ffast-math) and
+#                   0 warnings in the core's files; and the M4F with
+#                   FPSCR.FZ set, which the self-test must catch (the long
+#                   form, every set: fc_flags.py --doc, docs/FLAG_MATRIX.md)
 #
 # Each consumer is configured with a capacity other than the default and
 # checks (max_uavs_check.c) that its path delivered that AOA_MAX_UAVS.
@@ -90,7 +99,7 @@ consumer() {
   local log=$B/$1.log
   rm -rf "${B:?}/$1"
   if "$2" >"$log" 2>&1; then
-    echo "ok   $name  ($(grep -oE 'golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed|flag_matrix: [0-9]+ sets.*' "$log" | tail -1 || true))"
+    echo "ok   $name  ($(grep -oE 'golden: [0-9]+ passed, [0-9]+ failed|vfma.*: [0-9]+|self-test: [0-9]+ passed, [0-9]+ failed|flag_matrix: [0-9]+ sets.*|fc_flags: [0-9]+ rows.*' "$log" | tail -1 || true))"
     passed=$((passed + 1))
   else
     echo "FAIL $name (log: $log)"
@@ -261,6 +270,14 @@ if have cmake gcc; then consumer $name flag_matrix_self_test; fi
 name=flag_matrix
 flag_matrix() { bash $C/flag_matrix.sh; }
 if have cmake gcc clang; then consumer $name flag_matrix; fi
+
+# The flight-controller flag sets on their CPUs (fc_flags.py).
+name=fc_flags_self_test
+fc_flags_self_test() { FC_FLAGS_BUILD="$B/$name" "${PYTHON:-python3}" $C/fc_flags.py --self-test; }
+if have python3 make arm-none-eabi-gcc qemu-system-arm; then consumer $name fc_flags_self_test; fi
+name=fc_flags
+fc_flags() { FC_FLAGS_BUILD="$B/$name" "${PYTHON:-python3}" $C/fc_flags.py --quick; }
+if have python3 make arm-none-eabi-gcc qemu-system-arm clang; then consumer $name fc_flags; fi
 
 echo "run_consumers: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]
