@@ -475,7 +475,7 @@ def _excluded(rec: np.ndarray, m: int) -> np.ndarray:
 
 #: the self-test's cases in order (csrc/selftest_vectors.h), for messages
 SELFTEST_CASES = ("msd_ls", "msd_ls_dir", "cis", "msd_wls",
-                  "msd_wls_uav_dir", "fde")
+                  "msd_wls_uav_dir", "fde", "msd_ls subnormal")
 
 
 def selftest(dtype: DTypeLike = None) -> None:

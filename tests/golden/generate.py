@@ -538,7 +538,7 @@ def _subnormal_specs(estimator, template):
 
     def tiny_el(sp):
         sign = np.where(np.arange(len(sp.az)) % 2 == 0, 1.0, -1.0)
-        scale = np.where(np.arange(len(sp.az)) % 3 == 0, 2.0 ** -5, 2.0 ** -3)
+        scale = np.where(np.arange(len(sp.az)) % 3 == 0, 0.03125, 0.125)
 
         def angles(pos, az, el, extra, fmax):
             t = el.dtype.type
@@ -554,9 +554,9 @@ def _subnormal_specs(estimator, template):
     def tiny_pos(sp):
         def coords(pos, az, el, extra, fmax):
             t = pos.dtype.type
-            pos[0, 2] = t(2.0 ** -4) * np.finfo(t).tiny
-            pos[1, 0] = -t(2.0 ** -2) * np.finfo(t).tiny
-            pos[2, 2] = -t(2.0 ** -6) * np.finfo(t).tiny
+            pos[0, 2] = t(0.0625) * np.finfo(t).tiny
+            pos[1, 0] = -t(0.25) * np.finfo(t).tiny
+            pos[2, 2] = -t(0.015625) * np.finfo(t).tiny
         sp.tweak = coords
 
     add("subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and "
