@@ -119,11 +119,26 @@
  * not defined again (the options are restored), so in a unity build a
  * second core file after the first sees no __FAST_MATH__.  At the
  * default flags every option is already so: same object code. */
+#if defined(__ARM_FEATURE_MVE) && (__ARM_FEATURE_MVE & 2)
+/* Armv8.1-M with MVE floating point (Cortex-M55, M85): GCC 12 vectorises
+ * at -O2 (one 4-lane vadd.f32 in the direction forms' sweep), and MVE
+ * floating-point instructions flush subnormals (they use the standard FP
+ * mode, not FPSCR.FZ): 8 of the 794 golden cases (subnormal direction
+ * components) differed on the M55 under QEMU.  So no vectorisation in the
+ * core there (measured: 794 of 794 with it).  The same list as below,
+ * plus the one option: one pragma (see above). */
+#pragma GCC optimize("no-fast-math", "fp-contract=off",                  \
+                     "no-unsafe-math-optimizations", "no-associative-math", \
+                     "no-reciprocal-math", "signed-zeros", "trapping-math", \
+                     "no-math-errno", "no-finite-math-only",              \
+                     "no-cx-limited-range", "no-tree-vectorize")
+#else
 #pragma GCC optimize("no-fast-math", "fp-contract=off",                  \
                      "no-unsafe-math-optimizations", "no-associative-math", \
                      "no-reciprocal-math", "signed-zeros", "trapping-math", \
                      "no-math-errno", "no-finite-math-only",              \
                      "no-cx-limited-range")
+#endif
 #if defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
 #error "aoa3d: #pragma GCC optimize did not undo -funsafe-math-optimizations (-fassociative-math, -freciprocal-math) for the core; build csrc/*.c without them"
 #endif

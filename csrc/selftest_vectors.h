@@ -23,7 +23,7 @@ enum aoa_selftest_kind {
     AOA_SELFTEST_N_KINDS
 };
 
-#define AOA_SELFTEST_N_CASES 7u
+#define AOA_SELFTEST_N_CASES 8u
 
 typedef struct aoa_selftest_case {
     uint8_t kind;           /* enum aoa_selftest_kind */
@@ -42,7 +42,7 @@ typedef struct aoa_selftest_case {
     uint32_t excluded;      /* FDE: bit i set: UAV i excluded */
 } aoa_selftest_case;
 
-static const float aoa_selftest_pos_f32[32][3] = {
+static const float aoa_selftest_pos_f32[37][3] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     {0x1.62fb14p+3f, -0x1.028fp+5f, 0x1.33b116p+5f},
     {0x1.7acac4p+4f, -0x1.571418p+4f, 0x1.25025p+5f},
@@ -82,8 +82,14 @@ static const float aoa_selftest_pos_f32[32][3] = {
     {-0x1.9ea4d4p+3f, 0x1.44e4c2p+4f, 0x0p+0f},
     {-0x1.f10f4p+4f, 0x1.3cad4ep+4f, 0x0p+0f},
     {-0x1.f28d18p+3f, -0x1.a76eacp+2f, 0x0p+0f},
+    /* msd_ls_dir_f32_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-0x1.08fefap+2f, 0x1.e461b8p-4f, 0x0p+0f},
+    {0x1.821994p+1f, -0x1.fcdaacp+2f, 0x0p+0f},
+    {-0x1.5211b2p+2f, 0x1.162f9p+4f, 0x0p+0f},
+    {-0x1.b2701cp+3f, -0x1.8a7536p+4f, 0x0p+0f},
+    {0x1.373f04p+3f, 0x1.905f72p+2f, 0x0p+0f},
 };
-static const float aoa_selftest_dir_f32[9][3] = {
+static const float aoa_selftest_dir_f32[14][3] = {
     /* msd_ls_dir_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     {-0x1.6f723ap+4f, 0x1.46583ep+4f, 0x1.99fa82p+4f},
     {0x1.e30196p+4f, -0x1.13425ap+2f, -0x1.9e35a4p+4f},
@@ -95,6 +101,12 @@ static const float aoa_selftest_dir_f32[9][3] = {
     {-0x1.0cdc96p-1f, 0x1.0f1b26p-1f, -0x1.551d3ep-1f},
     {0x1.271ab4p-3f, 0x1.9845bap-1f, -0x1.2c064cp-1f},
     {-0x1.18abecp+1f, 0x1.5081e2p+0f, -0x1.91d8b8p+0f},
+    /* msd_ls_dir_f32_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-0x1.463f1ep-4f, -0x1.813e12p-1f, 0x1p-131f},
+    {-0x1.e165dp+0f, 0x1.570a1ep-3f, -0x1p-129f},
+    {0x1.cee2cp-6f, -0x1.eb87bp+0f, 0x1p-129f},
+    {0x1.667704p-1f, 0x1.6879dap+0f, -0x1p-131f},
+    {-0x1.5aa37p+0f, -0x1.3f8072p+0f, 0x1p-129f},
 };
 static const float aoa_selftest_ang_f32[46] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
@@ -146,7 +158,7 @@ static const float aoa_selftest_val_f32[11] = {
     /* fde_f32_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     0x1.0624dep-10f,
 };
-static const uint32_t aoa_selftest_out_f32[46] = {
+static const uint32_t aoa_selftest_out_f32[49] = {
     /* msd_ls_f32_001 */
     0x405a2adcu, 0xc17fbf36u, 0x41b20121u,
     /* msd_ls_dir_f32_001 */
@@ -168,6 +180,8 @@ static const uint32_t aoa_selftest_out_f32[46] = {
     0x3cdc0056u, 0x4112d818u, 0x41c43772u,
     /* msd_ls_f32_039 */
     0xc1392782u, 0x41101364u, 0x0034245fu,
+    /* msd_ls_dir_f32_046 */
+    0xc09d6fdeu, 0xc0e7ce4au, 0x003c1834u,
 };
 static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f32_001 */
@@ -177,9 +191,10 @@ static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f32_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f32_007 */
     {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f32_039 */
+    {AOA_SELFTEST_MSD_LS_DIR, 5u, 0u, 0u, 32u, 9u, 46u, 11u, 11u, 46u, 3u, 0u, 0x0u}, /* msd_ls_dir_f32_046 */
 };
 
-static const double aoa_selftest_pos_f64[32][3] = {
+static const double aoa_selftest_pos_f64[37][3] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     {AOA_EXACT_F64(0x1.62fb137356bd4p+3), -AOA_EXACT_F64(0x1.028eff877d234p+5), AOA_EXACT_F64(0x1.33b116dd68f7p+5)},
     {AOA_EXACT_F64(0x1.7acac359688e8p+4), -AOA_EXACT_F64(0x1.571417e686c22p+4), AOA_EXACT_F64(0x1.2502503240f21p+5)},
@@ -219,8 +234,14 @@ static const double aoa_selftest_pos_f64[32][3] = {
     {-AOA_EXACT_F64(0x1.9ea4d3a4c9945p+3), AOA_EXACT_F64(0x1.44e4c16cf2434p+4), AOA_EXACT_F64(0x0p+0)},
     {-AOA_EXACT_F64(0x1.f10f4060703cp+4), AOA_EXACT_F64(0x1.3cad4ea42b57p+4), AOA_EXACT_F64(0x0p+0)},
     {-AOA_EXACT_F64(0x1.f28d189b88fb5p+3), -AOA_EXACT_F64(0x1.a76eab93b59dcp+2), AOA_EXACT_F64(0x0p+0)},
+    /* msd_ls_dir_f64_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-AOA_EXACT_F64(0x1.08fef9df715a6p+2), AOA_EXACT_F64(0x1.e461b7687bbp-4), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.821994df01b24p+1), -AOA_EXACT_F64(0x1.fcdaac89ef58p+2), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.5211b21a1a296p+2), AOA_EXACT_F64(0x1.162f8f2ff9c01p+4), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.b2701b7dc48f5p+3), -AOA_EXACT_F64(0x1.8a7535651a3a1p+4), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.373f0403da549p+3), AOA_EXACT_F64(0x1.905f7127738b4p+2), AOA_EXACT_F64(0x0p+0)},
 };
-static const double aoa_selftest_dir_f64[9][3] = {
+static const double aoa_selftest_dir_f64[14][3] = {
     /* msd_ls_dir_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     {-AOA_EXACT_F64(0x1.6f723a81df60dp+4), AOA_EXACT_F64(0x1.46583ed434dfp+4), AOA_EXACT_F64(0x1.99fa82b9533p+4)},
     {AOA_EXACT_F64(0x1.e30196a6538dfp+4), -AOA_EXACT_F64(0x1.13425adc7beadp+2), -AOA_EXACT_F64(0x1.9e35a35390729p+4)},
@@ -232,6 +253,12 @@ static const double aoa_selftest_dir_f64[9][3] = {
     {-AOA_EXACT_F64(0x1.0cdc950bd9345p-1), AOA_EXACT_F64(0x1.0f1b26d262dffp-1), -AOA_EXACT_F64(0x1.551d3e1b5e4c7p-1)},
     {AOA_EXACT_F64(0x1.271ab4b6f1eb8p-3), AOA_EXACT_F64(0x1.9845ba2eb29c2p-1), -AOA_EXACT_F64(0x1.2c064c22a2528p-1)},
     {-AOA_EXACT_F64(0x1.18abecbe47d9p+1), AOA_EXACT_F64(0x1.5081e103c3aa9p+0), -AOA_EXACT_F64(0x1.91d8b8b2b8bbep+0)},
+    /* msd_ls_dir_f64_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-AOA_EXACT_F64(0x1.463f1db4d33efp-4), -AOA_EXACT_F64(0x1.813e12a881dbbp-1), AOA_EXACT_F64(0x0.08p-1022)},
+    {-AOA_EXACT_F64(0x1.e165cfe963b53p+0), AOA_EXACT_F64(0x1.570a1d81b5da8p-3), -AOA_EXACT_F64(0x0.2p-1022)},
+    {AOA_EXACT_F64(0x1.cee2c08d48193p-6), -AOA_EXACT_F64(0x1.eb87af1701929p+0), AOA_EXACT_F64(0x0.2p-1022)},
+    {AOA_EXACT_F64(0x1.6677047dace73p-1), AOA_EXACT_F64(0x1.6879d9850e526p+0), -AOA_EXACT_F64(0x0.08p-1022)},
+    {-AOA_EXACT_F64(0x1.5aa3701494e6dp+0), -AOA_EXACT_F64(0x1.3f80726c6df43p+0), AOA_EXACT_F64(0x0.2p-1022)},
 };
 static const double aoa_selftest_ang_f64[46] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
@@ -283,7 +310,7 @@ static const double aoa_selftest_val_f64[11] = {
     /* fde_f64_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     AOA_EXACT_F64(0x1.0624dd2f1a9fcp-10),
 };
-static const uint64_t aoa_selftest_out_f64[46] = {
+static const uint64_t aoa_selftest_out_f64[49] = {
     /* msd_ls_f64_001 */
     0x400b455be0999316ull, 0xc02ff7e70bfc7316ull, 0x4036402477a6b08cull,
     /* msd_ls_dir_f64_001 */
@@ -305,6 +332,8 @@ static const uint64_t aoa_selftest_out_f64[46] = {
     0x3f9b800aa35527bfull, 0x40225b08d4e1355dull, 0x403886ee3828a41dull,
     /* msd_ls_f64_039 */
     0xc02724f066cc9f02ull, 0x4022026c8ad550b6ull, 0x0006848c58c0a0e6ull,
+    /* msd_ls_dir_f64_046 */
+    0xc013adfbaecbb0b3ull, 0xc01cf9c88fcb5ad1ull, 0x00078306e20f8554ull,
 };
 static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f64_001 */
@@ -314,6 +343,7 @@ static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f64_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f64_007 */
     {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f64_039 */
+    {AOA_SELFTEST_MSD_LS_DIR, 5u, 0u, 0u, 32u, 9u, 46u, 11u, 11u, 46u, 3u, 0u, 0x0u}, /* msd_ls_dir_f64_046 */
 };
 
 #endif /* AOA_SELFTEST_VECTORS_H */

@@ -1412,14 +1412,15 @@ void aoa_sincos_f64(double x, double *s, double *c);
 
 /**
  * Known-answer self-test (float), like the power-up tests of a FIPS 140
- * cryptographic module: seven embedded golden cases (M = 4 to 6) run
+ * cryptographic module: eight embedded golden cases (M = 4 to 6) run
  * through the public entry points of every estimator, MSD-LS from angles
  * (aoa_msd_ls_f32()) and from direction vectors (aoa_msd_ls_dir_f32()),
  * CIS with a start point (aoa_cis_f32(), K = 1), MSD-WLS with sigma
  * (aoa_msd_wls_f32(), P = 1), per-UAV MSD-WLS from directions with
  * position sigmas (aoa_msd_wls_uav_dir_f32(), P = 2) and FDE excluding
- * one faulty UAV (aoa_fde_f32()), and MSD-LS once more on subnormal
- * elevations whose estimate is subnormal (flush-to-zero changes it); the
+ * one faulty UAV (aoa_fde_f32()), and MSD-LS once more from angles and
+ * from directions on subnormal elevations or vector components whose
+ * estimate is subnormal (flush-to-zero changes it); the
  * bearings pass through the library's sine and cosine.  Every status, every output float and FDE's
  * exclusions are compared with the expected values by their bit
  * patterns, so one ulp, a NaN or a -0 for a +0 is a failure.
@@ -1471,7 +1472,7 @@ void aoa_sincos_f64(double x, double *s, double *c);
 aoa_status aoa_selftest_sized_f32(aoa_state_f32 *work, unsigned *failed,
                                   size_t capacity, size_t size);
 
-/** Known-answer self-test (double): the same seven cases in double
+/** Known-answer self-test (double): the same eight cases in double
  * precision through the _f64 entry points, as aoa_selftest_f32(). */
 #define aoa_selftest_f64(work, failed) \
     aoa_selftest_sized_f64((work), (failed), AOA_CALLER_CAPACITY_F64)

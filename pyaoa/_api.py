@@ -475,16 +475,18 @@ def _excluded(rec: np.ndarray, m: int) -> np.ndarray:
 
 #: the self-test's cases in order (csrc/selftest_vectors.h), for messages
 SELFTEST_CASES = ("msd_ls", "msd_ls_dir", "cis", "msd_wls",
-                  "msd_wls_uav_dir", "fde", "msd_ls subnormal")
+                  "msd_wls_uav_dir", "fde", "msd_ls subnormal",
+                  "msd_ls_dir subnormal")
 
 
 def selftest(dtype: DTypeLike = None) -> None:
     """Run the C core's boot-time known-answer self-test.
 
-    ``aoa_selftest_f32`` / ``aoa_selftest_f64`` run seven embedded golden
+    ``aoa_selftest_f32`` / ``aoa_selftest_f64`` run eight embedded golden
     cases (MSD-LS from angles and from directions, CIS, MSD-WLS, per-UAV
-    MSD-WLS from directions, FDE with one exclusion, MSD-LS on subnormal
-    elevations: flush-to-zero changes its bits) through the core and
+    MSD-WLS from directions, FDE with one exclusion, MSD-LS from angles
+    and from directions on subnormal inputs: flush-to-zero changes their
+    bits) through the core and
     compare every status and output bit pattern with the known answers,
     which tests/golden/gen_selftest.py takes from the golden vectors of
     ``pyaoa.reference``.

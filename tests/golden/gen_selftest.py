@@ -50,6 +50,10 @@ CASES = (
     # subnormal, so flush-to-zero (FPSCR.FZ, crtfastmath.o) gives 0 here
     # (none of the cases above sees it: fc_flags.py --ftz measured AOA_OK)
     ("MSD_LS", "msd_ls", 39),
+    # the same from direction vectors with subnormal z components, M=5:
+    # GCC's MVE vectorisation on the Cortex-M55 (before the guard turned
+    # it off) gave other bits here while the cases above passed
+    ("MSD_LS_DIR", "msd_ls_dir", 46),
 )
 KINDS = tuple(dict.fromkeys(k for k, _, _ in CASES))
 
