@@ -47,7 +47,7 @@ static int double_third_is(double want)
 }
 #endif
 
-#define N_CASES 6u /* the cases of csrc/selftest_vectors.h */
+#define N_CASES 8u /* the cases of csrc/selftest_vectors.h */
 
 int main(void)
 {
