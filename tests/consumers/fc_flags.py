@@ -26,6 +26,11 @@ For every set x {arm-none-eabi-gcc, clang --target=arm-none-eabi} x route:
          set's flags, then $(AOA3D_INCLUDES) $(AOA3D_DEFINES) $(AOA3D_CFLAGS)
          as aoa3d.mk says ("after your own flags"); for Betaflight the
          optimisation flags come after them, as its compile rule puts them
+  cmake  (GCC, the Cortex-M4 sets) the M4F image consumer
+         (tests/consumers/cmake_m4f_image, add_subdirectory) under
+         cmake/arm-none-eabi-cortex-m4f.cmake with the set's flags as the
+         project-wide CMAKE_C_FLAGS and no build type; the image itself is
+         linked by CMake
 the golden image (firmware_example/golden.c and its board code, compiled
 with the set's CPU options, -O2 -w: not under test) is linked with
 arm-none-eabi-gcc (-nostartfiles, the set's link flags: Betaflight's LTO
@@ -235,7 +240,14 @@ GCC_ONLY = {"-mno-thumb-interwork", "-flto=auto", "-fuse-linker-plugin",
 CLANG_ADD = ["-Wno-unknown-warning-option", "-Wno-ignored-optimization-argument",
              "-Qunused-arguments"]
 COMPILERS = ("gcc", "clang")
-ROUTES = ("copy", "mk")
+ROUTES = ("copy", "mk", "cmake")
+
+
+def routes(s, compiler):
+    """copy and mk everywhere; cmake (the M4F toolchain file,
+    cmake/arm-none-eabi-cortex-m4f.cmake, with the set as CMAKE_C_FLAGS)
+    for GCC on the Cortex-M4 sets: the toolchain file is the M4F's."""
+    return ("copy", "mk") + (("cmake",) if compiler == "gcc" and s["cpu"] == "m4" else ())
 
 
 def expected(s, compiler):
@@ -346,6 +358,8 @@ def build_core(s, compiler, route, bdir):
             ok &= rc == 0
             objs.append(obj)
         return (objs if ok else None), "\n".join(logs)
+    if route == "cmake":
+        return build_cmake_core(s, bdir)
     rc, out = run(["make", "-k", "-j2", "-f", os.path.join(HERE, "fc_flags.mk"),
                    "AOA3D_ROOT=" + ROOT, "OUT=" + bdir, "CC=" + shlex.join(cc),
                    "SET_CFLAGS=" + shlex.join(cflags + s["define"]),
@@ -354,7 +368,36 @@ def build_core(s, compiler, route, bdir):
     return (objs if rc == 0 else None), out
 
 
+def build_cmake_core(s, bdir):
+    """The cmake route: tests/consumers/cmake_m4f_image (add_subdirectory on
+    the repository) under the M4F toolchain file with the set's flags as the
+    project-wide CMAKE_C_FLAGS (no build type: the set holds its -O); the
+    core library first (its log judges the core), then the image, whose
+    ELF comes back as the one 'object' (link_and_run runs it as is)."""
+    flags = " ".join(s["cflags"] + s["define"] + s["tail"])
+    b = os.path.join(bdir, "cmake")
+    rc, out = run(["cmake", "-S", os.path.join(HERE, "cmake_m4f_image"), "-B", b,
+                   "-DCMAKE_TOOLCHAIN_FILE=" + os.path.join(ROOT, "cmake",
+                                                            "arm-none-eabi-cortex-m4f.cmake"),
+                   "-DCMAKE_BUILD_TYPE=", "-DCMAKE_C_FLAGS=" + flags,
+                   "-DAOA3D_RUNNER_NO_WARNINGS=ON", "-DCMAKE_VERBOSE_MAKEFILE=ON"])
+    if rc != 0:
+        return None, "cmake configure failed:\n" + out
+    rc, core = run(["cmake", "--build", b, "--target", "aoa3d", "-j2"])
+    if rc != 0:
+        return None, core
+    rc, img = run(["cmake", "--build", b, "--target", "golden_image", "-j2"])
+    if rc != 0:
+        return None, core + "\nimage build failed (not the core):\n" + img
+    return [os.path.join(b, "golden_image.elf")], core
+
+
 def link_and_run(s, objs, bdir, variant=""):
+    if len(objs) == 1 and objs[0].endswith(".elf"):  # the cmake route's image
+        rc, out = run(rm.qemu_cmd(MACHINE[s["cpu"]], objs[0]))
+        with open(os.path.join(bdir, "qemu.log"), "w", encoding="utf-8") as f:
+            f.write(out)
+        return rc, out
     elf = os.path.join(bdir, "golden.elf")
     link = s["link"] or ["-lm"]
     rc, out = run(["arm-none-eabi-gcc"] + CPU[s["cpu"]] +
@@ -379,7 +422,8 @@ def row(s, compiler, route, variant=""):
     bdir = os.path.join(BUILD, s["name"], compiler, route)
     shutil.rmtree(bdir, ignore_errors=True)
     os.makedirs(bdir)
-    lack = [t for t in TOOLS + (["clang"] if compiler == "clang" else []) if not shutil.which(t)]
+    lack = [t for t in TOOLS + (["clang"] if compiler == "clang" else []) +
+            (["cmake"] if route == "cmake" else []) if not shutil.which(t)]
     base = {"set": s, "compiler": compiler, "route": route, "warnings": [], "golden": "-"}
     if lack:
         ci = os.environ.get("CI") == "true"
@@ -606,7 +650,7 @@ def main(argv):
     if not a.ftz:
         sets = [BY_NAME[n] for n in a.sets] if a.sets else \
             [s for s in SETS if s["quick"] or not a.quick]
-        jobs = [(s, c, r) for s in sets for c in COMPILERS for r in ROUTES]
+        jobs = [(s, c, r) for s in sets for c in COMPILERS for r in routes(s, c)]
         for s in sets:  # harnesses first (shared, not thread-safe)
             harness(s)
         with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:

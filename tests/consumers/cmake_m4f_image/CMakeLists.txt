@@ -44,6 +44,11 @@ set_target_properties(golden_image PROPERTIES SUFFIX .elf
   LINK_DEPENDS "${_fw}/mps2_an386.ld;${_fw}/mps2_sections.ld")
 target_include_directories(golden_image PRIVATE
   "${_fw}" "${CMAKE_CURRENT_BINARY_DIR}/golden" "${AOA3D_ROOT}/tests/golden")
+# a vendor's project-wide warning flags in CMAKE_C_FLAGS judge the core's
+# files, not the image's (tests/consumers/fc_flags.py, route cmake)
+if(AOA3D_RUNNER_NO_WARNINGS)
+  target_compile_options(golden_image PRIVATE -w)
+endif()
 if(NOT AOA3D_EXPECTED_MAX_UAVS STREQUAL "")
   target_compile_definitions(golden_image PRIVATE
     AOA3D_EXPECTED_MAX_UAVS=${AOA3D_EXPECTED_MAX_UAVS})
