@@ -586,10 +586,12 @@ def doc_text(rows, ftz, seconds):
 
 The core built with the C flags of PX4, ArduPilot, Betaflight and INAV,
 read from their build files (provenance below), for each set's CPU, by
-arm-none-eabi-gcc and by clang for Arm, through two routes: **copy** (the
-five `csrc/*.c` compiled with the set's flags and nothing else appended)
-and **mk** (`aoa3d.mk`'s variables after the set's flags, as it
-documents). Each golden image runs under QEMU. *core warnings*: the
+arm-none-eabi-gcc and by clang for Arm, through the routes **copy** (the
+five `csrc/*.c` compiled with the set's flags and nothing else appended),
+**mk** (`aoa3d.mk`'s variables after the set's flags, as it documents)
+and, for GCC on the Cortex-M4 sets, **cmake** (the M4F image consumer
+under `cmake/arm-none-eabi-cortex-m4f.cmake`, the set as
+`CMAKE_C_FLAGS`). Each golden image runs under QEMU. *core warnings*: the
 diagnostics the project's own warning flags raise inside `csrc/` or
 `include/`. Betaflight's rows carry its documented define,
 `-DAOA_UNDO_FAST_MATH` (GCC for Arm only: under clang the `#error`
