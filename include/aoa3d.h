@@ -1437,13 +1437,13 @@ void aoa_sincos_f64(double x, double *s, double *c);
  * first estimate), and after anything that may change the FPU mode.
  * Not in the control loop.  Cost on the Cortex-M4F (-O2, AOA_MAX_UAVS
  * 32; measured by firmware_example/report.py, "Boot-time self-test" in
- * firmware_example/README.md): float about 14500 instructions (20000
- * to 23000 cycles by the report's Cortex-M4 model, about 0.14 ms at
+ * firmware_example/README.md): float about 15200 instructions (21500
+ * to 24500 cycles by the report's Cortex-M4 model, about 0.15 ms at
  * 168 MHz with zero wait states), 680 bytes of stack
- * (the FDE case; its own frame about 220), 1.8 kB of its own code and
- * tables; double (soft-float) about 533000 instructions and 1640 bytes
+ * (the FDE case; its own frame about 220), 2.0 kB of its own code and
+ * tables; double (soft-float) about 565000 instructions and 1640 bytes
  * of stack.  Flash: it calls every estimator, so a firmware that
- * otherwise links only MSD-LS and CIS grows by about 11.8 kB (float).
+ * otherwise links only MSD-LS and CIS grows by about 11.9 kB (float).
  * The expected values are generated from the golden vectors
  * (tests/golden/gen_selftest.py writes csrc/selftest_vectors.h; the
  * tests check the file is up to date).
