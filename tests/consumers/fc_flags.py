@@ -29,8 +29,9 @@ For every set x {arm-none-eabi-gcc, clang --target=arm-none-eabi} x route:
   cmake  (GCC, the Cortex-M4 sets) the M4F image consumer
          (tests/consumers/cmake_m4f_image, add_subdirectory) under
          cmake/arm-none-eabi-cortex-m4f.cmake with the set's flags as the
-         project-wide CMAKE_C_FLAGS and no build type; the image itself is
-         linked by CMake
+         project-wide CMAKE_C_FLAGS (less --specs=..., link options the
+         toolchain file gives) and no build type; the image is linked by
+         CMake
 the golden image (firmware_example/golden.c and its board code, compiled
 with the set's CPU options, -O2 -w: not under test) is linked with
 arm-none-eabi-gcc (-nostartfiles, the set's link flags: Betaflight's LTO
@@ -374,7 +375,11 @@ def build_cmake_core(s, bdir):
     project-wide CMAKE_C_FLAGS (no build type: the set holds its -O); the
     core library first (its log judges the core), then the image, whose
     ELF comes back as the one 'object' (link_and_run runs it as is)."""
-    flags = " ".join(s["cflags"] + s["define"] + s["tail"])
+    # --specs=... are link options (ArduPilot's CFLAGS carry them): CMake
+    # passes CMAKE_C_FLAGS to the link too, where the toolchain file's
+    # nano/nosys specs already stand and a second nano.specs is an error
+    flags = " ".join(f for f in s["cflags"] + s["define"] + s["tail"]
+                     if not f.startswith("--specs="))
     b = os.path.join(bdir, "cmake")
     rc, out = run(["cmake", "-S", os.path.join(HERE, "cmake_m4f_image"), "-B", b,
                    "-DCMAKE_TOOLCHAIN_FILE=" + os.path.join(ROOT, "cmake",
