@@ -84,7 +84,11 @@ PLAN: Dict[str, Plan] = {
     "python3 tests/consumers/fc_flags.py --quick": Covered(
         "tests/consumers/run_consumers.sh", "$C/fc_flags.py --quick; }",
         "the consumers step runs the bounded form (consumer fc_flags)"),
-    "python3 tests/consumers/fc_flags.py --doc": RUN,
+    "python3 tests/consumers/fc_flags.py --doc": Variant(
+        "python3 tests/consumers/fc_flags.py --ftz --doc",
+        "the long form builds 49 rows (about 4 minutes); the consumers step "
+        "runs their code on four of the sets (--quick), this the writer of "
+        "docs/FLAG_MATRIX.md on the flush-to-zero run"),
     "bash tests/consumers/flag_matrix.sh": Covered(
         "tests/consumers/run_consumers.sh", "bash $C/flag_matrix.sh; }",
         "the consumers step runs the whole flag matrix"),

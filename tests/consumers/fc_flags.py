@@ -88,9 +88,8 @@ import run_matrix as rm  # noqa: E402  (golden_verdict, qemu_cmd, core_error_dir
 PX4 = ("PX4/PX4-Autopilot", "b646f9bfbc5e7a0c4cc32b2a3ae2693391955ef5")
 PX4_OLD = ("PX4/PX4-Autopilot", "014b89c74117e57138c8a77c573496e9e2337692")
 APM = ("ArduPilot/ardupilot", "1a0541bddf723ccb8732d5b2ee0bd197cae2bf5b")
-APM_HWDEF = "5a26e0bb59a28cde853e4b93b8f82d72460eccba"
 BF = ("betaflight/betaflight", "301d01abc40c2b4cde45a07d86a9c102948ad1f2")
-INAV = ("iNavFlight/inav", "91e69c96145d8b767137d72dc1f1a57b990f5f4c")
+INAV = ("iNavFlight/inav", "2a97212b10aaf279f9636390ab967f832047ba84")
 
 # the CPU options each upstream file gives, and the QEMU board that runs them
 CPU = {
@@ -121,10 +120,11 @@ _PX4_OLD = [f for f in _PX4_COMMON if f not in (
     "-fmerge-all-constants", "-fno-signed-zeros", "-fno-trapping-math",
     "-freciprocal-math")]
 _PX4_OLD.insert(_PX4_OLD.index("-fno-math-errno"), "-funsafe-math-optimizations")
-_PX4_FILES = ("cmake/px4_add_common_flags.cmake; CMakeLists.txt (CMAKE_BUILD_TYPE "
-              "MinSizeRel when unset: -Os -DNDEBUG); platforms/nuttx/cmake/Platform/"
-              "Generic-arm-none-eabi-gcc-cortex-m{4,7}.cmake (cpu_flags; M7: fpv5-d16 "
-              "with CONFIG_ARCH_DPFPU, FMU-v5)")
+_PX4_FILES = ("cmake/px4_add_common_flags.cmake (the commit named); "
+              "platforms/nuttx/cmake/Platform/Generic-arm-none-eabi-gcc-cortex-m7.cmake @ "
+              "0f6869e0f5bb (fpv5-d16 with CONFIG_ARCH_DPFPU: FMU-v5), ...-cortex-m4.cmake "
+              "@ 59d756d5b029; CMakeLists.txt (CMAKE_BUILD_TYPE MinSizeRel when unset: "
+              "-Os -DNDEBUG; a stored version)")
 
 # Board.configure_env (every board's CFLAGS) then chibios.configure_env
 # (boards.py), -std=c11 last; CPU_FLAGS from the MCU file through
@@ -152,8 +152,8 @@ _APM_WERROR = ["-Werror", "-Werror=missing-declarations", "-Werror=float-equal",
 _APM_NO_WERROR = ["-Wno-error=double-promotion", "-Wno-error=missing-declarations",
                   "-Wno-error=float-equal", "-Wno-error=cpp"]
 _APM_FILES = ("Tools/ardupilotwaf/boards.py (Board.configure_env, chibios.configure_env); "
-              "libraries/AP_HAL_ChibiOS/hwdef/scripts/chibios_hwdef.py @ " + APM_HWDEF[:12] +
-              " (CPU_FLAGS: the MCU file's, default cortex-m4 fpv4-sp-d16); -Os: the "
+              "libraries/AP_HAL_ChibiOS/hwdef/scripts/chibios_hwdef.py (a stored version; "
+              "CPU_FLAGS: the MCU file's, default cortex-m4 fpv4-sp-d16); -Os: the "
               "ChibiOS builds' optimisation level (issue 23's reading; not re-read here)")
 
 
@@ -190,12 +190,13 @@ def _bf(cpu, opt, lto_opt):
 # cmake/cortex-m4f.cmake / cortex-m7.cmake (COMMON_OPTIONS), cmake/stm32f4.cmake
 # / stm32f7.cmake (OPTIMIZATION: -O2; F7 flash <= 512K: -Os)
 _INAV = """-std=gnu99 -ggdb3 -DNDEBUG -Wall -Wextra -Wunsafe-loop-optimizations
- -Wdouble-promotion -Wstrict-prototypes -Werror=switch -ffunction-sections
- -fdata-sections -fno-common -fsingle-precision-constant -Werror -O2""".split()
-_INAV_FILES = ("CMakeLists.txt, cmake/arm-none-eabi.cmake, cmake/main.cmake, "
-               "cmake/stm32.cmake, cmake/cortex-m4f.cmake @ 458dd9130d89, "
-               "cmake/cortex-m7.cmake @ 1275317665d7 (fpv5-sp-d16), cmake/stm32f4.cmake, "
-               "cmake/stm32f7.cmake @ 065a75b72f31 (-O2 above 512K flash)")
+ -Wstrict-prototypes -Werror=switch -ffunction-sections -fdata-sections
+ -fno-common -Werror -O2""".split()
+_INAV_FILES = ("cmake/cortex-m4f.cmake (the commit named), cmake/cortex-m7.cmake @ "
+               "1275317665d7 (fpv5-sp-d16), cmake/stm32f7.cmake @ 065a75b72f31 (-O2 above "
+               "512K flash, else -Os); the rest (CMakeLists.txt gnu99, arm-none-eabi.cmake "
+               "RelWithDebInfo, main.cmake, stm32.cmake WARNINGS_AS_ERRORS, stm32f4.cmake "
+               "-O2): flag_matrix.sh's earlier reading of master (INAV 9.0.1), not re-read")
 
 
 def _set(name, project, cpu, cflags, origin, files, expect="reproduce", tail=(),
