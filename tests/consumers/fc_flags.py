@@ -80,7 +80,7 @@ TOOLS = ["arm-none-eabi-gcc", "qemu-system-arm", "make"]
 RUN_TIMEOUT = 300
 
 sys.path.insert(0, FW)
-import run_matrix as rm  # noqa: E402  (golden_verdict, qemu_cmd, core_error_directive)
+import run_matrix as rm  # noqa: E402  (qemu_cmd, core_error_directive)
 
 # ----------------------------------------------------------------------
 # where each set came from
@@ -272,6 +272,10 @@ def host_flags(s):
 # building and running
 
 
+def log(msg):
+    print(f"fc_flags: {msg}", file=sys.stderr, flush=True)
+
+
 def run(cmd, **kw):
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT, **kw)
@@ -435,17 +439,17 @@ def row(s, compiler, route, variant=""):
         ci = os.environ.get("CI") == "true"
         return dict(base, result=("FOREIGN FAILURE" if ci else "SKIPPED"),
                     detail="missing " + ", ".join(lack), ok=not ci)
-    objs, log = build_core(s, compiler, route, bdir)
+    objs, blog = build_core(s, compiler, route, bdir)
     with open(os.path.join(bdir, "core.log"), "w", encoding="utf-8") as f:
-        f.write(log)
-    base["warnings"] = core_warnings(log)
+        f.write(blog)
+    base["warnings"] = core_warnings(blog)
     if objs is None:
-        where = rm.core_error_directive(log.replace("\n$ ", "\n"))
+        where = rm.core_error_directive(blog.replace("\n$ ", "\n"))
         if where:
             result, detail = "STOPPED BY #error", where
         else:
-            first = next((l for l in log.splitlines() if DIAG.match(l) and " error: " in l),
-                         log.strip().splitlines()[-1] if log.strip() else "no output")
+            first = next((l for l in blog.splitlines() if DIAG.match(l) and " error: " in l),
+                         blog.strip().splitlines()[-1] if blog.strip() else "no output")
             result, detail = "FOREIGN FAILURE", first.replace(ROOT + "/", "")
     else:
         rc, out = link_and_run(s, objs, bdir, variant)
@@ -466,7 +470,7 @@ def row(s, compiler, route, variant=""):
     want_w = s.get("want_warnings", "none")  # "none" or "some"
     ok = result == s.get("want", expected(s, compiler)) and \
         (len(base["warnings"]) > 0) == (want_w == "some")
-    rm.log(f"{name}: {result} {detail} ({len(base['warnings'])} warnings)")
+    log(f"{name}: {result} {detail} ({len(base['warnings'])} warnings)")
     return dict(base, result=result, detail=detail, ok=ok)
 
 
@@ -480,9 +484,9 @@ def ftz_run():
     os.makedirs(bdir)
     if [t for t in TOOLS if not shutil.which(t)]:
         return {"ok": os.environ.get("CI") != "true", "text": "SKIPPED (tools missing)"}
-    objs, log = build_core(s, "gcc", "copy", bdir)
+    objs, blog = build_core(s, "gcc", "copy", bdir)
     if objs is None:
-        return {"ok": False, "text": "core build failed: " + log[-500:]}
+        return {"ok": False, "text": "core build failed: " + blog[-500:]}
     rc, out = link_and_run(s, objs, bdir, variant="ftz")
     counts = golden_counts(out or "")
     st = re.search(r"^golden: self-test f32 (\S+).*?, f64 (\S+)", out or "", re.M)
@@ -496,7 +500,7 @@ def ftz_run():
             f"cases reproduce ({counts[1]} differ: {f32_fail} float32, "
             f"{counts[1] - f32_fail} float64); aoa_selftest_f32: {st.group(1)}"
             f" ({'caught' if caught else 'MISSED'}), aoa_selftest_f64: {st.group(2)}")
-    rm.log(text)
+    log(text)
     return {"ok": caught and counts[1] > 0 and st.group(2) == "AOA_OK", "text": text,
             "failed": failed}
 
