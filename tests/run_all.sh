@@ -13,7 +13,9 @@
 #  5. The integration consumers (tests/consumers/run_consumers.sh): CMake
 #     add_subdirectory and installed package, aoa3d.mk, pkg-config, the M4F
 #     CMake cross-build (no vfma); the host ones run the golden vectors (skipped
-#     with a message if cmake is missing, except under CI=true).
+#     with a message if cmake is missing, except under CI=true); the
+#     flight-controller flag sets on their CPUs under QEMU, bounded
+#     (fc_flags.py --quick, about a minute; the long form: fc_flags.py --doc).
 #  6. Every command the README and docs/ tell a user to type, run as typed
 #     in a copy of the checkout (tests/doc_commands.py): the main job, the
 #     installs, the quick tier, the integration recipes, the tools, and the
