@@ -14,6 +14,8 @@ AOA3D_GOLDEN_SRC := $(AOA3D_CONSUMERS_DIR)../golden
 GOLDEN_DIR ?= $(AOA3D_GOLDEN_SRC)
 PYTHON ?= python3
 GOLDEN_MAX_M := $(or $(patsubst -DAOA_MAX_UAVS=%,%,$(filter -DAOA_MAX_UAVS=%,$(RUNNER_CPPFLAGS))),256)
+# the runner's compile and link flags (default: the project's CFLAGS)
+RUNNER_CFLAGS ?= $(CFLAGS)
 RUNNER_SRCS := $(AOA3D_CONSUMERS_DIR)../c/test_golden.c $(AOA3D_CONSUMERS_DIR)max_uavs_check.c
 ifneq ($(EXPECTED_MAX_UAVS),)
 RUNNER_CPPFLAGS += -DAOA3D_EXPECTED_MAX_UAVS=$(EXPECTED_MAX_UAVS)
@@ -25,7 +27,7 @@ $(BUILD)/golden/golden_data.h: $(wildcard $(GOLDEN_DIR)/*.txt) $(AOA3D_GOLDEN_SR
 
 $(BUILD)/golden_runner: $(RUNNER_SRCS) $(RUNNER_DEPS) $(BUILD)/golden/golden_data.h
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(RUNNER_CPPFLAGS) -I$(BUILD)/golden -I$(AOA3D_GOLDEN_SRC) -o $@ $(RUNNER_SRCS) $(RUNNER_LIBS)
+	$(CC) $(RUNNER_CFLAGS) $(RUNNER_CPPFLAGS) -I$(BUILD)/golden -I$(AOA3D_GOLDEN_SRC) -o $@ $(RUNNER_SRCS) $(RUNNER_LIBS)
 
 check: $(BUILD)/golden_runner
 	$(BUILD)/golden_runner

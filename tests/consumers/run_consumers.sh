@@ -145,9 +145,14 @@ make_consumer() {
   make -C $C/make BUILD="$B/$name" AOA3D_MAX_UAVS=64 check
 }
 
+# The runner is compiled and linked at plain -O2: linked with
+# -funsafe-math-optimizations it would carry crtfastmath.o (flush-to-zero
+# for the process: the subnormal golden cases differ whatever the core
+# does; flag_matrix.sh's FLUSH-TO-ZERO BY LINK); the core's objects are
+# what is under test here.
 make_bare() {
   make -C $C/make BUILD="$B/$name" CC="$CC_UNDER_TEST" AOA3D_CFLAGS= \
-       CFLAGS="-std=gnu11 -O2 -funsafe-math-optimizations $BARE_FMA" check
+       CFLAGS="-std=gnu11 -O2 -funsafe-math-optimizations $BARE_FMA" RUNNER_CFLAGS=-O2 check
 }
 
 # meson's default libdir, as a user gets it: lib/x86_64-linux-gnu on Debian,
