@@ -23,7 +23,7 @@ enum aoa_selftest_kind {
     AOA_SELFTEST_N_KINDS
 };
 
-#define AOA_SELFTEST_N_CASES 6u
+#define AOA_SELFTEST_N_CASES 8u
 
 typedef struct aoa_selftest_case {
     uint8_t kind;           /* enum aoa_selftest_kind */
@@ -42,7 +42,7 @@ typedef struct aoa_selftest_case {
     uint32_t excluded;      /* FDE: bit i set: UAV i excluded */
 } aoa_selftest_case;
 
-static const float aoa_selftest_pos_f32[27][3] = {
+static const float aoa_selftest_pos_f32[37][3] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     {0x1.62fb14p+3f, -0x1.028fp+5f, 0x1.33b116p+5f},
     {0x1.7acac4p+4f, -0x1.571418p+4f, 0x1.25025p+5f},
@@ -76,8 +76,20 @@ static const float aoa_selftest_pos_f32[27][3] = {
     {0x1.705ca2p+4f, 0x1.0e6442p+3f, 0x1.f89d72p+2f},
     {0x1.0d6fcep+4f, 0x1.a7abep+2f, -0x1.cb490ap+3f},
     {0x1.9b5ad6p+1f, -0x1.d495d6p+3f, -0x1.930ae6p+3f},
+    /* msd_ls_f32_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-0x1.314d3p+3f, 0x1.490058p+3f, 0x0p+0f},
+    {-0x1.ba1508p+4f, -0x1.ac761ap+3f, 0x0p+0f},
+    {-0x1.3bfa04p+4f, -0x1.669f62p+3f, 0x0p+0f},
+    {-0x1.b04f5ep+0f, 0x1.aa97bap+3f, 0x0p+0f},
+    {-0x1.467e2ep+3f, -0x1.3afdd4p+2f, 0x0p+0f},
+    /* msd_ls_dir_f32_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {0x1.824da4p+3f, 0x1.ec01cap+3f, 0x0p+0f},
+    {0x1.9e1224p+3f, 0x1.110cf8p+4f, 0x0p+0f},
+    {0x1.1659bcp+5f, 0x1.fc38ccp+3f, 0x0p+0f},
+    {0x1.bf2eb2p+4f, -0x1.05b3c2p+1f, 0x0p+0f},
+    {0x1.a35912p+4f, -0x1.4998c6p+4f, 0x0p+0f},
 };
-static const float aoa_selftest_dir_f32[9][3] = {
+static const float aoa_selftest_dir_f32[14][3] = {
     /* msd_ls_dir_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     {-0x1.6f723ap+4f, 0x1.46583ep+4f, 0x1.99fa82p+4f},
     {0x1.e30196p+4f, -0x1.13425ap+2f, -0x1.9e35a4p+4f},
@@ -89,8 +101,14 @@ static const float aoa_selftest_dir_f32[9][3] = {
     {-0x1.0cdc96p-1f, 0x1.0f1b26p-1f, -0x1.551d3ep-1f},
     {0x1.271ab4p-3f, 0x1.9845bap-1f, -0x1.2c064cp-1f},
     {-0x1.18abecp+1f, 0x1.5081e2p+0f, -0x1.91d8b8p+0f},
+    /* msd_ls_dir_f32_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {0x1.4d45a2p-8f, -0x1.2ab108p-1f, 0x1p-131f},
+    {-0x1.41aeap-4f, -0x1.9c587ep+0f, -0x1p-129f},
+    {-0x1.d5a7d2p-1f, -0x1.2670cep-1f, 0x1p-129f},
+    {-0x1.1452dp-1f, 0x1.0777bap-3f, -0x1p-131f},
+    {-0x1.7581bep-1f, 0x1.293cfep+0f, 0x1p-129f},
 };
-static const float aoa_selftest_ang_f32[36] = {
+static const float aoa_selftest_ang_f32[46] = {
     /* msd_ls_f32_001: paper cube, M=4, sigma^2 = -20 dB */
     -0x1.2c64e6p+0f, -0x1.9a4756p-3f, 0x1.1d237ep+1f,
     -0x1.19741cp+1f, 0x1.6bc0ccp-1f, 0x1.4b9ad2p-1f,
@@ -108,6 +126,11 @@ static const float aoa_selftest_ang_f32[36] = {
     0x1.2920ap-1f, 0x1.388a04p+1f, -0x1.1dde2p+1f,
     -0x1.ae527ep-2f, -0x1.003f7cp+0f, 0x1.6c07fep-1f,
     0x1.324cap+0f, -0x1.4eeb22p+0f, -0x1.fb20e2p-3f,
+    /* msd_ls_f32_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    -0x1.6766dep+0f, 0x1.bb5ef8p-2f, 0x1.0c6426p-1f,
+    -0x1.e09428p+0f, 0x1.43e228p-2f, 0x1p-131f,
+    -0x1p-129f, 0x1p-129f, -0x1p-131f,
+    0x1p-129f,
 };
 static const float aoa_selftest_sig_f32[11][2] = {
     /* msd_wls_uav_dir_f32_001: paper cube, M=5, sigma 0.01, position sigma 0.5, P=2 */
@@ -135,7 +158,7 @@ static const float aoa_selftest_val_f32[11] = {
     /* fde_f32_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     0x1.0624dep-10f,
 };
-static const uint32_t aoa_selftest_out_f32[43] = {
+static const uint32_t aoa_selftest_out_f32[49] = {
     /* msd_ls_f32_001 */
     0x405a2adcu, 0xc17fbf36u, 0x41b20121u,
     /* msd_ls_dir_f32_001 */
@@ -155,6 +178,10 @@ static const uint32_t aoa_selftest_out_f32[43] = {
     0x41931bd8u, 0x40a9ea82u, 0xc0cf0219u, 0x3bd0fe6fu,
     0xbba0f867u, 0xba0c7a6au, 0x3b914578u, 0x39f8d939u,
     0x3cdc0056u, 0x4112d818u, 0x41c43772u,
+    /* msd_ls_f32_039 */
+    0xc0e4bd8eu, 0xc07b01b4u, 0x80124c80u,
+    /* msd_ls_dir_f32_046 */
+    0x41430eaeu, 0x3fdb1698u, 0x0069376au,
 };
 static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f32_001 */
@@ -163,9 +190,11 @@ static const aoa_selftest_case aoa_selftest_cases_f32[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS, 4u, 1u, 0u, 12u, 4u, 16u, 0u, 3u, 12u, 10u, 0u, 0x0u}, /* msd_wls_f32_001 */
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f32_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f32_007 */
+    {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f32_039 */
+    {AOA_SELFTEST_MSD_LS_DIR, 5u, 0u, 0u, 32u, 9u, 46u, 11u, 11u, 46u, 3u, 0u, 0x0u}, /* msd_ls_dir_f32_046 */
 };
 
-static const double aoa_selftest_pos_f64[27][3] = {
+static const double aoa_selftest_pos_f64[37][3] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     {AOA_EXACT_F64(0x1.62fb137356bd4p+3), -AOA_EXACT_F64(0x1.028eff877d234p+5), AOA_EXACT_F64(0x1.33b116dd68f7p+5)},
     {AOA_EXACT_F64(0x1.7acac359688e8p+4), -AOA_EXACT_F64(0x1.571417e686c22p+4), AOA_EXACT_F64(0x1.2502503240f21p+5)},
@@ -199,8 +228,20 @@ static const double aoa_selftest_pos_f64[27][3] = {
     {AOA_EXACT_F64(0x1.705ca16653fc9p+4), AOA_EXACT_F64(0x1.0e6442f94c642p+3), AOA_EXACT_F64(0x1.f89d71083c718p+2)},
     {AOA_EXACT_F64(0x1.0d6fced0b3f16p+4), AOA_EXACT_F64(0x1.a7abdf4932d34p+2), -AOA_EXACT_F64(0x1.cb490ace7fcc4p+3)},
     {AOA_EXACT_F64(0x1.9b5ad537dbac8p+1), -AOA_EXACT_F64(0x1.d495d6f6ee5b4p+3), -AOA_EXACT_F64(0x1.930ae5066120cp+3)},
+    /* msd_ls_f64_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {-AOA_EXACT_F64(0x1.314d2f8396d1ap+3), AOA_EXACT_F64(0x1.4900579b54bep+3), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.ba1508037db47p+4), -AOA_EXACT_F64(0x1.ac76199ec4c0ep+3), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.3bfa03a305e9ap+4), -AOA_EXACT_F64(0x1.669f62646d882p+3), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.b04f5d406268p+0), AOA_EXACT_F64(0x1.aa97b9e64a924p+3), AOA_EXACT_F64(0x0p+0)},
+    {-AOA_EXACT_F64(0x1.467e2da3914fcp+3), -AOA_EXACT_F64(0x1.3afdd417a0eep+2), AOA_EXACT_F64(0x0p+0)},
+    /* msd_ls_dir_f64_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {AOA_EXACT_F64(0x1.824da3712dd48p+3), AOA_EXACT_F64(0x1.ec01c99d94ff4p+3), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.9e1223aee063p+3), AOA_EXACT_F64(0x1.110cf7d7f57dcp+4), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.1659bcfca0c89p+5), AOA_EXACT_F64(0x1.fc38cc447d95cp+3), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.bf2eb269152e4p+4), -AOA_EXACT_F64(0x1.05b3c1b4ebf2p+1), AOA_EXACT_F64(0x0p+0)},
+    {AOA_EXACT_F64(0x1.a35911d8727b6p+4), -AOA_EXACT_F64(0x1.4998c544679cbp+4), AOA_EXACT_F64(0x0p+0)},
 };
-static const double aoa_selftest_dir_f64[9][3] = {
+static const double aoa_selftest_dir_f64[14][3] = {
     /* msd_ls_dir_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     {-AOA_EXACT_F64(0x1.6f723a81df60dp+4), AOA_EXACT_F64(0x1.46583ed434dfp+4), AOA_EXACT_F64(0x1.99fa82b9533p+4)},
     {AOA_EXACT_F64(0x1.e30196a6538dfp+4), -AOA_EXACT_F64(0x1.13425adc7beadp+2), -AOA_EXACT_F64(0x1.9e35a35390729p+4)},
@@ -212,8 +253,14 @@ static const double aoa_selftest_dir_f64[9][3] = {
     {-AOA_EXACT_F64(0x1.0cdc950bd9345p-1), AOA_EXACT_F64(0x1.0f1b26d262dffp-1), -AOA_EXACT_F64(0x1.551d3e1b5e4c7p-1)},
     {AOA_EXACT_F64(0x1.271ab4b6f1eb8p-3), AOA_EXACT_F64(0x1.9845ba2eb29c2p-1), -AOA_EXACT_F64(0x1.2c064c22a2528p-1)},
     {-AOA_EXACT_F64(0x1.18abecbe47d9p+1), AOA_EXACT_F64(0x1.5081e103c3aa9p+0), -AOA_EXACT_F64(0x1.91d8b8b2b8bbep+0)},
+    /* msd_ls_dir_f64_046: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    {AOA_EXACT_F64(0x1.4d45a21fc3d56p-8), -AOA_EXACT_F64(0x1.2ab1089801c96p-1), AOA_EXACT_F64(0x0.08p-1022)},
+    {-AOA_EXACT_F64(0x1.41aea0d49c50ep-4), -AOA_EXACT_F64(0x1.9c587e29e5338p+0), -AOA_EXACT_F64(0x0.2p-1022)},
+    {-AOA_EXACT_F64(0x1.d5a7d1ee738fdp-1), -AOA_EXACT_F64(0x1.2670cdb69087dp-1), AOA_EXACT_F64(0x0.2p-1022)},
+    {-AOA_EXACT_F64(0x1.1452cf4479bd1p-1), AOA_EXACT_F64(0x1.0777ba49be7fbp-3), -AOA_EXACT_F64(0x0.08p-1022)},
+    {-AOA_EXACT_F64(0x1.7581bd95f62e8p-1), AOA_EXACT_F64(0x1.293cfd4ce7309p+0), AOA_EXACT_F64(0x0.2p-1022)},
 };
-static const double aoa_selftest_ang_f64[36] = {
+static const double aoa_selftest_ang_f64[46] = {
     /* msd_ls_f64_001: paper cube, M=4, sigma^2 = -20 dB */
     -AOA_EXACT_F64(0x1.2c64e5f7c7718p+0), -AOA_EXACT_F64(0x1.9a47568f251p-3), AOA_EXACT_F64(0x1.1d237d58f8a7ep+1),
     -AOA_EXACT_F64(0x1.19741cc3cf54ap+1), AOA_EXACT_F64(0x1.6bc0ccfef8e3fp-1), AOA_EXACT_F64(0x1.4b9ad29a66de8p-1),
@@ -231,6 +278,11 @@ static const double aoa_selftest_ang_f64[36] = {
     AOA_EXACT_F64(0x1.2920a01ad7c4cp-1), AOA_EXACT_F64(0x1.388a0384b1758p+1), -AOA_EXACT_F64(0x1.1dde1f5dc067p+1),
     -AOA_EXACT_F64(0x1.ae527d1522d2ap-2), -AOA_EXACT_F64(0x1.003f7b49ef471p+0), AOA_EXACT_F64(0x1.6c07fd500bc78p-1),
     AOA_EXACT_F64(0x1.324ca08bb1152p+0), -AOA_EXACT_F64(0x1.4eeb22e1d09c7p+0), -AOA_EXACT_F64(0x1.fb20e2e28ddafp-3),
+    /* msd_ls_f64_039: subnormal elevations (|el| = 2^-3, 2^-5 smallest normal), UAVs and source in z = 0: subnormal estimate z */
+    -AOA_EXACT_F64(0x1.6766debaa227p+0), AOA_EXACT_F64(0x1.bb5ef757e18d8p-2), AOA_EXACT_F64(0x1.0c642688d8144p-1),
+    -AOA_EXACT_F64(0x1.e094272108eap+0), AOA_EXACT_F64(0x1.43e228f9c0cf8p-2), AOA_EXACT_F64(0x0.08p-1022),
+    -AOA_EXACT_F64(0x0.2p-1022), AOA_EXACT_F64(0x0.2p-1022), -AOA_EXACT_F64(0x0.08p-1022),
+    AOA_EXACT_F64(0x0.2p-1022),
 };
 static const double aoa_selftest_sig_f64[11][2] = {
     /* msd_wls_uav_dir_f64_001: paper cube, M=5, sigma 0.01, position sigma 0.5, P=2 */
@@ -258,7 +310,7 @@ static const double aoa_selftest_val_f64[11] = {
     /* fde_f64_007: M=6, 1 bearing(s) off by 0.3 rad, max_exclusions 1 */
     AOA_EXACT_F64(0x1.0624dd2f1a9fcp-10),
 };
-static const uint64_t aoa_selftest_out_f64[43] = {
+static const uint64_t aoa_selftest_out_f64[49] = {
     /* msd_ls_f64_001 */
     0x400b455be0999316ull, 0xc02ff7e70bfc7316ull, 0x4036402477a6b08cull,
     /* msd_ls_dir_f64_001 */
@@ -278,6 +330,10 @@ static const uint64_t aoa_selftest_out_f64[43] = {
     0x4032637b0f8c5816ull, 0x40153d505ff786c8ull, 0xc019e043190724a4ull, 0x3f7a1fcdd7062a44ull,
     0xbf741f0cd16dd120ull, 0xbf418f4e210b9267ull, 0x3f7228af05319764ull, 0x3f3f1b2877fe2f09ull,
     0x3f9b800aa35527bfull, 0x40225b08d4e1355dull, 0x403886ee3828a41dull,
+    /* msd_ls_f64_039 */
+    0xc01c97b13354e17eull, 0xc00f6036e1423d50ull, 0x800249922fc2ca9bull,
+    /* msd_ls_dir_f64_046 */
+    0x402861d593a2f3e1ull, 0x3ffb62d15ba878c0ull, 0x000d26ed05834e9cull,
 };
 static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_LS, 4u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 3u, 0u, 0x0u}, /* msd_ls_f64_001 */
@@ -286,6 +342,8 @@ static const aoa_selftest_case aoa_selftest_cases_f64[AOA_SELFTEST_N_CASES] = {
     {AOA_SELFTEST_MSD_WLS, 4u, 1u, 0u, 12u, 4u, 16u, 0u, 3u, 12u, 10u, 0u, 0x0u}, /* msd_wls_f64_001 */
     {AOA_SELFTEST_MSD_WLS_UAV_DIR, 5u, 2u, 0u, 16u, 4u, 24u, 0u, 5u, 22u, 10u, 0u, 0x0u}, /* msd_wls_uav_dir_f64_001 */
     {AOA_SELFTEST_FDE, 6u, 1u, 1u, 21u, 9u, 24u, 5u, 10u, 32u, 11u, 1u, 0x1u}, /* fde_f64_007 */
+    {AOA_SELFTEST_MSD_LS, 5u, 0u, 0u, 27u, 9u, 36u, 11u, 11u, 43u, 3u, 0u, 0x0u}, /* msd_ls_f64_039 */
+    {AOA_SELFTEST_MSD_LS_DIR, 5u, 0u, 0u, 32u, 9u, 46u, 11u, 11u, 46u, 3u, 0u, 0x0u}, /* msd_ls_dir_f64_046 */
 };
 
 #endif /* AOA_SELFTEST_VECTORS_H */
