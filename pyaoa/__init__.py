@@ -59,6 +59,7 @@ _CORE_IMPORT_ERROR: Optional[ImportError]
 try:
     from ._core import MAX_UAVS, MAX_ITERATIONS, MAX_PASSES, MIN_UAVS, status_name
     from ._core import FDE_MAX_EXCLUSIONS
+    from ._core import simd_path  # the batch path (issue 27)
     from ._api import msd_ls, cis, msd_wls, fde, selftest
 except ImportError as _e:
     # No compiled extension (e.g. the source tree on sys.path).  The pure
@@ -73,7 +74,7 @@ __all__ = [
     "__version__", "msd_ls", "cis", "msd_wls", "fde", "AOAError", "Status",
     "FDEResult", "FDE_MAX_EXCLUSIONS", "MSDResult", "CISResult", "WLSResult",
     "MAX_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "MIN_UAVS", "status_name",
-    "STATUS_NAMES", "selftest",
+    "STATUS_NAMES", "selftest", "simd_path",
 ] + [s.name for s in Status]  # OK, ERR_NULL, ...
 
 _SUBMODULES = ("reference", "cli")

@@ -315,6 +315,72 @@ cdef struct _Job:
     volatile int stop     # set by the calling thread when interrupted
 
 
+# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS
+# cases a..b-1 in one call, several per vector where the CPU can, the same
+# bits, statuses and NaNs as one _solve_one per case.
+cdef extern from "aoa_simd.h" nogil:
+    int aoa_simd_init()
+    int aoa_simd_set(int path)
+    int aoa_simd_path()
+    int aoa_simd_best()
+    const char *aoa_simd_name(int path)
+    unsigned long long aoa_simd_solved()
+    void aoa_simd_msd_ls_f64(const double *pos, const double *az,
+                             const double *el, const double *dir, size_t m,
+                             size_t n, double *out, int *st)
+    void aoa_simd_msd_ls_f32(const float *pos, const float *az,
+                             const float *el, const float *dir, size_t m,
+                             size_t n, float *out, int *st)
+
+aoa_simd_init()  # AOA3D_SIMD, read once at import
+
+
+def simd_path(path=None):
+    """The active batch path: ``"avx2"``, ``"neon"`` or ``"scalar"``.
+    ``path`` (a name, or ``"auto"``: the best the CPU has) sets it first;
+    a path the CPU lacks gives ``"scalar"``."""
+    cdef int code
+    if path is not None:
+        names = {"scalar": 0, "avx2": 1, "neon": 2, "auto": aoa_simd_best()}
+        if path not in names:
+            raise ValueError(f"simd path must be one of {sorted(names)}, "
+                             f"got {path!r}")
+        aoa_simd_set(names[path])
+    code = aoa_simd_path()
+    return aoa_simd_name(code).decode("ascii")
+
+
+def _simd_solved():
+    """Cases the SIMD kernels solved since the import (for the tests)."""
+    return aoa_simd_solved()
+
+
+cdef bint _batch_msd_ls(real *tag, _Job *j, Py_ssize_t a,
+                        Py_ssize_t b) noexcept nogil:
+    """Cases a..b-1 of an MSD-LS job through the batch path."""
+    cdef Py_ssize_t mb = j.m * j.bw
+    cdef const real *dirs = NULL
+    if j.est == EST_MSD_LS_DIR:
+        dirs = <const real *>j.az + a * mb
+    elif j.est != EST_MSD_LS:
+        return False
+    if j.size != 3 * <Py_ssize_t>sizeof(real) or aoa_simd_path() == 0:
+        return False  # the scalar core, case by case
+    if real is float:
+        aoa_simd_msd_ls_f32(<const float *>j.pos + a * j.m * 3,
+                            <const float *>j.az + a * mb,
+                            <const float *>j.el + a * mb, dirs, <size_t>j.m,
+                            <size_t>(b - a), <float *>(j.rec + a * j.size),
+                            j.st + a)
+    else:
+        aoa_simd_msd_ls_f64(<const double *>j.pos + a * j.m * 3,
+                            <const double *>j.az + a * mb,
+                            <const double *>j.el + a * mb, dirs, <size_t>j.m,
+                            <size_t>(b - a), <double *>(j.rec + a * j.size),
+                            j.st + a)
+    return True
+
+
 cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
                  void *work) noexcept nogil:
     cdef const real *pos = <const real *>j.pos
@@ -325,6 +391,8 @@ cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     cdef Py_ssize_t i, m = j.m, mb = j.m * j.bw
     if j.est >= EST_MSD_WLS_UAV:
         _run_uav_t(tag, j, a, b, work)
+        return
+    if _batch_msd_ls(tag, j, a, b):
         return
     for i in range(a, b):
         if ext != NULL:

@@ -13,9 +13,36 @@ np_incdir = run_command(py,
 ).stdout().strip()
 np_dep = declare_dependency(include_directories: include_directories(np_incdir))
 
+# The lane-parallel batch kernels of the extension (issue 27; not part of
+# the C library): kernels.c once per ISA, with that ISA's flags and without
+# FMA, and dispatch.c, for the baseline ISA, which checks the CPU at run
+# time before it calls them.  GCC and clang only (vector extensions).
+simd_kernels = []
+simd_args = [max_uavs_arg]
+simd_inc = include_directories('simd', '../csrc')
+if cc.get_id() in ['gcc', 'clang']
+  if host_machine.cpu_family() == 'x86_64' and cc.has_argument('-mavx2')
+    simd_kernels += static_library('aoa_simd_avx2', 'simd/kernels.c',
+      c_args: fp_args + [max_uavs_arg, '-mavx2', '-mno-fma',
+        '-DKERNEL_ISA=avx2'],
+      include_directories: [simd_inc, aoa3d_inc])
+    simd_args += '-DAOA_SIMD_HAVE_AVX2'
+  elif host_machine.cpu_family() == 'aarch64'
+    simd_kernels += static_library('aoa_simd_neon', 'simd/kernels.c',
+      c_args: fp_args + [max_uavs_arg, '-DKERNEL_ISA=neon'],
+      include_directories: [simd_inc, aoa3d_inc])
+    simd_args += '-DAOA_SIMD_HAVE_NEON'
+  endif
+endif
+simd_dep = declare_dependency(
+  link_with: [static_library('aoa_simd', 'simd/dispatch.c',
+    c_args: fp_args + simd_args, include_directories: [simd_inc, aoa3d_inc])]
+    + simd_kernels,
+  include_directories: simd_inc)
+
 py.extension_module('_core',
   '_core.pyx',
-  dependencies: [aoa3d_dep, np_dep],
+  dependencies: [simd_dep, aoa3d_dep, np_dep],
   c_args: fp_args + ['-DNPY_NO_DEPRECATED_API=NPY_1_9_API_VERSION'],
   cython_args: ['-X', 'language_level=3'],
   # Cython's generated C does not pass the core's strict warning set.

@@ -153,6 +153,9 @@ def _measure_m(m: int, cfg: Config, exe: Optional[Path], tmp: Path,
     if m == cfg.headline_m:
         res.workers += measure_workers(data, m, cfg, log)
         res.paired = _paired_numpy(data, m, cfg, log)
+        from .simd import measure_simd, simd_note
+        res.simd = measure_simd(data, data32, m, cfg, log)
+        res.notes += [simd_note(r) for r in res.simd]
     note = _scipy_note(outputs, m)
     if note:
         res.notes.append(note)

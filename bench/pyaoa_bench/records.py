@@ -58,6 +58,7 @@ class Results:
     targets: List[dict] = field(default_factory=list)
     workers: List[dict] = field(default_factory=list)  # threads.py
     paired: dict = field(default_factory=dict)  # measure._paired_numpy
+    simd: List[dict] = field(default_factory=list)  # simd.measure_simd
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:

@@ -1,0 +1,62 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * The host extension's lane-parallel batch path (issue 27): MSD-LS over a
+ * batch of independent cases, 4 (double) or 8 (float) cases per vector,
+ * with the scalar core's bits.  Not part of the C library (the firmware
+ * core knows nothing of it): pyaoa/meson.build links it into pyaoa._core
+ * only.  dispatch.c chooses the instruction set at run time.
+ */
+#ifndef AOA_SIMD_H
+#define AOA_SIMD_H
+
+#include <stddef.h>
+
+#include "aoa3d.h"
+
+/* The paths, in aoa_simd_path's numbering. */
+enum { AOA_SIMD_SCALAR = 0, AOA_SIMD_AVX2 = 1, AOA_SIMD_NEON = 2 };
+
+/* The best path this build and this CPU offer. */
+int aoa_simd_best(void);
+/* Choose the path from the environment (AOA3D_SIMD: "0", "scalar", "off"
+ * force the scalar core; unset or anything else: aoa_simd_best).  Returns
+ * the active path. */
+int aoa_simd_init(void);
+/* Set the active path (clamped: a path the CPU lacks gives the scalar
+ * one); returns the active path. */
+int aoa_simd_set(int path);
+int aoa_simd_path(void);
+/* How many cases the kernels have solved since the import (tests). */
+unsigned long long aoa_simd_solved(void);
+/* "scalar", "avx2", "neon". */
+const char *aoa_simd_name(int path);
+
+/* n cases of aoa_msd_ls (dir NULL: az, el (n, m)) or aoa_msd_ls_dir (dir
+ * (n, m, 3), az and el unused): case i's positions at pos + i m 3, its
+ * fix to out + 3 i, its status to st[i]; the same bits, statuses and NaNs
+ * as n calls of the scalar core, whatever the path. */
+void aoa_simd_msd_ls_f64(const double *pos, const double *az,
+                         const double *el, const double *dir, size_t m,
+                         size_t n, double *out, int *st);
+void aoa_simd_msd_ls_f32(const float *pos, const float *az,
+                         const float *el, const float *dir, size_t m,
+                         size_t n, float *out, int *st);
+
+/* The kernels (kernels.c, one set per ISA): LANES cases each, the mask of
+ * the cases solved (the rest are for the scalar core). */
+#define AOA_SIMD_KERNELS(isa)                                               \
+    unsigned aoa_simdk_##isa##_msd_ls_f64(const double *pos,                \
+                                          const double *az,                 \
+                                          const double *el, size_t m,       \
+                                          double *out);                     \
+    unsigned aoa_simdk_##isa##_msd_ls_dir_f64(                              \
+        const double *pos, const double *dir, size_t m, double *out);       \
+    unsigned aoa_simdk_##isa##_msd_ls_f32(const float *pos,                 \
+                                          const float *az, const float *el, \
+                                          size_t m, float *out);            \
+    unsigned aoa_simdk_##isa##_msd_ls_dir_f32(                              \
+        const float *pos, const float *dir, size_t m, float *out);
+AOA_SIMD_KERNELS(avx2)
+AOA_SIMD_KERNELS(neon)
+
+#endif /* AOA_SIMD_H */

@@ -1,0 +1,169 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Run-time choice of the batch path (aoa_simd.h) and the batch loops that
+ * hand every case a kernel does not solve to the scalar core.  Compiled
+ * for the baseline ISA: nothing here runs an instruction the CPU might
+ * lack; the kernels (kernels.c) are called only once the CPU said it has
+ * theirs.
+ */
+#include <stdlib.h> /* getenv */
+#include <string.h> /* strcmp */
+
+#include "aoa_simd.h"
+
+#if defined(__x86_64__) && defined(AOA_SIMD_HAVE_AVX2)
+#define BEST_COMPILED AOA_SIMD_AVX2
+#elif defined(__aarch64__) && defined(AOA_SIMD_HAVE_NEON)
+#define BEST_COMPILED AOA_SIMD_NEON
+#else
+#define BEST_COMPILED AOA_SIMD_SCALAR
+#endif
+
+static int active = AOA_SIMD_SCALAR;
+
+/* Cases the kernels solved (for the tests: a kernel that handed every case
+ * to the scalar core would pass a comparison with it). */
+static unsigned long long solved;
+
+unsigned long long aoa_simd_solved(void)
+{
+    return __atomic_load_n(&solved, __ATOMIC_RELAXED);
+}
+
+int aoa_simd_best(void)
+{
+#if BEST_COMPILED == AOA_SIMD_AVX2
+    /* libgcc / compiler-rt also check that the OS saves the YMM state */
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") ? AOA_SIMD_AVX2 : AOA_SIMD_SCALAR;
+#else
+    return BEST_COMPILED; /* NEON: AArch64's baseline */
+#endif
+}
+
+int aoa_simd_set(int path)
+{
+    active = (path != AOA_SIMD_SCALAR && path == aoa_simd_best())
+                 ? path
+                 : AOA_SIMD_SCALAR;
+    return active;
+}
+
+int aoa_simd_path(void)
+{
+    return active;
+}
+
+int aoa_simd_init(void)
+{
+    const char *v = getenv("AOA3D_SIMD");
+    if (v != NULL && (strcmp(v, "0") == 0 || strcmp(v, "scalar") == 0 ||
+                      strcmp(v, "off") == 0)) {
+        return aoa_simd_set(AOA_SIMD_SCALAR);
+    }
+    return aoa_simd_set(aoa_simd_best());
+}
+
+const char *aoa_simd_name(int path)
+{
+    switch (path) {
+    case AOA_SIMD_AVX2:
+        return "avx2";
+    case AOA_SIMD_NEON:
+        return "neon";
+    default:
+        return "scalar";
+    }
+}
+
+/* The batch loop, once per precision: blocks of LANES cases through the
+ * active path's kernel, the cases it leaves and the tail through the
+ * scalar core (which decides their statuses and NaNs). */
+#define BATCH(T, SFX, LANES)                                                 \
+    void aoa_simd_msd_ls_##SFX(const T *pos, const T *az, const T *el,       \
+                               const T *dir, size_t m, size_t n, T *out,     \
+                               int *st)                                      \
+    {                                                                        \
+        size_t i = 0, j;                                                     \
+        unsigned (*kern)(const T *, const T *, const T *, size_t, T *) =     \
+            NULL;                                                            \
+        unsigned (*kern_dir)(const T *, const T *, size_t, T *) = NULL;      \
+        unsigned mask;                                                       \
+        KERNELS_##SFX                                                        \
+        if (m < AOA_MIN_UAVS || m > AOA_MAX_UAVS || pos == NULL ||           \
+            out == NULL || (dir == NULL && (az == NULL || el == NULL))) {    \
+            kern = NULL; /* the scalar core's statuses */                    \
+            kern_dir = NULL;                                                 \
+        }                                                                    \
+        if (dir != NULL ? kern_dir != NULL : kern != NULL) {                 \
+            for (; i + LANES <= n; i += LANES) {                             \
+                mask = dir != NULL                                           \
+                           ? kern_dir(pos + i * m * 3u, dir + i * m * 3u, m, \
+                                      out + i * 3u)                          \
+                           : kern(pos + i * m * 3u, az + i * m, el + i * m,  \
+                                  m, out + i * 3u);                          \
+                __atomic_fetch_add(&solved,                                  \
+                                   (unsigned long long)__builtin_popcount(   \
+                                       mask),                                \
+                                   __ATOMIC_RELAXED);                        \
+                for (j = 0; j < LANES; ++j) {                                \
+                    st[i + j] = (mask >> j & 1u) ? (int)AOA_OK               \
+                                                 : one_##SFX(pos, az, el,    \
+                                                             dir, m, i + j,  \
+                                                             out);           \
+                }                                                            \
+            }                                                                \
+        }                                                                    \
+        for (; i < n; ++i) {                                                 \
+            st[i] = one_##SFX(pos, az, el, dir, m, i, out);                  \
+        }                                                                    \
+    }
+
+/* Case i through the scalar core. */
+#define ONE(T, SFX, VEC)                                                     \
+    static int one_##SFX(const T *pos, const T *az, const T *el,             \
+                         const T *dir, size_t m, size_t i, T *out)           \
+    {                                                                        \
+        const VEC *p = (const VEC *)(pos + i * m * 3u);                     \
+        if (dir != NULL) {                                                   \
+            return (int)aoa_msd_ls_dir_##SFX(                                \
+                p, (const VEC *)(dir + i * m * 3u), m, out + i * 3u);        \
+        }                                                                    \
+        return (int)aoa_msd_ls_##SFX(p, az + i * m, el + i * m, m,           \
+                                     out + i * 3u);                          \
+    }
+
+typedef double vec3_f64[3];
+typedef float vec3_f32[3];
+ONE(double, f64, vec3_f64)
+ONE(float, f32, vec3_f32)
+
+#if BEST_COMPILED == AOA_SIMD_AVX2
+#define KERNELS_f64                                                          \
+    if (active == AOA_SIMD_AVX2) {                                           \
+        kern = aoa_simdk_avx2_msd_ls_f64;                                    \
+        kern_dir = aoa_simdk_avx2_msd_ls_dir_f64;                            \
+    }
+#define KERNELS_f32                                                          \
+    if (active == AOA_SIMD_AVX2) {                                           \
+        kern = aoa_simdk_avx2_msd_ls_f32;                                    \
+        kern_dir = aoa_simdk_avx2_msd_ls_dir_f32;                            \
+    }
+#elif BEST_COMPILED == AOA_SIMD_NEON
+#define KERNELS_f64                                                          \
+    if (active == AOA_SIMD_NEON) {                                           \
+        kern = aoa_simdk_neon_msd_ls_f64;                                    \
+        kern_dir = aoa_simdk_neon_msd_ls_dir_f64;                            \
+    }
+#define KERNELS_f32                                                          \
+    if (active == AOA_SIMD_NEON) {                                           \
+        kern = aoa_simdk_neon_msd_ls_f32;                                    \
+        kern_dir = aoa_simdk_neon_msd_ls_dir_f32;                            \
+    }
+#else
+#define KERNELS_f64
+#define KERNELS_f32
+#endif
+
+BATCH(double, f64, 4u)
+BATCH(float, f32, 8u)

@@ -1,0 +1,240 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * Lane-parallel batch kernels of the host extension (issue 27), written
+ * once for both precisions and every vector width: one lane per case,
+ * LANES independent cases per call, each lane doing exactly the scalar
+ * core's operations on its case in the core's order and association
+ * (csrc/planes.template.c, bearing_dir.template.c, msd_ls.template.c,
+ * sincos.template.c), so that a lane's result is the scalar core's, bit
+ * for bit.  The lanes are GCC/clang vector extensions: + - * / on them are
+ * the IEEE operations of each element, never fused (the file is compiled
+ * with -ffp-contract=off, and the target flags never include FMA; a test
+ * checks the object code for it).
+ *
+ * A kernel validates every lane with the core's own checks (the same
+ * bit-pattern tests of bits.template.c) but does not stop at a failing
+ * UAV: it returns the mask of the lanes that passed every check and writes
+ * only their outputs.  The caller (dispatch.c) runs every other lane, and
+ * any case a kernel is not given, through the scalar core, which then
+ * decides the status, the NaN outputs and which check failed.  So a
+ * kernel never has to reproduce an error path.
+ *
+ * Needs from the including file (avx2.c, neon.c):
+ *   T        float / double
+ *   SFX(n)   n##_f32 / n##_f64 (the core's constant names, sincos_consts.h)
+ *   KFX(n)   the kernel's exported name for this precision and ISA
+ *   LANES    cases per call
+ *   VT, VU, VS  vectors of LANES T, unsigned and signed integers of T's width
+ *   VSQRT(x) the correctly rounded square root of each element
+ *   UBITS, SBITS  the unsigned and signed integers of T's width
+ *   LIT, RCOND_MIN, ANGLE_LIMIT, NORMAL_MIN  as in csrc/aoa_f32.c / aoa_f64.c
+ */
+#include <stddef.h>
+#include <string.h>
+
+#include "sincos_consts.h"
+
+/* The bit pattern of a T (a constant folded by the compiler). */
+static inline UBITS KFX(bits)(T x)
+{
+    UBITS b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+#define KV(x) ((VT){0} + (x))               /* a T in every lane */
+#define KU(x) ((VU){0} + (UBITS)(x))        /* a UBITS in every lane */
+#define ABS_BITS(x) ((VU)(x) & KU(~(UBITS)0 >> 1))
+/* bits.template.c's finite and angle_ok, each lane (-1: true, 0: false);
+ * the absolute patterns are below 2^(w-1), so a signed comparison. */
+#define FINITE(x) ((VS)ABS_BITS(x) < (VS)KU(KFX(bits)((T)INFINITY)))
+#define ANGLE_OK(x) ((VS)ABS_BITS(x) <= (VS)KU(KFX(bits)(ANGLE_LIMIT)))
+
+/* sincos.template.c's sincos_line, each lane: sin and cos up to a common
+ * sign, and the sign flag (the quadrant's bit 1) moved to the top bit. */
+static inline VU KFX(sincos_line)(VT x, VT *s, VT *c)
+{
+    const VT t = x * SFX(AOA_SC_INV_PIO2) + SFX(AOA_SC_ROUND);
+    const VT k = t - SFX(AOA_SC_ROUND);
+    const VU tb = (VU)t;
+    VT r, z, sp, cp;
+    VU odd;
+    r = x - k * SFX(AOA_SC_PIO2_1);
+    r = r - k * SFX(AOA_SC_PIO2_2);
+    r = r - k * SFX(AOA_SC_PIO2_3);
+    z = r * r;
+    sp = r + (r * z) * SFX(AOA_SC_POLY_SIN)(z);
+    cp = (LIT(1.0) - LIT(0.5) * z) + (z * z) * SFX(AOA_SC_POLY_COS)(z);
+    /* select_bits: q & 1 ? cp : sp, and ? -sp : cp */
+    odd = KU(0) - (tb & KU(1));
+    *s = (VT)(((VU)sp & ~odd) | ((VU)cp & odd));
+    *c = (VT)(((VU)cp & ~odd) | ((VU)(-sp) & odd));
+    return (tb & KU(2)) << (sizeof(UBITS) * 8u - 2u); /* negate_bits' sign */
+}
+
+/* The lanes' values at p + lane * stride (stride in elements). */
+static inline VT KFX(load)(const T *p, size_t stride)
+{
+    VT v;
+    size_t j;
+    for (j = 0; j < LANES; ++j) {
+        v[j] = p[j * stride];
+    }
+    return v;
+}
+
+/* The sums of planes.template.c (sums_add), one UAV's terms. */
+typedef struct {
+    VT dd[6];
+    VT rhs[3];
+} KFX(sums);
+
+static inline void KFX(sums_add)(KFX(sums) *a, const VT d[3],
+                                 const VT rel[3], VT t)
+{
+    a->dd[0] = a->dd[0] + d[0] * d[0];
+    a->dd[1] = a->dd[1] + d[0] * d[1];
+    a->dd[2] = a->dd[2] + d[0] * d[2];
+    a->dd[3] = a->dd[3] + d[1] * d[1];
+    a->dd[4] = a->dd[4] + d[1] * d[2];
+    a->dd[5] = a->dd[5] + d[2] * d[2];
+    a->rhs[0] = a->rhs[0] + (rel[0] - d[0] * t);
+    a->rhs[1] = a->rhs[1] + (rel[1] - d[1] * t);
+    a->rhs[2] = a->rhs[2] + (rel[2] - d[2] * t);
+}
+
+/* planes.template.c's frob2. */
+static inline VT KFX(frob2)(const VT s[6])
+{
+    const VT diag = (s[0] * s[0] + s[3] * s[3]) + s[5] * s[5];
+    const VT off = (s[1] * s[1] + s[2] * s[2]) + s[4] * s[4];
+    return diag + LIT(2.0) * off;
+}
+
+/* msd_core: ls_normal, invert (its two checks), symv, to_world (its
+ * check); writes the passing lanes' positions.  Returns the lanes' mask
+ * of `ok` and these checks. */
+static inline unsigned KFX(finish)(const KFX(sums) *a, size_t m,
+                                   const VT origin[3], VS ok, T *out)
+{
+    const T mm = (T)m;
+    const T rcond2 = RCOND_MIN * RCOND_MIN;
+    VT n[6], c[6], inv[6], rel[3], w[3], det, rc2, id;
+    unsigned mask = 0u;
+    size_t j, k;
+    n[0] = mm - a->dd[0];
+    n[1] = -a->dd[1];
+    n[2] = -a->dd[2];
+    n[3] = mm - a->dd[3];
+    n[4] = -a->dd[4];
+    n[5] = mm - a->dd[5];
+    c[0] = n[3] * n[5] - n[4] * n[4];
+    c[1] = n[2] * n[4] - n[1] * n[5];
+    c[2] = n[1] * n[4] - n[2] * n[3];
+    c[3] = n[0] * n[5] - n[2] * n[2];
+    c[4] = n[1] * n[2] - n[0] * n[4];
+    c[5] = n[0] * n[3] - n[1] * n[1];
+    det = (n[0] * c[0] + n[1] * c[1]) + n[2] * c[2];
+    ok = ok & (det > LIT(0.0));
+    rc2 = (det / KFX(frob2)(n)) * (det / KFX(frob2)(c));
+    ok = ok & (rc2 >= rcond2);
+    id = LIT(1.0) / det;
+    for (k = 0; k < 6; ++k) {
+        inv[k] = c[k] * id;
+    }
+    rel[0] = (inv[0] * a->rhs[0] + inv[1] * a->rhs[1]) + inv[2] * a->rhs[2];
+    rel[1] = (inv[1] * a->rhs[0] + inv[3] * a->rhs[1]) + inv[4] * a->rhs[2];
+    rel[2] = (inv[2] * a->rhs[0] + inv[4] * a->rhs[1]) + inv[5] * a->rhs[2];
+    for (k = 0; k < 3; ++k) {
+        w[k] = rel[k] + origin[k];
+        ok = ok & FINITE(w[k]);
+    }
+    for (j = 0; j < LANES; ++j) {
+        if (ok[j] != 0) {
+            out[j * 3u] = w[0][j];
+            out[j * 3u + 1u] = w[1][j];
+            out[j * 3u + 2u] = w[2][j];
+            mask |= 1u << j;
+        }
+    }
+    return mask;
+}
+
+/*
+ * MSD-LS from angles (aoa_msd_ls), LANES cases: case j's UAV i at
+ * pos[j * m * 3 + i * 3], az[j * m + i], el[j * m + i]; its position to
+ * out[j * 3].  2 <= m <= AOA_MAX_UAVS (the caller checks).  Returns the
+ * mask of the cases solved (status AOA_OK, out written).
+ */
+unsigned KFX(msd_ls)(const T *pos, const T *az, const T *el, size_t m,
+                     T *out)
+{
+    const size_t sp = m * 3u;
+    KFX(sums) a;
+    VT origin[3], rel[3], d[3], sa, ca, se, ce, t, x, e;
+    VS ok = (VS){0} - 1;
+    VU neg;
+    size_t i, k;
+    for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) origin[k] = KFX(load)(pos + k, sp);
+    for (i = 0; i < m; ++i) {
+        x = KFX(load)(az + i, m);
+        e = KFX(load)(el + i, m);
+        neg = KFX(sincos_line)(x, &sa, &ca);
+        (void)KFX(sincos_line)(e, &se, &ce);
+        ce = (VT)((VU)ce ^ neg);
+        for (k = 0; k < 3; ++k) {
+            rel[k] = KFX(load)(pos + i * 3u + k, sp) - origin[k];
+        }
+        d[0] = ce * ca;
+        d[1] = ce * sa;
+        d[2] = se;
+        t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
+        ok = ok & ANGLE_OK(x) & ANGLE_OK(e) & FINITE(t);
+        KFX(sums_add)(&a, d, rel, t);
+    }
+    return KFX(finish)(&a, m, origin, ok, out);
+}
+
+/* bearing_dir.template.c's normal_ok: x a normal finite number. */
+#define NORMAL_OK(x)                                                        \
+    ((ABS_BITS(x) - KU(KFX(bits)(NORMAL_MIN))) <                            \
+     KU(KFX(bits)((T)INFINITY) - KFX(bits)(NORMAL_MIN)))
+
+/* MSD-LS from directions (aoa_msd_ls_dir): dir laid out as pos. */
+unsigned KFX(msd_ls_dir)(const T *pos, const T *dir, size_t m, T *out)
+{
+    const size_t sp = m * 3u;
+    KFX(sums) a;
+    VT origin[3], rel[3], d[3], v[3], n2, n, t;
+    VS ok = (VS){0} - 1;
+    size_t i, k;
+    for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) origin[k] = KFX(load)(pos + k, sp);
+    for (i = 0; i < m; ++i) {
+        for (k = 0; k < 3; ++k) {
+            v[k] = KFX(load)(dir + i * 3u + k, sp);
+        }
+        n2 = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
+        n = VSQRT(n2);
+        d[0] = v[0] / n;
+        d[1] = v[1] / n;
+        d[2] = v[2] / n;
+        for (k = 0; k < 3; ++k) {
+            rel[k] = KFX(load)(pos + i * 3u + k, sp) - origin[k];
+        }
+        t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
+        ok = ok & (VS)NORMAL_OK(n2) & FINITE(t);
+        KFX(sums_add)(&a, d, rel, t);
+    }
+    return KFX(finish)(&a, m, origin, ok, out);
+}
+
+#undef KV
+#undef KU
+#undef ABS_BITS
+#undef FINITE
+#undef ANGLE_OK
+#undef NORMAL_OK
