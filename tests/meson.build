@@ -97,3 +97,6 @@ test('build-lists', python3, args: [check_lists, meson.project_source_root()],
 test('build-lists-self-test', python3,
   args: [check_lists, '--self-test', meson.project_source_root()],
   suite: 'integration')
+
+# The SIMD batch path of the Python extension (pyaoa/simd/).
+subdir('simd')

@@ -89,6 +89,9 @@ else
 fi
 meson compile -C build/native
 meson test -C build/native --print-errorlogs
+# The extension's SIMD kernels (pyaoa/simd/) on AArch64 (NEON), cross-built
+# and run under qemu-user against the scalar core (~15 s).
+bash tests/simd/run_cross.sh 20000
 
 step "pyaoa: pip install ."
 "$PY" -m pip install --quiet --no-build-isolation "$ROOT"

@@ -11,12 +11,12 @@
 
 #include "aoa_simd.h"
 
+/* Which kernel set this build has (preprocessor flags: the enum is not
+ * visible to #if). */
 #if defined(__x86_64__) && defined(AOA_SIMD_HAVE_AVX2)
-#define BEST_COMPILED AOA_SIMD_AVX2
+#define WITH_AVX2 1
 #elif defined(__aarch64__) && defined(AOA_SIMD_HAVE_NEON)
-#define BEST_COMPILED AOA_SIMD_NEON
-#else
-#define BEST_COMPILED AOA_SIMD_SCALAR
+#define WITH_NEON 1
 #endif
 
 static int active = AOA_SIMD_SCALAR;
@@ -32,12 +32,14 @@ unsigned long long aoa_simd_solved(void)
 
 int aoa_simd_best(void)
 {
-#if BEST_COMPILED == AOA_SIMD_AVX2
+#if defined(WITH_AVX2)
     /* libgcc / compiler-rt also check that the OS saves the YMM state */
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") ? AOA_SIMD_AVX2 : AOA_SIMD_SCALAR;
+#elif defined(WITH_NEON)
+    return AOA_SIMD_NEON; /* AArch64's baseline */
 #else
-    return BEST_COMPILED; /* NEON: AArch64's baseline */
+    return AOA_SIMD_SCALAR;
 #endif
 }
 
@@ -138,7 +140,7 @@ typedef float vec3_f32[3];
 ONE(double, f64, vec3_f64)
 ONE(float, f32, vec3_f32)
 
-#if BEST_COMPILED == AOA_SIMD_AVX2
+#if defined(WITH_AVX2)
 #define KERNELS_f64                                                          \
     if (active == AOA_SIMD_AVX2) {                                           \
         kern = aoa_simdk_avx2_msd_ls_f64;                                    \
@@ -149,7 +151,7 @@ ONE(float, f32, vec3_f32)
         kern = aoa_simdk_avx2_msd_ls_f32;                                    \
         kern_dir = aoa_simdk_avx2_msd_ls_dir_f32;                            \
     }
-#elif BEST_COMPILED == AOA_SIMD_NEON
+#elif defined(WITH_NEON)
 #define KERNELS_f64                                                          \
     if (active == AOA_SIMD_NEON) {                                           \
         kern = aoa_simdk_neon_msd_ls_f64;                                    \

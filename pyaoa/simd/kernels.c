@@ -15,8 +15,8 @@
 #include "aoa3d.h"
 #include "aoa_simd.h"
 
-#if defined(__FAST_MATH__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
-#error "the SIMD kernels need IEEE evaluation without fused multiply-add"
+#if defined(__FAST_MATH__) || defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#error "the SIMD kernels need IEEE evaluation (no -ffast-math)"
 #endif
 #if defined(__FMA__) && !defined(AOA_SIMD_FMA_TARGET_OK)
 /* -mfma is harmless under -ffp-contract=off, but nothing needs it: keep
@@ -42,7 +42,7 @@ typedef double vf64 __attribute__((vector_size(32)));
 typedef uint64_t vu64 __attribute__((vector_size(32)));
 typedef int64_t vs64 __attribute__((vector_size(32)));
 
-static inline vf64 vsqrt_f64(vf64 x)
+static inline vf64 ksqrt_f64(vf64 x)
 {
 #if defined(__AVX__)
     return (vf64)_mm256_sqrt_pd((__m256d)x);
@@ -69,7 +69,7 @@ static inline vf64 vsqrt_f64(vf64 x)
 #define VT vf64
 #define VU vu64
 #define VS vs64
-#define VSQRT vsqrt_f64
+#define VSQRT ksqrt_f64
 #define UBITS uint64_t
 #define LIT(x) AOA_EXACT_F64(x)
 #define RCOND_MIN AOA_RCOND_MIN_F64
@@ -95,7 +95,7 @@ typedef float vf32 __attribute__((vector_size(32)));
 typedef uint32_t vu32 __attribute__((vector_size(32)));
 typedef int32_t vs32 __attribute__((vector_size(32)));
 
-static inline vf32 vsqrt_f32(vf32 x)
+static inline vf32 ksqrt_f32(vf32 x)
 {
 #if defined(__AVX__)
     return (vf32)_mm256_sqrt_ps((__m256)x);
@@ -123,7 +123,7 @@ static inline vf32 vsqrt_f32(vf32 x)
 #define VT vf32
 #define VU vu32
 #define VS vs32
-#define VSQRT vsqrt_f32
+#define VSQRT ksqrt_f32
 #define UBITS uint32_t
 #define LIT(x) x##f
 #define RCOND_MIN AOA_RCOND_MIN_F32
