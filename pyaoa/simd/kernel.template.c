@@ -72,16 +72,10 @@ static inline VU KFX(sincos_line)(VT x, VT *s, VT *c)
     return (tb & KU(2)) << (sizeof(UBITS) * 8u - 2u); /* negate_bits' sign */
 }
 
-/* The lanes' values at p + lane * stride (stride in elements). */
-static inline VT KFX(load)(const T *p, size_t stride)
-{
-    VT v;
-    size_t j;
-    for (j = 0; j < LANES; ++j) {
-        v[j] = p[j * stride];
-    }
-    return v;
-}
+/* The lanes' values at p + lane * stride (stride in elements): VLOAD of
+ * the including file (an initialiser list or a gather, never element
+ * stores to memory and a vector reload: a store-forwarding stall). */
+#define KLOAD(p, stride) VLOAD((p), (stride))
 
 /* The sums of planes.template.c (sums_add), one UAV's terms. */
 typedef struct {
@@ -177,16 +171,16 @@ unsigned KFX(msd_ls)(const T *pos, const T *az, const T *el, size_t m,
     size_t i, k;
     for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
     for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
-    for (k = 0; k < 3; ++k) origin[k] = KFX(load)(pos + k, sp);
+    for (k = 0; k < 3; ++k) origin[k] = KLOAD(pos + k, sp);
     for (i = 0; i < m; ++i) {
-        x = KFX(load)(az + i, m);
-        e = KFX(load)(el + i, m);
+        x = KLOAD(az + i, m);
+        e = KLOAD(el + i, m);
         neg = KFX(sincos_line)(x, &sa, &ca);
         (void)KFX(sincos_line)(e, &se, &ce);
         ce = (VT)((VU)ce ^ neg);
-        for (k = 0; k < 3; ++k) {
-            rel[k] = KFX(load)(pos + i * 3u + k, sp) - origin[k];
-        }
+        rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
+        rel[1] = KLOAD(pos + i * 3u + 1u, sp) - origin[1];
+        rel[2] = KLOAD(pos + i * 3u + 2u, sp) - origin[2];
         d[0] = ce * ca;
         d[1] = ce * sa;
         d[2] = se;
@@ -212,19 +206,19 @@ unsigned KFX(msd_ls_dir)(const T *pos, const T *dir, size_t m, T *out)
     size_t i, k;
     for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
     for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
-    for (k = 0; k < 3; ++k) origin[k] = KFX(load)(pos + k, sp);
+    for (k = 0; k < 3; ++k) origin[k] = KLOAD(pos + k, sp);
     for (i = 0; i < m; ++i) {
-        for (k = 0; k < 3; ++k) {
-            v[k] = KFX(load)(dir + i * 3u + k, sp);
-        }
+        v[0] = KLOAD(dir + i * 3u, sp);
+        v[1] = KLOAD(dir + i * 3u + 1u, sp);
+        v[2] = KLOAD(dir + i * 3u + 2u, sp);
         n2 = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
         n = VSQRT(n2);
         d[0] = v[0] / n;
         d[1] = v[1] / n;
         d[2] = v[2] / n;
-        for (k = 0; k < 3; ++k) {
-            rel[k] = KFX(load)(pos + i * 3u + k, sp) - origin[k];
-        }
+        rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
+        rel[1] = KLOAD(pos + i * 3u + 1u, sp) - origin[1];
+        rel[2] = KLOAD(pos + i * 3u + 2u, sp) - origin[2];
         t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
         ok = ok & (VS)NORMAL_OK(n2) & FINITE(t);
         KFX(sums_add)(&a, d, rel, t);
@@ -233,6 +227,7 @@ unsigned KFX(msd_ls_dir)(const T *pos, const T *dir, size_t m, T *out)
 }
 
 #undef KV
+#undef KLOAD
 #undef KU
 #undef ABS_BITS
 #undef FINITE

@@ -62,7 +62,12 @@ static inline vf64 ksqrt_f64(vf64 x)
 #endif
 }
 
+/* Four lanes at p, p + s, p + 2 s, p + 3 s. */
+#define VLOAD_F64(p, s)                                                     \
+    ((vf64){(p)[0], (p)[(s)], (p)[2u * (s)], (p)[3u * (s)]})
+
 #define T double
+#define VLOAD VLOAD_F64
 #define SFX(name) name##_f64
 #define KFX(name) KNAME2(KERNEL_ISA, _##name##_f64)
 #define LANES 4u
@@ -77,6 +82,7 @@ static inline vf64 ksqrt_f64(vf64 x)
 #define NORMAL_MIN AOA_EXACT_F64(0x1p-1022)
 #include "kernel.template.c"
 #undef T
+#undef VLOAD
 #undef SFX
 #undef KFX
 #undef LANES
@@ -116,7 +122,12 @@ static inline vf32 ksqrt_f32(vf32 x)
 #endif
 }
 
+#define VLOAD_F32(p, s)                                                     \
+    ((vf32){(p)[0], (p)[(s)], (p)[2u * (s)], (p)[3u * (s)], (p)[4u * (s)],   \
+            (p)[5u * (s)], (p)[6u * (s)], (p)[7u * (s)]})
+
 #define T float
+#define VLOAD VLOAD_F32
 #define SFX(name) name##_f32
 #define KFX(name) KNAME2(KERNEL_ISA, _##name##_f32)
 #define LANES 8u
