@@ -315,8 +315,8 @@ cdef struct _Job:
     volatile int stop     # set by the calling thread when interrupted
 
 
-# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS
-# cases a..b-1 in one call, several per vector where the CPU can, the same
+# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS and
+# CIS cases a..b-1 in one call, several per vector where the CPU can, the same
 # bits, statuses and NaNs as one _solve_one per case.
 cdef extern from "aoa_simd.h" nogil:
     int aoa_simd_init()
@@ -331,6 +331,14 @@ cdef extern from "aoa_simd.h" nogil:
     void aoa_simd_msd_ls_f32(const float *pos, const float *az,
                              const float *el, const float *dir, size_t m,
                              size_t n, float *out, int *st)
+    void aoa_simd_cis_f64(const double *pos, const double *az,
+                          const double *el, const double *dir, size_t m,
+                          unsigned iterations, const double *init, size_t n,
+                          aoa_state_f64 *work, double *out, int *st)
+    void aoa_simd_cis_f32(const float *pos, const float *az,
+                          const float *el, const float *dir, size_t m,
+                          unsigned iterations, const float *init, size_t n,
+                          aoa_state_f32 *work, float *out, int *st)
 
 aoa_simd_init()  # AOA3D_SIMD, read once at import
 
@@ -355,29 +363,50 @@ def _simd_solved():
     return aoa_simd_solved()
 
 
-cdef bint _batch_msd_ls(real *tag, _Job *j, Py_ssize_t a,
-                        Py_ssize_t b) noexcept nogil:
-    """Cases a..b-1 of an MSD-LS job through the batch path."""
+cdef bint _batch_simd(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
+                     void *work) noexcept nogil:
+    """Cases a..b-1 of an MSD-LS or CIS job through the batch path (False:
+    not such a job, or the scalar path is active)."""
     cdef Py_ssize_t mb = j.m * j.bw
     cdef const real *dirs = NULL
-    if j.est == EST_MSD_LS_DIR:
-        dirs = <const real *>j.az + a * mb
-    elif j.est != EST_MSD_LS:
+    cdef const real *init = NULL
+    cdef bint cis = j.est == EST_CIS or j.est == EST_CIS_DIR
+    if not cis and j.est != EST_MSD_LS and j.est != EST_MSD_LS_DIR:
         return False
-    if j.size != 3 * <Py_ssize_t>sizeof(real) or aoa_simd_path() == 0:
+    if aoa_simd_path() == 0 or j.size != (6 if cis else 3) * <Py_ssize_t>sizeof(real):
         return False  # the scalar core, case by case
+    if j.est == EST_MSD_LS_DIR or j.est == EST_CIS_DIR:
+        dirs = <const real *>j.az + a * mb
+    if cis and j.extra != NULL:
+        init = <const real *>j.extra + a * j.width
     if real is float:
-        aoa_simd_msd_ls_f32(<const float *>j.pos + a * j.m * 3,
-                            <const float *>j.az + a * mb,
-                            <const float *>j.el + a * mb, dirs, <size_t>j.m,
-                            <size_t>(b - a), <float *>(j.rec + a * j.size),
-                            j.st + a)
+        if cis:
+            aoa_simd_cis_f32(<const float *>j.pos + a * j.m * 3,
+                             <const float *>j.az + a * mb,
+                             <const float *>j.el + a * mb, dirs, <size_t>j.m,
+                             j.k, init, <size_t>(b - a),
+                             <aoa_state_f32 *>work,
+                             <float *>(j.rec + a * j.size), j.st + a)
+        else:
+            aoa_simd_msd_ls_f32(<const float *>j.pos + a * j.m * 3,
+                                <const float *>j.az + a * mb,
+                                <const float *>j.el + a * mb, dirs,
+                                <size_t>j.m, <size_t>(b - a),
+                                <float *>(j.rec + a * j.size), j.st + a)
     else:
-        aoa_simd_msd_ls_f64(<const double *>j.pos + a * j.m * 3,
-                            <const double *>j.az + a * mb,
-                            <const double *>j.el + a * mb, dirs, <size_t>j.m,
-                            <size_t>(b - a), <double *>(j.rec + a * j.size),
-                            j.st + a)
+        if cis:
+            aoa_simd_cis_f64(<const double *>j.pos + a * j.m * 3,
+                             <const double *>j.az + a * mb,
+                             <const double *>j.el + a * mb, dirs, <size_t>j.m,
+                             j.k, init, <size_t>(b - a),
+                             <aoa_state_f64 *>work,
+                             <double *>(j.rec + a * j.size), j.st + a)
+        else:
+            aoa_simd_msd_ls_f64(<const double *>j.pos + a * j.m * 3,
+                                <const double *>j.az + a * mb,
+                                <const double *>j.el + a * mb, dirs,
+                                <size_t>j.m, <size_t>(b - a),
+                                <double *>(j.rec + a * j.size), j.st + a)
     return True
 
 
@@ -392,7 +421,7 @@ cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     if j.est >= EST_MSD_WLS_UAV:
         _run_uav_t(tag, j, a, b, work)
         return
-    if _batch_msd_ls(tag, j, a, b):
+    if _batch_simd(tag, j, a, b, work):
         return
     for i in range(a, b):
         if ext != NULL:

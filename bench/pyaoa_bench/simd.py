@@ -1,5 +1,6 @@
 """The batch path against the scalar core (issue 27): MSD-LS from angles
-and from directions, float64 and float32, each timed with
+and from directions and CIS K=3 from angles, float64 and float32, each
+timed with
 ``pyaoa.simd_path`` set to the scalar core and to the best path of the
 CPU, passes alternated (timing.alternated) so that both see the same
 machine load; hot (the first 1,000 cases, called repeatedly: in cache)
@@ -15,7 +16,7 @@ import numpy as np
 
 from .environment import loadavg
 from .methods import numpy_msd_ls
-from .settings import Config
+from .settings import K_CIS, Config
 from .timing import alternated
 
 HOT = 1000
@@ -27,8 +28,12 @@ def _directions(az, el):
         np.stack([ce * np.cos(az), ce * np.sin(az), np.sin(el)], axis=-1))
 
 
-def _call(path: str, pos, az, el, dirs, reps: int) -> Callable[[], object]:
+def _call(path: str, est: str, pos, az, el, dirs,
+          reps: int) -> Callable[[], object]:
     import pyaoa
+
+    fn = getattr(pyaoa, est)
+    kw = {"iterations": K_CIS} if est == "cis" else {}
 
     def run():
         old = pyaoa.simd_path()
@@ -36,10 +41,10 @@ def _call(path: str, pos, az, el, dirs, reps: int) -> Callable[[], object]:
         try:
             for _ in range(reps):
                 if dirs is None:
-                    out = pyaoa.msd_ls(pos, az, el, on_error="nan").position
+                    out = fn(pos, az, el, on_error="nan", **kw).position
                 else:
-                    out = pyaoa.msd_ls(pos, directions=dirs,
-                                       on_error="nan").position
+                    out = fn(pos, directions=dirs, on_error="nan",
+                             **kw).position
         finally:
             pyaoa.simd_path(old)
         return out
@@ -57,19 +62,20 @@ def measure_simd(data, data32, m: int, cfg: Config,
     rows = []
     for dt, (pos, az, el) in (("float64", data), ("float32", data32)):
         dirs_all = _directions(az, el).astype(az.dtype)
-        for form in ("angles", "directions"):
+        for est, form in (("msd_ls", "angles"), ("msd_ls", "directions"),
+                          ("cis", "angles")):
             for kind in ("hot", "streamed"):
                 n = min(HOT, az.shape[0]) if kind == "hot" else az.shape[0]
                 reps = max(1, az.shape[0] // n // 10) if kind == "hot" else 1
                 p, a, e = pos[:n], az[:n], el[:n]
                 d = dirs_all[:n] if form == "directions" else None
-                calls = [_call("scalar", p, a, e, d, reps),
-                         _call(best_path, p, a, e, d, reps)]
+                calls = [_call("scalar", est, p, a, e, d, reps),
+                         _call(best_path, est, p, a, e, d, reps)]
                 with_numpy = (kind == "streamed" and form == "angles"
-                              and dt == "float64")
+                              and dt == "float64" and est == "msd_ls")
                 if with_numpy:
                     calls.append(lambda p=p, a=a, e=e: numpy_msd_ls(p, a, e))
-                log(f"M={m}: MSD-LS {form} {dt} {kind}: scalar vs "
+                log(f"M={m}: {est} {form} {dt} {kind}: scalar vs "
                     f"{best_path}, passes alternated")
                 load = loadavg()
                 best, med, nrep, outs = alternated(calls, cfg)
@@ -77,7 +83,8 @@ def measure_simd(data, data32, m: int, cfg: Config,
                     np.asarray(outs[0]).view(np.uint8),
                     np.asarray(outs[1]).view(np.uint8)))
                 solves = n * reps
-                row = dict(m=m, form=form, dtype=dt, kind=kind, batch=n,
+                row = dict(m=m, estimator=est if est == "msd_ls"
+                           else f"cis K={K_CIS}", form=form, dtype=dt, kind=kind, batch=n,
                            calls_per_pass=reps, path=best_path,
                            scalar_ns=best[0] / solves * 1e9,
                            simd_ns=best[1] / solves * 1e9,
@@ -95,7 +102,7 @@ def measure_simd(data, data32, m: int, cfg: Config,
 
 def simd_note(r: dict) -> str:
     """One line of the report for a row of :func:`measure_simd`."""
-    s = (f"M={r['m']}: batch path MSD-LS {r['form']} {r['dtype']} "
+    s = (f"M={r['m']}: batch path {r['estimator']} {r['form']} {r['dtype']} "
          f"{r['kind']} ({r['batch']} cases x {r['calls_per_pass']} calls): "
          f"scalar {r['scalar_ns']:.0f} ns/solve, {r['path']} "
          f"{r['simd_ns']:.0f} ns/solve, {r['ratio']:.2f}x (median "

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * The host extension's lane-parallel batch path (issue 27): MSD-LS over a
- * batch of independent cases, 4 (double) or 8 (float) cases per vector,
+ * The host extension's lane-parallel batch path (issue 27): MSD-LS and CIS
+ * over a batch of independent cases, 4 (double) or 8 (float) per vector,
  * with the scalar core's bits.  Not part of the C library (the firmware
  * core knows nothing of it): pyaoa/meson.build links it into pyaoa._core
  * only.  dispatch.c chooses the instruction set at run time.
@@ -42,6 +42,20 @@ void aoa_simd_msd_ls_f32(const float *pos, const float *az,
                          const float *el, const float *dir, size_t m,
                          size_t n, float *out, int *st);
 
+/* n cases of aoa_cis (dir NULL) or aoa_cis_dir, laid out as for msd_ls;
+ * init NULL or n x 3 starting points; work: a state for the scalar core's
+ * cases; out: n results (aoa_cis_result_*: 6 reals each). */
+void aoa_simd_cis_f64(const double *pos, const double *az, const double *el,
+                      const double *dir, size_t m, unsigned iterations,
+                      const double *init, size_t n, aoa_state_f64 *work,
+                      double *out, int *st);
+void aoa_simd_cis_f32(const float *pos, const float *az, const float *el,
+                      const float *dir, size_t m, unsigned iterations,
+                      const float *init, size_t n, aoa_state_f32 *work,
+                      float *out, int *st);
+/* Bytes of scratch a CIS kernel call needs for m UAVs (aligned to 32). */
+#define AOA_SIMD_CIS_SCRATCH(m) ((size_t)(m) * 10u * 32u)
+
 /* The kernels (kernels.c, one set per ISA): LANES cases each, the mask of
  * the cases solved (the rest are for the scalar core). */
 #define AOA_SIMD_KERNELS(isa)                                               \
@@ -55,7 +69,15 @@ void aoa_simd_msd_ls_f32(const float *pos, const float *az,
                                           const float *az, const float *el, \
                                           size_t m, float *out);            \
     unsigned aoa_simdk_##isa##_msd_ls_dir_f32(                              \
-        const float *pos, const float *dir, size_t m, float *out);
+        const float *pos, const float *dir, size_t m, float *out);      \
+    unsigned aoa_simdk_##isa##_cis_f64(                                     \
+        const double *pos, const double *az, const double *el,              \
+        const double *dir, size_t m, unsigned iterations,                   \
+        const double *init, void *scratch, double *out);                    \
+    unsigned aoa_simdk_##isa##_cis_f32(                                     \
+        const float *pos, const float *az, const float *el,                 \
+        const float *dir, size_t m, unsigned iterations, const float *init, \
+        void *scratch, float *out);
 AOA_SIMD_KERNELS(avx2)
 AOA_SIMD_KERNELS(neon)
 

@@ -6,7 +6,8 @@
  * lack; the kernels (kernels.c) are called only once the CPU said it has
  * theirs.
  */
-#include <stdlib.h> /* getenv */
+#include <stdint.h> /* uintptr_t */
+#include <stdlib.h> /* getenv, malloc */
 #include <string.h> /* strcmp */
 
 #include "aoa_simd.h"
@@ -169,3 +170,90 @@ ONE(float, f32, vec3_f32)
 
 BATCH(double, f64, 4u)
 BATCH(float, f32, 8u)
+
+/* CIS: the same loop, with a state for the scalar core's cases and the
+ * kernels' plane scratch (heap: 80 KiB at m = 256, too much for a worker
+ * thread's stack; no scratch, no kernel). */
+#define CIS_BATCH(T, SFX, LANES, VEC, STATE, RESULT, ISA)                     \
+    void aoa_simd_cis_##SFX(const T *pos, const T *az, const T *el,          \
+                            const T *dir, size_t m, unsigned iterations,     \
+                            const T *init, size_t n, STATE *work, T *out,    \
+                            int *st)                                         \
+    {                                                                        \
+        size_t i = 0, j, c;                                                  \
+        unsigned mask;                                                       \
+        void *raw = NULL, *scratch = NULL;                                   \
+        if (ISA && m >= AOA_MIN_UAVS && m <= AOA_MAX_UAVS && pos != NULL &&  \
+            out != NULL && work != NULL &&                                   \
+            iterations <= AOA_MAX_ITERATIONS && n >= LANES &&                \
+            (dir != NULL || (az != NULL && el != NULL))) {                   \
+            raw = malloc(AOA_SIMD_CIS_SCRATCH(m) + 32u);                     \
+            if (raw != NULL) {                                               \
+                scratch = (void *)(((uintptr_t)raw + 31u) &                  \
+                                   ~(uintptr_t)31u);                         \
+            }                                                                \
+        }                                                                    \
+        if (scratch != NULL) {                                               \
+            for (; i + LANES <= n; i += LANES) {                             \
+                mask = CIS_KERNEL_##SFX(                                     \
+                    pos + i * m * 3u, dir == NULL ? az + i * m : NULL,       \
+                    dir == NULL ? el + i * m : NULL,                         \
+                    dir != NULL ? dir + i * m * 3u : NULL, m, iterations,    \
+                    init != NULL ? init + i * 3u : NULL, scratch,            \
+                    out + i * 6u);                                           \
+                __atomic_fetch_add(&solved,                                  \
+                                   (unsigned long long)__builtin_popcount(   \
+                                       mask),                                \
+                                   __ATOMIC_RELAXED);                        \
+                for (j = 0; j < LANES; ++j) {                                \
+                    st[i + j] = (mask >> j & 1u)                             \
+                                    ? (int)AOA_OK                            \
+                                    : cis_one_##SFX(pos, az, el, dir, m,     \
+                                                    iterations, init,        \
+                                                    i + j, work, out);       \
+                }                                                            \
+            }                                                                \
+        }                                                                    \
+        free(raw);                                                           \
+        for (c = i; c < n; ++c) {                                            \
+            st[c] = cis_one_##SFX(pos, az, el, dir, m, iterations, init, c,  \
+                                  work, out);                                \
+        }                                                                    \
+    }
+
+#define CIS_ONE(T, SFX, VEC, STATE, RESULT)                                  \
+    static int cis_one_##SFX(const T *pos, const T *az, const T *el,         \
+                             const T *dir, size_t m, unsigned iterations,    \
+                             const T *init, size_t i, STATE *work, T *out)   \
+    {                                                                        \
+        const VEC *p = (const VEC *)(pos + i * m * 3u);                     \
+        const T *i3 = init != NULL ? init + i * 3u : NULL;                   \
+        RESULT *o = (RESULT *)(void *)(out + i * 6u);                        \
+        if (dir != NULL) {                                                   \
+            return (int)aoa_cis_dir_##SFX(p,                                 \
+                                          (const VEC *)(dir + i * m * 3u),   \
+                                          m, iterations, i3, work, o);       \
+        }                                                                    \
+        return (int)aoa_cis_##SFX(p, az + i * m, el + i * m, m, iterations,  \
+                                  i3, work, o);                              \
+    }
+
+CIS_ONE(double, f64, vec3_f64, aoa_state_f64, aoa_cis_result_f64)
+CIS_ONE(float, f32, vec3_f32, aoa_state_f32, aoa_cis_result_f32)
+
+#if defined(WITH_AVX2)
+#define CIS_KERNEL_f64 aoa_simdk_avx2_cis_f64
+#define CIS_KERNEL_f32 aoa_simdk_avx2_cis_f32
+#define CIS_ISA (active == AOA_SIMD_AVX2)
+#elif defined(WITH_NEON)
+#define CIS_KERNEL_f64 aoa_simdk_neon_cis_f64
+#define CIS_KERNEL_f32 aoa_simdk_neon_cis_f32
+#define CIS_ISA (active == AOA_SIMD_NEON)
+#else
+#define CIS_KERNEL_f64(...) 0u
+#define CIS_KERNEL_f32(...) 0u
+#define CIS_ISA 0
+#endif
+
+CIS_BATCH(double, f64, 4u, vec3_f64, aoa_state_f64, aoa_cis_result_f64, CIS_ISA)
+CIS_BATCH(float, f32, 8u, vec3_f32, aoa_state_f32, aoa_cis_result_f32, CIS_ISA)

@@ -4,9 +4,9 @@
  * once for both precisions and every vector width: one lane per case,
  * LANES independent cases per call, each lane doing exactly the scalar
  * core's operations on its case in the core's order and association
- * (csrc/planes.template.c, bearing_dir.template.c, msd_ls.template.c,
- * sincos.template.c), so that a lane's result is the scalar core's, bit
- * for bit.  The lanes are GCC/clang vector extensions: + - * / on them are
+ * (csrc/planes.template.c, bearing_dir.template.c, state.template.c,
+ * msd_ls.template.c, cis.template.c, sincos.template.c), so that a lane's
+ * result is the scalar core's, bit for bit.  The lanes are GCC/clang vector extensions: + - * / on them are
  * the IEEE operations of each element, never fused (the file is compiled
  * with -ffp-contract=off, and the target flags never include FMA; a test
  * checks the object code for it).
@@ -27,7 +27,8 @@
  *   VT, VU, VS  vectors of LANES T, unsigned and signed integers of T's width
  *   VSQRT(x) the correctly rounded square root of each element
  *   UBITS, SBITS  the unsigned and signed integers of T's width
- *   LIT, RCOND_MIN, ANGLE_LIMIT, NORMAL_MIN  as in csrc/aoa_f32.c / aoa_f64.c
+ *   LIT, RCOND_MIN, ANGLE_LIMIT, NORMAL_MIN, HALF_PI  as in csrc/aoa_f32.c /
+ *            aoa_f64.c
  */
 #include <stddef.h>
 #include <string.h>
@@ -225,6 +226,233 @@ unsigned KFX(msd_ls_dir)(const T *pos, const T *dir, size_t m, T *out)
     }
     return KFX(finish)(&a, m, origin, ok, out);
 }
+
+
+/* ---- CIS (cis.template.c) ------------------------------------------- */
+
+/* One UAV's stored planes (state.template.c's store_planes), per lane. */
+typedef struct {
+    VT an0, an1, ab;      /* azimuth plane: normal (an0, an1, 0), offset */
+    VT en0, en1, en2, eb; /* elevation plane */
+    VT r0, r1, r2;        /* position relative to the origin */
+} KFX(planes);
+
+/* Lane-wise take ? b : a for a mask of -1 / 0 lanes (select_bits). */
+static inline VT KFX(sel)(VS take, VT a, VT b)
+{
+    return (VT)(((VU)a & ~(VU)take) | ((VU)b & (VU)take));
+}
+
+static inline VT KFX(fabs)(VT x)
+{
+    return (VT)((VU)x & KU(~(UBITS)0 >> 1));
+}
+
+static inline void KFX(store_planes)(KFX(planes) *p, VT sa, VT ca, VT se,
+                                     VT ce, const VT r[3])
+{
+    const VT e0 = se * ca, e1 = se * sa;
+    p->an0 = sa;
+    p->an1 = -ca;
+    p->ab = sa * r[0] - ca * r[1];
+    p->en0 = e0;
+    p->en1 = e1;
+    p->en2 = -ce;
+    p->eb = (e0 * r[0] + e1 * r[1]) - ce * r[2];
+    p->r0 = r[0];
+    p->r1 = r[1];
+    p->r2 = r[2];
+}
+
+/* cis_plane: e > 0 adds e and the normal, e < 0 or NaN subtracts them,
+ * e = 0 leaves the sums (the same bits as the scalar branches). */
+#define CIS_PLANE(e, n0, n1, n2, three)                                     \
+    do {                                                                    \
+        const VS pos_ = (e) > KV(LIT(0.0));                                 \
+        const VS neg_ = ~((e) >= KV(LIT(0.0)));                             \
+        sum = KFX(sel)(pos_, KFX(sel)(neg_, sum, sum - (e)), sum + (e));    \
+        g0 = KFX(sel)(pos_, KFX(sel)(neg_, g0, g0 - (n0)), g0 + (n0));      \
+        g1 = KFX(sel)(pos_, KFX(sel)(neg_, g1, g1 - (n1)), g1 + (n1));      \
+        if (three) {                                                        \
+            g2 = KFX(sel)(pos_, KFX(sel)(neg_, g2, g2 - (n2)), g2 + (n2));  \
+        }                                                                   \
+    } while (0)
+
+static inline VT KFX(cis_pass)(const KFX(planes) *pl, size_t m,
+                               const VT u[3], VT g[3])
+{
+    VT sum = KV(LIT(0.0)), g0 = sum, g1 = sum, g2 = sum, ea, ee;
+    size_t i;
+    for (i = 0; i < m; ++i) {
+        const KFX(planes) *p = &pl[i];
+        ea = (p->an0 * u[0] + p->an1 * u[1]) - p->ab;
+        CIS_PLANE(ea, p->an0, p->an1, p->an0, 0);
+        ee = ((p->en0 * u[0] + p->en1 * u[1]) + p->en2 * u[2]) - p->eb;
+        CIS_PLANE(ee, p->en0, p->en1, p->en2, 1);
+    }
+    g[0] = g0;
+    g[1] = g1;
+    g[2] = g2;
+    return sum;
+}
+
+static inline void KFX(symv)(const VT s[6], const VT v[3], VT x[3])
+{
+    x[0] = (s[0] * v[0] + s[1] * v[1]) + s[2] * v[2];
+    x[1] = (s[1] * v[0] + s[3] * v[1]) + s[4] * v[2];
+    x[2] = (s[2] * v[0] + s[4] * v[1]) + s[5] * v[2];
+}
+
+/*
+ * CIS (aoa_cis / aoa_cis_dir: dir NULL or not), LANES cases laid out as
+ * for msd_ls; init NULL or LANES x 3 starting points (case j's at
+ * init[3 j]); iterations <= AOA_MAX_ITERATIONS (the caller checks);
+ * pl: m planes of scratch (aligned for VT).  Writes the solved cases'
+ * results (position, radius, sigma2_paper, sigma2: 6 T) to out[6 j].
+ */
+unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
+                  size_t m, unsigned iterations, const T *init,
+                  void *scratch, T *out)
+{
+    KFX(planes) *pl = (KFX(planes) *)scratch;
+    const size_t sp = m * 3u;
+    const T mm = (T)m, twom = (T)(2u * m);
+    const T rcond2 = RCOND_MIN * RCOND_MIN;
+    KFX(sums) a;
+    VT origin[3], rel[3], d[3], v[3], sa, ca, se, ce, t, x, e, n2, n;
+    VT nr[6], c[6], inv[6], ls[3], u[3], g[3], w[3], vv[3], det, id, sv;
+    VT su, d1, d2, q, radius, sig_p, sig;
+    VS ok = (VS){0} - 1;
+    VU neg;
+    size_t i, j, k;
+    unsigned it, mask = 0u;
+    for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) origin[k] = KLOAD(pos + k, sp);
+    for (i = 0; i < m; ++i) {
+        rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
+        rel[1] = KLOAD(pos + i * 3u + 1u, sp) - origin[1];
+        rel[2] = KLOAD(pos + i * 3u + 2u, sp) - origin[2];
+        if (dir == NULL) { /* make_bearing */
+            x = KLOAD(az + i, m);
+            e = KLOAD(el + i, m);
+            neg = KFX(sincos_line)(x, &sa, &ca);
+            (void)KFX(sincos_line)(e, &se, &ce);
+            ce = (VT)((VU)ce ^ neg);
+            d[0] = ce * ca;
+            d[1] = ce * sa;
+            d[2] = se;
+            t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
+            ok = ok & ANGLE_OK(x) & ANGLE_OK(e) & FINITE(t);
+        } else { /* make_bearing_dir, then dir_angles */
+            VS vertical;
+            VT h2, h, hq;
+            v[0] = KLOAD(dir + i * 3u, sp);
+            v[1] = KLOAD(dir + i * 3u + 1u, sp);
+            v[2] = KLOAD(dir + i * 3u + 2u, sp);
+            n2 = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
+            n = VSQRT(n2);
+            d[0] = v[0] / n;
+            d[1] = v[1] / n;
+            d[2] = v[2] / n;
+            t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
+            ok = ok & (VS)NORMAL_OK(n2) & FINITE(t);
+            h2 = d[0] * d[0] + d[1] * d[1];
+            vertical = ~(VS)NORMAL_OK(h2);
+            h = VSQRT(h2);
+            hq = KFX(sel)(vertical, h, KV(LIT(1.0)));
+            ce = h;
+            se = d[2];
+            ca = KFX(sel)(vertical, d[0] / hq, KV(LIT(1.0)));
+            sa = KFX(sel)(vertical, d[1] / hq, KV(LIT(0.0)));
+        }
+        KFX(store_planes)(&pl[i], sa, ca, se, ce, rel);
+        KFX(sums_add)(&a, d, rel, t);
+    }
+    /* ls_inverse */
+    nr[0] = mm - a.dd[0];
+    nr[1] = -a.dd[1];
+    nr[2] = -a.dd[2];
+    nr[3] = mm - a.dd[3];
+    nr[4] = -a.dd[4];
+    nr[5] = mm - a.dd[5];
+    c[0] = nr[3] * nr[5] - nr[4] * nr[4];
+    c[1] = nr[2] * nr[4] - nr[1] * nr[5];
+    c[2] = nr[1] * nr[4] - nr[2] * nr[3];
+    c[3] = nr[0] * nr[5] - nr[2] * nr[2];
+    c[4] = nr[1] * nr[2] - nr[0] * nr[4];
+    c[5] = nr[0] * nr[3] - nr[1] * nr[1];
+    det = (nr[0] * c[0] + nr[1] * c[1]) + nr[2] * c[2];
+    ok = ok & (det > KV(LIT(0.0)));
+    ok = ok & ((det / KFX(frob2)(nr)) * (det / KFX(frob2)(c)) >= KV(rcond2));
+    id = LIT(1.0) / det;
+    for (k = 0; k < 6; ++k) inv[k] = c[k] * id;
+    KFX(symv)(inv, a.rhs, ls); /* MSD-LS */
+    for (k = 0; k < 3; ++k) {
+        if (init != NULL) {
+            const VT ik = KLOAD(init + k, 3u);
+            ok = ok & FINITE(ik);
+            u[k] = ik - origin[k];
+        } else {
+            u[k] = ls[k];
+        }
+    }
+    sv = KV(LIT(0.0));
+    for (it = 0; it < iterations; ++it) {
+        const VT sum = KFX(cis_pass)(pl, m, u, g);
+        const VT r = sum / twom; /* cis_update */
+        if (it == 0u) sv = sum;
+        vv[0] = a.rhs[0] + r * g[0];
+        vv[1] = a.rhs[1] + r * g[1];
+        vv[2] = a.rhs[2] + r * g[2];
+        KFX(symv)(inv, vv, u);
+    }
+    if (init != NULL || iterations == 0u) {
+        sv = KFX(cis_pass)(pl, m, ls, g);
+    }
+    /* cis_finish */
+    su = KV(LIT(0.0));
+    d1 = su;
+    d2 = su;
+    for (i = 0; i < m; ++i) {
+        const KFX(planes) *p = &pl[i];
+        const VT ea = (p->an0 * u[0] + p->an1 * u[1]) - p->ab;
+        const VT ee = ((p->en0 * u[0] + p->en1 * u[1]) + p->en2 * u[2]) - p->eb;
+        const VT ux = u[0] - p->r0, uy = u[1] - p->r1, uz = u[2] - p->r2;
+        const VT vx = ls[0] - p->r0, vy = ls[1] - p->r1, vz = ls[2] - p->r2;
+        su = su + KFX(fabs)(ea);
+        su = su + KFX(fabs)(ee);
+        d2 = d2 + ((ux * ux + uy * uy) + uz * uz) * (p->en2 * p->en2 + LIT(1.0));
+        d1 = d1 + VSQRT((vx * vx + vy * vy) + vz * vz) *
+                      (KFX(fabs)(p->en2) + LIT(1.0));
+    }
+    radius = su / twom;
+    sig_p = (su * su) / d2;
+    q = sv / d1;
+    sig = ((HALF_PI * q) * q) * (twom / (twom - LIT(3.0)));
+    ok = ok & FINITE(d1) & FINITE(d2) & (d1 > KV(LIT(0.0))) &
+         (d2 > KV(LIT(0.0)));
+    for (k = 0; k < 3; ++k) { /* to_world */
+        w[k] = u[k] + origin[k];
+        ok = ok & FINITE(w[k]);
+    }
+    ok = ok & FINITE(radius) & FINITE(sig_p) & FINITE(sig);
+    for (j = 0; j < LANES; ++j) {
+        if (ok[j] != 0) {
+            T *o = out + j * 6u;
+            o[0] = w[0][j];
+            o[1] = w[1][j];
+            o[2] = w[2][j];
+            o[3] = radius[j];
+            o[4] = sig_p[j];
+            o[5] = sig[j];
+            mask |= 1u << j;
+        }
+    }
+    return mask;
+}
+
+#undef CIS_PLANE
 
 #undef KV
 #undef KLOAD

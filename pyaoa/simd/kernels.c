@@ -80,6 +80,7 @@ static inline vf64 ksqrt_f64(vf64 x)
 #define RCOND_MIN AOA_RCOND_MIN_F64
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define NORMAL_MIN AOA_EXACT_F64(0x1p-1022)
+#define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0)
 #include "kernel.template.c"
 #undef T
 #undef VLOAD
@@ -95,6 +96,7 @@ static inline vf64 ksqrt_f64(vf64 x)
 #undef RCOND_MIN
 #undef ANGLE_LIMIT
 #undef NORMAL_MIN
+#undef HALF_PI
 
 /* ---- float: 8 lanes ----------------------------------------------- */
 typedef float vf32 __attribute__((vector_size(32)));
@@ -140,4 +142,5 @@ static inline vf32 ksqrt_f32(vf32 x)
 #define RCOND_MIN AOA_RCOND_MIN_F32
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
 #define NORMAL_MIN 0x1p-126f
+#define HALF_PI 1.57079637f
 #include "kernel.template.c"

@@ -1,6 +1,7 @@
 """The lane-parallel batch path (pyaoa/simd/, issue 27) gives the scalar
-core's bits: every position bit and every status of MSD-LS from angles and
-from directions, float32 (8 lanes) and float64 (4 lanes), compared with
+core's bits: every output bit and every status of MSD-LS and CIS from
+angles and from directions, float32 (8 lanes) and float64 (4 lanes),
+compared with
 the forced-scalar path (``pyaoa.simd_path("scalar")``) on random cases
 with injected defects (NaN, inf, zero and subnormal direction vectors,
 angles at and past the limit, overflow-sized coordinates, collinear and
@@ -10,8 +11,10 @@ and leading batch shapes; the golden MSD-LS vectors through the batch path
 choice (CPU detection, AOA3D_SIMD, the setter); and the object code of
 the extension (no fused multiply-add anywhere in it).
 
-Default tier: 100,000 cases per kernel and precision (~10 s); the `slow`
-tier runs 1,000,000 more per kernel and precision.
+Default tier: 100,000 cases per MSD-LS form and precision, 20,000 per
+CIS form and precision (iterations 0 .. 10 and over the limit, with and
+without starting points: ~15 s in all); the `slow` tier runs 1,000,000
+more MSD-LS cases and 100,000 more CIS cases per form and precision.
 """
 
 from __future__ import annotations
@@ -207,6 +210,56 @@ def test_simd_matches_scalar_core_long(simd, dt, seed):
     assert min(checked.values()) >= 330_000, checked
 
 
+CIS_FIELDS = ("position", "radius", "sigma2_paper", "sigma2")
+
+
+def _compare_cis(path, dt, total, seed):
+    """CIS through both paths: every field's bits and the status."""
+    rng = np.random.default_rng(seed)
+    checked = solved = 0
+    for m, n in _plan(total, rng):
+        n = max(9, n // 3) if m > 64 else n
+        pos, az, el, dirs = _inject(rng, *_scene(rng, n, m, dt), dt)
+        init = pos[:, 0] + rng.normal(size=(n, 3)) * 10.0
+        init[rng.random(n) < 0.01] = np.nan
+        pos, az, el, dirs, init = (np.ascontiguousarray(a, dtype=dt)
+                                   for a in (pos, az, el, dirs, init))
+        k = int(rng.choice([0, 1, 2, 3, 10, 100]))
+        ini = init if rng.random() < 0.5 else None
+        for form, args in (("angles", (pos, az, el)),
+                           ("directions", (pos, None, None, dirs))):
+            kw = dict(iterations=k, init=ini)
+            want = _run("scalar", pyaoa.cis, *args, **kw)
+            before = core._simd_solved()
+            got = _run(path, pyaoa.cis, *args, **kw)
+            solved += core._simd_solved() - before
+            np.testing.assert_array_equal(got.status, want.status,
+                                          err_msg=f"cis {form} m={m} k={k}")
+            for f in CIS_FIELDS:
+                g, w = _bits(getattr(got, f)), _bits(getattr(want, f))
+                bad = np.flatnonzero((g != w).reshape(n, -1).any(axis=-1))
+                assert bad.size == 0, (
+                    f"cis {form} {np.dtype(dt).name} m={m} k={k} init="
+                    f"{ini is not None}: {f} differs in {bad.size} of {n} "
+                    f"cases, first {bad[0]}")
+            checked += n
+    return checked, solved
+
+
+@pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
+def test_simd_cis_matches_scalar_core(simd, dt):
+    checked, solved = _compare_cis(simd, dt, 20_000, 270)
+    assert checked >= 20_000, checked
+    assert solved >= checked // 2, (solved, checked)  # of 2 x checked
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
+def test_simd_cis_matches_scalar_core_long(simd, dt):
+    checked, _ = _compare_cis(simd, dt, 100_000, 2700)
+    assert checked >= 100_000, checked
+
+
 @pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
 def test_simd_leading_shapes_and_workers(simd, dt):
     rng = np.random.default_rng(5)
@@ -227,7 +280,7 @@ def test_simd_leading_shapes_and_workers(simd, dt):
 def _golden_cases():
     out = []
     for prec in ("f32", "f64"):
-        for est in ("msd_ls", "msd_ls_dir"):
+        for est in ("msd_ls", "msd_ls_dir", "cis", "cis_dir"):
             out += [c for c in gf.read(HERE.parent / "golden" /
                                        f"{est}_{prec}.txt")
                     if c.known and c.m <= core.MAX_UAVS]
@@ -235,37 +288,48 @@ def _golden_cases():
 
 
 def test_golden_through_simd(simd):
-    """Every golden MSD-LS case of each M and precision in one batch, each
-    repeated in every lane position (so no case is only a tail)."""
+    """Every golden MSD-LS and CIS case, grouped by estimator, precision, M,
+    count and whether it has a starting point, in one batch per group,
+    each case repeated in every lane position (so no case is only a
+    tail)."""
     groups = {}
     for c in _golden_cases():
-        groups.setdefault((c.estimator, c.precision, c.m), []).append(c)
+        key = (c.estimator, c.precision, c.m, c.count, c.extra is None)
+        groups.setdefault(key, []).append(c)
     n = 0
-    for (est, prec, m), cases in groups.items():
+    for (est, prec, m, count, no_init), cases in groups.items():
         dt = np.float32 if prec == "f32" else np.float64
-        u = np.stack([np.array(c.uav, dtype=UINT[np.dtype(dt)]).view(dt)
-                      .reshape(m, -1) for c in cases])
+        ut = UINT[np.dtype(dt)]
+        u = np.stack([np.array(c.uav, dtype=ut).view(dt).reshape(m, -1)
+                      for c in cases])
         reps = 9  # every case in every lane of 8, and one more
-        u = np.concatenate([np.roll(np.repeat(u, reps, axis=0), s, axis=0)
-                            for s in range(2)])
         idx = np.concatenate([np.roll(np.repeat(np.arange(len(cases)), reps), s)
                               for s in range(2)])
-        pyaoa.simd_path(simd)
-        if est == "msd_ls":
-            r = pyaoa.msd_ls(np.ascontiguousarray(u[..., :3]),
-                             np.ascontiguousarray(u[..., 3]),
-                             np.ascontiguousarray(u[..., 4]), on_error="nan")
+        u = u[idx]
+        pos = np.ascontiguousarray(u[..., :3])
+        if est.endswith("_dir"):
+            args = (pos, None, None, np.ascontiguousarray(u[..., 3:]))
         else:
-            r = pyaoa.msd_ls(np.ascontiguousarray(u[..., :3]),
-                             directions=np.ascontiguousarray(u[..., 3:]),
-                             on_error="nan")
-        bits = _bits(r.position)
+            args = (pos, np.ascontiguousarray(u[..., 3]),
+                    np.ascontiguousarray(u[..., 4]))
+        kw = {}
+        if est.startswith("cis"):
+            kw["iterations"] = count
+            if not no_init:
+                kw["init"] = np.stack([np.array(cases[i].extra, dtype=ut)
+                                       .view(dt) for i in idx])
+        r = _run(simd, pyaoa.cis if est.startswith("cis") else pyaoa.msd_ls,
+                 *args, **kw)
+        fields = CIS_FIELDS if est.startswith("cis") else ("position",)
         for row, ci in enumerate(idx):
             c = cases[ci]
             assert int(r.status[row]) == c.status, c.id
-            assert [int(b) for b in bits[row]] == c.outputs["position"], c.id
+            for f in fields:
+                got = [int(b) for b in
+                       _bits(np.asarray(getattr(r, f))[row]).reshape(-1)]
+                assert got == c.outputs[f], (c.id, f)
             n += 1
-    assert n > 100, n
+    assert n > 200, n
 
 
 def test_path_choice():

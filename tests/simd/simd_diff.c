@@ -60,6 +60,10 @@ static double pos64[MAXN * 256 * 3], az64[MAXN * 256], el64[MAXN * 256],
 static float pos32[MAXN * 256 * 3], az32[MAXN * 256], el32[MAXN * 256],
     dir32[MAXN * 256 * 3], out32[2][MAXN * 3];
 static int st[2][MAXN];
+static double init64[MAXN * 3], cis64[2][MAXN * 6];
+static float init32[MAXN * 3], cis32[2][MAXN * 6];
+static aoa_state_f64 work64;
+static aoa_state_f32 work32;
 
 /* Fill n cases of m UAVs (double; the float run converts). */
 static void scene(size_t n, size_t m, double lim, double big, double tiny)
@@ -177,17 +181,58 @@ static int failures;
         return (size_t)(aoa_simd_solved() - before);                         \
     }
 
+/* CIS: the batch with the scalar path, then with the best path, against
+ * one scalar call per case. */
+#define CHECK_CIS(T, SFX, POS, AZ, EL, DIR, INIT, OUT, WORK, VEC, RES)        \
+    static size_t check_cis_##SFX(size_t n, size_t m, int dir,               \
+                                  unsigned k, int with_init)                 \
+    {                                                                        \
+        size_t i;                                                            \
+        unsigned long long before = aoa_simd_solved();                       \
+        const T *ini = with_init ? INIT : NULL;                              \
+        aoa_simd_set(aoa_simd_best());                                       \
+        aoa_simd_cis_##SFX(POS, AZ, EL, dir ? DIR : NULL, m, k, ini, n,      \
+                           &WORK, OUT[0], st[0]);                            \
+        for (i = 0; i < n; ++i) {                                            \
+            const T *i3 = ini != NULL ? ini + i * 3 : NULL;                  \
+            RES *o = (RES *)(void *)(OUT[1] + i * 6);                        \
+            aoa_status s =                                                   \
+                dir ? aoa_cis_dir_##SFX((const VEC *)(POS + i * m * 3),       \
+                                        (const VEC *)(DIR + i * m * 3), m, k, \
+                                        i3, &WORK, o)                         \
+                    : aoa_cis_##SFX((const VEC *)(POS + i * m * 3),           \
+                                    AZ + i * m, EL + i * m, m, k, i3, &WORK,  \
+                                    o);                                       \
+            if ((int)s != st[0][i] ||                                        \
+                memcmp(OUT[0] + i * 6, OUT[1] + i * 6, 6 * sizeof(T))) {     \
+                if (failures < 10) {                                         \
+                    fprintf(stderr, "cis " #SFX " %s m=%zu k=%u init=%d "     \
+                            "case %zu: status %d/%d\n", dir ? "dir" : "angles",\
+                            m, k, with_init, i, (int)s, st[0][i]);           \
+                }                                                            \
+                ++failures;                                                  \
+            }                                                                \
+        }                                                                    \
+        return (size_t)(aoa_simd_solved() - before);                         \
+    }
+
 typedef double v3d[3];
 typedef float v3f[3];
 CHECK(double, f64, pos64, az64, el64, dir64, out64, v3d)
 CHECK(float, f32, pos32, az32, el32, dir32, out32, v3f)
+CHECK_CIS(double, f64, pos64, az64, el64, dir64, init64, cis64, work64, v3d,
+          aoa_cis_result_f64)
+CHECK_CIS(float, f32, pos32, az32, el32, dir32, init32, cis32, work32, v3f,
+          aoa_cis_result_f32)
 
 int main(int argc, char **argv)
 {
     static const size_t ms[] = {2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 16, 17, 20, 33, 64, 100, 255, 256};
     const size_t nm = sizeof ms / sizeof ms[0];
     size_t total = argc > 1 ? (size_t)strtoull(argv[1], NULL, 10) : 100000u;
-    size_t done[2] = {0, 0}, solved[2] = {0, 0}, j, p;
+    static const unsigned ks[] = {0, 1, 2, 3, 10, 1000, 1001};
+    size_t done[2] = {0, 0}, solved[2] = {0, 0}, cdone[2] = {0, 0},
+           csolved[2] = {0, 0}, j, p;
     if (argc > 2) rng_state ^= (uint64_t)strtoull(argv[2], NULL, 10) * 0x2545f4914f6cdd1du;
     printf("best path: %s\n", aoa_simd_name(aoa_simd_best()));
     for (p = 0; p < 2; ++p) {
@@ -209,18 +254,37 @@ int main(int argc, char **argv)
                     el32[j] = to_f32(el64[j]);
                 }
             }
+            for (j = 0; j < n * 3; ++j) { /* CIS starting points */
+                double x = pos64[(j / 3) * m * 3 + j % 3] + normal() * 10.0;
+                if (below(200) == 0) x = (double[]){NAN, INFINITY, 1e300}[below(3)];
+                init64[j] = x;
+                init32[j] = to_f32(x);
+            }
             for (j = 0; j < 2; ++j) {
                 solved[p] += p == 0 ? check_f64(n, m, (int)j) : check_f32(n, m, (int)j);
             }
             done[p] += n;
+            if (round % 3 == 0 || m <= 8) { /* CIS: a third of the rounds */
+                size_t nc = n < 2000u / (m < 8 ? 8 : m) * 8 ? n : 2000u / (m < 8 ? 8 : m) * 8 + below(8);
+                unsigned k = ks[below(7)];
+                int wi = (int)below(2);
+                for (j = 0; j < 2; ++j) {
+                    csolved[p] += p == 0 ? check_cis_f64(nc, m, (int)j, k, wi)
+                                         : check_cis_f32(nc, m, (int)j, k, wi);
+                }
+                cdone[p] += nc;
+            }
         }
     }
     printf("cases per form: f64 %zu, f32 %zu; solved by the kernels: f64 %zu, "
            "f32 %zu; mismatches %d\n", done[0], done[1], solved[0], solved[1],
            failures);
+    printf("CIS cases per form: f64 %zu, f32 %zu; solved by the kernels: "
+           "f64 %zu, f32 %zu\n", cdone[0], cdone[1], csolved[0], csolved[1]);
     if (failures != 0) return 1;
     if (aoa_simd_best() != AOA_SIMD_SCALAR &&
-        (solved[0] < done[0] || solved[1] < done[1])) { /* of 2 x done */
+        (solved[0] < done[0] || solved[1] < done[1] ||
+         csolved[0] < cdone[0] / 2 || csolved[1] < cdone[1] / 2)) { /* of 2 x done */
         fprintf(stderr, "the kernels solved too few cases\n");
         return 1;
     }
