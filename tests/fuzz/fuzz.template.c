@@ -8,7 +8,11 @@
  *   FUZZ_TARGET_INCREMENTAL, FUZZ_TARGET_SINCOS, FUZZ_TARGET_FDE
  *   (FDE's entry is fuzz_fde.part.c),
  *   FUZZ_TARGET_DIR (+ FUZZ_DIR_MSD_LS / _CIS / _MSD_WLS: fuzz_dir.template.c)
- * and then #includes this file.  Build (tests/fuzz/run_fuzz.sh does it):
+ * and then #includes this file.  FUZZ_SIMD (with FUZZ_TARGET_MSD_LS or
+ * _CIS: the fuzz_simd_* targets) also runs the input through the Python
+ * extension's SIMD batch path (pyaoa/simd/) as a batch of 17 copies (two
+ * vector blocks of 8 floats or four of 4 doubles, and a tail) and requires
+ * every copy's status and output bits to be the one-shot's.  Build (tests/fuzz/run_fuzz.sh does it):
  *   clang -std=c99 -O1 -g -ffp-contract=off \
  *     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
  *     -Iinclude csrc/aoa_f32.c csrc/aoa_f64.c csrc/sincos.c csrc/status.c \
@@ -407,6 +411,41 @@ typedef struct {
     T *az;
     T *el;
 } fz_scene;
+
+#if defined(FUZZ_SIMD)
+#include "aoa_simd.h"
+
+#define FZ_SIMD_N 17u /* two blocks of 8, four of 4, and a tail */
+
+/* n copies of the scene's arrays (free with free()). */
+static T *fz_simd_rep(const T *x, size_t count, size_t n)
+{
+    T *r = (T *)malloc((count > 0 ? count : 1u) * n * sizeof(T));
+    size_t i;
+    if (r == NULL) abort();
+    for (i = 0; i < n && count > 0; ++i) memcpy(r + i * count, x, count * sizeof(T));
+    return r;
+}
+
+/* The batch path's status and bits for each copy: the one-shot's (st,
+ * out: width reals). */
+static void fz_simd_compare(const int *sts, const T *outs, int st,
+                            const T *out, size_t width, const char *what)
+{
+    size_t i;
+    for (i = 0; i < FZ_SIMD_N; ++i) {
+        if (sts[i] != st) {
+            fz_fail("SIMD batch %s copy %zu: status %s, the one-shot %s", what,
+                    i, aoa_status_name((aoa_status)sts[i]),
+                    aoa_status_name((aoa_status)st));
+        }
+        if (memcmp(outs + i * width, out, width * sizeof(T)) != 0) {
+            fz_fail("SIMD batch %s copy %zu: output bits differ from the "
+                    "one-shot's", what, i);
+        }
+    }
+}
+#endif
 
 /* m from one byte, mostly small, reaching 0 and AOA_MAX_UAVS + 2. */
 static size_t fz_count(fz_src *s)
@@ -983,6 +1022,43 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         memcmp(el_copy, sc.el, bytes) != 0) {
         fz_fail("%s wrote to its const input arrays", fn);
     }
+
+#if defined(FUZZ_SIMD) && defined(FUZZ_TARGET_MSD_LS)
+    if (nullc == 0) {
+        T *bp = fz_simd_rep(&sc.pos[0][0], 3u * sc.m, FZ_SIMD_N);
+        T *ba = fz_simd_rep(sc.az, sc.m, FZ_SIMD_N);
+        T *be = fz_simd_rep(sc.el, sc.m, FZ_SIMD_N);
+        T *bo = (T *)malloc(FZ_SIMD_N * 3u * sizeof(T));
+        int sts[FZ_SIMD_N];
+        if (bo == NULL) abort();
+        aoa_simd_set(aoa_simd_best());
+        SFX(aoa_simd_msd_ls)(bp, ba, be, NULL, sc.m, FZ_SIMD_N, bo, sts);
+        fz_simd_compare(sts, bo, st, out, 3u, "msd_ls");
+        free(bp);
+        free(ba);
+        free(be);
+        free(bo);
+    }
+#elif defined(FUZZ_SIMD) && defined(FUZZ_TARGET_CIS)
+    if (nullc == 0) {
+        T *bp = fz_simd_rep(&sc.pos[0][0], 3u * sc.m, FZ_SIMD_N);
+        T *ba = fz_simd_rep(sc.az, sc.m, FZ_SIMD_N);
+        T *be = fz_simd_rep(sc.el, sc.m, FZ_SIMD_N);
+        T *bi = init != NULL ? fz_simd_rep(init, 3u, FZ_SIMD_N) : NULL;
+        T *bo = (T *)malloc(FZ_SIMD_N * 6u * sizeof(T));
+        int sts[FZ_SIMD_N];
+        if (bo == NULL) abort();
+        aoa_simd_set(aoa_simd_best());
+        SFX(aoa_simd_cis)(bp, ba, be, NULL, sc.m, iters, bi, FZ_SIMD_N,
+                          fz_work, bo, sts);
+        fz_simd_compare(sts, bo, st, (const T *)out, 6u, "cis");
+        free(bp);
+        free(ba);
+        free(be);
+        free(bi);
+        free(bo);
+    }
+#endif
 
     /* Documented identities, when the call had all its buffers. */
     if (nullc == 0 && sc.m >= AOA_MIN_UAVS && sc.m <= AOA_MAX_UAVS) {

@@ -50,8 +50,10 @@ declare -A BUDGET=(
   [msd_wls_dir_f32]=100000 [msd_wls_dir_f64]=100000
   [fde_f32]=100000        [fde_f64]=100000
   [fde_dir_f32]=60000     [fde_dir_f64]=60000
+  [simd_msd_ls_f32]=100000 [simd_msd_ls_f64]=100000
+  [simd_cis_f32]=20000    [simd_cis_f64]=20000
 )
-ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64 msd_ls_dir_f32 msd_ls_dir_f64 cis_dir_f32 cis_dir_f64 msd_wls_dir_f32 msd_wls_dir_f64 fde_f32 fde_f64 fde_dir_f32 fde_dir_f64"
+ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64 msd_ls_dir_f32 msd_ls_dir_f64 cis_dir_f32 cis_dir_f64 msd_wls_dir_f32 msd_wls_dir_f64 fde_f32 fde_f64 fde_dir_f32 fde_dir_f64 simd_msd_ls_f32 simd_msd_ls_f64 simd_cis_f32 simd_cis_f64"
 
 skip_or_fail() {
   if [ "${CI:-}" = "true" ]; then
@@ -84,8 +86,29 @@ echo "=== fuzz: build ($CC $CFLAGS) ==="
 t0=$(date +%s)
 build_fail=""
 pids=()
+# The simd_* targets also link the Python extension's SIMD batch path
+# (pyaoa/simd/): its kernels built once, with their ISA's flags (x86-64:
+# AVX2 without FMA; AArch64: NEON, the baseline), the dispatch with the
+# rest.
+SIMD_EXTRA=""
+case " $TARGETS " in
+  *" simd_"*)
+    case $(uname -m) in
+      x86_64) kflags="-mavx2 -mno-fma -DKERNEL_ISA=avx2"; have=-DAOA_SIMD_HAVE_AVX2 ;;
+      aarch64) kflags="-DKERNEL_ISA=neon"; have=-DAOA_SIMD_HAVE_NEON ;;
+      *) kflags=""; have="" ;;
+    esac
+    if [ -n "$kflags" ]; then
+      "$CC" ${CFLAGS/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,} $kflags \
+        -Icsrc -Ipyaoa/simd -c pyaoa/simd/kernels.c -o "$OUT/simd_kernels.o"
+      SIMD_EXTRA="$have $OUT/simd_kernels.o"
+    fi
+    SIMD_EXTRA="-Icsrc -Ipyaoa/simd pyaoa/simd/dispatch.c $SIMD_EXTRA" ;;
+esac
 for t in $TARGETS; do
-  ( "$CC" $CFLAGS $CORE "tests/fuzz/fuzz_$t.c" -o "$OUT/fuzz_$t" -lm \
+  extra=""
+  case $t in simd_*) extra=$SIMD_EXTRA ;; esac
+  ( "$CC" $CFLAGS $CORE $extra "tests/fuzz/fuzz_$t.c" -o "$OUT/fuzz_$t" -lm \
       >"$OUT/build_$t.log" 2>&1 || { cat "$OUT/build_$t.log"; exit 1; } ) &
   pids+=("$!:$t")
   if [ "${#pids[@]}" -ge "$JOBS" ]; then
@@ -116,6 +139,8 @@ run_target() {
   fi
   if [ -d "tests/fuzz/corpus/$t" ]; then
     cp -r "tests/fuzz/corpus/$t/." "$work/corpus/"
+  elif [ -d "tests/fuzz/corpus/${t#simd_}" ]; then
+    cp -r "tests/fuzz/corpus/${t#simd_}/." "$work/corpus/"  # the one-shot's seeds
   fi
   echo "--- fuzzing, -runs=$runs" >>"$log"
   local TIMEFORMAT='%U' # user CPU seconds of the fuzzing, for calibration
