@@ -155,39 +155,56 @@ static inline unsigned KFX(finish)(const KFX(sums) *a, size_t m,
     return mask;
 }
 
+/* make_bearing, each lane: UAV i's direction d, offset rel and t; returns
+ * the lanes' checks (angle_ok of both angles, t finite). */
+static inline VS KFX(bearing)(const T *pos, const T *az, const T *el,
+                              size_t i, size_t m, const VT origin[3],
+                              VT d[3], VT rel[3], VT *t)
+{
+    const size_t sp = m * 3u;
+    const VT x = KLOAD(az + i, m), e = KLOAD(el + i, m);
+    VT sa, ca, se, ce;
+    const VU neg = KFX(sincos_line)(x, &sa, &ca);
+    (void)KFX(sincos_line)(e, &se, &ce);
+    ce = (VT)((VU)ce ^ neg);
+    rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
+    rel[1] = KLOAD(pos + i * 3u + 1u, sp) - origin[1];
+    rel[2] = KLOAD(pos + i * 3u + 2u, sp) - origin[2];
+    d[0] = ce * ca;
+    d[1] = ce * sa;
+    d[2] = se;
+    *t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
+    return ANGLE_OK(x) & ANGLE_OK(e) & FINITE(*t);
+}
+
 /*
  * MSD-LS from angles (aoa_msd_ls), LANES cases: case j's UAV i at
  * pos[j * m * 3 + i * 3], az[j * m + i], el[j * m + i]; its position to
  * out[j * 3].  2 <= m <= AOA_MAX_UAVS (the caller checks).  Returns the
- * mask of the cases solved (status AOA_OK, out written).
+ * mask of the cases solved (status AOA_OK, out written).  Two UAVs are
+ * built before either is summed (their sincos chains overlap, as in the
+ * scalar core's sweep_pairs); the sums take them in index order.
  */
 unsigned KFX(msd_ls)(const T *pos, const T *az, const T *el, size_t m,
                      T *out)
 {
     const size_t sp = m * 3u;
     KFX(sums) a;
-    VT origin[3], rel[3], d[3], sa, ca, se, ce, t, x, e;
+    VT origin[3], rel0[3], d0[3], rel1[3], d1[3], t0, t1;
     VS ok = (VS){0} - 1;
-    VU neg;
     size_t i, k;
     for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
     for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
     for (k = 0; k < 3; ++k) origin[k] = KLOAD(pos + k, sp);
-    for (i = 0; i < m; ++i) {
-        x = KLOAD(az + i, m);
-        e = KLOAD(el + i, m);
-        neg = KFX(sincos_line)(x, &sa, &ca);
-        (void)KFX(sincos_line)(e, &se, &ce);
-        ce = (VT)((VU)ce ^ neg);
-        rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
-        rel[1] = KLOAD(pos + i * 3u + 1u, sp) - origin[1];
-        rel[2] = KLOAD(pos + i * 3u + 2u, sp) - origin[2];
-        d[0] = ce * ca;
-        d[1] = ce * sa;
-        d[2] = se;
-        t = (d[0] * rel[0] + d[1] * rel[1]) + d[2] * rel[2];
-        ok = ok & ANGLE_OK(x) & ANGLE_OK(e) & FINITE(t);
-        KFX(sums_add)(&a, d, rel, t);
+    for (i = 0; i + 1u < m; i += 2u) {
+        ok = ok & KFX(bearing)(pos, az, el, i, m, origin, d0, rel0, &t0);
+        ok = ok & KFX(bearing)(pos, az, el, i + 1u, m, origin, d1, rel1, &t1);
+        KFX(sums_add)(&a, d0, rel0, t0);
+        KFX(sums_add)(&a, d1, rel1, t1);
+    }
+    if (i < m) {
+        ok = ok & KFX(bearing)(pos, az, el, i, m, origin, d0, rel0, &t0);
+        KFX(sums_add)(&a, d0, rel0, t0);
     }
     return KFX(finish)(&a, m, origin, ok, out);
 }
