@@ -315,8 +315,8 @@ cdef struct _Job:
     volatile int stop     # set by the calling thread when interrupted
 
 
-# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS and
-# CIS cases a..b-1 in one call, several per vector where the CPU can, the same
+# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS, CIS
+# and MSD-WLS cases a..b-1 in one call, several per vector where the CPU can, the same
 # bits, statuses and NaNs as one _solve_one per case.
 cdef extern from "aoa_simd.h" nogil:
     int aoa_simd_init()
@@ -339,6 +339,14 @@ cdef extern from "aoa_simd.h" nogil:
                           const float *el, const float *dir, size_t m,
                           unsigned iterations, const float *init, size_t n,
                           aoa_state_f32 *work, float *out, int *st)
+    void aoa_simd_msd_wls_f64(const double *pos, const double *az,
+                              const double *el, const double *dir, size_t m,
+                              unsigned passes, const double *sigma, size_t n,
+                              aoa_state_f64 *work, double *out, int *st)
+    void aoa_simd_msd_wls_f32(const float *pos, const float *az,
+                              const float *el, const float *dir, size_t m,
+                              unsigned passes, const float *sigma, size_t n,
+                              aoa_state_f32 *work, float *out, int *st)
 
 aoa_simd_init()  # AOA3D_SIMD, read once at import
 
@@ -365,48 +373,54 @@ def _simd_solved():
 
 cdef bint _batch_simd(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
                      void *work) noexcept nogil:
-    """Cases a..b-1 of an MSD-LS or CIS job through the batch path (False:
-    not such a job, or the scalar path is active)."""
-    cdef Py_ssize_t mb = j.m * j.bw
+    """Cases a..b-1 of an MSD-LS, CIS or MSD-WLS job through the batch path
+    (False: another estimator, or the scalar path is active)."""
+    cdef Py_ssize_t mb = j.m * j.bw, width
     cdef const real *dirs = NULL
-    cdef const real *init = NULL
-    cdef bint cis = j.est == EST_CIS or j.est == EST_CIS_DIR
-    if not cis and j.est != EST_MSD_LS and j.est != EST_MSD_LS_DIR:
+    cdef const real *ext = NULL
+    cdef const real *pos = <const real *>j.pos + a * j.m * 3
+    cdef const real *az = <const real *>j.az + a * mb
+    cdef const real *el = <const real *>j.el + a * mb
+    cdef size_t n = <size_t>(b - a), m = <size_t>j.m
+    cdef int kind  # 0 MSD-LS, 1 CIS, 2 MSD-WLS
+    if j.est == EST_MSD_LS or j.est == EST_MSD_LS_DIR:
+        kind, width = 0, 3
+    elif j.est == EST_CIS or j.est == EST_CIS_DIR:
+        kind, width = 1, 6
+    elif j.est == EST_MSD_WLS or j.est == EST_MSD_WLS_DIR:
+        kind, width = 2, 10
+    else:
         return False
-    if aoa_simd_path() == 0 or j.size != (6 if cis else 3) * <Py_ssize_t>sizeof(real):
+    if aoa_simd_path() == 0 or j.size != width * <Py_ssize_t>sizeof(real):
         return False  # the scalar core, case by case
-    if j.est == EST_MSD_LS_DIR or j.est == EST_CIS_DIR:
-        dirs = <const real *>j.az + a * mb
-    if cis and j.extra != NULL:
-        init = <const real *>j.extra + a * j.width
+    if j.est >= EST_MSD_LS_DIR:
+        dirs = az
+    if j.extra != NULL:  # CIS: init (N, 3); MSD-WLS: sigma (N, 2)
+        ext = <const real *>j.extra + a * j.width
     if real is float:
-        if cis:
-            aoa_simd_cis_f32(<const float *>j.pos + a * j.m * 3,
-                             <const float *>j.az + a * mb,
-                             <const float *>j.el + a * mb, dirs, <size_t>j.m,
-                             j.k, init, <size_t>(b - a),
+        if kind == 0:
+            aoa_simd_msd_ls_f32(pos, az, el, dirs, m, n,
+                                <float *>(j.rec + a * j.size), j.st + a)
+        elif kind == 1:
+            aoa_simd_cis_f32(pos, az, el, dirs, m, j.k, ext, n,
                              <aoa_state_f32 *>work,
                              <float *>(j.rec + a * j.size), j.st + a)
         else:
-            aoa_simd_msd_ls_f32(<const float *>j.pos + a * j.m * 3,
-                                <const float *>j.az + a * mb,
-                                <const float *>j.el + a * mb, dirs,
-                                <size_t>j.m, <size_t>(b - a),
-                                <float *>(j.rec + a * j.size), j.st + a)
+            aoa_simd_msd_wls_f32(pos, az, el, dirs, m, j.k, ext, n,
+                                 <aoa_state_f32 *>work,
+                                 <float *>(j.rec + a * j.size), j.st + a)
     else:
-        if cis:
-            aoa_simd_cis_f64(<const double *>j.pos + a * j.m * 3,
-                             <const double *>j.az + a * mb,
-                             <const double *>j.el + a * mb, dirs, <size_t>j.m,
-                             j.k, init, <size_t>(b - a),
+        if kind == 0:
+            aoa_simd_msd_ls_f64(pos, az, el, dirs, m, n,
+                                <double *>(j.rec + a * j.size), j.st + a)
+        elif kind == 1:
+            aoa_simd_cis_f64(pos, az, el, dirs, m, j.k, ext, n,
                              <aoa_state_f64 *>work,
                              <double *>(j.rec + a * j.size), j.st + a)
         else:
-            aoa_simd_msd_ls_f64(<const double *>j.pos + a * j.m * 3,
-                                <const double *>j.az + a * mb,
-                                <const double *>j.el + a * mb, dirs,
-                                <size_t>j.m, <size_t>(b - a),
-                                <double *>(j.rec + a * j.size), j.st + a)
+            aoa_simd_msd_wls_f64(pos, az, el, dirs, m, j.k, ext, n,
+                                 <aoa_state_f64 *>work,
+                                 <double *>(j.rec + a * j.size), j.st + a)
     return True
 
 

@@ -1,6 +1,6 @@
 """The batch path against the scalar core (issue 27): MSD-LS from angles
-and from directions and CIS K=3 from angles, float64 and float32, each
-timed with
+and from directions, CIS K=3 and MSD-WLS P=1 from angles, float64 and
+float32, each timed with
 ``pyaoa.simd_path`` set to the scalar core and to the best path of the
 CPU, passes alternated (timing.alternated) so that both see the same
 machine load; hot (the first 1,000 cases, called repeatedly: in cache)
@@ -16,7 +16,7 @@ import numpy as np
 
 from .environment import loadavg
 from .methods import numpy_msd_ls
-from .settings import K_CIS, Config
+from .settings import K_CIS, P_WLS, Config
 from .timing import alternated
 
 HOT = 1000
@@ -33,7 +33,8 @@ def _call(path: str, est: str, pos, az, el, dirs,
     import pyaoa
 
     fn = getattr(pyaoa, est)
-    kw = {"iterations": K_CIS} if est == "cis" else {}
+    kw = ({"iterations": K_CIS} if est == "cis" else
+          {"passes": P_WLS} if est == "msd_wls" else {})
 
     def run():
         old = pyaoa.simd_path()
@@ -63,7 +64,7 @@ def measure_simd(data, data32, m: int, cfg: Config,
     for dt, (pos, az, el) in (("float64", data), ("float32", data32)):
         dirs_all = _directions(az, el).astype(az.dtype)
         for est, form in (("msd_ls", "angles"), ("msd_ls", "directions"),
-                          ("cis", "angles")):
+                          ("cis", "angles"), ("msd_wls", "angles")):
             for kind in ("hot", "streamed"):
                 n = min(HOT, az.shape[0]) if kind == "hot" else az.shape[0]
                 reps = max(1, az.shape[0] // n // 10) if kind == "hot" else 1
@@ -83,8 +84,9 @@ def measure_simd(data, data32, m: int, cfg: Config,
                     np.asarray(outs[0]).view(np.uint8),
                     np.asarray(outs[1]).view(np.uint8)))
                 solves = n * reps
-                row = dict(m=m, estimator=est if est == "msd_ls"
-                           else f"cis K={K_CIS}", form=form, dtype=dt, kind=kind, batch=n,
+                row = dict(m=m, estimator={"cis": f"cis K={K_CIS}",
+                                           "msd_wls": f"msd_wls P={P_WLS}"}
+                           .get(est, est), form=form, dtype=dt, kind=kind, batch=n,
                            calls_per_pass=reps, path=best_path,
                            scalar_ns=best[0] / solves * 1e9,
                            simd_ns=best[1] / solves * 1e9,

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * The host extension's lane-parallel batch path (issue 27): MSD-LS and CIS
- * over a batch of independent cases, 4 (double) or 8 (float) per vector,
+ * The host extension's lane-parallel batch path (issue 27): MSD-LS, CIS and
+ * MSD-WLS over a batch of independent cases, 4 (double) or 8 (float) per
+ * vector,
  * with the scalar core's bits.  Not part of the C library (the firmware
  * core knows nothing of it): pyaoa/meson.build links it into pyaoa._core
  * only.  dispatch.c chooses the instruction set at run time.
@@ -53,7 +54,17 @@ void aoa_simd_cis_f32(const float *pos, const float *az, const float *el,
                       const float *dir, size_t m, unsigned iterations,
                       const float *init, size_t n, aoa_state_f32 *work,
                       float *out, int *st);
-/* Bytes of scratch a CIS kernel call needs for m UAVs (aligned to 32). */
+/* n cases of aoa_msd_wls (dir NULL) or aoa_msd_wls_dir: sigma NULL or
+ * n x 2; out: n results (aoa_msd_wls_result_*: 10 reals each). */
+void aoa_simd_msd_wls_f64(const double *pos, const double *az,
+                          const double *el, const double *dir, size_t m,
+                          unsigned passes, const double *sigma, size_t n,
+                          aoa_state_f64 *work, double *out, int *st);
+void aoa_simd_msd_wls_f32(const float *pos, const float *az,
+                          const float *el, const float *dir, size_t m,
+                          unsigned passes, const float *sigma, size_t n,
+                          aoa_state_f32 *work, float *out, int *st);
+/* Bytes of scratch a CIS or MSD-WLS kernel call needs for m UAVs (aligned to 32). */
 #define AOA_SIMD_CIS_SCRATCH(m) ((size_t)(m) * 10u * 32u)
 
 /* The kernels (kernels.c, one set per ISA): LANES cases each, the mask of
@@ -77,6 +88,14 @@ void aoa_simd_cis_f32(const float *pos, const float *az, const float *el,
     unsigned aoa_simdk_##isa##_cis_f32(                                     \
         const float *pos, const float *az, const float *el,                 \
         const float *dir, size_t m, unsigned iterations, const float *init, \
+        void *scratch, float *out);                                     \
+    unsigned aoa_simdk_##isa##_msd_wls_f64(                                 \
+        const double *pos, const double *az, const double *el,              \
+        const double *dir, size_t m, unsigned passes, const double *sigma,  \
+        void *scratch, double *out);                                        \
+    unsigned aoa_simdk_##isa##_msd_wls_f32(                                 \
+        const float *pos, const float *az, const float *el,                 \
+        const float *dir, size_t m, unsigned passes, const float *sigma,    \
         void *scratch, float *out);
 AOA_SIMD_KERNELS(avx2)
 AOA_SIMD_KERNELS(neon)

@@ -257,3 +257,85 @@ CIS_ONE(float, f32, vec3_f32, aoa_state_f32, aoa_cis_result_f32)
 
 CIS_BATCH(double, f64, 4u, vec3_f64, aoa_state_f64, aoa_cis_result_f64, CIS_ISA)
 CIS_BATCH(float, f32, 8u, vec3_f32, aoa_state_f32, aoa_cis_result_f32, CIS_ISA)
+
+/* MSD-WLS (one sigma pair or none): the CIS loop's twin. */
+#define WLS_BATCH(T, SFX, LANES, ISA)                                        \
+    void aoa_simd_msd_wls_##SFX(const T *pos, const T *az, const T *el,      \
+                                const T *dir, size_t m, unsigned passes,     \
+                                const T *sigma, size_t n,                    \
+                                aoa_state_##SFX *work, T *out, int *st)      \
+    {                                                                        \
+        size_t i = 0, j, c;                                                  \
+        unsigned mask;                                                       \
+        void *raw = NULL, *scratch = NULL;                                   \
+        if (ISA && m >= AOA_MIN_UAVS && m <= AOA_MAX_UAVS && pos != NULL &&  \
+            out != NULL && work != NULL && passes <= AOA_MAX_PASSES &&       \
+            n >= LANES && (dir != NULL || (az != NULL && el != NULL))) {     \
+            raw = malloc(AOA_SIMD_CIS_SCRATCH(m) + 32u);                     \
+            if (raw != NULL) {                                               \
+                scratch = (void *)(((uintptr_t)raw + 31u) &                  \
+                                   ~(uintptr_t)31u);                         \
+            }                                                                \
+        }                                                                    \
+        if (scratch != NULL) {                                               \
+            for (; i + LANES <= n; i += LANES) {                             \
+                mask = WLS_KERNEL_##SFX(                                     \
+                    pos + i * m * 3u, dir == NULL ? az + i * m : NULL,       \
+                    dir == NULL ? el + i * m : NULL,                         \
+                    dir != NULL ? dir + i * m * 3u : NULL, m, passes,        \
+                    sigma != NULL ? sigma + i * 2u : NULL, scratch,          \
+                    out + i * 10u);                                          \
+                __atomic_fetch_add(&solved,                                  \
+                                   (unsigned long long)__builtin_popcount(   \
+                                       mask),                                \
+                                   __ATOMIC_RELAXED);                        \
+                for (j = 0; j < LANES; ++j) {                                \
+                    st[i + j] = (mask >> j & 1u)                             \
+                                    ? (int)AOA_OK                            \
+                                    : wls_one_##SFX(pos, az, el, dir, m,     \
+                                                    passes, sigma, i + j,    \
+                                                    work, out);              \
+                }                                                            \
+            }                                                                \
+        }                                                                    \
+        free(raw);                                                           \
+        for (c = i; c < n; ++c) {                                            \
+            st[c] = wls_one_##SFX(pos, az, el, dir, m, passes, sigma, c,     \
+                                  work, out);                                \
+        }                                                                    \
+    }
+
+#define WLS_ONE(T, SFX, VEC)                                                 \
+    static int wls_one_##SFX(const T *pos, const T *az, const T *el,         \
+                             const T *dir, size_t m, unsigned passes,        \
+                             const T *sigma, size_t i,                       \
+                             aoa_state_##SFX *work, T *out)                  \
+    {                                                                        \
+        const VEC *p = (const VEC *)(pos + i * m * 3u);                     \
+        const T *s2 = sigma != NULL ? sigma + i * 2u : NULL;                 \
+        aoa_msd_wls_result_##SFX *o =                                        \
+            (aoa_msd_wls_result_##SFX *)(void *)(out + i * 10u);             \
+        if (dir != NULL) {                                                   \
+            return (int)aoa_msd_wls_dir_##SFX(                               \
+                p, (const VEC *)(dir + i * m * 3u), m, passes, s2, work, o); \
+        }                                                                    \
+        return (int)aoa_msd_wls_##SFX(p, az + i * m, el + i * m, m, passes,  \
+                                      s2, work, o);                          \
+    }
+
+WLS_ONE(double, f64, vec3_f64)
+WLS_ONE(float, f32, vec3_f32)
+
+#if defined(WITH_AVX2)
+#define WLS_KERNEL_f64 aoa_simdk_avx2_msd_wls_f64
+#define WLS_KERNEL_f32 aoa_simdk_avx2_msd_wls_f32
+#elif defined(WITH_NEON)
+#define WLS_KERNEL_f64 aoa_simdk_neon_msd_wls_f64
+#define WLS_KERNEL_f32 aoa_simdk_neon_msd_wls_f32
+#else
+#define WLS_KERNEL_f64(...) 0u
+#define WLS_KERNEL_f32(...) 0u
+#endif
+
+WLS_BATCH(double, f64, 4u, CIS_ISA)
+WLS_BATCH(float, f32, 8u, CIS_ISA)

@@ -27,8 +27,8 @@
  *   VT, VU, VS  vectors of LANES T, unsigned and signed integers of T's width
  *   VSQRT(x) the correctly rounded square root of each element
  *   UBITS, SBITS  the unsigned and signed integers of T's width
- *   LIT, RCOND_MIN, ANGLE_LIMIT, NORMAL_MIN, HALF_PI  as in csrc/aoa_f32.c /
- *            aoa_f64.c
+ *   LIT, RCOND_MIN, ANGLE_LIMIT, NORMAL_MIN, HALF_PI, MIN_COS2,
+ *            UNIT_ROUNDOFF  as in csrc/aoa_f32.c / aoa_f64.c
  */
 #include <stddef.h>
 #include <string.h>
@@ -320,31 +320,21 @@ static inline void KFX(symv)(const VT s[6], const VT v[3], VT x[3])
     x[2] = (s[2] * v[0] + s[4] * v[1]) + s[5] * v[2];
 }
 
-/*
- * CIS (aoa_cis / aoa_cis_dir: dir NULL or not), LANES cases laid out as
- * for msd_ls; init NULL or LANES x 3 starting points (case j's at
- * init[3 j]); iterations <= AOA_MAX_ITERATIONS (the caller checks);
- * pl: m planes of scratch (aligned for VT).  Writes the solved cases'
- * results (position, radius, sigma2_paper, sigma2: 6 T) to out[6 j].
- */
-unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
-                  size_t m, unsigned iterations, const T *init,
-                  void *scratch, T *out)
+/* The one-shot sweep with a state (state.template.c's sweep_in with s):
+ * UAVs 0 .. m-1 built from angles (dir NULL) or directions, their planes
+ * stored to pl, their terms summed into *a; origin from UAV 0.  Returns
+ * the lanes' bearing checks. */
+static inline VS KFX(build_planes)(const T *pos, const T *az, const T *el,
+                                   const T *dir, size_t m, KFX(planes) *pl,
+                                   KFX(sums) *a, VT origin[3])
 {
-    KFX(planes) *pl = (KFX(planes) *)scratch;
     const size_t sp = m * 3u;
-    const T mm = (T)m, twom = (T)(2u * m);
-    const T rcond2 = RCOND_MIN * RCOND_MIN;
-    KFX(sums) a;
-    VT origin[3], rel[3], d[3], v[3], sa, ca, se, ce, t, x, e, n2, n;
-    VT nr[6], c[6], inv[6], ls[3], u[3], g[3], w[3], vv[3], det, id, sv;
-    VT su, d1, d2, q, radius, sig_p, sig;
+    VT rel[3], d[3], v[3], sa, ca, se, ce, t, x, e, n2, n;
     VS ok = (VS){0} - 1;
     VU neg;
-    size_t i, j, k;
-    unsigned it, mask = 0u;
-    for (k = 0; k < 6; ++k) a.dd[k] = KV(LIT(0.0));
-    for (k = 0; k < 3; ++k) a.rhs[k] = KV(LIT(0.0));
+    size_t i, k;
+    for (k = 0; k < 6; ++k) a->dd[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) a->rhs[k] = KV(LIT(0.0));
     for (k = 0; k < 3; ++k) origin[k] = KLOAD(pos + k, sp);
     for (i = 0; i < m; ++i) {
         rel[0] = KLOAD(pos + i * 3u, sp) - origin[0];
@@ -384,15 +374,19 @@ unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
             sa = KFX(sel)(vertical, d[1] / hq, KV(LIT(0.0)));
         }
         KFX(store_planes)(&pl[i], sa, ca, se, ce, rel);
-        KFX(sums_add)(&a, d, rel, t);
+        KFX(sums_add)(a, d, rel, t);
     }
-    /* ls_inverse */
-    nr[0] = mm - a.dd[0];
-    nr[1] = -a.dd[1];
-    nr[2] = -a.dd[2];
-    nr[3] = mm - a.dd[3];
-    nr[4] = -a.dd[4];
-    nr[5] = mm - a.dd[5];
+    return ok;
+}
+
+/* planes.template.c's invert of a symmetric n (its two checks in the
+ * returned lanes). */
+static inline VS KFX(invert)(const VT nr[6], VT inv[6])
+{
+    const T rcond2 = RCOND_MIN * RCOND_MIN;
+    VT c[6], det, id;
+    VS ok;
+    size_t k;
     c[0] = nr[3] * nr[5] - nr[4] * nr[4];
     c[1] = nr[2] * nr[4] - nr[1] * nr[5];
     c[2] = nr[1] * nr[4] - nr[2] * nr[3];
@@ -400,10 +394,48 @@ unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
     c[4] = nr[1] * nr[2] - nr[0] * nr[4];
     c[5] = nr[0] * nr[3] - nr[1] * nr[1];
     det = (nr[0] * c[0] + nr[1] * c[1]) + nr[2] * c[2];
-    ok = ok & (det > KV(LIT(0.0)));
+    ok = det > KV(LIT(0.0));
     ok = ok & ((det / KFX(frob2)(nr)) * (det / KFX(frob2)(c)) >= KV(rcond2));
     id = LIT(1.0) / det;
     for (k = 0; k < 6; ++k) inv[k] = c[k] * id;
+    return ok;
+}
+
+/* ls_inverse: the inverse of m I - dd. */
+static inline VS KFX(ls_inverse)(size_t m, const VT dd[6], VT inv[6])
+{
+    const T mm = (T)m;
+    VT nr[6];
+    nr[0] = mm - dd[0];
+    nr[1] = -dd[1];
+    nr[2] = -dd[2];
+    nr[3] = mm - dd[3];
+    nr[4] = -dd[4];
+    nr[5] = mm - dd[5];
+    return KFX(invert)(nr, inv);
+}
+
+/*
+ * CIS (aoa_cis / aoa_cis_dir: dir NULL or not), LANES cases laid out as
+ * for msd_ls; init NULL or LANES x 3 starting points (case j's at
+ * init[3 j]); iterations <= AOA_MAX_ITERATIONS (the caller checks);
+ * scratch: m planes (aligned for VT).  Writes the solved cases' results
+ * (position, radius, sigma2_paper, sigma2: 6 T) to out[6 j].
+ */
+unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
+                  size_t m, unsigned iterations, const T *init,
+                  void *scratch, T *out)
+{
+    KFX(planes) *pl = (KFX(planes) *)scratch;
+    const T twom = (T)(2u * m);
+    KFX(sums) a;
+    VT origin[3], inv[6], ls[3], u[3], g[3], w[3], vv[3], sv;
+    VT su, d1, d2, q, radius, sig_p, sig;
+    VS ok;
+    size_t i, j, k;
+    unsigned it, mask = 0u;
+    ok = KFX(build_planes)(pos, az, el, dir, m, pl, &a, origin);
+    ok = ok & KFX(ls_inverse)(m, a.dd, inv);
     KFX(symv)(inv, a.rhs, ls); /* MSD-LS */
     for (k = 0; k < 3; ++k) {
         if (init != NULL) {
@@ -463,6 +495,222 @@ unsigned KFX(cis)(const T *pos, const T *az, const T *el, const T *dir,
             o[3] = radius[j];
             o[4] = sig_p[j];
             o[5] = sig[j];
+            mask |= 1u << j;
+        }
+    }
+    return mask;
+}
+
+/* ---- MSD-WLS (msd_wls.template.c: one sigma pair or none) ----------- */
+
+/* The weighted fit at a point (msd_wls.template.c's wfit). */
+typedef struct {
+    VT nw[6];
+    VT g[3];
+    VT ss;
+    VT rho2;
+} KFX(wfit);
+
+/* plane_scales of UAV p at u: qa, qe and the residuals ea, ee; returns
+ * its two checks (qa, qe finite; d^2 > 0). */
+static inline VS KFX(plane_scales)(const KFX(planes) *p, const VT u[3],
+                                   VT va, VT ve, VT *qa, VT *qe, VT *ea,
+                                   VT *ee)
+{
+    const VT dx = u[0] - p->r0, dy = u[1] - p->r1, dz = u[2] - p->r2;
+    VT h2 = dx * dx + dy * dy;
+    const VT d2 = h2 + dz * dz;
+    const VT floor2 = MIN_COS2 * d2;
+    h2 = KFX(sel)(h2 < floor2, h2, floor2);
+    *qa = va * h2;
+    *qe = ve * d2;
+    *ea = p->an0 * dx + p->an1 * dy;
+    *ee = (p->en0 * dx + p->en1 * dy) + p->en2 * dz;
+    return FINITE(*qa - *qe) & (d2 > KV(LIT(0.0)));
+}
+
+/* add_planes: la = wa a, le = we e into nrm (and rhs when given). */
+static inline void KFX(add_planes)(VT nrm[6], VT *rhs, const VT la[2],
+                                   const KFX(planes) *p, VT ab,
+                                   const VT le[3], VT eb)
+{
+    nrm[0] = nrm[0] + la[0] * p->an0;
+    nrm[1] = nrm[1] + la[0] * p->an1;
+    nrm[3] = nrm[3] + la[1] * p->an1;
+    nrm[0] = nrm[0] + le[0] * p->en0;
+    nrm[1] = nrm[1] + le[0] * p->en1;
+    nrm[2] = nrm[2] + le[0] * p->en2;
+    nrm[3] = nrm[3] + le[1] * p->en1;
+    nrm[4] = nrm[4] + le[1] * p->en2;
+    nrm[5] = nrm[5] + le[2] * p->en2;
+    if (rhs != NULL) {
+        rhs[0] = rhs[0] + la[0] * ab;
+        rhs[1] = rhs[1] + la[1] * ab;
+        rhs[0] = rhs[0] + le[0] * eb;
+        rhs[1] = rhs[1] + le[1] * eb;
+        rhs[2] = rhs[2] + le[2] * eb;
+    }
+}
+
+static inline void KFX(scale_normals)(const KFX(planes) *p, VT wa, VT we,
+                                      VT la[2], VT le[3])
+{
+    la[0] = wa * p->an0;
+    la[1] = wa * p->an1;
+    le[0] = we * p->en0;
+    le[1] = we * p->en1;
+    le[2] = we * p->en2;
+}
+
+/* weighted_normal at u (no exclusions: the first UAV in the fit is 0). */
+static inline VS KFX(weighted_normal)(const KFX(planes) *pl, size_t m,
+                                      const VT u[3], VT va, VT ve,
+                                      KFX(wfit) *w)
+{
+    VT qa, qe, ea, ee, wa, we, la[2], le[3];
+    VS ok;
+    size_t i, k;
+    for (k = 0; k < 6; ++k) w->nw[k] = KV(LIT(0.0));
+    for (k = 0; k < 3; ++k) w->g[k] = KV(LIT(0.0));
+    w->ss = KV(LIT(0.0));
+    ok = KFX(plane_scales)(&pl[0], u, va, ve, &qa, &qe, &ea, &ee);
+    w->rho2 = qe;
+    for (i = 0; i < m; ++i) {
+        ok = ok & KFX(plane_scales)(&pl[i], u, va, ve, &qa, &qe, &ea, &ee);
+        wa = w->rho2 / qa;
+        we = w->rho2 / qe;
+        KFX(scale_normals)(&pl[i], wa, we, la, le);
+        KFX(add_planes)(w->nw, w->g, la, &pl[i], ea, le, ee);
+        w->ss = w->ss + (wa * ea) * ea;
+        w->ss = w->ss + (we * ee) * ee;
+    }
+    return ok;
+}
+
+/* wls_step: x = uw - iw g when step, the weighted residual sum returned. */
+static inline VT KFX(wls_step)(const VT iw[6], const KFX(wfit) *w,
+                               const VT uw[3], VT x[3], int step)
+{
+    VT d[3], r, lo;
+    size_t k;
+    KFX(symv)(iw, w->g, d);
+    if (step) {
+        for (k = 0; k < 3; ++k) x[k] = uw[k] - d[k];
+    }
+    r = w->ss - ((d[0] * w->g[0] + d[1] * w->g[1]) + d[2] * w->g[2]);
+    lo = w->ss * UNIT_ROUNDOFF;
+    r = KFX(sel)(r < lo, r, lo);
+    return r / w->rho2;
+}
+
+/* cov_check's tests, each lane. */
+static inline VS KFX(cov_check)(const VT c[6])
+{
+    const T g = LIT(1.0) - RCOND_MIN;
+    const VT z = KV(LIT(0.0)), nm = KV(NORMAL_MIN);
+    VT s0, s1, s2, r01, r02, r12, l10, l20, d1, t, d2;
+    VS ok = ~((c[0] < z) | (c[3] < z) | (c[5] < z));
+    ok = ok & (c[0] >= nm) & (c[3] >= nm) & (c[5] >= nm);
+    s0 = VSQRT(c[0]);
+    s1 = VSQRT(c[3]);
+    s2 = VSQRT(c[5]);
+    r01 = (c[1] / s0) / s1;
+    r02 = (c[2] / s0) / s2;
+    r12 = (c[4] / s1) / s2;
+    l10 = r01 / g;
+    l20 = r02 / g;
+    d1 = g - l10 * r01;
+    ok = ok & (d1 > z);
+    t = r12 - l20 * r01;
+    d2 = (g - l20 * r02) - (t / d1) * t;
+    return ok & (d2 > z);
+}
+
+/*
+ * MSD-WLS (aoa_msd_wls / aoa_msd_wls_dir), LANES cases laid out as for
+ * msd_ls; sigma NULL (unknown) or LANES x 2 angle sigmas; passes <=
+ * AOA_MAX_PASSES (the caller checks); scratch as for cis.  Writes the
+ * solved cases' results (position 3, covariance 6, sigma2: 10 T) to
+ * out[10 j].
+ */
+unsigned KFX(msd_wls)(const T *pos, const T *az, const T *el, const T *dir,
+                      size_t m, unsigned passes, const T *sigma,
+                      void *scratch, T *out)
+{
+    static const unsigned char x[9] = {0, 1, 2, 1, 3, 4, 2, 4, 5};
+    KFX(planes) *pl = (KFX(planes) *)scratch;
+    const unsigned builds = passes > 0u ? passes : 1u;
+    KFX(sums) a;
+    KFX(wfit) w;
+    VT origin[3], iw[6], u[3], uw[3], cov[6], pos3[3], rss, s2, f, va, ve;
+    VS ok;
+    size_t i, j, k;
+    unsigned p, mask = 0u;
+    int r, c;
+    ok = KFX(build_planes)(pos, az, el, dir, m, pl, &a, origin);
+    if (sigma != NULL) { /* wls_variances: square_ok of each */
+        const VT s0 = KLOAD(sigma, 2u), s1 = KLOAD(sigma + 1, 2u);
+        va = s0 * s0;
+        ve = s1 * s1;
+        ok = ok & (s0 > KV(LIT(0.0))) & (va >= KV(NORMAL_MIN)) & FINITE(va);
+        ok = ok & (s1 > KV(LIT(0.0))) & (ve >= KV(NORMAL_MIN)) & FINITE(ve);
+    } else {
+        va = KV(LIT(1.0));
+        ve = KV(LIT(1.0));
+    }
+    /* wls_run: MSD-LS, the first weighting point */
+    ok = ok & KFX(ls_inverse)(m, a.dd, iw);
+    KFX(symv)(iw, a.rhs, u);
+    rss = KV(LIT(0.0));
+    for (p = 0; p < builds; ++p) { /* wls_iterate */
+        for (k = 0; k < 3; ++k) uw[k] = u[k];
+        ok = ok & KFX(weighted_normal)(pl, m, uw, va, ve, &w);
+        ok = ok & KFX(invert)(w.nw, iw);
+        rss = KFX(wls_step)(iw, &w, uw, u, p < passes);
+    }
+    if (passes == 0u) { /* ls_sandwich */
+        VT mq[6], inv[6], t[3], qa, qe, ea, ee, la[2], le[3];
+        for (k = 0; k < 6; ++k) mq[k] = KV(LIT(0.0));
+        (void)KFX(ls_inverse)(m, a.dd, inv);
+        for (i = 0; i < m; ++i) {
+            ok = ok & KFX(plane_scales)(&pl[i], u, va, ve, &qa, &qe, &ea, &ee);
+            KFX(scale_normals)(&pl[i], qa / w.rho2, qe / w.rho2, la, le);
+            KFX(add_planes)(mq, NULL, la, &pl[i], KV(LIT(0.0)), le,
+                            KV(LIT(0.0)));
+        }
+        for (r = 0; r < 3; ++r) {
+            for (c = 0; c < 3; ++c) {
+                t[c] = (inv[x[3 * r]] * mq[x[c]] +
+                        inv[x[3 * r + 1]] * mq[x[3 + c]]) +
+                       inv[x[3 * r + 2]] * mq[x[6 + c]];
+            }
+            for (c = r; c < 3; ++c) {
+                cov[r == 0 ? c : (r == 1 ? 2 + c : 5)] =
+                    (t[0] * inv[x[c]] + t[1] * inv[x[3 + c]]) +
+                    t[2] * inv[x[6 + c]];
+            }
+        }
+    } else {
+        for (k = 0; k < 6; ++k) cov[k] = iw[k];
+    }
+    s2 = rss / ((T)(2u * m) - LIT(3.0));
+    f = sigma != NULL ? w.rho2 : s2 * w.rho2;
+    for (k = 0; k < 6; ++k) { /* scaled_cov */
+        cov[k] = f * cov[k];
+        ok = ok & FINITE(cov[k]);
+    }
+    ok = ok & FINITE(s2);
+    ok = ok & KFX(cov_check)(cov);
+    for (k = 0; k < 3; ++k) { /* to_world */
+        pos3[k] = u[k] + origin[k];
+        ok = ok & FINITE(pos3[k]);
+    }
+    for (j = 0; j < LANES; ++j) {
+        if (ok[j] != 0) {
+            T *o = out + j * 10u;
+            for (k = 0; k < 3; ++k) o[k] = pos3[k][j];
+            for (k = 0; k < 6; ++k) o[3 + k] = cov[k][j];
+            o[9] = s2[j];
             mask |= 1u << j;
         }
     }

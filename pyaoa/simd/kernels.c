@@ -81,6 +81,8 @@ static inline vf64 ksqrt_f64(vf64 x)
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F64
 #define NORMAL_MIN AOA_EXACT_F64(0x1p-1022)
 #define HALF_PI AOA_EXACT_F64(0x1.921fb54442d18p+0)
+#define MIN_COS2 AOA_WLS_MIN_COS2_F64
+#define UNIT_ROUNDOFF AOA_EXACT_F64(0x1p-53)
 #include "kernel.template.c"
 #undef T
 #undef VLOAD
@@ -97,6 +99,8 @@ static inline vf64 ksqrt_f64(vf64 x)
 #undef ANGLE_LIMIT
 #undef NORMAL_MIN
 #undef HALF_PI
+#undef MIN_COS2
+#undef UNIT_ROUNDOFF
 
 /* ---- float: 8 lanes ----------------------------------------------- */
 typedef float vf32 __attribute__((vector_size(32)));
@@ -143,4 +147,6 @@ static inline vf32 ksqrt_f32(vf32 x)
 #define ANGLE_LIMIT AOA_ANGLE_LIMIT_F32
 #define NORMAL_MIN 0x1p-126f
 #define HALF_PI 1.57079637f
+#define MIN_COS2 AOA_WLS_MIN_COS2_F32
+#define UNIT_ROUNDOFF 0x1p-24f
 #include "kernel.template.c"

@@ -1,6 +1,6 @@
 """The lane-parallel batch path (pyaoa/simd/, issue 27) gives the scalar
-core's bits: every output bit and every status of MSD-LS and CIS from
-angles and from directions, float32 (8 lanes) and float64 (4 lanes),
+core's bits: every output bit and every status of MSD-LS, CIS and MSD-WLS
+from angles and from directions, float32 (8 lanes) and float64 (4 lanes),
 compared with
 the forced-scalar path (``pyaoa.simd_path("scalar")``) on random cases
 with injected defects (NaN, inf, zero and subnormal direction vectors,
@@ -12,9 +12,10 @@ choice (CPU detection, AOA3D_SIMD, the setter); and the object code of
 the extension (no fused multiply-add anywhere in it).
 
 Default tier: 100,000 cases per MSD-LS form and precision, 20,000 per
-CIS form and precision (iterations 0 .. 10 and over the limit, with and
-without starting points: ~15 s in all); the `slow` tier runs 1,000,000
-more MSD-LS cases and 100,000 more CIS cases per form and precision.
+CIS and per MSD-WLS form and precision (iterations 0 .. 100 with and
+without starting points; passes 0 .. 100 with and without sigmas, some
+invalid: ~15 s in all); the `slow` tier runs 1,000,000 more MSD-LS cases
+and 100,000 more CIS and MSD-WLS cases per form and precision.
 """
 
 from __future__ import annotations
@@ -211,37 +212,50 @@ def test_simd_matches_scalar_core_long(simd, dt, seed):
 
 
 CIS_FIELDS = ("position", "radius", "sigma2_paper", "sigma2")
+WLS_FIELDS = ("position", "covariance", "sigma2")
 
 
-def _compare_cis(path, dt, total, seed):
-    """CIS through both paths: every field's bits and the status."""
+def _compare_cis(path, dt, total, seed, wls=False):
+    """CIS (or MSD-WLS) through both paths: every field's bits and the
+    status."""
     rng = np.random.default_rng(seed)
     checked = solved = 0
+    fn, fields = (pyaoa.msd_wls, WLS_FIELDS) if wls else (pyaoa.cis,
+                                                          CIS_FIELDS)
     for m, n in _plan(total, rng):
         n = max(9, n // 3) if m > 64 else n
         pos, az, el, dirs = _inject(rng, *_scene(rng, n, m, dt), dt)
         init = pos[:, 0] + rng.normal(size=(n, 3)) * 10.0
         init[rng.random(n) < 0.01] = np.nan
-        pos, az, el, dirs, init = (np.ascontiguousarray(a, dtype=dt)
-                                   for a in (pos, az, el, dirs, init))
+        sigma = rng.uniform(1e-3, 2e-3, size=(n, 2))
+        bad = rng.random(n) < 0.01
+        sigma[bad] = rng.choice([0.0, -1e-3, np.nan, 1e-200, 1e200],
+                                size=(bad.sum(), 2))
+        pos, az, el, dirs, init, sigma = (
+            np.ascontiguousarray(a, dtype=dt)
+            for a in (pos, az, el, dirs, init, sigma))
         k = int(rng.choice([0, 1, 2, 3, 10, 100]))
         ini = init if rng.random() < 0.5 else None
+        if wls:
+            kw = dict(passes=min(k, 100), sigma=sigma if ini is not None
+                      else None)
+        else:
+            kw = dict(iterations=k, init=ini)
         for form, args in (("angles", (pos, az, el)),
                            ("directions", (pos, None, None, dirs))):
-            kw = dict(iterations=k, init=ini)
-            want = _run("scalar", pyaoa.cis, *args, **kw)
+            want = _run("scalar", fn, *args, **kw)
             before = core._simd_solved()
-            got = _run(path, pyaoa.cis, *args, **kw)
+            got = _run(path, fn, *args, **kw)
             solved += core._simd_solved() - before
             np.testing.assert_array_equal(got.status, want.status,
                                           err_msg=f"cis {form} m={m} k={k}")
-            for f in CIS_FIELDS:
+            for f in fields:
                 g, w = _bits(getattr(got, f)), _bits(getattr(want, f))
                 bad = np.flatnonzero((g != w).reshape(n, -1).any(axis=-1))
                 assert bad.size == 0, (
-                    f"cis {form} {np.dtype(dt).name} m={m} k={k} init="
-                    f"{ini is not None}: {f} differs in {bad.size} of {n} "
-                    f"cases, first {bad[0]}")
+                    f"{fn.__name__} {form} {np.dtype(dt).name} m={m} k={k} "
+                    f"init/sigma={ini is not None}: {f} differs in "
+                    f"{bad.size} of {n} cases, first {bad[0]}")
             checked += n
     return checked, solved
 
@@ -257,6 +271,20 @@ def test_simd_cis_matches_scalar_core(simd, dt):
 @pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
 def test_simd_cis_matches_scalar_core_long(simd, dt):
     checked, _ = _compare_cis(simd, dt, 100_000, 2700)
+    assert checked >= 100_000, checked
+
+
+@pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
+def test_simd_msd_wls_matches_scalar_core(simd, dt):
+    checked, solved = _compare_cis(simd, dt, 20_000, 2701, wls=True)
+    assert checked >= 20_000, checked
+    assert solved >= checked // 2, (solved, checked)  # of 2 x checked
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dt", DTYPES, ids=["f32", "f64"])
+def test_simd_msd_wls_matches_scalar_core_long(simd, dt):
+    checked, _ = _compare_cis(simd, dt, 100_000, 27000, wls=True)
     assert checked >= 100_000, checked
 
 
@@ -280,7 +308,8 @@ def test_simd_leading_shapes_and_workers(simd, dt):
 def _golden_cases():
     out = []
     for prec in ("f32", "f64"):
-        for est in ("msd_ls", "msd_ls_dir", "cis", "cis_dir"):
+        for est in ("msd_ls", "msd_ls_dir", "cis", "cis_dir", "msd_wls",
+                    "msd_wls_dir"):
             out += [c for c in gf.read(HERE.parent / "golden" /
                                        f"{est}_{prec}.txt")
                     if c.known and c.m <= core.MAX_UAVS]
@@ -288,8 +317,9 @@ def _golden_cases():
 
 
 def test_golden_through_simd(simd):
-    """Every golden MSD-LS and CIS case, grouped by estimator, precision, M,
-    count and whether it has a starting point, in one batch per group,
+    """Every golden MSD-LS, CIS and MSD-WLS case, grouped by estimator,
+    precision, M, count and whether it has its extra input (CIS's starting
+    point, MSD-WLS's sigmas), in one batch per group,
     each case repeated in every lane position (so no case is only a
     tail)."""
     groups = {}
@@ -313,20 +343,25 @@ def test_golden_through_simd(simd):
             args = (pos, np.ascontiguousarray(u[..., 3]),
                     np.ascontiguousarray(u[..., 4]))
         kw = {}
+        extra = None if no_init else np.stack(
+            [np.array(cases[i].extra, dtype=ut).view(dt) for i in idx])
         if est.startswith("cis"):
-            kw["iterations"] = count
-            if not no_init:
-                kw["init"] = np.stack([np.array(cases[i].extra, dtype=ut)
-                                       .view(dt) for i in idx])
-        r = _run(simd, pyaoa.cis if est.startswith("cis") else pyaoa.msd_ls,
-                 *args, **kw)
-        fields = CIS_FIELDS if est.startswith("cis") else ("position",)
+            fn, fields = pyaoa.cis, CIS_FIELDS
+            kw = dict(iterations=count, init=extra)
+        elif est.startswith("msd_wls"):
+            fn, fields = pyaoa.msd_wls, WLS_FIELDS
+            kw = dict(passes=count, sigma=extra)
+        else:
+            fn, fields = pyaoa.msd_ls, ("position",)
+        r = _run(simd, fn, *args, **kw)
         for row, ci in enumerate(idx):
             c = cases[ci]
             assert int(r.status[row]) == c.status, c.id
             for f in fields:
-                got = [int(b) for b in
-                       _bits(np.asarray(getattr(r, f))[row]).reshape(-1)]
+                v = np.asarray(getattr(r, f))[row]
+                if f == "covariance":  # the golden line: its upper triangle
+                    v = v[np.triu_indices(3)]
+                got = [int(b) for b in _bits(v).reshape(-1)]
                 assert got == c.outputs[f], (c.id, f)
             n += 1
     assert n > 200, n

@@ -2,15 +2,19 @@
 /*
  * The SIMD batch path (pyaoa/simd/) against the scalar core, in C: the
  * same differential test as tests/python/test_simd.py without Python, so
- * that it runs under ASan/UBSan (tests/simd/run.sh) and, cross-compiled,
- * on AArch64 under qemu-user (the NEON kernels).  Random MSD-LS cases
- * from angles and from directions, both precisions, M = 2 .. 256 and
+ * that it runs under ASan/UBSan and valgrind (meson test, tests/sanitize.sh)
+ * and, cross-compiled,
+ * on AArch64 under qemu-user (the NEON kernels).  Random MSD-LS, CIS (K
+ * 0 .. 1001, with and without init) and MSD-WLS (P 0 .. 101, with and
+ * without sigmas, some invalid) cases from angles and from directions,
+ * both precisions, M = 2 .. 256 and
  * batch sizes of every tail length, a quarter with one injected defect
  * (NaN, inf, angles at and past the limit, zero, subnormal and huge
  * direction vectors, overflowing offsets, huge coordinates, collinear and
  * coincident bearings, the pole, -0, subnormals); every status and every
- * output bit of aoa_simd_msd_ls_* must equal the scalar aoa_msd_ls_* /
- * aoa_msd_ls_dir_*.  Exit 0 only if they all agree AND the kernels solved
+ * output bit of aoa_simd_msd_ls_*, aoa_simd_cis_*, aoa_simd_msd_wls_* must
+ * equal the scalar core's (aoa_msd_ls_*, aoa_cis_*, aoa_msd_wls_* and their
+ * _dir twins).  Exit 0 only if they all agree AND the kernels solved
  * most of the cases (a kernel that gave every case to the scalar core
  * would otherwise pass).
  *
@@ -62,6 +66,8 @@ static float pos32[MAXN * 256 * 3], az32[MAXN * 256], el32[MAXN * 256],
 static int st[2][MAXN];
 static double init64[MAXN * 3], cis64[2][MAXN * 6];
 static float init32[MAXN * 3], cis32[2][MAXN * 6];
+static double sig64[MAXN * 2], wls64[2][MAXN * 10];
+static float sig32[MAXN * 2], wls32[2][MAXN * 10];
 static aoa_state_f64 work64;
 static aoa_state_f32 work32;
 
@@ -216,6 +222,40 @@ static int failures;
         return (size_t)(aoa_simd_solved() - before);                         \
     }
 
+/* MSD-WLS: the batch with the best path against one scalar call per case. */
+#define CHECK_WLS(T, SFX, POS, AZ, EL, DIR, SIG, OUT, WORK, VEC, RES)         \
+    static size_t check_wls_##SFX(size_t n, size_t m, int dir,               \
+                                  unsigned passes, int with_sigma)           \
+    {                                                                        \
+        size_t i;                                                            \
+        unsigned long long before = aoa_simd_solved();                       \
+        const T *sg = with_sigma ? SIG : NULL;                               \
+        aoa_simd_set(aoa_simd_best());                                       \
+        aoa_simd_msd_wls_##SFX(POS, AZ, EL, dir ? DIR : NULL, m, passes, sg, \
+                               n, &WORK, OUT[0], st[0]);                     \
+        for (i = 0; i < n; ++i) {                                            \
+            const T *s2 = sg != NULL ? sg + i * 2 : NULL;                    \
+            RES *o = (RES *)(void *)(OUT[1] + i * 10);                       \
+            aoa_status s =                                                   \
+                dir ? aoa_msd_wls_dir_##SFX((const VEC *)(POS + i * m * 3),   \
+                                            (const VEC *)(DIR + i * m * 3),   \
+                                            m, passes, s2, &WORK, o)          \
+                    : aoa_msd_wls_##SFX((const VEC *)(POS + i * m * 3),       \
+                                        AZ + i * m, EL + i * m, m, passes,    \
+                                        s2, &WORK, o);                        \
+            if ((int)s != st[0][i] ||                                        \
+                memcmp(OUT[0] + i * 10, OUT[1] + i * 10, 10 * sizeof(T))) {  \
+                if (failures < 10) {                                         \
+                    fprintf(stderr, "msd_wls " #SFX " %s m=%zu P=%u sigma=%d "\
+                            "case %zu: status %d/%d\n", dir ? "dir" : "angles",\
+                            m, passes, with_sigma, i, (int)s, st[0][i]);     \
+                }                                                            \
+                ++failures;                                                  \
+            }                                                                \
+        }                                                                    \
+        return (size_t)(aoa_simd_solved() - before);                         \
+    }
+
 typedef double v3d[3];
 typedef float v3f[3];
 CHECK(double, f64, pos64, az64, el64, dir64, out64, v3d)
@@ -224,6 +264,10 @@ CHECK_CIS(double, f64, pos64, az64, el64, dir64, init64, cis64, work64, v3d,
           aoa_cis_result_f64)
 CHECK_CIS(float, f32, pos32, az32, el32, dir32, init32, cis32, work32, v3f,
           aoa_cis_result_f32)
+CHECK_WLS(double, f64, pos64, az64, el64, dir64, sig64, wls64, work64, v3d,
+          aoa_msd_wls_result_f64)
+CHECK_WLS(float, f32, pos32, az32, el32, dir32, sig32, wls32, work32, v3f,
+          aoa_msd_wls_result_f32)
 
 int main(int argc, char **argv)
 {
@@ -231,8 +275,9 @@ int main(int argc, char **argv)
     const size_t nm = sizeof ms / sizeof ms[0];
     size_t total = argc > 1 ? (size_t)strtoull(argv[1], NULL, 10) : 100000u;
     static const unsigned ks[] = {0, 1, 2, 3, 10, 1000, 1001};
+    static const unsigned ps[] = {0, 1, 2, 3, 100, 101};
     size_t done[2] = {0, 0}, solved[2] = {0, 0}, cdone[2] = {0, 0},
-           csolved[2] = {0, 0}, j, p;
+           csolved[2] = {0, 0}, wdone[2] = {0, 0}, wsolved[2] = {0, 0}, j, p;
     if (argc > 2) rng_state ^= (uint64_t)strtoull(argv[2], NULL, 10) * 0x2545f4914f6cdd1du;
     printf("best path: %s\n", aoa_simd_name(aoa_simd_best()));
     for (p = 0; p < 2; ++p) {
@@ -273,6 +318,19 @@ int main(int argc, char **argv)
                                          : check_cis_f32(nc, m, (int)j, k, wi);
                 }
                 cdone[p] += nc;
+                for (j = 0; j < nc * 2; ++j) { /* MSD-WLS sigmas */
+                    double x = 1e-3 * (1.0 + uniform());
+                    if (below(300) == 0) x = (double[]){0.0, -1e-3, NAN, 1e-200, 1e200}[below(5)];
+                    sig64[j] = x;
+                    sig32[j] = to_f32(x);
+                }
+                k = ps[below(6)];
+                wi = (int)below(2);
+                for (j = 0; j < 2; ++j) {
+                    wsolved[p] += p == 0 ? check_wls_f64(nc, m, (int)j, k, wi)
+                                         : check_wls_f32(nc, m, (int)j, k, wi);
+                }
+                wdone[p] += nc;
             }
         }
     }
@@ -281,10 +339,13 @@ int main(int argc, char **argv)
            failures);
     printf("CIS cases per form: f64 %zu, f32 %zu; solved by the kernels: "
            "f64 %zu, f32 %zu\n", cdone[0], cdone[1], csolved[0], csolved[1]);
+    printf("MSD-WLS cases per form: f64 %zu, f32 %zu; solved by the kernels: "
+           "f64 %zu, f32 %zu\n", wdone[0], wdone[1], wsolved[0], wsolved[1]);
     if (failures != 0) return 1;
     if (aoa_simd_best() != AOA_SIMD_SCALAR &&
         (solved[0] < done[0] || solved[1] < done[1] ||
-         csolved[0] < cdone[0] / 2 || csolved[1] < cdone[1] / 2)) { /* of 2 x done */
+         csolved[0] < cdone[0] / 2 || csolved[1] < cdone[1] / 2 ||
+         wsolved[0] < wdone[0] / 2 || wsolved[1] < wdone[1] / 2)) { /* of 2 x done */
         fprintf(stderr, "the kernels solved too few cases\n");
         return 1;
     }
