@@ -173,8 +173,9 @@ def _compare(path, dt, total, seed):
     solved = 0
     for m, n in _plan(total, rng):
         pos, az, el, dirs = _inject(rng, *_scene(rng, n, m, dt), dt)
-        pos, az, el, dirs = (np.ascontiguousarray(a, dtype=dt)
-                             for a in (pos, az, el, dirs))
+        with np.errstate(over="ignore"):  # huge values: +-inf in float32
+            pos, az, el, dirs = (np.ascontiguousarray(a, dtype=dt)
+                                 for a in (pos, az, el, dirs))
         for form, args in (("angles", (pos, az, el)),
                            ("directions", (pos, None, None, dirs))):
             want = _run("scalar", pyaoa.msd_ls, *args)
@@ -231,9 +232,10 @@ def _compare_cis(path, dt, total, seed, wls=False):
         bad = rng.random(n) < 0.01
         sigma[bad] = rng.choice([0.0, -1e-3, np.nan, 1e-200, 1e200],
                                 size=(bad.sum(), 2))
-        pos, az, el, dirs, init, sigma = (
-            np.ascontiguousarray(a, dtype=dt)
-            for a in (pos, az, el, dirs, init, sigma))
+        with np.errstate(over="ignore"):  # huge values: +-inf in float32
+            pos, az, el, dirs, init, sigma = (
+                np.ascontiguousarray(a, dtype=dt)
+                for a in (pos, az, el, dirs, init, sigma))
         k = int(rng.choice([0, 1, 2, 3, 10, 100]))
         ini = init if rng.random() < 0.5 else None
         if wls:
@@ -292,8 +294,9 @@ def test_simd_msd_wls_matches_scalar_core_long(simd, dt):
 def test_simd_leading_shapes_and_workers(simd, dt):
     rng = np.random.default_rng(5)
     pos, az, el, dirs = _inject(rng, *_scene(rng, 3 * 7 * 11, 9, dt), dt)
-    shaped = [a.reshape((3, 7, 11) + a.shape[1:]).astype(dt)
-              for a in (pos, az, el, dirs)]
+    with np.errstate(over="ignore"):
+        shaped = [a.reshape((3, 7, 11) + a.shape[1:]).astype(dt)
+                  for a in (pos, az, el, dirs)]
     for args in ((shaped[0], shaped[1], shaped[2]),
                  (shaped[0], None, None, shaped[3])):
         want = _run("scalar", pyaoa.msd_ls, *args)
