@@ -8,8 +8,8 @@
  *   FUZZ_TARGET_INCREMENTAL, FUZZ_TARGET_SINCOS, FUZZ_TARGET_FDE
  *   (FDE's entry is fuzz_fde.part.c),
  *   FUZZ_TARGET_DIR (+ FUZZ_DIR_MSD_LS / _CIS / _MSD_WLS: fuzz_dir.template.c)
- * and then #includes this file.  FUZZ_SIMD (with FUZZ_TARGET_MSD_LS or
- * _CIS: the fuzz_simd_* targets) also runs the input through the Python
+ * and then #includes this file.  FUZZ_SIMD (with FUZZ_TARGET_MSD_LS, _CIS
+ * or _MSD_WLS: the fuzz_simd_* targets) also runs the input through the Python
  * extension's SIMD batch path (pyaoa/simd/) as a batch of 17 copies (two
  * vector blocks of 8 floats or four of 4 doubles, and a tail) and requires
  * every copy's status and output bits to be the one-shot's.  Build (tests/fuzz/run_fuzz.sh does it):
@@ -1056,6 +1056,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(ba);
         free(be);
         free(bi);
+        free(bo);
+    }
+#elif defined(FUZZ_SIMD) && defined(FUZZ_TARGET_MSD_WLS)
+    if (nullc == 0) {
+        T *bp = fz_simd_rep(&sc.pos[0][0], 3u * sc.m, FZ_SIMD_N);
+        T *ba = fz_simd_rep(sc.az, sc.m, FZ_SIMD_N);
+        T *be = fz_simd_rep(sc.el, sc.m, FZ_SIMD_N);
+        T *bs = sigma != NULL ? fz_simd_rep(sigma, 2u, FZ_SIMD_N) : NULL;
+        T *bo = (T *)malloc(FZ_SIMD_N * 10u * sizeof(T));
+        int sts[FZ_SIMD_N];
+        if (bo == NULL) abort();
+        aoa_simd_set(aoa_simd_best());
+        SFX(aoa_simd_msd_wls)(bp, ba, be, NULL, sc.m, passes, bs, FZ_SIMD_N,
+                              fz_work, bo, sts);
+        fz_simd_compare(sts, bo, st, (const T *)out, 10u, "msd_wls");
+        free(bp);
+        free(ba);
+        free(be);
+        free(bs);
         free(bo);
     }
 #endif
