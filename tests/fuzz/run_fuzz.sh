@@ -36,7 +36,9 @@ CFLAGS="-std=c99 -O1 -g -ffp-contract=off -fsanitize=fuzzer,address,undefined -f
 
 # Default executions per target: each about 20-40 CPU seconds (measured:
 # 300 CPU-s for all ten, so ~2.5 min of fuzzing + ~20 s of building on 2
-# cores; the summary prints each target's CPU time).  The targets' speeds
+# cores; the summary prints each target's CPU time; the six simd_* targets
+# add about 60 CPU-s, measured on a loaded 2-core machine, and ~40 s of
+# building).  The targets' speeds
 # differ by 100x: CIS runs up to 1000 iterations over up to 258 UAVs,
 # sincos is a few dozen flops.
 declare -A BUDGET=(
@@ -52,7 +54,7 @@ declare -A BUDGET=(
   [fde_dir_f32]=60000     [fde_dir_f64]=60000
   [simd_msd_ls_f32]=100000 [simd_msd_ls_f64]=100000
   [simd_cis_f32]=20000    [simd_cis_f64]=20000
-  [simd_msd_wls_f32]=40000 [simd_msd_wls_f64]=40000
+  [simd_msd_wls_f32]=20000 [simd_msd_wls_f64]=20000
 )
 ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64 msd_ls_dir_f32 msd_ls_dir_f64 cis_dir_f32 cis_dir_f64 msd_wls_dir_f32 msd_wls_dir_f64 fde_f32 fde_f64 fde_dir_f32 fde_dir_f64 simd_msd_ls_f32 simd_msd_ls_f64 simd_cis_f32 simd_cis_f64 simd_msd_wls_f32 simd_msd_wls_f64"
 
