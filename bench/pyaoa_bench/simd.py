@@ -114,3 +114,23 @@ def simd_note(r: dict) -> str:
         s += (f"; vectorised NumPy {r['numpy_ns']:.0f} ns/solve, "
               f"{r['numpy_ratio']:.1f}x the {r['path']} path")
     return s
+
+
+def main() -> None:
+    """These rows alone, as the full run takes them (M = 20, 100,000
+    cases): ``PYTHONPATH=bench:study python -m pyaoa_bench.simd`` from the
+    checkout (the full ``python -m pyaoa bench`` has them in its notes)."""
+    import sys
+
+    from .measure import _inputs
+    from .settings import default_config
+
+    cfg = default_config()
+    _, data, data32, _ = _inputs(cfg.headline_m, cfg.big[cfg.headline_m])
+    for r in measure_simd(data, data32, cfg.headline_m, cfg,
+                          lambda s: print(s, file=sys.stderr)):
+        print(simd_note(r))
+
+
+if __name__ == "__main__":
+    main()
