@@ -316,8 +316,9 @@ cdef struct _Job:
 
 
 # The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS, CIS
-# and MSD-WLS cases a..b-1 in one call, several per vector where the CPU can, the same
-# bits, statuses and NaNs as one _solve_one per case.
+# and MSD-WLS cases a..b-1 in one call, several per vector where the CPU
+# can, the same bits, statuses and NaNs as one _solve_one per case.  The
+# path is one per process (simd_path sets it for every thread).
 cdef extern from "aoa_simd.h" nogil:
     int aoa_simd_init()
     int aoa_simd_set(int path)
