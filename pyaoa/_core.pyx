@@ -315,6 +315,116 @@ cdef struct _Job:
     volatile int stop     # set by the calling thread when interrupted
 
 
+# The lane-parallel batch path (pyaoa/simd/aoa_simd.h, issue 27): MSD-LS, CIS
+# and MSD-WLS cases a..b-1 in one call, several per vector where the CPU
+# can, the same bits, statuses and NaNs as one _solve_one per case.  The
+# path is one per process (simd_path sets it for every thread).
+cdef extern from "aoa_simd.h" nogil:
+    int aoa_simd_init()
+    int aoa_simd_set(int path)
+    int aoa_simd_path()
+    int aoa_simd_best()
+    const char *aoa_simd_name(int path)
+    unsigned long long aoa_simd_solved()
+    void aoa_simd_msd_ls_f64(const double *pos, const double *az,
+                             const double *el, const double *dir, size_t m,
+                             size_t n, double *out, int *st)
+    void aoa_simd_msd_ls_f32(const float *pos, const float *az,
+                             const float *el, const float *dir, size_t m,
+                             size_t n, float *out, int *st)
+    void aoa_simd_cis_f64(const double *pos, const double *az,
+                          const double *el, const double *dir, size_t m,
+                          unsigned iterations, const double *init, size_t n,
+                          aoa_state_f64 *work, double *out, int *st)
+    void aoa_simd_cis_f32(const float *pos, const float *az,
+                          const float *el, const float *dir, size_t m,
+                          unsigned iterations, const float *init, size_t n,
+                          aoa_state_f32 *work, float *out, int *st)
+    void aoa_simd_msd_wls_f64(const double *pos, const double *az,
+                              const double *el, const double *dir, size_t m,
+                              unsigned passes, const double *sigma, size_t n,
+                              aoa_state_f64 *work, double *out, int *st)
+    void aoa_simd_msd_wls_f32(const float *pos, const float *az,
+                              const float *el, const float *dir, size_t m,
+                              unsigned passes, const float *sigma, size_t n,
+                              aoa_state_f32 *work, float *out, int *st)
+
+aoa_simd_init()  # AOA3D_SIMD, read once at import
+
+
+def simd_path(path=None):
+    """The active batch path: ``"avx2"``, ``"neon"`` or ``"scalar"``.
+    ``path`` (a name, or ``"auto"``: the best the CPU has) sets it first;
+    a path the CPU lacks gives ``"scalar"``."""
+    cdef int code
+    if path is not None:
+        names = {"scalar": 0, "avx2": 1, "neon": 2, "auto": aoa_simd_best()}
+        if path not in names:
+            raise ValueError(f"simd path must be one of {sorted(names)}, "
+                             f"got {path!r}")
+        aoa_simd_set(names[path])
+    code = aoa_simd_path()
+    return aoa_simd_name(code).decode("ascii")
+
+
+def _simd_solved():
+    """Cases the SIMD kernels solved since the import (for the tests)."""
+    return aoa_simd_solved()
+
+
+cdef bint _batch_simd(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
+                     void *work) noexcept nogil:
+    """Cases a..b-1 of an MSD-LS, CIS or MSD-WLS job through the batch path
+    (False: another estimator, or the scalar path is active)."""
+    cdef Py_ssize_t mb = j.m * j.bw, width
+    cdef const real *dirs = NULL
+    cdef const real *ext = NULL
+    cdef const real *pos = <const real *>j.pos + a * j.m * 3
+    cdef const real *az = <const real *>j.az + a * mb
+    cdef const real *el = <const real *>j.el + a * mb
+    cdef size_t n = <size_t>(b - a), m = <size_t>j.m
+    cdef int kind  # 0 MSD-LS, 1 CIS, 2 MSD-WLS
+    if j.est == EST_MSD_LS or j.est == EST_MSD_LS_DIR:
+        kind, width = 0, 3
+    elif j.est == EST_CIS or j.est == EST_CIS_DIR:
+        kind, width = 1, 6
+    elif j.est == EST_MSD_WLS or j.est == EST_MSD_WLS_DIR:
+        kind, width = 2, 10
+    else:
+        return False
+    if aoa_simd_path() == 0 or j.size != width * <Py_ssize_t>sizeof(real):
+        return False  # the scalar core, case by case
+    if j.est >= EST_MSD_LS_DIR:
+        dirs = az
+    if j.extra != NULL:  # CIS: init (N, 3); MSD-WLS: sigma (N, 2)
+        ext = <const real *>j.extra + a * j.width
+    if real is float:
+        if kind == 0:
+            aoa_simd_msd_ls_f32(pos, az, el, dirs, m, n,
+                                <float *>(j.rec + a * j.size), j.st + a)
+        elif kind == 1:
+            aoa_simd_cis_f32(pos, az, el, dirs, m, j.k, ext, n,
+                             <aoa_state_f32 *>work,
+                             <float *>(j.rec + a * j.size), j.st + a)
+        else:
+            aoa_simd_msd_wls_f32(pos, az, el, dirs, m, j.k, ext, n,
+                                 <aoa_state_f32 *>work,
+                                 <float *>(j.rec + a * j.size), j.st + a)
+    else:
+        if kind == 0:
+            aoa_simd_msd_ls_f64(pos, az, el, dirs, m, n,
+                                <double *>(j.rec + a * j.size), j.st + a)
+        elif kind == 1:
+            aoa_simd_cis_f64(pos, az, el, dirs, m, j.k, ext, n,
+                             <aoa_state_f64 *>work,
+                             <double *>(j.rec + a * j.size), j.st + a)
+        else:
+            aoa_simd_msd_wls_f64(pos, az, el, dirs, m, j.k, ext, n,
+                                 <aoa_state_f64 *>work,
+                                 <double *>(j.rec + a * j.size), j.st + a)
+    return True
+
+
 cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
                  void *work) noexcept nogil:
     cdef const real *pos = <const real *>j.pos
@@ -325,6 +435,8 @@ cdef void _run_t(real *tag, _Job *j, Py_ssize_t a, Py_ssize_t b,
     cdef Py_ssize_t i, m = j.m, mb = j.m * j.bw
     if j.est >= EST_MSD_WLS_UAV:
         _run_uav_t(tag, j, a, b, work)
+        return
+    if _batch_simd(tag, j, a, b, work):
         return
     for i in range(a, b):
         if ext != NULL:
