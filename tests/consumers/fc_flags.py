@@ -366,7 +366,7 @@ def build_core(s, compiler, route, bdir):
         return (objs if ok else None), "\n".join(logs)
     if route == "cmake":
         return build_cmake_core(s, bdir)
-    rc, out = run(["make", "-k", "-j2", "-f", os.path.join(HERE, "fc_flags.mk"),
+    rc, out = run(["make", "-k", "-j2", "--output-sync=target", "-f", os.path.join(HERE, "fc_flags.mk"),
                    "AOA3D_ROOT=" + ROOT, "OUT=" + bdir, "CC=" + shlex.join(cc),
                    "SET_CFLAGS=" + shlex.join(cflags + s["define"]),
                    "SET_TAIL=" + shlex.join(tail)])
