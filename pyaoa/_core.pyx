@@ -353,9 +353,40 @@ aoa_simd_init()  # AOA3D_SIMD, read once at import
 
 
 def simd_path(path=None):
-    """The active batch path: ``"avx2"``, ``"neon"`` or ``"scalar"``.
-    ``path`` (a name, or ``"auto"``: the best the CPU has) sets it first;
-    a path the CPU lacks gives ``"scalar"``."""
+    """The batch path of MSD-LS, CIS and MSD-WLS: which SIMD kernels run.
+
+    Every path gives the same bits (each lane repeats the scalar core's
+    operations in its order; a lane that fails a check is solved by the
+    scalar core); the choice holds for the whole process.  The
+    environment variable ``AOA3D_SIMD=0`` (or ``scalar``, ``off``) starts
+    the process on the scalar path.
+
+    Parameters
+    ----------
+    path : {None, "auto", "avx2", "neon", "scalar"}, optional
+        None (default): only report.  Otherwise set the path first:
+        ``"auto"`` the best the CPU has, or a name (a path the CPU lacks
+        gives ``"scalar"``).
+
+    Returns
+    -------
+    str
+        The active path: ``"avx2"``, ``"neon"`` or ``"scalar"``.
+
+    Raises
+    ------
+    ValueError
+        For a name not listed above.
+
+    Examples
+    --------
+    >>> import pyaoa
+    >>> pyaoa.simd_path() in ("avx2", "neon", "scalar")
+    True
+    >>> pyaoa.simd_path("scalar")
+    'scalar'
+    >>> _ = pyaoa.simd_path("auto")
+    """
     cdef int code
     if path is not None:
         names = {"scalar": 0, "avx2": 1, "neon": 2, "auto": aoa_simd_best()}
