@@ -31,6 +31,10 @@
 #define WLS_RESULT aoa_msd_wls_result_f32
 #define FDE_RESULT aoa_fde_result_f32
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
+#define MANT_BITS 23 /* stored significand bits */
+#define EXP_BIAS 127 /* exponent bias */
+#define TRACK aoa_track_f32
+#define TRACK_CONFIG aoa_track_config_f32
 #define NORMAL_MIN 0x1p-126f /* smallest normal number, FLT_MIN */
 
 #include "msd_ls.template.c"
@@ -38,6 +42,7 @@
 #include "msd_wls.template.c"
 #include "fde.template.c" /* after msd_wls: uses its helpers */
 #include "dir.template.c"
+#include "track.template.c" /* after msd_wls and fde: uses their helpers */
 
 #include "params_undef.h"
 

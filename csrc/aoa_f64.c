@@ -35,6 +35,10 @@
 #define WLS_RESULT aoa_msd_wls_result_f64
 #define FDE_RESULT aoa_fde_result_f64
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
+#define MANT_BITS 52 /* stored significand bits */
+#define EXP_BIAS 1023 /* exponent bias */
+#define TRACK aoa_track_f64
+#define TRACK_CONFIG aoa_track_config_f64
 #define NORMAL_MIN AOA_EXACT_F64(0x1p-1022) /* smallest normal number, DBL_MIN */
 
 #include "msd_ls.template.c"
@@ -42,6 +46,7 @@
 #include "msd_wls.template.c"
 #include "fde.template.c" /* after msd_wls: uses its helpers */
 #include "dir.template.c"
+#include "track.template.c" /* after msd_wls and fde: uses their helpers */
 
 #include "params_undef.h"
 

@@ -58,4 +58,8 @@
 /* aoa_state_*.magic of a state that aoa_init_* set up ("AOA3"). */
 #define AOA_STATE_MAGIC 0x414f4133u
 
+/* aoa_track_*.magic of a track that aoa_track_init_* set up ("AOT1":
+ * layout version 1). */
+#define AOA_TRACK_MAGIC 0x414f5431u
+
 #endif /* AOA_INTERNAL_H */

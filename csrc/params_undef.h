@@ -22,3 +22,7 @@
 #undef FDE_RESULT
 #undef MIN_COS2
 #undef NORMAL_MIN
+#undef MANT_BITS
+#undef EXP_BIAS
+#undef TRACK
+#undef TRACK_CONFIG

@@ -26,6 +26,10 @@ const char *aoa_status_name(int status)
     case AOA_ERR_EXCLUSIONS: return "AOA_ERR_EXCLUSIONS";
     case AOA_ERR_PFA: return "AOA_ERR_PFA";
     case AOA_ERR_SELFTEST: return "AOA_ERR_SELFTEST";
+    case AOA_ERR_GATED: return "AOA_ERR_GATED";
+    case AOA_ERR_TIME: return "AOA_ERR_TIME";
+    case AOA_ERR_GAP: return "AOA_ERR_GAP";
+    case AOA_ERR_CONFIG: return "AOA_ERR_CONFIG";
     default: return "AOA_ERR_UNKNOWN";
     }
 }

@@ -256,8 +256,8 @@ typedef enum aoa_status {
                                        identical bearings, a far source
                                        seen from a short baseline, ...):
                                        rcond < AOA_RCOND_MIN, or MSD-WLS's
-                                       covariance is not safely positive
-                                       definite */
+                                       or the tracker's covariance is not
+                                       safely positive definite */
     AOA_ERR_ITERATIONS = -7,      /**< iteration count out of range (CIS
                                        K > ::AOA_MAX_ITERATIONS, MSD-WLS
                                        P > ::AOA_MAX_PASSES) */
@@ -295,7 +295,9 @@ typedef enum aoa_status {
     AOA_ERR_STATE = -13,          /**< the state was not set up by
                                        aoa_reset_f32() / _f64() (or by a
                                        reset that failed), or is corrupted
-                                       (more UAVs than its capacity) */
+                                       (more UAVs than its capacity); or a
+                                       track not set up by
+                                       aoa_track_init_f32() / _f64() */
     AOA_ERR_UNTRUSTED = -14,      /**< FDE: the fit still fails its
                                        consistency test after the allowed
                                        exclusions (more faulty bearings
@@ -303,16 +305,34 @@ typedef enum aoa_status {
                                        small): no position can be trusted */
     AOA_ERR_EXCLUSIONS = -15,     /**< FDE: max_exclusions above M - 2 or
                                        above ::AOA_FDE_MAX_EXCLUSIONS */
-    AOA_ERR_PFA = -16,            /**< FDE: the false-alarm probability
-                                       is not in [smallest normal number
-                                       of the precision, 1) */
-    AOA_ERR_SELFTEST = -17        /**< the boot-time self-test
+    AOA_ERR_PFA = -16,            /**< FDE, tracker: the false-alarm
+                                       probability is not in [smallest
+                                       normal number of the precision, 1)
+                                       (the tracker also takes 0: no
+                                       gate) */
+    AOA_ERR_SELFTEST = -17,       /**< the boot-time self-test
                                        (aoa_selftest_f32() / _f64())
                                        computed other bits than the
                                        embedded known answers: the
                                        compiler, its flags or the FPU
                                        mode changed the arithmetic; do
                                        not trust any estimate */
+    AOA_ERR_GATED = -18,          /**< tracker: the bearing failed the
+                                       innovation gate (its normalised
+                                       innovation squared is above
+                                       -2 ln pfa), an outlier; the track
+                                       is unchanged */
+    AOA_ERR_TIME = -19,           /**< tracker: the time is before the
+                                       track's time (an out-of-order
+                                       bearing); the track is unchanged */
+    AOA_ERR_GAP = -20,            /**< tracker: the time is more than
+                                       the configured max_dt after the
+                                       track's time; the track is
+                                       unchanged: start a new one */
+    AOA_ERR_CONFIG = -21          /**< tracker: the configuration is out
+                                       of range (q negative or not
+                                       finite, max_dt not a finite
+                                       number > 0) */
 } aoa_status;
 
 /**
@@ -1374,6 +1394,277 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
                                  aoa_state_f64 *work,
                                  aoa_fde_result_f64 *out, size_t capacity,
                                  size_t size);
+
+/* ------------------------------------------------------------------ */
+/* Tracking a moving emitter from time-stamped single bearings.       */
+/* ------------------------------------------------------------------ */
+
+/*
+ * The estimators above take one snapshot: M bearings taken as
+ * simultaneous, a static emitter.  The tracker takes the bearings one at a
+ * time, each at its own time from its own (moving) UAV, and follows an
+ * emitter that may move: a Kalman filter in caller-owned static memory,
+ * one aoa_track_f32 / _f64 per emitter, fixed cost per call.
+ *
+ * Model.  State x = [p, v]: ENU position (m) and velocity (m/s), with its
+ * 6x6 covariance P.  Motion: nearly constant velocity, the acceleration a
+ * white noise of spectral density q (m^2/s^3) on each axis:
+ *   p(t + dt) = p + dt v,   P = F P F^T + Q,
+ *   Q = q [dt^3/3 I, dt^2/2 I; dt^2/2 I, dt I].
+ * q = 0 is a static emitter (give vel_sigma small too): the tracker then
+ * accumulates every bearing, like a snapshot of all of them.  A target
+ * that changes its velocity by about dv over a time tau wants q of order
+ * dv^2 / tau.  Units: any length unit and any time unit, used
+ * consistently (metres and seconds: q in m^2/s^3).
+ *
+ * Time.  Times are numbers of the precision.  Each update carries its
+ * bearing's time t; the track first predicts to it.  A t before the
+ * track's time is ::AOA_ERR_TIME (an out-of-order bearing is not
+ * retrodicted: drop it, or buffer and sort bearings upstream); t equal to
+ * it is fine (bearings of several UAVs at one instant).  A t more than
+ * max_dt after it is ::AOA_ERR_GAP: the prediction over such a gap is not
+ * worth keeping, and the caller starts a new track (aoa_track_start_wls_*).
+ * Both leave the track unchanged.  In float, time has 24 bits: count it
+ * from a recent epoch (the track's start), not from 1970: at 8192 s one
+ * ulp is 1 ms.  Positions likewise: a local frame (the flight stack's
+ * local position), not ECEF.
+ *
+ * Measurement model.  A bearing from a UAV at s is used as the two planes
+ * through s that the snapshot estimators use, azimuth plane a = [sin az,
+ * -cos az, 0] and elevation plane e = [sin el cos az, sin el sin az,
+ * -cos el]: the emitter is on both, so a . (p - s) = 0 and
+ * e . (p - s) = 0 are two linear pseudo-measurements of p with value 0.
+ * Their noise variances are MSD-WLS's: sigma_az^2 h^2 + s_p^2 and
+ * sigma_el^2 d^2 + s_p^2, with h the horizontal and d the 3-D range from
+ * the UAV to the predicted position (h^2 floored at ::AOA_WLS_MIN_COS2 d^2
+ * as MSD-WLS floors it) and s_p the UAV's position sigma.  Why planes and
+ * not the angles of an EKF: no atan2 and no +-pi wrap of an azimuth
+ * innovation; the measurement is linear in p, so there is no Jacobian
+ * whose error grows when the prediction is poor; a bearing given as a
+ * direction vector needs no angles at all; the pole needs no special
+ * case (the azimuth plane's weight is capped there, exactly as in
+ * MSD-WLS); and a static emitter tracked with q = 0 solves the same
+ * weighted plane equations as MSD-WLS over the same bearings.  What it
+ * costs: like every pseudo-linear estimator it has a small bias of order
+ * sigma^2 (the plane's orientation is measured), negligible at the
+ * 0.01-0.03 rad of a direction finder; and a line has two directions, so
+ * a bearing pointing exactly away from the emitter is the same
+ * measurement (as everywhere in this library).
+ *
+ * Update.  S = H P H^T + R (2x2, H = [a^T 0; e^T 0], R the two
+ * variances), factored L D L^T with both pivots checked; the normalised
+ * innovation squared nis = y^T S^-1 y (chi-square with 2 degrees of
+ * freedom for a consistent filter); K = P H^T S^-1; x += K y; and the
+ * covariance in Joseph form, P = (I - K H) P (I - K H)^T + K R K^T.
+ *
+ * Gate.  nis above -2 ln pfa is ::AOA_ERR_GATED and the bearing is not
+ * used: the exact chi-square-2 quantile (P(nis > g) = exp(-g/2)), computed
+ * once at init without libm, no table; pfa = 0 turns the gate off.  A
+ * gated bearing's nis is still written, for the caller's statistics.
+ *
+ * Covariance.  Stored as its upper triangle (`cov`, 21 numbers, row by
+ * row: (0,0) (0,1) .. (0,5) (1,1) .. (1,5) .. (5,5)), so it is symmetric
+ * by construction.  After every predict and update it must pass an LDL^T
+ * factorisation whose every pivot keeps at least 16 u of its variance (u
+ * the unit roundoff): a success proves it positive definite.  Otherwise
+ * the call returns ::AOA_ERR_ILL_CONDITIONED (::AOA_ERR_DEGENERATE for a
+ * variance below the smallest normal number, ::AOA_ERR_OVERFLOW for a
+ * non-finite entry) and the track keeps its previous, valid covariance:
+ * never a silently indefinite matrix.
+ *
+ * Bootstrap.  One bearing gives no range to start from.  Gather the first
+ * bearings (at least two UAVs, better four or more with a wide baseline,
+ * within a short window, say 1-2 s) into an aoa_state_f32 with
+ * aoa_add_f32() / aoa_add_dir_f32() as for a snapshot, then start the
+ * track from their MSD-WLS fix and covariance with
+ * aoa_track_start_wls_f32(), at the window's last time, and feed every
+ * later bearing to aoa_track_update_f32().  The window's bearings are
+ * treated as simultaneous (exact for a static emitter; for a moving one
+ * the fix is about the window's mean position: choose vel_sigma to cover
+ * the emitter's speed).  The velocity starts at 0 with sigma vel_sigma on
+ * each axis, uncorrelated with the position.  Or start from any fix and
+ * covariance (aoa_fde_f32()'s, a previous track's) with
+ * aoa_track_init_f32().
+ *
+ * Checks and statuses, in this order, for every call: a NULL pointer
+ * (::AOA_ERR_NULL), a track not set up by init (::AOA_ERR_STATE), a NaN
+ * or infinite input (::AOA_ERR_NONFINITE; direction: ::AOA_ERR_DIRECTION
+ * as for aoa_add_dir_f32()), an angle beyond +-2 pi (::AOA_ERR_RANGE),
+ * a sigma (::AOA_ERR_SIGMA: angle sigmas as MSD-WLS's, a position sigma 0
+ * or such a number), then the time (::AOA_ERR_TIME, ::AOA_ERR_GAP), then
+ * the arithmetic (::AOA_ERR_OVERFLOW, ::AOA_ERR_DEGENERATE: the predicted
+ * emitter on the UAV, ::AOA_ERR_ILL_CONDITIONED), then the gate.  Any
+ * status but ::AOA_OK leaves the track exactly as it was (every call
+ * works on a copy and writes the track last).
+ *
+ * Cost: fixed, no loop with a data-dependent count; a predict is about
+ * 60 multiply-adds, an update (with its predict) about 400 and a 6x6 LDL^T
+ * check; stack: the track's copy and a 6x6 scratch (float about 0.6 kB).
+ *
+ * Example (firmware, float):
+ * @code
+ *   static aoa_state_f32 boot;
+ *   static aoa_track_f32 trk;
+ *   static const aoa_track_config_f32 cfg = {1.0f, 15.0f, 1e-3f, 5.0f};
+ *   static const float sig[2] = {0.02f, 0.02f};
+ *   // boot: aoa_reset_f32(&boot); aoa_add_f32(&boot, ...) for ~1 s, then
+ *   //   aoa_track_start_wls_f32(&trk, &cfg, t_last, &boot, 2u, sig);
+ *   void on_bearing(float t, const float uav[3], float az, float el) {
+ *       float nis;
+ *       aoa_status st = aoa_track_update_f32(&trk, t, uav, az, el, sig,
+ *                                            0.0f, &nis);
+ *       if (st == AOA_ERR_GAP) { restart(); }       // re-bootstrap
+ *       // AOA_ERR_GATED: an outlier, ignored; trk.x: the estimate
+ *   }
+ * @endcode
+ */
+
+/** The tracker's configuration (float); see "Tracking a moving emitter". */
+typedef struct aoa_track_config_f32 {
+    float q;         /**< white-acceleration spectral density, length^2 /
+                          time^3, >= 0 (0: a static emitter) */
+    float vel_sigma; /**< prior sigma of each velocity component at
+                          start, length / time (> 0, square a normal
+                          number: as an angle sigma) */
+    float pfa;       /**< the gate's false-alarm probability, in [smallest
+                          normal number, 1); 0: no gate */
+    float max_dt;    /**< longest accepted time from the track's time to a
+                          bearing's, > 0 (else ::AOA_ERR_GAP) */
+} aoa_track_config_f32;
+
+/** Double-precision twin of ::aoa_track_config_f32. */
+typedef struct aoa_track_config_f64 {
+    double q;
+    double vel_sigma;
+    double pfa;
+    double max_dt;
+} aoa_track_config_f64;
+
+/**
+ * One emitter's track (float).  Caller-owned (static on a
+ * microcontroller), 132 bytes, no per-UAV storage.  Read x, cov and t
+ * freely; write them only through the calls below.
+ */
+typedef struct aoa_track_f32 {
+    uint32_t magic;    /**< set by aoa_track_init_f32(); checked by every
+                            call (layout version included) */
+    uint32_t reserved; /**< 0 */
+    float t;           /**< time of the estimate */
+    float x[6];        /**< position x y z, then velocity x y z */
+    float cov[21];     /**< covariance of x, upper triangle row by row */
+    float q;           /**< cfg->q */
+    float gate;        /**< the gate's threshold -2 ln pfa (inf: none) */
+    float max_dt;      /**< cfg->max_dt */
+} aoa_track_f32;
+
+/** Double-precision twin of ::aoa_track_f32 (256 bytes). */
+typedef struct aoa_track_f64 {
+    uint32_t magic;
+    uint32_t reserved;
+    double t;
+    double x[6];
+    double cov[21];
+    double q;
+    double gate;
+    double max_dt;
+} aoa_track_f64;
+
+/**
+ * Start a track (float) from a position fix and its covariance.
+ * @param[out] tr   the track (not NULL); written only on ::AOA_OK
+ * @param[in] cfg   configuration (not NULL), copied into the track
+ * @param[in] t0    time of the fix
+ * @param[in] pos   position {x, y, z} (finite)
+ * @param[in] cov   its covariance, upper triangle xx xy xz yy yz zz
+ *                  (finite; must pass MSD-WLS's positive-definiteness
+ *                  test, as every MSD-WLS and FDE covariance does)
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_NONFINITE (t0, pos, cov),
+ *         ::AOA_ERR_SIGMA (vel_sigma), ::AOA_ERR_CONFIG (q, max_dt),
+ *         ::AOA_ERR_PFA, ::AOA_ERR_DEGENERATE / ::AOA_ERR_ILL_CONDITIONED
+ *         (cov), in this order.
+ */
+aoa_status aoa_track_init_f32(aoa_track_f32 *tr,
+                              const aoa_track_config_f32 *cfg, float t0,
+                              const float pos[3], const float cov[6]);
+
+/** Double-precision twin of aoa_track_init_f32(). */
+aoa_status aoa_track_init_f64(aoa_track_f64 *tr,
+                              const aoa_track_config_f64 *cfg, double t0,
+                              const double pos[3], const double cov[6]);
+
+/**
+ * Start a track (float) from the bearings gathered in a state: the
+ * MSD-WLS fix with the given sigmas (aoa_solve_msd_wls_f32(s, passes,
+ * sigma, ...)) and its covariance, at time t0 (the last bearing's), then
+ * as aoa_track_init_f32().
+ * @return ::AOA_ERR_NULL (tr, cfg, s or sigma NULL), any status of
+ *         aoa_solve_msd_wls_f32(), else those of aoa_track_init_f32().
+ */
+aoa_status aoa_track_start_wls_f32(aoa_track_f32 *tr,
+                                   const aoa_track_config_f32 *cfg,
+                                   float t0, const aoa_state_f32 *s,
+                                   unsigned passes, const float sigma[2]);
+
+/** Double-precision twin of aoa_track_start_wls_f32(). */
+aoa_status aoa_track_start_wls_f64(aoa_track_f64 *tr,
+                                   const aoa_track_config_f64 *cfg,
+                                   double t0, const aoa_state_f64 *s,
+                                   unsigned passes, const double sigma[2]);
+
+/**
+ * Predict a track (float) to time t (t >= tr->t, t - tr->t <= max_dt).
+ * @return ::AOA_OK; ::AOA_ERR_NULL, ::AOA_ERR_STATE, ::AOA_ERR_NONFINITE
+ *         (t), ::AOA_ERR_TIME, ::AOA_ERR_GAP, ::AOA_ERR_OVERFLOW,
+ *         ::AOA_ERR_ILL_CONDITIONED; on any error the track is unchanged.
+ */
+aoa_status aoa_track_predict_f32(aoa_track_f32 *tr, float t);
+
+/** Double-precision twin of aoa_track_predict_f32(). */
+aoa_status aoa_track_predict_f64(aoa_track_f64 *tr, double t);
+
+/**
+ * Update a track (float) with one bearing taken at time t: predict to t,
+ * then the two plane pseudo-measurements (see "Tracking a moving
+ * emitter").
+ * @param[in,out] tr  the track (not NULL); written only on ::AOA_OK
+ * @param[in] t       the bearing's time
+ * @param[in] pos     the UAV's position {x, y, z} at t (not NULL)
+ * @param[in] az, el  the bearing, rad (the core's convention; either
+ *                    direction of the line)
+ * @param[in] sigma   {sigma_az, sigma_el}, rad (not NULL)
+ * @param[in] pos_sigma  the UAV position's sigma per axis, length; 0:
+ *                    exact
+ * @param[out] nis    NULL, or: the normalised innovation squared (on
+ *                    ::AOA_OK and ::AOA_ERR_GATED), NaN otherwise
+ * @return ::AOA_OK; ::AOA_ERR_GATED; the statuses of the checks in the
+ *         order of "Checks and statuses".
+ */
+aoa_status aoa_track_update_f32(aoa_track_f32 *tr, float t,
+                                const float pos[3], float az, float el,
+                                const float sigma[2], float pos_sigma,
+                                float *nis);
+
+/** Double-precision twin of aoa_track_update_f32(). */
+aoa_status aoa_track_update_f64(aoa_track_f64 *tr, double t,
+                                const double pos[3], double az, double el,
+                                const double sigma[2], double pos_sigma,
+                                double *nis);
+
+/**
+ * As aoa_track_update_f32() with the bearing given as a direction vector
+ * (any non-zero length, either direction of the line; checked as for
+ * aoa_add_dir_f32(): ::AOA_ERR_DIRECTION).
+ */
+aoa_status aoa_track_update_dir_f32(aoa_track_f32 *tr, float t,
+                                    const float pos[3], const float dir[3],
+                                    const float sigma[2], float pos_sigma,
+                                    float *nis);
+
+/** Double-precision twin of aoa_track_update_dir_f32(). */
+aoa_status aoa_track_update_dir_f64(aoa_track_f64 *tr, double t,
+                                    const double pos[3], const double dir[3],
+                                    const double sigma[2], double pos_sigma,
+                                    double *nis);
 
 /* ------------------------------------------------------------------ */
 /* Portable sine and cosine (exposed for tests and for reuse).        */

@@ -51,15 +51,18 @@ from ._status_table import (  # noqa: F401
     OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
     ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE,
     ERR_SIGMA, ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED,
-    ERR_EXCLUSIONS, ERR_PFA, ERR_SELFTEST)
+    ERR_EXCLUSIONS, ERR_PFA, ERR_SELFTEST, ERR_GATED, ERR_TIME, ERR_GAP,
+    ERR_CONFIG)
 from ._status import STATUS_NAMES, AOAError, Status
 from ._result import MSDResult, CISResult, WLSResult, FDEResult
+from ._track import TrackResult
 
 _CORE_IMPORT_ERROR: Optional[ImportError]
 try:
     from ._core import MAX_UAVS, MAX_ITERATIONS, MAX_PASSES, MIN_UAVS, status_name
     from ._core import FDE_MAX_EXCLUSIONS
     from ._api import msd_ls, cis, msd_wls, fde, selftest
+    from ._tracking import track, Tracker
 except ImportError as _e:
     # No compiled extension (e.g. the source tree on sys.path).  The pure
     # NumPy submodules (pyaoa.reference, ...) stay importable; the
@@ -73,7 +76,7 @@ __all__ = [
     "__version__", "msd_ls", "cis", "msd_wls", "fde", "AOAError", "Status",
     "FDEResult", "FDE_MAX_EXCLUSIONS", "MSDResult", "CISResult", "WLSResult",
     "MAX_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "MIN_UAVS", "status_name",
-    "STATUS_NAMES", "selftest",
+    "STATUS_NAMES", "selftest", "track", "Tracker", "TrackResult",
 ] + [s.name for s in Status]  # OK, ERR_NULL, ...
 
 _SUBMODULES = ("reference", "cli")

@@ -31,6 +31,10 @@ cdef extern from "aoa3d.h" nogil:
         AOA_ERR_EXCLUSIONS
         AOA_ERR_PFA
         AOA_ERR_SELFTEST
+        AOA_ERR_GATED
+        AOA_ERR_TIME
+        AOA_ERR_GAP
+        AOA_ERR_CONFIG
 
     const char *aoa_status_name(int status)
 
@@ -205,6 +209,60 @@ cdef extern from "aoa3d.h" nogil:
                                const double *pos_sigma,
                                unsigned max_exclusions, double pfa,
                                aoa_state_f64 *work, aoa_fde_result_f64 *out)
+
+    # The tracker
+    ctypedef struct aoa_track_config_f32:
+        float q
+        float vel_sigma
+        float pfa
+        float max_dt
+    ctypedef struct aoa_track_config_f64:
+        double q
+        double vel_sigma
+        double pfa
+        double max_dt
+    ctypedef struct aoa_track_f32:
+        unsigned int magic
+        float t
+        float x[6]
+        float cov[21]
+    ctypedef struct aoa_track_f64:
+        unsigned int magic
+        double t
+        double x[6]
+        double cov[21]
+    aoa_status aoa_track_init_f32(aoa_track_f32 *tr,
+                                  const aoa_track_config_f32 *cfg, float t0,
+                                  const float *pos, const float *cov)
+    aoa_status aoa_track_init_f64(aoa_track_f64 *tr,
+                                  const aoa_track_config_f64 *cfg, double t0,
+                                  const double *pos, const double *cov)
+    aoa_status aoa_track_start_wls_f32(aoa_track_f32 *tr,
+                                       const aoa_track_config_f32 *cfg,
+                                       float t0, const aoa_state_f32 *s,
+                                       unsigned passes, const float *sigma)
+    aoa_status aoa_track_start_wls_f64(aoa_track_f64 *tr,
+                                       const aoa_track_config_f64 *cfg,
+                                       double t0, const aoa_state_f64 *s,
+                                       unsigned passes, const double *sigma)
+    aoa_status aoa_track_predict_f32(aoa_track_f32 *tr, float t)
+    aoa_status aoa_track_predict_f64(aoa_track_f64 *tr, double t)
+    aoa_status aoa_track_update_f32(aoa_track_f32 *tr, float t,
+                                    const float *pos, float az, float el,
+                                    const float *sigma, float pos_sigma,
+                                    float *nis)
+    aoa_status aoa_track_update_f64(aoa_track_f64 *tr, double t,
+                                    const double *pos, double az, double el,
+                                    const double *sigma, double pos_sigma,
+                                    double *nis)
+    aoa_status aoa_track_update_dir_f32(aoa_track_f32 *tr, float t,
+                                        const float *pos, const float *dir,
+                                        const float *sigma, float pos_sigma,
+                                        float *nis)
+    aoa_status aoa_track_update_dir_f64(aoa_track_f64 *tr, double t,
+                                        const double *pos, const double *dir,
+                                        const double *sigma,
+                                        double pos_sigma, double *nis)
 
     # Portable sine and cosine
     void aoa_sincos_f32(float x, float *s, float *c)

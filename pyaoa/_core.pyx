@@ -15,7 +15,7 @@ failed cases are NaN (filled by the core).
 from cpython.exc cimport PyErr_CheckSignals
 from cpython.object cimport PyObject, PyObject_GenericSetAttr, PyTypeObject
 from cpython.mem cimport PyMem_RawFree, PyMem_RawMalloc
-from libc.string cimport memcpy
+from libc.string cimport memcpy, memset
 
 import threading as _threading
 
@@ -931,3 +931,287 @@ def selftest_core(bint f64):
     finally:
         PyMem_RawFree(w)
     return int(st), int(failed)
+
+
+# ------------------------------------------------------------------ tracker
+# pyaoa.track's batch loop and pyaoa.Tracker's calls.  A track is the C
+# struct itself, kept in a NumPy uint8 buffer of its size (so that a
+# Tracker pickles as plain bytes).
+
+def track_struct_size(bint f64):
+    """sizeof(aoa_track_f64) or sizeof(aoa_track_f32)."""
+    return sizeof(aoa_track_f64) if f64 else sizeof(aoa_track_f32)
+
+
+cdef inline void _cfg(real *tag, object cfg, aoa_track_config_f32 *c32,
+                      aoa_track_config_f64 *c64):
+    q, vs, pfa, mdt = cfg
+    if real is float:
+        c32.q, c32.vel_sigma, c32.pfa, c32.max_dt = q, vs, pfa, mdt
+    else:
+        c64.q, c64.vel_sigma, c64.pfa, c64.max_dt = q, vs, pfa, mdt
+
+
+cdef inline void _row(real *tag, void *tr, real *x, real *c, real *t) noexcept nogil:
+    cdef int k
+    cdef aoa_track_f32 *a
+    cdef aoa_track_f64 *b
+    if real is float:
+        a = <aoa_track_f32 *>tr
+        for k in range(6):
+            x[k] = a.x[k]
+        for k in range(21):
+            c[k] = a.cov[k]
+        t[0] = a.t
+    else:
+        b = <aoa_track_f64 *>tr
+        for k in range(6):
+            x[k] = b.x[k]
+        for k in range(21):
+            c[k] = b.cov[k]
+        t[0] = b.t
+
+
+cdef inline aoa_status _t_init(real *tag, void *tr, void *cfg, real t0,
+                               const real *pos, const real *cov) noexcept nogil:
+    if real is float:
+        return aoa_track_init_f32(<aoa_track_f32 *>tr,
+                                  <aoa_track_config_f32 *>cfg, t0, pos, cov)
+    else:
+        return aoa_track_init_f64(<aoa_track_f64 *>tr,
+                                  <aoa_track_config_f64 *>cfg, t0, pos, cov)
+
+
+cdef inline aoa_status _t_start(real *tag, void *tr, void *cfg, real t0,
+                                void *state, const real *pos, const real *az,
+                                const real *el, const real *dirs,
+                                Py_ssize_t m, unsigned passes,
+                                const real *sig) noexcept nogil:
+    """reset + add (or add_dir) the m bearings + start_wls: the first
+    failing add decides."""
+    cdef aoa_status st
+    cdef Py_ssize_t k
+    if m > AOA_MAX_UAVS:
+        return AOA_ERR_TOO_MANY
+    if real is float:
+        st = aoa_reset_f32(<aoa_state_f32 *>state)
+        for k in range(m):
+            if st != AOA_OK:
+                break
+            if dirs != NULL:
+                st = aoa_add_dir_f32(<aoa_state_f32 *>state, pos + 3 * k,
+                                     dirs + 3 * k)
+            else:
+                st = aoa_add_f32(<aoa_state_f32 *>state, pos + 3 * k, az[k],
+                                 el[k])
+        if st == AOA_OK:
+            st = aoa_track_start_wls_f32(<aoa_track_f32 *>tr,
+                                         <aoa_track_config_f32 *>cfg, t0,
+                                         <aoa_state_f32 *>state, passes, sig)
+    else:
+        st = aoa_reset_f64(<aoa_state_f64 *>state)
+        for k in range(m):
+            if st != AOA_OK:
+                break
+            if dirs != NULL:
+                st = aoa_add_dir_f64(<aoa_state_f64 *>state, pos + 3 * k,
+                                     dirs + 3 * k)
+            else:
+                st = aoa_add_f64(<aoa_state_f64 *>state, pos + 3 * k, az[k],
+                                 el[k])
+        if st == AOA_OK:
+            st = aoa_track_start_wls_f64(<aoa_track_f64 *>tr,
+                                         <aoa_track_config_f64 *>cfg, t0,
+                                         <aoa_state_f64 *>state, passes, sig)
+    return st
+
+
+cdef inline aoa_status _t_update(real *tag, void *tr, real t, const real *pos,
+                                 real az, real el, const real *dirv,
+                                 const real *sig, real ps,
+                                 real *nis) noexcept nogil:
+    if real is float:
+        if dirv != NULL:
+            return aoa_track_update_dir_f32(<aoa_track_f32 *>tr, t, pos, dirv,
+                                            sig, ps, nis)
+        return aoa_track_update_f32(<aoa_track_f32 *>tr, t, pos, az, el, sig,
+                                    ps, nis)
+    else:
+        if dirv != NULL:
+            return aoa_track_update_dir_f64(<aoa_track_f64 *>tr, t, pos, dirv,
+                                            sig, ps, nis)
+        return aoa_track_update_f64(<aoa_track_f64 *>tr, t, pos, az, el, sig,
+                                    ps, nis)
+
+
+cdef inline unsigned _t_magic(real *tag, void *tr) noexcept nogil:
+    if real is float:
+        return (<aoa_track_f32 *>tr).magic
+    return (<aoa_track_f64 *>tr).magic
+
+
+def track_run(const real[:, :, ::1] pos, const real[:, ::1] times,
+              const real[:, ::1] sig, const real[:, ::1] psig,
+              const real[:, ::1] az, const real[:, ::1] el,
+              const real[:, :, ::1] dirs, tuple cfg, Py_ssize_t start,
+              const real[:, ::1] ipos, const real[:, ::1] icov,
+              const real[::1] it, unsigned passes, bint use_dirs,
+              bint use_init):
+    """pyaoa.track's loop over N tracks of K bearings (arrays as
+    pyaoa._track.TrackInputs holds them; the unused ones empty).  Returns
+    (state (N, K, 6), packed covariance (N, K, 21), status (N, K), nis
+    (N, K), time (N, K))."""
+    cdef Py_ssize_t n = pos.shape[0], m = pos.shape[1], i, k, first
+    dt = np.float32 if real is float else np.float64
+    x_a = np.full((n, m, 6), np.nan, dt)
+    c_a = np.full((n, m, 21), np.nan, dt)
+    t_a = np.full((n, m), np.nan, dt)
+    n_a = np.full((n, m), np.nan, dt)
+    s_a = np.zeros((n, m), np.int32)
+    cdef real[:, :, ::1] xv = x_a
+    cdef real[:, :, ::1] cv = c_a
+    cdef real[:, ::1] tv = t_a
+    cdef real[:, ::1] nv = n_a
+    cdef int[:, ::1] sv = s_a
+    cdef aoa_track_config_f32 c32
+    cdef aoa_track_config_f64 c64
+    cdef aoa_track_f64 tr  # the larger struct: room for either
+    cdef void *cfgp = <void *>&c32 if real is float else <void *>&c64
+    cdef real *tag = NULL
+    cdef aoa_status st
+    cdef real nis
+    cdef const real *dptr
+    cdef const real *aptr
+    cdef const real *eptr
+    cdef void *state = NULL
+    _cfg(tag, cfg, &c32, &c64)
+    if not use_init:
+        state = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
+                                else sizeof(aoa_state_f64))
+        if state == NULL:
+            raise MemoryError("pyaoa.track: no memory for the start state")
+    try:
+        with nogil:
+            for i in range(n):
+                memset(&tr, 0, sizeof(tr))
+                if use_init:
+                    st = _t_init(tag, &tr, cfgp, it[i], &ipos[i, 0],
+                                 &icov[i, 0])
+                    first = 0
+                else:
+                    dptr = NULL
+                    aptr = NULL
+                    eptr = NULL
+                    if use_dirs:
+                        dptr = &dirs[i, 0, 0]
+                    else:
+                        aptr = &az[i, 0]
+                        eptr = &el[i, 0]
+                    st = _t_start(tag, &tr, cfgp, times[i, start - 1], state,
+                                  &pos[i, 0, 0], aptr, eptr, dptr, start,
+                                  passes, &sig[i, 0])
+                    first = start
+                if st != AOA_OK:  # every bearing carries the start's status
+                    for k in range(m):
+                        sv[i, k] = st
+                    continue
+                for k in range(first):
+                    sv[i, k] = st
+                if first > 0:
+                    _row(tag, &tr, &xv[i, first - 1, 0],
+                         &cv[i, first - 1, 0], &tv[i, first - 1])
+                for k in range(first, m):
+                    if use_dirs:
+                        st = _t_update(tag, &tr, times[i, k], &pos[i, k, 0],
+                                       0, 0, &dirs[i, k, 0], &sig[i, 0],
+                                       psig[i, k], &nis)
+                    else:
+                        st = _t_update(tag, &tr, times[i, k], &pos[i, k, 0],
+                                       az[i, k], el[i, k], NULL, &sig[i, 0],
+                                       psig[i, k], &nis)
+                    sv[i, k] = st
+                    nv[i, k] = nis
+                    _row(tag, &tr, &xv[i, k, 0], &cv[i, k, 0], &tv[i, k])
+    finally:
+        PyMem_RawFree(state)
+    return x_a, c_a, s_a, n_a, t_a
+
+
+# pyaoa.Tracker's calls, on the struct in ``buf`` (uint8, its size).
+# Scalars come as 1-element arrays of the working dtype.
+
+def tracker_init(unsigned char[::1] buf, tuple cfg, const real[::1] pos,
+                 const real[::1] cov6, const real[::1] t0):
+    cdef aoa_track_config_f32 c32
+    cdef aoa_track_config_f64 c64
+    cdef real *tag = NULL
+    cdef void *cfgp = <void *>&c32 if real is float else <void *>&c64
+    _cfg(tag, cfg, &c32, &c64)
+    return int(_t_init(tag, <void *>&buf[0], cfgp, t0[0], &pos[0], &cov6[0]))
+
+
+def tracker_start(unsigned char[::1] buf, tuple cfg,
+                  const real[:, ::1] pos, const real[::1] az,
+                  const real[::1] el, const real[:, ::1] dirs, bint use_dirs,
+                  const real[::1] sig, const real[::1] t0, unsigned passes):
+    cdef aoa_track_config_f32 c32
+    cdef aoa_track_config_f64 c64
+    cdef real *tag = NULL
+    cdef void *cfgp = <void *>&c32 if real is float else <void *>&c64
+    cdef aoa_status st
+    cdef const real *dptr = NULL
+    cdef const real *aptr = NULL
+    cdef const real *eptr = NULL
+    cdef void *state
+    _cfg(tag, cfg, &c32, &c64)
+    if use_dirs:
+        dptr = &dirs[0, 0]
+    else:
+        aptr = &az[0]
+        eptr = &el[0]
+    state = PyMem_RawMalloc(sizeof(aoa_state_f32) if real is float
+                            else sizeof(aoa_state_f64))
+    if state == NULL:
+        raise MemoryError("pyaoa.Tracker: no memory for the start state")
+    try:
+        st = _t_start(tag, <void *>&buf[0], cfgp, t0[0], state, &pos[0, 0],
+                      aptr, eptr, dptr, pos.shape[0], passes, &sig[0])
+    finally:
+        PyMem_RawFree(state)
+    return int(st)
+
+
+def tracker_predict(unsigned char[::1] buf, const real[::1] t1):
+    if real is float:
+        return int(aoa_track_predict_f32(<aoa_track_f32 *>&buf[0], t1[0]))
+    return int(aoa_track_predict_f64(<aoa_track_f64 *>&buf[0], t1[0]))
+
+
+def tracker_update(unsigned char[::1] buf, const real[::1] pos,
+                   const real[::1] bearing, bint use_dir,
+                   const real[::1] sig, const real[::1] tps):
+    """One update: bearing = (az, el) or the direction; tps = (t,
+    pos_sigma).  Returns (status, nis)."""
+    cdef real *tag = NULL
+    cdef real nis
+    cdef aoa_status st
+    if use_dir:
+        st = _t_update(tag, <void *>&buf[0], tps[0], &pos[0], 0, 0,
+                       &bearing[0], &sig[0], tps[1], &nis)
+    else:
+        st = _t_update(tag, <void *>&buf[0], tps[0], &pos[0], bearing[0],
+                       bearing[1], NULL, &sig[0], tps[1], &nis)
+    return int(st), nis
+
+
+def tracker_read(unsigned char[::1] buf, bint f64):
+    """(started, t, x (6,), packed covariance (21,)) of the struct."""
+    cdef aoa_track_f32 *a = <aoa_track_f32 *>&buf[0]
+    cdef aoa_track_f64 *b = <aoa_track_f64 *>&buf[0]
+    if f64:
+        return (b.magic == 0x414f5431u, b.t,
+                np.array([b.x[k] for k in range(6)], np.float64),
+                np.array([b.cov[k] for k in range(21)], np.float64))
+    return (a.magic == 0x414f5431u, np.float32(a.t),
+            np.array([a.x[k] for k in range(6)], np.float32),
+            np.array([a.cov[k] for k in range(21)], np.float32))

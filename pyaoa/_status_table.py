@@ -24,13 +24,17 @@ Status = IntEnum("Status", [
     ('ERR_EXCLUSIONS', -15),
     ('ERR_PFA', -16),
     ('ERR_SELFTEST', -17),
+    ('ERR_GATED', -18),
+    ('ERR_TIME', -19),
+    ('ERR_GAP', -20),
+    ('ERR_CONFIG', -21),
 ], module=__name__)
 
 # The same codes as plain ints (pyaoa.OK, pyaoa.ERR_*, as before the enum)
 (OK, ERR_NULL, ERR_TOO_FEW, ERR_TOO_MANY, ERR_NONFINITE, ERR_RANGE,
  ERR_ILL_CONDITIONED, ERR_ITERATIONS, ERR_OVERFLOW, ERR_DEGENERATE, ERR_SIGMA,
  ERR_DIRECTION, ERR_CAPACITY, ERR_STATE, ERR_UNTRUSTED, ERR_EXCLUSIONS,
- ERR_PFA, ERR_SELFTEST) = (int(s) for s in Status)
+ ERR_PFA, ERR_SELFTEST, ERR_GATED, ERR_TIME, ERR_GAP, ERR_CONFIG) = (int(s) for s in Status)
 
 #: code -> name, as ``aoa_status_name`` spells it
 STATUS_NAMES = {int(s): "AOA_" + s.name for s in Status}
@@ -43,16 +47,20 @@ STATUS_MEANINGS = {
     -3: 'more UAVs than the capacity AOA_MAX_UAVS (Python: pyaoa.MAX_UAVS)',
     -4: 'NaN or infinity in an input',
     -5: 'azimuth or elevation beyond +-2 pi (degrees passed as radians?)',
-    -6: "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's covariance is not safely positive definite",
+    -6: "the bearings do not fix a point (UAVs collinear with the source, identical bearings, a far source seen from a short baseline, ...): rcond < AOA_RCOND_MIN, or MSD-WLS's or the tracker's covariance is not safely positive definite",
     -7: 'iteration count out of range (CIS K > AOA_MAX_ITERATIONS, MSD-WLS P > AOA_MAX_PASSES)',
     -8: 'a result overflowed (coordinates too large for the precision), or an MSD-WLS / FDE plane variance (sigma^2 range^2 + position sigma^2) is beyond the precision (a large sigma times a large range)',
     -9: "an estimate coincides with a UAV (its squared range is 0 in the type): MSD-WLS's weight would be infinite, or CIS's noise estimates undefined; or MSD-WLS's covariance underflows (a scene too small for the type, or sigma2 = 0)",
     -10: 'a given noise sigma is not a positive number whose square is a normal finite number of the precision (float 2^-63 .. 1.8e19, double 2^-511 .. 1.3e154), or a position sigma neither 0 nor such a number, or position sigmas without angle sigmas (MSD-WLS, FDE)',
     -11: 'a direction vector of zero length, or one whose squared length underflows or overflows the precision',
     -12: 'the caller was compiled with another AOA_MAX_UAVS (state size) than the library: build both with the same -DAOA_MAX_UAVS',
-    -13: 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity)',
+    -13: 'the state was not set up by aoa_reset_f32() / _f64() (or by a reset that failed), or is corrupted (more UAVs than its capacity); or a track not set up by aoa_track_init_f32() / _f64()',
     -14: 'FDE: the fit still fails its consistency test after the allowed exclusions (more faulty bearings than max_exclusions, or sigmas too small): no position can be trusted',
     -15: 'FDE: max_exclusions above M - 2 or above AOA_FDE_MAX_EXCLUSIONS',
-    -16: 'FDE: the false-alarm probability is not in [smallest normal number of the precision, 1)',
+    -16: 'FDE, tracker: the false-alarm probability is not in [smallest normal number of the precision, 1) (the tracker also takes 0: no gate)',
     -17: 'the boot-time self-test (aoa_selftest_f32() / _f64()) computed other bits than the embedded known answers: the compiler, its flags or the FPU mode changed the arithmetic; do not trust any estimate',
+    -18: 'tracker: the bearing failed the innovation gate (its normalised innovation squared is above -2 ln pfa), an outlier; the track is unchanged',
+    -19: "tracker: the time is before the track's time (an out-of-order bearing); the track is unchanged",
+    -20: "tracker: the time is more than the configured max_dt after the track's time; the track is unchanged: start a new one",
+    -21: 'tracker: the configuration is out of range (q negative or not finite, max_dt not a finite number > 0)',
 }

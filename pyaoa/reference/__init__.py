@@ -33,7 +33,7 @@ as angles or ``directions=``), less ``workers``.
 Layout: ``_precision`` (constants, element-wise C idioms), ``_sincos``,
 ``_planes`` (what the estimators share: planes from angles or direction
 vectors, sums, inverse), ``_msd`` (MSD-LS, CIS), ``_wls`` (MSD-WLS),
-``_fde``.
+``_fde``, ``_track`` (the tracker).
 """
 
 from __future__ import annotations
@@ -43,6 +43,7 @@ from ._precision import MAX_ITERATIONS, MAX_PASSES, MAX_UAVS, MIN_UAVS
 from ._sincos import sincos
 from ._fde import fde
 from ._wls import msd_wls
+from ._track import track
 
 __all__ = ["MAX_UAVS", "MIN_UAVS", "MAX_ITERATIONS", "MAX_PASSES", "sincos",
-           "msd_ls", "cis", "msd_wls", "fde"]
+           "msd_ls", "cis", "msd_wls", "fde", "track"]

@@ -1,0 +1,501 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * The tracker (aoa_track_*): a Kalman filter for one moving emitter from
+ * time-stamped single bearings, written once for both precisions.  The
+ * model, units and statuses are documented in include/aoa3d.h ("Tracking a
+ * moving emitter"); this file says how.
+ *
+ * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after
+ * msd_wls.template.c and fde.template.c, whose helpers it uses (square_ok,
+ * pos_sigma_ok, cov_check, wls_solve, fde_log) together with those of
+ * planes.template.c and bearing_dir.template.c (make_bearing,
+ * make_bearing_dir, dir_angles).  Needs T, SFX, LIT, LIT_X, NAN_T, STATE,
+ * WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF, UBITS, MANT_BITS,
+ * EXP_BIAS, TRACK, TRACK_CONFIG from the instantiating file.  Defines no
+ * macro of its own.
+ *
+ * Storage.  x = [p, v] (ENU position, m; velocity, m/s); the 6x6
+ * covariance as its upper triangle, row by row (cov[k], k = tri(r, c),
+ * r <= c: row 0 is k = 0..5, row 1 k = 6..10, ..., (5, 5) is k = 20).
+ * Every covariance this file forms is written only as that triangle, so
+ * the matrix is symmetric by construction, and checked positive definite
+ * (track_pd) before a call returns AOA_OK.
+ *
+ * Every call works on a local copy of the track and writes the caller's
+ * track only when it returns AOA_OK: a rejected bearing (any status,
+ * AOA_ERR_GATED included) leaves the track exactly as it was.
+ *
+ * Fixed cost: every loop below runs a constant number of times (6, 21 or
+ * 36); the branches depend on data, the loop counts never do.
+ *
+ * OPERATION ORDER IS PART OF THE CONTRACT: pyaoa/reference/_track.py
+ * repeats every expression below in the same order and association.
+ */
+#if !defined(T) || !defined(SFX) || !defined(LIT) || !defined(LIT_X) ||   \
+    !defined(NAN_T) || !defined(STATE) || !defined(WLS_RESULT) ||          \
+    !defined(MIN_COS2) || !defined(NORMAL_MIN) ||                          \
+    !defined(UNIT_ROUNDOFF) || !defined(UBITS) || !defined(MANT_BITS) ||   \
+    !defined(EXP_BIAS) || !defined(TRACK) || !defined(TRACK_CONFIG)
+#error "track.template.c needs T, SFX, LIT, LIT_X, NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF, UBITS, MANT_BITS, EXP_BIAS, TRACK and TRACK_CONFIG"
+#endif
+
+/* Index of element (r, c) of the 6x6 symmetric covariance in its packed
+ * upper triangle: tri36[6 r + c] (either order of r, c). */
+static const unsigned char SFX(tri36)[36] = {
+    0,  1,  2,  3,  4,  5,  /* row 0 */
+    1,  6,  7,  8,  9,  10, /* row 1 */
+    2,  7,  11, 12, 13, 14, /* row 2 */
+    3,  8,  12, 15, 16, 17, /* row 3 */
+    4,  9,  13, 16, 18, 19, /* row 4 */
+    5,  10, 14, 17, 19, 20  /* row 5 */
+};
+
+/* Element (r, c) of a packed covariance. */
+static inline T SFX(pk)(const T c[21], int r, int k)
+{
+    return c[SFX(tri36)[6 * r + k]];
+}
+
+/*
+ * The pivot check: AOA_OK when the packed covariance c is finite and its
+ * LDL^T factorisation (in T, no pivoting) has every pivot
+ * D_j > 16 u c_jj (u the unit roundoff of T): each variance keeps at
+ * least that fraction of itself once the earlier components are known,
+ * a margin well above the factorisation's own backward error
+ * (about 6 u |L| D |L^T|), so a success proves the matrix positive
+ * definite.  Else:
+ *   an entry not finite: AOA_ERR_OVERFLOW;
+ *   a variance below the smallest normal number: AOA_ERR_DEGENERATE;
+ *   a pivot too small or not > 0: AOA_ERR_ILL_CONDITIONED.
+ * A[i][j] = L_ij D_j, formed once and reused (Crout's order).
+ */
+static aoa_status SFX(track_pd)(const T c[21])
+{
+    const T tol = LIT(16.0) * UNIT_ROUNDOFF;
+    T a[6][6], l[6][6];
+    int i, j, k;
+    for (k = 0; k < 21; ++k) {
+        if (!SFX(finite)(c[k])) {
+            return AOA_ERR_OVERFLOW;
+        }
+    }
+    for (j = 0; j < 6; ++j) {
+        if (!(SFX(pk)(c, j, j) >= NORMAL_MIN)) {
+            return AOA_ERR_DEGENERATE;
+        }
+    }
+    for (j = 0; j < 6; ++j) {
+        const T cjj = SFX(pk)(c, j, j);
+        T d = cjj, id;
+        for (k = 0; k < j; ++k) d = d - a[j][k] * l[j][k];
+        if (!(d > tol * cjj)) {
+            return AOA_ERR_ILL_CONDITIONED;
+        }
+        id = LIT(1.0) / d;
+        for (i = j + 1; i < 6; ++i) {
+            T v = SFX(pk)(c, i, j);
+            for (k = 0; k < j; ++k) v = v - a[i][k] * l[j][k];
+            a[i][j] = v;
+            l[i][j] = v * id;
+        }
+    }
+    return AOA_OK;
+}
+
+/*
+ * ln x for a normal 0 < x < 1, at fixed cost: x = m 2^e read from the bit
+ * pattern (exact), m in [sqrt(1/2), sqrt(2)) as fde_log reduces it, then
+ * fde_log's own series on m (its scaling loops do not run for such an m)
+ * and e ln 2 added as fde_log adds it: the same bits as fde_log(x).
+ */
+static T SFX(track_log)(T x)
+{
+    const T c2 = LIT_X(1.41421356237309504, 0x1.6a09e667f3bcdp+0); /* 2 x fde_log's sqrt(1/2): exact */
+    const UBITS one = (UBITS)1u;
+    const UBITS mask = (one << MANT_BITS) - one;
+    UBITS b;
+    T m;
+    int e;
+    memcpy(&b, &x, sizeof b);
+    e = (int)(b >> MANT_BITS) - EXP_BIAS; /* x > 0: no sign bit */
+    b = (b & mask) | ((UBITS)EXP_BIAS << MANT_BITS);
+    memcpy(&m, &b, sizeof m); /* x = m 2^e, m in [1, 2) */
+    if (!(m < c2)) {
+        m = m * LIT(0.5);
+        e = e + 1;
+    }
+    return (T)e * LIT_X(0.69314718055994531, 0x1.62e42fefa39efp-1) +
+           SFX(fde_log)(m);
+}
+
+/* The configuration's checks, in the documented order; on AOA_OK *gate
+ * is the innovation gate's threshold -2 ln pfa (+inf for pfa = 0). */
+static aoa_status SFX(track_config_ok)(const TRACK_CONFIG *cfg, T *gate)
+{
+    T v2;
+    if (!SFX(square_ok)(cfg->vel_sigma, &v2)) {
+        return AOA_ERR_SIGMA;
+    }
+    if (!(SFX(finite)(cfg->q) && cfg->q >= LIT(0.0)) ||
+        !(SFX(finite)(cfg->max_dt) && cfg->max_dt > LIT(0.0))) {
+        return AOA_ERR_CONFIG;
+    }
+    if (cfg->pfa >= LIT(0.0) && cfg->pfa <= LIT(0.0)) { /* +-0: no gate */
+        *gate = (T)INFINITY;
+        return AOA_OK;
+    }
+    if (!(cfg->pfa >= NORMAL_MIN && cfg->pfa < LIT(1.0))) {
+        return AOA_ERR_PFA;
+    }
+    *gate = LIT(-2.0) * SFX(track_log)(cfg->pfa);
+    return AOA_OK;
+}
+
+/* A track this library's init set up (s not NULL). */
+static inline aoa_status SFX(track_check)(const TRACK *tr)
+{
+    return tr->magic == AOA_TRACK_MAGIC ? AOA_OK : AOA_ERR_STATE;
+}
+
+aoa_status SFX(aoa_track_init)(TRACK *tr, const TRACK_CONFIG *cfg, T t0,
+                               const T pos[3], const T cov[6])
+{
+    TRACK w;
+    T gate = LIT(0.0), v2;
+    aoa_status st;
+    int r, c, k;
+    if (tr == NULL || cfg == NULL || pos == NULL || cov == NULL) {
+        return AOA_ERR_NULL;
+    }
+    if (!SFX(finite)(t0) || !SFX(finite)(pos[0]) || !SFX(finite)(pos[1]) ||
+        !SFX(finite)(pos[2])) {
+        return AOA_ERR_NONFINITE;
+    }
+    for (k = 0; k < 6; ++k) {
+        if (!SFX(finite)(cov[k])) {
+            return AOA_ERR_NONFINITE;
+        }
+    }
+    st = SFX(track_config_ok)(cfg, &gate);
+    if (st == AOA_OK) {
+        st = SFX(cov_check)(cov); /* MSD-WLS's own test of a 3x3 */
+    }
+    if (st != AOA_OK) {
+        return st;
+    }
+    (void)SFX(square_ok)(cfg->vel_sigma, &v2);
+    w.magic = AOA_TRACK_MAGIC;
+    w.reserved = 0u;
+    w.t = t0;
+    for (k = 0; k < 3; ++k) {
+        w.x[k] = pos[k];
+        w.x[k + 3] = LIT(0.0);
+    }
+    /* position block = cov, velocity block = vel_sigma^2 I, no coupling */
+    for (r = 0; r < 6; ++r) {
+        for (c = r; c < 6; ++c) {
+            T v = LIT(0.0);
+            if (c < 3) {
+                v = cov[SFX(sym9)[3 * r + c]];
+            } else if (r == c) {
+                v = v2;
+            }
+            w.cov[SFX(tri36)[6 * r + c]] = v;
+        }
+    }
+    w.q = cfg->q;
+    w.gate = gate;
+    w.max_dt = cfg->max_dt;
+    st = SFX(track_pd)(w.cov);
+    if (st != AOA_OK) {
+        return st;
+    }
+    *tr = w;
+    return AOA_OK;
+}
+
+aoa_status SFX(aoa_track_start_wls)(TRACK *tr, const TRACK_CONFIG *cfg,
+                                    T t0, const STATE *s, unsigned passes,
+                                    const T sigma[2])
+{
+    WLS_RESULT fix;
+    aoa_status st;
+    if (tr == NULL || cfg == NULL || s == NULL || sigma == NULL) {
+        return AOA_ERR_NULL;
+    }
+    st = SFX(wls_solve)(AOA_OK, s, passes, sigma, &fix);
+    if (st != AOA_OK) {
+        return st;
+    }
+    return SFX(aoa_track_init)(tr, cfg, t0, fix.position, fix.covariance);
+}
+
+/*
+ * The time checks and the prediction of w (a copy) to time t:
+ * dt = t - w->t; dt < 0 is AOA_ERR_TIME, dt > max_dt AOA_ERR_GAP; then
+ *   p = p + dt v,
+ *   P = F P F^T + Q,  F = [I dt I; 0 I],
+ *   Q = q [dt^3/3 I, dt^2/2 I; dt^2/2 I, dt I],
+ * element by element on the upper triangle from the old one (o).
+ */
+static aoa_status SFX(track_advance)(TRACK *w, T t)
+{
+    T o[21];
+    const T dt = t - w->t;
+    T dt2, dt3, qd1, qd2, qd3;
+    int r, c, k;
+    if (dt < LIT(0.0)) {
+        return AOA_ERR_TIME;
+    }
+    if (!(dt <= w->max_dt)) { /* an overflowed dt (inf) too */
+        return AOA_ERR_GAP;
+    }
+    dt2 = dt * dt;
+    dt3 = dt2 * dt;
+    qd1 = w->q * dt;
+    qd2 = (w->q * dt2) * LIT(0.5);
+    qd3 = (w->q * dt3) / LIT(3.0);
+    for (k = 0; k < 21; ++k) o[k] = w->cov[k];
+    for (k = 0; k < 3; ++k) w->x[k] = w->x[k] + dt * w->x[k + 3];
+    for (r = 0; r < 6; ++r) {
+        for (c = r; c < 6; ++c) {
+            T v;
+            if (c < 3) { /* position-position */
+                v = SFX(pk)(o, r, c) +
+                    dt * (SFX(pk)(o, r, c + 3) + SFX(pk)(o, c, r + 3));
+                v = v + dt2 * SFX(pk)(o, r + 3, c + 3);
+                if (r == c) {
+                    v = v + qd3;
+                }
+            } else if (r < 3) { /* position-velocity */
+                v = SFX(pk)(o, r, c) + dt * SFX(pk)(o, r + 3, c);
+                if (r + 3 == c) {
+                    v = v + qd2;
+                }
+            } else { /* velocity-velocity */
+                v = SFX(pk)(o, r, c);
+                if (r == c) {
+                    v = v + qd1;
+                }
+            }
+            w->cov[SFX(tri36)[6 * r + c]] = v;
+        }
+    }
+    w->t = t;
+    return AOA_OK;
+}
+
+aoa_status SFX(aoa_track_predict)(TRACK *tr, T t)
+{
+    TRACK w;
+    aoa_status st;
+    int k;
+    if (tr == NULL) {
+        return AOA_ERR_NULL;
+    }
+    st = SFX(track_check)(tr);
+    if (st == AOA_OK && !SFX(finite)(t)) {
+        st = AOA_ERR_NONFINITE;
+    }
+    if (st != AOA_OK) {
+        return st;
+    }
+    w = *tr;
+    st = SFX(track_advance)(&w, t);
+    for (k = 0; k < 3 && st == AOA_OK; ++k) {
+        if (!SFX(finite)(w.x[k])) {
+            st = AOA_ERR_OVERFLOW;
+        }
+    }
+    if (st == AOA_OK) {
+        st = SFX(track_pd)(w.cov);
+    }
+    if (st == AOA_OK) {
+        *tr = w;
+    }
+    return st;
+}
+
+/*
+ * The measurement update of w (already at the bearing's time) with the
+ * bearing b (its planes' sines and cosines; b from make_bearing or
+ * make_bearing_dir + dir_angles), the UAV position s and the variances
+ * va, ve, p2 (sigma_az^2, sigma_el^2, pos_sigma^2):
+ *   planes a = [sa, -ca, 0], e = [se ca, se sa, -ce] (store_planes');
+ *   r = p - s, ranges h^2 = max(|r_xy|^2, MIN_COS2 |r|^2), d^2 = |r|^2
+ *   (MSD-WLS's plane_scales, from the predicted position);
+ *   innovations -ea, -ee with ea = a . r, ee = e . r (the emitter is on
+ *   both planes: the pseudo-measurements are 0);
+ *   R = diag(qa, qe), qa = va h^2 + p2, qe = ve d^2 + p2;
+ *   H = [a^T 0; e^T 0]; S = H P H^T + R (2x2, factored as L D L^T with
+ *   both pivots checked > 0), nis = y^T S^-1 y against the gate;
+ *   K = P H^T S^-1, x = x + K y,
+ *   P = (I - K H) P (I - K H)^T + K R K^T (Joseph form), as
+ *   B = P - K (H P), then B (I - K H)^T + K R K^T on the upper triangle.
+ * *nis is set once S is formed (AOA_OK or AOA_ERR_GATED).
+ */
+static aoa_status SFX(track_measure)(TRACK *w, const T s[3],
+                                     const SFX(bearing) *bb, T va, T ve,
+                                     T p2, T *nis)
+{
+    const T a0 = bb->sa, a1 = -bb->ca;
+    const T e0 = bb->se * bb->ca, e1 = bb->se * bb->sa, e2 = -bb->ce;
+    const T dx = w->x[0] - s[0];
+    const T dy = w->x[1] - s[1];
+    const T dz = w->x[2] - s[2];
+    T h2 = dx * dx + dy * dy;
+    const T d2 = h2 + dz * dz;
+    const T floor2 = MIN_COS2 * d2;
+    T qa, qe, ea, ee, s00, s01, s11, l, d1, u, g, i00, i01, i11;
+    T pha[6], phe[6], k0[6], k1[6], ba[6], be[6], bm[6][6];
+    int i, j;
+    if (h2 < floor2) {
+        h2 = floor2; /* straight above/below: cap the azimuth weight */
+    }
+    qa = va * h2;
+    qe = ve * d2;
+    qa = qa + p2;
+    qe = qe + p2;
+    if (!SFX(both_finite)(qa, qe)) {
+        return AOA_ERR_OVERFLOW;
+    }
+    if (!(d2 > LIT(0.0))) {
+        return AOA_ERR_DEGENERATE; /* the emitter on the UAV */
+    }
+    ea = a0 * dx + a1 * dy;
+    ee = (e0 * dx + e1 * dy) + e2 * dz;
+    for (i = 0; i < 6; ++i) {
+        pha[i] = SFX(pk)(w->cov, i, 0) * a0 + SFX(pk)(w->cov, i, 1) * a1;
+        phe[i] = (SFX(pk)(w->cov, i, 0) * e0 + SFX(pk)(w->cov, i, 1) * e1) +
+                 SFX(pk)(w->cov, i, 2) * e2;
+    }
+    s00 = (a0 * pha[0] + a1 * pha[1]) + qa;
+    s01 = a0 * phe[0] + a1 * phe[1];
+    s11 = ((e0 * phe[0] + e1 * phe[1]) + e2 * phe[2]) + qe;
+    if (!(s00 > LIT(0.0))) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    l = s01 / s00;
+    d1 = s11 - l * s01;
+    if (!(d1 > LIT(0.0))) {
+        return AOA_ERR_ILL_CONDITIONED;
+    }
+    u = ee - l * ea;
+    g = (ea * ea) / s00 + (u * u) / d1;
+    if (!SFX(finite)(g)) {
+        return AOA_ERR_OVERFLOW;
+    }
+    if (nis != NULL) {
+        *nis = g;
+    }
+    if (g > w->gate) {
+        return AOA_ERR_GATED;
+    }
+    i00 = LIT(1.0) / s00 + (l * l) / d1;
+    i01 = -(l / d1);
+    i11 = LIT(1.0) / d1;
+    for (i = 0; i < 6; ++i) {
+        k0[i] = pha[i] * i00 + phe[i] * i01;
+        k1[i] = pha[i] * i01 + phe[i] * i11;
+    }
+    for (i = 0; i < 6; ++i) {
+        for (j = 0; j < 6; ++j) {
+            bm[i][j] = SFX(pk)(w->cov, i, j) -
+                       (k0[i] * pha[j] + k1[i] * phe[j]);
+        }
+        ba[i] = bm[i][0] * a0 + bm[i][1] * a1;
+        be[i] = (bm[i][0] * e0 + bm[i][1] * e1) + bm[i][2] * e2;
+    }
+    for (i = 0; i < 6; ++i) {
+        w->x[i] = w->x[i] - (k0[i] * ea + k1[i] * ee);
+        if (!SFX(finite)(w->x[i])) {
+            return AOA_ERR_OVERFLOW;
+        }
+    }
+    for (i = 0; i < 6; ++i) {
+        for (j = i; j < 6; ++j) {
+            w->cov[SFX(tri36)[6 * i + j]] =
+                (bm[i][j] - (k0[j] * ba[i] + k1[j] * be[i])) +
+                ((k0[i] * qa) * k0[j] + (k1[i] * qe) * k1[j]);
+        }
+    }
+    return SFX(track_pd)(w->cov);
+}
+
+/* The update of both entry points, once the bearing is built (st: its
+ * status).  Checks in the documented order, then the work on a copy. */
+static aoa_status SFX(track_update_run)(TRACK *tr, T t, const T pos[3],
+                                        const SFX(bearing) *b, aoa_status st,
+                                        const T sigma[2], T pos_sigma,
+                                        T *nis)
+{
+    TRACK w;
+    T va = LIT(1.0), ve = LIT(1.0), p2;
+    if (nis != NULL) {
+        *nis = NAN_T;
+    }
+    if (st == AOA_OK && !SFX(finite)(t)) {
+        st = AOA_ERR_NONFINITE;
+    }
+    if (st == AOA_OK && (SFX(wls_variances)(sigma, &va, &ve) != AOA_OK ||
+                         !SFX(pos_sigma_ok)(pos_sigma))) {
+        st = AOA_ERR_SIGMA;
+    }
+    if (st != AOA_OK) {
+        return st;
+    }
+    p2 = pos_sigma * pos_sigma;
+    w = *tr;
+    st = SFX(track_advance)(&w, t);
+    if (st == AOA_OK) {
+        st = SFX(track_measure)(&w, pos, b, va, ve, p2, nis);
+    }
+    if (st == AOA_OK) {
+        *tr = w;
+    } else if (st != AOA_ERR_GATED && nis != NULL) {
+        *nis = NAN_T;
+    }
+    return st;
+}
+
+aoa_status SFX(aoa_track_update)(TRACK *tr, T t, const T pos[3], T az, T el,
+                                 const T sigma[2], T pos_sigma, T *nis)
+{
+    SFX(bearing) b;
+    aoa_status st;
+    if (tr == NULL || pos == NULL || sigma == NULL) {
+        if (nis != NULL) {
+            *nis = NAN_T;
+        }
+        return AOA_ERR_NULL;
+    }
+    st = SFX(track_check)(tr);
+    if (st == AOA_OK) {
+        /* the UAV is its own origin: rel = 0 (finite pos), and the
+         * bearing's checks as aoa_add's (NaN/inf, then angle range) */
+        st = SFX(make_bearing)(pos, pos, az, el, &b);
+    }
+    return SFX(track_update_run)(tr, t, pos, &b, st, sigma, pos_sigma, nis);
+}
+
+aoa_status SFX(aoa_track_update_dir)(TRACK *tr, T t, const T pos[3],
+                                     const T dir[3], const T sigma[2],
+                                     T pos_sigma, T *nis)
+{
+    SFX(bearing) b;
+    aoa_status st;
+    if (tr == NULL || pos == NULL || dir == NULL || sigma == NULL) {
+        if (nis != NULL) {
+            *nis = NAN_T;
+        }
+        return AOA_ERR_NULL;
+    }
+    st = SFX(track_check)(tr);
+    if (st == AOA_OK) {
+        st = SFX(make_bearing_dir)(pos, pos, dir, &b);
+    }
+    if (st == AOA_OK) {
+        SFX(dir_angles)(&b);
+    }
+    return SFX(track_update_run)(tr, t, pos, &b, st, sigma, pos_sigma, nis);
+}
