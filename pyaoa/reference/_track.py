@@ -88,6 +88,11 @@ def track_log(p: Prec, x):
 
 def config(p: Prec, q, vel_sigma, pfa, max_dt) -> Config:
     """C track_config_ok on T scalars."""
+    with np.errstate(all="ignore"):
+        return _config(p, q, vel_sigma, pfa, max_dt)
+
+
+def _config(p: Prec, q, vel_sigma, pfa, max_dt) -> Config:
     t = p.t
     ok_v, v2 = square_ok(p, vel_sigma)
     gate = t(np.inf)

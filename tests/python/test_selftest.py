@@ -55,7 +55,10 @@ def test_selftest_failure_raises_aoaerror_naming_the_case(monkeypatch):
 
 def test_status_is_last_and_named():
     assert int(pyaoa.Status.ERR_SELFTEST) == -17 == pyaoa.ERR_SELFTEST
-    assert min(int(s) for s in pyaoa.Status) == -17
+    # the last before the tracker's statuses (-18 .. -21, issue 24)
+    assert min(int(s) for s in pyaoa.Status
+               if not s.name.startswith(("ERR_GATED", "ERR_TIME", "ERR_GAP",
+                                         "ERR_CONFIG"))) == -17
     assert pyaoa.status_name(-17) == "AOA_ERR_SELFTEST"
 
 
