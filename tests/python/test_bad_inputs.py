@@ -39,7 +39,10 @@ import numpy as np
 from pyaoa._status import (
     ERR_DEGENERATE,
     ERR_DIRECTION,
+    ERR_CONFIG,
     ERR_EXCLUSIONS,
+    ERR_GAP,
+    ERR_GATED,
     ERR_ILL_CONDITIONED,
     ERR_ITERATIONS,
     ERR_NONFINITE,
@@ -47,6 +50,7 @@ from pyaoa._status import (
     ERR_PFA,
     ERR_RANGE,
     ERR_SIGMA,
+    ERR_TIME,
     ERR_TOO_FEW,
     ERR_TOO_MANY,
     ERR_UNTRUSTED,
@@ -58,7 +62,9 @@ EST = ("msd_ls", "cis", "msd_wls")
 # the direction rows: FDE too, and MSD-WLS also with per-UAV noise
 DIR_EST = EST + ("fde",)
 _UAV_TOO = " (MSD-WLS also with `uav_sigma` and `position_sigma`)"
-LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE"}
+LABEL = {"msd_ls": "MSD-LS", "cis": "CIS", "msd_wls": "MSD-WLS", "fde": "FDE",
+         "track": "track"}
+TRK = ("track",)  # pyaoa.track / pyaoa.Tracker rows (checked per bearing)
 
 
 @dataclass(frozen=True)
@@ -412,6 +418,61 @@ TABLE = [
         "where it is; no array may be one either)",
         None, "`TypeError` naming `pfa`, before the core runs",
         estimators=("fde",)),
+    # ------------------------------------------------------------ tracker
+    # (pyaoa.track: statuses per bearing; "every bearing" = the start
+    # failed, so each bearing of that track carries its status)
+    Row("track_config",
+        "tracker `q` negative, NaN or +-inf; `max_dt` 0, negative, NaN or "
+        "+-inf", ERR_CONFIG, raises(ERR_CONFIG, " (every bearing)"),
+        estimators=TRK),
+    Row("track_vel_sigma",
+        "tracker `vel_sigma` 0, negative, NaN or +inf, or with a square "
+        "that is not a normal number (1e-30 in float32)", ERR_SIGMA,
+        raises(ERR_SIGMA, " (every bearing)"), estimators=TRK),
+    Row("track_pfa",
+        "tracker `pfa` 1, 1.5, -0.1, NaN, +-inf, or below the smallest "
+        "normal number (not 0)", ERR_PFA,
+        raises(ERR_PFA, " (every bearing)"), estimators=TRK,
+        note=" (`pfa` 0 is accepted: no gate)"),
+    Row("track_sigma",
+        "tracker bearing `sigma` 0, negative, NaN or inf", ERR_SIGMA,
+        raises(ERR_SIGMA, " (every bearing: the bootstrap's MSD-WLS "
+               "rejects it first)"), estimators=TRK),
+    Row("track_position_sigma",
+        "tracker `position_sigma` negative or NaN at one bearing",
+        ERR_SIGMA, raises(ERR_SIGMA, " (that bearing)"), estimators=TRK,
+        note=" (that bearing; the track unchanged)"),
+    Row("track_bad_bearing",
+        "tracker: NaN time, a NaN UAV coordinate or azimuth at one bearing; "
+        "an elevation of 7 rad; a zero direction vector",
+        {"track": ERR_NONFINITE}, raises(ERR_NONFINITE, " (that bearing)"),
+        estimators=TRK,
+        note=" (`AOA_ERR_RANGE` for the elevation, `AOA_ERR_DIRECTION` "
+             "for the vector; that bearing only, the track unchanged)"),
+    Row("track_old",
+        "tracker: a bearing older than the track (time before the last "
+        "accepted one)", ERR_TIME, raises(ERR_TIME, " (that bearing)"),
+        estimators=TRK, note=" (that bearing; the track unchanged)"),
+    Row("track_gap",
+        "tracker: a bearing more than `max_dt` after the track", ERR_GAP,
+        raises(ERR_GAP, " (that bearing)"), estimators=TRK,
+        note=" (that bearing and every later one until a new start; the "
+             "track unchanged)"),
+    Row("track_outlier",
+        "tracker: a bearing 0.4 rad off (sigma 0.01, `pfa` 1e-3)",
+        ERR_GATED, "no error, also with `on_error=\"raise\"`: a gated "
+        "outlier is the filter working; `status` says `AOA_ERR_GATED`",
+        estimators=TRK, note=" (the track unchanged; `nis` is written)"),
+    Row("track_start",
+        "tracker bootstrap over bearings from one point with one bearing; "
+        "`init` covariance indefinite, or with NaN",
+        ERR_ILL_CONDITIONED, raises(ERR_ILL_CONDITIONED, " (every bearing)"),
+        estimators=TRK, note=" (`AOA_ERR_NONFINITE` for the NaN)"),
+    Row("track_args",
+        "tracker: `times` not of shape (..., K); `start` below 2 or above "
+        "K; `init` not a 3-tuple; `q`, `vel_sigma`, `pfa` or `max_dt` not a "
+        "real number", None, "`ValueError` (shapes, `start`) or "
+        "`TypeError` (types), before the core runs", estimators=TRK),
 ]
 
 # ----------------------------------------------------------------------
@@ -460,7 +521,7 @@ def markdown_doc() -> str:
         "--table` prints the table alone, as the README shows it.\n\n"
         "Every row is asserted by `tests/python/test_bad_inputs.py::"
         "test_bad_input` for each estimator it applies to (MSD-LS, CIS, "
-        "MSD-WLS, FDE), in float32 and float64, against the compiled extension "
+        "MSD-WLS, FDE, the tracker `pyaoa.track`), in float32 and float64, against the compiled extension "
         "and the NumPy reference `pyaoa.reference` (same status, same bits, "
         "same exception type).  A C status other than `AOA_OK` means: with "
         "`on_error=\"nan\"` that `.status` and NaN in every output of the "
@@ -1692,6 +1753,171 @@ def _(est, dt):
         r = getattr(pyaoa, est)(np.zeros((0, 1, 3), dt), np.zeros((0, 1), dt),
                                 np.zeros((0, 1), dt))
         assert r.status.shape == (0,)
+
+
+# ---------------------------------------------------------------- tracker
+
+def _track_scene(dt, k=16):
+    """One good track: 4 UAVs on a 600 m orbit taking turns at 10 Hz, an
+    emitter walking at 1.5 m/s, noiseless bearings."""
+    i = np.arange(k)
+    t = i * 0.1
+    ang = i % 4 * np.pi / 2 + 0.05 * t
+    uav = np.stack([600 * np.cos(ang), 600 * np.sin(ang), 80 + 10 * (i % 4)],
+                   axis=-1)
+    src = np.stack([1.5 * t, 0 * t, 0 * t], axis=-1)
+    d = src - uav
+    az = np.arctan2(d[:, 1], d[:, 0])
+    el = np.arctan2(d[:, 2], np.hypot(d[:, 0], d[:, 1]))
+    return cast(dt, t, uav, az, el, d)
+
+
+TRACK_KW = dict(sigma=0.01, q=0.5, vel_sigma=5.0, max_dt=1.0, pfa=1e-3)
+
+
+def _track_both(dt, args, kw, want, rows, dirs=False, raises=True):
+    """pyaoa.track and the reference on one track: the same bits; ``want``
+    at ``rows`` (None: every bearing), OK elsewhere; a rejected bearing
+    leaves the state as the previous row's; "raise" raises the status at
+    the first such row (GATED: no error)."""
+    t, uav, az, el, d = args
+    pos = (t, uav) + ((None, None) if dirs else (az, el))
+    ex = {"directions": d} if dirs else {}
+    res = []
+    for name, impl in IMPLS:
+        with np.errstate(all="ignore"):
+            r = impl.track(*pos, **ex, **kw, on_error="nan")
+        res.append(r)
+        k = t.shape[-1]
+        exp = np.zeros(k, np.int32)
+        exp[list(range(k)) if rows is None else list(rows)] = want
+        assert np.array_equal(r.status, exp), (name, r.status, want)
+        assert r.state.dtype == dt and r.status.dtype == np.int32
+        if rows is None:
+            assert np.isnan(r.state).all() and np.isnan(r.nis).all()
+        else:
+            for j in rows:
+                assert np.array_equal(r.state[j], r.state[j - 1]), (name, j)
+                assert np.array_equal(r.covariance[j], r.covariance[j - 1])
+                assert np.isnan(r.nis[j]) == (want != ERR_GATED)
+        if want in (OK, ERR_GATED) or not raises:
+            with np.errstate(all="ignore"):
+                r2 = impl.track(*pos, **ex, **kw)  # "raise": no error
+            assert r2 == r
+        else:
+            first = 0 if rows is None else min(rows)
+            with pytest.raises(AOAError) as ei, np.errstate(all="ignore"):
+                impl.track(*pos, **ex, **kw)
+            assert ei.value.status == want and ei.value.index == (first,)
+    assert res[0] == res[1]
+
+
+@check("track_config")
+def _(est, dt):
+    args = _track_scene(dt)
+    for bad in (dict(q=-1.0), dict(q=np.nan), dict(q=np.inf),
+                dict(q=-np.inf), dict(max_dt=0.0), dict(max_dt=-1.0),
+                dict(max_dt=np.nan), dict(max_dt=np.inf),
+                dict(max_dt=-np.inf)):
+        _track_both(dt, args, {**TRACK_KW, **bad}, ERR_CONFIG, None)
+
+
+@check("track_vel_sigma")
+def _(est, dt):
+    args = _track_scene(dt)
+    bads = [0.0, -1.0, np.nan, np.inf] + ([1e-30] if dt == np.float32 else [])
+    for v in bads:
+        _track_both(dt, args, {**TRACK_KW, "vel_sigma": v}, ERR_SIGMA, None)
+
+
+@check("track_pfa")
+def _(est, dt):
+    args = _track_scene(dt)
+    for v in (1.0, 1.5, -0.1, np.nan, np.inf, -np.inf,
+              float(np.finfo(dt).tiny) / 2):
+        _track_both(dt, args, {**TRACK_KW, "pfa": v}, ERR_PFA, None)
+    _track_both(dt, args, {**TRACK_KW, "pfa": 0.0}, OK, [])
+
+
+@check("track_sigma")
+def _(est, dt):
+    args = _track_scene(dt)
+    for v in (0.0, -0.01, np.nan, np.inf, [0.01, 0.0]):
+        _track_both(dt, args, {**TRACK_KW, "sigma": v}, ERR_SIGMA, None)
+
+
+@check("track_position_sigma")
+def _(est, dt):
+    args = _track_scene(dt)
+    for v in (-1.0, np.nan):
+        ps = np.zeros(16)
+        ps[9] = v
+        _track_both(dt, args, {**TRACK_KW, "position_sigma": ps}, ERR_SIGMA,
+                    [9])
+
+
+@check("track_bad_bearing")
+def _(est, dt):
+    for where, value, code in (("t", np.nan, ERR_NONFINITE),
+                               ("uav", np.nan, ERR_NONFINITE),
+                               ("az", np.nan, ERR_NONFINITE),
+                               ("el", 7.0, ERR_RANGE)):
+        t, uav, az, el, d = _track_scene(dt)
+        {"t": t, "az": az, "el": el}.get(where, uav[:, 1])[8] = value
+        _track_both(dt, (t, uav, az, el, d), TRACK_KW, code, [8])
+    t, uav, az, el, d = _track_scene(dt)
+    d[8] = 0.0
+    _track_both(dt, (t, uav, az, el, d), TRACK_KW, ERR_DIRECTION, [8],
+                dirs=True)
+
+
+@check("track_old")
+def _(est, dt):
+    t, uav, az, el, d = _track_scene(dt)
+    t[9] = t[8] - dt(0.05)
+    _track_both(dt, (t, uav, az, el, d), TRACK_KW, ERR_TIME, [9])
+
+
+@check("track_gap")
+def _(est, dt):
+    t, uav, az, el, d = _track_scene(dt)
+    t[10:] += dt(1.5)
+    _track_both(dt, (t, uav, az, el, d), TRACK_KW, ERR_GAP, range(10, 16))
+
+
+@check("track_outlier")
+def _(est, dt):
+    t, uav, az, el, d = _track_scene(dt)
+    az[11] += dt(0.4)
+    _track_both(dt, (t, uav, az, el, d), TRACK_KW, ERR_GATED, [11])
+
+
+@check("track_start")
+def _(est, dt):
+    t, uav, az, el, d = _track_scene(dt)
+    uav[:4] = uav[0]
+    az[:4], el[:4] = az[0], el[0]
+    _track_both(dt, (t, uav, az, el, d), TRACK_KW, ERR_ILL_CONDITIONED, None)
+    args = _track_scene(dt)
+    for cov, code in ((-np.eye(3), ERR_ILL_CONDITIONED),
+                      (np.full((3, 3), np.nan), ERR_NONFINITE)):
+        ini = (np.zeros(3), cov, -0.1)
+        _track_both(dt, args, {**TRACK_KW, "init": ini}, code, None)
+
+
+@check("track_args")
+def _(est, dt):
+    t, uav, az, el, _ = _track_scene(dt)
+    for kw, exc in ((dict(start=1), ValueError), (dict(start=17), ValueError),
+                    (dict(start=2.0), TypeError),
+                    (dict(init=[0, 0, 0]), TypeError),
+                    (dict(q="1"), TypeError), (dict(pfa=None), TypeError),
+                    (dict(max_dt=[1.0]), TypeError),
+                    (dict(vel_sigma=True), TypeError)):
+        both_raise(exc, lambda impl: impl.track(t, uav, az, el,
+                                                **{**TRACK_KW, **kw}))
+    both_raise(ValueError, lambda impl: impl.track(t[:-1], uav, az, el,
+                                                   **TRACK_KW), match="times")
 
 
 # ---------------------------------------------------------------- the test
