@@ -4,13 +4,13 @@ time)."""
 
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Any, Optional, Tuple
 
 import numpy as np
 
 from . import _core
 from . import _status as st
-from ._args import (_as_real_array, check_count, check_on_error,
+from ._args import (ArrayLike, _as_real_array, check_count, check_on_error,
                     real_scalar_as, sigma_pairs, sigmas_as, to_float)
 from ._status import AOAError
 from ._track import (TRI3_COLS, TRI3_ROWS, TrackResult, finish_track,
@@ -19,10 +19,14 @@ from ._track import (TRI3_COLS, TRI3_ROWS, TrackResult, finish_track,
 __all__ = ["track", "Tracker", "TrackResult"]
 
 
-def track(times, positions, azimuth=None, elevation=None, *,
-          directions=None, sigma, position_sigma=0.0, q, vel_sigma, max_dt,
-          pfa=0.0, start: int = 4, init=None, passes: int = 2,
-          on_error: str = "raise") -> TrackResult:
+def track(times: ArrayLike, positions: ArrayLike,
+          azimuth: Optional[ArrayLike] = None,
+          elevation: Optional[ArrayLike] = None, *,
+          directions: Optional[ArrayLike] = None, sigma: ArrayLike,
+          position_sigma: ArrayLike = 0.0, q: float, vel_sigma: float,
+          max_dt: float, pfa: float = 0.0, start: int = 4,
+          init: Optional[Tuple[ArrayLike, ArrayLike, ArrayLike]] = None,
+          passes: int = 2, on_error: str = "raise") -> TrackResult:
     """Track moving emitters from time-stamped single bearings: a Kalman
     filter per track (the C core's ``aoa_track_*``), bit for bit as
     :func:`pyaoa.reference.track`.

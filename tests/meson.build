@@ -15,6 +15,13 @@ test_capacity = executable('test_capacity',
   c_args: test_args, override_options: ['werror=true'])
 test('capacity', test_capacity, suite: 'c')
 
+# The tracker (aoa_track_*): input checks, the gate, the time rules, a
+# static and a moving emitter, every covariance SPD.
+test_track = executable('test_track', 'c/test_track.c',
+  dependencies: aoa3d_dep, include_directories: test_inc,
+  c_args: test_args, override_options: ['werror=true'])
+test('track', test_track, suite: 'c')
+
 test_sincos = executable('test_sincos', 'c/test_sincos.c',
   dependencies: aoa3d_dep, include_directories: test_inc,
   c_args: test_args, override_options: ['werror=true'])

@@ -12,10 +12,12 @@ every track, as :func:`pyaoa.track` takes it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Optional, Tuple
 
 import numpy as np
 
 from .. import _status as st
+from .._args import ArrayLike
 from .._track import TrackResult, finish_track, prepare_track
 from ._fde import fde_log
 from ._planes import _dir_angles, fail
@@ -143,7 +145,7 @@ def track_pd(p: Prec, cov):
     return status
 
 
-def init(p: Prec, cfg: Config, t0, pos, cov6, status=None):
+def track_init(p: Prec, cfg: Config, t0, pos, cov6, status=None):
     """C aoa_track_init on N tracks (pos (3, N), cov6 (6, N), t0 (N,));
     ``status`` the callers' earlier faults.  Returns (status, Tracks)."""
     n = t0.shape[0]
@@ -326,10 +328,22 @@ def _rows(p: Prec, tr: Tracks):
             np.where(s, tr.t, p.NAN))
 
 
-def track(times, positions, azimuth=None, elevation=None, **kw) -> TrackResult:
+def track(times: ArrayLike, positions: ArrayLike,
+          azimuth: Optional[ArrayLike] = None,
+          elevation: Optional[ArrayLike] = None, *,
+          directions: Optional[ArrayLike] = None, sigma: ArrayLike,
+          position_sigma: ArrayLike = 0.0, q: float, vel_sigma: float,
+          max_dt: float, pfa: float = 0.0, start: int = 4,
+          init: Optional[Tuple[ArrayLike, ArrayLike, ArrayLike]] = None,
+          passes: int = 2, on_error: str = "raise") -> TrackResult:
     """:func:`pyaoa.track`, bit for bit, in NumPy: the same arguments and
-    result."""
-    ti = prepare_track(times, positions, azimuth, elevation, **kw)
+    result (``aoa_track_*`` on every track at once)."""
+    ti = prepare_track(times, positions, azimuth, elevation,
+                       directions=directions, sigma=sigma,
+                       position_sigma=position_sigma, q=q,
+                       vel_sigma=vel_sigma, max_dt=max_dt, pfa=pfa,
+                       start=start, init=init, passes=passes,
+                       on_error=on_error)
     pre = ti.pre
     p = prec_of(pre.dtype)
     n, m = pre.n, pre.m
@@ -342,7 +356,7 @@ def track(times, positions, azimuth=None, elevation=None, **kw) -> TrackResult:
     with np.errstate(all="ignore"):
         if ti.init is not None:
             ipos, icov, it0 = ti.init
-            status, tr = init(p, cfg, it0, ipos.T, icov.T)
+            status, tr = track_init(p, cfg, it0, ipos.T, icov.T)
             first = 0
             start_status = status
         else:
@@ -358,7 +372,7 @@ def track(times, positions, azimuth=None, elevation=None, **kw) -> TrackResult:
             cov6 = np.stack([cv[:, 0, 0], cv[:, 0, 1], cv[:, 0, 2],
                              cv[:, 1, 1], cv[:, 1, 2], cv[:, 2, 2]])
             status0 = np.asarray(r.status, np.int32).reshape(n)
-            status, tr = init(p, cfg, ti.times[:, k - 1],
+            status, tr = track_init(p, cfg, ti.times[:, k - 1],
                               r.position.reshape(n, 3).T, cov6, status0)
             s_out[:, :k] = status[:, None]
             start_status = status

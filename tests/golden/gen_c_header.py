@@ -21,6 +21,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import golden_format as gf  # noqa: E402
+import golden_track  # noqa: E402
 
 PRECISIONS = ("f32", "f64")
 
@@ -101,7 +102,7 @@ def select(files, max_m):
     return kept, skipped_m, notes
 
 
-def header_text(files, max_m):
+def header_text(files, max_m, track_files=()):
     kept, skipped_m, notes = select(files, max_m)
     counts = {n: sum(c.estimator == n for p in kept for c in kept[p])
               for n in gf.ESTIMATORS}
@@ -118,6 +119,7 @@ def header_text(files, max_m):
     out += _estimator_lines(counts)
     for prec in PRECISIONS:
         out += _precision_lines(kept[prec], prec)
+    out += golden_track.header_lines(track_files)  # the tracker's sequences
     out.append("#endif /* GOLDEN_DATA_H */")
     summary = (f"{len(files)} file(s), {len(kept['f32'])} f32 + {len(kept['f64'])} "
                f"f64 cases embedded, {skipped_m} with m > {max_m} and "
@@ -136,7 +138,9 @@ def main(argv=None):
     if a.dir is not None and a.dir.is_dir():
         files += sorted(a.dir.glob("*.txt"))
     files = sorted(set(files), key=files.index)
-    text, notes, summary = header_text(files, a.max_m)
+    track_files = (sorted(a.dir.glob("track_*.seq"))
+                   if a.dir is not None and a.dir.is_dir() else [])
+    text, notes, summary = header_text(files, a.max_m, track_files)
     # Rewrite only on change, so an unchanged golden set does not rebuild.
     if not a.output.exists() or a.output.read_text(encoding="utf-8") != text:
         a.output.write_text(text, encoding="utf-8")

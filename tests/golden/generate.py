@@ -43,6 +43,7 @@ from pyaoa import _status as st  # noqa: E402
 sys.path.insert(0, str(HERE))
 import golden_format as gf  # noqa: E402
 import golden_forms  # noqa: E402
+import golden_track  # noqa: E402
 
 SEED = 20240611
 PRECISIONS = {"f32": np.float32, "f64": np.float64}
@@ -569,6 +570,10 @@ def generate():
             files[f"{estimator}_{prec}.txt"] = gf.file_text(
                 _case(f"{estimator}_{prec}_{i:03d}", estimator, prec, spec)
                 for i, spec in enumerate(specs))
+    # the tracker's sequences (their own format: golden_track.py)
+    files.update(golden_track.files(
+        reference, {"sin": _sin, "cos": _cos, "atan2": _atan2,
+                    "hypot": _hypot}, SEED + 100))
     return files
 
 
@@ -587,7 +592,7 @@ def main(argv=None):
             changed.append(name)
             if not args.check:
                 path.write_text(text)
-        n_cases = text.count("\ncase ")
+        n_cases = text.count("\ncase ") + text.count("\ntrack ")
         n_err = sum(1 for ln in text.splitlines()
                     if ln.startswith("status ") and ln != "status 0")
         print(f"{name}: {n_cases} cases ({n_err} error cases)"

@@ -137,6 +137,8 @@ static void golden_count(int ok)
 #define PREC "f64"
 #include "golden_run.template.c"
 
+#include "golden_track_run.c" /* the tracker's sequences */
+
 /* "golden: 123 f32 + 123 f64 cases (76 msd_ls, ...) from 6 file(s); ..." */
 static void golden_banner(void)
 {
@@ -168,6 +170,7 @@ static int golden_run_all(void)
     golden_banner();
     run_all_f32(golden_cases_f32, GOLDEN_N_F32);
     run_all_f64(golden_cases_f64, GOLDEN_N_F64);
+    golden_track_run_all();
     golden_puts("golden: ");
     golden_put_uint(golden_n_passed);
     golden_puts(" passed, ");
