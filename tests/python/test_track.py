@@ -362,3 +362,60 @@ def test_batch_broadcasting():
     # one time line shared by every track
     shared = pyaoa.track(t[0], uav, az, el, **KW)
     assert np.array_equal(shared.state, flat.state, equal_nan=True)
+
+
+# ---------------------------------------------------------------- golden
+
+def _golden_dir():
+    from pathlib import Path
+    d = Path(__file__).resolve().parents[1] / "golden"
+    if not (d / "track_f32.seq").is_file():
+        pytest.skip(f"{d}: no tracker golden files (not a source checkout)")
+    return d
+
+
+def _golden_cases():
+    import sys
+    d = _golden_dir()
+    sys.path.insert(0, str(d))
+    try:
+        import golden_track
+    finally:
+        sys.path.remove(str(d))
+    return [c for p in ("f32", "f64")
+            for c in golden_track.read(d / f"track_{p}.seq")]
+
+
+@pytest.mark.parametrize("impl", [pyaoa, ref], ids=["extension", "reference"])
+def test_golden_sequences(impl):
+    """tests/golden/track_*.seq (written by the reference): the extension
+    and the reference reproduce every status and bit, in both precisions
+    (the C runner checks the same files on the host and the M4F)."""
+    cases = _golden_cases()
+    assert len(cases) >= 12
+    iu = np.triu_indices(6)
+    for c in cases:
+        cfg = c.values(c.config)
+        b = c.values([v for row in c.bearings for v in row]).reshape(c.k, 8)
+        kw = dict(sigma=cfg[4:6], position_sigma=b[:, 7], q=cfg[0],
+                  vel_sigma=cfg[1], pfa=cfg[2], max_dt=cfg[3],
+                  passes=c.passes, on_error="nan")
+        if c.has_init:
+            v = c.values(c.init)
+            cov = v[3:9]
+            full = np.array([[cov[0], cov[1], cov[2]], [cov[1], cov[3], cov[4]],
+                             [cov[2], cov[4], cov[5]]])
+            kw["init"] = (v[:3], full, v[9])
+        else:
+            kw["start"] = c.start
+        with np.errstate(all="ignore"):
+            if c.dirs:
+                r = impl.track(b[:, 0], b[:, 1:4], directions=b[:, 4:7], **kw)
+            else:
+                r = impl.track(b[:, 0], b[:, 1:4], b[:, 4], b[:, 5], **kw)
+        assert list(r.status) == c.status, c.id
+        got = np.concatenate([r.nis[:, None], r.time[:, None], r.state,
+                              r.covariance[:, iu[0], iu[1]]], axis=1)
+        want = c.values([v for row in c.out for v in row]).reshape(c.k, 29)
+        u = np.uint32 if c.prec == "f32" else np.uint64
+        assert np.array_equal(got.view(u), want.view(u)), c.id
