@@ -57,22 +57,31 @@ static inline T SFX(pk)(const T c[21], int r, int k)
 }
 
 /*
- * The pivot check: AOA_OK when the packed covariance c is finite and its
- * LDL^T factorisation (in T, no pivoting) has every pivot
- * D_j > 16 u c_jj (u the unit roundoff of T): each variance keeps at
- * least that fraction of itself once the earlier components are known,
- * a margin well above the factorisation's own backward error
- * (about 6 u |L| D |L^T|), so a success proves the matrix positive
- * definite.  Else:
+ * The positive-definiteness check: AOA_OK when the packed covariance c is
+ * finite and its correlation matrix R = D^-1 c D^-1 (D = sqrt diag c),
+ * minus SHIFT = 128 u times I (u the unit roundoff of T), has an LDL^T
+ * factorisation in T whose every pivot is > 0.  Else:
  *   an entry not finite: AOA_ERR_OVERFLOW;
  *   a variance below the smallest normal number: AOA_ERR_DEGENERATE;
- *   a pivot too small or not > 0: AOA_ERR_ILL_CONDITIONED.
- * A[i][j] = L_ij D_j, formed once and reused (Crout's order).
+ *   a pivot not > 0: AOA_ERR_ILL_CONDITIONED.
+ * Why a success is a proof (as cov_check's for MSD-WLS, with the shift
+ * made as small as the proof allows): forming R costs at most 3 u per
+ * entry (a 2-norm error below 6 x 3 u = 18 u; its diagonal is exactly 1),
+ * 1 - SHIFT one rounding more, and a factorisation with positive pivots
+ * is that of R - SHIFT I + E with |E| <= gamma_7 |L| D |L^T| <= 7 u per
+ * entry (Higham, "Accuracy and Stability of Numerical Algorithms", Thm
+ * 10.3; the entries of |L| D |L^T| are at most 1 there), a 2-norm below
+ * 42 u.  So lambda_min(R) > 128 u - 61 u = 67 u: c is positive definite,
+ * and a Cholesky factorisation of it in T, the caller's (6 gamma_7 = 42 u
+ * needed: Higham, Thm 10.7), succeeds.  Scale-free: the margin is relative
+ * to the variances.  (A pivot test on c itself, d_j > 16 u c_jj, was not a
+ * proof: the fuzzer found a float covariance that passed it with
+ * lambda_min(R) = -1.6e-8.)  A[i][j] = L_ij D_j (Crout's order).
  */
 static aoa_status SFX(track_pd)(const T c[21])
 {
-    const T tol = LIT(16.0) * UNIT_ROUNDOFF;
-    T a[6][6], l[6][6];
+    const T g = LIT(1.0) - LIT(128.0) * UNIT_ROUNDOFF;
+    T s[6], a[6][6], l[6][6];
     int i, j, k;
     for (k = 0; k < 21; ++k) {
         if (!SFX(finite)(c[k])) {
@@ -83,17 +92,17 @@ static aoa_status SFX(track_pd)(const T c[21])
         if (!(SFX(pk)(c, j, j) >= NORMAL_MIN)) {
             return AOA_ERR_DEGENERATE;
         }
+        s[j] = SQRT(SFX(pk)(c, j, j));
     }
     for (j = 0; j < 6; ++j) {
-        const T cjj = SFX(pk)(c, j, j);
-        T d = cjj, id;
+        T d = g, id;
         for (k = 0; k < j; ++k) d = d - a[j][k] * l[j][k];
-        if (!(d > tol * cjj)) {
+        if (!(d > LIT(0.0))) {
             return AOA_ERR_ILL_CONDITIONED;
         }
         id = LIT(1.0) / d;
         for (i = j + 1; i < 6; ++i) {
-            T v = SFX(pk)(c, i, j);
+            T v = (SFX(pk)(c, i, j) / s[i]) / s[j];
             for (k = 0; k < j; ++k) v = v - a[i][k] * l[j][k];
             a[i][j] = v;
             l[i][j] = v * id;

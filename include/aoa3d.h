@@ -1464,13 +1464,21 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  *
  * Covariance.  Stored as its upper triangle (`cov`, 21 numbers, row by
  * row: (0,0) (0,1) .. (0,5) (1,1) .. (1,5) .. (5,5)), so it is symmetric
- * by construction.  After every predict and update it must pass an LDL^T
- * factorisation whose every pivot keeps at least 16 u of its variance (u
- * the unit roundoff): a success proves it positive definite.  Otherwise
+ * by construction.  After every predict and update its correlation
+ * matrix minus 128 u I (u the unit roundoff: 7.6e-6 in float, 1.4e-14 in
+ * double) must factor as L D L^T with positive pivots, which proves the
+ * covariance positive definite with room for the caller's own Cholesky in
+ * the same precision (csrc/track.template.c, track_pd, gives the proof):
+ * its correlation matrix's smallest eigenvalue is above 67 u.  Otherwise
  * the call returns ::AOA_ERR_ILL_CONDITIONED (::AOA_ERR_DEGENERATE for a
  * variance below the smallest normal number, ::AOA_ERR_OVERFLOW for a
  * non-finite entry) and the track keeps its previous, valid covariance:
- * never a silently indefinite matrix.
+ * never a silently indefinite matrix.  In float this refuses covariances
+ * that float cannot hold: a position known far better than the velocity
+ * prior times the time step (e.g. 1e-4 rad bearings at 100 m, vel_sigma
+ * 30 m/s, steps of 0.5 s: position and velocity correlated within 2e-7
+ * of 1).  A track that keeps returning ::AOA_ERR_ILL_CONDITIONED needs a
+ * smaller vel_sigma, a new start, or double precision.
  *
  * Bootstrap.  One bearing gives no range to start from.  Gather the first
  * bearings (at least two UAVs, better four or more with a wide baseline,

@@ -119,25 +119,26 @@ def pk(cov, r, c):
 
 def track_pd(p: Prec, cov):
     """C track_pd: the status per track (OK, OVERFLOW, DEGENERATE,
-    ILL_CONDITIONED)."""
+    ILL_CONDITIONED): the correlation matrix minus 128 u I factored
+    L D L^T, every pivot > 0."""
     n = cov.shape[1]
     status = np.zeros(n, np.int32)
     status = fail(status, st.ERR_OVERFLOW, ~np.all(finite(cov), axis=0))
     for j in range(6):
         status = fail(status, st.ERR_DEGENERATE, ~(pk(cov, j, j) >= p.NORMAL_MIN))
-    tol = p.t(16.0) * (p.t(2.0 ** -24) if p.t is np.float32
-                       else p.t(2.0 ** -53))
+    u = p.t(2.0 ** -24) if p.t is np.float32 else p.t(2.0 ** -53)
+    g = p.ONE - p.t(128.0) * u
+    s = [np.sqrt(pk(cov, j, j)) for j in range(6)]
     a = [[None] * 6 for _ in range(6)]
     lo = [[None] * 6 for _ in range(6)]
     for j in range(6):
-        cjj = pk(cov, j, j)
-        d = cjj
+        d = np.full(n, g, p.t)
         for k in range(j):
             d = d - a[j][k] * lo[j][k]
-        status = fail(status, st.ERR_ILL_CONDITIONED, ~(d > tol * cjj))
+        status = fail(status, st.ERR_ILL_CONDITIONED, ~(d > p.ZERO))
         idv = p.ONE / d
         for i in range(j + 1, 6):
-            v = pk(cov, i, j)
+            v = (pk(cov, i, j) / s[i]) / s[j]
             for k in range(j):
                 v = v - a[i][k] * lo[j][k]
             a[i][j] = v

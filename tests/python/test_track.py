@@ -248,8 +248,9 @@ def test_covariance_spd_1e5_sequences(dt):
     """The property test of issue 24: 1e5 random sequences of 24 bearings
     per precision (q over 10 decades), every covariance a track holds SPD
     (~4 s per precision).  Some updates are refused with
-    AOA_ERR_ILL_CONDITIONED (in float32 ~9 % of these adversarial ones:
-    a covariance float32 cannot hold), never returned indefinite."""
+    AOA_ERR_ILL_CONDITIONED (in float32 11-20 % of these adversarial ones,
+    sigma down to 1e-4 rad: a covariance float32 cannot hold; in float64
+    42 of 200,000), never returned indefinite."""
     rng = np.random.default_rng(2024)
     total = 0
     for chunk in range(10):
