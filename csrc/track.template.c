@@ -76,12 +76,14 @@ static inline T SFX(pk)(const T c[21], int r, int k)
  * needed: Higham, Thm 10.7), succeeds.  Scale-free: the margin is relative
  * to the variances.  (A pivot test on c itself, d_j > 16 u c_jj, was not a
  * proof: the fuzzer found a float covariance that passed it with
- * lambda_min(R) = -1.6e-8.)  A[i][j] = L_ij D_j (Crout's order).
+ * lambda_min(R) = -1.6e-8.)  A_ij = L_ij D_j (Crout's order), stored
+ * below the diagonal in the packed layout of c (tri36 of (i, j) = of
+ * (j, i)).
  */
 static aoa_status SFX(track_pd)(const T c[21])
 {
     const T g = LIT(1.0) - LIT(128.0) * UNIT_ROUNDOFF;
-    T s[6], a[6][6], l[6][6];
+    T s[6], a[21], id[6]; /* a: A below the diagonal, packed as c */
     int i, j, k;
     for (k = 0; k < 21; ++k) {
         if (!SFX(finite)(c[k])) {
@@ -94,18 +96,21 @@ static aoa_status SFX(track_pd)(const T c[21])
         }
         s[j] = SQRT(SFX(pk)(c, j, j));
     }
+    /* L_jk = A_jk / D_k is formed where it is used, A_jk * (1 / D_k):
+     * the value a stored L would hold, in less stack */
     for (j = 0; j < 6; ++j) {
-        T d = g, id;
-        for (k = 0; k < j; ++k) d = d - a[j][k] * l[j][k];
+        T d = g;
+        const unsigned char *rj = &SFX(tri36)[6 * j];
+        for (k = 0; k < j; ++k) d = d - a[rj[k]] * (a[rj[k]] * id[k]);
         if (!(d > LIT(0.0))) {
             return AOA_ERR_ILL_CONDITIONED;
         }
-        id = LIT(1.0) / d;
+        id[j] = LIT(1.0) / d;
         for (i = j + 1; i < 6; ++i) {
+            const unsigned char *ri = &SFX(tri36)[6 * i];
             T v = (SFX(pk)(c, i, j) / s[i]) / s[j];
-            for (k = 0; k < j; ++k) v = v - a[i][k] * l[j][k];
-            a[i][j] = v;
-            l[i][j] = v * id;
+            for (k = 0; k < j; ++k) v = v - a[ri[k]] * (a[rj[k]] * id[k]);
+            a[ri[j]] = v;
         }
     }
     return AOA_OK;

@@ -1505,9 +1505,13 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  * status but ::AOA_OK leaves the track exactly as it was (every call
  * works on a copy and writes the track last).
  *
- * Cost: fixed, no loop with a data-dependent count; a predict is about
- * 60 multiply-adds, an update (with its predict) about 400 and a 6x6 LDL^T
- * check; stack: the track's copy and a 6x6 scratch (float about 0.6 kB).
+ * Cost: fixed, no loop with a data-dependent count (the predict, the 2x2
+ * innovation, the 6x6 Joseph update and the 6x6 check every call).
+ * Stack, Cortex-M4F, arm-none-eabi-gcc -O2, the frames -fstack-usage
+ * reports: aoa_track_update_f32 792 bytes (80 + the update's 512 + the
+ * check's 200), aoa_track_update_f64 1608; the track's copy and the 6x6
+ * scratch of the Joseph form are most of it.  Instruction counts: not
+ * yet measured (the firmware report).
  *
  * Example (firmware, float):
  * @code

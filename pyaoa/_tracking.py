@@ -144,7 +144,7 @@ class Tracker:
     >>> trk.start(0.0, uavs, az, el, sigma=0.01)
     >>> int(trk.update(0.1, uavs[0], az[0], el[0], sigma=0.01))
     0
-    >>> np.abs(trk.state[:3]).max() < 1e-6
+    >>> bool(np.abs(trk.state[:3]).max() < 1e-6)
     True
     """
 

@@ -199,7 +199,8 @@ def test_empty_batch_stays_arrays():
     assert r.status.shape == (0,) and r.position.shape == (0, 3)
 
 
-@pytest.mark.parametrize("mod", [pyaoa._api, pyaoa._status_table, pyaoa._status],
+@pytest.mark.parametrize("mod", [pyaoa._api, pyaoa._status_table, pyaoa._status,
+                                 pyaoa._tracking],
                          ids=lambda m: m.__name__)
 def test_docstring_examples(mod):
     # The Examples of the estimators and of Status, run against the
