@@ -50,7 +50,7 @@ declare -A BUDGET=(
   [msd_wls_dir_f32]=100000 [msd_wls_dir_f64]=100000
   [fde_f32]=100000        [fde_f64]=100000
   [fde_dir_f32]=60000     [fde_dir_f64]=60000
-  [track_f32]=25000       [track_f64]=25000
+  [track_f32]=150000      [track_f64]=150000
 )
 ALL="msd_ls_f32 msd_ls_f64 cis_f32 cis_f64 msd_wls_f32 msd_wls_f64 incremental_f32 incremental_f64 sincos_f32 sincos_f64 msd_ls_dir_f32 msd_ls_dir_f64 cis_dir_f32 cis_dir_f64 msd_wls_dir_f32 msd_wls_dir_f64 fde_f32 fde_f64 fde_dir_f32 fde_dir_f64 track_f32 track_f64"
 
