@@ -1494,15 +1494,18 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  * covariance (aoa_fde_f32()'s, a previous track's) with
  * aoa_track_init_f32().
  *
- * Checks and statuses, in this order, for every call: a NULL pointer
- * (::AOA_ERR_NULL), a track not set up by init (::AOA_ERR_STATE), a NaN
- * or infinite input (::AOA_ERR_NONFINITE; direction: ::AOA_ERR_DIRECTION
- * as for aoa_add_dir_f32()), an angle beyond +-2 pi (::AOA_ERR_RANGE),
- * a sigma (::AOA_ERR_SIGMA: angle sigmas as MSD-WLS's, a position sigma 0
- * or such a number), then the time (::AOA_ERR_TIME, ::AOA_ERR_GAP), then
- * the arithmetic (::AOA_ERR_OVERFLOW, ::AOA_ERR_DEGENERATE: the predicted
- * emitter on the UAV, ::AOA_ERR_ILL_CONDITIONED), then the gate.  Any
- * status but ::AOA_OK leaves the track exactly as it was (every call
+ * Checks and statuses of an update, in this order: a NULL pointer
+ * (::AOA_ERR_NULL), a track not set up by init (::AOA_ERR_STATE), the
+ * bearing's own checks as aoa_add_f32() / aoa_add_dir_f32() make them (a
+ * NaN or infinite UAV coordinate or angle: ::AOA_ERR_NONFINITE; an angle
+ * beyond +-2 pi: ::AOA_ERR_RANGE; a direction vector: ::AOA_ERR_DIRECTION),
+ * a NaN or infinite time (::AOA_ERR_NONFINITE), a sigma
+ * (::AOA_ERR_SIGMA: angle sigmas as MSD-WLS's, a position sigma 0 or such
+ * a number), then the time (::AOA_ERR_TIME, ::AOA_ERR_GAP), then the
+ * arithmetic (::AOA_ERR_OVERFLOW, ::AOA_ERR_DEGENERATE: the predicted
+ * emitter on the UAV, ::AOA_ERR_ILL_CONDITIONED), then the gate
+ * (::AOA_ERR_GATED).  Init and predict check likewise what they take.
+ * Any status but ::AOA_OK leaves the track exactly as it was (every call
  * works on a copy and writes the track last).
  *
  * Cost: fixed, no loop with a data-dependent count (the predict, the 2x2

@@ -34,6 +34,9 @@
 
 int main(void)
 {
+    /* the sizes include/aoa3d.h gives (no per-UAV storage) */
+    CHECK(sizeof(aoa_track_f32) == 132u);
+    CHECK(sizeof(aoa_track_f64) == 256u);
     run_track_tests_f32();
     run_track_tests_f64();
     return check_report("test_track");
