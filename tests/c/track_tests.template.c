@@ -333,8 +333,33 @@ static void SFX(test_track_bad_bearings)(void)
     }
 }
 
+/* The positive-definiteness check fires: a position known to 1 mm with a
+ * velocity prior of 30 m/s, predicted 0.5 s: position and velocity then
+ * correlate within 2.2e-9 of 1, below float's margin (128 u = 7.6e-6:
+ * AOA_ERR_ILL_CONDITIONED, the track unchanged) and far above double's
+ * (1.4e-14: AOA_OK, a covariance a double Cholesky takes). */
+static void SFX(test_track_pd_check)(void)
+{
+    TRACK tr, before;
+    const CFG cfg = {LIT(0.0), LIT(30.0), LIT(0.0), LIT(1.0)};
+    const T pos[3] = {LIT(10.0), LIT(20.0), LIT(3.0)};
+    const T cov[6] = {LIT(1e-6), LIT(0.0), LIT(0.0), LIT(1e-6), LIT(0.0), LIT(1e-6)};
+    aoa_status st;
+    CHECK(SFX(aoa_track_init)(&tr, &cfg, LIT(0.0), pos, cov) == AOA_OK);
+    before = tr;
+    st = SFX(aoa_track_predict)(&tr, LIT(0.5));
+    if (sizeof(T) == 4) {
+        CHECK_MSG(st == AOA_ERR_ILL_CONDITIONED, "status %s", aoa_status_name(st));
+        CHECK(memcmp(&tr, &before, sizeof tr) == 0);
+    } else {
+        CHECK_MSG(st == AOA_OK, "status %s", aoa_status_name(st));
+        CHECK(SFX(cov_spd)(tr.cov));
+    }
+}
+
 static void SFX(run_track_tests)(void)
 {
+    SFX(test_track_pd_check)();
     SFX(test_track_init_checks)();
     SFX(test_track_gate_value)();
     SFX(test_track_static)();
