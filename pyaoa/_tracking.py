@@ -34,7 +34,9 @@ def track(times: ArrayLike, positions: ArrayLike,
     Parameters
     ----------
     times : array_like, shape (..., K)
-        Each bearing's time (seconds, say), non-decreasing along K.
+        Each bearing's time (seconds, say), non-decreasing along K.  They
+        take the measurements' dtype: with float32 bearings, float32
+        times (24 bits: count them from a recent epoch, not from 1970).
     positions : array_like, shape (..., K, 3)
         The position of the UAV that took each bearing, at its time.
     azimuth, elevation : array_like, shape (..., K)
