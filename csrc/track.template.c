@@ -6,13 +6,13 @@
  * moving emitter"); this file says how.
  *
  * Not compiled on its own: aoa_f32.c / aoa_f64.c include it after
- * msd_wls.template.c and fde.template.c, whose helpers it uses (square_ok,
- * pos_sigma_ok, cov_check, wls_solve, fde_log) together with those of
- * planes.template.c and bearing_dir.template.c (make_bearing,
- * make_bearing_dir, dir_angles).  Needs T, SFX, LIT, LIT_X, NAN_T, STATE,
- * WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF, UBITS, MANT_BITS,
- * EXP_BIAS, TRACK, TRACK_CONFIG from the instantiating file.  Defines no
- * macro of its own.
+ * msd_wls.template.c and fde.template.c, whose helpers it uses (cov_check,
+ * wls_solve, sym9) together with those of planes.template.c and
+ * bearing_dir.template.c (make_bearing, dir_angles, norm2, normal_ok); the
+ * small checks it keeps its own copies of (see trk_square_ok).  Needs T,
+ * SFX, LIT, LIT_X, SQRT, NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN,
+ * UNIT_ROUNDOFF, UBITS, MANT_BITS, EXP_BIAS, TRACK, TRACK_CONFIG from the
+ * instantiating file.  Defines no macro of its own.
  *
  * Storage.  x = [p, v] (ENU position, m; velocity, m/s); the 6x6
  * covariance as its upper triangle, row by row (cov[k], k = tri(r, c),
@@ -119,8 +119,8 @@ static aoa_status SFX(track_pd)(const T c[21])
 /*
  * ln x for a normal 0 < x < 1, at fixed cost: x = m 2^e read from the bit
  * pattern (exact), m in [sqrt(1/2), sqrt(2)) as fde_log reduces it, then
- * fde_log's own series on m (its scaling loops do not run for such an m)
- * and e ln 2 added as fde_log adds it: the same bits as fde_log(x).
+ * fde_log's series on m and e ln 2 added as fde_log adds it: the same bits
+ * as fde_log(x), without its scaling loops.
  */
 static T SFX(track_log)(T x)
 {
@@ -138,8 +138,43 @@ static T SFX(track_log)(T x)
         m = m * LIT(0.5);
         e = e + 1;
     }
-    return (T)e * LIT_X(0.69314718055994531, 0x1.62e42fefa39efp-1) +
-           SFX(fde_log)(m);
+    {   /* fde_log's series on m, as fde_log computes it */
+        const T sm = (m - LIT(1.0)) / (m + LIT(1.0));
+        const T s2 = sm * sm;
+        T p = LIT_X(0.05882353, 0x1.e1e1e1e1e1e1ep-5); /* 1/17 */
+        p = p * s2 + LIT_X(0.06666667, 0x1.1111111111111p-4); /* 1/15 */
+        p = p * s2 + LIT_X(0.07692308, 0x1.3b13b13b13b14p-4); /* 1/13 */
+        p = p * s2 + LIT_X(0.09090909, 0x1.745d1745d1746p-4); /* 1/11 */
+        p = p * s2 + LIT_X(0.11111111, 0x1.c71c71c71c71cp-4); /* 1/9 */
+        p = p * s2 + LIT_X(0.14285715, 0x1.2492492492492p-3); /* 1/7 */
+        p = p * s2 + LIT_X(0.2, 0x1.999999999999ap-3); /* 1/5 */
+        p = p * s2 + LIT_X(0.33333334, 0x1.5555555555555p-2); /* 1/3 */
+        p = p * s2 + LIT(1.0);
+        return (T)e * LIT_X(0.69314718055994531, 0x1.62e42fefa39efp-1) +
+               (LIT(2.0) * sm) * p;
+    }
+}
+
+/* The tracker's own copies of small checks the snapshot estimators
+ * share (square_ok, pos_sigma_ok, bearing_dir_error's classification,
+ * fde_log's series): calling theirs from here too would change how the
+ * compiler inlines them into MSD-WLS, FDE and the direction sweep (the
+ * firmware report measured +14 instructions and +24 bytes of stack on
+ * MSD-WLS f32).  The same expressions: the same bits. */
+
+/* *sq = x^2; x > 0 with a square that is a normal finite number of T
+ * (square_ok's rule). */
+static int SFX(trk_square_ok)(T x, T *sq)
+{
+    *sq = x * x;
+    return x > LIT(0.0) && *sq >= NORMAL_MIN && SFX(finite)(*sq);
+}
+
+/* A position sigma: 0 (+-0) or a valid sigma (pos_sigma_ok's rule). */
+static int SFX(trk_pos_sigma_ok)(T ps)
+{
+    T p2;
+    return ps > LIT(0.0) ? SFX(trk_square_ok)(ps, &p2) : ps >= LIT(0.0);
 }
 
 /* The configuration's checks, in the documented order; on AOA_OK *gate
@@ -147,7 +182,7 @@ static T SFX(track_log)(T x)
 static aoa_status SFX(track_config_ok)(const TRACK_CONFIG *cfg, T *gate)
 {
     T v2;
-    if (!SFX(square_ok)(cfg->vel_sigma, &v2)) {
+    if (!SFX(trk_square_ok)(cfg->vel_sigma, &v2)) {
         return AOA_ERR_SIGMA;
     }
     if (!(SFX(finite)(cfg->q) && cfg->q >= LIT(0.0)) ||
@@ -197,7 +232,7 @@ aoa_status SFX(aoa_track_init)(TRACK *tr, const TRACK_CONFIG *cfg, T t0,
     if (st != AOA_OK) {
         return st;
     }
-    (void)SFX(square_ok)(cfg->vel_sigma, &v2);
+    (void)SFX(trk_square_ok)(cfg->vel_sigma, &v2);
     w.magic = AOA_TRACK_MAGIC;
     w.reserved = 0u;
     w.t = t0;
@@ -451,8 +486,9 @@ static aoa_status SFX(track_update_run)(TRACK *tr, T t, const T pos[3],
     if (st == AOA_OK && !SFX(finite)(t)) {
         st = AOA_ERR_NONFINITE;
     }
-    if (st == AOA_OK && (SFX(wls_variances)(sigma, &va, &ve) != AOA_OK ||
-                         !SFX(pos_sigma_ok)(pos_sigma))) {
+    if (st == AOA_OK && (!SFX(trk_square_ok)(sigma[0], &va) ||
+                         !SFX(trk_square_ok)(sigma[1], &ve) ||
+                         !SFX(trk_pos_sigma_ok)(pos_sigma))) {
         st = AOA_ERR_SIGMA;
     }
     if (st != AOA_OK) {
@@ -506,10 +542,25 @@ aoa_status SFX(aoa_track_update_dir)(TRACK *tr, T t, const T pos[3],
     }
     st = SFX(track_check)(tr);
     if (st == AOA_OK) {
-        st = SFX(make_bearing_dir)(pos, pos, dir, &b);
-    }
-    if (st == AOA_OK) {
-        SFX(dir_angles)(&b);
+        /* make_bearing_dir's unit vector and checks (the UAV its own
+         * origin: rel = 0), then the planes' sines and cosines */
+        const T n2 = SFX(norm2)(dir);
+        const T n = SQRT(n2);
+        int k;
+        for (k = 0; k < 3; ++k) {
+            if (!SFX(finite)(pos[k]) || !SFX(finite)(dir[k])) {
+                st = AOA_ERR_NONFINITE;
+            }
+        }
+        if (st == AOA_OK && !SFX(normal_ok)(n2)) {
+            st = AOA_ERR_DIRECTION;
+        }
+        b.d[0] = dir[0] / n;
+        b.d[1] = dir[1] / n;
+        b.d[2] = dir[2] / n;
+        if (st == AOA_OK) {
+            SFX(dir_angles)(&b);
+        }
     }
     return SFX(track_update_run)(tr, t, pos, &b, st, sigma, pos_sigma, nis);
 }
