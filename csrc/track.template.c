@@ -532,7 +532,11 @@ aoa_status SFX(aoa_track_update_dir)(TRACK *tr, T t, const T pos[3],
                                      const T dir[3], const T sigma[2],
                                      T pos_sigma, T *nis)
 {
-    SFX(bearing) b;
+    /* all set (dir_angles reads b.d only; a whole initialiser for the
+     * static analysers, which do not follow the field writes below) */
+    SFX(bearing) b = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0),
+                      {LIT(0.0), LIT(0.0), LIT(0.0)},
+                      {LIT(0.0), LIT(0.0), LIT(0.0)}, LIT(0.0)};
     aoa_status st;
     if (tr == NULL || pos == NULL || dir == NULL || sigma == NULL) {
         if (nis != NULL) {
