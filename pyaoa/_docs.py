@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Dict
 
-from ._result import returns_doc
+from ._result import LAYOUTS, returns_doc
 
 # Each description the estimators share, written once: numpydoc text that
 # @docfiller formats into their docstrings (the pattern of SciPy's
@@ -125,10 +125,52 @@ _DOCS["ref_notes"] = """Notes
     slower than the core."""
 
 
+# pyaoa.track and pyaoa.reference.track
+_DOCS["track_params"] = """    times : array_like, shape (..., K)
+        Each bearing's time (seconds, say), non-decreasing along K.  They
+        take the measurements' dtype: with float32 bearings, float32
+        times (24 bits: count them from a recent epoch, not from 1970).
+    positions : array_like, shape (..., K, 3)
+        The position of the UAV that took each bearing, at its time.
+    azimuth, elevation : array_like, shape (..., K)
+        The bearings, radians (the convention of :func:`pyaoa.msd_ls`).
+    directions : array_like, shape (..., K, 3), keyword-only
+        Instead of azimuth and elevation: direction vectors.
+    sigma : float or array_like of shape (..., 2)
+        ``{sigma_az, sigma_el}`` of every bearing of a track, radians.
+    position_sigma : float or array_like of shape (..., K)
+        The UAV position's sigma per axis (0: exact).
+    q : float
+        White-acceleration spectral density (length^2 / time^3); 0 for a
+        static emitter.
+    vel_sigma : float
+        Prior sigma of each velocity component at the start.
+    max_dt : float
+        Longest accepted time between the track and a bearing
+        (``AOA_ERR_GAP`` beyond).
+    pfa : float, default 0
+        The innovation gate's false-alarm probability (threshold
+        ``-2 ln pfa`` on the chi-square-2 NIS); 0: no gate.
+    start : int, default 4
+        Without ``init``: the first ``start`` bearings are gathered into
+        one MSD-WLS fix (``passes`` passes, with ``sigma``) that starts
+        the track at the time of the last of them.
+    init : tuple of (position, covariance, time), optional
+        ``position (..., 3)``, ``covariance (..., 3, 3)``, ``time (...)``:
+        start every track from this fix instead; every bearing is then an
+        update.
+    passes : int, default 2
+        MSD-WLS reweighting passes of the bootstrap fix.
+    on_error : {"raise", "nan"}
+        ``"raise"``: an ``AOAError`` for the first bearing whose status is
+        neither ``AOA_OK`` nor ``AOA_ERR_GATED`` (a gated outlier is the
+        filter working, never an error).  ``"nan"``: the statuses only."""
+
+
 def docfiller(f):
     """``f`` with :data:`_DOCS` and its Returns section formatted into its
     docstring (None under ``python -OO``)."""
     if f.__doc__:
-        f.__doc__ = f.__doc__.format_map(
-            {**_DOCS, "returns": returns_doc(f.__name__)})
+        returns = returns_doc(f.__name__) if f.__name__ in LAYOUTS else ""
+        f.__doc__ = f.__doc__.format_map({**_DOCS, "returns": returns})
     return f

@@ -201,7 +201,7 @@ def test_empty_batch_stays_arrays():
 
 
 @pytest.mark.parametrize("mod", [pyaoa._api, pyaoa._status_table, pyaoa._status,
-                                 pyaoa._frames],
+                                 pyaoa._frames, pyaoa._tracking],
                          ids=lambda m: m.__name__)
 def test_docstring_examples(mod):
     # The Examples of the estimators and of Status, run against the
