@@ -115,6 +115,14 @@ _DOCS["ref_options"] = """on_error : {"raise", "nan"}, keyword-only
         :class:`pyaoa.AOAError` for the first failing case, ``"nan"``
         returns NaN and the status codes."""
 
+# the Examples' scene of pyaoa.reference's estimators: noisy bearings
+_DOCS["ref_scene"] = """
+    >>> import numpy as np, pyaoa, pyaoa.reference
+    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
+    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
+    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
+    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings"""
+
 _DOCS["ref_notes"] = """Notes
     -----
     The same arguments as its :mod:`pyaoa` namesake less ``workers``, and

@@ -39,12 +39,7 @@ def msd_ls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     {ref_notes}
 
     Examples
-    --------
-    >>> import numpy as np, pyaoa, pyaoa.reference
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
-    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    --------{ref_scene}
     >>> ref, core = pyaoa.reference.msd_ls(pos, az, el), pyaoa.msd_ls(pos, az, el)
     >>> ref.position.tobytes() == core.position.tobytes()   # the same bits
     True
@@ -163,12 +158,7 @@ def cis(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     {ref_notes}
 
     Examples
-    --------
-    >>> import numpy as np, pyaoa, pyaoa.reference
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
-    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    --------{ref_scene}
     >>> ref = pyaoa.reference.cis(pos, az, el, iterations=5)
     >>> core = pyaoa.cis(pos, az, el, iterations=5)
     >>> all(np.asarray(a).tobytes() == np.asarray(b).tobytes() for a, b in zip(ref, core))

@@ -273,12 +273,7 @@ def msd_wls(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     {ref_notes}
 
     Examples
-    --------
-    >>> import numpy as np, pyaoa, pyaoa.reference
-    >>> pos = np.array([[100., 0, 50], [0, 100, 50], [-100, 0, 80]])
-    >>> az = np.arctan2(pos[:, 1], pos[:, 0])       # source at the origin
-    >>> el = np.arctan2(pos[:, 2], np.hypot(pos[:, 0], pos[:, 1]))
-    >>> az = az + np.array([0.01, -0.02, 0.015])   # noisy bearings
+    --------{ref_scene}
     >>> ref = pyaoa.reference.msd_wls(pos, az, el, sigma=0.02)
     >>> core = pyaoa.msd_wls(pos, az, el, sigma=0.02)
     >>> all(np.asarray(a).tobytes() == np.asarray(b).tobytes() for a, b in zip(ref, core))
