@@ -242,7 +242,7 @@ main() {
     if ! command -v "$CC_OF" >/dev/null; then
       result="FOREIGN FAILURE" detail="$CC_OF not found"
     elif [[ " $FLAGS_OF " == *" -m32 "* ]] && ! links_m32 "$CC_OF"; then
-      detail="$CC_OF cannot link -m32 programs (Debian: apt-get install gcc-multilib)"
+      detail="$CC_OF cannot link -m32 programs (Debian: apt-get install gcc-12-multilib)"
       if [ "${CI:-}" = true ]; then result="FOREIGN FAILURE"; else result=SKIPPED; fi
     else
       IFS=$'\t' read -r result detail < <(run_set "$name")
