@@ -1206,6 +1206,34 @@ cdef inline aoa_status _t_init(real *tag, void *tr, void *cfg, real t0,
                                   <aoa_track_config_f64 *>cfg, t0, pos, cov)
 
 
+cdef inline aoa_status _s_add(real *tag, void *state, const real *pos,
+                              real az, real el,
+                              const real *dirv) noexcept nogil:
+    """One bearing into an accumulator: its direction if dirv is given,
+    else its angles."""
+    if real is float:
+        if dirv != NULL:
+            return aoa_add_dir_f32(<aoa_state_f32 *>state, pos, dirv)
+        return aoa_add_f32(<aoa_state_f32 *>state, pos, az, el)
+    else:
+        if dirv != NULL:
+            return aoa_add_dir_f64(<aoa_state_f64 *>state, pos, dirv)
+        return aoa_add_f64(<aoa_state_f64 *>state, pos, az, el)
+
+
+cdef inline aoa_status _t_start_wls(real *tag, void *tr, void *cfg, real t0,
+                                    void *state, unsigned passes,
+                                    const real *sig) noexcept nogil:
+    if real is float:
+        return aoa_track_start_wls_f32(<aoa_track_f32 *>tr,
+                                       <aoa_track_config_f32 *>cfg, t0,
+                                       <aoa_state_f32 *>state, passes, sig)
+    else:
+        return aoa_track_start_wls_f64(<aoa_track_f64 *>tr,
+                                       <aoa_track_config_f64 *>cfg, t0,
+                                       <aoa_state_f64 *>state, passes, sig)
+
+
 cdef inline aoa_status _t_start(real *tag, void *tr, void *cfg, real t0,
                                 void *state, const real *pos, const real *az,
                                 const real *el, const real *dirs,
@@ -1219,34 +1247,17 @@ cdef inline aoa_status _t_start(real *tag, void *tr, void *cfg, real t0,
         return AOA_ERR_TOO_MANY
     if real is float:
         st = aoa_reset_f32(<aoa_state_f32 *>state)
-        for k in range(m):
-            if st != AOA_OK:
-                break
-            if dirs != NULL:
-                st = aoa_add_dir_f32(<aoa_state_f32 *>state, pos + 3 * k,
-                                     dirs + 3 * k)
-            else:
-                st = aoa_add_f32(<aoa_state_f32 *>state, pos + 3 * k, az[k],
-                                 el[k])
-        if st == AOA_OK:
-            st = aoa_track_start_wls_f32(<aoa_track_f32 *>tr,
-                                         <aoa_track_config_f32 *>cfg, t0,
-                                         <aoa_state_f32 *>state, passes, sig)
     else:
         st = aoa_reset_f64(<aoa_state_f64 *>state)
-        for k in range(m):
-            if st != AOA_OK:
-                break
-            if dirs != NULL:
-                st = aoa_add_dir_f64(<aoa_state_f64 *>state, pos + 3 * k,
-                                     dirs + 3 * k)
-            else:
-                st = aoa_add_f64(<aoa_state_f64 *>state, pos + 3 * k, az[k],
-                                 el[k])
-        if st == AOA_OK:
-            st = aoa_track_start_wls_f64(<aoa_track_f64 *>tr,
-                                         <aoa_track_config_f64 *>cfg, t0,
-                                         <aoa_state_f64 *>state, passes, sig)
+    for k in range(m):
+        if st != AOA_OK:
+            break
+        st = _s_add(tag, state, pos + 3 * k,
+                    az[k] if dirs == NULL else 0,
+                    el[k] if dirs == NULL else 0,
+                    dirs + 3 * k if dirs != NULL else NULL)
+    if st == AOA_OK:
+        st = _t_start_wls(tag, tr, cfg, t0, state, passes, sig)
     return st
 
 

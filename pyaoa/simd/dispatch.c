@@ -171,22 +171,26 @@ ONE(float, f32, vec3_f32)
 BATCH(double, f64, 4u)
 BATCH(float, f32, 8u)
 
-/* CIS: the same loop, with a state for the scalar core's cases and the
- * kernels' plane scratch (heap: 80 KiB at m = 256, too much for a worker
- * thread's stack; no scratch, no kernel). */
-#define CIS_BATCH(T, SFX, LANES, VEC, STATE, RESULT, ISA)                     \
-    void aoa_simd_cis_##SFX(const T *pos, const T *az, const T *el,          \
-                            const T *dir, size_t m, unsigned iterations,     \
-                            const T *init, size_t n, STATE *work, T *out,    \
-                            int *st)                                         \
+/* CIS and MSD-WLS (one sigma pair or none): the same loop, with a state
+ * for the scalar core's cases and the kernels' plane scratch (heap: 80 KiB
+ * at m = 256, too much for a worker thread's stack; no scratch, no
+ * kernel).  COUNT is the iteration or pass count (at most MAXCOUNT), EXTRA
+ * the per-case start point (3 values) or sigma pair (2), OUTW the result's
+ * width in T.  A lane the kernel did not finish, and the tail, go through
+ * ONE: the scalar core. */
+#define LANE_BATCH(NAME, T, SFX, LANES, ISA, KERNEL, ONE, STATE, COUNT,      \
+                   MAXCOUNT, EXTRA, EXTRAW, OUTW)                            \
+    void aoa_simd_##NAME##_##SFX(const T *pos, const T *az, const T *el,     \
+                                 const T *dir, size_t m, unsigned COUNT,     \
+                                 const T *EXTRA, size_t n, STATE *work,      \
+                                 T *out, int *st)                            \
     {                                                                        \
         size_t i = 0, j, c;                                                  \
         unsigned mask;                                                       \
         void *raw = NULL, *scratch = NULL;                                   \
         if (ISA && m >= AOA_MIN_UAVS && m <= AOA_MAX_UAVS && pos != NULL &&  \
-            out != NULL && work != NULL &&                                   \
-            iterations <= AOA_MAX_ITERATIONS && n >= LANES &&                \
-            (dir != NULL || (az != NULL && el != NULL))) {                   \
+            out != NULL && work != NULL && COUNT <= MAXCOUNT &&              \
+            n >= LANES && (dir != NULL || (az != NULL && el != NULL))) {     \
             raw = malloc(AOA_SIMD_CIS_SCRATCH(m) + 32u);                     \
             if (raw != NULL) {                                               \
                 scratch = (void *)(((uintptr_t)raw + 31u) &                  \
@@ -195,12 +199,12 @@ BATCH(float, f32, 8u)
         }                                                                    \
         if (scratch != NULL) {                                               \
             for (; i + LANES <= n; i += LANES) {                             \
-                mask = CIS_KERNEL_##SFX(                                     \
+                mask = KERNEL(                                               \
                     pos + i * m * 3u, dir == NULL ? az + i * m : NULL,       \
                     dir == NULL ? el + i * m : NULL,                         \
-                    dir != NULL ? dir + i * m * 3u : NULL, m, iterations,    \
-                    init != NULL ? init + i * 3u : NULL, scratch,            \
-                    out + i * 6u);                                           \
+                    dir != NULL ? dir + i * m * 3u : NULL, m, COUNT,         \
+                    EXTRA != NULL ? EXTRA + i * EXTRAW : NULL, scratch,      \
+                    out + i * OUTW);                                         \
                 __atomic_fetch_add(&solved,                                  \
                                    (unsigned long long)__builtin_popcount(   \
                                        mask),                                \
@@ -208,16 +212,14 @@ BATCH(float, f32, 8u)
                 for (j = 0; j < LANES; ++j) {                                \
                     st[i + j] = (mask >> j & 1u)                             \
                                     ? (int)AOA_OK                            \
-                                    : cis_one_##SFX(pos, az, el, dir, m,     \
-                                                    iterations, init,        \
-                                                    i + j, work, out);       \
+                                    : ONE(pos, az, el, dir, m, COUNT, EXTRA, \
+                                          i + j, work, out);                 \
                 }                                                            \
             }                                                                \
         }                                                                    \
         free(raw);                                                           \
         for (c = i; c < n; ++c) {                                            \
-            st[c] = cis_one_##SFX(pos, az, el, dir, m, iterations, init, c,  \
-                                  work, out);                                \
+            st[c] = ONE(pos, az, el, dir, m, COUNT, EXTRA, c, work, out);    \
         }                                                                    \
     }
 
@@ -244,67 +246,23 @@ CIS_ONE(float, f32, vec3_f32, aoa_state_f32, aoa_cis_result_f32)
 #if defined(WITH_AVX2)
 #define CIS_KERNEL_f64 aoa_simdk_avx2_cis_f64
 #define CIS_KERNEL_f32 aoa_simdk_avx2_cis_f32
-#define CIS_ISA (active == AOA_SIMD_AVX2)
+#define BATCH_ISA (active == AOA_SIMD_AVX2)
 #elif defined(WITH_NEON)
 #define CIS_KERNEL_f64 aoa_simdk_neon_cis_f64
 #define CIS_KERNEL_f32 aoa_simdk_neon_cis_f32
-#define CIS_ISA (active == AOA_SIMD_NEON)
+#define BATCH_ISA (active == AOA_SIMD_NEON)
 #else
 #define CIS_KERNEL_f64(...) 0u
 #define CIS_KERNEL_f32(...) 0u
-#define CIS_ISA 0
+#define BATCH_ISA 0
 #endif
 
-CIS_BATCH(double, f64, 4u, vec3_f64, aoa_state_f64, aoa_cis_result_f64, CIS_ISA)
-CIS_BATCH(float, f32, 8u, vec3_f32, aoa_state_f32, aoa_cis_result_f32, CIS_ISA)
+LANE_BATCH(cis, double, f64, 4u, BATCH_ISA, CIS_KERNEL_f64, cis_one_f64,
+           aoa_state_f64, iterations, AOA_MAX_ITERATIONS, init, 3u, 6u)
+LANE_BATCH(cis, float, f32, 8u, BATCH_ISA, CIS_KERNEL_f32, cis_one_f32,
+           aoa_state_f32, iterations, AOA_MAX_ITERATIONS, init, 3u, 6u)
 
-/* MSD-WLS (one sigma pair or none): the CIS loop's twin. */
-#define WLS_BATCH(T, SFX, LANES, ISA)                                        \
-    void aoa_simd_msd_wls_##SFX(const T *pos, const T *az, const T *el,      \
-                                const T *dir, size_t m, unsigned passes,     \
-                                const T *sigma, size_t n,                    \
-                                aoa_state_##SFX *work, T *out, int *st)      \
-    {                                                                        \
-        size_t i = 0, j, c;                                                  \
-        unsigned mask;                                                       \
-        void *raw = NULL, *scratch = NULL;                                   \
-        if (ISA && m >= AOA_MIN_UAVS && m <= AOA_MAX_UAVS && pos != NULL &&  \
-            out != NULL && work != NULL && passes <= AOA_MAX_PASSES &&       \
-            n >= LANES && (dir != NULL || (az != NULL && el != NULL))) {     \
-            raw = malloc(AOA_SIMD_CIS_SCRATCH(m) + 32u);                     \
-            if (raw != NULL) {                                               \
-                scratch = (void *)(((uintptr_t)raw + 31u) &                  \
-                                   ~(uintptr_t)31u);                         \
-            }                                                                \
-        }                                                                    \
-        if (scratch != NULL) {                                               \
-            for (; i + LANES <= n; i += LANES) {                             \
-                mask = WLS_KERNEL_##SFX(                                     \
-                    pos + i * m * 3u, dir == NULL ? az + i * m : NULL,       \
-                    dir == NULL ? el + i * m : NULL,                         \
-                    dir != NULL ? dir + i * m * 3u : NULL, m, passes,        \
-                    sigma != NULL ? sigma + i * 2u : NULL, scratch,          \
-                    out + i * 10u);                                          \
-                __atomic_fetch_add(&solved,                                  \
-                                   (unsigned long long)__builtin_popcount(   \
-                                       mask),                                \
-                                   __ATOMIC_RELAXED);                        \
-                for (j = 0; j < LANES; ++j) {                                \
-                    st[i + j] = (mask >> j & 1u)                             \
-                                    ? (int)AOA_OK                            \
-                                    : wls_one_##SFX(pos, az, el, dir, m,     \
-                                                    passes, sigma, i + j,    \
-                                                    work, out);              \
-                }                                                            \
-            }                                                                \
-        }                                                                    \
-        free(raw);                                                           \
-        for (c = i; c < n; ++c) {                                            \
-            st[c] = wls_one_##SFX(pos, az, el, dir, m, passes, sigma, c,     \
-                                  work, out);                                \
-        }                                                                    \
-    }
-
+/* MSD-WLS: the scalar core for one case, and the kernels. */
 #define WLS_ONE(T, SFX, VEC)                                                 \
     static int wls_one_##SFX(const T *pos, const T *az, const T *el,         \
                              const T *dir, size_t m, unsigned passes,        \
@@ -337,5 +295,7 @@ WLS_ONE(float, f32, vec3_f32)
 #define WLS_KERNEL_f32(...) 0u
 #endif
 
-WLS_BATCH(double, f64, 4u, CIS_ISA)
-WLS_BATCH(float, f32, 8u, CIS_ISA)
+LANE_BATCH(msd_wls, double, f64, 4u, BATCH_ISA, WLS_KERNEL_f64, wls_one_f64,
+           aoa_state_f64, passes, AOA_MAX_PASSES, sigma, 2u, 10u)
+LANE_BATCH(msd_wls, float, f32, 8u, BATCH_ISA, WLS_KERNEL_f32, wls_one_f32,
+           aoa_state_f32, passes, AOA_MAX_PASSES, sigma, 2u, 10u)

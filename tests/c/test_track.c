@@ -6,6 +6,7 @@
 
 #include "aoa3d.h"
 #include "check.h"
+#include "spd6.h"
 
 #define T float
 #define SFX(name) name##_f32

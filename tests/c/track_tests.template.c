@@ -31,27 +31,10 @@ static void SFX(bearing_k)(int k, double speed, double sigma, T *t, T pos[3],
 /* The packed covariance passes a double Cholesky (what a caller does). */
 static int SFX(cov_spd)(const T c[21])
 {
-    double a[6][6], l[6][6];
-    int r, k, j, n = 0;
-    for (r = 0; r < 6; ++r) {
-        for (k = r; k < 6; ++k) {
-            a[r][k] = a[k][r] = (double)c[n++];
-        }
-    }
-    for (j = 0; j < 6; ++j) {
-        double s = a[j][j];
-        for (k = 0; k < j; ++k) s -= l[j][k] * l[j][k];
-        if (!(s > 0.0)) {
-            return 0;
-        }
-        l[j][j] = sqrt(s);
-        for (r = j + 1; r < 6; ++r) {
-            double v = a[r][j];
-            for (k = 0; k < j; ++k) v -= l[r][k] * l[j][k];
-            l[r][j] = v / l[j][j];
-        }
-    }
-    return 1;
+    double d[21];
+    int i;
+    for (i = 0; i < 21; ++i) d[i] = (double)c[i];
+    return spd6_packed(d);
 }
 
 /* A started track: bootstrap from bearings 0..3 of the scene. */
