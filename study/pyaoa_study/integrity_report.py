@@ -74,7 +74,7 @@ def _rows_table(rows) -> str:
     body = []
     for r in rows:
         fde = "caught" in r
-        body.append([r["point"], r["method"],
+        body.append([POINT_WORDS.get(r["point"], r["point"]), r["method"],
                      f"{_pm(r['mse_db'], r['mse_se_db'])} ({_f(r['median_db'])})",
                      _f(r["bound_db"]), _pm(r["gap_db"], r["gap_se_db"]),
                      _pm(r["nees_mean"], r["nees_se"]),
@@ -82,7 +82,7 @@ def _rows_table(rows) -> str:
                      _fmt("any_excl", r["false_excl"], r["false_excl_se"]) if fde else "-",
                      r["untrusted"] if fde else "-", r["n_fail"]])
     return mdrender.table(
-        ["point", "method", "MSE dB (median)", "bound dB", "MSE - bound (dB)",
+        ["case", "method", "MSE dB (median)", "bound dB", "MSE - bound (dB)",
          "mean NEES", "all faulty excluded", "a healthy UAV excluded",
          "untrusted", "failures"], body)
 
