@@ -117,6 +117,59 @@ def _workers_targets(res: Results) -> List[dict]:
         + ", ".join(w["load"] for w in res.workers))]
 
 
+#: issue 27's targets on this machine: (estimator, form, dtype, ns/solve)
+SIMD_NS_TARGETS = (("msd_ls", "angles", "float64", 120.0),
+                   ("msd_ls", "directions", "float32", 50.0))
+SIMD_NUMPY_TARGET = 35.0
+
+
+def _simd_row(res: Results, est: str, form: str, dt: str, kind: str):
+    return next((r for r in res.simd if (r["estimator"], r["form"],
+                 r["dtype"], r["kind"]) == (est, form, dt, kind)), None)
+
+
+def _simd_targets(res: Results) -> List[dict]:
+    """The batch path's speed targets (issue 27), on the streamed big batch
+    (a user's one call on a large array); the in-cache figure beside it."""
+    if not res.simd:
+        return []
+    out = []
+    for est, form, dt, goal in SIMD_NS_TARGETS:
+        r = _simd_row(res, est, form, dt, "streamed")
+        h = _simd_row(res, est, form, dt, "hot")
+        if r is None:
+            continue
+        out.append(_target(
+            f"batch path ({r['path']}) MSD-LS {form} {dt[5:]}-bit, M={r['m']}, "
+            f"batch {r['batch']:,}: time per solve", f"{r['simd_ns']:.0f} ns",
+            f"<= {goal:.0f} ns", r["simd_ns"] <= goal,
+            f"scalar core {r['scalar_ns']:.0f} ns ({r['ratio']:.2f}x); in "
+            f"cache (batch {h['batch']:,}): {h['simd_ns']:.0f} ns"
+            if h else f"scalar core {r['scalar_ns']:.0f} ns"))
+    r = _simd_row(res, "msd_ls", "angles", "float64", "streamed")
+    if r is not None and "numpy_ratio" in r:
+        out.append(_target(
+            f"batch path ({r['path']}) MSD-LS angles 64-bit, M={r['m']}, "
+            f"batch {r['batch']:,}: speed-up over vectorised NumPy",
+            f"{r['numpy_ratio']:.1f}x", f">= {SIMD_NUMPY_TARGET:.0f}x",
+            r["numpy_ratio"] >= SIMD_NUMPY_TARGET,
+            f"passes alternated: NumPy {r['numpy_ns']:.0f} ns, batch path "
+            f"{r['simd_ns']:.0f} ns per solve"))
+    out.append(_target(
+        "batch path: same bits as the scalar core, every row",
+        f"{sum(x['same_bits'] for x in res.simd)} of {len(res.simd)}",
+        "all", all(x["same_bits"] for x in res.simd)))
+    out += [_target(
+        "AVX-512 kernels", "not built", "where present", None,
+        "no AVX-512 CPU here (AMD Zen 3) and QEMU 7.2 cannot emulate "
+        "AVX-512, so their bits could not be proven: not shipped untested"),
+        _target(
+        "NEON kernels: time per solve", "not measured", "-", None,
+        "bits proven under qemu-user (tests/simd/run_cross.sh); an emulator's "
+        "time says nothing of an Arm core's, and no AArch64 machine is here")]
+    return out
+
+
 def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
     """Fill ``res.scaling`` and ``res.targets`` from the records."""
     keys = list(SCALING_KEYS)
@@ -132,7 +185,8 @@ def analyse(res: Results, cfg: Config, have_c: bool, have_scipy: bool) -> None:
         return None if r is None else r.best_ns
 
     res.targets = (_speed_targets(t, m0, nb, have_scipy, res.paired)
-                   + _core_targets(t, m0, nb) + _workers_targets(res))
+                   + _core_targets(t, m0, nb) + _workers_targets(res)
+                   + _simd_targets(res))
     for s in res.scaling:
         if s["key"] in SCALING_TARGETS:
             res.targets.append(_target(

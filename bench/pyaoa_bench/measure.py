@@ -156,9 +156,25 @@ def _measure_m(m: int, cfg: Config, exe: Optional[Path], tmp: Path,
         from .simd import measure_simd, simd_note
         res.simd = measure_simd(data, data32, m, cfg, log)
         res.notes += [simd_note(r) for r in res.simd]
+        res.fpunits = _fpunits(cfg, res.simd, log)
     note = _scipy_note(outputs, m)
     if note:
         res.notes.append(note)
+
+
+def _fpunits(cfg: Config, simd_rows, log: Callable) -> dict:
+    """The FP units' limit of the SIMD rows (fpunits.py; full runs only:
+    callgrind takes ~20 s)."""
+    if cfg.quick:
+        return {"skipped": "quick run"}
+    from . import fpunits
+
+    try:
+        fp = fpunits.profile_all(log=log)
+    except (OSError, RuntimeError, subprocess.SubprocessError) as e:
+        return {"skipped": f"profiling failed: {e}"}
+    fp["joined"] = fpunits.join(fp, simd_rows)
+    return fp
 
 
 def _have_scipy() -> bool:

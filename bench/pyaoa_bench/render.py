@@ -132,6 +132,56 @@ def _workers_table(md, res: Results) -> str:
     return md.table(hdr, rows, "lrr" + "r" * len(ws) + "rrlrl")
 
 
+def _simd_table(md, res: Results) -> str:
+    """The batch path against the scalar core (simd.py), with the FP
+    units' limit of each row (fpunits.py) where profiled."""
+    if not res.simd:
+        return "(not measured)"
+    joined = {(j["estimator"], j["form"], j["dtype"], j["kind"]): j
+              for j in res.fpunits.get("joined", [])}
+    rows = []
+    for r in res.simd:
+        j = joined.get((r["estimator"], r["form"], r["dtype"], r["kind"]))
+        lim = ("-", "-", "-") if j is None else (
+            f"{j['fp_ops']:,.0f}",
+            f"{j['scalar_limit_ns']:.0f} / {j['simd_limit_ns']:.0f} "
+            f"({j['simd_unit']})",
+            f"{j['scalar_fraction']:.2f} / {j['simd_fraction']:.2f}")
+        rows.append([r["estimator"], r["form"], r["dtype"][5:], r["kind"],
+                     f"{r['batch']:,}", f"{r['scalar_ns']:.0f}",
+                     f"{r['simd_ns']:.0f}",
+                     f"{r['ratio']:.2f}x ({r['median_ratio']:.2f}x)",
+                     *lim, f"{r['numpy_ratio']:.1f}x" if "numpy_ratio" in r
+                     else "-", "yes" if r["same_bits"] else "NO"])
+    path = res.simd[0]["path"]
+    return md.table(
+        ["estimator", "input", "bits", "batch", "cases", "scalar ns",
+         f"{path} ns", "speed-up (median)", "FP ops / solve",
+         f"limit ns scalar / {path}", "fraction of limit", "vs NumPy",
+         "same bits"], rows, "llllrrrrrrrrl")
+
+
+def _fp_facts(res: Results) -> dict:
+    """The measured clock and rates the limit uses, as prose."""
+    fp = res.fpunits
+    if "rows" not in fp:
+        why = fp.get("skipped", "not run")
+        return dict(fp_clause=f"The FP-unit limit was not measured in this "
+                    f"run ({why}).", fp_command="")
+    rt = fp["rates"]
+    simd = fp["rows"][0]["simd"]
+    return dict(fp_clause=(
+        f"Measured in this run: clock {fp['clock_ghz']:.2f} GHz; cycles per "
+        f"instruction, 64-bit lanes: add {rt['add pd256']:g}, multiply "
+        f"{rt['mul pd256']:g}, divide {rt['div pd256']:g}, square root "
+        f"{rt['sqrt pd256']:g} (256-bit; scalar: add {rt['add sd']:g}, "
+        f"divide {rt['div sd']:g}, square root {rt['sqrt sd']:g}); 32-bit "
+        f"lanes: divide {rt['div ps256']:g}, square root "
+        f"{rt['sqrt ps256']:g}.  FP operations counted over "
+        f"{fp['cases']} cases (the kernels solved {simd['solved']} of the "
+        f"first row's)."), fp_command=fp["command"])
+
+
 def _numpy_slowdown(res: Results, p, n) -> str:
     """NumPy's time over pyaoa's: passes alternated where measured."""
     if res.paired:
@@ -172,6 +222,7 @@ def facts(res: Results, md) -> dict:
              big_batches=", ".join(f"{_big(cfg, m):,} at M={m}" for m in ms),
              targets_table=_targets_table(md, res),
              workers_table=_workers_table(md, res),
+             simd_table=_simd_table(md, res), **_fp_facts(res),
              notes="\n".join(f"- {n}" for n in res.notes))
     s0 = res.scaling[0] if res.scaling else {"m_lo": "-", "m_hi": "-"}
     f.update(scaling_lo=s0["m_lo"], scaling_hi=s0["m_hi"], **_headline(res))
