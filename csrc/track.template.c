@@ -21,8 +21,9 @@
  * the matrix is symmetric by construction, and checked positive definite
  * (track_pd) before a call returns AOA_OK.
  *
- * Every call works on a local copy of the track and writes the caller's
- * track only when it returns AOA_OK: a rejected bearing (any status,
+ * Every call works on local copies (the state and covariance: predict and
+ * update; the whole track: init) and writes the caller's track only when
+ * it returns AOA_OK: a rejected bearing (any status,
  * AOA_ERR_GATED included) leaves the track exactly as it was.
  *
  * Fixed cost: every loop below runs a constant number of times (6, 21 or
@@ -77,13 +78,15 @@ static inline T SFX(pk)(const T c[21], int r, int k)
  * to the variances.  (A pivot test on c itself, d_j > 16 u c_jj, was not a
  * proof: the fuzzer found a float covariance that passed it with
  * lambda_min(R) = -1.6e-8.)  A_ij = L_ij D_j (Crout's order), stored
- * below the diagonal in the packed layout of c (tri36 of (i, j) = of
- * (j, i)).
+ * strictly below the diagonal, row by row (15 numbers; the layout changes
+ * no bit: the same expressions in the same order).
  */
 static aoa_status SFX(track_pd)(const T c[21])
 {
     const T g = LIT(1.0) - LIT(128.0) * UNIT_ROUNDOFF;
-    T s[6], a[21], id[6]; /* a: A below the diagonal, packed as c */
+    /* a: A strictly below the diagonal, row i (i > 0) at a[i (i - 1) / 2],
+     * columns 0 .. i - 1 */
+    T s[6], a[15], id[6];
     int i, j, k;
     for (k = 0; k < 21; ++k) {
         if (!SFX(finite)(c[k])) {
@@ -100,17 +103,18 @@ static aoa_status SFX(track_pd)(const T c[21])
      * the value a stored L would hold, in less stack */
     for (j = 0; j < 6; ++j) {
         T d = g;
-        const unsigned char *rj = &SFX(tri36)[6 * j];
-        for (k = 0; k < j; ++k) d = d - a[rj[k]] * (a[rj[k]] * id[k]);
+        const T *aj = &a[(j * (j - 1)) / 2];
+        const T *cj = &c[SFX(tri36)[7 * j] - j]; /* cj[i] = c(j, i), i >= j */
+        for (k = 0; k < j; ++k) d = d - aj[k] * (aj[k] * id[k]);
         if (!(d > LIT(0.0))) {
             return AOA_ERR_ILL_CONDITIONED;
         }
         id[j] = LIT(1.0) / d;
         for (i = j + 1; i < 6; ++i) {
-            const unsigned char *ri = &SFX(tri36)[6 * i];
-            T v = (SFX(pk)(c, i, j) / s[i]) / s[j];
-            for (k = 0; k < j; ++k) v = v - a[ri[k]] * (a[rj[k]] * id[k]);
-            a[ri[j]] = v;
+            T *ai = &a[(i * (i - 1)) / 2];
+            T v = (cj[i] / s[i]) / s[j];
+            for (k = 0; k < j; ++k) v = v - ai[k] * (aj[k] * id[k]);
+            ai[j] = v;
         }
     }
     return AOA_OK;
@@ -279,64 +283,110 @@ aoa_status SFX(aoa_track_start_wls)(TRACK *tr, const TRACK_CONFIG *cfg,
     return SFX(aoa_track_init)(tr, cfg, t0, fix.position, fix.covariance);
 }
 
+/* One entry (r, c), r <= c, of the predicted covariance p from the old
+ * one o (track_advance's expressions).  Always inlined with constant r
+ * and c, so that every index folds to a constant. */
+static AOA_ALWAYS_INLINE void SFX(adv_pp)(const T *o, T *p, int r, int c,
+                                          T dt, T dt2, T qd3)
+{ /* position-position */
+    T v = SFX(pk)(o, r, c) +
+          dt * (SFX(pk)(o, r, c + 3) + SFX(pk)(o, c, r + 3));
+    v = v + dt2 * SFX(pk)(o, r + 3, c + 3);
+    if (r == c) {
+        v = v + qd3;
+    }
+    p[SFX(tri36)[6 * r + c]] = v;
+}
+
+static AOA_ALWAYS_INLINE void SFX(adv_pv)(const T *o, T *p, int r, int c,
+                                          T dt, T qd2)
+{ /* position-velocity */
+    T v = SFX(pk)(o, r, c) + dt * SFX(pk)(o, r + 3, c);
+    if (r + 3 == c) {
+        v = v + qd2;
+    }
+    p[SFX(tri36)[6 * r + c]] = v;
+}
+
+static AOA_ALWAYS_INLINE void SFX(adv_vv)(const T *o, T *p, int r, int c,
+                                          T qd1)
+{ /* velocity-velocity */
+    T v = SFX(pk)(o, r, c);
+    if (r == c) {
+        v = v + qd1;
+    }
+    p[SFX(tri36)[6 * r + c]] = v;
+}
+
 /*
- * The time checks and the prediction of w (a copy) to time t:
- * dt = t - w->t; dt < 0 is AOA_ERR_TIME, dt > max_dt AOA_ERR_GAP; then
+ * The time checks and the prediction of the track tr to time t, into x
+ * and p (the caller's scratch; tr is not written):
+ * dt = t - tr->t; dt < 0 is AOA_ERR_TIME, dt > max_dt AOA_ERR_GAP; then
  *   p = p + dt v,
  *   P = F P F^T + Q,  F = [I dt I; 0 I],
  *   Q = q [dt^3/3 I, dt^2/2 I; dt^2/2 I, dt I],
- * element by element on the upper triangle from the old one (o).
+ * element by element on the upper triangle from the old one, written out
+ * entry by entry (F's structure: each entry reads at most four old ones;
+ * the velocity block's off-diagonal entries are copied).
  */
-static aoa_status SFX(track_advance)(TRACK *w, T t)
+static aoa_status SFX(track_advance)(const TRACK *tr, T t, T x[6], T p[21])
 {
-    T o[21];
-    const T dt = t - w->t;
+    const T *o = tr->cov;
+    const T dt = t - tr->t;
     T dt2, dt3, qd1, qd2, qd3;
-    int r, c, k;
+    int k;
     if (dt < LIT(0.0)) {
         return AOA_ERR_TIME;
     }
-    if (!(dt <= w->max_dt)) { /* an overflowed dt (inf) too */
+    if (!(dt <= tr->max_dt)) { /* an overflowed dt (inf) too */
         return AOA_ERR_GAP;
     }
     dt2 = dt * dt;
     dt3 = dt2 * dt;
-    qd1 = w->q * dt;
-    qd2 = (w->q * dt2) * LIT(0.5);
-    qd3 = (w->q * dt3) / LIT(3.0);
-    for (k = 0; k < 21; ++k) o[k] = w->cov[k];
-    for (k = 0; k < 3; ++k) w->x[k] = w->x[k] + dt * w->x[k + 3];
-    for (r = 0; r < 6; ++r) {
-        for (c = r; c < 6; ++c) {
-            T v;
-            if (c < 3) { /* position-position */
-                v = SFX(pk)(o, r, c) +
-                    dt * (SFX(pk)(o, r, c + 3) + SFX(pk)(o, c, r + 3));
-                v = v + dt2 * SFX(pk)(o, r + 3, c + 3);
-                if (r == c) {
-                    v = v + qd3;
-                }
-            } else if (r < 3) { /* position-velocity */
-                v = SFX(pk)(o, r, c) + dt * SFX(pk)(o, r + 3, c);
-                if (r + 3 == c) {
-                    v = v + qd2;
-                }
-            } else { /* velocity-velocity */
-                v = SFX(pk)(o, r, c);
-                if (r == c) {
-                    v = v + qd1;
-                }
-            }
-            w->cov[SFX(tri36)[6 * r + c]] = v;
-        }
+    qd1 = tr->q * dt;
+    qd2 = (tr->q * dt2) * LIT(0.5);
+    qd3 = (tr->q * dt3) / LIT(3.0);
+    for (k = 0; k < 3; ++k) {
+        x[k] = tr->x[k] + dt * tr->x[k + 3];
+        x[k + 3] = tr->x[k + 3];
     }
-    w->t = t;
+    SFX(adv_pp)(o, p, 0, 0, dt, dt2, qd3);
+    SFX(adv_pp)(o, p, 0, 1, dt, dt2, qd3);
+    SFX(adv_pp)(o, p, 0, 2, dt, dt2, qd3);
+    SFX(adv_pp)(o, p, 1, 1, dt, dt2, qd3);
+    SFX(adv_pp)(o, p, 1, 2, dt, dt2, qd3);
+    SFX(adv_pp)(o, p, 2, 2, dt, dt2, qd3);
+    SFX(adv_pv)(o, p, 0, 3, dt, qd2);
+    SFX(adv_pv)(o, p, 0, 4, dt, qd2);
+    SFX(adv_pv)(o, p, 0, 5, dt, qd2);
+    SFX(adv_pv)(o, p, 1, 3, dt, qd2);
+    SFX(adv_pv)(o, p, 1, 4, dt, qd2);
+    SFX(adv_pv)(o, p, 1, 5, dt, qd2);
+    SFX(adv_pv)(o, p, 2, 3, dt, qd2);
+    SFX(adv_pv)(o, p, 2, 4, dt, qd2);
+    SFX(adv_pv)(o, p, 2, 5, dt, qd2);
+    SFX(adv_vv)(o, p, 3, 3, qd1);
+    SFX(adv_vv)(o, p, 3, 4, qd1);
+    SFX(adv_vv)(o, p, 3, 5, qd1);
+    SFX(adv_vv)(o, p, 4, 4, qd1);
+    SFX(adv_vv)(o, p, 4, 5, qd1);
+    SFX(adv_vv)(o, p, 5, 5, qd1);
     return AOA_OK;
+}
+
+/* The caller's track after a successful call: time t, state x, packed
+ * covariance p (the other fields are unchanged). */
+static void SFX(track_store)(TRACK *tr, T t, const T x[6], const T p[21])
+{
+    int k;
+    tr->t = t;
+    for (k = 0; k < 6; ++k) tr->x[k] = x[k];
+    for (k = 0; k < 21; ++k) tr->cov[k] = p[k];
 }
 
 aoa_status SFX(aoa_track_predict)(TRACK *tr, T t)
 {
-    TRACK w;
+    T x[6], p[21];
     aoa_status st;
     int k;
     if (tr == NULL) {
@@ -349,27 +399,27 @@ aoa_status SFX(aoa_track_predict)(TRACK *tr, T t)
     if (st != AOA_OK) {
         return st;
     }
-    w = *tr;
-    st = SFX(track_advance)(&w, t);
+    st = SFX(track_advance)(tr, t, x, p);
     for (k = 0; k < 3 && st == AOA_OK; ++k) {
-        if (!SFX(finite)(w.x[k])) {
+        if (!SFX(finite)(x[k])) {
             st = AOA_ERR_OVERFLOW;
         }
     }
     if (st == AOA_OK) {
-        st = SFX(track_pd)(w.cov);
+        st = SFX(track_pd)(p);
     }
     if (st == AOA_OK) {
-        *tr = w;
+        SFX(track_store)(tr, t, x, p);
     }
     return st;
 }
 
 /*
- * The measurement update of w (already at the bearing's time) with the
- * bearing b (its planes' sines and cosines; b from make_bearing or
- * make_bearing_dir + dir_angles), the UAV position s and the variances
- * va, ve, p2 (sigma_az^2, sigma_el^2, pos_sigma^2):
+ * The measurement update of the predicted state x and packed covariance
+ * c (the caller's scratch, updated in place) with the bearing b (its
+ * planes' sines and cosines; b from make_bearing or make_bearing_dir +
+ * dir_angles), the UAV position s, the variances va, ve, p2 (sigma_az^2,
+ * sigma_el^2, pos_sigma^2) and the gate's threshold:
  *   planes a = [sa, -ca, 0], e = [se ca, se sa, -ce] (store_planes');
  *   r = p - s, ranges h^2 = max(|r_xy|^2, MIN_COS2 |r|^2), d^2 = |r|^2
  *   (MSD-WLS's plane_scales, from the predicted position);
@@ -381,22 +431,30 @@ aoa_status SFX(aoa_track_predict)(TRACK *tr, T t)
  *   K = P H^T S^-1, x = x + K y,
  *   P = (I - K H) P (I - K H)^T + K R K^T (Joseph form), as
  *   B = P - K (H P), then B (I - K H)^T + K R K^T on the upper triangle.
- * *nis is set once S is formed (AOA_OK or AOA_ERR_GATED).
+ * H's zero velocity columns: H P is P's first three columns combined
+ * (pha, phe), B (I - K H)^T = B - (B H^T) K^T needs B's first three
+ * columns (ba, be).  B is not stored: its entry (i, j) is formed where it
+ * is used, from P (i, j), which the loop below overwrites only after
+ * that (first ba, be for every row from the old P; then row by row the
+ * new upper triangle, each entry from its own old value): the same
+ * expressions, the same bits, and no 6x6 scratch.
+ * *nis is set once S is formed (AOA_OK or AOA_ERR_GATED).  The
+ * positive-definiteness check is the caller's (track_update_run).
  */
-static aoa_status SFX(track_measure)(TRACK *w, const T s[3],
+static aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
                                      const SFX(bearing) *bb, T va, T ve,
-                                     T p2, T *nis)
+                                     T p2, T gate, T *nis)
 {
     const T a0 = bb->sa, a1 = -bb->ca;
     const T e0 = bb->se * bb->ca, e1 = bb->se * bb->sa, e2 = -bb->ce;
-    const T dx = w->x[0] - s[0];
-    const T dy = w->x[1] - s[1];
-    const T dz = w->x[2] - s[2];
+    const T dx = x[0] - s[0];
+    const T dy = x[1] - s[1];
+    const T dz = x[2] - s[2];
     T h2 = dx * dx + dy * dy;
     const T d2 = h2 + dz * dz;
     const T floor2 = MIN_COS2 * d2;
     T qa, qe, ea, ee, s00, s01, s11, l, d1, u, g, i00, i01, i11;
-    T pha[6], phe[6], k0[6], k1[6], ba[6], be[6], bm[6][6];
+    T pha[6], phe[6], k0[6], k1[6], ba[6], be[6];
     int i, j;
     if (h2 < floor2) {
         h2 = floor2; /* straight above/below: cap the azimuth weight */
@@ -414,9 +472,9 @@ static aoa_status SFX(track_measure)(TRACK *w, const T s[3],
     ea = a0 * dx + a1 * dy;
     ee = (e0 * dx + e1 * dy) + e2 * dz;
     for (i = 0; i < 6; ++i) {
-        pha[i] = SFX(pk)(w->cov, i, 0) * a0 + SFX(pk)(w->cov, i, 1) * a1;
-        phe[i] = (SFX(pk)(w->cov, i, 0) * e0 + SFX(pk)(w->cov, i, 1) * e1) +
-                 SFX(pk)(w->cov, i, 2) * e2;
+        pha[i] = SFX(pk)(c, i, 0) * a0 + SFX(pk)(c, i, 1) * a1;
+        phe[i] = (SFX(pk)(c, i, 0) * e0 + SFX(pk)(c, i, 1) * e1) +
+                 SFX(pk)(c, i, 2) * e2;
     }
     s00 = (a0 * pha[0] + a1 * pha[1]) + qa;
     s01 = a0 * phe[0] + a1 * phe[1];
@@ -437,7 +495,7 @@ static aoa_status SFX(track_measure)(TRACK *w, const T s[3],
     if (nis != NULL) {
         *nis = g;
     }
-    if (g > w->gate) {
+    if (g > gate) {
         return AOA_ERR_GATED;
     }
     i00 = LIT(1.0) / s00 + (l * l) / d1;
@@ -447,38 +505,40 @@ static aoa_status SFX(track_measure)(TRACK *w, const T s[3],
         k0[i] = pha[i] * i00 + phe[i] * i01;
         k1[i] = pha[i] * i01 + phe[i] * i11;
     }
-    for (i = 0; i < 6; ++i) {
-        for (j = 0; j < 6; ++j) {
-            bm[i][j] = SFX(pk)(w->cov, i, j) -
-                       (k0[i] * pha[j] + k1[i] * phe[j]);
-        }
-        ba[i] = bm[i][0] * a0 + bm[i][1] * a1;
-        be[i] = (bm[i][0] * e0 + bm[i][1] * e1) + bm[i][2] * e2;
+    for (i = 0; i < 6; ++i) { /* B's first three columns, from the old P */
+        const T b0 = SFX(pk)(c, i, 0) - (k0[i] * pha[0] + k1[i] * phe[0]);
+        const T b1 = SFX(pk)(c, i, 1) - (k0[i] * pha[1] + k1[i] * phe[1]);
+        const T b2 = SFX(pk)(c, i, 2) - (k0[i] * pha[2] + k1[i] * phe[2]);
+        ba[i] = b0 * a0 + b1 * a1;
+        be[i] = (b0 * e0 + b1 * e1) + b2 * e2;
     }
     for (i = 0; i < 6; ++i) {
-        w->x[i] = w->x[i] - (k0[i] * ea + k1[i] * ee);
-        if (!SFX(finite)(w->x[i])) {
+        x[i] = x[i] - (k0[i] * ea + k1[i] * ee);
+        if (!SFX(finite)(x[i])) {
             return AOA_ERR_OVERFLOW;
         }
     }
     for (i = 0; i < 6; ++i) {
+        T *ci = &c[SFX(tri36)[7 * i] - i]; /* ci[j] = P(i, j), j >= i */
+        const T kq0 = k0[i] * qa, kq1 = k1[i] * qe;
         for (j = i; j < 6; ++j) {
-            w->cov[SFX(tri36)[6 * i + j]] =
-                (bm[i][j] - (k0[j] * ba[i] + k1[j] * be[i])) +
-                ((k0[i] * qa) * k0[j] + (k1[i] * qe) * k1[j]);
+            const T bij = ci[j] - (k0[i] * pha[j] + k1[i] * phe[j]);
+            ci[j] = (bij - (k0[j] * ba[i] + k1[j] * be[i])) +
+                    (kq0 * k0[j] + kq1 * k1[j]);
         }
     }
-    return SFX(track_pd)(w->cov);
+    return AOA_OK;
 }
 
 /* The update of both entry points, once the bearing is built (st: its
- * status).  Checks in the documented order, then the work on a copy. */
+ * status).  Checks in the documented order, then the work on scratch
+ * copies of the state and covariance, written to the track last. */
 static aoa_status SFX(track_update_run)(TRACK *tr, T t, const T pos[3],
                                         const SFX(bearing) *b, aoa_status st,
                                         const T sigma[2], T pos_sigma,
                                         T *nis)
 {
-    TRACK w;
+    T x[6], p[21];
     T va = LIT(1.0), ve = LIT(1.0), p2;
     if (nis != NULL) {
         *nis = NAN_T;
@@ -495,13 +555,15 @@ static aoa_status SFX(track_update_run)(TRACK *tr, T t, const T pos[3],
         return st;
     }
     p2 = pos_sigma * pos_sigma;
-    w = *tr;
-    st = SFX(track_advance)(&w, t);
+    st = SFX(track_advance)(tr, t, x, p);
     if (st == AOA_OK) {
-        st = SFX(track_measure)(&w, pos, b, va, ve, p2, nis);
+        st = SFX(track_measure)(x, p, pos, b, va, ve, p2, tr->gate, nis);
     }
     if (st == AOA_OK) {
-        *tr = w;
+        st = SFX(track_pd)(p);
+    }
+    if (st == AOA_OK) {
+        SFX(track_store)(tr, t, x, p);
     } else if (st != AOA_ERR_GATED && nis != NULL) {
         *nis = NAN_T;
     }

@@ -31,6 +31,18 @@
  * 0.003 rad, on the scene with its first k bearings 0.3 rad off in both
  * angles; a window whose FDE does not exclude exactly those k UAVs fails
  * the bench.
+ *
+ * Tracker windows ("trk_*", m= the bootstrap's bearings for trk_start,
+ * else 0; k= the bearing's index): a track started by
+ * aoa_track_start_wls_f32 from the first 4 bearings of the M = 8 scene
+ * (P = 1, sigma 0.005 rad; "trk_start"), then 9 bearings at 0.1 s steps,
+ * the scene's 8 and one from straight above the emitter (the azimuth
+ * weight's cap): "trk_update" (predict + update from angles, the live
+ * track), "trk_update_dir" (the same bearings as direction vectors, a
+ * second track), "trk_gated" (the bearing 0.3 rad off in azimuth and,
+ * on a copy, 0.3 rad off in elevation: AOA_ERR_GATED expected) and "trk_predict" (predict alone, on a
+ * copy).  The worst case over the bearings is the figure reported.
+ * "_f64" windows: the same in double (soft-float).
  */
 #include "aoa3d.h"
 #include "platform.h"
@@ -205,6 +217,20 @@ static int sincos_calls(void)
         label(what, m, k, st_, used_);                                      \
     } while (0)
 
+/* As WINDOW, for a call whose expected status is `want` (the gated
+ * bearings): the comparison runs after bench_end(). */
+#define WINDOW_WANT(what, m, k, want, call)                                 \
+    do {                                                                    \
+        int st_;                                                            \
+        uint32_t used_;                                                     \
+        paint_stack();                                                      \
+        bench_begin();                                                      \
+        st_ = (call);                                                       \
+        bench_end();                                                        \
+        used_ = stack_used();                                               \
+        label(what, m, k, st_ == (want) ? AOA_OK : st_, used_);             \
+    } while (0)
+
 /* The solve on the filled state and the one-shot form, one window each,
  * for every count n (K, P) of a list. */
 #define PER_COUNT(list, solve_label, solve_call, oneshot_label, oneshot_call) \
@@ -271,6 +297,103 @@ static void fde_f64_window(unsigned m)
     }
 }
 
+/* --- tracker ----------------------------------------------------------- */
+#define TRK_N 9u /* the scene's 8 bearings + one from straight above */
+static aoa_track_f32 trk, trk_dir, trk_copy;
+static aoa_track_f64 trk64, trk64_dir, trk64_copy;
+static aoa_state_f32 trk_boot;
+static aoa_state_f64 trk_boot64;
+static float tpos[TRK_N][3], taz[TRK_N], tel[TRK_N], tdir[TRK_N][3];
+static double tpos64[TRK_N][3], taz64[TRK_N], tel64[TRK_N], tdir64[TRK_N][3];
+
+/* The bearings of the tracker windows: the current (M = 8) scene's, then
+ * a UAV 500 m straight above the emitter (1 cm off the vertical). */
+static void trk_bearings(void)
+{
+    unsigned i, k;
+    float sa, ca, sb, cb;
+    for (i = 0; i < 8u; ++i) {
+        for (k = 0; k < 3u; ++k) {
+            tpos[i][k] = pos[i][k];
+            tdir[i][k] = dir[i][k];
+        }
+        taz[i] = az[i];
+        tel[i] = el[i];
+    }
+    tpos[8][0] = 250.01f;
+    tpos[8][1] = -120.0f;
+    tpos[8][2] = 515.0f;
+    taz[8] = 3.14159265f;
+    tel[8] = 1.5707764f;
+    aoa_sincos_f32(taz[8], &sa, &ca);
+    aoa_sincos_f32(tel[8], &sb, &cb);
+    tdir[8][0] = 2.0f * cb * ca;
+    tdir[8][1] = 2.0f * cb * sa;
+    tdir[8][2] = 2.0f * sb;
+    for (i = 0; i < TRK_N; ++i) {
+        for (k = 0; k < 3u; ++k) {
+            tpos64[i][k] = (double)tpos[i][k];
+            tdir64[i][k] = (double)tdir[i][k];
+        }
+        taz64[i] = (double)taz[i];
+        tel64[i] = (double)tel[i];
+    }
+}
+
+static void trk_windows(void)
+{
+    static const aoa_track_config_f32 cfg = {1.0f, 15.0f, 1e-3f, 5.0f};
+    static const aoa_track_config_f64 cfg64 = {1.0, 15.0, 1e-3, 5.0};
+    static const float sig[2] = {0.005f, 0.005f};
+    static const double sig64[2] = {0.005, 0.005};
+    float nis;
+    double nis64;
+    unsigned i;
+    int st = aoa_reset_f32(&trk_boot);
+    st |= aoa_reset_f64(&trk_boot64);
+    trk_bearings();
+    for (i = 0; i < 4u; ++i) {
+        st |= aoa_add_f32(&trk_boot, tpos[i], taz[i], tel[i]);
+        st |= aoa_add_f64(&trk_boot64, tpos64[i], taz64[i], tel64[i]);
+    }
+    if (st != AOA_OK) {
+        ++n_bad;
+    }
+    WINDOW("trk_start", 4u, 1u,
+           aoa_track_start_wls_f32(&trk, &cfg, 0.0f, &trk_boot, 1u, sig));
+    trk_dir = trk;
+    WINDOW("trk_start_f64", 4u, 1u,
+           aoa_track_start_wls_f64(&trk64, &cfg64, 0.0, &trk_boot64, 1u, sig64));
+    trk64_dir = trk64;
+    for (i = 0; i < TRK_N; ++i) {
+        const float t = 0.1f * (float)(i + 1u);
+        const double t64 = 0.1 * (double)(i + 1u);
+        trk_copy = trk;
+        WINDOW("trk_predict", 0u, i, aoa_track_predict_f32(&trk_copy, t));
+        trk_copy = trk;
+        WINDOW_WANT("trk_gated", 0u, i, AOA_ERR_GATED,
+                    aoa_track_update_f32(&trk_copy, t, tpos[i], taz[i] + 0.3f,
+                                         tel[i] - 0.3f, sig, 0.0f, &nis));
+        WINDOW("trk_update", 0u, i,
+               aoa_track_update_f32(&trk, t, tpos[i], taz[i], tel[i], sig,
+                                    0.0f, &nis));
+        WINDOW("trk_update_dir", 0u, i,
+               aoa_track_update_dir_f32(&trk_dir, t, tpos[i], tdir[i], sig,
+                                        0.0f, &nis));
+        trk64_copy = trk64;
+        WINDOW_WANT("trk_gated_f64", 0u, i, AOA_ERR_GATED,
+                    aoa_track_update_f64(&trk64_copy, t64, tpos64[i],
+                                         taz64[i] + 0.3, tel64[i] - 0.3, sig64, 0.0,
+                                         &nis64));
+        WINDOW("trk_update_f64", 0u, i,
+               aoa_track_update_f64(&trk64, t64, tpos64[i], taz64[i], tel64[i],
+                                    sig64, 0.0, &nis64));
+        WINDOW("trk_update_dir_f64", 0u, i,
+               aoa_track_update_dir_f64(&trk64_dir, t64, tpos64[i], tdir64[i],
+                                        sig64, 0.0, &nis64));
+    }
+}
+
 int main(void)
 {
     float out[3];
@@ -329,6 +452,9 @@ int main(void)
                    aoa_msd_wls_f64((const double(*)[3])pos64, az64, el64, m,
                                    1u, NULL, &work64, &wres64));
             fde_f64_window(m);
+        }
+        if (m == 8u) {
+            trk_windows();
         }
     }
     plat_puts(n_bad ? "bench: FAILED\n" : "bench: done\n");
