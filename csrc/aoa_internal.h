@@ -18,6 +18,15 @@
 #define AOA_ALWAYS_INLINE inline
 #endif
 
+/* A function kept out of its caller, so that its frame and the frame of
+ * what the caller calls next are not live at once (the tracker's update:
+ * track_measure, then track_pd).  Stack only: no effect on any bit. */
+#if defined(__GNUC__)
+#define AOA_NOINLINE __attribute__((noinline))
+#else
+#define AOA_NOINLINE
+#endif
+
 /*
  * AOA_TUNE_OOO: 1 on a deep out-of-order host (x86-64, AArch64), 0
  * elsewhere (the Cortex-M cores: short pipelines, FPU and integer

@@ -99,13 +99,16 @@ static aoa_status SFX(track_pd)(const T c[21])
         }
         s[j] = SQRT(SFX(pk)(c, j, j));
     }
-    /* L_jk = A_jk / D_k is formed where it is used, A_jk * (1 / D_k):
-     * the value a stored L would hold, in less stack */
+    /* L_jk = A_jk / D_k is formed as A_jk * (1 / D_k), the value a
+     * stored L would hold, for one column j at a time (lj) */
     for (j = 0; j < 6; ++j) {
-        T d = g;
+        T d = g, lj[5]; /* lj[k] = L_jk = A_jk * (1 / D_k), once per j */
         const T *aj = &a[(j * (j - 1)) / 2];
         const T *cj = &c[SFX(tri36)[7 * j] - j]; /* cj[i] = c(j, i), i >= j */
-        for (k = 0; k < j; ++k) d = d - aj[k] * (aj[k] * id[k]);
+        for (k = 0; k < j; ++k) {
+            lj[k] = aj[k] * id[k];
+            d = d - aj[k] * lj[k];
+        }
         if (!(d > LIT(0.0))) {
             return AOA_ERR_ILL_CONDITIONED;
         }
@@ -113,7 +116,7 @@ static aoa_status SFX(track_pd)(const T c[21])
         for (i = j + 1; i < 6; ++i) {
             T *ai = &a[(i * (i - 1)) / 2];
             T v = (cj[i] / s[i]) / s[j];
-            for (k = 0; k < j; ++k) v = v - ai[k] * (aj[k] * id[k]);
+            for (k = 0; k < j; ++k) v = v - ai[k] * lj[k];
             ai[j] = v;
         }
     }
@@ -439,9 +442,11 @@ aoa_status SFX(aoa_track_predict)(TRACK *tr, T t)
  * new upper triangle, each entry from its own old value): the same
  * expressions, the same bits, and no 6x6 scratch.
  * *nis is set once S is formed (AOA_OK or AOA_ERR_GATED).  The
- * positive-definiteness check is the caller's (track_update_run).
+ * positive-definiteness check is the caller's (track_update_run), after
+ * this function returned: AOA_NOINLINE keeps this frame (the gain and its
+ * parts) and track_pd's from being on the stack at once.
  */
-static aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
+static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
                                      const SFX(bearing) *bb, T va, T ve,
                                      T p2, T gate, T *nis)
 {
