@@ -381,6 +381,8 @@ static void trk_windows(void)
                aoa_track_update_dir_f32(&trk_dir, t, tpos[i], tdir[i], sig,
                                         0.0f, &nis));
         trk64_copy = trk64;
+        WINDOW("trk_predict_f64", 0u, i, aoa_track_predict_f64(&trk64_copy, t64));
+        trk64_copy = trk64;
         WINDOW_WANT("trk_gated_f64", 0u, i, AOA_ERR_GATED,
                     aoa_track_update_f64(&trk64_copy, t64, tpos64[i],
                                          taz64[i] + 0.3, tel64[i] - 0.3, sig64, 0.0,

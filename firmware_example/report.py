@@ -19,6 +19,8 @@ Builds the cross project (build/firmware, like run_qemu.sh), then measures
       estimator that is not built is measured null, not met);
   (f) the boot-time self-test's cost (aoa_selftest_f32 / _f64: its bench
       windows, stack, own bytes and the code it links);
+  (g) the tracker's cost (aoa_track_*: its bench windows "trk_*", the
+      worst case over their bearings; stack; the code it links);
 writes firmware_example/footprint.json and prints the markdown report
 (docs/templates/firmware_report.md.in).  With --readme it also rewrites the
 "Measured" section of firmware_example/README.md (between its BEGIN/END
@@ -46,12 +48,12 @@ import report_render as rd
 FOOTPRINT = os.path.join(ms.HERE, "footprint.json")
 
 
-def profiles(link, win, prof_all, asm):
+def profiles(link, win, prof_all, asm, extra=()):
     """Executed instructions by class and function of the windows in
-    report_analyse.PROFILED (their core instructions: the plugin's ranges),
-    from profile_all's run."""
+    report_analyse.PROFILED and extra (their core instructions: the
+    plugin's ranges), from profile_all's run."""
     out = {}
-    for what, m, k in an.PROFILED:
+    for what, m, k in tuple(an.PROFILED) + tuple(extra):
         index = next((i for i, w in enumerate(win)
                       if (w["what"], w["m"], w["k"]) == (what, m, k)), None)
         if index is None:  # that estimator is not built
@@ -89,7 +91,11 @@ def measure_all():
         "bench_window_overhead": overhead,
         "cycle_model": cycle_facts,
     })
-    facts["profiles"] = profiles(link, win, prof_all, asm)
+    facts["tracker"] = an.tracker_facts(link, win)
+    worst = [(lab, w["m"], w["worst_k"]) for lab, w in
+             facts["tracker"].get("windows", {}).get("f32", {}).items()
+             if lab in ("trk_update", "trk_update_dir")]
+    facts["profiles"] = profiles(link, win, prof_all, asm, worst)
     facts["cis_arithmetic_bound"] = an.cis_arithmetic_bound(
         facts["profiles"], next((w["insns"] for w in win if w["what"] == "msd_oneshot"
                                  and w["m"] == an.BUDGET_M), None))

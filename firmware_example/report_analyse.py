@@ -11,7 +11,8 @@ from collections import defaultdict
 
 import cycle_model as cm
 from report_entries import BUDGET_M, BUDGETS, COMPARISONS, ENTRIES, ENTRY, INCREMENTAL, \
-    M_LIST, PRECISIONS, Code, Cycles, Insns, Ratio, Stack
+    M_LIST, PRECISIONS, TRACKER_SYMBOLS, TRACKER_WINDOWS, Code, Cycles, Insns, Ratio, \
+    Stack, Track
 
 
 def present_entries(core):
@@ -284,7 +285,8 @@ def window_cycles(win, profiles, asm):
         lo, hi = cm.cycles(prof, asm)
         w["cycles"] = [lo - empty[0], hi - empty[1]]
         mnems.update(cm.mnemonics(prof, asm))
-        if w["m"] == BUDGET_M and not w["what"].endswith("_f64"):
+        if (w["m"] == BUDGET_M or w["what"].startswith("trk_")) and \
+                not w["what"].endswith("_f64"):
             g = cm.by_group(prof, asm)
             g.update(cm.executed_of(prof, asm, ("vdiv", "vsqrt")))
             groups[window_key(w["what"], w["k"])] = g
@@ -372,7 +374,7 @@ def instruction_row(m, wins, present, core):
     row["stack_measured"] = {
         lab: max(w["stack"] for (what, mm, _), w in wins.win.items() if what == lab and mm == m)
         for lab in sorted(wins.labels(), key=_label_order)
-        if lab != "empty" and not lab.endswith("_f64")
+        if lab != "empty" and not lab.endswith("_f64") and not lab.startswith("trk_")
         and any(what == lab and mm == m for (what, mm, _) in wins.win)}
     return row
 
@@ -387,7 +389,7 @@ def instruction_facts(win, present, core):
     f32 = {str(m): instruction_row(m, wins, present, core) for m in M_LIST}
     f64 = {w["what"]: {"m": w["m"], "k": w["k"], "insns": w["insns"], "stack": w["stack"],
                        "by_fn": w["by_fn"], **({"cycles": w["cycles"]} if "cycles" in w else {})}
-           for w in win if w["what"].endswith("_f64")
+           for w in win if w["what"].endswith("_f64") and not w["what"].startswith("trk_")
            and w["what"] not in SELFTEST_WINDOWS.values()}  # "selftest" in the facts
     return f32, f64
 
@@ -424,6 +426,14 @@ def measure(facts, q):
                 "text+rodata", 0), "aoa3d_example"
         v = facts["code_bytes"][q.prec]["bytes"]["+".join(q.entries)]
         return v + (facts["code_bytes"]["common"]["aoa_status_name"] if q.status_name else 0), None
+    if isinstance(q, Track):
+        trk = facts.get("tracker")
+        if not trk or not trk["windows"].get("f32"):
+            return None, "no tracker bench windows"
+        if q.kind == "stack":
+            return max(v["bytes"] for v in trk["stack_static"]["f32"].values()), None
+        w = trk["windows"]["f32"].get(q.window)
+        return (None, f"no bench window '{q.window}'") if w is None else (w["insns_max"], None)
     if isinstance(q, Stack):
         per = facts["stack"]["per_estimator"]
         return max(per[f"{e}_{q.prec}"] for e in q.entries), None
@@ -457,6 +467,8 @@ def verdict(budget, facts, present):
                 f": {where_cycles_go(groups)}" if groups else "")
         return out
     out["met"] = value <= budget.limit
+    if isinstance(budget.measure, Track) and not out["met"]:
+        out["note"] = tracker_note(facts, budget.measure)
     if detail and isinstance(budget.measure, Ratio):
         out["detail"] = detail
     return out
@@ -508,3 +520,76 @@ def selftest_facts(link, win):
         if "cycles" in w:  # the cycle model's [LOW, HIGH] (window_cycles)
             out[p]["cycles"] = w["cycles"]
     return out
+
+
+# --------------------------------------------------------------- tracker --
+
+def tracker_facts(link, win):
+    """The tracker's cost (aoa_track_*): per bench window label and
+    precision the worst instruction count over its bearings (and the
+    bearing it was, the best, the count of bearings), the worst estimated
+    cycles [max LOW, max HIGH], the largest painted stack; the static
+    stack of every entry point; the code it links.  {} without its
+    windows."""
+    out = {"windows": {}, "stack_static": {}, "code": {}}
+    for p in PRECISIONS:
+        sfx = "" if p == "f32" else "_f64"
+        for lab, _ in TRACKER_WINDOWS:
+            ws = [w for w in win if w["what"] == lab + sfx]
+            if not ws:
+                continue
+            worst = max(ws, key=lambda w: w["insns"])
+            row = {"n": len(ws), "m": worst["m"], "worst_k": worst["k"],
+                   "insns_max": worst["insns"], "insns_min": min(w["insns"] for w in ws),
+                   "stack_painted": max(w["stack"] for w in ws), "by_fn": worst["by_fn"]}
+            if all("cycles" in w for w in ws):
+                row["cycles_max"] = [max(w["cycles"][0] for w in ws),
+                                     max(w["cycles"][1] for w in ws)]
+            out["windows"].setdefault(p, {})[lab] = row
+        syms = [f"aoa_track_{x}_{p}" for x in TRACKER_SYMBOLS]
+        syms = [x for x in syms if x in link.sizes]
+        if not syms:
+            continue
+        depth, _ = stack_depths(link, syms)
+        out["stack_static"][p] = depth
+        reach = reachable(syms + _incremental(p), link.calls, link.tails)
+        core = {n: link.sizes[n] for n in sorted(reach) if n in link.sizes and n in link.core}
+        runtime = {n for n in reach if n in link.sizes and n not in link.core}
+        upd = [x for x in syms if "start_wls" not in x]
+        ureach = reachable(upd, link.calls, link.tails)
+        ucore = {n: link.sizes[n] for n in sorted(ureach)
+                 if n in link.sizes and n in link.core}
+        wls, _ = _image(link, [ENTRY["msd_wls"]], p) if "msd_wls" in ENTRY else ({}, None)
+        base, _ = _image(link, [e for e in ENTRIES if e.base], p)
+        out["code"][p] = {
+            "image": sum(core.values()),
+            "runtime_image": span_bytes(link.spans, runtime),
+            "update_only": sum(ucore.values()),
+            "beyond_msd_wls": sum(s for n, s in core.items() if n not in wls),
+            "beyond_msd_ls_cis": sum(s for n, s in core.items() if n not in base),
+            "functions_own": {n: s for n, s in core.items() if n not in wls},
+            "functions_update": ucore}
+    return out if out["windows"] else {}
+
+
+def tracker_floor(table):
+    """FP arithmetic and compares of a class profile (the pinned operation
+    order: none can go without changing the numbers)."""
+    return _class_sum(table, "fp-arith") + _class_sum(table, "fp-cmp")
+
+
+def tracker_note(facts, q):
+    """Why a tracker budget is not met: where the instructions go."""
+    trk = facts.get("tracker") or {}
+    if q.kind == "stack":
+        st = trk.get("stack_static", {}).get("f32", {})
+        worst = max(st.items(), key=lambda kv: kv[1]["bytes"])
+        return "not met: " + " > ".join(worst[1]["path"])
+    prof = (facts.get("profiles") or {}).get(q.window)
+    if not prof:
+        return "not met"
+    tot = {fn: sum(v.values()) for fn, v in prof.items()}
+    top = sorted(tot.items(), key=lambda kv: -kv[1])[:3]
+    return ("not met: " + ", ".join(f"{fn} {n:,}" for fn, n in top) +
+            f"; its FP arithmetic and compares alone (the pinned operation order) "
+            f"{tracker_floor(prof):,}")

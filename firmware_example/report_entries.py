@@ -74,6 +74,19 @@ ENTRIES: Tuple[Entry, ...] = (
           has_solve_symbol=False),
 )
 ENTRY = {e.name: e for e in ENTRIES}
+
+# The tracker's bench windows (bench_main.c "trk_*"; "_f64": the same in
+# double), in report order, with what each measures; and its entry points.
+TRACKER_WINDOWS: Tuple[Tuple[str, str], ...] = (
+    ("trk_update", "predict + update, one bearing from angles (`aoa_track_update`)"),
+    ("trk_update_dir", "predict + update, one bearing as a direction vector "
+                       "(`aoa_track_update_dir`)"),
+    ("trk_gated", "predict + a gated bearing (`aoa_track_update`, AOA_ERR_GATED)"),
+    ("trk_predict", "predict alone (`aoa_track_predict`)"),
+    ("trk_start", "bootstrap: MSD-WLS P = 1 over 4 bearings + start "
+                  "(`aoa_track_start_wls`)"),
+)
+TRACKER_SYMBOLS = ("init", "start_wls", "predict", "update", "update_dir")
 # aoa_init_<p> (what the aoa_reset_<p> macro calls), aoa_add_<p>
 INCREMENTAL = ("init", "add")
 
@@ -139,6 +152,20 @@ class Stack:
 
 
 @dataclass(frozen=True)
+class Track:
+    """A tracker figure (report_analyse.tracker_facts): "insns", the worst
+    float32 instruction count of a bench window over its bearings; "stack",
+    the static worst-case stack over the tracker's float32 entry points."""
+
+    kind: str
+    window: str = ""
+
+    @property
+    def needs(self) -> Tuple[str, ...]:
+        return ()
+
+
+@dataclass(frozen=True)
 class Budget:
     key: str        # names the estimator, M=20 and one-shot / direction where it applies
     limit: float
@@ -160,6 +187,15 @@ BUDGETS: Tuple[Budget, ...] = (
            Code(("msd_ls", "cis"))),
     Budget("worst-case stack MSD-LS + CIS f32, static (bytes)", 256,
            Stack(("msd_ls", "cis"))),
+)
+# The tracker (aoa_track_*; issue 24 item 5): float32, one bearing per call.
+BUDGETS += (
+    Budget("tracker predict + update, one bearing from angles, f32 instructions "
+           "(worst of the bench's bearings)", 1500, Track("insns", "trk_update")),
+    Budget("tracker predict + update, one bearing as a direction, f32 instructions "
+           "(worst of the bench's bearings)", 1500, Track("insns", "trk_update_dir")),
+    Budget("worst-case stack of a tracker call f32 (init, start, predict, update), "
+           "static (bytes)", 512, Track("stack")),
 )
 # Further comparisons with the same limits (other forms, precisions, images).
 COMPARISONS: Tuple[Budget, ...] = (

@@ -125,6 +125,70 @@ def selftest_table(r):
     return "\n".join(rows)
 
 
+def _tracker_windows():
+    from report_entries import TRACKER_WINDOWS
+    return TRACKER_WINDOWS
+
+
+def tracker_facts_md(r):
+    """The tracker's placeholders (footprint.json "tracker"; a saved
+    report without it says so)."""
+    trk = r.get("tracker") or {}
+    keys = ("tracker_table", "tracker_stack", "tracker_code", "tracker_profile",
+            "tracker_profile_window", "tracker_floor", "tracker_bearings")
+    if not trk:
+        return {k: "(not measured: no tracker bench windows)" for k in keys}
+    wf = trk["windows"].get("f32", {})
+    wd = trk["windows"].get("f64", {})
+
+    def cyc(w):
+        return interval(w["cycles_max"]) if w and "cycles_max" in w else "-"
+
+    rows = []
+    for lab, title in _tracker_windows():
+        a, b = wf.get(lab), wd.get(lab)
+        if a is None:
+            continue
+        rows.append([title, f"{a['insns_max']:,}" + (
+            f" ({a['insns_min']:,})" if a["insns_min"] != a["insns_max"] else ""),
+            cyc(a), a["stack_painted"],
+            f"{b['insns_max']:,}" if b else "-", cyc(b)])
+    table = md.table(["call (bench window)", "f32 instructions, worst (best)",
+                      "f32 cycles, worst", "f32 stack painted", "f64 instructions, worst",
+                      "f64 cycles, worst"], rows, "lrrrrr")
+    st = trk["stack_static"]
+    def f64(sym):
+        v = st.get("f64", {}).get(sym[:-4] + "_f64")
+        return f"f64 {v['bytes']} B" if v else "f64 not linked"
+
+    stack = "; ".join(f"`{s[:-4]}` {v['bytes']} B ({f64(s)})" for s, v in st["f32"].items())
+    worst = max(st["f32"].items(), key=lambda kv: kv[1]["bytes"])
+    stack += f". Deepest f32 path: {' > '.join(worst[1]['path'])}"
+    crow = [[p, c["update_only"], c["image"], c["beyond_msd_wls"], c["beyond_msd_ls_cis"],
+             c["runtime_image"]] for p, c in trk["code"].items()]
+    code = md.table(["precision", "init + predict + update (+ dir)",
+                     "all tracker calls + add/reset (own image)",
+                     "beyond an MSD-WLS image", "beyond MSD-LS + CIS",
+                     "+ runtime (own image)"], crow, "lrrrrr")
+    code += "\n\n" + "- f32 functions beyond an MSD-WLS image: " + ", ".join(
+        f"{re.sub(r'_f32(?=$|[.])', '', n)} {v}"
+        for n, v in sorted(trk["code"]["f32"]["functions_own"].items(),
+                                           key=lambda kv: -kv[1]))
+    prof = (r.get("profiles") or {}).get("trk_update")
+    n = max((w["n"] for w in wf.values()), default=0)
+    out = {"tracker_table": table, "tracker_stack": stack, "tracker_code": code,
+           "tracker_bearings": n}
+    if prof:
+        from report_analyse import tracker_floor
+        out["tracker_profile"] = class_table_md(prof)
+        out["tracker_profile_window"] = f"bearing k = {wf['trk_update']['worst_k']}"
+        out["tracker_floor"] = f"{tracker_floor(prof):,}"
+    else:
+        out.update({k: "(not profiled)" for k in
+                    ("tracker_profile", "tracker_profile_window", "tracker_floor")})
+    return out
+
+
 def ram_facts(r):
     ram = r["static_ram"]
     obj, img = ram["objects"], ram["images"]
@@ -366,6 +430,7 @@ def facts(r):
     out.update(ram_facts(r))
     out.update(msd_phrases(r))
     out.update(cis_bound_facts(r))
+    out.update(tracker_facts_md(r))
     return out
 
 
