@@ -1500,9 +1500,14 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  * treated as simultaneous (exact for a static emitter; for a moving one
  * the fix is about the window's mean position: choose vel_sigma to cover
  * the emitter's speed).  The velocity starts at 0 with sigma vel_sigma on
- * each axis, uncorrelated with the position.  Or start from any fix and
- * covariance (aoa_fde_f32()'s, a previous track's) with
- * aoa_track_init_f32().
+ * each axis, uncorrelated with the position.  The bootstrap's fix is
+ * aoa_solve_msd_wls_f32()'s, which takes the UAV positions as exact: it
+ * ignores any UAV position sigma (aoa_track_start_wls_f32() takes none;
+ * pyaoa.track's position_sigma reaches the updates, not its start).  With
+ * UAV position errors, start from aoa_solve_msd_wls_uav_f32()'s fix and
+ * covariance (its pos_sigma) through aoa_track_init_f32() instead.  Or
+ * start from any fix and covariance (aoa_fde_f32()'s, a previous track's)
+ * with aoa_track_init_f32().
  *
  * Checks and statuses of an update, in this order: a NULL pointer
  * (::AOA_ERR_NULL), a track not set up by init (::AOA_ERR_STATE), the
@@ -1520,11 +1525,20 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  *
  * Cost: fixed, no loop with a data-dependent count (the predict, the 2x2
  * innovation, the 6x6 Joseph update and the 6x6 check every call).
- * Stack, Cortex-M4F, arm-none-eabi-gcc -O2, the frames -fstack-usage
- * reports: aoa_track_update_f32 792 bytes (80 + the update's 512 + the
- * check's 200), aoa_track_update_f64 1608; the track's copy and the 6x6
- * scratch of the Joseph form are most of it.  Instruction counts: not
- * yet measured (the firmware report).
+ * Measured on the Cortex-M4F (arm-none-eabi-gcc -O2, QEMU mps2-an386; the
+ * firmware report, firmware_example/README.md "(f) Tracker", worst over
+ * its bench bearings): aoa_track_update_f32 (predict + update, one
+ * bearing) 2,589 instructions, about 4,000-4,400 cycles by the report's
+ * Cortex-M4 model (aoa_track_update_dir_f32 2,608; a gated bearing 656;
+ * aoa_track_predict_f32 1,173; aoa_track_start_wls_f32 over 4 bearings
+ * 2,487); over the 1,500 the firmware budget asked for: the floating-point
+ * work of the pinned operation order alone is 858 instructions, the
+ * positive-definiteness check of every result about 750 of the total.
+ * Stack, the frames -fstack-usage reports over the call graph:
+ * aoa_track_update_f32 448 bytes (80 + 152 the state and covariance
+ * copies + 216 the gain and its parts; the check's 160 runs after the
+ * update's frame is gone), aoa_track_update_dir_f32 456, predict 288,
+ * init 328, start_wls 400; aoa_track_update_f64 1060.
  *
  * Example (firmware, float):
  * @code
