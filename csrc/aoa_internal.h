@@ -18,6 +18,18 @@
 #define AOA_ALWAYS_INLINE inline
 #endif
 
+/* AOA_UNROLL(n): unroll the loop that follows completely (n = its
+ * largest trip count), for the tracker's fixed 6x6 loops, whose
+ * indices then fold to constants (gcc 8+; elsewhere nothing: the
+ * compiler's own choice).  Speed and code size only: no effect on any
+ * bit, the operations and their order are the loop's. */
+#define AOA_PRAGMA_STR_(x) #x
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+#define AOA_UNROLL(n) _Pragma(AOA_PRAGMA_STR_(GCC unroll n))
+#else
+#define AOA_UNROLL(n)
+#endif
+
 /* A function kept out of its caller, so that its frame and the frame of
  * what the caller calls next are not live at once (the tracker's update:
  * track_measure, then track_pd).  Stack only: no effect on any bit. */

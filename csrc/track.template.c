@@ -80,7 +80,26 @@ static inline T SFX(pk)(const T c[21], int r, int k)
  * lambda_min(R) = -1.6e-8.)  A_ij = L_ij D_j (Crout's order), stored
  * strictly below the diagonal, row by row (15 numbers; the layout changes
  * no bit: the same expressions in the same order).
+ * The statuses are checked in that order (OVERFLOW before DEGENERATE
+ * before ILL_CONDITIONED) without scanning the 15 off-diagonal entries on
+ * the way to AOA_OK: track_pd_fail scans them only once the check has
+ * failed.  On success every entry is finite: the variances are tested,
+ * and an infinite or NaN c_ij (i > j) makes A_ij infinite or NaN and with
+ * it the pivot of row i, d_i = g - sum_k A_ik (A_ik / D_k) (k = j among
+ * them), -inf or NaN, which fails "d > 0".  So the status of every input
+ * is the one a scan first would give, in fewer instructions.
  */
+static aoa_status SFX(track_pd_fail)(const T c[21], aoa_status st)
+{
+    int k;
+    for (k = 0; k < 21; ++k) {
+        if (!SFX(finite)(c[k])) {
+            return AOA_ERR_OVERFLOW;
+        }
+    }
+    return st;
+}
+
 static aoa_status SFX(track_pd)(const T c[21])
 {
     const T g = LIT(1.0) - LIT(128.0) * UNIT_ROUNDOFF;
@@ -88,34 +107,37 @@ static aoa_status SFX(track_pd)(const T c[21])
      * columns 0 .. i - 1 */
     T s[6], a[15], id[6];
     int i, j, k;
-    for (k = 0; k < 21; ++k) {
-        if (!SFX(finite)(c[k])) {
+    AOA_UNROLL(6)
+    for (j = 0; j < 6; ++j) {
+        if (!SFX(finite)(SFX(pk)(c, j, j))) {
             return AOA_ERR_OVERFLOW;
         }
-    }
-    for (j = 0; j < 6; ++j) {
         if (!(SFX(pk)(c, j, j) >= NORMAL_MIN)) {
-            return AOA_ERR_DEGENERATE;
+            return SFX(track_pd_fail)(c, AOA_ERR_DEGENERATE);
         }
         s[j] = SQRT(SFX(pk)(c, j, j));
     }
     /* L_jk = A_jk / D_k is formed as A_jk * (1 / D_k), the value a
      * stored L would hold, for one column j at a time (lj) */
+    AOA_UNROLL(6)
     for (j = 0; j < 6; ++j) {
         T d = g, lj[5]; /* lj[k] = L_jk = A_jk * (1 / D_k), once per j */
         const T *aj = &a[(j * (j - 1)) / 2];
         const T *cj = &c[SFX(tri36)[7 * j] - j]; /* cj[i] = c(j, i), i >= j */
+        AOA_UNROLL(5)
         for (k = 0; k < j; ++k) {
             lj[k] = aj[k] * id[k];
             d = d - aj[k] * lj[k];
         }
         if (!(d > LIT(0.0))) {
-            return AOA_ERR_ILL_CONDITIONED;
+            return SFX(track_pd_fail)(c, AOA_ERR_ILL_CONDITIONED);
         }
         id[j] = LIT(1.0) / d;
+        AOA_UNROLL(5)
         for (i = j + 1; i < 6; ++i) {
             T *ai = &a[(i * (i - 1)) / 2];
             T v = (cj[i] / s[i]) / s[j];
+            AOA_UNROLL(5)
             for (k = 0; k < j; ++k) v = v - ai[k] * lj[k];
             ai[j] = v;
         }
@@ -383,7 +405,9 @@ static void SFX(track_store)(TRACK *tr, T t, const T x[6], const T p[21])
 {
     int k;
     tr->t = t;
+    AOA_UNROLL(6)
     for (k = 0; k < 6; ++k) tr->x[k] = x[k];
+    AOA_UNROLL(21)
     for (k = 0; k < 21; ++k) tr->cov[k] = p[k];
 }
 
@@ -476,6 +500,7 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
     }
     ea = a0 * dx + a1 * dy;
     ee = (e0 * dx + e1 * dy) + e2 * dz;
+    AOA_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         pha[i] = SFX(pk)(c, i, 0) * a0 + SFX(pk)(c, i, 1) * a1;
         phe[i] = (SFX(pk)(c, i, 0) * e0 + SFX(pk)(c, i, 1) * e1) +
@@ -506,10 +531,12 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
     i00 = LIT(1.0) / s00 + (l * l) / d1;
     i01 = -(l / d1);
     i11 = LIT(1.0) / d1;
+    AOA_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         k0[i] = pha[i] * i00 + phe[i] * i01;
         k1[i] = pha[i] * i01 + phe[i] * i11;
     }
+    AOA_UNROLL(6)
     for (i = 0; i < 6; ++i) { /* B's first three columns, from the old P */
         const T b0 = SFX(pk)(c, i, 0) - (k0[i] * pha[0] + k1[i] * phe[0]);
         const T b1 = SFX(pk)(c, i, 1) - (k0[i] * pha[1] + k1[i] * phe[1]);
@@ -517,15 +544,18 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
         ba[i] = b0 * a0 + b1 * a1;
         be[i] = (b0 * e0 + b1 * e1) + b2 * e2;
     }
+    AOA_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         x[i] = x[i] - (k0[i] * ea + k1[i] * ee);
         if (!SFX(finite)(x[i])) {
             return AOA_ERR_OVERFLOW;
         }
     }
+    AOA_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         T *ci = &c[SFX(tri36)[7 * i] - i]; /* ci[j] = P(i, j), j >= i */
         const T kq0 = k0[i] * qa, kq1 = k1[i] * qe;
+        AOA_UNROLL(6)
         for (j = i; j < 6; ++j) {
             const T bij = ci[j] - (k0[i] * pha[j] + k1[i] * phe[j]);
             ci[j] = (bij - (k0[j] * ba[i] + k1[j] * be[i])) +
@@ -599,11 +629,10 @@ aoa_status SFX(aoa_track_update_dir)(TRACK *tr, T t, const T pos[3],
                                      const T dir[3], const T sigma[2],
                                      T pos_sigma, T *nis)
 {
-    /* all set (dir_angles reads b.d only; a whole initialiser for the
-     * static analysers, which do not follow the field writes below) */
-    SFX(bearing) b = {LIT(0.0), LIT(0.0), LIT(0.0), LIT(0.0),
-                      {LIT(0.0), LIT(0.0), LIT(0.0)},
-                      {LIT(0.0), LIT(0.0), LIT(0.0)}, LIT(0.0)};
+    /* every field set below before any is read (dir_angles reads b.d
+     * only), by assignments: an initialiser of the whole struct is a
+     * memset call on the Cortex-M4 (54 instructions per update) */
+    SFX(bearing) b;
     aoa_status st;
     if (tr == NULL || pos == NULL || dir == NULL || sigma == NULL) {
         if (nis != NULL) {
@@ -611,6 +640,17 @@ aoa_status SFX(aoa_track_update_dir)(TRACK *tr, T t, const T pos[3],
         }
         return AOA_ERR_NULL;
     }
+    b.sa = LIT(0.0);
+    b.ca = LIT(0.0);
+    b.se = LIT(0.0);
+    b.ce = LIT(0.0);
+    b.rel[0] = LIT(0.0);
+    b.rel[1] = LIT(0.0);
+    b.rel[2] = LIT(0.0);
+    b.d[0] = LIT(0.0);
+    b.d[1] = LIT(0.0);
+    b.d[2] = LIT(0.0);
+    b.t = LIT(0.0);
     st = SFX(track_check)(tr);
     if (st == AOA_OK) {
         /* make_bearing_dir's unit vector and checks (the UAV its own
