@@ -1528,17 +1528,17 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  * Measured on the Cortex-M4F (arm-none-eabi-gcc -O2, QEMU mps2-an386; the
  * firmware report, firmware_example/README.md "(f) Tracker", worst over
  * its bench bearings): aoa_track_update_f32 (predict + update, one
- * bearing) 2,589 instructions, about 4,000-4,400 cycles by the report's
- * Cortex-M4 model (aoa_track_update_dir_f32 2,608; a gated bearing 656;
- * aoa_track_predict_f32 1,173; aoa_track_start_wls_f32 over 4 bearings
- * 2,487); over the 1,500 the firmware budget asked for: the floating-point
- * work of the pinned operation order alone is 858 instructions, the
- * positive-definiteness check of every result about 750 of the total.
- * Stack, the frames -fstack-usage reports over the call graph:
- * aoa_track_update_f32 448 bytes (80 + 152 the state and covariance
- * copies + 216 the gain and its parts; the check's 160 runs after the
- * update's frame is gone), aoa_track_update_dir_f32 456, predict 288,
- * init 328, start_wls 400; aoa_track_update_f64 1060.
+ * bearing) 1,483 instructions, 2,450-2,665 cycles by the report's
+ * Cortex-M4 model (aoa_track_update_dir_f32 1,443; a gated bearing 577;
+ * aoa_track_predict_f32 481; aoa_track_start_wls_f32 over 4 bearings
+ * 1,821), within the firmware budget of 1,500; 838 of them are the
+ * floating-point work of the pinned operation order.  Stack, the frames
+ * -fstack-usage reports over the call graph: aoa_track_update_f32 and
+ * _dir_f32 400 bytes (80 + 144 the state and covariance copies + 176 the
+ * gain and its parts; the positive-definiteness check, 24, runs after the
+ * update's frame is gone), predict 160, init 192, start_wls 304;
+ * aoa_track_update_f64 956.  Code: 7,362 bytes (f32) beyond what an
+ * MSD-WLS firmware links, the fixed 6x6 loops unrolled.
  *
  * Example (firmware, float):
  * @code
