@@ -192,7 +192,7 @@ BUDGETS: Tuple[Budget, ...] = (
 BUDGETS += (
     Budget("tracker predict + update, one bearing from angles, f32 instructions "
            "(worst of the bench's bearings)", 1500, Track("insns", "trk_update")),
-    Budget("tracker predict + update, one bearing as a direction, f32 instructions "
+    Budget("tracker predict + update, one bearing as a vector (update_dir), f32 instructions "
            "(worst of the bench's bearings)", 1500, Track("insns", "trk_update_dir")),
     Budget("worst-case stack of a tracker call f32 (init, start, predict, update), "
            "static (bytes)", 512, Track("stack")),

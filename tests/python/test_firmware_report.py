@@ -338,3 +338,69 @@ def test_vendored_freertos_file_list_is_the_folder():
     assert listed == present
     assert not any("heap_" in p for p in present)
     assert re.search(r"Commit: `[0-9a-f]{40}`", text)
+
+
+def _header_text():
+    header = (FW.parent / "include" / "aoa3d.h").read_text(encoding="utf-8")
+    text = " ".join(re.sub(r"^\s*\* ?", "", line) for line in header.splitlines())
+    return " ".join(text.split())
+
+
+def _int(s):
+    return int(s.replace(",", ""))
+
+
+def test_tracker_is_measured_with_its_budgets(facts):
+    """The tracker's bench windows are in the saved report, the worst case
+    over several bearings, and its three budgets are decided from them."""
+    trk = facts["tracker"]
+    for lab, _ in en.TRACKER_WINDOWS:
+        w = trk["windows"]["f32"][lab]
+        assert w["n"] >= (1 if lab == "trk_start" else 9)  # the start: one window
+        assert w["insns_min"] <= w["insns_max"]
+        assert w["cycles_max"][0] <= w["cycles_max"][1]
+        assert lab in trk["windows"]["f64"]
+    keys = [b.key for b in en.BUDGETS if isinstance(b.measure, en.Track)]
+    assert len(keys) == 3
+    upd = trk["windows"]["f32"]["trk_update"]["insns_max"]
+    assert facts["targets"][keys[0]]["measured"] == upd
+    assert facts["targets"][keys[2]]["measured"] == max(
+        v["bytes"] for v in trk["stack_static"]["f32"].values())
+    # a budget over the measured figure is not met and says where they go
+    worse = copy.deepcopy(facts)
+    worse["tracker"]["windows"]["f32"]["trk_update"]["insns_max"] = 5000
+    b = next(b for b in en.BUDGETS if b.key == keys[0])
+    v = an.verdict(b, worse, worse["estimators_present"])
+    assert v["met"] is False and v["note"].startswith("not met: track_measure_f32")
+    md = rd.readme_section(facts)
+    assert "**(f) Tracker**" in md and f"{upd:,}" in md
+
+
+def test_header_states_the_measured_tracker_cost(facts):
+    """The header's tracker figures (instructions, cycles, stack, code) are
+    the ones the firmware report measured."""
+    text = _header_text()
+    m = re.search(r"aoa_track_update_f32 \(predict \+ update, one bearing\) ([\d,]+) "
+                  r"instructions, ([\d,]+)-([\d,]+) cycles.*?aoa_track_update_dir_f32 "
+                  r"([\d,]+); a gated bearing ([\d,]+); aoa_track_predict_f32 ([\d,]+); "
+                  r"aoa_track_start_wls_f32 over 4 bearings ([\d,]+)\)", text)
+    assert m, "the header no longer states the tracker's cost"
+    w = facts["tracker"]["windows"]["f32"]
+    assert _int(m.group(1)) == w["trk_update"]["insns_max"]
+    assert [_int(m.group(2)), _int(m.group(3))] == w["trk_update"]["cycles_max"]
+    assert _int(m.group(4)) == w["trk_update_dir"]["insns_max"]
+    assert _int(m.group(5)) == w["trk_gated"]["insns_max"]
+    assert _int(m.group(6)) == w["trk_predict"]["insns_max"]
+    assert _int(m.group(7)) == w["trk_start"]["insns_max"]
+    st = facts["tracker"]["stack_static"]
+    s = re.search(r"aoa_track_update_f32 and _dir_f32 (\d+) bytes .*? predict (\d+), "
+                  r"init (\d+), start_wls (\d+); aoa_track_update_f64 (\d+)\.", text)
+    assert s, "the header no longer states the tracker's stack"
+    assert int(s.group(1)) == st["f32"]["aoa_track_update_f32"]["bytes"] == \
+        st["f32"]["aoa_track_update_dir_f32"]["bytes"]
+    assert int(s.group(2)) == st["f32"]["aoa_track_predict_f32"]["bytes"]
+    assert int(s.group(3)) == st["f32"]["aoa_track_init_f32"]["bytes"]
+    assert int(s.group(4)) == st["f32"]["aoa_track_start_wls_f32"]["bytes"]
+    assert int(s.group(5)) == st["f64"]["aoa_track_update_f64"]["bytes"]
+    c = re.search(r"Code: ([\d,]+) bytes \(f32\) beyond what an MSD-WLS firmware", text)
+    assert c and _int(c.group(1)) == facts["tracker"]["code"]["f32"]["beyond_msd_wls"]
