@@ -147,7 +147,11 @@ _DOCS["track_params"] = """    times : array_like, shape (..., K)
     sigma : float or array_like of shape (..., 2)
         ``{sigma_az, sigma_el}`` of every bearing of a track, radians.
     position_sigma : float or array_like of shape (..., K)
-        The UAV position's sigma per axis (0: exact).
+        The UAV position's sigma per axis (0: exact), used by the
+        updates; the bootstrap fix of the first ``start`` bearings
+        (``aoa_track_start_wls``: MSD-WLS with ``sigma`` alone) takes
+        their positions as exact.  With UAV position errors, start from
+        ``init`` (e.g. :func:`pyaoa.msd_wls` with ``position_sigma``).
     q : float
         White-acceleration spectral density (length^2 / time^3); 0 for a
         static emitter.
