@@ -33,6 +33,7 @@
 #define MIN_COS2 AOA_WLS_MIN_COS2_F32
 #define MANT_BITS 23 /* stored significand bits */
 #define EXP_BIAS 127 /* exponent bias */
+#define TRACK_UNROLL(n) AOA_UNROLL(n) /* aoa_internal.h says why */
 #define TRACK aoa_track_f32
 #define TRACK_CONFIG aoa_track_config_f32
 #define NORMAL_MIN 0x1p-126f /* smallest normal number, FLT_MIN */

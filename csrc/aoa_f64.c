@@ -37,6 +37,11 @@
 #define MIN_COS2 AOA_WLS_MIN_COS2_F64
 #define MANT_BITS 52 /* stored significand bits */
 #define EXP_BIAS 1023 /* exponent bias */
+#if defined(AOA_TRACK_UNROLL_F64) /* aoa_internal.h says why not by default */
+#define TRACK_UNROLL(n) AOA_UNROLL(n)
+#else
+#define TRACK_UNROLL(n)
+#endif
 #define TRACK aoa_track_f64
 #define TRACK_CONFIG aoa_track_config_f64
 #define NORMAL_MIN AOA_EXACT_F64(0x1p-1022) /* smallest normal number, DBL_MIN */

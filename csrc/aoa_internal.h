@@ -22,9 +22,16 @@
  * largest trip count), for the tracker's fixed 6x6 loops, whose
  * indices then fold to constants (gcc 8+; elsewhere nothing: the
  * compiler's own choice).  Speed and code size only: no effect on any
- * bit, the operations and their order are the loop's. */
+ * bit, the operations and their order are the loop's.  The templates use
+ * it through TRACK_UNROLL, which aoa_f32.c sets to it and aoa_f64.c to
+ * nothing unless AOA_TRACK_UNROLL_F64 is defined: on a single-precision
+ * FPU (the M4F) double is soft-float, where unrolling saves about 5 % of
+ * the instructions for 8 KB of code.  -DAOA_NO_UNROLL turns it off in
+ * both (float's update then takes about 2,600 instructions instead of
+ * 1,500, for 3 KB less code: firmware_example/README.md). */
 #define AOA_PRAGMA_STR_(x) #x
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8 && \
+    !defined(AOA_NO_UNROLL)
 #define AOA_UNROLL(n) _Pragma(AOA_PRAGMA_STR_(GCC unroll n))
 #else
 #define AOA_UNROLL(n)

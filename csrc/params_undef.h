@@ -26,3 +26,4 @@
 #undef EXP_BIAS
 #undef TRACK
 #undef TRACK_CONFIG
+#undef TRACK_UNROLL

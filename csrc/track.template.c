@@ -36,8 +36,9 @@
     !defined(NAN_T) || !defined(STATE) || !defined(WLS_RESULT) ||          \
     !defined(MIN_COS2) || !defined(NORMAL_MIN) ||                          \
     !defined(UNIT_ROUNDOFF) || !defined(UBITS) || !defined(MANT_BITS) ||   \
-    !defined(EXP_BIAS) || !defined(TRACK) || !defined(TRACK_CONFIG)
-#error "track.template.c needs T, SFX, LIT, LIT_X, NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF, UBITS, MANT_BITS, EXP_BIAS, TRACK and TRACK_CONFIG"
+    !defined(EXP_BIAS) || !defined(TRACK) || !defined(TRACK_CONFIG) ||     \
+    !defined(TRACK_UNROLL)
+#error "track.template.c needs T, SFX, LIT, LIT_X, NAN_T, STATE, WLS_RESULT, MIN_COS2, NORMAL_MIN, UNIT_ROUNDOFF, UBITS, MANT_BITS, EXP_BIAS, TRACK, TRACK_CONFIG and TRACK_UNROLL"
 #endif
 
 /* Index of element (r, c) of the 6x6 symmetric covariance in its packed
@@ -107,7 +108,7 @@ static aoa_status SFX(track_pd)(const T c[21])
      * columns 0 .. i - 1 */
     T s[6], a[15], id[6];
     int i, j, k;
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (j = 0; j < 6; ++j) {
         if (!SFX(finite)(SFX(pk)(c, j, j))) {
             return AOA_ERR_OVERFLOW;
@@ -119,12 +120,12 @@ static aoa_status SFX(track_pd)(const T c[21])
     }
     /* L_jk = A_jk / D_k is formed as A_jk * (1 / D_k), the value a
      * stored L would hold, for one column j at a time (lj) */
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (j = 0; j < 6; ++j) {
         T d = g, lj[5]; /* lj[k] = L_jk = A_jk * (1 / D_k), once per j */
         const T *aj = &a[(j * (j - 1)) / 2];
         const T *cj = &c[SFX(tri36)[7 * j] - j]; /* cj[i] = c(j, i), i >= j */
-        AOA_UNROLL(5)
+        TRACK_UNROLL(5)
         for (k = 0; k < j; ++k) {
             lj[k] = aj[k] * id[k];
             d = d - aj[k] * lj[k];
@@ -133,11 +134,11 @@ static aoa_status SFX(track_pd)(const T c[21])
             return SFX(track_pd_fail)(c, AOA_ERR_ILL_CONDITIONED);
         }
         id[j] = LIT(1.0) / d;
-        AOA_UNROLL(5)
+        TRACK_UNROLL(5)
         for (i = j + 1; i < 6; ++i) {
             T *ai = &a[(i * (i - 1)) / 2];
             T v = (cj[i] / s[i]) / s[j];
-            AOA_UNROLL(5)
+            TRACK_UNROLL(5)
             for (k = 0; k < j; ++k) v = v - ai[k] * lj[k];
             ai[j] = v;
         }
@@ -405,9 +406,9 @@ static void SFX(track_store)(TRACK *tr, T t, const T x[6], const T p[21])
 {
     int k;
     tr->t = t;
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (k = 0; k < 6; ++k) tr->x[k] = x[k];
-    AOA_UNROLL(21)
+    TRACK_UNROLL(21)
     for (k = 0; k < 21; ++k) tr->cov[k] = p[k];
 }
 
@@ -500,7 +501,7 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
     }
     ea = a0 * dx + a1 * dy;
     ee = (e0 * dx + e1 * dy) + e2 * dz;
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         pha[i] = SFX(pk)(c, i, 0) * a0 + SFX(pk)(c, i, 1) * a1;
         phe[i] = (SFX(pk)(c, i, 0) * e0 + SFX(pk)(c, i, 1) * e1) +
@@ -531,12 +532,12 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
     i00 = LIT(1.0) / s00 + (l * l) / d1;
     i01 = -(l / d1);
     i11 = LIT(1.0) / d1;
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         k0[i] = pha[i] * i00 + phe[i] * i01;
         k1[i] = pha[i] * i01 + phe[i] * i11;
     }
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (i = 0; i < 6; ++i) { /* B's first three columns, from the old P */
         const T b0 = SFX(pk)(c, i, 0) - (k0[i] * pha[0] + k1[i] * phe[0]);
         const T b1 = SFX(pk)(c, i, 1) - (k0[i] * pha[1] + k1[i] * phe[1]);
@@ -544,18 +545,18 @@ static AOA_NOINLINE aoa_status SFX(track_measure)(T x[6], T c[21], const T s[3],
         ba[i] = b0 * a0 + b1 * a1;
         be[i] = (b0 * e0 + b1 * e1) + b2 * e2;
     }
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         x[i] = x[i] - (k0[i] * ea + k1[i] * ee);
         if (!SFX(finite)(x[i])) {
             return AOA_ERR_OVERFLOW;
         }
     }
-    AOA_UNROLL(6)
+    TRACK_UNROLL(6)
     for (i = 0; i < 6; ++i) {
         T *ci = &c[SFX(tri36)[7 * i] - i]; /* ci[j] = P(i, j), j >= i */
         const T kq0 = k0[i] * qa, kq1 = k1[i] * qe;
-        AOA_UNROLL(6)
+        TRACK_UNROLL(6)
         for (j = i; j < 6; ++j) {
             const T bij = ci[j] - (k0[i] * pha[j] + k1[i] * phe[j]);
             ci[j] = (bij - (k0[j] * ba[i] + k1[j] * be[i])) +
