@@ -48,6 +48,7 @@ import numpy as np
 
 __all__ = ["ncv_transition", "ncv_noise", "bearing_gradients",
            "bearing_information", "start_information", "pcrlb",
+           "pcrlb_from_info",
            "riccati_step"]
 
 
@@ -161,17 +162,24 @@ def pcrlb(times, uav_pos, truth, sigma, *, q: float, vel_sigma: float,
     K = times.size
     sig = np.broadcast_to(np.asarray(sigma, np.float64), (K,))
     paths = truth if truth.ndim == 3 else truth[None]
+    info = bearing_information(uav_pos[None], paths[..., :3], sig[None])
+    return pcrlb_from_info(times, info.mean(axis=0), q=q,
+                           vel_sigma=vel_sigma, n_start=n_start)
+
+
+def pcrlb_from_info(times, info, *, q: float, vel_sigma: float,
+                    n_start: int) -> np.ndarray:
+    """:func:`pcrlb` from each bearing's (averaged) position information
+    ``info (K, 3, 3)``: the Monte Carlo sums can be gathered run by run."""
+    times = np.asarray(times, np.float64)
+    info = np.asarray(info, np.float64)
+    K = times.size
     if not 1 <= n_start <= K:
         raise ValueError(f"n_start must be 1..{K}, got {n_start}")
-    info = bearing_information(uav_pos[None], paths[..., :3], sig[None])
-    info = info.mean(axis=0)                              # (K, 3, 3)
     out = np.full((K, 6, 6), np.nan)
-    J0 = np.zeros((6, 6))
-    J0[:3, :3] = info[:n_start].sum(axis=0)
-    J0[3:, 3:] = np.eye(3) / vel_sigma ** 2
     # J0 is block diagonal: invert the blocks (the velocity one exactly)
     P = np.zeros((6, 6))
-    P[:3, :3] = np.linalg.inv(J0[:3, :3])
+    P[:3, :3] = np.linalg.inv(info[:n_start].sum(axis=0))
     P[3:, 3:] = np.eye(3) * vel_sigma ** 2
     k0 = n_start - 1
     out[k0] = P
