@@ -46,7 +46,7 @@ QUICK_TRIALS = 300
 MAX_TRIALS = 10**6
 
 HELP = ("rerun the paper's simulations (Figs. 3-5, noise estimate, MSD-WLS "
-        "evidence) and write CSVs, figures and REPRODUCTION.md with the "
+        "evidence; integrity, tracking) and write CSVs, figures and REPRODUCTION.md with the "
         "claims table")
 
 

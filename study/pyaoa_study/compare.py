@@ -56,6 +56,7 @@ FIGURE_NAMES = {
     "noise": "noise-level estimates",
     "wls": "MSD-WLS efficiency and NEES",
     "integrity": "integrity: per-UAV noise, UAV position error, FDE",
+    "tracking": "tracking a moving emitter: RMSE vs PCRLB, NEES",
 }
 
 _SWEEP = [("mse_db", "mse_se_db"), ("flagged", COUNT),
@@ -94,6 +95,16 @@ CURVES: Dict[str, List[Tuple[str, Tuple[str, ...], List]]] = {
                     ("excl_lev_0p3_0p5", "excl_lev_0p3_0p5_se"),
                     ("excl_lev_ge_0p5", "excl_lev_ge_0p5_se"),
                     ("trials", None)])],
+    "tracking": [("tracking.csv", ("case", "tracker", "t_lo"),
+                  [("pos_rmse", "pos_rmse_se"), ("vel_rmse", "vel_rmse_se"),
+                   ("nees_mean", "nees_se"), ("trials", None)]),
+                 ("tracking_summary.csv", ("case", "tracker"),
+                  [("pos_ratio", "pos_ratio_se"), ("vel_ratio", "vel_ratio_se"),
+                   ("nees_mean", "nees_mean_se"),
+                   ("final_mse_db", "final_mse_db_se"),
+                   ("vs_wls_db", "vs_wls_db_se"), ("gated", "gated_se"),
+                   ("vs_clean_db", "vs_clean_db_se"), ("n_fail", COUNT),
+                   ("trials", None)])],
 }
 
 #: claim -> the experiments its measurements come from

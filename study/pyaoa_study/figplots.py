@@ -22,6 +22,7 @@ from matplotlib.ticker import MaxNLocator
 
 from .claims import paired
 from .integrity_report import draw_integrity
+from .tracking_report import draw_tracking
 from .figures import (MSE_LABEL, SIGMA2_LABEL, _mark_off_scale, minus)
 from .figstyle import COLUMN, LEVEL_LINES, LEVEL_MARKERS, PAGE, panel_tag
 
@@ -286,4 +287,5 @@ def draw_nees(plt, wl):
 
 #: experiment -> drawing function
 DRAW = {"fig3": draw_fig3, "fig4": draw_fig4, "fig5": draw_fig5,
-        "noise": draw_noise, "wls": draw_nees, "integrity": draw_integrity}
+        "noise": draw_noise, "wls": draw_nees, "integrity": draw_integrity,
+        "tracking": draw_tracking}

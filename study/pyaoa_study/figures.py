@@ -174,7 +174,8 @@ def _mark_off_scale(ax, series: Dict[str, Dict], xfmt: Callable,
 
 #: experiment -> file stem, in report order
 STEMS = (("fig3", "fig3"), ("fig4", "fig4"), ("fig5", "fig5"),
-         ("noise", "noise"), ("wls", "wls_nees"), ("integrity", "integrity"))
+         ("noise", "noise"), ("wls", "wls_nees"), ("integrity", "integrity"),
+         ("tracking", "tracking"))
 
 
 def file_names(names: Sequence[str], formats: Sequence[str] = ("png",)) -> List[str]:

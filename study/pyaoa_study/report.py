@@ -24,6 +24,7 @@ from typing import Dict, List, Optional
 
 from . import claims as C
 from .integrity_report import integrity_facts
+from .tracking_report import tracking_facts
 from .methods import MLE_MAX_ITER
 from .paths import mdrender
 from .stats import CHI2_3_Q95
@@ -389,6 +390,10 @@ def _integrity_facts(it, figs) -> Dict:
     return integrity_facts(it, figs, _figure_facts)
 
 
+def _tracking_facts(tk, figs) -> Dict:
+    return tracking_facts(tk, figs, _figure_facts)
+
+
 def _timing_facts(tm, figs) -> Dict:
     p = tm["params"]
     by = {r["method"]: r for r in tm["rows"]}
@@ -481,6 +486,7 @@ def facts(res: Dict, claims: List[Dict], meta: Dict,
     sections = (("fig3", _fig3_facts), ("fig4", _fig4_facts),
                 ("fig5", _fig5_facts), ("noise", _noise_facts),
                 ("wls", _wls_facts), ("integrity", _integrity_facts),
+                ("tracking", _tracking_facts),
                 ("timing", _timing_facts))
     for name, section in sections:
         fx[name] = bool(res.get(name))
@@ -516,6 +522,10 @@ def _failure_rows(res: Dict) -> List[List]:
         body.append(["wls", "MSD-WLS (all P, both modes)",
                      sum(x["trials"] for x in rs),
                      sum(x["n_fail"] for x in rs), 0])
+    if res.get("tracking"):
+        for r in res["tracking"]["summary"]:
+            body.append(["tracking", f"{r['case']}: {r['tracker']}",
+                         r["trials"], r["n_fail"], 0])
     return body
 
 

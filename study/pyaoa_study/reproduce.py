@@ -2,7 +2,8 @@
 
 :func:`run_experiments` runs the experiments of
 :mod:`pyaoa_study.experiments` (Fig. 3, Fig. 4, Fig. 5, the noise estimate,
-the MSD-WLS evidence, timing); :func:`write_outputs` writes into ``DIR``:
+the MSD-WLS evidence, timing), :mod:`pyaoa_study.integrity` and
+:mod:`pyaoa_study.tracking`; :func:`write_outputs` writes into ``DIR``:
 
 * ``DIR/data/*.csv``: every number behind every figure and table.  All
   but ``timings.csv`` are a function of the seed and the trial count
@@ -31,6 +32,7 @@ from . import experiments as E
 from . import figures, report
 from .claims import evaluate_claims
 from .integrity import INTEGRITY_TRIAL_FACTOR, integrity
+from .tracking import tracking
 from .outdir import check_writable, default_out_dir
 
 __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
@@ -41,7 +43,8 @@ __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
 TIMINGS_CSV = "timings.csv"
 
 #: experiment names accepted by ``--figure`` (besides ``all``)
-FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "timing")
+FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "tracking",
+           "timing")
 
 
 def _noop(_msg: str) -> None:
@@ -50,7 +53,10 @@ def _noop(_msg: str) -> None:
 
 def _trials_of(name: str, trials: int) -> int:
     """An experiment's trials per point: the timing batch is capped, the
-    integrity section takes INTEGRITY_TRIAL_FACTOR times (at most 10**6)."""
+    integrity section takes INTEGRITY_TRIAL_FACTOR times (at most 10**6);
+    the tracking section takes them as they are and runs trials //
+    TRACKING_TRIAL_DIVISOR independent runs per case
+    (:func:`pyaoa_study.tracking.n_runs`)."""
     if name == "timing":
         return min(trials, E.TIMING_TRIALS)
     if name == "integrity":
@@ -65,7 +71,7 @@ def run_experiments(names: Sequence[str], trials: int, seed: int,
     progress = progress or _noop
     experiments = {"fig3": E.fig3, "fig4": E.fig4, "fig5": E.fig5,
                    "noise": E.noise, "wls": E.wls, "integrity": integrity,
-                   "timing": E.timing}
+                   "tracking": tracking, "timing": E.timing}
     out, secs = {}, {}
     for name in FIGURES:
         if name in names:
@@ -109,7 +115,10 @@ _CSV = (("fig3.csv", "fig3", "rows"), ("fig3_past_pole.csv", "fig3", "past_pole"
         ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"),
         ("integrity.csv", "integrity", "rows"),
         ("integrity_detection.csv", "integrity", "detect"),
-        ("integrity_limits.csv", "integrity", "limits"))
+        ("integrity_limits.csv", "integrity", "limits"),
+        ("tracking.csv", "tracking", "rows"),
+        ("tracking_summary.csv", "tracking", "summary"),
+        ("tracking_targets.csv", "tracking", "targets"))
 
 #: sweep key of the experiments whose results carry ``"timings"`` rows
 _TIMED = (("fig3", "sigma2_db"), ("fig4", "m"))

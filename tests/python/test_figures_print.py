@@ -18,7 +18,7 @@ pytestmark = pytest.mark.skipif(not FIG.available(),
 _FONT = re.compile(rb"/Subtype /(Type3|Type1C?|MMType1|TrueType|Type0|"
                    rb"CIDFontType[02])\b")
 
-DRAWN = ("fig3", "fig4", "fig5", "noise", "wls", "integrity")
+DRAWN = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "tracking")
 
 
 @pytest.fixture(scope="module")
