@@ -154,7 +154,7 @@ def test_committed_docs_compare_equal_to_themselves():
     res = C.compare(ref, copy.deepcopy(ref), list(R.FIGURES))
     assert res["reproduced"] is True and not res["partial"], \
         C.report_lines(res)
-    assert len(res["figures"]) == 6 and len(res["claims"]) == 7
+    assert len(res["figures"]) == 7 and len(res["claims"]) == 7
     n = sum(int(f["line"].split(": reproduced: ")[1].split()[0])
             for f in res["figures"])
     assert n > 1000  # every curve's points, not a sample
@@ -203,8 +203,8 @@ def test_default_run_writes_its_folder_and_update_docs_the_docs(
         before
     assert out[-1].startswith(f"Committed results ({docs / 'data'}) "
                               "REPRODUCED"), out[-1]
-    assert sum(ln.startswith(("fig", "noise", "wls", "integrity"))
-               and ": reproduced: " in ln for ln in out) == 6
+    assert sum(ln.startswith(("fig", "noise", "wls", "integrity", "tracking"))
+               and ": reproduced: " in ln for ln in out) == 7
     with open(own / "data" / "claims.csv", newline="") as fh:
         assert len(list(csv.DictReader(fh))) == 7
     md = (own / "REPRODUCTION.md").read_text()
