@@ -6,7 +6,8 @@ The swarm and the emitter: :mod:`pyaoa_study.track_scenario` (6 UAVs on
 orbits and lines at 10-20 m/s, each reporting at its own 5-10 Hz,
 sigma = 0.02 rad on both angles, 60 s).  One geometry per case (the swarm's
 paths, report times and the emitter's start), drawn from
-``default_rng([seed, 10, case_index])``; run r of the case draws the
+``default_rng([GEOMETRY_SEED, 10, case_index])`` (fixed: a re-seeded run
+keeps the trajectories, so the bound is the same); run r of the case draws the
 emitter's motion noise, the bearings' noise and the outliers from its own
 ``default_rng([seed, 10, case_index, r])``, so runs are independent and the
 experiment is a function of (seed, run indices): :func:`run_chunk` runs any
@@ -62,7 +63,7 @@ from .track_scenario import (CASES, Q_CV, START_WINDOW, make_scenario,
                              measure, redraw_truth)
 
 __all__ = ["TRACKING_TRIAL_DIVISOR", "TRACKERS", "TARGETS", "SIGMA", "N_UAV",
-           "DURATION", "PFA", "Q_TURN", "LATE", "BIN", "tracking",
+           "DURATION", "PFA", "Q_TURN", "LATE", "BIN", "GEOMETRY_SEED", "tracking",
            "run_chunk", "merge_chunks", "summarise", "chi2_mean_band",
            "verdict"]
 
@@ -158,8 +159,17 @@ def _case_index(case: str) -> int:
     return CASES.index(case)
 
 
-def geometry(case: str, seed: int):
-    """The case's swarm, report times and emitter start (one per case)."""
+#: the seed of the cases' geometries: fixed, not the run's --seed, so that
+#: a re-seeded run draws new motion and bearing noise on the same swarm and
+#: trajectories, and its curves compare with the committed ones within
+#: Monte Carlo error (a new geometry would be another experiment)
+GEOMETRY_SEED = 1
+
+
+def geometry(case: str, seed: int = GEOMETRY_SEED):
+    """The case's swarm, report times and emitter start (one per case),
+    from ``default_rng([GEOMETRY_SEED, 10, case_index])`` unless ``seed``
+    says otherwise."""
     rng = np.random.default_rng([int(seed), _EXP, _case_index(case)])
     return make_scenario(case, rng, n_uav=N_UAV, duration=DURATION,
                          sigma=SIGMA)
@@ -261,7 +271,7 @@ def run_chunk(case: str, seed: int, runs: Sequence[int]) -> Dict:
     the NEES, the mean error (for the bias) and the status; the truths'
     measurement information at sigma = 1, summed (for the bound); the
     static case's MSD-WLS snapshot error."""
-    geo = geometry(case, seed)
+    geo = geometry(case)
     K = geo.K
     out: Dict = {"case": case, "runs": list(int(r) for r in runs),
                  "info_sum": np.zeros((K, 3, 3)), "trackers": {}}
@@ -393,7 +403,7 @@ def summarise(merged: Dict, seed: int) -> Dict:
     """Curves, the target quantities with intervals, and counts, from the
     merged runs of one case."""
     case = merged["case"]
-    geo = geometry(case, seed)
+    geo = geometry(case)
     N = len(merged["runs"])
     info1 = merged["info_sum"] / N                # at sigma = 1
     late = geo.times > LATE

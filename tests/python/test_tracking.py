@@ -51,7 +51,7 @@ def test_chunks_merge_to_the_whole():
 
 def test_paired_noise_and_static_tracker_is_msd_wls():
     ch = T.run_chunk("static", 5, list(range(6)))
-    geo = T.geometry("static", 5)
+    geo = T.geometry("static")
     clean = ch["trackers"]["q=0"]
     dirty = ch["trackers"]["q=0, 5 % outliers"]
     # the same Gaussian noise: identical up to the first outlier
