@@ -203,22 +203,10 @@ static int sincos_calls(void)
     return AOA_OK;
 }
 
-/* One measured call.  stack_used() runs before label(), whose own frame
- * would overwrite the paint. */
-#define WINDOW(what, m, k, call)                                            \
-    do {                                                                    \
-        int st_;                                                            \
-        uint32_t used_;                                                     \
-        paint_stack();                                                      \
-        bench_begin();                                                      \
-        st_ = (call);                                                       \
-        bench_end();                                                        \
-        used_ = stack_used();                                               \
-        label(what, m, k, st_, used_);                                      \
-    } while (0)
-
-/* As WINDOW, for a call whose expected status is `want` (the gated
- * bearings): the comparison runs after bench_end(). */
+/* One measured call whose status must be `want` (AOA_OK, or
+ * AOA_ERR_GATED for the gated bearings): the comparison runs after
+ * bench_end(), and stack_used() before label(), whose own frame would
+ * overwrite the paint. */
 #define WINDOW_WANT(what, m, k, want, call)                                 \
     do {                                                                    \
         int st_;                                                            \
@@ -230,6 +218,9 @@ static int sincos_calls(void)
         used_ = stack_used();                                               \
         label(what, m, k, st_ == (want) ? AOA_OK : st_, used_);             \
     } while (0)
+
+/* One measured call. */
+#define WINDOW(what, m, k, call) WINDOW_WANT(what, m, k, AOA_OK, call)
 
 /* The solve on the filled state and the one-shot form, one window each,
  * for every count n (K, P) of a list. */

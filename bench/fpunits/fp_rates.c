@@ -146,23 +146,15 @@ static double best(kern f, long n)
 
 int main(void)
 {
+#define ROWS(W, w)                                                          \
+    {"add", w, add_##W}, {"mul", w, mul_##W}, {"div", w, div_##W},          \
+        {"sqrt", w, sqrt_##W}
     static const struct {
         const char *cls, *width;
         kern f;
-    } k[] = {
-        {"add", "sd", add_SD}, {"mul", "sd", mul_SD},
-        {"div", "sd", div_SD}, {"sqrt", "sd", sqrt_SD},
-        {"add", "ss", add_SS}, {"mul", "ss", mul_SS},
-        {"div", "ss", div_SS}, {"sqrt", "ss", sqrt_SS},
-        {"add", "pd", add_PD}, {"mul", "pd", mul_PD},
-        {"div", "pd", div_PD}, {"sqrt", "pd", sqrt_PD},
-        {"add", "ps", add_PS}, {"mul", "ps", mul_PS},
-        {"div", "ps", div_PS}, {"sqrt", "ps", sqrt_PS},
-        {"add", "pd256", add_PD256}, {"mul", "pd256", mul_PD256},
-        {"div", "pd256", div_PD256}, {"sqrt", "pd256", sqrt_PD256},
-        {"add", "ps256", add_PS256}, {"mul", "ps256", mul_PS256},
-        {"div", "ps256", div_PS256}, {"sqrt", "ps256", sqrt_PS256},
-    };
+    } k[] = {ROWS(SD, "sd"),       ROWS(SS, "ss"),       ROWS(PD, "pd"),
+             ROWS(PS, "ps"),       ROWS(PD256, "pd256"), ROWS(PS256, "ps256")};
+#undef ROWS
     double ns_cycle = 1e30, t;
     size_t i;
     int r;
