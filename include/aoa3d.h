@@ -1537,8 +1537,9 @@ aoa_status aoa_fde_dir_sized_f64(const double pos[][3],
  * _dir_f32 400 bytes (80 + 144 the state and covariance copies + 176 the
  * gain and its parts; the positive-definiteness check, 24, runs after the
  * update's frame is gone), predict 160, init 192, start_wls 304;
- * aoa_track_update_f64 956.  Code: 7,362 bytes (f32) beyond what an
- * MSD-WLS firmware links, the fixed 6x6 loops unrolled.
+ * aoa_track_update_f64 1060.  Code: 7,362 bytes (f32) beyond what an
+ * MSD-WLS firmware links, the fixed 6x6 loops unrolled (in float only:
+ * csrc/aoa_internal.h, AOA_UNROLL, says why and how to change it).
  *
  * Example (firmware, float):
  * @code
