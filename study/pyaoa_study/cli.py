@@ -127,7 +127,9 @@ class _Parser(argparse.ArgumentParser):
 
 def build_parser(prog: str = "pyaoa reproduce") -> argparse.ArgumentParser:
     """The argparse parser of the subcommand."""
-    p = _Parser(prog=prog, description=HELP)
+    p = _Parser(prog=prog, description=HELP, epilog=(
+        "'%(prog)s peers --help': the tracker against Stone Soup's EKF and "
+        "UKF and an MSD-WLS-window Kalman filter (its own options)"))
     add_arguments(p)
     return p
 
@@ -238,6 +240,15 @@ def _fail(message, code: int) -> int:
 def main(argv: Optional[List[str]] = None) -> int:
     """``pyaoa reproduce`` with ``argv`` (default ``sys.argv[1:]``): the
     arguments after the subcommand's name.  Returns the exit code."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["peers"]:  # the tracker against its peers (its own options)
+        from .track_compare import main as peers_main
+        try:
+            return peers_main(argv[1:])
+        except SystemExit as e:  # --help (0) or a bad option (2)
+            return e.code if isinstance(e.code, int) else 0
+        except KeyboardInterrupt:
+            return _fail("interrupted", 130)
     try:
         args = build_parser().parse_args(argv)
     except SystemExit as e:  # --help (0) or a bad option (2)
