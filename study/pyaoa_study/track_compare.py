@@ -42,7 +42,14 @@ __all__ = ["METHODS", "CASES", "T_AFTER", "run_case", "summarize",
 METHODS = ("ours", "ss_ekf", "ss_ukf", "window_kf")
 LABELS = {"ours": "pyaoa.track (C)", "ss_ekf": "Stone Soup EKF",
           "ss_ukf": "Stone Soup UKF", "window_kf": "MSD-WLS 1 s window + KF"}
-CASES = ("cv", "static")
+CASES = ("cv", "static", "cv_outliers")
+#: the cases the issue's goal is judged on (clean bearings: Stone Soup's
+#: filters have no gate)
+GOAL_CASES = ("cv", "static")
+#: the outlier case: this fraction of the bearings after the bootstrap
+#: replaced by 0.2-0.5 rad outliers; ours gates at PFA, the peers cannot
+OUTLIER_FRAC = 0.05
+PFA = 1e-3
 #: the time after which errors are averaged, s
 T_AFTER = 10.0
 #: the velocity prior of every filter's start, m/s per axis
@@ -79,15 +86,21 @@ def run_case(case: str, runs: int, seed: int, *, methods: Sequence[str],
         from . import track_scenario as S
 
         def make(case, rng):
-            scn = S.make_scenario(case, rng, **(scenario_kw or {}))
-            az, el, _ = S.measure(scn, rng)
+            out = case == "cv_outliers"
+            scn = S.make_scenario("cv" if out else case, rng,
+                                  **(scenario_kw or {}))
+            az, el, _ = S.measure(scn, rng,
+                                  outlier_frac=OUTLIER_FRAC if out else 0.0,
+                                  clean_first=scn.n_start)
             return scn, az, el
     rng = np.random.default_rng([seed, CASES.index(case) if case in CASES
                                  else 99])
+    pfa = PFA if case == "cv_outliers" else 0.0
     out = {m: {"t": [], "e2p": [], "e2v": [], "nees": [], "fail": 0}
            for m in methods}
     ss_time = {m: [] for m in methods if m.startswith("ss_")}
     t0 = time.perf_counter()
+    gated = n_later = 0
     for r in range(runs):
         scn, az, el = make(case, rng)
         q = float(scn.q_true)
@@ -96,8 +109,10 @@ def run_case(case: str, runs: int, seed: int, *, methods: Sequence[str],
         times, uav, truth = scn.times, scn.uav_pos, scn.truth
         res = pyaoa.track(times, uav, az, el, sigma=sig, q=q,
                           vel_sigma=VEL_SIGMA, max_dt=5.0, start=n0,
-                          on_error="nan")
+                          pfa=pfa, on_error="nan")
         x0, p0, ts = TP.bootstrap_start(res, n0)
+        gated += int(np.count_nonzero(res.status == pyaoa.ERR_GATED))
+        n_later += times.size - n0
         later = slice(n0, None)
         for m in methods:
             try:
@@ -122,7 +137,8 @@ def run_case(case: str, runs: int, seed: int, *, methods: Sequence[str],
         if (r + 1) % max(1, runs // 10) == 0 or r + 1 == runs:
             progress(f"peers {case}: run {r + 1}/{runs} "
                      f"({time.perf_counter() - t0:.0f} s)")
-    return {"case": case, "runs": runs, "data": out, "ss_time": ss_time}
+    return {"case": case, "runs": runs, "data": out, "ss_time": ss_time,
+            "gated_frac": gated / max(n_later, 1), "pfa": pfa}
 
 
 def _per_run_sums(d: Dict, t_after: float):
@@ -157,7 +173,8 @@ def summarize(res: Dict, *, t_after: float = T_AFTER, seed: int = 0,
     base = sums.get("ours")
     for m, s in sums.items():
         row = {"case": res["case"], "method": m, "runs": n_runs[m],
-               "failed": data[m]["fail"]}
+               "failed": data[m]["fail"],
+               "gated_frac": res.get("gated_frac", 0.0) if m == "ours" else 0.0}
         if s.shape[0] == 0:
             rows.append(row)
             continue
@@ -281,7 +298,8 @@ def verdicts(summary: Sequence[Dict], timing: Sequence[Dict]) -> List[Dict]:
     out = []
     by = {(r["case"], r["method"]): r for r in summary}
     for (case, m), r in sorted(by.items()):
-        if not m.startswith("ss_") or "pos_rmse" not in r:
+        if (case not in GOAL_CASES or not m.startswith("ss_")
+                or "pos_rmse" not in r):
             continue
         o = by.get((case, "ours"))
         if o is None or "pos_rmse" not in o:
@@ -337,15 +355,17 @@ def markdown(summary, timing, verd, meta) -> str:
              f"{meta['date']}; {meta['machine']}; Stone Soup "
              f"{meta['stonesoup']}.  Same bearings, same NCV model and q, "
              "same start (the state and covariance `pyaoa.track` has after "
-             "its bootstrap); no gate (Stone Soup's filters have none).  "
+             "its bootstrap); no gate (Stone Soup's filters have none), "
+             f"except in case cv_outliers ({OUTLIER_FRAC:.0%} of the bearings "
+             f"0.2-0.5 rad off), where ours gates at pfa {PFA:g}.  "
              f"After {T_AFTER:g} s; [95 % bootstrap interval over runs].", "",
              "| case | method | pos RMSE (m) | vel RMSE (m/s) | mean NEES (6) "
-             "| ours / method, pos RMSE | failed runs |",
-             "|---|---|---|---|---|---|---|"]
+             "| ours / method, pos RMSE | failed runs | gated |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in summary:
         if "pos_rmse" not in r:
             lines.append(f"| {r['case']} | {LABELS[r['method']]} | – | – | – "
-                         f"| – | {r['failed']} |")
+                         f"| – | {r['failed']} | – |")
             continue
         rat = (f"{r['ours_over_pos']:.3f} [{r['ours_over_pos_lo']:.3f}, "
                f"{r['ours_over_pos_hi']:.3f}]" if "ours_over_pos" in r else "–")
@@ -353,7 +373,8 @@ def markdown(summary, timing, verd, meta) -> str:
             f"| {r['case']} | {LABELS[r['method']]} | {r['pos_rmse']:.3f} "
             f"[{r['pos_lo']:.3f}, {r['pos_hi']:.3f}] | {r['vel_rmse']:.3f} "
             f"[{r['vel_lo']:.3f}, {r['vel_hi']:.3f}] | {r['nees']:.2f} "
-            f"[{r['nees_lo']:.2f}, {r['nees_hi']:.2f}] | {rat} | {r['failed']} |")
+            f"[{r['nees_lo']:.2f}, {r['nees_hi']:.2f}] | {rat} | {r['failed']} "
+            f"| {100 * r.get('gated_frac', 0.0):.2f} % |")
     lines += ["", "Time per update (median of the repeats, alternated in one "
               "process; ours: `pyaoa.track` over a batch / bearings; Stone "
               "Soup: model, detection, predict and update per bearing):", "",
@@ -380,7 +401,11 @@ def build_parser(prog="pyaoa reproduce peers"):
         "it its rows are skipped"))
     p.add_argument("--runs", type=int, default=100,
                    help="Monte Carlo runs per case (default 100)")
-    p.add_argument("--cases", nargs="+", choices=CASES, default=list(CASES))
+    p.add_argument("--cases", nargs="+", choices=CASES,
+                   default=list(GOAL_CASES),
+                   help="default: cv static (the goal's cases); cv_outliers: "
+                   f"{OUTLIER_FRAC:.0%} outliers, ours gated at pfa {PFA:g}, "
+                   "the peers without a gate".replace("%", "%%"))
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--repeats", type=int, default=5,
                    help="timing repeats (default 5)")
