@@ -214,7 +214,7 @@ def over_time(res: Dict, *, step: float = 1.0) -> List[Dict]:
                 continue
             fin = sel & np.isfinite(n)
             rows.append({"case": res["case"], "method": m,
-                         "t_mid": (j + 0.5) * step,
+                         "t_mid": float((j + 0.5) * step),
                          "pos_rmse": float(np.sqrt(a[sel].mean())),
                          "vel_rmse": float(np.sqrt(b[sel].mean())),
                          "nees": float(n[fin].mean()) if fin.any() else math.nan,
@@ -339,7 +339,8 @@ def _write_csv(path: Path, rows: List[Dict]) -> None:
         w = csv.DictWriter(f, fieldnames=cols, lineterminator="\n")
         w.writeheader()
         for r in rows:
-            w.writerow({k: (repr(v) if isinstance(v, float) else v)
+            w.writerow({k: (repr(float(v)) if isinstance(v, (float, np.floating))
+                            else int(v) if isinstance(v, np.integer) else v)
                         for k, v in r.items()})
 
 

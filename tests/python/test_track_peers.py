@@ -241,3 +241,7 @@ def test_without_stonesoup_the_part_is_skipped(tmp_path, monkeypatch, capsys):
     rows = (tmp_path / "track_peers.csv").read_text().splitlines()
     assert len(rows) == 1 + 2 * 2                      # 2 cases x (ours, window_kf)
     assert (tmp_path / "track_peers_timing.csv").read_text().count("ss_") == 0
+    import csv
+    with open(tmp_path / "track_peers_time.csv") as f:
+        for r in csv.DictReader(f):      # plain numbers, no numpy reprs
+            float(r["t_mid"]), float(r["pos_rmse"]), int(r["n"])
