@@ -84,6 +84,24 @@ PLAN: Dict[str, Plan] = {
     # README.md: tools
     "python -m pyaoa locate pyaoa/data/example.csv": RUN,
     "pip install pymap3d": RUN,  # README, frames: the geodetic example's extra
+    # docs/guide/tracking.md: the tracker against Stone Soup (the peers extra)
+    "pip install stonesoup": RUN,
+    "python -m pyaoa reproduce peers --cases cv --runs 40 --out build/track-peers-cv":
+        Variant("python -m pyaoa reproduce peers --quick --cases cv "
+                "--out build/track-peers-cv",
+                "the full form takes about 30 minutes (Stone Soup is pure "
+                "Python); the quick one runs the same code on 4 short runs"),
+    "python -m pyaoa reproduce peers --cases static --runs 30 --out build/track-peers-static":
+        Variant("python -m pyaoa reproduce peers --quick --cases static "
+                "--out build/track-peers-static",
+                "the full form takes about 20 minutes; the quick one runs "
+                "the same code on 4 short runs"),
+    "python -m pyaoa reproduce peers --cases cv_outliers --runs 10 --repeats 2 "
+    "--out build/track-peers-outliers":
+        Variant("python -m pyaoa reproduce peers --quick --cases cv_outliers "
+                "--out build/track-peers-outliers",
+                "the full form takes about 10 minutes; the quick one runs "
+                "the same code on 4 short runs"),
     "python3 firmware_example/report.py --readme": RUN,
     "python3 firmware_example/run_matrix.py --readme": RUN,
     "python3 firmware_example/profile.py cis_oneshot": RUN,
