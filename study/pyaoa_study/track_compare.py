@@ -408,6 +408,9 @@ def build_parser(prog="pyaoa reproduce peers"):
                    f"{OUTLIER_FRAC:.0%} outliers, ours gated at pfa {PFA:g}, "
                    "the peers without a gate".replace("%", "%%"))
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--sigma", type=float, default=None,
+                   help="bearing noise sigma, rad (default: the scenario's, "
+                   "0.02)")
     p.add_argument("--repeats", type=int, default=5,
                    help="timing repeats (default 5)")
     p.add_argument("--out", default="build/track-peers",
@@ -439,6 +442,8 @@ def main(argv: Optional[List[str]] = None, *, make=None) -> int:
         print(f"peers: {skipped}", file=sys.stderr)
     runs = 4 if args.quick else args.runs
     kw = {"duration": 20.0} if args.quick else {}
+    if args.sigma is not None:
+        kw["sigma"] = args.sigma
     repeats = 2 if args.quick else args.repeats
 
     def progress(m):
