@@ -102,6 +102,12 @@ PLAN: Dict[str, Plan] = {
                 "--out build/track-peers-outliers",
                 "the full form takes about 10 minutes; the quick one runs "
                 "the same code on 4 short runs"),
+    "python -m pyaoa reproduce peers --cases cv --runs 10 --sigma 0.005 --repeats 2 "
+    "--out build/track-peers-cv-s005":
+        Variant("python -m pyaoa reproduce peers --quick --cases cv --sigma 0.005 "
+                "--out build/track-peers-cv-s005",
+                "the full form takes about 5 minutes; the quick one runs "
+                "the same code on 4 short runs"),
     "python3 firmware_example/report.py --readme": RUN,
     "python3 firmware_example/run_matrix.py --readme": RUN,
     "python3 firmware_example/profile.py cis_oneshot": RUN,
