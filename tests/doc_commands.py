@@ -86,10 +86,10 @@ PLAN: Dict[str, Plan] = {
     "pip install pymap3d": RUN,  # README, frames: the geodetic example's extra
     # docs/guide/tracking.md: the tracker against Stone Soup (the peers extra)
     "pip install stonesoup": RUN,
-    "python -m pyaoa reproduce peers --cases cv --runs 40 --out build/track-peers-cv":
+    "python -m pyaoa reproduce peers --cases cv --runs 100 --out build/track-peers-cv":
         Variant("python -m pyaoa reproduce peers --quick --cases cv "
                 "--out build/track-peers-cv",
-                "the full form takes about 30 minutes (Stone Soup is pure "
+                "the full form takes 20-40 minutes (Stone Soup is pure "
                 "Python); the quick one runs the same code on 4 short runs"),
     "python -m pyaoa reproduce peers --cases static --runs 30 --out build/track-peers-static":
         Variant("python -m pyaoa reproduce peers --quick --cases static "
