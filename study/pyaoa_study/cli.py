@@ -110,6 +110,19 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quick", action="store_true",
                    help=f"small run ({QUICK_TRIALS} trials per point) to "
                    "check the pipeline; not for conclusions")
+    p.add_argument("--scheduler", default="serial", metavar="WHERE",
+                   help="where the Monte Carlo chunks run: serial (default, "
+                   "this process), processes (a local process pool), "
+                   "local-dask[:N] (a Dask LocalCluster of N workers) or "
+                   "the address of a Dask scheduler (tcp://host:port); "
+                   "the results are the same bits whichever. Dask needs "
+                   "the 'dask' extra (dask[distributed])")
+    p.add_argument("--workers", type=_int_from(1), default=None, metavar="N",
+                   help="workers of --scheduler processes or local-dask "
+                   "(default: the usable cores)")
+    p.add_argument("--connect-timeout", type=float, default=None,
+                   metavar="S", help="seconds to wait for a Dask scheduler "
+                   "address before giving up with exit 2 (default 10)")
     p.add_argument("--format", nargs="+", choices=FORMATS, default=["png"],
                    dest="formats", metavar="{" + ",".join(FORMATS) + "}",
                    help="figure file format(s), one or several (default "
@@ -158,6 +171,10 @@ def _command(args: argparse.Namespace) -> str:
         cmd += ["--quick"]
     if args.formats != ["png"]:
         cmd += ["--format", *args.formats]
+    if args.scheduler != "serial":
+        cmd += ["--scheduler", args.scheduler]
+    if args.workers is not None:
+        cmd += ["--workers", str(args.workers)]
     return " ".join(cmd)
 
 
@@ -173,6 +190,18 @@ def _progress_printer(t0: float):
         print(f"[{time.perf_counter() - t0:7.1f} s] {msg}", file=sys.stderr,
               flush=True)
     return progress
+
+
+def _runner(args: argparse.Namespace):
+    """The engine's runner of ``--scheduler`` (Dask imported only for a
+    Dask scheduler); an unusable one is bad input (exit 2)."""
+    from . import engine
+
+    try:
+        return engine.make_runner(args.scheduler, args.workers,
+                                  args.connect_timeout or engine.CONNECT_TIMEOUT)
+    except engine.SchedulerError as e:
+        raise StudyError(f"--scheduler: {e}", code=2) from None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -205,14 +234,21 @@ def run(args: argparse.Namespace) -> int:
                else C.default_reference())
     # read before the run: --update-docs (or --out docs) replaces them
     reference = C.load_tables(ref_dir / "data")
+    runner = _runner(args)
     progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
-             f"seed {args.seed}; output {out}")
-    res = run_experiments(names, trials, args.seed, progress)
+             f"seed {args.seed}; output {out}; scheduler {runner.name} "
+             f"({runner.workers} workers)")
+    try:
+        res = run_experiments(names, trials, args.seed, progress, runner)
+    finally:
+        runner.close()
     meta = {"command": _command(args), "seed": args.seed, "trials": trials,
             "quick": bool(args.quick), "figures": names,
             "date": datetime.datetime.now(datetime.timezone.utc)
             .strftime("%Y-%m-%d %H:%M UTC"),
             "machine": machine(), "versions": versions(),
+            "scheduler": f"{runner.name} ({runner.workers} worker"
+                         f"{'s' if runner.workers != 1 else ''})",
             "wall": time.perf_counter() - t0}
     written = write_outputs(res, out, meta, progress, formats)
     for c in written["claims"]:

@@ -56,6 +56,7 @@ FIGURE_NAMES = {
     "noise": "noise-level estimates",
     "wls": "MSD-WLS efficiency and NEES",
     "integrity": "integrity: per-UAV noise, UAV position error, FDE",
+    "rare": "rare events: FDE's false-alarm rate at pfa 1e-4 to 1e-6",
 }
 
 _SWEEP = [("mse_db", "mse_se_db"), ("flagged", COUNT),
@@ -94,6 +95,7 @@ CURVES: Dict[str, List[Tuple[str, Tuple[str, ...], List]]] = {
                     ("excl_lev_0p3_0p5", "excl_lev_0p3_0p5_se"),
                     ("excl_lev_ge_0p5", "excl_lev_ge_0p5_se"),
                     ("trials", None)])],
+    "rare": [("rare.csv", ("m", "pfa"), [("alarms", COUNT), ("trials", None)])],
 }
 
 #: claim -> the experiments its measurements come from

@@ -11,10 +11,15 @@ Conventions
   the origin, M UAVs uniform in a 50-cube centred on it, real Gaussian angle
   noise of variance sigma^2 = 10**(dB/10) rad^2 on both angles, added to
   the true angles unclipped: a noisy elevation may be past the pole).
-* Seeds: every Monte Carlo point draws from its own generator
-  ``numpy.random.default_rng([seed, experiment_id, point_index])``, so a
-  point does not depend on which other experiments or points were run.
-  All methods at a point see the same trials (paired comparisons).
+* Seeds and chunks (:mod:`pyaoa_study.engine`): every Monte Carlo point
+  is split into chunks of :data:`~pyaoa_study.engine.CHUNK_TRIALS` trials,
+  chunk c of point p drawing from
+  ``default_rng(SeedSequence(seed, spawn_key=(experiment_id, p, c)))``;
+  the chunks' per-trial arrays are concatenated in chunk order and the
+  statistics computed on them as on one batch.  So a point does not depend
+  on which other experiments or points were run, nor on the scheduler,
+  the number of workers or machines that ran the chunks.  All methods at
+  a point see the same trials (paired comparisons).
 * Estimators: :mod:`pyaoa_study.methods`.  A trial whose estimate is not
   finite is counted in ``n_fail`` and excluded from that method's
   statistics; ``n`` counts the trials used (:mod:`pyaoa_study.stats`).
@@ -30,6 +35,7 @@ import numpy as np
 
 import pyaoa
 
+from . import engine
 from .baselines import conventional_ls
 from .crlb import crlb_trace
 from .methods import DEFAULT_METHODS, core_position, method_fn, run_methods, sq_err
@@ -122,16 +128,26 @@ def _past_pole_info(scen: Scenario, runs) -> Dict:
     return info
 
 
+def _sweep_chunk(rng, n: int, m: int, sigma2_db: float, cube: float,
+                 methods) -> Dict:
+    """One chunk of a Fig. 3 / Fig. 4 point: its scenario and every
+    method's per-trial results."""
+    scen = paper_scenario(n, m=m, sigma2_db=sigma2_db, cube=cube, rng=rng)
+    return {"scen": scen, "runs": run_methods(scen, methods)}
+
+
 def _method_sweep(experiment: str, key: str, points, seed, scenario: Callable,
                   methods, trials: int, progress: Callable, label: Callable):
-    """Run ``methods`` at each point of a sweep; ``scenario(x, rng)`` draws
-    the trials of point x.  Returns rows, errors {(x, method): sq}, the
-    past-pole info per point and the wall-clock rows."""
+    """Run ``methods`` at each point of a sweep; ``scenario(x)`` gives the
+    (m, sigma2_db, cube) of point x.  Returns rows, errors {(x, method):
+    sq}, the past-pole info per point and the wall-clock rows."""
     rows, errors, pole, times = [], {}, [], []
-    for i, x in enumerate(points):
-        progress(f"{experiment}: {label(x)} ({i + 1}/{len(points)})")
-        scen = scenario(x, _rng(seed, experiment, i))
-        runs = run_methods(scen, methods)
+    progress(f"{experiment}: {len(points)} points, {trials} trials each")
+    merged = engine.run_points(
+        [(_sweep_chunk, (*scenario(x), tuple(methods))) for x in points],
+        trials, seed, _EXP_ID[experiment], experiment, progress)
+    for x, got in zip(points, merged):
+        scen, runs = got["scen"], got["runs"]
         point_rows, point_times = _method_rows({key: x}, runs, trials)
         rows += point_rows
         times += point_times
@@ -159,8 +175,7 @@ def fig3(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_
     sigma2_db = [float(s) for s in sigma2_db]
     rows, errors, pole, times = _method_sweep(
         "fig3", "sigma2_db", sigma2_db, seed,
-        lambda sd, rng: paper_scenario(trials, m=m, sigma2_db=sd, cube=cube,
-                                       rng=rng),
+        lambda sd: (m, sd, cube),
         methods, trials, progress, lambda sd: f"sigma^2 = {sd:g} dB")
     return {"rows": rows, "errors": errors, "past_pole": pole,
             "timings": times,
@@ -180,8 +195,7 @@ def fig4(trials: int = DEFAULT_TRIALS, m_values: Iterable[int] = FIG4_M,
     m_values = [int(v) for v in m_values]
     rows, errors, _pole, times = _method_sweep(
         "fig4", "m", m_values, seed,
-        lambda m, rng: paper_scenario(trials, m=m, sigma2_db=sigma2_db,
-                                      cube=cube, rng=rng),
+        lambda m: (m, float(sigma2_db), cube),
         methods, trials, progress, lambda m: f"M = {m}")
     return {"rows": rows, "errors": errors, "timings": times,
             "params": {"trials": trials, "sigma2_db": float(sigma2_db),
@@ -203,18 +217,26 @@ def _first_within(mse_db: Sequence[float], target: float, tol: float):
     return k_ok
 
 
-def _cis_curve(scen: Scenario, start, ks, key: Dict, trials: int):
-    """CIS from ``start`` for every K in ``ks``: rows, squared errors per K,
-    and the positions at the last K."""
-    rows, sqs, pos = [], [], None
+def _cis_curve(scen: Scenario, start, ks):
+    """CIS from ``start`` for every K in ``ks``: squared errors per K, and
+    the positions at the last K."""
+    sqs, pos = [], None
     for k in ks:
         r = pyaoa.cis(scen.positions, scen.azimuth, scen.elevation,
                       iterations=k, init=start, on_error="nan")
         pos = core_position(r)
-        sq = sq_err(pos, scen.source)
-        sqs.append(sq)
-        rows.append({**key, "k": k, "trials": trials, **error_stats(sq)})
-    return rows, sqs, pos
+        sqs.append(sq_err(pos, scen.source))
+    return sqs, pos
+
+
+def _fig5_chunk(rng, n: int, m: int, sd: float, cube: float, ks,
+                conventional_init: bool) -> Dict:
+    """One chunk of a Fig. 5 level: every start's curve and last positions."""
+    scen = paper_scenario(n, m=m, sigma2_db=sd, cube=cube, rng=rng)
+    curves, last_pos = {}, {}
+    for label, start in _fig5_starts(scen, rng, cube, n, conventional_init):
+        curves[label], last_pos[label] = _cis_curve(scen, start, ks)
+    return {"curves": curves, "last_pos": last_pos}
 
 
 def _fig5_starts(scen: Scenario, rng, cube: float, trials: int,
@@ -300,28 +322,46 @@ def fig5(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG5_SIGMA2_
     """
     sigma2_db = [float(s) for s in sigma2_db]
     ks = list(range(int(iterations) + 1))
-    rows, summary, starts = [], [], []
-    for i, sd in enumerate(sigma2_db):
-        progress(f"fig5: sigma^2 = {sd:g} dB ({i + 1}/{len(sigma2_db)})")
-        rng = _rng(seed, "fig5", i)
-        scen = paper_scenario(trials, m=m, sigma2_db=sd, cube=cube, rng=rng)
-        starts = _fig5_starts(scen, rng, cube, trials, conventional_init)
-        curves, last_pos = {}, {}
-        for label, start in starts:
-            r, curves[label], last_pos[label] = _cis_curve(
-                scen, start, ks, {"sigma2_db": sd, "init": label}, trials)
-            rows += r
+    rows, summary, inits = [], [], []
+    progress(f"fig5: {len(sigma2_db)} levels, {trials} trials each")
+    merged = engine.run_points(
+        [(_fig5_chunk, (m, sd, cube, tuple(ks), bool(conventional_init)))
+         for sd in sigma2_db], trials, seed, _EXP_ID["fig5"], "fig5", progress)
+    for sd, got in zip(sigma2_db, merged):
+        curves, last_pos = got["curves"], got["last_pos"]
+        inits = list(curves)
+        for label in inits:
+            rows += [{"sigma2_db": sd, "init": label, "k": k, "trials": trials,
+                      **error_stats(sq)} for k, sq in zip(ks, curves[label])]
         summary.append(_fig5_summary(sd, curves, last_pos, ks, slope_points,
                                      cube))
     return {"rows": rows, "summary": summary,
             "params": {"trials": trials, "m": m, "seed": seed, "cube": cube,
                        "iterations": ks[-1], "sigma2_db": sigma2_db,
                        "slope_points": slope_points,
-                       "inits": [lab for lab, _ in starts]}}
+                       "inits": inits}}
 
 
 # --------------------------------------------------------------------------
 # the noise-level estimates
+
+def _noise_chunk(rng, n: int, m: int, sd: float, cube: float,
+                 cis_iterations: int, wls_passes: int) -> Dict:
+    """One chunk of a noise point: each estimator's per-trial estimate
+    (NaN where the solve failed)."""
+    scen = paper_scenario(n, m=m, sigma2_db=sd, cube=cube, rng=rng)
+    c = pyaoa.cis(scen.positions, scen.azimuth, scen.elevation,
+                  iterations=cis_iterations, on_error="nan")
+    w = pyaoa.msd_wls(scen.positions, scen.azimuth, scen.elevation,
+                      passes=wls_passes, on_error="nan")
+    out = {}
+    for label, res, est in (("CIS sigma2_paper", c, c.sigma2_paper),
+                            ("CIS sigma2", c, c.sigma2),
+                            ("MSD-WLS sigma2", w, w.sigma2)):
+        out[label] = np.where(np.asarray(res.status) != pyaoa.OK, np.nan,
+                              np.asarray(est, dtype=np.float64))
+    return out
+
 
 def noise(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2_DB,
           m: int = 20, cis_iterations: int = 3, wls_passes: int = 1,
@@ -345,19 +385,13 @@ def noise(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = FIG3_SIGMA2
     points = [("sigma2", float(s), int(m)) for s in sigma2_db]
     points += [("m", float(m_sigma2_db), int(mv)) for mv in m_values]
     rows = []
-    for i, (sweep, sd, mm) in enumerate(points):
-        progress(f"noise: sigma^2 = {sd:g} dB, M = {mm} ({i + 1}/{len(points)})")
-        scen = paper_scenario(trials, m=mm, sigma2_db=sd, cube=cube,
-                              rng=_rng(seed, "noise", i))
-        c = pyaoa.cis(scen.positions, scen.azimuth, scen.elevation,
-                      iterations=cis_iterations, on_error="nan")
-        w = pyaoa.msd_wls(scen.positions, scen.azimuth, scen.elevation,
-                          passes=wls_passes, on_error="nan")
-        for label, res, est in (("CIS sigma2_paper", c, c.sigma2_paper),
-                                ("CIS sigma2", c, c.sigma2),
-                                ("MSD-WLS sigma2", w, w.sigma2)):
-            est = np.where(np.asarray(res.status) != pyaoa.OK, np.nan,
-                           np.asarray(est, dtype=np.float64))
+    progress(f"noise: {len(points)} points, {trials} trials each")
+    merged = engine.run_points(
+        [(_noise_chunk, (mm, sd, cube, cis_iterations, wls_passes))
+         for _sweep, sd, mm in points], trials, seed, _EXP_ID["noise"],
+        "noise", progress)
+    for (sweep, sd, mm), got in zip(points, merged):
+        for label, est in got.items():
             rows.append({"sweep": sweep, "sigma2_db": sd, "m": mm,
                          "estimator": label, "trials": trials,
                          **ratio_stats(est, 10.0 ** (sd / 10.0))})
@@ -423,6 +457,20 @@ def _nees_hist(key: Dict, nees, edges, probs) -> List[Dict]:
              "expected": float(probs[j])} for j in range(len(counts))]
 
 
+def _wls_chunk(rng, n: int, m: int, sd: float, cube: float, passes) -> Dict:
+    """One chunk of a wls level: the CRLB trace and, per pass count and
+    sigma mode, (squared error, NEES, trace) per trial."""
+    scen = paper_scenario(n, m=m, sigma2_db=sd, cube=cube, rng=rng)
+    with np.errstate(all="ignore"):
+        out = {"crlb": crlb_trace(scen.positions, scen.source, scen.sigma)}
+    for p in passes:
+        for mode, sig in (("estimated", None), ("true", scen.sigma)):
+            r = pyaoa.msd_wls(scen.positions, scen.azimuth, scen.elevation,
+                              passes=p, sigma=sig, on_error="nan")
+            out[f"{p} {mode}"] = _nees(r, scen.source)
+    return out
+
+
 def wls(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = WLS_SIGMA2_DB,
         passes: Iterable[int] = (0, 1, 2), m: int = 20, seed: int = 1,
         cube: float = 50.0, progress: Callable = _noop) -> Dict:
@@ -453,20 +501,16 @@ def wls(trials: int = DEFAULT_TRIALS, sigma2_db: Iterable[float] = WLS_SIGMA2_DB
     edges = [0.0] + [chi2_3_quantile(p) for p in NEES_PROBS] + [float("inf")]
     probs = np.diff([0.0, *NEES_PROBS, 1.0])
     rows, hist, nees_all = [], [], {}
-    for i, sd in enumerate(sigma2_db):
-        progress(f"wls: sigma^2 = {sd:g} dB ({i + 1}/{len(sigma2_db)})")
-        scen = paper_scenario(trials, m=m, sigma2_db=sd, cube=cube,
-                              rng=_rng(seed, "wls", i))
-        with np.errstate(all="ignore"):
-            tr = crlb_trace(scen.positions, scen.source, scen.sigma)
+    progress(f"wls: {len(sigma2_db)} levels, {trials} trials each")
+    merged = engine.run_points(
+        [(_wls_chunk, (m, sd, cube, tuple(passes))) for sd in sigma2_db],
+        trials, seed, _EXP_ID["wls"], "wls", progress)
+    for sd, got in zip(sigma2_db, merged):
+        tr = got["crlb"]
         crlb_db = db(np.mean(tr[np.isfinite(tr)]))
         for p in passes:
-            for mode, sig in (("estimated", None),
-                              ("true", scen.sigma)):
-                r = pyaoa.msd_wls(scen.positions, scen.azimuth,
-                                  scen.elevation, passes=p, sigma=sig,
-                                  on_error="nan")
-                sq, nees, trace = _nees(r, scen.source)
+            for mode in ("estimated", "true"):
+                sq, nees, trace = got[f"{p} {mode}"]
                 key = {"sigma2_db": sd, "passes": p, "sigma_mode": mode}
                 gap, gap_se = paired_db_diff(sq, tr)
                 rows.append({**key, "trials": trials, **error_stats(sq),

@@ -3,7 +3,8 @@ UAV positions, and faulty bearings detected and excluded (FDE).
 
 Monte Carlo on the paper's geometry (M = 20 UAVs uniform in a 50-cube
 around the source, sigma^2 = -30 dB on both angles unless stated); every
-point draws from its own generator ``default_rng([seed, 9, index])``.
+point runs in chunks (:mod:`pyaoa_study.engine`), chunk c of point index
+i drawing from ``SeedSequence(seed, spawn_key=(9, i, c))``.
 
 * ``hetero``: each UAV's {sigma_az, sigma_el} log-uniform over a decade and
   a half around sigma (10^(+-0.75) sigma, independently per angle).
@@ -34,6 +35,7 @@ import numpy as np
 
 import pyaoa
 
+from . import engine
 from .crlb import angles_jacobian, crlb_uav_trace
 from .scenario import _within_limit, true_angles, wrap_angle
 from .stats import db, error_stats, paired_db_diff
@@ -132,32 +134,40 @@ def _row(point: str, method: str, sq, nees, bound) -> Dict:
                 if n > 1 else _NAN)
 
 
-def _hetero(rng, trials: int, m: int, sigma: float) -> List[Dict]:
+def _hetero(rng, trials: int, m: int, sigma: float) -> Dict:
+    """One chunk of the per-UAV sigma point: the bound and each method's
+    (squared error, NEES) per trial."""
     half = 0.5 * SPREAD_DECADES
     sig = sigma * 10.0 ** rng.uniform(-half, half, (trials, m, 2))
     pos, src, az, el = _draw(rng, trials, m, sig)
     az, el = _finish(az, el)
-    bound = crlb_uav_trace(pos, src, sig)
-    rows = []
+    out = {"bound": crlb_uav_trace(pos, src, sig)}
     for name, kw in (("MSD-WLS, per-UAV sigma", {"uav_sigma": sig}),
                      ("MSD-WLS, one common sigma", {"sigma": sigma})):
         r = pyaoa.msd_wls(pos, az, el, 1, on_error="nan", **kw)
-        rows.append(_row("hetero", name, *_nees(r, src), bound))
-    return rows
+        out[name] = _nees(r, src)
+    return out
 
 
-def _gps(rng, trials: int, m: int, sigma: float) -> List[Dict]:
+def _gps(rng, trials: int, m: int, sigma: float) -> Dict:
+    """One chunk of the UAV position error point (as :func:`_hetero`)."""
     sig = np.full((trials, m, 2), sigma)
     pos, src, az, el = _draw(rng, trials, m, sig)
     az, el = _finish(az, el)
     told = pos + GPS_SIGMA * rng.standard_normal(pos.shape)
-    bound = crlb_uav_trace(pos, src, sig, np.full((trials, m), GPS_SIGMA))
-    rows = []
+    out = {"bound": crlb_uav_trace(pos, src, sig,
+                                   np.full((trials, m), GPS_SIGMA))}
     for name, kw in (("MSD-WLS, position_sigma", {"position_sigma": GPS_SIGMA}),
                      ("MSD-WLS, positions taken as exact", {})):
         r = pyaoa.msd_wls(told, az, el, 1, sigma=sigma, on_error="nan", **kw)
-        rows.append(_row("gps", name, *_nees(r, src), bound))
-    return rows
+        out[name] = _nees(r, src)
+    return out
+
+
+def _method_rows(point: str, got: Dict) -> List[Dict]:
+    """The rows of a merged :func:`_hetero` / :func:`_gps` point."""
+    return [_row(point, name, *v, got["bound"])
+            for name, v in got.items() if name != "bound"]
 
 
 def _faulty(rng, trials, m, sigma, n_faulty, size):
@@ -174,15 +184,17 @@ def _faulty(rng, trials, m, sigma, n_faulty, size):
 
 
 def _fde_stats(r, n_faulty: int) -> Dict:
-    """Exclusion counts of an FDE batch: ok, all faulty excluded, any
-    healthy excluded, any exclusion; fractions of all trials with SEs."""
-    t = r.status.size
-    ok = r.status == 0
-    caught = ok & r.excluded[:, :n_faulty].all(axis=1)
-    false = ok & r.excluded[:, n_faulty:].any(axis=1)
-    anyx = ok & (r.n_excluded > 0)
-    out = {"trials": t, "untrusted": int(np.sum(r.status == pyaoa.ERR_UNTRUSTED)),
-           "other_fail": int(np.sum(~ok & (r.status != pyaoa.ERR_UNTRUSTED)))}
+    """Exclusion counts of an FDE batch (``r["status"]``, ``["excluded"]``,
+    ``["n_excluded"]``): ok, all faulty excluded, any healthy excluded, any
+    exclusion; fractions of all trials with SEs."""
+    status, excluded = r["status"], r["excluded"]
+    t = status.size
+    ok = status == 0
+    caught = ok & excluded[:, :n_faulty].all(axis=1)
+    false = ok & excluded[:, n_faulty:].any(axis=1)
+    anyx = ok & (r["n_excluded"] > 0)
+    out = {"trials": t, "untrusted": int(np.sum(status == pyaoa.ERR_UNTRUSTED)),
+           "other_fail": int(np.sum(~ok & (status != pyaoa.ERR_UNTRUSTED)))}
     for k, v in (("caught", caught), ("false_excl", false), ("any_excl", anyx)):
         p = float(np.mean(v))
         out[k] = p
@@ -190,18 +202,27 @@ def _fde_stats(r, n_faulty: int) -> Dict:
     return out
 
 
-def _faults(rng, trials, m, sigma, frac, size=FAULT_RANGE, label=None):
+def _faults(rng, trials, m, sigma, frac, size=FAULT_RANGE) -> Dict:
+    """One chunk of a faults point: the bound, FDE's and MSD-WLS's
+    (squared error, NEES) and FDE's status and exclusions per trial."""
     n_faulty = int(round(frac * m))
     pos, src, az, el, bound = _faulty(rng, trials, m, sigma, n_faulty, size)
-    point = label or f"faults {100 * frac:g} %"
     f = pyaoa.fde(pos, az, el, sigma=sigma, pfa=PFA,
                   max_exclusions=MAX_EXCLUSIONS, on_error="nan")
     w = pyaoa.msd_wls(pos, az, el, 1, sigma=sigma, on_error="nan")
-    rows = [dict(_row(point, "FDE", *_nees(f, src), bound),
-                 **_fde_stats(f, n_faulty), n_faulty=n_faulty),
-            dict(_row(point, "MSD-WLS alone", *_nees(w, src), bound),
+    return {"bound": bound, "fde": _nees(f, src), "wls": _nees(w, src),
+            "status": np.asarray(f.status), "excluded": np.asarray(f.excluded),
+            "n_excluded": np.asarray(f.n_excluded)}
+
+
+def _faults_rows(got: Dict, m: int, frac: float, label=None) -> List[Dict]:
+    """The rows of a merged :func:`_faults` point."""
+    n_faulty = int(round(frac * m))
+    point = label or f"faults {100 * frac:g} %"
+    return [dict(_row(point, "FDE", *got["fde"], got["bound"]),
+                 **_fde_stats(got, n_faulty), n_faulty=n_faulty),
+            dict(_row(point, "MSD-WLS alone", *got["wls"], got["bound"]),
                  n_faulty=n_faulty)]
-    return rows
 
 
 def uav_leverage(pos, src):
@@ -249,11 +270,24 @@ def _rate(x) -> Dict:
     return {"rate": p, "se": se, "n": n}
 
 
-def fde_limits(rng_of: Callable, trials: int, m: int, sigma: float,
+def _limit_chunk(rng, trials, m, sigma, who, angles, size) -> Dict:
+    """One chunk of a :func:`fde_limits` case: per trial and UAV, excluded
+    by a successful FDE, leverage, faulty."""
+    pos, src, az, el, faulty = _limit_trial(rng, trials, m, sigma, who,
+                                            angles, size)
+    r = pyaoa.fde(pos, az, el, sigma=sigma, pfa=PFA,
+                  max_exclusions=MAX_EXCLUSIONS, on_error="nan")
+    ok = (np.asarray(r.status) == 0)[:, None]
+    return {"excl": ok & np.asarray(r.excluded),
+            "lev": uav_leverage(pos, src), "faulty": faulty}
+
+
+def fde_limits(run_cases: Callable, trials: int, m: int, sigma: float,
                cases=LIMIT_CASES) -> List[Dict]:
     """FDE's exclusion of faulty UAVs (faults uniform in the case's size
     range, random sign) case by case (:data:`LIMIT_CASES`; ``rng_of(i)``
-    is case i's generator).  One row per case: ``caught`` (trials where FDE
+    runs the chunked cases, :func:`pyaoa_study.engine.run_points` with
+the seed and the cases' point indices).  One row per case: ``caught`` (trials where FDE
     succeeded and excluded every faulty UAV, with ``caught_se``), and the
     fraction of faulty UAVs excluded with the faulty UAV's leverage
     (:func:`uav_leverage`) below 0.3, in [0.3, 0.5) and at 0.5 or more
@@ -265,14 +299,10 @@ def fde_limits(rng_of: Callable, trials: int, m: int, sigma: float,
     bins = (("lt_0p3", lambda h: h < lo), ("0p3_0p5", lambda h: (h >= lo) & (h < hi)),
             ("ge_0p5", lambda h: h >= hi))
     rows = []
-    for i, (name, who, angles, size) in enumerate(cases):
-        pos, src, az, el, faulty = _limit_trial(rng_of(i), trials, m, sigma,
-                                                who, angles, size)
-        r = pyaoa.fde(pos, az, el, sigma=sigma, pfa=PFA,
-                      max_exclusions=MAX_EXCLUSIONS, on_error="nan")
-        ok = (np.asarray(r.status) == 0)[:, None]
-        excl = ok & np.asarray(r.excluded)
-        lev = uav_leverage(pos, src)
+    merged = run_cases([(_limit_chunk, (m, sigma, who, angles, tuple(size)))
+                        for _name, who, angles, size in cases], trials)
+    for (name, who, angles, size), got in zip(cases, merged):
+        excl, lev, faulty = got["excl"], got["lev"], got["faulty"]
         c = _rate(np.all(excl | ~faulty, axis=1))
         row = {"case": name, "faulty": who, "angles": angles,
                "size": "{:g}-{:g}".format(*size) if size[0] != size[1]
@@ -295,28 +325,27 @@ def integrity(trials: int = 2000, seed: int = 1, m: int = INTEGRITY_M,
     ``limits`` (:func:`fde_limits`, ``trials // LIMITS_TRIAL_DIVISOR`` per
     case)."""
     sigma = math.sqrt(10.0 ** (sigma2_db / 10.0))
-    jobs = [("hetero", lambda g: _hetero(g, trials, m, sigma)),
-            ("gps", lambda g: _gps(g, trials, m, sigma)),
-            ("no faults", lambda g: _faults(g, trials, m, sigma, 0.0,
-                                            label="no faults"))]
-    jobs += [(f"faults {100 * fr:g} %",
-              (lambda fr: lambda g: _faults(g, trials, m, sigma, fr))(fr))
-             for fr in FAULT_FRACTIONS]
-    rows: List[Dict] = []
-    for i, (name, job) in enumerate(jobs):
-        progress(f"integrity: {name} ({i + 1}/{len(jobs) + len(sizes)})")
-        rows += job(np.random.default_rng([int(seed), _EXP, i]))
-    detect = []
-    for j, s in enumerate(sizes):
-        progress(f"integrity: fault size {s:g} rad "
-                 f"({len(jobs) + j + 1}/{len(jobs) + len(sizes)})")
-        g = np.random.default_rng([int(seed), _EXP, 100 + j])
-        r = _faults(g, trials, m, sigma, FAULT_FRACTIONS[0], size=(s, s),
-                    label=f"size {s:g}")
-        detect.append(dict(size=s, size_sigma=s / sigma, **r[0]))
+    fracs = (0.0,) + tuple(FAULT_FRACTIONS)
+    points = [(_hetero, (m, sigma)), (_gps, (m, sigma))]
+    points += [(_faults, (m, sigma, fr)) for fr in fracs]
+    points += [(_faults, (m, sigma, FAULT_FRACTIONS[0], (s, s))) for s in sizes]
+    idx = list(range(2 + len(fracs))) + [100 + j for j in range(len(sizes))]
+    progress(f"integrity: {len(points)} points, {trials} trials each")
+    merged = engine.run_points(points, trials, seed, _EXP, "integrity",
+                               progress, indices=idx)
+    rows = _method_rows("hetero", merged[0]) + _method_rows("gps", merged[1])
+    for fr, got in zip(fracs, merged[2:2 + len(fracs)]):
+        rows += _faults_rows(got, m, fr, "no faults" if fr == 0.0 else None)
+    detect = [dict(size=s, size_sigma=s / sigma,
+                   **_faults_rows(got, m, FAULT_FRACTIONS[0], f"size {s:g}")[0])
+              for s, got in zip(sizes, merged[2 + len(fracs):])]
     progress("integrity: FDE's limits (leverage, one angle, nearest UAV)")
-    limits = fde_limits(lambda i: np.random.default_rng([int(seed), _EXP, 200 + i]),
-                        max(trials // LIMITS_TRIAL_DIVISOR, 2), m, sigma)
+
+    def run_cases(cases, n):
+        return engine.run_points(cases, n, seed, _EXP, "integrity limits",
+                                 progress, first_index=200)
+    limits = fde_limits(run_cases, max(trials // LIMITS_TRIAL_DIVISOR, 2),
+                        m, sigma)
     return {"rows": rows, "detect": detect, "limits": limits,
             "params": {"trials": trials, "m": m, "sigma2_db": sigma2_db,
                        "sigma": sigma, "spread_decades": SPREAD_DECADES,

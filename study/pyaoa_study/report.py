@@ -23,7 +23,9 @@ import re
 from typing import Dict, List, Optional
 
 from . import claims as C
+from .engine import CHUNK_TRIALS
 from .integrity_report import integrity_facts
+from .rare_report import rare_facts
 from .methods import MLE_MAX_ITER
 from .paths import mdrender
 from .stats import CHI2_3_Q95
@@ -81,6 +83,8 @@ def _meta_facts(res: Dict, claims: List[Dict], meta: Dict,
         "date": meta["date"], "machine": meta["machine"],
         "versions": ", ".join(f"{k} {v}" for k, v in meta["versions"].items()),
         "wall_total": f"{meta['wall']:.1f}",
+        "scheduler": meta.get("scheduler", "serial (1 worker)"),
+        "chunk_trials": CHUNK_TRIALS,
         "wall_parts": ", ".join(f"{k} {v:.1f} s"
                                 for k, v in res["_seconds"].items()),
         "no_figures": figs is None,
@@ -481,6 +485,7 @@ def facts(res: Dict, claims: List[Dict], meta: Dict,
     sections = (("fig3", _fig3_facts), ("fig4", _fig4_facts),
                 ("fig5", _fig5_facts), ("noise", _noise_facts),
                 ("wls", _wls_facts), ("integrity", _integrity_facts),
+                ("rare", rare_facts),
                 ("timing", _timing_facts))
     for name, section in sections:
         fx[name] = bool(res.get(name))

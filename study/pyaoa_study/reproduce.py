@@ -28,10 +28,11 @@ from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
 from . import experiments as E
-from . import figures, report
+from . import engine, figures, report
 from .claims import evaluate_claims
 from .integrity import INTEGRITY_TRIAL_FACTOR, integrity
 from .outdir import check_writable, default_out_dir
+from .rare import RARE_TRIAL_FACTOR, rare
 
 __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
            "default_out_dir", "planned_files", "check_outputs", "full_run_clash",
@@ -41,7 +42,8 @@ __all__ = ["FIGURES", "TIMINGS_CSV", "run_experiments", "write_outputs",
 TIMINGS_CSV = "timings.csv"
 
 #: experiment names accepted by ``--figure`` (besides ``all``)
-FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "timing")
+FIGURES = ("fig3", "fig4", "fig5", "noise", "wls", "integrity", "rare",
+           "timing")
 
 
 def _noop(_msg: str) -> None:
@@ -55,17 +57,23 @@ def _trials_of(name: str, trials: int) -> int:
         return min(trials, E.TIMING_TRIALS)
     if name == "integrity":
         return min(trials * INTEGRITY_TRIAL_FACTOR, 10**6)
+    if name == "rare":
+        return trials * RARE_TRIAL_FACTOR
     return trials
 
 
 def run_experiments(names: Sequence[str], trials: int, seed: int,
-                    progress=None) -> Dict:
-    """Run the named experiments; returns ``{name: result}`` plus
-    ``"_seconds": {name: wall seconds}``."""
+                    progress=None, runner=None) -> Dict:
+    """Run the named experiments, their chunks through ``runner``
+    (:mod:`pyaoa_study.engine`; default serial, in this process); returns
+    ``{name: result}`` plus ``"_seconds": {name: wall seconds}``."""
+    if runner is not None:
+        with engine.using(runner):
+            return run_experiments(names, trials, seed, progress)
     progress = progress or _noop
     experiments = {"fig3": E.fig3, "fig4": E.fig4, "fig5": E.fig5,
                    "noise": E.noise, "wls": E.wls, "integrity": integrity,
-                   "timing": E.timing}
+                   "rare": rare, "timing": E.timing}
     out, secs = {}, {}
     for name in FIGURES:
         if name in names:
@@ -109,7 +117,8 @@ _CSV = (("fig3.csv", "fig3", "rows"), ("fig3_past_pole.csv", "fig3", "past_pole"
         ("wls.csv", "wls", "rows"), ("wls_nees_hist.csv", "wls", "hist"),
         ("integrity.csv", "integrity", "rows"),
         ("integrity_detection.csv", "integrity", "detect"),
-        ("integrity_limits.csv", "integrity", "limits"))
+        ("integrity_limits.csv", "integrity", "limits"),
+        ("rare.csv", "rare", "rows"))
 
 #: sweep key of the experiments whose results carry ``"timings"`` rows
 _TIMED = (("fig3", "sigma2_db"), ("fig4", "m"))

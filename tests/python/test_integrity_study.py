@@ -61,11 +61,17 @@ def test_uav_leverage_is_the_hat_matrix_block_trace():
     np.testing.assert_allclose(lev.sum(1), 3.0, rtol=1e-10)
 
 
+def _cases_runner(seed):
+    from pyaoa_study import engine
+    return lambda cases, n: engine.run_points(cases, n, seed, 9,
+                                              first_index=200)
+
+
 def test_fde_limits_high_leverage_and_single_angle_faults_are_missed():
     """fde_limits measures what the report states: a faulty UAV of high
     leverage is excluded less often than one of low leverage, and faults on
     one angle less often than on both.  At 2000 trials (seeds 1 and 2 of
-    the reproduction's generators) azimuth-only faults were excluded for
+    the reproduction's generators, before the chunked seeds) azimuth-only faults were excluded for
     96.8 / 97.3 % of the faulty UAVs below leverage 0.3 and 70.6 / 69.6 %
     at 0.5 or more (SE about 3.5 %); every faulty UAV was excluded in
     99.8 / 99.7 % of trials with both angles off and 93.9 / 94.3 % with
@@ -73,8 +79,7 @@ def test_fde_limits_high_leverage_and_single_angle_faults_are_missed():
     cases = [c for c in I.LIMIT_CASES if c[1] == "random"
              and c[3] == I.FAULT_RANGE]
     sigma = math.sqrt(1e-3)
-    rows = I.fde_limits(lambda i: np.random.default_rng([1, 9, 200 + i]),
-                        2000, 20, sigma, cases)
+    rows = I.fde_limits(_cases_runner(1), 2000, 20, sigma, cases)
     by = {r["angles"]: r for r in rows}
     assert set(by) == {"both", "az", "el", "any"}
     for r in rows:
@@ -97,8 +102,7 @@ def test_integrity_report_quotes_the_measured_limits():
     from pyaoa_study.integrity_report import _limits_facts
 
     sigma = math.sqrt(1e-3)
-    lim = I.fde_limits(lambda i: np.random.default_rng([3, 9, 200 + i]),
-                       300, 20, sigma)
+    lim = I.fde_limits(_cases_runner(3), 300, 20, sigma)
     it = {"limits": lim, "rows": [], "params": {"fault_range": I.FAULT_RANGE}}
     f = _limits_facts(it)
     azh = next(r for r in lim if r["faulty"] == "nearest_h")
