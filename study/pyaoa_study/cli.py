@@ -230,11 +230,15 @@ def run(args: argparse.Namespace) -> int:
     why = check_outputs(out, names, formats)  # before minutes of work
     if why:
         raise StudyError(f"--out: {why}", code=2)
+    runner = _runner(args)  # a scheduler that cannot be used: exit 2 now
     ref_dir = (Path(args.compare_with) if args.compare_with
                else C.default_reference())
     # read before the run: --update-docs (or --out docs) replaces them
-    reference = C.load_tables(ref_dir / "data")
-    runner = _runner(args)
+    try:
+        reference = C.load_tables(ref_dir / "data")
+    except BaseException:
+        runner.close()
+        raise
     progress(f"reproduce: {', '.join(names)}; {trials} trials per point; "
              f"seed {args.seed}; output {out}; scheduler {runner.name} "
              f"({runner.workers} workers)")

@@ -267,12 +267,12 @@ def make_runner(scheduler: str = "serial", workers: Optional[int] = None,
             try:
                 n = int(s.split(":", 1)[1])
             except ValueError:
-                raise SchedulerError(f"--scheduler {s}: N must be an "
+                raise SchedulerError(f"{s}: N must be an "
                                      "integer") from None
         return DaskRunner(None, n, timeout)
     if "://" in s:
         return DaskRunner(s, workers, timeout)
-    raise SchedulerError(f"--scheduler {s!r}: serial, processes, "
+    raise SchedulerError(f"{s!r}: not serial, processes, "
                          "local-dask[:N] or a Dask address tcp://host:port")
 
 
