@@ -346,12 +346,12 @@ def fde(positions: ArrayLike, azimuth: Optional[ArrayLike] = None,
     on the paper's geometry (M = 20 in a 50-cube, sigma^2 = -30 dB,
     ``pfa = 1e-3``, up to 8 exclusions, 40,000 trials per case): a 0.2 rad
     fault on both angles is excluded for 99.4 % of faulty UAVs of leverage
-    below 0.3 but 80.8 % at 0.5 or more, and on the UAV nearest the source
-    in 85.2 % of trials; azimuth-only faults of 0.2-0.5 rad for 96.8 %
-    below leverage 0.3, 68.8 % at 0.5 or more, and on the horizontally
-    nearest UAV in 71.6 % of trials; with 10 % faulty UAVs, each off by
+    below 0.3 but 79.8 % at 0.5 or more, and on the UAV nearest the source
+    in 85.2 % of trials; azimuth-only faults of 0.2-0.5 rad for 96.7 %
+    below leverage 0.3, 70.2 % at 0.5 or more, and on the horizontally
+    nearest UAV in 71.0 % of trials; with 10 % faulty UAVs, each off by
     0.2-0.5 rad in azimuth, elevation or both, every faulty UAV is
-    excluded in 94.2 % of trials (both angles: 99.9 %).  Reproduced by
+    excluded in 94.2 % of trials (both angles: 99.8 %).  Reproduced by
     ``python -m pyaoa reproduce --figure integrity`` (from a checkout;
     ``data/integrity_limits.csv``, the integrity section of
     ``docs/REPRODUCTION.md``).

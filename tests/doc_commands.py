@@ -20,7 +20,11 @@ text, saying how it is tested:
 * ``Variant(cmd, why)``: a shorter form that exercises the same code run
   instead (the full benchmark takes minutes);
 * ``Covered(path, text, why)``: run elsewhere in the test command: ``path``
-  must hold ``text`` verbatim.
+  must hold ``text`` verbatim;
+* ``NotRun(why)``: documented, not run here (it needs what this machine
+  has not: a Slurm or Kubernetes cluster).  A ``python`` block is run
+  unless its first line (a comment) has a ``NotRun`` entry in
+  :data:`PLAN`.
 
 A command with no entry, an entry no document uses, a command that fails
 or a block that does not compile is a failure (exit 1), named in one line.
@@ -57,8 +61,12 @@ class Covered(NamedTuple):
     why: str
 
 
+class NotRun(NamedTuple):
+    why: str
+
+
 RUN = "run"
-Plan = Union[str, Variant, Covered]
+Plan = Union[str, Variant, Covered, NotRun]
 
 #: commands that need a tool outside Python: without it they are SKIPPED
 #: with a message, except under CI=true, where they run (and fail)
@@ -104,6 +112,34 @@ PLAN: Dict[str, Plan] = {
         "the full run takes about 4 minutes; --quick runs every row with "
         "fewer repetitions"),
     "python tests/golden/generate.py": RUN,
+    # docs/guide/scaling.md: the study on a process pool and on Dask
+    "python -m pyaoa reproduce --quick --out build/scaling-serial": Covered(
+        "tests/python/test_engine.py", 'def serial_run(tmp_path_factory):',
+        "the byte-identity test runs reproduce serially (--trials 100)"),
+    "python -m pyaoa reproduce --quick --out build/scaling-pool --scheduler "
+    "processes --workers 2": Covered(
+        "tests/python/test_engine.py",
+        '["--scheduler", "processes", "--workers", "2"]',
+        "the byte-identity test runs reproduce on a pool of 2 (--trials 100)"),
+    "pip install 'dask[distributed]'": Covered(
+        ".ci/requirements.txt", "dask[distributed]",
+        "CI installs it from .ci/requirements.txt"),
+    "python -m pyaoa reproduce --quick --out build/scaling-dask --scheduler "
+    "local-dask:2": Covered(
+        "tests/python/test_engine.py", '["--scheduler", "local-dask:3"]',
+        "the byte-identity test runs reproduce on a LocalCluster of 3 "
+        "(--trials 100)"),
+    "python -m pyaoa reproduce --figure rare --trials 800000 --scheduler "
+    "tcp://scheduler.example.org:8786 --out build/rare-long": NotRun(
+        "the long form: 3 x 10^9 trials, hours on a cluster this machine "
+        "does not have"),
+    "python -m pyaoa reproduce --figure rare --trials 800000 --scheduler "
+    "tcp://10.0.0.5:8786 --out build/rare-long": NotRun(
+        "needs the Slurm cluster's scheduler"),
+    "# not run here: needs a Slurm cluster and dask-jobqueue": NotRun(
+        "a Python block: a Slurm cluster and dask-jobqueue"),
+    "# not run here: needs a Kubernetes cluster with the Dask operator": NotRun(
+        "a Python block: a Kubernetes cluster and dask-kubernetes"),
     # docs/BENCHMARKS.md
     "python -m pyaoa bench --quick": RUN,
     "python -m pyaoa bench --json out.json --markdown out.md": Variant(
@@ -308,6 +344,12 @@ def classify(docs: List[str]) -> Tuple[List[Tuple[Block, str, Plan]], List[str]]
             if not b.lang:
                 problems.append(f"{where}: a fenced block with no language "
                                 "(tag it sh, c, python or text)")
+            if b.lang in ("python", "py"):
+                first = (b.text.splitlines() or [""])[0].strip()
+                if isinstance(PLAN.get(first), NotRun):
+                    used.add(first)
+                    rows.append((b, first, PLAN[first]))
+                continue
             if b.lang != "sh":
                 continue
             for cmd in commands(b):
@@ -349,7 +391,7 @@ def script_for(doc: str, rows, root: Path, prefix: Path) -> str:
     for name, text in user_files().items():
         lines.append(f"printf '%s' {shlex.quote(text)} > {shlex.quote(str(root / name))}")
     for b, cmd, plan in rows:
-        if b.doc != doc or isinstance(plan, Covered):
+        if b.doc != doc or isinstance(plan, (Covered, NotRun)):
             continue
         run = plan.cmd if isinstance(plan, Variant) else cmd
         lacking = [t for t in NEEDS_TOOLS.get(cmd, ()) if shutil.which(t) is None]
@@ -445,6 +487,9 @@ def run_python_blocks(scratch: Path, env) -> List[str]:
     """Each Python block runs to completion in the docs' venv."""
     failures = []
     for b in _blocks_in(("python", "py")):
+        if isinstance(PLAN.get((b.text.splitlines() or [""])[0].strip()),
+                      NotRun):
+            continue
         path = scratch / f"py_{b.doc.replace('/', '_')}_{b.line}.py"
         path.write_text(b.text)
         proc = subprocess.run(["python", str(path)], cwd=scratch, env=env,

@@ -198,6 +198,8 @@ def run_benchmark(cfg: Config, src: Optional[str] = None,
                              "installed)")
         for m in cfg.ms:
             _measure_m(m, cfg, exe, tmp, have_scipy, res, log)
+        from .engine_scaling import measure_engine
+        res.engine = measure_engine(cfg, log)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     res.env["loadavg_end"] = loadavg()

@@ -59,6 +59,7 @@ class Results:
     workers: List[dict] = field(default_factory=list)  # threads.py
     paired: dict = field(default_factory=dict)  # measure._paired_numpy
     simd: List[dict] = field(default_factory=list)  # simd.measure_simd
+    engine: List[dict] = field(default_factory=list)  # engine_scaling.py
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:

@@ -132,6 +132,21 @@ def _workers_table(md, res: Results) -> str:
     return md.table(hdr, rows, "lrr" + "r" * len(ws) + "rrlrl")
 
 
+def _engine_table(md, res: Results) -> str:
+    """The study engine against its workers (engine_scaling.py)."""
+    if not res.engine:
+        return "(not measured)"
+    rows = [[e["scheduler"], e["workers"], f"{e['trials']:,}", e["chunks"],
+             f"{e['best_s']:.2f}", f"{fmt_rate(e['rate'])}/s",
+             f"{e['speedup']:.2f}x", f"{e['task_s'] * 1e3:.2f}",
+             "yes" if e["same"] else "NO", e["reps"], e["load"]]
+            for e in res.engine]
+    return md.table(["scheduler", "workers", "trials", "chunks",
+                     "best s", "trials/s", "vs serial", "ms per task",
+                     "same results", "passes", "load (1 min) before -> after"],
+                    rows, "lrrrrrrrlrl")
+
+
 def _numpy_slowdown(res: Results, p, n) -> str:
     """NumPy's time over pyaoa's: passes alternated where measured."""
     if res.paired:
@@ -172,6 +187,7 @@ def facts(res: Results, md) -> dict:
              big_batches=", ".join(f"{_big(cfg, m):,} at M={m}" for m in ms),
              targets_table=_targets_table(md, res),
              workers_table=_workers_table(md, res),
+             engine_table=_engine_table(md, res),
              notes="\n".join(f"- {n}" for n in res.notes))
     s0 = res.scaling[0] if res.scaling else {"m_lo": "-", "m_hi": "-"}
     f.update(scaling_lo=s0["m_lo"], scaling_hi=s0["m_hi"], **_headline(res))

@@ -75,10 +75,6 @@ _EXP_ID = {"fig3": 3, "fig4": 4, "fig5": 5, "noise": 6, "wls": 7, "timing": 8}
 _NAN = float("nan")
 
 
-def _rng(seed, experiment: str, index: int):
-    return np.random.default_rng([int(seed), _EXP_ID[experiment], int(index)])
-
-
 def _noop(*_a, **_k):
     return None
 
@@ -544,7 +540,7 @@ def timing(trials: int = TIMING_TRIALS, sigma2_db: float = -20.0, m: int = 20,
     progress(f"timing: {len(methods)} methods x {repeats} repeats, "
              f"{trials} trials")
     scen = paper_scenario(trials, m=m, sigma2_db=sigma2_db, cube=cube,
-                          rng=_rng(seed, "timing", 0))
+                          rng=engine.chunk_rng(seed, (_EXP_ID["timing"], 0, 0)))
     rows = []
     for name in methods:
         fn = method_fn(name)

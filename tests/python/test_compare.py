@@ -154,7 +154,7 @@ def test_committed_docs_compare_equal_to_themselves():
     res = C.compare(ref, copy.deepcopy(ref), list(R.FIGURES))
     assert res["reproduced"] is True and not res["partial"], \
         C.report_lines(res)
-    assert len(res["figures"]) == 6 and len(res["claims"]) == 7
+    assert len(res["figures"]) == 7 and len(res["claims"]) == 7
     n = sum(int(f["line"].split(": reproduced: ")[1].split()[0])
             for f in res["figures"])
     assert n > 1000  # every curve's points, not a sample

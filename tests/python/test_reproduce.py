@@ -19,6 +19,7 @@ import pytest
 
 import pyaoa
 from pyaoa_study import claims as CL
+from pyaoa_study import engine
 from pyaoa_study import cli as CLI
 from pyaoa_study import experiments as E
 from pyaoa_study import figures as FIG
@@ -185,7 +186,7 @@ def test_past_pole_info_counts_and_splits():
     the scenario the point drew, and both groups of trials have an MSE."""
     r = E.fig3(trials=200, sigma2_db=(0.0,), methods=("LS", "MSD-LS"))
     info = r["past_pole"][0]
-    s = paper_scenario(200, m=20, sigma2_db=0.0, rng=E._rng(1, "fig3", 0))
+    s = paper_scenario(200, m=20, sigma2_db=0.0, rng=engine.chunk_rng(1, (E._EXP_ID["fig3"], 0, 0)))
     past = np.abs(s.elevation) > np.pi / 2
     assert info["past_pole_elevations"] == np.count_nonzero(past) > 0
     assert info["past_pole_trials"] == np.count_nonzero(past.any(axis=-1))
@@ -232,7 +233,7 @@ def test_fig5_columns_and_summary():
               "n_fail"):
         assert k in s
     # K = 0 from the MSD-LS start is MSD-LS, bit for bit
-    scen = paper_scenario(40, m=20, sigma2_db=-20.0, rng=E._rng(1, "fig5", 0))
+    scen = paper_scenario(40, m=20, sigma2_db=-20.0, rng=engine.chunk_rng(1, (E._EXP_ID["fig5"], 0, 0)))
     m = pyaoa.msd_ls(scen.positions, scen.azimuth, scen.elevation)
     want = S.error_stats(np.sum((m.position - scen.source) ** 2, -1))["mse_db"]
     assert s["ls_k0_db"] == want
