@@ -23,6 +23,11 @@ Modules, by what they hold:
 * :mod:`~pyaoa_study.stats`: errors in dB, standard errors, NEES references;
 * :mod:`~pyaoa_study.experiments`: one function per experiment, plain data;
 * :mod:`~pyaoa_study.claims`: criteria and verdicts of C1-C7;
+* :mod:`~pyaoa_study.engine`: the chunked, seeded Monte Carlo behind every
+  experiment and its runners (serial, a process pool, Dask), the same
+  bits whichever runs the chunks;
+* :mod:`~pyaoa_study.rare` and :mod:`~pyaoa_study.rare_report`: FDE's
+  false-alarm rate at pfa 1e-4 to 1e-6 with Clopper-Pearson intervals;
 * :mod:`~pyaoa_study.figures`: figure files, formats, y range and
   off-scale notes (matplotlib, optional); :mod:`~pyaoa_study.figplots`:
   the drawing of each figure; :mod:`~pyaoa_study.figstyle`: their one

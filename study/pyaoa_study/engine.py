@@ -46,6 +46,14 @@ CHUNK_TRIALS = 2000
 CONNECT_TIMEOUT = 10.0
 
 
+def _cores() -> int:
+    """The cores this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
 class SchedulerError(Exception):
     """The scheduler cannot be used (unreachable, Dask not installed)."""
 
@@ -166,7 +174,7 @@ class ProcessRunner:
     def __init__(self, workers: Optional[int] = None):
         from concurrent.futures import ProcessPoolExecutor
         import multiprocessing as mp
-        self.workers = int(workers or len(os.sched_getaffinity(0)))
+        self.workers = int(workers or _cores())
         # spawn: a fresh interpreter per worker (no forked threads or
         # state); sys.path (the checkout's study/) is passed on by spawn
         self.pool = ProcessPoolExecutor(self.workers,
@@ -204,9 +212,9 @@ class DaskRunner:
                 "install 'aoa3d[dask]' or 'dask[distributed]'") from None
         self.cluster = None
         if address is None:
-            n = int(workers or len(os.sched_getaffinity(0)))
+            n = int(workers or _cores())
             self.cluster = LocalCluster(n_workers=n, threads_per_worker=1,
-                                        processes=True, dashboard_address=None)
+                                        processes=True, dashboard_address=":0")
             self.client = Client(self.cluster)
             self.name = f"local-dask:{n}"
         else:
@@ -235,13 +243,13 @@ class DaskRunner:
     def map(self, tasks: List[Chunk], progress: Callable, label: str) -> List:
         from distributed import as_completed
         bar = _Progress(progress, label, len(tasks))
-        futs = [self.client.submit(run_chunk, t, pure=False) for t in tasks]
+        futs = self.client.map(run_chunk, tasks, pure=False)
         index = {f.key: i for i, f in enumerate(futs)}
         out: List[Any] = [None] * len(tasks)
-        for f in as_completed(futs):
-            out[index[f.key]] = f.result()
-            f.release()
+        for f, r in as_completed(futs, with_results=True):
+            out[index[f.key]] = r
             bar.step()
+        del futs, f
         return out
 
     def close(self) -> None:

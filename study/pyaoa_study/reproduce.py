@@ -2,7 +2,10 @@
 
 :func:`run_experiments` runs the experiments of
 :mod:`pyaoa_study.experiments` (Fig. 3, Fig. 4, Fig. 5, the noise estimate,
-the MSD-WLS evidence, timing); :func:`write_outputs` writes into ``DIR``:
+the MSD-WLS evidence, timing), :mod:`pyaoa_study.integrity` and
+:mod:`pyaoa_study.rare` (FDE's false-alarm rate at small pfa), their
+chunks through a runner of :mod:`pyaoa_study.engine` (serial, a process
+pool, Dask: the same bits); :func:`write_outputs` writes into ``DIR``:
 
 * ``DIR/data/*.csv``: every number behind every figure and table.  All
   but ``timings.csv`` are a function of the seed and the trial count
