@@ -220,7 +220,7 @@ class DaskRunner:
         else:
             try:
                 self.client = Client(address, timeout=timeout)
-            except (OSError, TimeoutError) as e:
+            except Exception as e:  # refused, timed out, a bad address
                 raise SchedulerError(
                     f"Dask scheduler {address} unreachable within "
                     f"{timeout:g} s ({type(e).__name__})") from None
@@ -246,10 +246,13 @@ class DaskRunner:
         futs = self.client.map(run_chunk, tasks, pure=False)
         index = {f.key: i for i, f in enumerate(futs)}
         out: List[Any] = [None] * len(tasks)
-        for f, r in as_completed(futs, with_results=True):
-            out[index[f.key]] = r
-            bar.step()
-        del futs, f
+        # the finished futures in batches, each gathered in one call
+        # (as_completed(with_results=True) tracked every future from the
+        # client's loop and once hung a run in tornado's write buffer)
+        for batch in as_completed(futs).batches():
+            for f, r in zip(batch, self.client.gather(batch)):
+                out[index[f.key]] = r
+                bar.step()
         return out
 
     def close(self) -> None:
