@@ -51,6 +51,7 @@ def serial_run(tmp_path_factory):
     return a
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scheduler", [
     ["--scheduler", "processes", "--workers", "2"],
     pytest.param(["--scheduler", "local-dask:3"], marks=pytest.mark.skipif(
@@ -113,6 +114,7 @@ def test_merge_rules():
         engine.merge(["a", "b"])
 
 
+@pytest.mark.slow
 def test_unknown_scheduler_and_unreachable_address_are_exit_2(tmp_path):
     """One line, exit 2, within the connect timeout (nothing listens on
     port 9 of this host: connection refused, retried until the timeout)."""
@@ -132,6 +134,7 @@ def test_unknown_scheduler_and_unreachable_address_are_exit_2(tmp_path):
     assert not list((tmp_path / "o").glob("**/*.*"))   # nothing written
 
 
+@pytest.mark.slow
 def test_default_run_imports_nothing_of_dask(tmp_path):
     code = ("import sys; from pyaoa_study import cli; "
             f"rc = cli.main(['--figure', 'fig5', '--quick', '--out', "
@@ -208,3 +211,26 @@ def test_clopper_pearson_against_the_binomial_tails():
                                for j in range(kk + 1))
         assert float(cdf(k, hi)) == pytest.approx(0.025, rel=1e-6)
         assert float(1 - cdf(k - 1, lo)) == pytest.approx(0.025, rel=1e-6)
+
+
+def _sleepy(_rng, _n, order):
+    """Chunk 0 finishes last (so a runner that returned the results in the
+    order they finished would put it last)."""
+    import time
+    time.sleep(0.5 if order == 0 else 0.0)
+    return order
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("spec", ["processes", pytest.param(
+    "local-dask", marks=pytest.mark.skipif(not HAVE_DASK,
+                                           reason="dask not installed"))])
+def test_runners_return_results_in_task_order(spec):
+    runner = engine.make_runner(spec, 2)
+    try:
+        tasks = [(_sleepy, (i,), 1, (0, 0, i), 1) for i in range(5)]
+        seen = []
+        assert runner.map(tasks, seen.append, "t") == [0, 1, 2, 3, 4]
+        assert seen and seen[-1] == "t: 5/5 chunks"   # the last progress line
+    finally:
+        runner.close()
