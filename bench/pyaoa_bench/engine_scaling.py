@@ -52,7 +52,9 @@ def measure_engine(cfg: Config, log: Callable) -> List[dict]:
     work = [(_rare_chunk, (20, sigma, tuple(RARE_PFA)), 1, (10, 20, c), per)
             for c in range(n_chunks)]
     tiny = [(_tiny, (), 1, (0, 0, c), 1) for c in range(OVERHEAD_TASKS[size])]
-    specs = [("serial", 1), ("processes", 1), ("processes", 2)]
+    # quick (a smoke run, seconds): serial and one pool of 2
+    specs = [("serial", 1), ("processes", 2)] if cfg.quick else [
+        ("serial", 1), ("processes", 1), ("processes", 2)]
     if not cfg.quick and _have_dask():
         specs += [("local-dask", 1), ("local-dask", 2)]
     runners = []
