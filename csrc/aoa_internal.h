@@ -18,6 +18,34 @@
 #define AOA_ALWAYS_INLINE inline
 #endif
 
+/* AOA_UNROLL(n): unroll the loop that follows completely (n = its
+ * largest trip count), for the tracker's fixed 6x6 loops, whose
+ * indices then fold to constants (gcc 8+; elsewhere nothing: the
+ * compiler's own choice).  Speed and code size only: no effect on any
+ * bit, the operations and their order are the loop's.  The templates use
+ * it through TRACK_UNROLL, which aoa_f32.c sets to it and aoa_f64.c to
+ * nothing unless AOA_TRACK_UNROLL_F64 is defined: on a single-precision
+ * FPU (the M4F) double is soft-float, where unrolling saves about 5 % of
+ * the instructions for 8 KB of code.  -DAOA_NO_UNROLL turns it off in
+ * both (float's update then takes about 2,600 instructions instead of
+ * 1,500, for 3 KB less code: firmware_example/README.md). */
+#define AOA_PRAGMA_STR_(x) #x
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8 && \
+    !defined(AOA_NO_UNROLL)
+#define AOA_UNROLL(n) _Pragma(AOA_PRAGMA_STR_(GCC unroll n))
+#else
+#define AOA_UNROLL(n)
+#endif
+
+/* A function kept out of its caller, so that its frame and the frame of
+ * what the caller calls next are not live at once (the tracker's update:
+ * track_measure, then track_pd).  Stack only: no effect on any bit. */
+#if defined(__GNUC__)
+#define AOA_NOINLINE __attribute__((noinline))
+#else
+#define AOA_NOINLINE
+#endif
+
 /*
  * AOA_TUNE_OOO: 1 on a deep out-of-order host (x86-64, AArch64), 0
  * elsewhere (the Cortex-M cores: short pipelines, FPU and integer

@@ -25,6 +25,7 @@ from typing import Dict, List, Optional
 from . import claims as C
 from .engine import CHUNK_TRIALS
 from .integrity_report import integrity_facts
+from .tracking_report import tracking_facts
 from .rare_report import rare_facts
 from .methods import MLE_MAX_ITER
 from .paths import mdrender
@@ -393,6 +394,10 @@ def _integrity_facts(it, figs) -> Dict:
     return integrity_facts(it, figs, _figure_facts)
 
 
+def _tracking_facts(tk, figs) -> Dict:
+    return tracking_facts(tk, figs, _figure_facts)
+
+
 def _timing_facts(tm, figs) -> Dict:
     p = tm["params"]
     by = {r["method"]: r for r in tm["rows"]}
@@ -485,6 +490,7 @@ def facts(res: Dict, claims: List[Dict], meta: Dict,
     sections = (("fig3", _fig3_facts), ("fig4", _fig4_facts),
                 ("fig5", _fig5_facts), ("noise", _noise_facts),
                 ("wls", _wls_facts), ("integrity", _integrity_facts),
+                ("tracking", _tracking_facts),
                 ("rare", rare_facts),
                 ("timing", _timing_facts))
     for name, section in sections:
@@ -521,6 +527,10 @@ def _failure_rows(res: Dict) -> List[List]:
         body.append(["wls", "MSD-WLS (all P, both modes)",
                      sum(x["trials"] for x in rs),
                      sum(x["n_fail"] for x in rs), 0])
+    if res.get("tracking"):
+        for r in res["tracking"]["summary"]:
+            body.append(["tracking", f"{r['case']}: {r['tracker']}",
+                         r["trials"], r["n_fail"], 0])
     return body
 
 
