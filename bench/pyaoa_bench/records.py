@@ -60,6 +60,7 @@ class Results:
     paired: dict = field(default_factory=dict)  # measure._paired_numpy
     simd: List[dict] = field(default_factory=list)  # simd.measure_simd
     fpunits: dict = field(default_factory=dict)  # fpunits.profile_all
+    engine: List[dict] = field(default_factory=list)  # engine_scaling.py
     seconds: float = 0.0
 
     def find(self, m, key, batch) -> Optional[Record]:

@@ -57,6 +57,7 @@ FIGURE_NAMES = {
     "wls": "MSD-WLS efficiency and NEES",
     "integrity": "integrity: per-UAV noise, UAV position error, FDE",
     "tracking": "tracking a moving emitter: RMSE vs PCRLB, NEES",
+    "rare": "rare events: FDE's false-alarm rate at pfa 1e-4 to 1e-6",
 }
 
 _SWEEP = [("mse_db", "mse_se_db"), ("flagged", COUNT),
@@ -105,6 +106,7 @@ CURVES: Dict[str, List[Tuple[str, Tuple[str, ...], List]]] = {
                    ("vs_wls_db", "vs_wls_db_se"), ("gated", "gated_se"),
                    ("vs_clean_db", "vs_clean_db_se"), ("n_fail", COUNT),
                    ("trials", None)])],
+    "rare": [("rare.csv", ("m", "pfa"), [("alarms", COUNT), ("trials", None)])],
 }
 
 #: claim -> the experiments its measurements come from
