@@ -31,6 +31,8 @@ import time
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence
 
+import numpy as np
+
 from . import experiments as E
 from . import engine, figures, report
 from .claims import evaluate_claims
@@ -98,14 +100,22 @@ def run_experiments(names: Sequence[str], trials: int, seed: int,
 # CSV
 
 def _csv_value(v):
+    """A cell: "" for None, a float's shortest round-trip digits (a NumPy
+    float's too: its own repr would write ``np.float64(...)``), a NumPy
+    integer as a plain int."""
     if v is None:
         return ""
-    if isinstance(v, float):
+    if isinstance(v, (float, np.floating)):
+        v = float(v)
         return repr(v) if math.isfinite(v) else str(v)
+    if isinstance(v, np.integer):
+        return int(v)
     return v
 
 
-def _write_csv(path: Path, rows: List[Dict]) -> None:
+def write_csv(path: Path, rows: List[Dict]) -> None:
+    """rows (dicts) to a CSV: the columns of every row, in first-seen
+    order; nothing written for no rows."""
     if not rows:
         return
     cols = list(rows[0].keys())
@@ -272,7 +282,7 @@ def write_outputs(res: Dict, out: Path, meta: Dict, progress=None,
     claims = evaluate_claims(res)
     tables = _csv_tables(res, claims)
     for name, rows in tables.items():
-        _write_csv(data / name, rows)
+        write_csv(data / name, rows)
     progress(f"wrote {len(tables)} CSV files into {data}")
     figs = figures.write_figures(res, out / "figures", formats)
     progress("figures: " + (f"{len(figs)} files ({', '.join(formats)}) into "

@@ -25,7 +25,6 @@ Stone Soup rows are skipped with one message; the run does not fail.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 import time
@@ -35,6 +34,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from . import track_peers as TP
+from .reproduce import write_csv
 
 __all__ = ["METHODS", "CASES", "T_AFTER", "run_case", "summarize",
            "time_per_update", "verdicts", "main", "VEL_SIGMA"]
@@ -331,19 +331,6 @@ def verdicts(summary: Sequence[Dict], timing: Sequence[Dict]) -> List[Dict]:
 # --------------------------------------------------------------------------
 # output
 
-def _write_csv(path: Path, rows: List[Dict]) -> None:
-    cols: List[str] = []
-    for r in rows:
-        cols += [k for k in r if k not in cols]
-    with open(path, "w", newline="", encoding="utf-8") as f:
-        w = csv.DictWriter(f, fieldnames=cols, lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (repr(float(v)) if isinstance(v, (float, np.floating))
-                            else int(v) if isinstance(v, np.integer) else v)
-                        for k, v in r.items()})
-
-
 def _g(r, k, fmt):
     v = r.get(k)
     return "–" if v is None or (isinstance(v, float) and not math.isfinite(v)) \
@@ -465,9 +452,9 @@ def main(argv: Optional[List[str]] = None, *, make=None) -> int:
             .strftime("%Y-%m-%d %H:%M UTC"),
             "machine": f"{platform.machine()}, Python {platform.python_version()}",
             "stonesoup": _ss_version(), "skipped": skipped}
-    _write_csv(out / "track_peers.csv", summary)
-    _write_csv(out / "track_peers_time.csv", rows_t)
-    _write_csv(out / "track_peers_timing.csv", timing)
+    write_csv(out / "track_peers.csv", summary)
+    write_csv(out / "track_peers_time.csv", rows_t)
+    write_csv(out / "track_peers_timing.csv", timing)
     (out / "TRACK_PEERS.md").write_text(markdown(summary, timing, verd, meta),
                                         encoding="utf-8")
     for v in verd:
