@@ -30,22 +30,24 @@ def _delta_paired_se(a, b):
 @pytest.mark.slow
 def test_db_error_bars_match_the_spread_over_independent_seeds():
     """C1's comparison (conventional LS vs MSD-LS gain, M = 20, -20 dB, the
-    Fig. 3 generators) for seeds 1..64 at 4000 trials: the SE a run reports
-    (the median over the seeds: a typical run's) is within 0.45x-2x of the
-    standard deviation of the gain over the seeds; the delta method's is
-    below 0.45x.
+    Fig. 3 generators) for seeds 1..256 at 4000 trials (about 11 s): the
+    SE a run reports (the median over the seeds: a typical run's) is
+    within 0.45x-2x of the standard deviation of the gain over the seeds;
+    the delta method's is below 0.45x; and on every group of 64 seeds the
+    batch SE is at least 1.3x the delta method's.
 
-    Measured (seeds 1..256 at 4000 trials, in 4 disjoint groups of 64):
-    batch SE 0.72, 0.49, 0.53, 0.58 x the group's std (0.53x pooled, std
-    1.13 dB); delta method 0.42, 0.27, 0.30, 0.36 x (0.31x pooled): the
-    batch SE is 1.7x wider and the bounds hold in every group, not only in
-    this test's.  At 8000 trials x 16 seeds: std 1.83 dB, batch 0.62x,
-    delta 0.32x.  The lower bound is below the brief's 0.5 because no
-    one-run SE reaches the spread: a typical run has not drawn the rare
-    huge LS errors that make runs disagree (tail index about 1.3); the
-    report says so."""
+    Measured with the chunked seeds of pyaoa_study.engine (seeds 1..256 at
+    4000 trials, in 4 disjoint groups of 64): the group's std 0.59, 1.06,
+    0.86, 1.31 dB, batch SE 0.91, 0.62, 0.62, 0.44 x it, delta method
+    0.59, 0.34, 0.35, 0.26 x, batch / delta 1.54, 1.85, 1.77, 1.67; pooled
+    std 1.00 dB, batch 0.57x, delta 0.34x.  The spread of a heavy-tailed
+    figure over 64 seeds is itself too noisy for these bounds (one group
+    drew no huge LS error: std 0.59), so the spread is taken over all 256.
+    The lower bound is below the brief's 0.5 because no one-run SE reaches
+    the spread: a typical run has not drawn the rare huge LS errors that
+    make runs disagree (tail index about 1.3); the report says so."""
     gain, se_new, se_old = [], [], []
-    for seed in range(1, 65):
+    for seed in range(1, 257):
         r = E.fig3(trials=4000, sigma2_db=(-20.0,), methods=("LS", "MSD-LS"),
                    seed=seed)
         a, b = r["errors"][(-20.0, "LS")], r["errors"][(-20.0, "MSD-LS")]
@@ -59,6 +61,10 @@ def test_db_error_bars_match_the_spread_over_independent_seeds():
     ratio_old = float(np.median(se_old)) / spread
     assert 0.45 <= ratio_new <= 2.0, (spread, ratio_new)
     assert ratio_old < 0.45, (spread, ratio_old)
+    for k in range(4):
+        grp = slice(64 * k, 64 * (k + 1))
+        wider = np.median(se_new[grp]) / np.median(se_old[grp])
+        assert wider >= 1.3, (k, wider)
 
 
 def test_batch_se_is_the_ordinary_se_for_light_tails():
